@@ -1,0 +1,25 @@
+//! The crane-lagrange pipeline: model file → Euler–Lagrange M, C, G → Rust source.
+//!
+//! ```text
+//! parse ──▶ expand ──▶ derive ──▶ simplify ──▶ emit
+//! ```
+//!
+//! - [`parse`]: TOML text → validated model with parsed expressions;
+//! - [`expand`]: model → scalar T(q, q̇) and V(q) in normal form ([`symbolic`]);
+//! - [`derive`]: T, V → M, C (Christoffel), G, Ṁ;
+//! - [`simplify`]: polynomials → factored straight-line program with shared subexpressions;
+//! - [`emit`]: program → formatted Rust.
+//!
+//! [`generate`] runs them all.
+
+pub mod derive;
+pub mod diagnostic;
+pub mod emit;
+pub mod expand;
+pub mod generate;
+pub mod parse;
+pub mod simplify;
+pub mod symbolic;
+
+pub use diagnostic::Diagnostic;
+pub use generate::{Generated, generate_all, generate_model};

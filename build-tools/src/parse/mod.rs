@@ -1,0 +1,432 @@
+//! Parse stage: model file text → [`ModelFile`].
+//!
+//! In: the TOML text of one model file and the path it is shown under.
+//! Out: the model's metadata, coordinates, parameters, definitions and energies, with
+//! every expression parsed and every name validated; or a [`Diagnostic`] at the first
+//! problem. Nothing here knows about derivatives or Rust.
+
+pub mod expr;
+pub mod names;
+
+use crate::diagnostic::{Diagnostic, Span};
+use expr::{BinOp, Condition, Expr, ExprKind, Origin};
+use indexmap::IndexMap;
+use serde::Deserialize;
+use std::collections::HashMap;
+use toml::Spanned;
+
+/// A name as written, with where it is written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Name {
+    /// The identifier.
+    pub text: String,
+    /// Its span in the file.
+    pub span: Span,
+}
+
+/// A generalized coordinate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coordinate {
+    /// Name.
+    pub name: Name,
+    /// Unit, e.g. `rad`.
+    pub unit: String,
+    /// What it is.
+    pub doc: String,
+    /// Whether a generalized force drives it.
+    pub actuated: bool,
+    /// Valid open interval.
+    pub domain: Domain,
+}
+
+/// An open interval `lower < q < upper`; a missing bound is unbounded.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Domain {
+    /// The condition as written (empty when unbounded).
+    pub text: String,
+    /// Lower bound.
+    pub lower: Option<f64>,
+    /// Upper bound.
+    pub upper: Option<f64>,
+}
+
+/// A model parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    /// Name.
+    pub name: Name,
+    /// Default value (the paper's).
+    pub value: f64,
+    /// Unit.
+    pub unit: String,
+    /// What it is, with its source.
+    pub doc: String,
+}
+
+/// A `let` definition.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Definition {
+    /// Name.
+    pub name: Name,
+    /// Its expression.
+    pub expr: Expr,
+}
+
+/// A parsed and validated model file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelFile {
+    /// Model id: the file stem, a snake_case module name.
+    pub id: String,
+    /// Path the file is shown under in diagnostics and headers.
+    pub path: String,
+    /// The file's text (for diagnostics of later stages).
+    pub text: String,
+    /// Rust type name.
+    pub name: String,
+    /// One-line title.
+    pub title: String,
+    /// Paper and equations the model follows.
+    pub source: String,
+    /// Coordinates in order.
+    pub coordinates: Vec<Coordinate>,
+    /// Parameters in order.
+    pub parameters: Vec<Parameter>,
+    /// Definitions in order.
+    pub definitions: Vec<Definition>,
+    /// Kinetic energy T.
+    pub kinetic: Expr,
+    /// Potential energy V.
+    pub potential: Expr,
+}
+
+impl ModelFile {
+    /// A diagnostic at `span` of this file.
+    pub fn error(&self, span: Span, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(&self.path, &self.text, span, message)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    model: Spanned<RawMeta>,
+    coordinates: Spanned<IndexMap<Spanned<String>, Spanned<RawCoordinate>>>,
+    #[serde(default)]
+    parameters: IndexMap<Spanned<String>, Spanned<RawParameter>>,
+    #[serde(default, rename = "let")]
+    definitions: IndexMap<Spanned<String>, Spanned<String>>,
+    energy: Spanned<RawEnergy>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMeta {
+    name: Spanned<String>,
+    title: String,
+    source: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCoordinate {
+    unit: String,
+    doc: String,
+    #[serde(default)]
+    actuated: bool,
+    domain: Option<Spanned<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawParameter {
+    value: Spanned<toml::Value>,
+    unit: String,
+    doc: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+struct RawEnergy {
+    T: Spanned<String>,
+    V: Spanned<String>,
+}
+
+/// Parses the model file `path` (shown as given) with contents `text`.
+pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
+    let id = std::path::Path::new(path)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("")
+        .to_owned();
+    let whole = Span::new(0, 0);
+    if let Some(why) = names::check_model_id(&id) {
+        return Err(Diagnostic::at(path, text, whole, why));
+    }
+    let raw: RawFile = toml::from_str(text).map_err(|e| {
+        let span = e.span().map_or(whole, |r| Span::new(r.start, r.end));
+        Diagnostic::at(path, text, span, e.message().trim_end().to_owned())
+    })?;
+    let mut file = ModelFile {
+        id,
+        path: path.to_owned(),
+        text: text.to_owned(),
+        name: String::new(),
+        title: raw.model.get_ref().title.clone(),
+        source: raw.model.get_ref().source.clone(),
+        coordinates: Vec::new(),
+        parameters: Vec::new(),
+        definitions: Vec::new(),
+        kinetic: placeholder(),
+        potential: placeholder(),
+    };
+    let err = |span: Span, msg: String| Diagnostic::at(path, text, span, msg);
+
+    let name = &raw.model.get_ref().name;
+    if let Some(why) = names::check_type_name(name.get_ref()) {
+        return Err(err(string_span(name), why));
+    }
+    file.name = name.get_ref().clone();
+
+    let mut defined: HashMap<String, Span> = HashMap::new();
+    let mut define = |n: &Spanned<String>, rust: bool| -> Result<Name, Diagnostic> {
+        let span = key_span(text, n);
+        let check = if rust {
+            names::check_rust_name
+        } else {
+            names::check_name
+        };
+        if let Some(why) = check(n.get_ref()) {
+            return Err(err(span, why));
+        }
+        if let Some(first) = defined.get(n.get_ref()) {
+            let first = Diagnostic::at(path, text, *first, "");
+            return Err(err(
+                span,
+                format!(
+                    "`{}` is defined twice (first at line {}, column {})",
+                    n.get_ref(),
+                    first.line,
+                    first.column
+                ),
+            ));
+        }
+        defined.insert(n.get_ref().clone(), span);
+        Ok(Name {
+            text: n.get_ref().clone(),
+            span,
+        })
+    };
+
+    if raw.coordinates.get_ref().is_empty() {
+        return Err(err(
+            spanned_range(&raw.coordinates),
+            "a model needs at least one coordinate".into(),
+        ));
+    }
+    for (key, value) in raw.coordinates.get_ref() {
+        let name = define(key, true)?;
+        let c = value.get_ref();
+        let domain = match &c.domain {
+            None => Domain::default(),
+            Some(d) => parse_domain(path, text, d, &name.text)?,
+        };
+        file.coordinates.push(Coordinate {
+            name,
+            unit: c.unit.clone(),
+            doc: c.doc.clone(),
+            actuated: c.actuated,
+            domain,
+        });
+    }
+    for (key, value) in &raw.parameters {
+        let name = define(key, true)?;
+        let p = value.get_ref();
+        let v = match p.value.get_ref() {
+            toml::Value::Integer(i) => *i as f64,
+            toml::Value::Float(f) if f.is_finite() => *f,
+            _ => {
+                return Err(err(
+                    spanned_range(&p.value),
+                    format!(
+                        "parameter `{}` needs a finite number as its value",
+                        name.text
+                    ),
+                ));
+            }
+        };
+        file.parameters.push(Parameter {
+            name,
+            value: v,
+            unit: p.unit.clone(),
+            doc: p.doc.clone(),
+        });
+    }
+    for (key, value) in &raw.definitions {
+        let name = define(key, false)?;
+        let expr = parse_string_expr(path, text, value)?;
+        file.definitions.push(Definition { name, expr });
+    }
+    let energy = raw.energy.get_ref();
+    file.kinetic = parse_string_expr(path, text, &energy.T)?;
+    file.potential = parse_string_expr(path, text, &energy.V)?;
+    Ok(file)
+}
+
+fn placeholder() -> Expr {
+    Expr {
+        kind: ExprKind::Name(String::new()),
+        span: Span::default(),
+    }
+}
+
+fn spanned_range<T>(s: &Spanned<T>) -> Span {
+    let r = s.span();
+    Span::new(r.start, r.end)
+}
+
+/// Span of a string value; for a key, the span covers the key text.
+fn string_span(s: &Spanned<String>) -> Span {
+    spanned_range(s)
+}
+
+fn key_span(text: &str, key: &Spanned<String>) -> Span {
+    let span = spanned_range(key);
+    // keys may be quoted; the span covers the whole key either way
+    if text.get(span.start..span.end).is_some() {
+        span
+    } else {
+        Span::new(span.start, span.start)
+    }
+}
+
+/// Where the content of a string literal at `span` starts, if it stands verbatim in the file.
+fn origin_of(text: &str, span: Span, value: &str) -> Origin {
+    let raw = text.get(span.start..span.end).unwrap_or("");
+    for quote in ["\"\"\"", "'''", "\"", "'"] {
+        if raw.len() >= 2 * quote.len() && raw.starts_with(quote) && raw.ends_with(quote) {
+            let inner = &raw[quote.len()..raw.len() - quote.len()];
+            if inner == value {
+                return Origin::Exact(span.start + quote.len());
+            }
+            // a multi-line string drops one newline right after the opening quotes
+            if quote.len() == 3 && inner.strip_prefix('\n') == Some(value) {
+                return Origin::Exact(span.start + quote.len() + 1);
+            }
+        }
+    }
+    Origin::Whole(span)
+}
+
+fn parse_string_expr(path: &str, text: &str, s: &Spanned<String>) -> Result<Expr, Diagnostic> {
+    let span = spanned_range(s);
+    let origin = origin_of(text, span, s.get_ref());
+    expr::parse_expr(s.get_ref(), origin).map_err(|e| Diagnostic::at(path, text, e.span, e.message))
+}
+
+fn parse_domain(
+    path: &str,
+    text: &str,
+    s: &Spanned<String>,
+    coord: &str,
+) -> Result<Domain, Diagnostic> {
+    let span = spanned_range(s);
+    let origin = origin_of(text, span, s.get_ref());
+    let err = |span: Span, msg: String| Diagnostic::at(path, text, span, msg);
+    let cond: Condition = expr::parse_condition(s.get_ref(), origin)
+        .map_err(|e| Diagnostic::at(path, text, e.span, e.message))?;
+    let mut domain = Domain {
+        text: s.get_ref().clone(),
+        lower: None,
+        upper: None,
+    };
+    // Find the coordinate operand; everything else must be a constant.
+    let is_coord = |e: &Expr| matches!(&e.kind, ExprKind::Name(n) if n == coord);
+    let is_abs = |e: &Expr| matches!(&e.kind, ExprKind::Call { name, args, .. } if name == "abs" && args.len() == 1 && is_coord(&args[0]));
+    let position = cond
+        .operands
+        .iter()
+        .position(|e| is_coord(e) || is_abs(e))
+        .ok_or_else(|| {
+            err(
+                span,
+                format!(
+                    "a domain of `{coord}` must compare `{coord}` or `abs({coord})` with constants"
+                ),
+            )
+        })?;
+    let abs = is_abs(&cond.operands[position]);
+    for (i, operand) in cond.operands.iter().enumerate() {
+        if i == position {
+            continue;
+        }
+        let value = constant_value(operand).map_err(|(sp, m)| err(sp, m))?;
+        // operand i relates to the coordinate through the comparison between them
+        let (lo, hi) = (i.min(position), i.max(position));
+        if hi - lo != 1 {
+            return Err(err(
+                operand.span,
+                "a domain compares the coordinate with its neighbours only".into(),
+            ));
+        }
+        let less = cond.less[lo];
+        // `a < q` (operand left, less) or `q > a` (operand right, greater): a lower bound
+        let lower = (i < position) == less;
+        if abs {
+            if lower || value <= 0.0 {
+                return Err(err(
+                    operand.span,
+                    format!(
+                        "`abs({coord})` needs a positive upper bound, as in `abs({coord}) < c`"
+                    ),
+                ));
+            }
+            domain.lower = Some(-value);
+            domain.upper = Some(value);
+        } else if lower {
+            domain.lower = Some(value);
+        } else {
+            domain.upper = Some(value);
+        }
+    }
+    if let (Some(lo), Some(hi)) = (domain.lower, domain.upper)
+        && lo >= hi
+    {
+        return Err(err(span, format!("the domain of `{coord}` is empty")));
+    }
+    Ok(domain)
+}
+
+/// Evaluates a constant expression (numbers, `pi`, arithmetic) to f64.
+fn constant_value(e: &Expr) -> Result<f64, (Span, String)> {
+    use num_traits::ToPrimitive;
+    let value = match &e.kind {
+        ExprKind::Number(c) => c.to_f64().unwrap_or(f64::NAN),
+        ExprKind::Name(n) if n == "pi" => std::f64::consts::PI,
+        ExprKind::Neg(inner) => -constant_value(inner)?,
+        ExprKind::Binary(op, a, b) => {
+            let (a, b) = (constant_value(a)?, constant_value(b)?);
+            match op {
+                BinOp::Add => a + b,
+                BinOp::Sub => a - b,
+                BinOp::Mul => a * b,
+                BinOp::Div => a / b,
+                BinOp::Pow => a.powf(b),
+            }
+        }
+        _ => {
+            return Err((
+                e.span,
+                "a domain bound must be a constant (numbers and `pi`)".into(),
+            ));
+        }
+    };
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err((e.span, "a domain bound must be finite".into()))
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,145 @@
+//! Which names a model file may define, so nothing it says can break or inject into
+//! the generated Rust.
+
+/// Rust keywords (2015–2024 editions, strict and reserved) and primitive type names.
+const RUST_KEYWORDS: &[&str] = &[
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
+    "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut",
+    "pub", "ref", "return", "self", "Self", "static", "struct", "super", "trait", "true", "type",
+    "unsafe", "use", "where", "while", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "try", "typeof", "unsized", "virtual", "yield", "union", "f32", "f64",
+    "i8", "i16", "i32", "i64", "i128", "isize", "u8", "u16", "u32", "u64", "u128", "usize", "bool",
+    "char", "str",
+];
+
+/// Names with a meaning in expressions.
+pub const BUILTINS: &[&str] = &[
+    "pi",
+    "sin",
+    "cos",
+    "sqrt",
+    "abs",
+    "dot",
+    "dt",
+    "inner",
+    "norm2",
+    "transpose",
+    "Rx",
+    "Ry",
+    "Rz",
+    "integrate",
+];
+
+/// Names the generated code uses itself.
+const RESERVED: &[&str] = &[
+    "params", "q", "qd", "tau", "Real", "Params", "lit", "matrix", "vector",
+];
+
+/// Why a coordinate or parameter name is refused, or `None`. These become Rust locals
+/// and fields in generated code, so they must also avoid the generated code's own names.
+pub fn check_rust_name(name: &str) -> Option<String> {
+    if let Some(why) = check_name(name) {
+        return Some(why);
+    }
+    if RESERVED.contains(&name)
+        || name.starts_with("sin_")
+        || name.starts_with("cos_")
+        || name.ends_with("_dot")
+        || is_temporary(name)
+    {
+        return Some(format!("`{name}` is reserved for the generated code"));
+    }
+    None
+}
+
+/// Why a name is refused, or `None` when it is fine (any name in a model file).
+pub fn check_name(name: &str) -> Option<String> {
+    let mut chars = name.chars();
+    let first_ok = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
+    if !first_ok || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        return Some(format!(
+            "`{name}` is not a valid name: use letters, digits and `_`, starting with a letter"
+        ));
+    }
+    if name.len() > 64 {
+        return Some(format!("`{name}` is longer than 64 characters"));
+    }
+    if RUST_KEYWORDS.contains(&name) {
+        return Some(format!(
+            "`{name}` is a Rust keyword and cannot name a model quantity"
+        ));
+    }
+    if BUILTINS.contains(&name) {
+        return Some(format!("`{name}` is a built-in of the model language"));
+    }
+    if name.starts_with('_') {
+        return Some(format!(
+            "`{name}` starts with `_`, which is reserved for the generated code"
+        ));
+    }
+    None
+}
+
+/// Temporaries in generated code are `t` followed by digits.
+pub fn is_temporary(name: &str) -> bool {
+    name.len() > 1 && name.starts_with('t') && name[1..].chars().all(|c| c.is_ascii_digit())
+}
+
+/// Why a model type name is refused (must be UpperCamelCase), or `None`.
+pub fn check_type_name(name: &str) -> Option<String> {
+    let ok = name.chars().next().is_some_and(|c| c.is_ascii_uppercase())
+        && name.chars().all(|c| c.is_ascii_alphanumeric())
+        && name.len() <= 64;
+    if !ok {
+        return Some(format!(
+            "model name `{name}` must be an UpperCamelCase identifier (letters and digits, starting upper case)"
+        ));
+    }
+    if RUST_KEYWORDS.contains(&name) || RESERVED.contains(&name) {
+        return Some(format!("model name `{name}` is reserved"));
+    }
+    None
+}
+
+/// Why a model id (file stem) is refused (must be snake_case), or `None`.
+pub fn check_model_id(id: &str) -> Option<String> {
+    let ok = id.chars().next().is_some_and(|c| c.is_ascii_lowercase())
+        && id
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+        && id.len() <= 64;
+    if !ok {
+        return Some(format!(
+            "model file name `{id}` must be snake_case (lower-case letters, digits, `_`), it names a Rust module"
+        ));
+    }
+    if RUST_KEYWORDS.contains(&id) || id == "registry" || id == "mod" {
+        return Some(format!("model file name `{id}` is reserved"));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refuses_injection_and_keywords() {
+        assert!(check_name("x0").is_none());
+        assert!(check_name("m_p").is_none());
+        assert!(check_name("fn").is_some());
+        assert!(check_name("a;b").is_some());
+        assert!(check_rust_name("t1").is_some());
+        assert!(check_name("t1").is_none());
+        assert!(check_rust_name("q").is_some());
+        assert!(check_name("sin").is_some());
+        assert!(check_rust_name("alpha_dot").is_some());
+        assert!(check_name("").is_some());
+        assert!(check_type_name("Crane}").is_some());
+        assert!(check_type_name("Crane3d").is_none());
+        assert!(check_model_id("knuckle_boom_crane").is_none());
+        assert!(check_model_id("Bad-Name").is_some());
+    }
+}

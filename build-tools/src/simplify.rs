@@ -1,0 +1,425 @@
+//! Simplify stage: polynomials → a straight-line program with shared subexpressions.
+//!
+//! In: derived polynomials and the algebra they live in. Out: a [`Program`]: a
+//! hash-consed DAG of arithmetic nodes (each distinct subexpression, sin, cos and
+//! reciprocal is one node) and a list of outputs pointing into it.
+//!
+//! Each polynomial is factored before it becomes nodes: its rational content and the
+//! common monomial of all its terms are pulled out, then the atom that occurs in most
+//! terms is factored out recursively (a multivariate Horner scheme). Identical
+//! subexpressions across all outputs of one program collapse to one node.
+
+use crate::symbolic::{Algebra, Atom, AtomId, Coef, Monomial, Poly, SymKind};
+use indexmap::IndexSet;
+use num_traits::{One, Signed, Zero};
+use std::collections::HashMap;
+
+/// Index of a node in a [`Program`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct NodeId(pub u32);
+
+/// A value read from the function's arguments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Input {
+    /// `q[i]`
+    Coordinate(usize),
+    /// `qd[i]`
+    Velocity(usize),
+    /// `params.<name>`
+    Parameter(usize),
+    /// π
+    Pi,
+}
+
+/// One arithmetic operation.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A non-negative rational constant.
+    Num(Coef),
+    /// An argument.
+    Input(Input),
+    /// `sin(x)`
+    Sin(NodeId),
+    /// `cos(x)`
+    Cos(NodeId),
+    /// `sqrt(x)`
+    Sqrt(NodeId),
+    /// `x^(1/n)`, n ≥ 3
+    Root(NodeId, u32),
+    /// `1/x`
+    Recip(NodeId),
+    /// `x^k`, k ≥ 2
+    Pow(NodeId, u32),
+    /// Product of two or more factors, sorted.
+    Mul(Vec<NodeId>),
+    /// Signed sum of two or more terms (`true` = subtracted).
+    Sum(Vec<(bool, NodeId)>),
+    /// `-x`
+    Neg(NodeId),
+}
+
+/// A named result of a program.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Output {
+    /// Row (0 for scalars and vectors' only column).
+    pub row: usize,
+    /// Column.
+    pub col: usize,
+    /// The value; `None` when it is identically zero.
+    pub value: Option<NodeId>,
+}
+
+/// A straight-line program: nodes in dependency order and the outputs.
+#[derive(Clone, Debug, Default)]
+pub struct Program {
+    nodes: IndexSet<Node>,
+    /// The results.
+    pub outputs: Vec<Output>,
+}
+
+impl Program {
+    /// The node behind `id`.
+    pub fn node(&self, id: NodeId) -> &Node {
+        self.nodes
+            .get_index(id.0 as usize)
+            .expect("node ids come from this program")
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether there are no nodes.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Ids of the nodes the outputs need, in dependency order.
+    pub fn live_nodes(&self) -> Vec<NodeId> {
+        let mut live = vec![false; self.nodes.len()];
+        let mut stack: Vec<NodeId> = self.outputs.iter().filter_map(|o| o.value).collect();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut live[id.0 as usize], true) {
+                continue;
+            }
+            stack.extend(children(self.node(id)));
+        }
+        (0..self.nodes.len() as u32)
+            .map(NodeId)
+            .filter(|id| live[id.0 as usize])
+            .collect()
+    }
+
+    /// Number of times each node is used by another live node or an output.
+    pub fn use_counts(&self) -> Vec<u32> {
+        let mut counts = vec![0u32; self.nodes.len()];
+        for id in self.live_nodes() {
+            for c in children(self.node(id)) {
+                counts[c.0 as usize] += 1;
+            }
+        }
+        for o in &self.outputs {
+            if let Some(v) = o.value {
+                counts[v.0 as usize] += 1;
+            }
+        }
+        counts
+    }
+
+    /// Arithmetic operations the program performs, by kind.
+    pub fn op_counts(&self) -> OpCounts {
+        let mut ops = OpCounts::default();
+        for id in self.live_nodes() {
+            match self.node(id) {
+                Node::Num(_) | Node::Input(_) => {}
+                Node::Sin(_) | Node::Cos(_) => ops.trig += 1,
+                Node::Sqrt(_) | Node::Root(..) => ops.roots += 1,
+                Node::Recip(_) => ops.divisions += 1,
+                Node::Pow(_, k) => ops.multiplications += *k as usize - 1,
+                Node::Mul(f) => ops.multiplications += f.len() - 1,
+                Node::Sum(t) => ops.additions += t.len() - 1,
+                Node::Neg(_) => ops.additions += 1,
+            }
+        }
+        ops
+    }
+}
+
+/// Operation counts of a program.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCounts {
+    /// Additions, subtractions and negations.
+    pub additions: usize,
+    /// Multiplications.
+    pub multiplications: usize,
+    /// Divisions (reciprocals).
+    pub divisions: usize,
+    /// sin and cos evaluations (a sin/cos pair of one angle counts twice).
+    pub trig: usize,
+    /// Square and higher roots.
+    pub roots: usize,
+}
+
+impl OpCounts {
+    /// All operations.
+    pub fn total(&self) -> usize {
+        self.additions + self.multiplications + self.divisions + self.trig + self.roots
+    }
+}
+
+fn children(n: &Node) -> Vec<NodeId> {
+    match n {
+        Node::Num(_) | Node::Input(_) => Vec::new(),
+        Node::Sin(a)
+        | Node::Cos(a)
+        | Node::Sqrt(a)
+        | Node::Root(a, _)
+        | Node::Recip(a)
+        | Node::Pow(a, _)
+        | Node::Neg(a) => vec![*a],
+        Node::Mul(f) => f.clone(),
+        Node::Sum(t) => t.iter().map(|&(_, id)| id).collect(),
+    }
+}
+
+/// Builds programs from polynomials of one algebra.
+pub struct Lowering<'a> {
+    alg: &'a Algebra,
+    program: Program,
+    atoms: HashMap<AtomId, NodeId>,
+}
+
+impl<'a> Lowering<'a> {
+    /// A new, empty program over `alg`.
+    pub fn new(alg: &'a Algebra) -> Self {
+        Lowering {
+            alg,
+            program: Program::default(),
+            atoms: HashMap::new(),
+        }
+    }
+
+    /// Adds an output at (`row`, `col`).
+    pub fn output(&mut self, row: usize, col: usize, p: &Poly) {
+        let value = (!p.is_zero()).then(|| self.lower(p));
+        self.program.outputs.push(Output { row, col, value });
+    }
+
+    /// The finished program.
+    pub fn finish(self) -> Program {
+        self.program
+    }
+
+    fn intern(&mut self, n: Node) -> NodeId {
+        let (i, _) = self.program.nodes.insert_full(n);
+        NodeId(i as u32)
+    }
+
+    fn num(&mut self, c: Coef) -> NodeId {
+        self.intern(Node::Num(c))
+    }
+
+    fn neg(&mut self, x: NodeId) -> NodeId {
+        match self.program.node(x).clone() {
+            Node::Neg(inner) => inner,
+            _ => self.intern(Node::Neg(x)),
+        }
+    }
+
+    fn mul(&mut self, factors: Vec<NodeId>) -> NodeId {
+        let mut flat = Vec::new();
+        let mut negative = false;
+        for f in factors {
+            match self.program.node(f).clone() {
+                Node::Mul(inner) => flat.extend(inner),
+                Node::Neg(inner) => {
+                    negative = !negative;
+                    match self.program.node(inner).clone() {
+                        Node::Mul(i2) => flat.extend(i2),
+                        _ => flat.push(inner),
+                    }
+                }
+                Node::Num(c) if c.is_one() => {}
+                _ => flat.push(f),
+            }
+        }
+        flat.sort();
+        let product = match flat.len() {
+            0 => self.num(Coef::one()),
+            1 => flat[0],
+            _ => self.intern(Node::Mul(flat)),
+        };
+        if negative { self.neg(product) } else { product }
+    }
+
+    fn sum(&mut self, terms: Vec<(bool, NodeId)>) -> NodeId {
+        let mut flat = Vec::new();
+        for (minus, t) in terms {
+            match self.program.node(t).clone() {
+                Node::Sum(inner) => flat.extend(inner.into_iter().map(|(m, id)| (m != minus, id))),
+                Node::Neg(inner) => flat.push((!minus, inner)),
+                _ => flat.push((minus, t)),
+            }
+        }
+        // Positive terms first, so `a - b` rather than `-b + a`; stable otherwise.
+        flat.sort_by_key(|&(minus, id)| (minus, id));
+        match flat.as_slice() {
+            [] => self.num(Coef::zero()),
+            [(false, id)] => *id,
+            [(true, id)] => {
+                let id = *id;
+                self.neg(id)
+            }
+            _ if flat.iter().all(|&(m, _)| m) => {
+                let positive = flat.into_iter().map(|(_, id)| (false, id)).collect();
+                let s = self.intern(Node::Sum(positive));
+                self.neg(s)
+            }
+            _ => self.intern(Node::Sum(flat)),
+        }
+    }
+
+    fn scale(&mut self, c: &Coef, x: NodeId) -> NodeId {
+        let magnitude = c.abs();
+        let product = if magnitude.is_one() {
+            x
+        } else {
+            let k = self.num(magnitude);
+            self.mul(vec![k, x])
+        };
+        if c.is_negative() {
+            self.neg(product)
+        } else {
+            product
+        }
+    }
+
+    fn lower(&mut self, p: &Poly) -> NodeId {
+        if let Some(c) = p.as_constant() {
+            let k = self.num(c.abs());
+            return if c.is_negative() { self.neg(k) } else { k };
+        }
+        let (content, primitive) = p.primitive_part();
+        let common = primitive
+            .terms()
+            .iter()
+            .skip(1)
+            .fold(primitive.terms()[0].0.clone(), |g, (m, _)| g.gcd(m));
+        let rest = Poly::from_terms(
+            primitive
+                .terms()
+                .iter()
+                .map(|(m, c)| (m.div(&common), c.clone())),
+        );
+        let core = match rest.single_term() {
+            Some((m, c)) => {
+                let node = self.monomial(m);
+                self.scale(c, node)
+            }
+            None => self.factor_sum(&rest),
+        };
+        let g = self.monomial(&common);
+        let product = self.mul(vec![g, core]);
+        self.scale(&content, product)
+    }
+
+    /// A sum with no common factor: factor out the atom in most terms, recursively.
+    fn factor_sum(&mut self, p: &Poly) -> NodeId {
+        let mut counts: HashMap<AtomId, usize> = HashMap::new();
+        for (m, _) in p.terms() {
+            for &(a, e) in m.factors() {
+                if e > 0 {
+                    *counts.entry(a).or_default() += 1;
+                }
+            }
+        }
+        let best = counts
+            .into_iter()
+            .filter(|&(_, n)| n >= 2)
+            .max_by_key(|&(a, n)| (n, std::cmp::Reverse(a)));
+        let Some((atom, _)) = best else {
+            let terms: Vec<(bool, NodeId)> = p
+                .terms()
+                .iter()
+                .map(|(m, c)| {
+                    let node = self.monomial(m);
+                    let node = self.scale(&c.abs(), node);
+                    (c.is_negative(), node)
+                })
+                .collect();
+            return self.sum(terms);
+        };
+        let a = Monomial::from_pairs(vec![(atom, 1)]);
+        let (with, without): (Vec<_>, Vec<_>) = p
+            .terms()
+            .iter()
+            .cloned()
+            .partition(|(m, _)| m.exponent(atom) > 0);
+        let with = Poly::from_terms(with.into_iter().map(|(m, c)| (m.div(&a), c)));
+        let inner = self.lower(&with);
+        let atom_node = self.atom(atom);
+        let factored = self.mul(vec![atom_node, inner]);
+        if without.is_empty() {
+            return factored;
+        }
+        let rest = self.lower(&Poly::from_terms(without));
+        self.sum(vec![(false, factored), (false, rest)])
+    }
+
+    fn monomial(&mut self, m: &Monomial) -> NodeId {
+        let mut factors = Vec::new();
+        for &(a, e) in m.factors() {
+            let base = self.atom(a);
+            let base = if e < 0 {
+                self.intern(Node::Recip(base))
+            } else {
+                base
+            };
+            let k = e.unsigned_abs();
+            factors.push(if k == 1 {
+                base
+            } else {
+                self.intern(Node::Pow(base, k))
+            });
+        }
+        self.mul(factors)
+    }
+
+    fn atom(&mut self, a: AtomId) -> NodeId {
+        if let Some(&id) = self.atoms.get(&a) {
+            return id;
+        }
+        let id = match self.alg.atom(a).clone() {
+            Atom::Sym(s) => {
+                let input = match self.alg.sym(s).kind {
+                    SymKind::Coordinate(i) => Input::Coordinate(i),
+                    SymKind::Velocity(i) => Input::Velocity(i),
+                    SymKind::Parameter(i) => Input::Parameter(i),
+                    SymKind::Pi => Input::Pi,
+                    SymKind::Local => unreachable!("local symbols are eliminated before lowering"),
+                };
+                self.intern(Node::Input(input))
+            }
+            Atom::Sin(u) => {
+                let x = self.lower(&u);
+                self.intern(Node::Sin(x))
+            }
+            Atom::Cos(u) => {
+                let x = self.lower(&u);
+                self.intern(Node::Cos(x))
+            }
+            Atom::Root(u, 1) => self.lower(&u),
+            Atom::Root(u, 2) => {
+                let x = self.lower(&u);
+                self.intern(Node::Sqrt(x))
+            }
+            Atom::Root(u, n) => {
+                let x = self.lower(&u);
+                self.intern(Node::Root(x, n))
+            }
+        };
+        self.atoms.insert(a, id);
+        id
+    }
+}

@@ -1,0 +1,205 @@
+// @generated from models/pendulum_moving_attachment.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Pendulum with moving attachment point (cart of mass m0).
+//!
+//! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.3, eqs. (11)-(18).
+//!
+//! Generated from `models/pendulum_moving_attachment.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// cart mass (not in the note; makes M regular) [kg]
+    pub m0: Real,
+    /// load mass (the note gives no value) [kg]
+    pub m: Real,
+    /// rope length (the note gives no value) [m]
+    pub L: Real,
+    /// acceleration due to gravity [m/s^2]
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        Params {
+            m0: 10.0,
+            m: 1.0,
+            L: 1.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// Pendulum with moving attachment point (cart of mass m0) (`models/pendulum_moving_attachment.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PendulumMovingAttachment;
+
+impl LagrangianModel<2> for PendulumMovingAttachment {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "pendulum_moving_attachment";
+    const NAME: &'static str = stringify!(PendulumMovingAttachment);
+    const TITLE: &'static str = "Pendulum with moving attachment point (cart of mass m0)";
+    const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.3, eqs. (11)-(18)";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "x0",
+            unit: "m",
+            doc: "position of the attachment point (cart) along x",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "theta",
+            unit: "rad",
+            doc: "rotation of the pendulum about the y axis",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-3.141592653589793),
+                upper: Some(3.141592653589793),
+                text: "abs(theta) < pi",
+            },
+        },
+    ];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "m0",
+            unit: "kg",
+            doc: "cart mass (not in the note; makes M regular)",
+            default: 10.0,
+        },
+        ParameterInfo {
+            name: "m",
+            unit: "kg",
+            doc: "load mass (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "L",
+            unit: "m",
+            doc: "rope length (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "acceleration due to gravity",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+        if values.len() != 4 {
+            return None;
+        }
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            L: values[2],
+            g: values[3],
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![params.m0, params.m, params.L, params.g]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let theta = q[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let cos_theta = theta.cos();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 0)] = m0 + m;
+        matrix[(0, 1)] = -m * L * cos_theta;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(1, 1)] = m * L * L;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let sin_theta = theta.sin();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 1)] = theta_dot * m * L * sin_theta;
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SVector<Real, 2> {
+        let theta = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let sin_theta = theta.sin();
+        let mut vector = SVector::<Real, 2>::zeros();
+        vector[1] = m * L * g * sin_theta;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let sin_theta = theta.sin();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 1)] = theta_dot * m * L * sin_theta;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> Real {
+        let theta = q[1];
+        let x0_dot = qd[0];
+        let theta_dot = qd[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let cos_theta = theta.cos();
+        (x0_dot * ((m0 + m) * x0_dot - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
+            + m * theta_dot * theta_dot * L * L)
+            * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> Real {
+        let theta = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        (lit::<Real>(1.0) - cos_theta) * m * L * g
+    }
+}

@@ -1,0 +1,227 @@
+// @generated from models/pendulum_varying_rope.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Pendulum with moving attachment point and varying rope length.
+//!
+//! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.8, eqs. (48)-(58).
+//!
+//! Generated from `models/pendulum_varying_rope.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// cart mass (not in the note; makes M regular) [kg]
+    pub m0: Real,
+    /// load mass (the note gives no value) [kg]
+    pub m: Real,
+    /// acceleration due to gravity [m/s^2]
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        Params {
+            m0: 10.0,
+            m: 1.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// Pendulum with moving attachment point and varying rope length (`models/pendulum_varying_rope.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PendulumVaryingRope;
+
+impl LagrangianModel<3> for PendulumVaryingRope {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "pendulum_varying_rope";
+    const NAME: &'static str = stringify!(PendulumVaryingRope);
+    const TITLE: &'static str = "Pendulum with moving attachment point and varying rope length";
+    const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.8, eqs. (48)-(58)";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "x0",
+            unit: "m",
+            doc: "position of the attachment point (cart) along x",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "L",
+            unit: "m",
+            doc: "rope length (hoist)",
+            actuated: true,
+            domain: Interval {
+                lower: Some(0.0),
+                upper: None,
+                text: "L > 0",
+            },
+        },
+        CoordinateInfo {
+            name: "theta",
+            unit: "rad",
+            doc: "rotation of the pendulum about the y axis",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-3.141592653589793),
+                upper: Some(3.141592653589793),
+                text: "abs(theta) < pi",
+            },
+        },
+    ];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "m0",
+            unit: "kg",
+            doc: "cart mass (not in the note; makes M regular)",
+            default: 10.0,
+        },
+        ParameterInfo {
+            name: "m",
+            unit: "kg",
+            doc: "load mass (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "acceleration due to gravity",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+        if values.len() != 3 {
+            return None;
+        }
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            g: values[2],
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![params.m0, params.m, params.g]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+    ) -> SMatrix<Real, 3, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
+        matrix[(0, 0)] = m0 + m;
+        matrix[(0, 1)] = -m * sin_theta;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(0, 2)] = -m * L * cos_theta;
+        matrix[(2, 0)] = matrix[(0, 2)];
+        matrix[(1, 1)] = m;
+        matrix[(2, 2)] = m * L * L;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+    ) -> SMatrix<Real, 3, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m = params.m;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = theta_dot * m * L;
+        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
+        matrix[(0, 1)] = -theta_dot * m * cos_theta;
+        matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
+        matrix[(1, 2)] = -t0;
+        matrix[(2, 1)] = t0;
+        matrix[(2, 2)] = m * L * L_dot;
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+    ) -> SVector<Real, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let m = params.m;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let mut vector = SVector::<Real, 3>::zeros();
+        vector[1] = -m * g * cos_theta;
+        vector[2] = m * g * L * sin_theta;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+    ) -> SMatrix<Real, 3, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m = params.m;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
+        matrix[(0, 1)] = -theta_dot * m * cos_theta;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
+        matrix[(2, 0)] = matrix[(0, 2)];
+        matrix[(2, 2)] = m * L * L_dot * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+    ) -> Real {
+        let L = q[1];
+        let theta = q[2];
+        let x0_dot = qd[0];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        -((x0_dot
+            * (L * theta_dot * cos_theta * lit::<Real>(2.0)
+                + lit::<Real>(2.0) * L_dot * sin_theta
+                - x0_dot)
+            - L * L * theta_dot * theta_dot
+            + L_dot * L_dot)
+            * m
+            - x0_dot * x0_dot * m0)
+            * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+    ) -> Real {
+        let L = q[1];
+        let theta = q[2];
+        let m = params.m;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        -L * m * g * cos_theta
+    }
+}

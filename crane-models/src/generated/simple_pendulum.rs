@@ -1,0 +1,158 @@
+// @generated from models/simple_pendulum.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Simple pendulum.
+//!
+//! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10).
+//!
+//! Generated from `models/simple_pendulum.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// load mass (the note gives no value) [kg]
+    pub m: Real,
+    /// rope length (the note gives no value) [m]
+    pub L: Real,
+    /// acceleration due to gravity [m/s^2]
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        Params {
+            m: 1.0,
+            L: 1.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// Simple pendulum (`models/simple_pendulum.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SimplePendulum;
+
+impl LagrangianModel<1> for SimplePendulum {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "simple_pendulum";
+    const NAME: &'static str = stringify!(SimplePendulum);
+    const TITLE: &'static str = "Simple pendulum";
+    const SOURCE: &'static str =
+        "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10)";
+    const COORDINATES: &'static [CoordinateInfo] = &[CoordinateInfo {
+        name: "theta",
+        unit: "rad",
+        doc: "rotation of the pendulum about the y axis",
+        actuated: false,
+        domain: Interval {
+            lower: Some(-3.141592653589793),
+            upper: Some(3.141592653589793),
+            text: "abs(theta) < pi",
+        },
+    }];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "m",
+            unit: "kg",
+            doc: "load mass (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "L",
+            unit: "m",
+            doc: "rope length (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "acceleration due to gravity",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+        if values.len() != 3 {
+            return None;
+        }
+        Some(Params {
+            m: values[0],
+            L: values[1],
+            g: values[2],
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![params.m, params.L, params.g]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+    ) -> SMatrix<Real, 1, 1> {
+        let m = params.m;
+        let L = params.L;
+        let mut matrix = SMatrix::<Real, 1, 1>::zeros();
+        matrix[(0, 0)] = m * L * L;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+    ) -> SMatrix<Real, 1, 1> {
+        let matrix = SMatrix::<Real, 1, 1>::zeros();
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+    ) -> SVector<Real, 1> {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let sin_theta = theta.sin();
+        let mut vector = SVector::<Real, 1>::zeros();
+        vector[0] = m * L * g * sin_theta;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+    ) -> SMatrix<Real, 1, 1> {
+        let matrix = SMatrix::<Real, 1, 1>::zeros();
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        qd: &SVector<Real, 1>,
+    ) -> Real {
+        let theta_dot = qd[0];
+        let m = params.m;
+        let L = params.L;
+        theta_dot * theta_dot * m * L * L * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+    ) -> Real {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        (lit::<Real>(1.0) - cos_theta) * m * L * g
+    }
+}

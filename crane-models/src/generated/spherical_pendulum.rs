@@ -1,0 +1,203 @@
+// @generated from models/spherical_pendulum.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Spherical pendulum with Euler angles.
+//!
+//! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.1, eqs. (59)-(74).
+//!
+//! Generated from `models/spherical_pendulum.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// load mass (the note gives no value) [kg]
+    pub m: Real,
+    /// rope length (the note gives no value) [m]
+    pub L: Real,
+    /// acceleration due to gravity [m/s^2]
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        Params {
+            m: 1.0,
+            L: 1.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// Spherical pendulum with Euler angles (`models/spherical_pendulum.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SphericalPendulum;
+
+impl LagrangianModel<2> for SphericalPendulum {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "spherical_pendulum";
+    const NAME: &'static str = stringify!(SphericalPendulum);
+    const TITLE: &'static str = "Spherical pendulum with Euler angles";
+    const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.1, eqs. (59)-(74)";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "phi_x",
+            unit: "rad",
+            doc: "Euler angle about the x axis of frame n",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                text: "abs(phi_x) < pi/2",
+            },
+        },
+        CoordinateInfo {
+            name: "phi_y",
+            unit: "rad",
+            doc: "Euler angle about the rotated y axis (M is singular at |phi_y| = pi/2)",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                text: "abs(phi_y) < pi/2",
+            },
+        },
+    ];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "m",
+            unit: "kg",
+            doc: "load mass (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "L",
+            unit: "m",
+            doc: "rope length (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "acceleration due to gravity",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+        if values.len() != 3 {
+            return None;
+        }
+        Some(Params {
+            m: values[0],
+            L: values[1],
+            g: values[2],
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![params.m, params.L, params.g]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let phi_y = q[1];
+        let m = params.m;
+        let L = params.L;
+        let t0 = L * L;
+        let cos_phi_y = phi_y.cos();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 0)] = m * t0 * cos_phi_y * cos_phi_y;
+        matrix[(1, 1)] = m * t0;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let t0 = L * L;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = m * t0 * sin_phi_y * cos_phi_y * phi_x_dot;
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 0)] = -phi_y_dot * m * t0 * sin_phi_y * cos_phi_y;
+        matrix[(0, 1)] = -t1;
+        matrix[(1, 0)] = t1;
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SVector<Real, 2> {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let mut vector = SVector::<Real, 2>::zeros();
+        vector[0] = m * L * g * sin_phi_x * cos_phi_y;
+        vector[1] = m * L * g * cos_phi_x * sin_phi_y;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let phi_y = q[1];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> Real {
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let cos_phi_y = phi_y.cos();
+        (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot)
+            * m
+            * L
+            * L
+            * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> Real {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_phi_x = phi_x.cos();
+        let cos_phi_y = phi_y.cos();
+        (lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * m * L * g
+    }
+}

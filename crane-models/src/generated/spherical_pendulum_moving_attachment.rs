@@ -1,0 +1,310 @@
+// @generated from models/spherical_pendulum_moving_attachment.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Spherical pendulum with moving attachment point (body of mass m0).
+//!
+//! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.2, eqs. (77)-(112).
+//!
+//! Generated from `models/spherical_pendulum_moving_attachment.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// attachment (trolley/hook) mass (not in the note; makes M regular) [kg]
+    pub m0: Real,
+    /// load mass (the note gives no value) [kg]
+    pub m: Real,
+    /// rope length (the note gives no value) [m]
+    pub L: Real,
+    /// acceleration due to gravity [m/s^2]
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        Params {
+            m0: 10.0,
+            m: 1.0,
+            L: 1.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// Spherical pendulum with moving attachment point (body of mass m0) (`models/spherical_pendulum_moving_attachment.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SphericalPendulumMovingAttachment;
+
+impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "spherical_pendulum_moving_attachment";
+    const NAME: &'static str = stringify!(SphericalPendulumMovingAttachment);
+    const TITLE: &'static str = "Spherical pendulum with moving attachment point (body of mass m0)";
+    const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.2, eqs. (77)-(112)";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "x0",
+            unit: "m",
+            doc: "attachment point position along n1",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "y0",
+            unit: "m",
+            doc: "attachment point position along n2",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "z0",
+            unit: "m",
+            doc: "attachment point position along n3 (up)",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "phi_x",
+            unit: "rad",
+            doc: "Euler angle about the x axis of frame n",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                text: "abs(phi_x) < pi/2",
+            },
+        },
+        CoordinateInfo {
+            name: "phi_y",
+            unit: "rad",
+            doc: "Euler angle about the rotated y axis",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                text: "abs(phi_y) < pi/2",
+            },
+        },
+    ];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "m0",
+            unit: "kg",
+            doc: "attachment (trolley/hook) mass (not in the note; makes M regular)",
+            default: 10.0,
+        },
+        ParameterInfo {
+            name: "m",
+            unit: "kg",
+            doc: "load mass (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "L",
+            unit: "m",
+            doc: "rope length (the note gives no value)",
+            default: 1.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "acceleration due to gravity",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+        if values.len() != 4 {
+            return None;
+        }
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            L: values[2],
+            g: values[3],
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![params.m0, params.m, params.L, params.g]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> SMatrix<Real, 5, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let t0 = m0 + m;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t1 = L * L;
+        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
+        matrix[(0, 0)] = t0;
+        matrix[(0, 4)] = -m * L * cos_phi_y;
+        matrix[(4, 0)] = matrix[(0, 4)];
+        matrix[(1, 1)] = t0;
+        matrix[(1, 3)] = m * L * cos_phi_y * cos_phi_x;
+        matrix[(3, 1)] = matrix[(1, 3)];
+        matrix[(1, 4)] = -m * L * sin_phi_x * sin_phi_y;
+        matrix[(4, 1)] = matrix[(1, 4)];
+        matrix[(2, 2)] = t0;
+        matrix[(2, 3)] = m * L * cos_phi_y * sin_phi_x;
+        matrix[(3, 2)] = matrix[(2, 3)];
+        matrix[(2, 4)] = m * L * cos_phi_x * sin_phi_y;
+        matrix[(4, 2)] = matrix[(2, 4)];
+        matrix[(3, 3)] = m * t1 * cos_phi_y * cos_phi_y;
+        matrix[(4, 4)] = m * t1;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+    ) -> SMatrix<Real, 5, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m = params.m;
+        let L = params.L;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t0 = L * L;
+        let t1 = m * sin_phi_y * phi_x_dot * cos_phi_y * t0;
+        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
+        matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
+        matrix[(1, 3)] =
+            -m * L * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
+        matrix[(1, 4)] =
+            -m * L * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
+        matrix[(2, 3)] =
+            m * L * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
+        matrix[(2, 4)] =
+            -m * L * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
+        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * t0;
+        matrix[(3, 4)] = -t1;
+        matrix[(4, 3)] = t1;
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> SVector<Real, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let mut vector = SVector::<Real, 5>::zeros();
+        vector[2] = (m0 + m) * g;
+        vector[3] = m * g * L * sin_phi_x * cos_phi_y;
+        vector[4] = m * g * L * cos_phi_x * sin_phi_y;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+    ) -> SMatrix<Real, 5, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m = params.m;
+        let L = params.L;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
+        matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
+        matrix[(4, 0)] = matrix[(0, 4)];
+        matrix[(1, 3)] =
+            -m * L * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
+        matrix[(3, 1)] = matrix[(1, 3)];
+        matrix[(1, 4)] =
+            -m * L * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
+        matrix[(4, 1)] = matrix[(1, 4)];
+        matrix[(2, 3)] =
+            m * L * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
+        matrix[(3, 2)] = matrix[(2, 3)];
+        matrix[(2, 4)] =
+            -m * L * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
+        matrix[(4, 2)] = matrix[(2, 4)];
+        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * L * L * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+    ) -> Real {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let x0_dot = qd[0];
+        let y0_dot = qd[1];
+        let z0_dot = qd[2];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = x0_dot * x0_dot + y0_dot * y0_dot + z0_dot * z0_dot;
+        -((L * (phi_y_dot
+            * ((y0_dot * sin_phi_x - z0_dot * cos_phi_x) * lit::<Real>(2.0) * sin_phi_y
+                + lit::<Real>(2.0) * x0_dot * cos_phi_y
+                - phi_y_dot * L)
+            - cos_phi_y
+                * phi_x_dot
+                * (y0_dot * cos_phi_x * lit::<Real>(2.0)
+                    + sin_phi_x * z0_dot * lit::<Real>(2.0)
+                    + cos_phi_y * L * phi_x_dot))
+            - t0)
+            * m
+            - t0 * m0)
+            * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> Real {
+        let z0 = q[2];
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_phi_x = phi_x.cos();
+        let cos_phi_y = phi_y.cos();
+        (((lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * L + z0) * m + z0 * m0) * g
+    }
+}

@@ -1,0 +1,13 @@
+//! Generated Euler–Lagrange models of cranes, and the runtime around them.
+//!
+//! Every model in `models/` becomes a module in [`generated`] implementing
+//! [`runtime::LagrangianModel`]; [`generated::MODELS`] lists them all behind the
+//! object-safe [`runtime::Model`].
+//!
+//! The files in `src/generated/` are written by `cargo run --release -p build-tools -- generate`
+//! and must not be edited by hand.
+
+pub mod generated;
+pub mod runtime;
+
+pub use runtime::{LagrangianModel, Model, ModelError};

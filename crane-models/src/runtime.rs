@@ -1,0 +1,368 @@
+//! The runtime every generated model plugs into: one trait, its metadata types, forward
+//! dynamics, and an object-safe `f64` view for registries and command-line tools.
+
+use nalgebra::{DMatrix, DVector, RealField, SMatrix, SVector};
+use std::fmt;
+use std::marker::PhantomData;
+
+/// An `f64` constant as the scalar type (exact for `f64`, the real part for duals).
+#[inline(always)]
+pub fn lit<Real: RealField>(value: f64) -> Real {
+    nalgebra::convert(value)
+}
+
+/// The open interval a coordinate must stay in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    /// Lower bound, if any (exclusive).
+    pub lower: Option<f64>,
+    /// Upper bound, if any (exclusive).
+    pub upper: Option<f64>,
+    /// The condition as written in the model file.
+    pub text: &'static str,
+}
+
+impl Interval {
+    /// Whether `x` is strictly inside.
+    pub fn contains(&self, x: f64) -> bool {
+        x.is_finite() && self.lower.is_none_or(|lo| x > lo) && self.upper.is_none_or(|hi| x < hi)
+    }
+}
+
+/// A generalized coordinate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CoordinateInfo {
+    /// Name in the model file.
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Meaning.
+    pub doc: &'static str,
+    /// Whether a generalized force acts on it.
+    pub actuated: bool,
+    /// Valid range.
+    pub domain: Interval,
+}
+
+/// A model parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParameterInfo {
+    /// Name in the model file.
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Meaning and source.
+    pub doc: &'static str,
+    /// The source's value.
+    pub default: f64,
+}
+
+/// Why a state or an evaluation was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModelError {
+    /// A coordinate is outside its domain (or not finite).
+    OutsideDomain {
+        /// Coordinate name.
+        coordinate: &'static str,
+        /// Its value.
+        value: f64,
+        /// The domain as written.
+        domain: &'static str,
+    },
+    /// M(q) is not positive definite (or not finite) at this state, so q̈ is undefined.
+    MassMatrixNotPositiveDefinite,
+    /// A slice had the wrong length.
+    WrongLength {
+        /// What was given.
+        what: &'static str,
+        /// Expected length.
+        expected: usize,
+        /// Given length.
+        found: usize,
+    },
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::OutsideDomain {
+                coordinate,
+                value,
+                domain,
+            } => {
+                write!(
+                    f,
+                    "coordinate `{coordinate}` = {value} is outside its domain `{domain}`"
+                )
+            }
+            ModelError::MassMatrixNotPositiveDefinite => {
+                write!(f, "the mass matrix is not positive definite at this state")
+            }
+            ModelError::WrongLength {
+                what,
+                expected,
+                found,
+            } => {
+                write!(f, "expected {expected} values for {what}, found {found}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// A Lagrangian model with `N` generalized coordinates:
+/// `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ`, with C in Christoffel form (Ṁ − 2C skew-symmetric).
+///
+/// Every function is generic over the scalar, so `f32`, `f64` and dual numbers work.
+pub trait LagrangianModel<const N: usize> {
+    /// The parameter struct, generic over the scalar.
+    type Params<Real: RealField + Copy>: Clone + fmt::Debug;
+
+    /// Model id: the model file's stem.
+    const ID: &'static str;
+    /// Rust type name.
+    const NAME: &'static str;
+    /// One-line title.
+    const TITLE: &'static str;
+    /// Paper and equations the model follows.
+    const SOURCE: &'static str;
+    /// The coordinates, in order (`N` of them).
+    const COORDINATES: &'static [CoordinateInfo];
+    /// The parameters, in order.
+    const PARAMETERS: &'static [ParameterInfo];
+
+    /// Parameters from values in [`Self::PARAMETERS`] order; `None` on a length mismatch.
+    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Self::Params<Real>>;
+    /// Parameter values in [`Self::PARAMETERS`] order.
+    fn params_values<Real: RealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
+
+    /// Mass matrix M(q), symmetric positive definite inside the domain.
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> SMatrix<Real, N, N>;
+    /// Coriolis/centrifugal matrix C(q, q̇) from Christoffel symbols of the first kind.
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> SMatrix<Real, N, N>;
+    /// Gravity vector G(q) = ∂V/∂q.
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> SVector<Real, N>;
+    /// Ṁ(q, q̇) = Σ_k ∂M/∂q_k q̇_k.
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> SMatrix<Real, N, N>;
+    /// Kinetic energy T(q, q̇).
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> Real;
+    /// Potential energy V(q).
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> Real;
+
+    /// The parameters with the source's values.
+    fn default_params() -> Self::Params<f64> {
+        let values: Vec<f64> = Self::PARAMETERS.iter().map(|p| p.default).collect();
+        Self::params_from_values(&values).expect("one default per parameter")
+    }
+
+    /// Coordinate names, in order.
+    fn coordinate_names() -> [&'static str; N] {
+        std::array::from_fn(|i| Self::COORDINATES[i].name)
+    }
+
+    /// Input map B (N × number of actuated coordinates): τ = B u.
+    fn input_matrix() -> DMatrix<f64> {
+        let actuated: Vec<usize> = (0..N).filter(|&i| Self::COORDINATES[i].actuated).collect();
+        DMatrix::from_fn(
+            N,
+            actuated.len(),
+            |r, c| if actuated[c] == r { 1.0 } else { 0.0 },
+        )
+    }
+
+    /// Checks that every coordinate of `q` is inside its domain.
+    fn check_domain(q: &SVector<f64, N>) -> Result<(), ModelError> {
+        for (info, &value) in Self::COORDINATES.iter().zip(q.iter()) {
+            if !info.domain.contains(value) {
+                return Err(ModelError::OutsideDomain {
+                    coordinate: info.name,
+                    value,
+                    domain: if info.domain.text.is_empty() {
+                        "finite"
+                    } else {
+                        info.domain.text
+                    },
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Forward dynamics q̈ = M⁻¹(τ − C q̇ − G), solved by Cholesky; an error, not NaN,
+    /// when M is not positive definite.
+    fn forward_dynamics<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        tau: &SVector<Real, N>,
+    ) -> Result<SVector<Real, N>, ModelError> {
+        let m = Self::mass_matrix(params, q);
+        let rhs = tau - Self::coriolis_matrix(params, q, qd) * qd - Self::gravity_vector(params, q);
+        let cholesky =
+            nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+        let qdd = cholesky.solve(&rhs);
+        if qdd.iter().all(|x| x.is_finite()) {
+            Ok(qdd)
+        } else {
+            Err(ModelError::MassMatrixNotPositiveDefinite)
+        }
+    }
+}
+
+/// Everything a model evaluates at one state, as plain `f64`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// M(q).
+    pub mass_matrix: DMatrix<f64>,
+    /// C(q, q̇).
+    pub coriolis_matrix: DMatrix<f64>,
+    /// G(q).
+    pub gravity_vector: DVector<f64>,
+    /// Ṁ(q, q̇).
+    pub mass_matrix_dot: DMatrix<f64>,
+    /// T(q, q̇).
+    pub kinetic_energy: f64,
+    /// V(q).
+    pub potential_energy: f64,
+}
+
+/// An object-safe `f64` view of a [`LagrangianModel`], for registries and tools that
+/// pick a model by name at run time.
+pub trait Model: Sync {
+    /// Model id (file stem).
+    fn id(&self) -> &'static str;
+    /// Rust type name.
+    fn name(&self) -> &'static str;
+    /// One-line title.
+    fn title(&self) -> &'static str;
+    /// Paper and equations.
+    fn source(&self) -> &'static str;
+    /// The coordinates.
+    fn coordinates(&self) -> &'static [CoordinateInfo];
+    /// The parameters.
+    fn parameters(&self) -> &'static [ParameterInfo];
+    /// M, C, G, Ṁ, T, V at a state, after checking lengths and the domain.
+    fn evaluate(&self, params: &[f64], q: &[f64], qd: &[f64]) -> Result<Evaluation, ModelError>;
+    /// q̈ at a state under generalized forces τ.
+    fn forward_dynamics(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> Result<Vec<f64>, ModelError>;
+}
+
+/// Wraps a [`LagrangianModel`] as a [`Model`].
+pub struct Erased<M, const N: usize>(PhantomData<fn() -> M>);
+
+impl<M, const N: usize> Erased<M, N> {
+    /// The wrapper.
+    pub const NEW: Self = Erased(PhantomData);
+}
+
+fn state<const N: usize>(
+    what: &'static str,
+    values: &[f64],
+) -> Result<SVector<f64, N>, ModelError> {
+    if values.len() != N {
+        return Err(ModelError::WrongLength {
+            what,
+            expected: N,
+            found: values.len(),
+        });
+    }
+    Ok(SVector::from_column_slice(values))
+}
+
+impl<M: LagrangianModel<N>, const N: usize> Erased<M, N> {
+    fn params(values: &[f64]) -> Result<M::Params<f64>, ModelError> {
+        M::params_from_values(values).ok_or(ModelError::WrongLength {
+            what: "params",
+            expected: M::PARAMETERS.len(),
+            found: values.len(),
+        })
+    }
+}
+
+impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
+    fn id(&self) -> &'static str {
+        M::ID
+    }
+    fn name(&self) -> &'static str {
+        M::NAME
+    }
+    fn title(&self) -> &'static str {
+        M::TITLE
+    }
+    fn source(&self) -> &'static str {
+        M::SOURCE
+    }
+    fn coordinates(&self) -> &'static [CoordinateInfo] {
+        M::COORDINATES
+    }
+    fn parameters(&self) -> &'static [ParameterInfo] {
+        M::PARAMETERS
+    }
+    fn evaluate(&self, params: &[f64], q: &[f64], qd: &[f64]) -> Result<Evaluation, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
+        M::check_domain(&q)?;
+        Ok(Evaluation {
+            mass_matrix: DMatrix::from_iterator(N, N, M::mass_matrix(&p, &q).iter().copied()),
+            coriolis_matrix: DMatrix::from_iterator(
+                N,
+                N,
+                M::coriolis_matrix(&p, &q, &qd).iter().copied(),
+            ),
+            gravity_vector: DVector::from_iterator(N, M::gravity_vector(&p, &q).iter().copied()),
+            mass_matrix_dot: DMatrix::from_iterator(
+                N,
+                N,
+                M::mass_matrix_dot(&p, &q, &qd).iter().copied(),
+            ),
+            kinetic_energy: M::kinetic_energy(&p, &q, &qd),
+            potential_energy: M::potential_energy(&p, &q),
+        })
+    }
+    fn forward_dynamics(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> Result<Vec<f64>, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
+        let tau: SVector<f64, N> = state("tau", tau)?;
+        M::check_domain(&q)?;
+        Ok(M::forward_dynamics(&p, &q, &qd, &tau)?
+            .iter()
+            .copied()
+            .collect())
+    }
+}
