@@ -186,7 +186,7 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
 pub fn emit_registry(models: &[(String, String, usize)]) -> String {
     let mods = models.iter().map(|(id, _, _)| {
         let m = format_ident!("{}", id);
-        quote! { pub mod #m; }
+        quote! { #[rustfmt::skip] pub mod #m; }
     });
     let entries = models.iter().map(|(id, name, n)| {
         let m = format_ident!("{}", id);
@@ -203,13 +203,23 @@ pub fn emit_registry(models: &[(String, String, usize)]) -> String {
 
         #[doc = " Every generated model, ordered by id."]
         pub static MODELS: &[&dyn Model] = &[#(#entries)*];
+
     };
     let file: syn::File = syn::parse2(tokens).expect("generated tokens are valid Rust");
-    format!(
-        "{}{}",
-        header("models/*.toml"),
-        space_items(&prettyplease::unparse(&file))
-    )
+    // prettyplease leaves macro bodies on run-on lines; this one is written one model per line.
+    let mut callback = String::from(
+        "\n/// Invokes `$callback!(module, Type, N)` for every generated model, so generic code\n\
+         /// (tests, benchmarks) covers a new model without being edited.\n\
+         #[macro_export]\nmacro_rules! for_each_model {\n    ($callback:ident) => {\n",
+    );
+    for (id, name, n) in models {
+        callback.push_str(&format!("        $callback!({id}, {name}, {n});\n"));
+    }
+    callback.push_str("    };\n}\n");
+    let code = space_items(&prettyplease::unparse(&file));
+    let text = format!("{}{code}{callback}", header("models/*.toml"));
+    debug_assert!(syn::parse_file(&text).is_ok(), "registry is valid Rust");
+    text
 }
 
 /// One doc attribute per line, so prettyplease prints `//!` / `///` lines.
@@ -569,7 +579,16 @@ impl Body<'_> {
             Node::Sum(terms) => {
                 let mut out = TokenStream::new();
                 for (index, &(minus, t)) in terms.iter().enumerate() {
-                    let e = self.expr(t);
+                    // a subtracted sum keeps its parentheses; the lowering flattens most away
+                    let e = if minus
+                        && !self.is_name(t)
+                        && matches!(self.program.node(t), Node::Sum(_))
+                    {
+                        let inner = self.expr(t);
+                        quote! { (#inner) }
+                    } else {
+                        self.expr(t)
+                    };
                     if index == 0 {
                         if minus {
                             out.extend(quote! { -#e });

@@ -258,7 +258,12 @@ impl<'a> Lowering<'a> {
         for (minus, t) in terms {
             match self.program.node(t).clone() {
                 Node::Sum(inner) => flat.extend(inner.into_iter().map(|(m, id)| (m != minus, id))),
-                Node::Neg(inner) => flat.push((!minus, inner)),
+                Node::Neg(inner) => match self.program.node(inner).clone() {
+                    Node::Sum(terms) => {
+                        flat.extend(terms.into_iter().map(|(m, id)| (m == minus, id)))
+                    }
+                    _ => flat.push((!minus, inner)),
+                },
                 _ => flat.push((minus, t)),
             }
         }

@@ -7,6 +7,7 @@
 //! The files in `src/generated/` are written by `cargo run --release -p build-tools -- generate`
 //! and must not be edited by hand.
 
+#[rustfmt::skip] // generated files are formatted by the generator, byte for byte
 pub mod generated;
 pub mod runtime;
 

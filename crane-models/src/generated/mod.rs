@@ -3,11 +3,22 @@
 
 //! Every generated model, and a registry of them by id.
 
+#[rustfmt::skip]
 pub mod overhead_crane_3d;
+
+#[rustfmt::skip]
 pub mod pendulum_moving_attachment;
+
+#[rustfmt::skip]
 pub mod pendulum_varying_rope;
+
+#[rustfmt::skip]
 pub mod simple_pendulum;
+
+#[rustfmt::skip]
 pub mod spherical_pendulum;
+
+#[rustfmt::skip]
 pub mod spherical_pendulum_moving_attachment;
 
 use crate::runtime::{Erased, Model};
@@ -19,5 +30,22 @@ pub static MODELS: &[&dyn Model] = &[
     &Erased::<pendulum_varying_rope::PendulumVaryingRope, 3>::NEW,
     &Erased::<simple_pendulum::SimplePendulum, 1>::NEW,
     &Erased::<spherical_pendulum::SphericalPendulum, 2>::NEW,
-    &Erased::<spherical_pendulum_moving_attachment::SphericalPendulumMovingAttachment, 5>::NEW,
+    &Erased::<
+        spherical_pendulum_moving_attachment::SphericalPendulumMovingAttachment,
+        5,
+    >::NEW,
 ];
+
+/// Invokes `$callback!(module, Type, N)` for every generated model, so generic code
+/// (tests, benchmarks) covers a new model without being edited.
+#[macro_export]
+macro_rules! for_each_model {
+    ($callback:ident) => {
+        $callback!(overhead_crane_3d, OverheadCrane3d, 4);
+        $callback!(pendulum_moving_attachment, PendulumMovingAttachment, 2);
+        $callback!(pendulum_varying_rope, PendulumVaryingRope, 3);
+        $callback!(simple_pendulum, SimplePendulum, 1);
+        $callback!(spherical_pendulum, SphericalPendulum, 2);
+        $callback!(spherical_pendulum_moving_attachment, SphericalPendulumMovingAttachment, 5);
+    };
+}

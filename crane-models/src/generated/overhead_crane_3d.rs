@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -136,7 +136,9 @@ impl LagrangianModel<4> for OverheadCrane3d {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 6 {
             return None;
         }
@@ -151,9 +153,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
-        vec![
-            params.R, params.m_t, params.m_b, params.m_p, params.I_p, params.g,
-        ]
+        vec![params.R, params.m_t, params.m_b, params.m_p, params.I_p, params.g]
     }
 
     fn mass_matrix<Real: RealField + Copy>(
@@ -200,10 +200,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t0 = R * R;
         let t1 = alpha_dot * cos_beta * sin_beta * m_p * t0;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] =
-            -(alpha_dot * cos_beta * sin_alpha + beta_dot * sin_beta * cos_alpha) * R * m_p;
-        matrix[(0, 3)] =
-            -R * m_p * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
+        matrix[(0, 2)] = -(alpha_dot * cos_beta * sin_alpha
+            + beta_dot * sin_beta * cos_alpha) * R * m_p;
+        matrix[(0, 3)] = -R * m_p
+            * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
         matrix[(1, 3)] = -beta_dot * sin_beta * R * m_p;
         matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * t0;
         matrix[(2, 3)] = -t1;
@@ -242,15 +242,16 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] =
-            -(alpha_dot * cos_beta * sin_alpha + beta_dot * sin_beta * cos_alpha) * R * m_p;
+        matrix[(0, 2)] = -(alpha_dot * cos_beta * sin_alpha
+            + beta_dot * sin_beta * cos_alpha) * R * m_p;
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] =
-            -R * m_p * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
+        matrix[(0, 3)] = -R * m_p
+            * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
         matrix[(3, 0)] = matrix[(0, 3)];
         matrix[(1, 3)] = -beta_dot * sin_beta * R * m_p;
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * R * R * lit::<Real>(2.0);
+        matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * R * R
+            * lit::<Real>(2.0);
         matrix
     }
 
@@ -273,19 +274,14 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let t0 = x_dot * x_dot;
-        ((R * (cos_beta
-            * alpha_dot
-            * (x_dot * lit::<Real>(2.0) * cos_alpha + cos_beta * R * alpha_dot)
-            - beta_dot
-                * (x_dot * sin_beta * sin_alpha * lit::<Real>(2.0)
-                    - lit::<Real>(2.0) * y_dot * cos_beta
-                    - beta_dot * R))
-            + t0
-            + y_dot * y_dot)
-            * m_p
-            + y_dot * y_dot * (m_t + m_b)
-            + (alpha_dot * alpha_dot + beta_dot * beta_dot) * I_p
-            + t0 * m_t)
+        ((R
+            * (cos_beta * alpha_dot
+                * (x_dot * lit::<Real>(2.0) * cos_alpha + cos_beta * R * alpha_dot)
+                - beta_dot
+                    * (x_dot * sin_beta * sin_alpha * lit::<Real>(2.0)
+                        - lit::<Real>(2.0) * y_dot * cos_beta - beta_dot * R)) + t0
+            + y_dot * y_dot) * m_p + y_dot * y_dot * (m_t + m_b)
+            + (alpha_dot * alpha_dot + beta_dot * beta_dot) * I_p + t0 * m_t)
             * lit::<Real>(0.5)
     }
 

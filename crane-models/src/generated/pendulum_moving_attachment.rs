@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -96,7 +96,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 4 {
             return None;
         }
@@ -187,8 +189,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let L = params.L;
         let cos_theta = theta.cos();
         (x0_dot * ((m0 + m) * x0_dot - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
-            + m * theta_dot * theta_dot * L * L)
-            * lit::<Real>(0.5)
+            + m * theta_dot * theta_dot * L * L) * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: RealField + Copy>(

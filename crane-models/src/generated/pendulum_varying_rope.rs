@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -98,7 +98,9 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 3 {
             return None;
         }
@@ -204,12 +206,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let (sin_theta, cos_theta) = theta.sin_cos();
         -((x0_dot
             * (L * theta_dot * cos_theta * lit::<Real>(2.0)
-                + lit::<Real>(2.0) * L_dot * sin_theta
-                - x0_dot)
-            - L * L * theta_dot * theta_dot
-            + L_dot * L_dot)
-            * m
-            - x0_dot * x0_dot * m0)
+                + lit::<Real>(2.0) * L_dot * sin_theta - x0_dot)
+            - L * L * theta_dot * theta_dot - L_dot * L_dot) * m - x0_dot * x0_dot * m0)
             * lit::<Real>(0.5)
     }
 

@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -25,11 +25,7 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params {
-            m: 1.0,
-            L: 1.0,
-            g: 9.81,
-        }
+        Params { m: 1.0, L: 1.0, g: 9.81 }
     }
 }
 
@@ -42,19 +38,20 @@ impl LagrangianModel<1> for SimplePendulum {
     const ID: &'static str = "simple_pendulum";
     const NAME: &'static str = stringify!(SimplePendulum);
     const TITLE: &'static str = "Simple pendulum";
-    const SOURCE: &'static str =
-        "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10)";
-    const COORDINATES: &'static [CoordinateInfo] = &[CoordinateInfo {
-        name: "theta",
-        unit: "rad",
-        doc: "rotation of the pendulum about the y axis",
-        actuated: false,
-        domain: Interval {
-            lower: Some(-3.141592653589793),
-            upper: Some(3.141592653589793),
-            text: "abs(theta) < pi",
+    const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10)";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "theta",
+            unit: "rad",
+            doc: "rotation of the pendulum about the y axis",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-3.141592653589793),
+                upper: Some(3.141592653589793),
+                text: "abs(theta) < pi",
+            },
         },
-    }];
+    ];
     const PARAMETERS: &'static [ParameterInfo] = &[
         ParameterInfo {
             name: "m",
@@ -75,7 +72,9 @@ impl LagrangianModel<1> for SimplePendulum {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 3 {
             return None;
         }

@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -25,11 +25,7 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params {
-            m: 1.0,
-            L: 1.0,
-            g: 9.81,
-        }
+        Params { m: 1.0, L: 1.0, g: 9.81 }
     }
 }
 
@@ -87,7 +83,9 @@ impl LagrangianModel<2> for SphericalPendulum {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 3 {
             return None;
         }
@@ -165,7 +163,8 @@ impl LagrangianModel<2> for SphericalPendulum {
         let L = params.L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y * lit::<Real>(2.0);
+        matrix[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
+            * lit::<Real>(2.0);
         matrix
     }
 
@@ -180,11 +179,8 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let cos_phi_y = phi_y.cos();
-        (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot)
-            * m
-            * L
-            * L
-            * lit::<Real>(0.5)
+        (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot) * m * L
+            * L * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: RealField + Copy>(

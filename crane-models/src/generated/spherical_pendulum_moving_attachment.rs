@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{CoordinateInfo, Interval, LagrangianModel, ParameterInfo, lit};
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
@@ -129,7 +129,9 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             default: 9.81,
         },
     ];
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
         if values.len() != 4 {
             return None;
         }
@@ -194,14 +196,14 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t1 = m * sin_phi_y * phi_x_dot * cos_phi_y * t0;
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
         matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
-        matrix[(1, 3)] =
-            -m * L * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
-        matrix[(1, 4)] =
-            -m * L * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
-        matrix[(2, 3)] =
-            m * L * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
-        matrix[(2, 4)] =
-            -m * L * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
+        matrix[(1, 3)] = -m * L
+            * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
+        matrix[(1, 4)] = -m * L
+            * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
+        matrix[(2, 3)] = m * L
+            * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
+        matrix[(2, 4)] = -m * L
+            * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
         matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * t0;
         matrix[(3, 4)] = -t1;
         matrix[(4, 3)] = t1;
@@ -243,19 +245,20 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
         matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
         matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(1, 3)] =
-            -m * L * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
+        matrix[(1, 3)] = -m * L
+            * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] =
-            -m * L * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
+        matrix[(1, 4)] = -m * L
+            * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
         matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(2, 3)] =
-            m * L * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
+        matrix[(2, 3)] = m * L
+            * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] =
-            -m * L * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
+        matrix[(2, 4)] = -m * L
+            * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
         matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * L * L * lit::<Real>(2.0);
+        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * L * L
+            * lit::<Real>(2.0);
         matrix
     }
 
@@ -276,20 +279,18 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t0 = x0_dot * x0_dot + y0_dot * y0_dot + z0_dot * z0_dot;
-        -((L * (phi_y_dot
-            * ((y0_dot * sin_phi_x - z0_dot * cos_phi_x) * lit::<Real>(2.0) * sin_phi_y
-                + lit::<Real>(2.0) * x0_dot * cos_phi_y
-                - phi_y_dot * L)
-            - cos_phi_y
-                * phi_x_dot
-                * (y0_dot * cos_phi_x * lit::<Real>(2.0)
-                    + sin_phi_x * z0_dot * lit::<Real>(2.0)
-                    + cos_phi_y * L * phi_x_dot))
-            - t0)
-            * m
-            - t0 * m0)
-            * lit::<Real>(0.5)
+        let t0 = x0_dot * x0_dot;
+        let t1 = y0_dot * y0_dot;
+        let t2 = z0_dot * z0_dot;
+        -((L
+            * (phi_y_dot
+                * ((y0_dot * sin_phi_x - z0_dot * cos_phi_x) * lit::<Real>(2.0)
+                    * sin_phi_y + lit::<Real>(2.0) * x0_dot * cos_phi_y - phi_y_dot * L)
+                - cos_phi_y * phi_x_dot
+                    * (y0_dot * cos_phi_x * lit::<Real>(2.0)
+                        + sin_phi_x * z0_dot * lit::<Real>(2.0)
+                        + cos_phi_y * L * phi_x_dot)) - t0 - t1 - t2) * m
+            - (t0 + t1 + t2) * m0) * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: RealField + Copy>(

@@ -1,0 +1,13 @@
+//! Shared pieces of the workspace tests: state sampling inside each model's domain,
+//! independent reference computations (dual numbers, finite differences, an integrator),
+//! and the papers' printed equations transcribed by hand.
+
+pub mod checks;
+pub mod sampling;
+
+/// What the papers print, transcribed by hand; compared with the derived models in
+/// `tests/papers.rs`.
+pub mod printed {
+    pub mod overhead_crane_3d;
+    pub mod working_note;
+}

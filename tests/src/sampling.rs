@@ -1,0 +1,38 @@
+//! Where to sample states and parameters: inside each coordinate's domain, away from
+//! its edges, the same rule the CasADi fixture script uses.
+
+use crane_models::runtime::{CoordinateInfo, ParameterInfo};
+
+/// The interval a coordinate is sampled from.
+pub fn coordinate_range(info: &CoordinateInfo) -> (f64, f64) {
+    match (info.domain.lower, info.domain.upper) {
+        (Some(lo), Some(hi)) => {
+            let margin = 0.05 * (hi - lo);
+            (lo + margin, hi - margin)
+        }
+        (Some(lo), None) => (lo + 0.1, lo + 3.0),
+        (None, Some(hi)) => (hi - 3.0, hi - 0.1),
+        (None, None) => (-2.0, 2.0),
+    }
+}
+
+/// Maps `u` in [0, 1] into the sampling interval of `info`.
+pub fn coordinate_at(info: &CoordinateInfo, u: f64) -> f64 {
+    let (lo, hi) = coordinate_range(info);
+    lo + u * (hi - lo)
+}
+
+/// Velocities and accelerations are sampled from [-2, 2].
+pub fn rate_at(u: f64) -> f64 {
+    -2.0 + 4.0 * u
+}
+
+/// A parameter scaled from its default by a factor in [0.5, 2] (`u` in [0, 1]).
+pub fn parameter_at(info: &ParameterInfo, u: f64) -> f64 {
+    let factor = 0.5 * 4f64.powf(u);
+    if info.default == 0.0 {
+        0.1 + 0.9 * u
+    } else {
+        info.default * factor
+    }
+}

@@ -1,0 +1,124 @@
+//! The generated code against an independent derivation: `build-tools/casadi/crosscheck.py`
+//! reads the same model files with its own parser, derives M, C, G, Ṁ with CasADi and
+//! writes the values at sampled states to `tests/fixtures/casadi/<model>.json`.
+//!
+//! Tolerance rule: an entry passes when |ours − CasADi| ≤ 1e-12 · s, where s is the largest
+//! absolute entry of that quantity at that sample (at least 1). Near-zero entries are
+//! thereby compared at the scale of their matrix, where rounding in a cancellation lives.
+
+use crane_models::generated::MODELS;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+#[derive(Deserialize)]
+#[allow(non_snake_case)]
+struct Sample {
+    params: BTreeMap<String, f64>,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    M: Vec<Vec<f64>>,
+    C: Vec<Vec<f64>>,
+    G: Vec<f64>,
+    Mdot: Vec<Vec<f64>>,
+    T: f64,
+    V: f64,
+}
+
+#[derive(Deserialize)]
+struct Fixture {
+    model: String,
+    coordinates: Vec<String>,
+    parameters: Vec<String>,
+    samples: Vec<Sample>,
+}
+
+const TOLERANCE: f64 = 1e-12;
+
+fn fixtures_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/casadi")
+}
+
+fn compare(what: &str, ours: &[f64], theirs: &[f64]) -> Result<(), String> {
+    if ours.len() != theirs.len() {
+        return Err(format!(
+            "{what}: {} values, CasADi has {}",
+            ours.len(),
+            theirs.len()
+        ));
+    }
+    let scale = theirs.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+    for (i, (a, b)) in ours.iter().zip(theirs).enumerate() {
+        if (a - b).abs() > TOLERANCE * scale {
+            return Err(format!(
+                "{what}[{i}]: ours {a:e}, CasADi {b:e} (scale {scale:e})"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<f64> {
+    (0..m.nrows())
+        .flat_map(|r| (0..m.ncols()).map(move |c| (r, c)))
+        .map(|(r, c)| m[(r, c)])
+        .collect()
+}
+
+#[test]
+fn every_model_has_a_fixture_and_every_fixture_a_model() {
+    let mut fixture_ids: Vec<String> = std::fs::read_dir(fixtures_dir())
+        .expect("fixtures directory")
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|n| n.strip_suffix(".json").map(str::to_owned))
+        .collect();
+    fixture_ids.sort();
+    let mut model_ids: Vec<String> = MODELS.iter().map(|m| m.id().to_owned()).collect();
+    model_ids.sort();
+    assert_eq!(
+        fixture_ids, model_ids,
+        "run `python3 build-tools/casadi/crosscheck.py`"
+    );
+}
+
+#[test]
+fn generated_code_matches_casadi() {
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for model in MODELS {
+        let path = fixtures_dir().join(format!("{}.json", model.id()));
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let fixture: Fixture = serde_json::from_str(&text).expect("fixture parses");
+        assert_eq!(fixture.model, model.id());
+        let coords: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
+        assert_eq!(fixture.coordinates, coords, "{}: coordinates", model.id());
+        let params: Vec<&str> = model.parameters().iter().map(|p| p.name).collect();
+        assert_eq!(fixture.parameters, params, "{}: parameters", model.id());
+        assert!(!fixture.samples.is_empty(), "{}: no samples", model.id());
+        for (k, s) in fixture.samples.iter().enumerate() {
+            let values: Vec<f64> = params.iter().map(|p| s.params[*p]).collect();
+            let e = model
+                .evaluate(&values, &s.q, &s.qd)
+                .expect("sample inside the domain");
+            let flat = |m: &[Vec<f64>]| m.concat();
+            let results = [
+                compare("M", &rows(&e.mass_matrix), &flat(&s.M)),
+                compare("C", &rows(&e.coriolis_matrix), &flat(&s.C)),
+                compare("G", e.gravity_vector.as_slice(), &s.G),
+                compare("Mdot", &rows(&e.mass_matrix_dot), &flat(&s.Mdot)),
+                compare("T", &[e.kinetic_energy], &[s.T]),
+                compare("V", &[e.potential_energy], &[s.V]),
+            ];
+            for r in results {
+                if let Err(msg) = r {
+                    failures.push(format!("{} sample {k}: {msg}", model.id()));
+                }
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 0, "no fixture samples compared");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,408 @@
+//! The papers' printed equations, transcribed by hand in `tests/src/printed/`, against
+//! the derived models. Where a paper is wrong the test asserts the disagreement that
+//! `docs/errata.md` records, so a change on either side shows up.
+
+use crane_models::LagrangianModel;
+use crane_models::generated::{
+    overhead_crane_3d::{self, OverheadCrane3d},
+    pendulum_moving_attachment::{self, PendulumMovingAttachment},
+    pendulum_varying_rope::{self, PendulumVaryingRope},
+    simple_pendulum::{self, SimplePendulum},
+    spherical_pendulum::{self, SphericalPendulum},
+    spherical_pendulum_moving_attachment::{
+        self as spherical_moving, SphericalPendulumMovingAttachment,
+    },
+};
+use crane_tests::printed::{overhead_crane_3d as laus, working_note as note};
+use crane_tests::sampling::{coordinate_at, rate_at};
+use nalgebra::{SMatrix, SVector};
+
+/// Deterministic uniform numbers in [0, 1) (xorshift), so failures reproduce.
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+const SAMPLES: usize = 200;
+
+/// Random (q, q̇, q̈) inside the model's domain.
+fn states<M: LagrangianModel<N>, const N: usize>(seed: u64) -> Vec<[SVector<f64, N>; 3]> {
+    let mut u = Uniform(seed);
+    (0..SAMPLES)
+        .map(|_| {
+            let q = SVector::from_fn(|i, _| coordinate_at(&M::COORDINATES[i], u.next()));
+            let qd = SVector::from_fn(|_, _| rate_at(u.next()));
+            let qdd = SVector::from_fn(|_, _| rate_at(u.next()));
+            [q, qd, qdd]
+        })
+        .collect()
+}
+
+/// M q̈ + C q̇ + G: the left-hand side of the derived equations of motion.
+fn equations_of_motion<M: LagrangianModel<N>, const N: usize>(
+    p: &M::Params<f64>,
+    [q, qd, qdd]: &[SVector<f64, N>; 3],
+) -> SVector<f64, N> {
+    M::mass_matrix(p, q) * qdd + M::coriolis_matrix(p, q, qd) * qd + M::gravity_vector(p, q)
+}
+
+fn assert_close(what: &str, ours: f64, printed: f64, scale: f64) {
+    assert!(
+        (ours - printed).abs() <= 1e-10 * scale.max(1.0),
+        "{what}: derived {ours}, printed {printed}"
+    );
+}
+
+fn assert_matrix_close<const R: usize, const C: usize>(
+    what: &str,
+    ours: &SMatrix<f64, R, C>,
+    printed: &SMatrix<f64, R, C>,
+) {
+    let scale = ours
+        .iter()
+        .chain(printed.iter())
+        .fold(1.0f64, |a, x| a.max(x.abs()));
+    let err = (ours - printed).abs().max();
+    assert!(
+        err <= 1e-10 * scale,
+        "{what}: differs by {err:e}\nderived: {ours}\nprinted: {printed}"
+    );
+}
+
+// ---------------------------------------------------------------- Laus et al. (overhead crane)
+
+fn laus_params() -> (overhead_crane_3d::Params<f64>, laus::Params) {
+    (OverheadCrane3d::default_params(), laus::Params::table1())
+}
+
+fn array<const N: usize>(v: &SVector<f64, N>) -> [f64; N] {
+    std::array::from_fn(|i| v[i])
+}
+
+fn matrix4(a: [[f64; 4]; 4]) -> SMatrix<f64, 4, 4> {
+    SMatrix::from_fn(|r, c| a[r][c])
+}
+
+#[test]
+fn overhead_crane_defaults_are_table_1() {
+    let (ours, printed) = laus_params();
+    assert_eq!(
+        [ours.R, ours.m_t, ours.m_b, ours.m_p, ours.I_p, ours.g],
+        [
+            printed.R,
+            printed.m_t,
+            printed.m_b,
+            printed.m_p,
+            printed.I_p,
+            printed.g
+        ]
+    );
+}
+
+#[test]
+fn overhead_crane_mass_gravity_and_energies_match_eqs_2_to_7_16_18() {
+    let (p, printed) = laus_params();
+    for [q, qd, _] in states::<OverheadCrane3d, 4>(1) {
+        let (qa, qda) = (array(&q), array(&qd));
+        assert_matrix_close(
+            "M (16)",
+            &OverheadCrane3d::mass_matrix(&p, &q),
+            &matrix4(laus::mass_matrix(&printed, &qa)),
+        );
+        let g = laus::gravity_vector(&printed, &qa);
+        assert_matrix_close(
+            "G (18)",
+            &OverheadCrane3d::gravity_vector(&p, &q),
+            &SVector::from(g),
+        );
+        let t = OverheadCrane3d::kinetic_energy(&p, &q, &qd);
+        assert_close(
+            "T (2)-(6)",
+            t,
+            laus::kinetic_energy(&printed, &qa, &qda),
+            t.abs(),
+        );
+        let v = OverheadCrane3d::potential_energy(&p, &q);
+        assert_close("U (7)", v, laus::potential_energy(&printed, &qa), v.abs());
+    }
+}
+
+#[test]
+fn overhead_crane_printed_c_is_the_christoffel_c() {
+    let (p, printed) = laus_params();
+    for [q, qd, _] in states::<OverheadCrane3d, 4>(2) {
+        let c_printed = matrix4(laus::coriolis_matrix(&printed, &array(&q), &array(&qd)));
+        let c = OverheadCrane3d::coriolis_matrix(&p, &q, &qd);
+        // C is not unique; C q̇ is.
+        assert_matrix_close("C(17) q̇", &(c * qd), &(c_printed * qd));
+        // The printed C also makes Ṁ − 2C skew-symmetric; in fact it is the Christoffel C.
+        let n = OverheadCrane3d::mass_matrix_dot(&p, &q, &qd) - c_printed * 2.0;
+        assert_matrix_close("Ṁ − 2 C(17) skew", &(n + n.transpose()), &SMatrix::zeros());
+        assert_matrix_close("C(17)", &c, &c_printed);
+    }
+}
+
+/// Eq. (37): r̈ = (P F + W)/det M. P (38) is right: it is the F-part of the forward
+/// dynamics. W is not (sign and three terms, see docs/errata.md).
+#[test]
+fn overhead_crane_eq_37_p_is_right_and_w_is_not() {
+    let (p, printed) = laus_params();
+    let mut w_disagrees = 0;
+    for [q, qd, _] in states::<OverheadCrane3d, 4>(3) {
+        let (qa, qda) = (array(&q), array(&qd));
+        let det = laus::det_mass_matrix(&printed, &qa);
+        assert_close(
+            "det M",
+            OverheadCrane3d::mass_matrix(&p, &q).determinant(),
+            det,
+            det.abs(),
+        );
+        let pm = laus::p_matrix(&printed, &qa);
+        let free = OverheadCrane3d::forward_dynamics(&p, &q, &qd, &SVector::zeros()).unwrap();
+        for (k, force) in [[1.0, 0.0], [0.0, 1.0]].into_iter().enumerate() {
+            let tau = SVector::<f64, 4>::new(force[0], force[1], 0.0, 0.0);
+            let forced = OverheadCrane3d::forward_dynamics(&p, &q, &qd, &tau).unwrap();
+            for i in 0..2 {
+                let derived = forced[i] - free[i];
+                assert_close(
+                    "P (38) / det M",
+                    derived,
+                    pm[i][k] / det,
+                    derived.abs() * 1e2,
+                );
+            }
+        }
+        let printed_free = laus::eq37_r_ddot(&printed, &qa, &qda, &[0.0, 0.0]);
+        let err = (printed_free[0] - free[0])
+            .abs()
+            .max((printed_free[1] - free[1]).abs());
+        if err > 1e-6 * (1.0 + free[0].abs() + free[1].abs()) {
+            w_disagrees += 1;
+        }
+    }
+    assert!(
+        w_disagrees > SAMPLES * 9 / 10,
+        "W (38) agrees at {} of {SAMPLES} states",
+        SAMPLES - w_disagrees
+    );
+}
+
+// ---------------------------------------------------------------- Egeland (working note)
+
+#[test]
+fn simple_pendulum_matches_eqs_4_5_10() {
+    let p = SimplePendulum::default_params();
+    let simple_pendulum::Params { m, L, g } = p;
+    for s @ [q, qd, qdd] in states::<SimplePendulum, 1>(10) {
+        let row = equations_of_motion::<SimplePendulum, 1>(&p, &s);
+        assert_close(
+            "(10)",
+            row[0],
+            note::eq10_residual(m, L, g, q[0], qdd[0]),
+            row[0].abs(),
+        );
+        assert_close(
+            "(2)",
+            row[0] / (m * L * L),
+            note::eq2_residual(L, g, q[0], qdd[0]),
+            row[0].abs(),
+        );
+        let t = SimplePendulum::kinetic_energy(&p, &q, &qd);
+        assert_close("K (4)", t, note::kinetic_energy_eq4(m, L, qd[0]), t);
+        let v = SimplePendulum::potential_energy(&p, &q);
+        assert_close("U (5)", v, note::potential_energy_eq5(m, g, L, q[0]), v);
+    }
+}
+
+#[test]
+fn moving_attachment_theta_row_is_eq_18() {
+    let p = PendulumMovingAttachment::default_params();
+    let pendulum_moving_attachment::Params { m0, m, L, g } = p;
+    for s @ [q, qd, qdd] in states::<PendulumMovingAttachment, 2>(11) {
+        let row = equations_of_motion::<PendulumMovingAttachment, 2>(&p, &s);
+        assert_close(
+            "(18)",
+            row[1],
+            note::eq18_residual(m, L, g, q[1], qdd[1], qdd[0]),
+            row[1].abs(),
+        );
+        assert_close(
+            "(19)",
+            row[1] / (m * L * L),
+            note::eq19_residual(L, g, q[1], qdd[1], qdd[0]),
+            row[1].abs(),
+        );
+        // the note's K (13) is the load alone; the cart adds m0/2 ẋ0²
+        let t = PendulumMovingAttachment::kinetic_energy(&p, &q, &qd) - 0.5 * m0 * qd[0] * qd[0];
+        assert_close(
+            "K (13)",
+            t,
+            note::kinetic_energy_eq13(m, L, q[1], qd[1], qd[0]),
+            t.abs(),
+        );
+        let v = PendulumMovingAttachment::potential_energy(&p, &q);
+        assert_close(
+            "U (2.3)",
+            v,
+            note::potential_energy_sec2_3(m, g, L, q[1]),
+            v.abs(),
+        );
+    }
+}
+
+fn varying_rope_state([q, qd, qdd]: &[SVector<f64, 3>; 3]) -> note::VaryingRope {
+    note::VaryingRope {
+        theta: q[2],
+        theta_d: qd[2],
+        theta_dd: qdd[2],
+        L: q[1],
+        L_d: qd[1],
+        x0_d: qd[0],
+        x0_dd: qdd[0],
+    }
+}
+
+#[test]
+fn varying_rope_theta_row_is_eq_57_and_the_notes_u_adds_a_rope_force() {
+    let p = PendulumVaryingRope::default_params();
+    let pendulum_varying_rope::Params { m0, m, g } = p;
+    for s in states::<PendulumVaryingRope, 3>(12) {
+        let row = equations_of_motion::<PendulumVaryingRope, 3>(&p, &s);
+        let ns = varying_rope_state(&s);
+        let [q, qd, _] = s;
+        assert_close("(57)", row[2], note::eq57_residual(m, g, &ns), row[2].abs());
+        assert_close(
+            "(58)",
+            row[2] / (m * q[1] * q[1]),
+            note::eq58_residual(g, &ns),
+            row[2].abs(),
+        );
+        let t = PendulumVaryingRope::kinetic_energy(&p, &q, &qd) - 0.5 * m0 * qd[0] * qd[0];
+        assert_close("K (52)", t, note::kinetic_energy_eq52(m, &ns), t.abs());
+        // The note's U = m g L (1 − cos θ) differs from the load's height energy by m g L:
+        // a spurious generalized force m g on the rope (∂/∂L of the difference).
+        let h = 1e-6;
+        let difference = |l: f64| {
+            let mut ql = q;
+            ql[1] = l;
+            let state = note::VaryingRope { L: l, ..ns };
+            note::potential_energy_sec2_8(m, g, &state)
+                - PendulumVaryingRope::potential_energy(&p, &ql)
+        };
+        let spurious_force = (difference(q[1] + h) - difference(q[1] - h)) / (2.0 * h);
+        assert_close("∂(U_note − V)/∂L", spurious_force, m * g, 1e3);
+    }
+}
+
+fn spherical_state([q, qd, qdd]: &[SVector<f64, 2>; 3]) -> note::Spherical {
+    note::Spherical {
+        phi_x: q[0],
+        phi_y: q[1],
+        phi_x_d: qd[0],
+        phi_y_d: qd[1],
+        phi_x_dd: qdd[0],
+        phi_y_dd: qdd[1],
+    }
+}
+
+#[test]
+fn spherical_pendulum_matches_eqs_66_67_73_to_76() {
+    let p = SphericalPendulum::default_params();
+    let spherical_pendulum::Params { m, L, g } = p;
+    for s in states::<SphericalPendulum, 2>(13) {
+        let row = equations_of_motion::<SphericalPendulum, 2>(&p, &s);
+        let ns = spherical_state(&s);
+        let [q, qd, _] = s;
+        let scale = row.abs().max();
+        assert_close("(73)", row[0], note::eq73_residual(m, L, g, &ns), scale);
+        assert_close("(74)", row[1], note::eq74_residual(m, L, g, &ns), scale);
+        assert_close(
+            "(75)",
+            row[0] / (m * L * L * q[1].cos()),
+            note::eq75_residual(L, g, &ns),
+            scale,
+        );
+        assert_close(
+            "(76)",
+            row[1] / (m * L * L),
+            note::eq76_residual(L, g, &ns),
+            scale,
+        );
+        let t = SphericalPendulum::kinetic_energy(&p, &q, &qd);
+        assert_close("K (64)-(65)", t, note::kinetic_energy_eq64_65(m, L, &ns), t);
+        assert_close("K (66)", t, note::kinetic_energy_eq66(m, L, &ns), t);
+        let v = SphericalPendulum::potential_energy(&p, &q);
+        assert_close("U (3.1)", v, note::potential_energy_sec3_1(m, g, L, &ns), v);
+        assert_close("L (67)", t - v, note::lagrangian_eq67(m, L, g, &ns), t + v);
+    }
+}
+
+#[test]
+fn spherical_moving_attachment_phi_rows_are_eqs_109_to_115() {
+    let p = SphericalPendulumMovingAttachment::default_params();
+    let spherical_moving::Params { m0, m, L, g } = p;
+    for s @ [q, qd, qdd] in states::<SphericalPendulumMovingAttachment, 5>(14) {
+        let row = equations_of_motion::<SphericalPendulumMovingAttachment, 5>(&p, &s);
+        let ns = note::SphericalMovingAttachment {
+            phi_x: q[3],
+            phi_y: q[4],
+            phi_x_d: qd[3],
+            phi_y_d: qd[4],
+            phi_x_dd: qdd[3],
+            phi_y_dd: qdd[4],
+            x0_d: qd[0],
+            y0_d: qd[1],
+            z0_d: qd[2],
+            x0_dd: qdd[0],
+            y0_dd: qdd[1],
+            z0_dd: qdd[2],
+        };
+        let scale = row.abs().max();
+        assert_close(
+            "(109)-(110)",
+            row[3],
+            note::eq109_110_residual(m, L, g, &ns),
+            scale,
+        );
+        assert_close(
+            "(111)-(112)",
+            row[4],
+            note::eq111_112_residual(m, L, g, &ns),
+            scale,
+        );
+        assert_close(
+            "(113)",
+            row[3] / (m * L * L * q[4].cos()),
+            note::eq113_residual(L, g, &ns),
+            scale,
+        );
+        assert_close(
+            "(114)-(115)",
+            row[4] / (m * L * L),
+            note::eq114_115_residual(L, g, &ns),
+            scale,
+        );
+        let attachment = 0.5 * m0 * qd.fixed_rows::<3>(0).norm_squared();
+        let t = SphericalPendulumMovingAttachment::kinetic_energy(&p, &q, &qd);
+        assert_close(
+            "K (81)-(84)",
+            t - attachment,
+            note::kinetic_energy_eq81_84(m, L, &ns),
+            t,
+        );
+        // the note's U leaves out the attachment height z0 (prescribed there)
+        let v = SphericalPendulumMovingAttachment::potential_energy(&p, &q) - (m0 + m) * g * q[2];
+        assert_close(
+            "U (3.2)",
+            v,
+            note::potential_energy_sec3_2(m, g, L, &ns),
+            v.abs() + m * g * q[2].abs(),
+        );
+    }
+}
