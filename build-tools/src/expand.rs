@@ -302,8 +302,13 @@ impl Expander<'_> {
 
     fn suggestion(&self, n: &str) -> String {
         let mut best: Option<(usize, &str)> = None;
+        // a different case is the likeliest slip (`M` for `m`), so it ranks first
         for &k in self.names.keys() {
-            let d = edit_distance(n, k);
+            let d = if k.eq_ignore_ascii_case(n) {
+                0
+            } else {
+                edit_distance(n, k)
+            };
             if d <= 2 && best.is_none_or(|(bd, bk)| (d, k) < (bd, bk)) {
                 best = Some((d, k));
             }
