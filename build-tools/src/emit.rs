@@ -59,7 +59,11 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
 
     let param_fields = model.parameters.iter().map(|p| {
         let name = format_ident!("{}", p.name.text);
-        let doc = format!(" {} [{}]", p.doc, p.unit);
+        let doc = format!(
+            " {} (unit: {}).",
+            markdown_text(&p.doc),
+            markdown_text(&p.unit)
+        );
         quote! { #[doc = #doc] pub #name: Real, }
     });
     let param_defaults = model.parameters.iter().map(|p| {
@@ -220,6 +224,19 @@ pub fn emit_registry(models: &[(String, String, usize)]) -> String {
     let text = format!("{}{code}{callback}", header("models/*.toml"));
     debug_assert!(syn::parse_file(&text).is_ok(), "registry is valid Rust");
     text
+}
+
+/// Model-file text as literal Markdown in a doc comment: brackets, angle brackets and
+/// backticks are escaped so rustdoc reads no links, HTML or code spans into it.
+fn markdown_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if matches!(c, '[' | ']' | '<' | '>' | '`' | '\\' | '*') {
+            out.push('\\');
+        }
+        out.push(if c == '\n' || c == '\r' { ' ' } else { c });
+    }
+    out
 }
 
 /// One doc attribute per line, so prettyplease prints `//!` / `///` lines.

@@ -6,7 +6,7 @@
 //!
 //! - [`parse`]: TOML text → validated model with parsed expressions;
 //! - [`expand`]: model → scalar T(q, q̇) and V(q) in normal form ([`symbolic`]);
-//! - [`derive`]: T, V → M, C (Christoffel), G, Ṁ;
+//! - [`derive`](mod@derive): T, V → M, C (Christoffel), G, Ṁ;
 //! - [`simplify`]: polynomials → factored straight-line program with shared subexpressions;
 //! - [`emit`]: program → formatted Rust.
 //!

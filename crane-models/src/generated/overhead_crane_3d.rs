@@ -15,17 +15,17 @@ use nalgebra::{RealField, SMatrix, SVector};
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
-    /// cable length (Table 1) [m]
+    /// cable length (Table 1) (unit: m).
     pub R: Real,
-    /// trolley mass (Table 1) [kg]
+    /// trolley mass (Table 1) (unit: kg).
     pub m_t: Real,
-    /// bridge mass (Table 1) [kg]
+    /// bridge mass (Table 1) (unit: kg).
     pub m_b: Real,
-    /// payload mass (Table 1) [kg]
+    /// payload mass (Table 1) (unit: kg).
     pub m_p: Real,
-    /// payload moment of inertia (Table 1) [kg m^2]
+    /// payload moment of inertia (Table 1) (unit: kg m^2).
     pub I_p: Real,
-    /// acceleration due to gravity (Table 1) [m/s^2]
+    /// acceleration due to gravity (Table 1) (unit: m/s^2).
     pub g: Real,
 }
 

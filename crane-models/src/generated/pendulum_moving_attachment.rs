@@ -15,13 +15,13 @@ use nalgebra::{RealField, SMatrix, SVector};
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
-    /// cart mass (not in the note; makes M regular) [kg]
+    /// cart mass (not in the note; makes M regular) (unit: kg).
     pub m0: Real,
-    /// load mass (the note gives no value) [kg]
+    /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
-    /// rope length (the note gives no value) [m]
+    /// rope length (the note gives no value) (unit: m).
     pub L: Real,
-    /// acceleration due to gravity [m/s^2]
+    /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
 }
 

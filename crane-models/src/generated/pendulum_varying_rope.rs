@@ -15,11 +15,11 @@ use nalgebra::{RealField, SMatrix, SVector};
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
-    /// cart mass (not in the note; makes M regular) [kg]
+    /// cart mass (not in the note; makes M regular) (unit: kg).
     pub m0: Real,
-    /// load mass (the note gives no value) [kg]
+    /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
-    /// acceleration due to gravity [m/s^2]
+    /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
 }
 

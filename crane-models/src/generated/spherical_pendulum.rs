@@ -15,11 +15,11 @@ use nalgebra::{RealField, SMatrix, SVector};
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
-    /// load mass (the note gives no value) [kg]
+    /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
-    /// rope length (the note gives no value) [m]
+    /// rope length (the note gives no value) (unit: m).
     pub L: Real,
-    /// acceleration due to gravity [m/s^2]
+    /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
 }
 

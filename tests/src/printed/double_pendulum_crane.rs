@@ -30,19 +30,19 @@
 
 /// Parameters as named in the paper (Section 4 data, also used in Section 5).
 pub struct Params {
-    /// trolley mass M [10^3 kg]
+    /// trolley mass M (10^3 kg)
     pub M: f64,
-    /// hook mass m_h [10^3 kg]
+    /// hook mass m_h (10^3 kg)
     pub m_h: f64,
-    /// payload mass m_p [10^3 kg]
+    /// payload mass m_p (10^3 kg)
     pub m_p: f64,
-    /// hook moment of inertia about its centre of mass I_h [10^3 kg m^2]
+    /// hook moment of inertia about its centre of mass I_h (10^3 kg m^2)
     pub I_h: f64,
-    /// payload moment of inertia about its centre of mass I_p [10^3 kg m^2]
+    /// payload moment of inertia about its centre of mass I_p (10^3 kg m^2)
     pub I_p: f64,
-    /// rope length between hook and payload l_2 [m]
+    /// rope length between hook and payload l_2 (m)
     pub l2: f64,
-    /// gravitational acceleration g [m s^-2]
+    /// gravitational acceleration g (m s^-2)
     pub g: f64,
 }
 
@@ -223,8 +223,8 @@ pub fn f_l1_eq1(p: &Params, x: &[f64; 8], u2: f64) -> f64 {
 /// quotient
 ///
 /// ```text
-/// -g [2 I_p (m_h + m_p)(M + m_h + m_p) + 2 l2^2 m_p (M + m_h)(m_h + m_p)]
-///   / [2 I_p (M + m_h + m_p) + 2 l2^2 m_p (M + m_h)]
+/// -g (2 I_p (m_h + m_p)(M + m_h + m_p) + 2 l2^2 m_p (M + m_h)(m_h + m_p))
+///   / (2 I_p (M + m_h + m_p) + 2 l2^2 m_p (M + m_h))
 /// ```
 ///
 /// and then as the printed simplification -g (m_h + m_p); returns both.

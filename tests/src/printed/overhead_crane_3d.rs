@@ -21,17 +21,17 @@
 /// Parameters as named in the paper (Table 1).
 #[allow(non_snake_case)]
 pub struct Params {
-    /// cable length R [m]
+    /// cable length R (m)
     pub R: f64,
-    /// trolley mass m_t [kg]
+    /// trolley mass m_t (kg)
     pub m_t: f64,
-    /// bridge mass m_b [kg]
+    /// bridge mass m_b (kg)
     pub m_b: f64,
-    /// payload mass m_p [kg]
+    /// payload mass m_p (kg)
     pub m_p: f64,
-    /// payload moment of inertia I_p [kg m^2]
+    /// payload moment of inertia I_p (kg m^2)
     pub I_p: f64,
-    /// acceleration due to gravity g [m/s^2]
+    /// acceleration due to gravity g (m/s^2)
     pub g: f64,
 }
 
@@ -102,10 +102,10 @@ pub fn potential_energy(p: &Params, q: &[f64; 4]) -> f64 {
 /// Eq. (16): the mass matrix M(q).
 ///
 /// ```text
-/// [ m_t + m_p             0                  R m_p cos a cos b       -R m_p sin a sin b ]
-/// [ 0                     m_t + m_p + m_b    0                        R m_p cos b       ]
-/// [ R m_p cos a cos b     0                  m_p R^2 cos^2 b + I_p    0                 ]
-/// [ -R m_p sin a sin b    R m_p cos b        0                        m_p R^2 + I_p     ]
+/// ( m_t + m_p             0                  R m_p cos a cos b       -R m_p sin a sin b )
+/// ( 0                     m_t + m_p + m_b    0                        R m_p cos b       )
+/// ( R m_p cos a cos b     0                  m_p R^2 cos^2 b + I_p    0                 )
+/// ( -R m_p sin a sin b    R m_p cos b        0                        m_p R^2 + I_p     )
 /// ```
 pub fn mass_matrix(p: &Params, q: &[f64; 4]) -> [[f64; 4]; 4] {
     let (r, m_t, m_b, m_p, i_p) = (p.R, p.m_t, p.m_b, p.m_p, p.I_p);
@@ -122,10 +122,10 @@ pub fn mass_matrix(p: &Params, q: &[f64; 4]) -> [[f64; 4]; 4] {
 /// Eq. (17): the matrix C(q, q') (a = alpha, b = beta).
 ///
 /// ```text
-/// [ 0  0  -R m_p cos b sin a a' - R m_p cos a sin b b'   -R m_p cos a sin b a' - R m_p cos b sin a b' ]
-/// [ 0  0   0                                             -R m_p sin b b'                               ]
-/// [ 0  0  -R^2 m_p cos b sin b b'                        -R^2 m_p cos b sin b a'                       ]
-/// [ 0  0   R^2 m_p cos b sin b a'                         0                                            ]
+/// ( 0  0  -R m_p cos b sin a a' - R m_p cos a sin b b'   -R m_p cos a sin b a' - R m_p cos b sin a b' )
+/// ( 0  0   0                                             -R m_p sin b b'                               )
+/// ( 0  0  -R^2 m_p cos b sin b b'                        -R^2 m_p cos b sin b a'                       )
+/// ( 0  0   R^2 m_p cos b sin b a'                         0                                            )
 /// ```
 pub fn coriolis_matrix(p: &Params, q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
     let (r, m_p) = (p.R, p.m_p);

@@ -1,0 +1,729 @@
+#!/usr/bin/env python3
+"""Independent CasADi cross-check of the Euler-Lagrange terms of the crane models.
+
+Reads the model files (docs/model-language.md) with a parser of its own, builds
+the kinetic energy T(q, qd) and the potential energy V(q) as CasADi SX
+expressions and lets CasADi differentiate them:
+
+    M    = d^2 T / d qd^2
+    C_ij = sum_k 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k   (Christoffel symbols)
+    G    = dV / dq
+    Mdot = sum_k dM/dq_k qd_k
+
+The terms are evaluated at deterministic samples and written as JSON fixtures,
+tests/fixtures/casadi/<model id>.json, that the Rust tests compare against.
+
+Samples: random.Random seeded with zlib.crc32 of the model id. First the
+parameter sets are drawn: the defaults, then 3 sets in which every parameter is
+its default times uniform(0.5, 2) (uniform(0.1, 1) for a zero default), drawn
+in file order. Then, for each set in turn, 5 states, each drawing q coordinate
+by coordinate and then qd from uniform(-2, 2). A coordinate whose domain has
+both bounds is drawn from the inner 90% of the interval, one with only a lower
+bound lo from uniform(lo + 0.1, lo + 3), one with only an upper bound hi from
+uniform(hi - 3, hi - 0.1), and one without a domain from uniform(-2, 2).
+
+Usage (paths of model files are relative to the working directory; without
+any, every models/*.toml of the repository is used):
+
+    crosscheck.py [MODEL.toml ...]          write the fixtures
+    crosscheck.py --check [MODEL.toml ...]  compare with the fixtures on disk
+    crosscheck.py --out DIR ...             use DIR instead of tests/fixtures/casadi
+
+Exit status: 0 on success; 1 if --check finds stale, missing or orphaned
+fixtures; 2 if a model cannot be read (reported as `file:line: message`).
+"""
+
+import argparse
+import ast
+import itertools
+import json
+import math
+import random
+import re
+import sys
+import tomllib
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+
+ROOT = Path(__file__).resolve().parents[2]
+MODELS_DIR = ROOT / "models"
+FIXTURES_DIR = ROOT / "tests" / "fixtures" / "casadi"
+
+RANDOM_PARAMETER_SETS = 3
+STATES_PER_PARAMETER_SET = 5
+# Highest power of the integration variable that integrate() accepts.
+MAX_INTEGRAND_DEGREE = 12
+# --check tolerance: another machine's libm may round sin/cos differently.
+CHECK_TOLERANCE = 1e-9
+
+BUILTINS = frozenset("pi sin cos sqrt abs dot dt inner norm2 transpose Rx Ry Rz integrate".split())
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+# Numbers as the model language writes them. Signs are unary minus; Python's
+# hex, digit separators and complex literals are not numbers of the language.
+NUMBER = re.compile(r"(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?\Z")
+
+SCALAR, VECTOR, MATRIX = (1, 1), (3, 1), (3, 3)
+SHAPE_NAMES = {SCALAR: "a scalar", VECTOR: "a 3-vector", MATRIX: "a 3x3 matrix"}
+
+TABLES = ("model", "coordinates", "parameters", "derived", "let", "energy")
+KEYS = {
+    "model": {"name", "title", "source"},
+    "coordinates": {"unit", "doc", "actuated", "domain"},
+    "parameters": {"value", "unit", "doc"},
+    "energy": {"T", "V"},
+}
+ARITY = {
+    "sin": 1, "cos": 1, "sqrt": 1, "dot": 1, "dt": 1, "Rx": 1, "Ry": 1, "Rz": 1,
+    "transpose": 1, "inner": 2, "norm2": 1, "integrate": 4,
+}
+DOMAIN_FORMS = "`abs(q) < c`, `q > c`, `q < c` or `a < q < b`"
+
+
+class ModelError(Exception):
+    """A model the cross-check cannot read; the text is `file:line: message`."""
+
+
+@dataclass(frozen=True)
+class Where:
+    """The origin of a value in a model file, for error messages."""
+
+    file: str
+    line: int
+    key: str
+
+    def error(self, message):
+        return ModelError(f"{self.file}:{self.line}: {message}")
+
+
+class KeyLines:
+    """Line numbers of the table headers and keys of a TOML file.
+
+    tomllib keeps no positions, so the text is scanned for `[table]` headers and
+    `key =` lines, which is all the layout model files use."""
+
+    HEADER = re.compile(r"\[([^\[\]]+)\]\s*(#.*)?\Z")
+    KEY = re.compile(r"([A-Za-z0-9_\-.\"' ]+?)\s*=")
+
+    def __init__(self, text):
+        self.lines = {}
+        table = ()
+        multiline = None  # closing delimiter of a multi-line string being skipped
+        for number, raw in enumerate(text.splitlines(), start=1):
+            line = raw.strip()
+            if multiline:
+                if multiline in line:
+                    multiline = None
+            elif header := self.HEADER.match(line):
+                table = self._path(header[1])
+                self.lines.setdefault(table, number)
+            elif key := self.KEY.match(line):
+                self.lines.setdefault(table + self._path(key[1]), number)
+                rest = line[key.end():]
+                multiline = next((d for d in ('"""', "'''") if rest.count(d) % 2), None)
+
+    @staticmethod
+    def _path(dotted):
+        return tuple(part.strip().strip("\"'") for part in dotted.split("."))
+
+    def line(self, *key):
+        """The line of the key, else of the nearest enclosing key or table it is in."""
+        for end in range(len(key), 0, -1):
+            if key[:end] in self.lines:
+                return self.lines[key[:end]]
+        return 1
+
+
+@dataclass
+class Env:
+    """What the expressions of one part of a model may refer to."""
+
+    names: dict  # name -> SX value
+    coordinates: dict  # coordinate name -> index into q
+    q: ca.SX
+    qd: ca.SX
+    allowed: str  # which names are allowed, for the unknown-name message
+
+
+def constant_env():
+    empty = ca.SX(0, 1)
+    return Env({"pi": ca.SX(math.pi)}, {}, empty, empty, "only numbers and pi are allowed here")
+
+
+class Expression:
+    """One expression string of a model, parsed with `ast` and evaluated to a CasADi SX.
+
+    Once `^` is written `**` the model language is a subset of Python's
+    expression grammar with the same precedences: `**` binds tighter than a
+    unary minus on its left and is right-associative, so `-x^2` is `-(x^2)` and
+    `x^-1` parses. (Python's own `^` is a low-precedence xor that would read
+    `a*b^2` as `(a*b)^2`.) Every node the language does not have is rejected.
+    Values are SX of shape 1x1 (scalar), 3x1 (vector) or 3x3 (matrix)."""
+
+    def __init__(self, text, env, where):
+        if not isinstance(text, str):
+            raise where.error(f"{where.key} must be an expression string")
+        self.env, self.where = env, where
+        self.text = " ".join(text.split())  # line breaks of multi-line strings are blanks
+        if "**" in self.text:
+            raise self._syntax("`**` is not an operator (powers are written `^`)")
+        # A `#` or `\` would make Python skip or join text silently.
+        if bad := re.search(r"[^\x20-\x7e]|[#\\]", self.text):
+            raise self._syntax(f"unexpected character {bad[0]!r}")
+        self.source = self.text.replace("^", "**")
+        try:
+            self.tree = ast.parse(self.source, mode="eval").body
+        except SyntaxError as e:
+            raise self._syntax(e.msg) from None
+
+    def value(self, shape=None):
+        """The value of the expression; with `shape`, it must have that shape."""
+        if shape is None:
+            return self._eval(self.tree, {})
+        return self._expect(self.tree, self._eval(self.tree, {}), shape, self.where.key)
+
+    def constant(self, node, local=None, what="the value"):
+        """The float value of a constant scalar subexpression (made of numbers and pi)."""
+        value = self._eval(node, local or {})
+        if value.shape != SCALAR or not value.is_constant():
+            raise self._error(node, f"{what} must be a constant number")
+        return float(ca.evalf(value))
+
+    # -- errors ------------------------------------------------------------
+
+    def _segment(self, node):
+        return ast.get_source_segment(self.source, node).replace("**", "^")
+
+    def _syntax(self, message):
+        return self.where.error(f"syntax error in {self.where.key}: {message}: `{self.text}`")
+
+    def _unsupported(self, node, why):
+        return self.where.error(
+            f"unsupported construct `{self._segment(node)}` in {self.where.key}: {why}")
+
+    def _error(self, node, message):
+        return self.where.error(f"in {self.where.key}, `{self._segment(node)}`: {message}")
+
+    def _expect(self, node, value, shape, what):
+        if value.shape != shape:
+            raise self._error(
+                node, f"{what} must be {SHAPE_NAMES[shape]}, not {SHAPE_NAMES[value.shape]}")
+        return value
+
+    def _scalar(self, node, local, what):
+        return self._expect(node, self._eval(node, local), SCALAR, what)
+
+    # -- evaluation ----------------------------------------------------------
+
+    def _eval(self, node, local):
+        """Evaluates `node`; `local` holds the integration variables in scope."""
+        match node:
+            case ast.Constant(value=int() | float()) if not isinstance(node.value, bool):
+                if not NUMBER.match(self._segment(node)):
+                    raise self._unsupported(node, "not a number of the model language")
+                number = float(self._segment(node))
+                if not math.isfinite(number):
+                    raise self._error(node, "number out of range")
+                return ca.SX(number)
+            case ast.Name(id=name):
+                if name in local:
+                    return local[name]
+                if name in self.env.names:
+                    return self.env.names[name]
+                raise self._error(node, f"unknown name ({self.env.allowed})")
+            case ast.UnaryOp(op=ast.USub(), operand=operand):
+                return -self._eval(operand, local)
+            case ast.BinOp():
+                return self._binop(node, local)
+            case ast.Call():
+                return self._call(node, local)
+            case ast.List():
+                return self._literal(node, local, row=False)
+            case ast.Subscript():
+                return self._index(node, local)
+            case ast.Compare():
+                raise self._unsupported(node, "comparisons only appear in domains")
+        raise self._unsupported(node, "not part of the model language")
+
+    def _binop(self, node, local):
+        if isinstance(node.op, ast.Pow):
+            base = self._scalar(node.left, local, "the base of `^`")
+            return ca.constpow(base, self.constant(node.right, local, "an exponent"))
+        if not isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div)):
+            raise self._unsupported(node, "operator not in the model language")
+        a, b = self._eval(node.left, local), self._eval(node.right, local)
+        shapes = f"{SHAPE_NAMES[a.shape]} and {SHAPE_NAMES[b.shape]}"
+        if isinstance(node.op, (ast.Add, ast.Sub)):
+            if a.shape != b.shape:
+                raise self._error(node, f"cannot add or subtract {shapes}")
+            return a + b if isinstance(node.op, ast.Add) else a - b
+        if isinstance(node.op, ast.Div):
+            if b.shape != SCALAR:
+                raise self._error(node, f"cannot divide by {SHAPE_NAMES[b.shape]}")
+            return a / b
+        if SCALAR in (a.shape, b.shape):
+            return a * b
+        if a.shape == MATRIX:
+            return ca.mtimes(a, b)
+        hint = " (use inner(u, v))" if a.shape == b.shape == VECTOR else ""
+        raise self._error(node, f"cannot multiply {shapes}{hint}")
+
+    def _call(self, node, local):
+        name = node.func.id if isinstance(node.func, ast.Name) else None
+        if name not in ARITY:
+            raise self._unsupported(node, "not a function of the model language")
+        if node.keywords or any(isinstance(arg, ast.Starred) for arg in node.args):
+            raise self._unsupported(node, "functions take plain positional arguments")
+        if len(node.args) != ARITY[name]:
+            raise self._error(node, f"{name} takes {ARITY[name]} argument(s)")
+        if name == "dot":
+            return self._velocity(node.args[0])
+        if name == "integrate":
+            return self._integrate(node, local)
+        arg = node.args[0]
+        value = self._eval(arg, local)
+        match name:
+            case "sin" | "cos" | "sqrt":
+                return getattr(ca, name)(self._expect(arg, value, SCALAR, f"the argument of {name}"))
+            case "Rx" | "Ry" | "Rz":
+                return rotation(name, self._expect(arg, value, SCALAR, f"the angle of {name}"))
+            case "transpose":
+                return self._expect(arg, value, MATRIX, "the argument of transpose").T
+            case "norm2":
+                value = self._expect(arg, value, VECTOR, "the argument of norm2")
+                return ca.dot(value, value)
+            case "inner":
+                other = self._eval(node.args[1], local)
+                self._expect(arg, value, VECTOR, "the arguments of inner")
+                return ca.dot(value, self._expect(node.args[1], other, VECTOR, "the arguments of inner"))
+            case "dt":
+                if ca.depends_on(value, self.env.qd):
+                    raise self._error(node, "dt() of an expression with velocities in it")
+                return time_derivative(value, self.env.q, self.env.qd)
+
+    def _velocity(self, arg):
+        if not (isinstance(arg, ast.Name) and arg.id in self.env.coordinates):
+            raise self._error(arg, "dot() takes the name of a coordinate")
+        return self.env.qd[self.env.coordinates[arg.id]]
+
+    def _literal(self, node, local, row):
+        if len(node.elts) != 3:
+            raise self._error(node, "vectors have 3 entries and matrices 3 rows")
+        if any(isinstance(element, ast.List) for element in node.elts):
+            if row or not all(isinstance(element, ast.List) for element in node.elts):
+                raise self._error(node, "a matrix is written [[a, b, c], [d, e, f], [g, h, i]]")
+            return ca.vertcat(*(self._literal(element, local, row=True).T for element in node.elts))
+        return ca.vertcat(*(self._scalar(element, local, "a vector entry") for element in node.elts))
+
+    def _index(self, node, local):
+        index = node.slice
+        if not (isinstance(index, ast.Constant) and self._segment(index).isdigit()):
+            raise self._unsupported(node, "an index is a constant 0, 1 or 2")
+        value = self._eval(node.value, local)
+        if value.shape == SCALAR:
+            raise self._error(node, "a scalar cannot be indexed")
+        if index.value > 2:
+            raise self._error(node, "index out of range (0, 1 or 2)")
+        # A[i] is row i, so that A[i][j] is the entry in row i and column j.
+        return value[index.value] if value.shape == VECTOR else value[index.value, :].T
+
+    def _integrate(self, node, local):
+        integrand, variable, lower, upper = node.args
+        name = variable.id if isinstance(variable, ast.Name) else None
+        if name is None or name in BUILTINS or name in self.env.names or name in local:
+            raise self._error(variable, "the variable of integrate() must be a fresh name")
+        lower = self._scalar(lower, local, "a bound of integrate()")
+        upper = self._scalar(upper, local, "a bound of integrate()")
+        s = ca.SX.sym(name)
+        integral = integrate_polynomial(self._eval(integrand, {**local, name: s}), s, lower, upper)
+        if integral is None:
+            raise self._error(
+                node, f"the integrand is not a polynomial in {name} of degree <= {MAX_INTEGRAND_DEGREE}")
+        return integral
+
+
+def rotation(axis, angle):
+    """Right-handed elementary rotation matrix about the x, y or z axis."""
+    c, s = ca.cos(angle), ca.sin(angle)
+    rows = {
+        "Rx": [[1, 0, 0], [0, c, -s], [0, s, c]],
+        "Ry": [[c, 0, s], [0, 1, 0], [-s, 0, c]],
+        "Rz": [[c, -s, 0], [s, c, 0], [0, 0, 1]],
+    }[axis]
+    return ca.vertcat(*(ca.horzcat(*(ca.SX(entry) for entry in row)) for row in rows))
+
+
+def time_derivative(value, q, qd):
+    """d/dt by the chain rule through the coordinates, entry by entry."""
+    return ca.reshape(ca.mtimes(ca.jacobian(ca.vec(value), q), qd), *value.shape)
+
+
+def integrate_polynomial(f, s, lower, upper):
+    """The integral of f over s from lower to upper, entry by entry, if f is a polynomial in s.
+
+    The coefficients are the Taylor coefficients at s = 0, f^(k)(0) / k!, so the
+    integral is exact. Differentiation stops at a structurally zero derivative
+    or at the degree bound; the polynomial is then compared with f at a few
+    points, since a non-polynomial f (sin(s), 1/s, ...) would otherwise be
+    truncated silently. Returns None if f is not such a polynomial."""
+    coefficients = []
+    derivative = f
+    for k in range(MAX_INTEGRAND_DEGREE + 1):
+        coefficients.append(ca.substitute(derivative, s, ca.SX(0)) / math.factorial(k))
+        derivative = ca.reshape(ca.jacobian(ca.vec(derivative), s), *f.shape)
+        if derivative.is_zero():
+            break
+    powers = [ca.constpow(s, k) for k in range(len(coefficients))]
+    polynomial = sum((c * p for c, p in zip(coefficients, powers)), ca.SX.zeros(*f.shape))
+    # Rounding grows with the size of the terms, not of their (cancelling) sum.
+    scale = sum((ca.fabs(c * p) for c, p in zip(coefficients, powers)), ca.fabs(f))
+    others = [x for x in ca.symvar(ca.vertcat(ca.vec(f), ca.vec(polynomial))) if not ca.is_equal(x, s)]
+    check = ca.Function("remainder", [s, ca.vertcat(ca.SX(0, 1), *others)], [f - polynomial, scale])
+    generic = random.Random(0)
+    values = [generic.uniform(0.5, 1.5) for _ in others]
+    for point in (-3.1, 1.7, 2.3):
+        remainder, size = check(point, values)
+        if not all(abs(r) <= 1e-9 * (1 + m) for r, m in zip(remainder.elements(), size.elements())):
+            return None
+    return sum(
+        (c * (ca.constpow(upper, k + 1) - ca.constpow(lower, k + 1)) / (k + 1)
+         for k, c in enumerate(coefficients)),
+        ca.SX.zeros(*f.shape))
+
+
+def parse_domain(text, coordinate, where):
+    """The (lower, upper) bounds of a domain string; a missing bound is None."""
+    expression = Expression(text, constant_env(), where)
+    node = expression.tree
+
+    def is_coordinate(n):
+        return isinstance(n, ast.Name) and n.id == coordinate
+
+    ops = [type(op) for op in node.ops] if isinstance(node, ast.Compare) else []
+    if ops == [ast.Lt] and isinstance(node.left, ast.Call) and isinstance(node.left.func, ast.Name) \
+            and node.left.func.id == "abs" and len(node.left.args) == 1 and not node.left.keywords \
+            and is_coordinate(node.left.args[0]):
+        bound = expression.constant(node.comparators[0], what="a domain bound")
+        lower, upper = -bound, bound
+    elif ops == [ast.Gt] and is_coordinate(node.left):
+        lower, upper = expression.constant(node.comparators[0], what="a domain bound"), None
+    elif ops == [ast.Lt] and is_coordinate(node.left):
+        lower, upper = None, expression.constant(node.comparators[0], what="a domain bound")
+    elif ops == [ast.Lt, ast.Lt] and is_coordinate(node.comparators[0]):
+        lower = expression.constant(node.left, what="a domain bound")
+        upper = expression.constant(node.comparators[1], what="a domain bound")
+    else:
+        raise where.error(
+            f"unsupported construct `{expression.text}` in {where.key}: "
+            f"a domain is {DOMAIN_FORMS} with q = {coordinate}")
+    if lower is not None and upper is not None and not lower < upper:
+        raise where.error(f"{where.key}: the domain `{expression.text}` is empty")
+    return lower, upper
+
+
+@dataclass
+class Model:
+    """A model read from its file: the symbols, T and V, and what sampling needs."""
+
+    model_id: str
+    source_file: str
+    coordinates: list
+    parameters: list
+    defaults: list
+    domains: list  # (lower, upper) per coordinate, None for a missing bound
+    q: ca.SX
+    qd: ca.SX
+    p: ca.SX
+    T: ca.SX
+    V: ca.SX
+    kinetic: Where  # where T is defined, for errors found while deriving
+
+
+def show(path):
+    """A path as messages and fixtures name it: relative to the repository if inside it."""
+    try:
+        return path.resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def column(symbols):
+    """The symbols as a column vector, 0x1 if there are none."""
+    return ca.vertcat(ca.SX(0, 1), *symbols)
+
+
+def load_model(path):
+    """Reads and checks a model file and builds its T and V."""
+    display = show(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise ModelError(f"{display}: cannot read the file: {e}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        message = str(e)
+        if at := re.search(r" \(at line (\d+), column (\d+)\)", message):
+            line, message = at[1], f"{message[:at.start()]} (column {at[2]})"
+        else:
+            line = len(text.splitlines()) or 1
+        raise ModelError(f"{display}:{line}: TOML syntax error: {message}") from None
+
+    lines = KeyLines(text)
+
+    def where(*key):
+        return Where(display, lines.line(*key), ".".join(key))
+
+    for table, content in data.items():
+        if table not in TABLES:
+            raise where(table).error(f"unsupported construct [{table}]: not a table of the model language")
+        if not isinstance(content, dict):
+            raise where(table).error(f"`{table}` must be a table")
+    for table in ("model", "coordinates", "energy"):
+        if table not in data:
+            raise ModelError(f"{display}:1: missing table [{table}]")
+    for table in ("model", "energy"):
+        for key in data[table]:
+            if key not in KEYS[table]:
+                raise where(table, key).error(f"unsupported construct: key {table}.{key}")
+    for key in ("T", "V"):
+        if key not in data["energy"]:
+            raise where("energy").error(f"missing key energy.{key}")
+
+    defined = {}
+
+    def define(table, name):
+        """Checks a new name; returns the entry's location."""
+        at = where(table, name)
+        if not IDENTIFIER.match(name):
+            raise at.error(f"`{name}` is not an identifier")
+        if name in BUILTINS:
+            raise at.error(f"`{name}` is a built-in name")
+        if name in defined:
+            raise at.error(f"`{name}` is already defined in [{defined[name]}]")
+        defined[name] = table
+        return at
+
+    def entries(table):
+        """The name -> entry table of [coordinates] or [parameters], checked."""
+        for name, entry in data.get(table, {}).items():
+            at = define(table, name)
+            if not isinstance(entry, dict):
+                raise at.error(f"{table}.{name} must be a table")
+            for key in entry:
+                if key not in KEYS[table]:
+                    raise where(table, name, key).error(f"unsupported construct: key {table}.{name}.{key}")
+        return data.get(table, {})
+
+    coordinates = entries("coordinates")
+    if not coordinates:
+        raise where("coordinates").error("a model needs at least one coordinate")
+    domains = []
+    for name, entry in coordinates.items():
+        if not isinstance(entry.get("actuated", False), bool):
+            raise where("coordinates", name, "actuated").error(f"coordinates.{name}.actuated must be true or false")
+        domain = entry.get("domain")
+        at = where("coordinates", name, "domain")
+        domains.append(parse_domain(domain, name, at) if domain is not None else (None, None))
+
+    parameters = entries("parameters")
+    defaults = []
+    for name, entry in parameters.items():
+        value = entry.get("value")
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise where("parameters", name, "value").error(f"parameters.{name}.value must be a number")
+        defaults.append(float(value))
+
+    q = column(ca.SX.sym(name) for name in coordinates)
+    qd = column(ca.SX.sym(f"{name}_dot") for name in coordinates)
+    p = column(ca.SX.sym(name) for name in parameters)
+
+    names = {"pi": ca.SX(math.pi), **{name: p[i] for i, name in enumerate(parameters)}}
+    derived_env = Env(names, {}, ca.SX(0, 1), ca.SX(0, 1),
+                      "derived parameters use numbers, pi, parameters and earlier derived parameters")
+    for name, text in data.get("derived", {}).items():
+        at = define("derived", name)
+        names[name] = Expression(text, derived_env, at).value(SCALAR)
+
+    names.update({name: q[i] for i, name in enumerate(coordinates)})
+    env = Env(names, {name: i for i, name in enumerate(coordinates)}, q, qd,
+              "not a coordinate, parameter, derived parameter, earlier let or pi")
+    for name, text in data.get("let", {}).items():
+        at = define("let", name)
+        names[name] = Expression(text, env, at).value()
+
+    T = Expression(data["energy"]["T"], env, where("energy", "T")).value(SCALAR)
+    V = Expression(data["energy"]["V"], env, where("energy", "V")).value(SCALAR)
+    if ca.depends_on(V, qd):
+        raise where("energy", "V").error("V must not depend on the velocities")
+    return Model(path.stem, display, list(coordinates), list(parameters), defaults, domains,
+                 q, qd, p, T, V, where("energy", "T"))
+
+
+def derive(model):
+    """A CasADi function (q, qd, params) -> (M, C, G, Mdot, T, V)."""
+    q, qd, n = model.q, model.qd, model.q.numel()
+    M = ca.densify(ca.hessian(model.T, qd)[0])
+    if ca.depends_on(M, qd):
+        raise model.kinetic.error("T is not quadratic in the velocities (its Hessian in them depends on them)")
+    dM = [ca.reshape(ca.jacobian(ca.vec(M), q[k]), n, n) for k in range(n)]  # dM[k] = dM/dq_k
+    C = ca.SX.zeros(n, n)
+    for i, j in itertools.product(range(n), repeat=2):
+        C[i, j] = sum(0.5 * (dM[k][i, j] + dM[j][i, k] - dM[i][j, k]) * qd[k] for k in range(n))
+    G = ca.densify(ca.gradient(model.V, q))
+    Mdot = sum((dM[k] * qd[k] for k in range(n)), ca.SX.zeros(n, n))
+    return ca.Function("terms", [q, qd, model.p], [M, C, G, Mdot, model.T, model.V])
+
+
+def sample_coordinate(rng, lower, upper):
+    if lower is not None and upper is not None:
+        margin = 0.05 * (upper - lower)
+        return rng.uniform(lower + margin, upper - margin)
+    if lower is not None:
+        return rng.uniform(lower + 0.1, lower + 3)
+    if upper is not None:
+        return rng.uniform(upper - 3, upper - 0.1)
+    return rng.uniform(-2, 2)
+
+
+def sample_inputs(model):
+    """The (params, q, qd) samples, in the order the module docstring describes."""
+    rng = random.Random(zlib.crc32(model.model_id.encode("utf-8")))
+    parameter_sets = [list(model.defaults)]
+    for _ in range(RANDOM_PARAMETER_SETS):
+        parameter_sets.append(
+            [value * rng.uniform(0.5, 2.0) if value != 0 else rng.uniform(0.1, 1.0) for value in model.defaults])
+    for params in parameter_sets:
+        for _ in range(STATES_PER_PARAMETER_SET):
+            q = [sample_coordinate(rng, lower, upper) for lower, upper in model.domains]
+            qd = [rng.uniform(-2, 2) for _ in model.domains]
+            yield params, q, qd
+
+
+def rows(matrix):
+    return [[float(matrix[i, j]) for j in range(matrix.size2())] for i in range(matrix.size1())]
+
+
+def build_fixture(model):
+    terms = derive(model)
+    samples = []
+    for number, (params, q, qd) in enumerate(sample_inputs(model)):
+        M, C, G, Mdot, T, V = terms(q, qd, params)
+        sample = {
+            "params": dict(zip(model.parameters, params)),
+            "q": q,
+            "qd": qd,
+            "M": rows(M),
+            "C": rows(C),
+            "G": [float(g) for g in G.elements()],
+            "Mdot": rows(Mdot),
+            "T": float(T),
+            "V": float(V),
+        }
+        values = [sample["T"], sample["V"], *sample["G"],
+                  *itertools.chain(*sample["M"], *sample["C"], *sample["Mdot"])]
+        if not all(math.isfinite(v) for v in values):
+            raise model.kinetic.error(f"the terms are not finite at sample {number} (q = {q}, params = {params})")
+        # With M the Hessian, T = qd' M qd / 2 holds only without velocity-free or linear terms.
+        quadratic = 0.5 * sum(qd[i] * sample["M"][i][j] * qd[j] for i in range(len(q)) for j in range(len(q)))
+        if abs(sample["T"] - quadratic) > 1e-9 * (1 + abs(sample["T"])):
+            raise model.kinetic.error(f"T is not quadratic in the velocities (T != qd' M qd / 2 at sample {number})")
+        samples.append(sample)
+    return {
+        "model": model.model_id,
+        "source_file": model.source_file,
+        "casadi_version": ca.__version__,
+        "coordinates": model.coordinates,
+        "parameters": model.parameters,
+        "samples": samples,
+    }
+
+
+def render(fixture):
+    return json.dumps(fixture, indent=1, allow_nan=False) + "\n"
+
+
+def same_fixture(a, b):
+    """Equal JSON values, numbers up to CHECK_TOLERANCE (relative above 1)."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return list(a) == list(b) and all(same_fixture(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same_fixture(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) <= CHECK_TOLERANCE * max(1.0, abs(a), abs(b))
+    return type(a) is type(b) and a == b
+
+
+def check(rendered, out_dir, every_model):
+    """Compares the rendered fixtures with out_dir; returns the exit status."""
+    problems = []
+    for model_id, text in rendered.items():
+        path = out_dir / f"{model_id}.json"
+        if not path.is_file():
+            problems.append(f"missing: {show(path)}")
+            continue
+        on_disk = path.read_text(encoding="utf-8")
+        try:
+            fresh = on_disk == text or same_fixture(json.loads(on_disk), json.loads(text))
+        except json.JSONDecodeError:
+            fresh = False
+        if not fresh:
+            problems.append(f"stale: {show(path)}")
+    if every_model:
+        for path in sorted(out_dir.glob("*.json")):
+            if path.stem not in rendered:
+                problems.append(f"orphaned: {show(path)} (there is no models/{path.stem}.toml)")
+    for problem in problems:
+        print(problem, file=sys.stderr)
+    if problems:
+        print("regenerate with: python3 build-tools/casadi/crosscheck.py", file=sys.stderr)
+        return 1
+    print(f"{len(rendered)} fixture(s) up to date")
+    return 0
+
+
+def write(rendered, out_dir):
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for model_id, text in rendered.items():
+        path = out_dir / f"{model_id}.json"
+        # Unchanged files are left alone so that their timestamps stay too.
+        if path.is_file() and path.read_text(encoding="utf-8") == text:
+            print(f"unchanged {show(path)}")
+            continue
+        with open(path, "w", encoding="utf-8", newline="\n") as file:
+            file.write(text)
+        print(f"wrote {show(path)}")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description="Derive the models' M, C, G with CasADi into JSON fixtures.")
+    parser.add_argument("models", nargs="*", type=Path, help="model files (default: every models/*.toml)")
+    parser.add_argument("--check", action="store_true", help="compare with the fixtures instead of writing")
+    parser.add_argument("--out", type=Path, default=FIXTURES_DIR, help="fixture directory")
+    args = parser.parse_args(argv)
+
+    paths = args.models or sorted(MODELS_DIR.glob("*.toml"))
+    if not paths:
+        print(f"{show(MODELS_DIR)}: no model files", file=sys.stderr)
+        return 2
+    rendered, errors = {}, []
+    for path in paths:
+        try:
+            if path.stem in rendered:
+                raise ModelError(f"{show(path)}: a second model with the id {path.stem}")
+            rendered[path.stem] = render(build_fixture(load_model(path)))
+        except ModelError as e:
+            errors.append(str(e))
+    if errors:
+        print("\n".join(errors), file=sys.stderr)
+        return 2
+    if args.check:
+        return check(rendered, args.out, every_model=not args.models)
+    write(rendered, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
