@@ -32,6 +32,8 @@ pub struct Programs {
     pub kinetic_energy: Program,
     /// V(q).
     pub potential_energy: Program,
+    /// Each derived parameter from the parameters before it.
+    pub derived_parameters: Vec<Program>,
 }
 
 /// The header every generated file starts with.
@@ -66,16 +68,34 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         );
         quote! { #[doc = #doc] pub #name: Real, }
     });
-    let param_defaults = model.parameters.iter().map(|p| {
-        let name = format_ident!("{}", p.name.text);
-        let v = float(p.value);
-        quote! { #name: #v, }
+    let derived_fields = model.derived.iter().map(|d| {
+        let name = format_ident!("{}", d.name.text);
+        let formula = model
+            .text
+            .get(d.expr.span.start..d.expr.span.end)
+            .unwrap_or_default();
+        let doc = format!(
+            " Derived parameter `{} = {}`, set by `params_from_values` from the parameters above.",
+            d.name.text,
+            formula.replace('`', "'")
+        );
+        quote! { #[doc = #doc] pub #name: Real, }
     });
+    let param_defaults: Vec<Literal> = model.parameters.iter().map(|p| float(p.value)).collect();
     let param_names: Vec<Ident> = model
         .parameters
         .iter()
         .map(|p| format_ident!("{}", p.name.text))
         .collect();
+    let derived_names: Vec<Ident> = model
+        .derived
+        .iter()
+        .map(|d| format_ident!("{}", d.name.text))
+        .collect();
+    let derived_values = programs
+        .derived_parameters
+        .iter()
+        .map(|program| function_body(&names, program, Shape::Scalar, Parameters::Locals));
     let param_indices: Vec<Literal> = (0..model.parameters.len()).map(index).collect();
     let param_count = index(model.parameters.len());
     let param_infos = model.parameters.iter().map(|p| {
@@ -96,12 +116,42 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         }
     });
 
-    let mass_matrix = function_body(&names, &programs.mass_matrix, Shape::Symmetric(n));
-    let coriolis_matrix = function_body(&names, &programs.coriolis_matrix, Shape::Square(n));
-    let gravity_vector = function_body(&names, &programs.gravity_vector, Shape::Vector(n));
-    let mass_matrix_dot = function_body(&names, &programs.mass_matrix_dot, Shape::Symmetric(n));
-    let kinetic_energy = function_body(&names, &programs.kinetic_energy, Shape::Scalar);
-    let potential_energy = function_body(&names, &programs.potential_energy, Shape::Scalar);
+    let mass_matrix = function_body(
+        &names,
+        &programs.mass_matrix,
+        Shape::Symmetric(n),
+        Parameters::Struct,
+    );
+    let coriolis_matrix = function_body(
+        &names,
+        &programs.coriolis_matrix,
+        Shape::Square(n),
+        Parameters::Struct,
+    );
+    let gravity_vector = function_body(
+        &names,
+        &programs.gravity_vector,
+        Shape::Vector(n),
+        Parameters::Struct,
+    );
+    let mass_matrix_dot = function_body(
+        &names,
+        &programs.mass_matrix_dot,
+        Shape::Symmetric(n),
+        Parameters::Struct,
+    );
+    let kinetic_energy = function_body(
+        &names,
+        &programs.kinetic_energy,
+        Shape::Scalar,
+        Parameters::Struct,
+    );
+    let potential_energy = function_body(
+        &names,
+        &programs.potential_energy,
+        Shape::Scalar,
+        Parameters::Struct,
+    );
     let (q_mm, _, p_mm) = arg_names(&programs.mass_matrix);
     let (q_c, qd_c, p_c) = arg_names(&programs.coriolis_matrix);
     let (q_g, _, p_g) = arg_names(&programs.gravity_vector);
@@ -120,11 +170,13 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct Params<Real> {
             #(#param_fields)*
+            #(#derived_fields)*
         }
 
         impl Default for Params<f64> {
             fn default() -> Self {
-                Params { #(#param_defaults)* }
+                <#type_name as LagrangianModel<#size>>::params_from_values(&[#(#param_defaults),*])
+                    .expect("one default per parameter")
             }
         }
 
@@ -146,7 +198,9 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
                 if values.len() != #param_count {
                     return None;
                 }
-                Some(Params { #(#param_names: values[#param_indices],)* })
+                #(let #param_names = values[#param_indices];)*
+                #(let #derived_names = { #derived_values };)*
+                Some(Params { #(#param_names,)* #(#derived_names,)* })
             }
 
             fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -343,7 +397,9 @@ impl Names {
             parameters: model
                 .parameters
                 .iter()
-                .map(|p| p.name.text.clone())
+                .map(|p| &p.name)
+                .chain(model.derived.iter().map(|d| &d.name))
+                .map(|n| n.text.clone())
                 .collect(),
         }
     }
@@ -372,7 +428,21 @@ struct Body<'a> {
     bound: HashMap<NodeId, Ident>,
 }
 
-fn function_body(names: &Names, program: &Program, shape: Shape) -> TokenStream {
+/// Where a function reads parameters from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Parameters {
+    /// Fields of `params`.
+    Struct,
+    /// Locals of the same names already in scope.
+    Locals,
+}
+
+fn function_body(
+    names: &Names,
+    program: &Program,
+    shape: Shape,
+    parameters: Parameters,
+) -> TokenStream {
     let live = program.live_nodes();
     let uses = program.use_counts();
     let mut body = Body {
@@ -394,6 +464,10 @@ fn function_body(names: &Names, program: &Program, shape: Shape) -> TokenStream 
     inputs.sort();
     for (input, id) in inputs {
         let name = names.input(input);
+        if parameters == Parameters::Locals && matches!(input, Input::Parameter(_)) {
+            body.bound.insert(id, name);
+            continue;
+        }
         let value = match input {
             Input::Coordinate(i) => {
                 let i = index(i);

@@ -22,8 +22,10 @@ pub struct Expanded {
     pub velocities: Vec<SymId>,
     /// Velocity atoms, in coordinate order.
     pub velocity_atoms: Vec<AtomId>,
-    /// Parameter symbols, in order.
+    /// Parameter symbols, in order: the base parameters, then the derived ones.
     pub parameters: Vec<SymId>,
+    /// The value of each derived parameter in terms of the base (and earlier derived) ones.
+    pub derived_values: Vec<Poly>,
     /// Kinetic energy, a quadratic form in the velocities.
     pub kinetic: Poly,
     /// Potential energy, free of velocities.
@@ -51,8 +53,11 @@ impl Value {
 #[derive(Clone, Copy)]
 enum Binding {
     Coordinate(usize),
+    /// Base and derived parameters, numbered base first.
     Parameter(usize),
     Definition(usize),
+    /// An integration variable, bound inside its `integrate(...)`.
+    Local(usize),
 }
 
 struct Expander<'a> {
@@ -62,8 +67,9 @@ struct Expander<'a> {
     velocities: Vec<(SymId, Poly)>,
     parameters: Vec<(SymId, Poly)>,
     pi: Poly,
-    names: HashMap<&'a str, Binding>,
+    names: HashMap<String, Binding>,
     definitions: Vec<(Value, bool)>,
+    locals: Vec<(SymId, Poly)>,
 }
 
 type Res<T> = Result<T, Diagnostic>;
@@ -77,7 +83,7 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         .iter()
         .enumerate()
         .map(|(i, c)| {
-            names.insert(c.name.text.as_str(), Binding::Coordinate(i));
+            names.insert(c.name.text.clone(), Binding::Coordinate(i));
             alg.symbol(&c.name.text, SymKind::Coordinate(i))
         })
         .collect();
@@ -90,12 +96,14 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
     let parameters: Vec<_> = file
         .parameters
         .iter()
+        .map(|p| &p.name)
+        .chain(file.derived.iter().map(|d| &d.name))
         .enumerate()
-        .map(|(i, p)| {
-            names.insert(p.name.text.as_str(), Binding::Parameter(i));
-            alg.symbol(&p.name.text, SymKind::Parameter(i))
-        })
+        .map(|(i, name)| alg.symbol(&name.text, SymKind::Parameter(i)))
         .collect();
+    for (i, p) in file.parameters.iter().enumerate() {
+        names.insert(p.name.text.clone(), Binding::Parameter(i));
+    }
     let (_, pi) = alg.symbol("pi", SymKind::Pi);
     let mut ex = Expander {
         file,
@@ -106,13 +114,30 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         pi,
         names,
         definitions: Vec::new(),
+        locals: Vec::new(),
     };
+    let mut derived_values = Vec::new();
+    for (k, d) in file.derived.iter().enumerate() {
+        let value = ex.eval_scalar(&d.expr, "a derived parameter")?;
+        let coordinates: Vec<SymId> = ex
+            .coordinates
+            .iter()
+            .chain(&ex.velocities)
+            .map(|c| c.0)
+            .collect();
+        if ex.alg.depends_on(&value, &|s| coordinates.contains(&s)) {
+            return Err(ex.err(d.expr.span, "a derived parameter may use parameters and constants only, not coordinates or velocities"));
+        }
+        derived_values.push(value);
+        let index = file.parameters.len() + k;
+        ex.names
+            .insert(d.name.text.clone(), Binding::Parameter(index));
+    }
     for (i, d) in file.definitions.iter().enumerate() {
         let value = ex.eval(&d.expr)?;
         let moving = ex.has_velocity(&value);
         ex.definitions.push((value, moving));
-        ex.names
-            .insert(d.name.text.as_str(), Binding::Definition(i));
+        ex.names.insert(d.name.text.clone(), Binding::Definition(i));
     }
     let kinetic = ex.eval_scalar(&file.kinetic, "T")?;
     ex.check_quadratic(&kinetic, file.kinetic.span)?;
@@ -128,6 +153,7 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         velocities: ex.velocities.iter().map(|c| c.0).collect(),
         velocity_atoms,
         parameters: ex.parameters.iter().map(|c| c.0).collect(),
+        derived_values,
         kinetic,
         potential,
     })
@@ -282,13 +308,19 @@ impl Expander<'_> {
             Some(Binding::Coordinate(i)) => Ok(Value::Scalar(self.coordinates[*i].1.clone())),
             Some(Binding::Parameter(i)) => Ok(Value::Scalar(self.parameters[*i].1.clone())),
             Some(Binding::Definition(i)) => Ok(self.definitions[*i].0.clone()),
+            Some(Binding::Local(i)) => Ok(Value::Scalar(self.locals[*i].1.clone())),
             None => {
                 if crate::parse::names::BUILTINS.contains(&n) {
                     return Err(
                         self.err(span, format!("`{n}` is a function: call it as `{n}(...)`"))
                     );
                 }
-                let later = self.file.definitions.iter().any(|d| d.name.text == n);
+                let later = self
+                    .file
+                    .definitions
+                    .iter()
+                    .chain(&self.file.derived)
+                    .any(|d| d.name.text == n);
                 let hint = if later {
                     " (it is defined later in [let]; definitions may only use earlier ones)"
                         .to_owned()
@@ -303,7 +335,7 @@ impl Expander<'_> {
     fn suggestion(&self, n: &str) -> String {
         let mut best: Option<(usize, &str)> = None;
         // a different case is the likeliest slip (`M` for `m`), so it ranks first
-        for &k in self.names.keys() {
+        for k in self.names.keys().map(String::as_str) {
             let d = if k.eq_ignore_ascii_case(n) {
                 0
             } else {
@@ -516,7 +548,7 @@ impl Expander<'_> {
                 self.time_derivative(v).map_err(|e| self.alg_err(span, e))
             }
             "abs" => Err(self.err(name_span, "`abs` is only allowed in coordinate domains")),
-            "integrate" => Err(self.err(name_span, "`integrate` is not supported yet")),
+            "integrate" => self.integrate(args, span),
             "sin" | "cos" | "sqrt" => {
                 let u = self.eval_scalar(&args[0], &format!("the argument of `{name}`"))?;
                 Ok(Value::Scalar(match name {
@@ -573,6 +605,63 @@ impl Expander<'_> {
             }
             _ => unreachable!("arity table covers every function"),
         }
+    }
+
+    /// `integrate(e, s, lo, hi)`: the exact integral of `e`, a polynomial in the fresh
+    /// variable `s`, over [lo, hi], entry by entry for vectors and matrices.
+    fn integrate(&mut self, args: &[Expr], span: Span) -> Res<Value> {
+        let var =
+            match &args[1].kind {
+                ExprKind::Name(n) => n.as_str(),
+                _ => return Err(self.err(
+                    args[1].span,
+                    "the second argument of `integrate` is the name of the integration variable",
+                )),
+            };
+        if let Some(why) = crate::parse::names::check_name(var) {
+            return Err(self.err(args[1].span, why));
+        }
+        if self.names.contains_key(var) || var == "pi" {
+            return Err(self.err(
+                args[1].span,
+                format!("`{var}` is already defined; the integration variable needs a fresh name"),
+            ));
+        }
+        let lo = self.eval_scalar(&args[2], "a bound of `integrate`")?;
+        let hi = self.eval_scalar(&args[3], "a bound of `integrate`")?;
+        let (sid, spoly) = self.alg.symbol(var, SymKind::Local);
+        self.locals.push((sid, spoly));
+        self.names
+            .insert(var.to_owned(), Binding::Local(self.locals.len() - 1));
+        let integrand = self.eval(&args[0]);
+        self.names.remove(var);
+        let integrand = integrand?;
+        let mut integrate = |p: &Poly| -> Res<Poly> {
+            crate::symbolic::integrate_polynomial(&mut self.alg, p, sid, &lo, &hi).map_err(|e| match e {
+                None => self.file.error(
+                    args[0].span,
+                    format!("the integrand is not a polynomial in `{var}` (it appears inside a function, a root or a denominator)"),
+                ),
+                Some(e) => self.file.error(span, e.to_string()),
+            })
+        };
+        Ok(match integrand {
+            Value::Scalar(p) => Value::Scalar(integrate(&p)?),
+            Value::Vector(v) => Value::Vector(Box::new([
+                integrate(&v[0])?,
+                integrate(&v[1])?,
+                integrate(&v[2])?,
+            ])),
+            Value::Matrix(m) => {
+                let mut out: [[Poly; 3]; 3] = Default::default();
+                for i in 0..3 {
+                    for j in 0..3 {
+                        out[i][j] = integrate(&m[i][j])?;
+                    }
+                }
+                Value::Matrix(Box::new(out))
+            }
+        })
     }
 
     fn function_suggestion(&self, name: &str) -> String {

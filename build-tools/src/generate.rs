@@ -28,7 +28,7 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
     let mut expanded = expand(&model)?;
     let derived = derive(&mut expanded)
         .map_err(|e| model.error(model.kinetic.span, format!("the derivation stopped: {e}")))?;
-    let programs = lower(&expanded.algebra, &derived);
+    let programs = lower(&expanded.algebra, &derived, &expanded.derived_values);
     let mcg_ops = sum_ops(&[
         &programs.mass_matrix,
         &programs.coriolis_matrix,
@@ -55,7 +55,7 @@ fn sum_ops(programs: &[&Program]) -> OpCounts {
 }
 
 /// One program per generated function.
-pub fn lower(alg: &Algebra, d: &Derived) -> Programs {
+pub fn lower(alg: &Algebra, d: &Derived, derived_parameters: &[crate::symbolic::Poly]) -> Programs {
     let n = d.gravity_vector.len();
     let matrix = |m: &[Vec<crate::symbolic::Poly>], upper_only: bool| {
         let mut l = Lowering::new(alg);
@@ -88,6 +88,7 @@ pub fn lower(alg: &Algebra, d: &Derived) -> Programs {
         mass_matrix_dot: matrix(&d.mass_matrix_dot, true),
         kinetic_energy: scalar(&d.kinetic_energy),
         potential_energy: scalar(&d.potential_energy),
+        derived_parameters: derived_parameters.iter().map(scalar).collect(),
     }
 }
 

@@ -91,6 +91,8 @@ pub struct ModelFile {
     pub coordinates: Vec<Coordinate>,
     /// Parameters in order.
     pub parameters: Vec<Parameter>,
+    /// Derived parameters (functions of the parameters), in order.
+    pub derived: Vec<Definition>,
     /// Definitions in order.
     pub definitions: Vec<Definition>,
     /// Kinetic energy T.
@@ -113,6 +115,8 @@ struct RawFile {
     coordinates: Spanned<IndexMap<Spanned<String>, Spanned<RawCoordinate>>>,
     #[serde(default)]
     parameters: IndexMap<Spanned<String>, Spanned<RawParameter>>,
+    #[serde(default)]
+    derived: IndexMap<Spanned<String>, Spanned<String>>,
     #[serde(default, rename = "let")]
     definitions: IndexMap<Spanned<String>, Spanned<String>>,
     energy: Spanned<RawEnergy>,
@@ -176,6 +180,7 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         source: raw.model.get_ref().source.clone(),
         coordinates: Vec::new(),
         parameters: Vec::new(),
+        derived: Vec::new(),
         definitions: Vec::new(),
         kinetic: placeholder(),
         potential: placeholder(),
@@ -261,6 +266,11 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
             unit: p.unit.clone(),
             doc: p.doc.clone(),
         });
+    }
+    for (key, value) in &raw.derived {
+        let name = define(key, true)?;
+        let expr = parse_string_expr(path, text, value)?;
+        file.derived.push(Definition { name, expr });
     }
     for (key, value) in &raw.definitions {
         let name = define(key, false)?;

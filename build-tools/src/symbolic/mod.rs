@@ -524,6 +524,46 @@ impl Algebra {
     }
 }
 
+/// ∫ p ds over [lo, hi] for `p` polynomial in the symbol `s` (non-negative integer powers,
+/// `s` nowhere else). `Err(None)` when `p` is not polynomial in `s`.
+pub fn integrate_polynomial(
+    alg: &mut Algebra,
+    p: &Poly,
+    s: SymId,
+    lo: &Poly,
+    hi: &Poly,
+) -> Result<Poly, Option<AlgebraError>> {
+    let is_s = |x: SymId| x == s;
+    if alg.has_nonpolynomial_dependence(p, &is_s) {
+        return Err(None);
+    }
+    let s_atom = alg
+        .atoms
+        .get_index_of(&Atom::Sym(s))
+        .map(|i| AtomId(i as u32));
+    let mut result = Poly::zero();
+    for (m, c) in p.terms() {
+        let k = s_atom.map_or(0, |a| m.exponent(a));
+        if k < 0 {
+            return Err(None);
+        }
+        let rest = match s_atom {
+            Some(a) => m.without(a),
+            None => m.clone(),
+        };
+        // ∫ s^k ds = (hi^(k+1) − lo^(k+1)) / (k + 1)
+        let upper = alg.powi(hi, k as i64 + 1)?;
+        let lower = alg.powi(lo, k as i64 + 1)?;
+        let antiderivative = upper
+            .add(&lower.scale(&-Coef::one()))
+            .scale(&Coef::new(1.into(), (k as i64 + 1).into()));
+        let term = Poly::from_terms([(rest, c.clone())]);
+        let product = alg.mul(&term, &antiderivative)?;
+        result = result.add(&product);
+    }
+    Ok(result)
+}
+
 /// Splits `u` into (was negated, `±u` with positive leading coefficient).
 fn canonical_sign(u: &Poly) -> (bool, Poly) {
     match u.terms().first() {

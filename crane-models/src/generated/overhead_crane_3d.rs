@@ -31,14 +31,10 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params {
-            R: 2.5,
-            m_t: 23.0,
-            m_b: 190.0,
-            m_p: 160.0,
-            I_p: 1.5,
-            g: 9.81,
-        }
+        <OverheadCrane3d as LagrangianModel<
+            4,
+        >>::params_from_values(&[2.5, 23.0, 190.0, 160.0, 1.5, 9.81])
+            .expect("one default per parameter")
     }
 }
 
@@ -142,14 +138,13 @@ impl LagrangianModel<4> for OverheadCrane3d {
         if values.len() != 6 {
             return None;
         }
-        Some(Params {
-            R: values[0],
-            m_t: values[1],
-            m_b: values[2],
-            m_p: values[3],
-            I_p: values[4],
-            g: values[5],
-        })
+        let R = values[0];
+        let m_t = values[1];
+        let m_b = values[2];
+        let m_p = values[3];
+        let I_p = values[4];
+        let g = values[5];
+        Some(Params { R, m_t, m_b, m_p, I_p, g })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {

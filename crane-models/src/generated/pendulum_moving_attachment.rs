@@ -27,12 +27,10 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params {
-            m0: 10.0,
-            m: 1.0,
-            L: 1.0,
-            g: 9.81,
-        }
+        <PendulumMovingAttachment as LagrangianModel<
+            2,
+        >>::params_from_values(&[10.0, 1.0, 1.0, 9.81])
+            .expect("one default per parameter")
     }
 }
 
@@ -102,12 +100,11 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         if values.len() != 4 {
             return None;
         }
-        Some(Params {
-            m0: values[0],
-            m: values[1],
-            L: values[2],
-            g: values[3],
-        })
+        let m0 = values[0];
+        let m = values[1];
+        let L = values[2];
+        let g = values[3];
+        Some(Params { m0, m, L, g })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {

@@ -25,11 +25,10 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params {
-            m0: 10.0,
-            m: 1.0,
-            g: 9.81,
-        }
+        <PendulumVaryingRope as LagrangianModel<
+            3,
+        >>::params_from_values(&[10.0, 1.0, 9.81])
+            .expect("one default per parameter")
     }
 }
 
@@ -104,11 +103,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         if values.len() != 3 {
             return None;
         }
-        Some(Params {
-            m0: values[0],
-            m: values[1],
-            g: values[2],
-        })
+        let m0 = values[0];
+        let m = values[1];
+        let g = values[2];
+        Some(Params { m0, m, g })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {

@@ -25,7 +25,8 @@ pub struct Params<Real> {
 
 impl Default for Params<f64> {
     fn default() -> Self {
-        Params { m: 1.0, L: 1.0, g: 9.81 }
+        <SphericalPendulum as LagrangianModel<2>>::params_from_values(&[1.0, 1.0, 9.81])
+            .expect("one default per parameter")
     }
 }
 
@@ -89,11 +90,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         if values.len() != 3 {
             return None;
         }
-        Some(Params {
-            m: values[0],
-            L: values[1],
-            g: values[2],
-        })
+        let m = values[0];
+        let L = values[1];
+        let g = values[2];
+        Some(Params { m, L, g })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
