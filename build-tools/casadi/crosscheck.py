@@ -79,7 +79,7 @@ ARITY = {
     "sin": 1, "cos": 1, "sqrt": 1, "dot": 1, "dt": 1, "Rx": 1, "Ry": 1, "Rz": 1,
     "transpose": 1, "inner": 2, "norm2": 1, "integrate": 4,
 }
-DOMAIN_FORMS = "`abs(q) < c`, `q > c`, `q < c` or `a < q < b`"
+DOMAIN_FORMS = "`abs(q) < c`, `q > c`, `q < c` or `a < q < b` (or with `<=`, `>=`)"
 
 
 class ModelError(Exception):
@@ -401,19 +401,28 @@ def parse_domain(text, coordinate, where):
     def is_coordinate(n):
         return isinstance(n, ast.Name) and n.id == coordinate
 
-    ops = [type(op) for op in node.ops] if isinstance(node, ast.Compare) else []
+    # `<=`/`>=` only say whether the bound itself is valid; samples stay strictly inside.
+    closed = {ast.LtE: ast.Lt, ast.GtE: ast.Gt}
+    ops = [closed.get(type(op), type(op)) for op in node.ops] if isinstance(node, ast.Compare) else []
+    operands = [node.left, *node.comparators] if isinstance(node, ast.Compare) else []
+
+    def bound(n):
+        return expression.constant(n, what="a domain bound")
+
     if ops == [ast.Lt] and isinstance(node.left, ast.Call) and isinstance(node.left.func, ast.Name) \
             and node.left.func.id == "abs" and len(node.left.args) == 1 and not node.left.keywords \
             and is_coordinate(node.left.args[0]):
-        bound = expression.constant(node.comparators[0], what="a domain bound")
-        lower, upper = -bound, bound
-    elif ops == [ast.Gt] and is_coordinate(node.left):
-        lower, upper = expression.constant(node.comparators[0], what="a domain bound"), None
-    elif ops == [ast.Lt] and is_coordinate(node.left):
-        lower, upper = None, expression.constant(node.comparators[0], what="a domain bound")
-    elif ops == [ast.Lt, ast.Lt] and is_coordinate(node.comparators[0]):
-        lower = expression.constant(node.left, what="a domain bound")
-        upper = expression.constant(node.comparators[1], what="a domain bound")
+        b = bound(node.comparators[0])
+        lower, upper = -b, b
+    elif ops in ([ast.Lt], [ast.Gt]) and is_coordinate(operands[0]):
+        value = bound(operands[1])
+        lower, upper = (value, None) if ops == [ast.Gt] else (None, value)
+    elif ops in ([ast.Lt], [ast.Gt]) and is_coordinate(operands[1]):
+        value = bound(operands[0])
+        lower, upper = (value, None) if ops == [ast.Lt] else (None, value)
+    elif ops in ([ast.Lt, ast.Lt], [ast.Gt, ast.Gt]) and is_coordinate(operands[1]):
+        first, last = bound(operands[0]), bound(operands[2])
+        lower, upper = (first, last) if ops[0] is ast.Lt else (last, first)
     else:
         raise where.error(
             f"unsupported construct `{expression.text}` in {where.key}: "

@@ -226,9 +226,12 @@ class Language(Case):
             "q > 0": (0.0, None),
             "q < -1e-1": (None, -0.1),
             "-1 < q < 2*pi": (-1.0, 2 * math.pi),
+            "q >= 0": (0.0, None),
+            "1 < q": (1.0, None),
+            "2 > q >= -1": (-1.0, 2.0),
         }.items():
             self.assertEqual(crosscheck.parse_domain(text, "q", where), bounds)
-        for text in ("abs(q) < L", "q <= 1", "1 < q", "abs(r) < 1", "2 < q < 1"):
+        for text in ("abs(q) < L", "q != 1", "q == 1", "abs(r) < 1", "2 < q < 1"):
             with self.assertRaises(crosscheck.ModelError):
                 crosscheck.parse_domain(text, "q", where)
 

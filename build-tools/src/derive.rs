@@ -22,6 +22,8 @@ pub struct Derived {
     pub gravity_vector: Vec<Poly>,
     /// Ṁ = Σ_k ∂M/∂q_k q̇_k.
     pub mass_matrix_dot: Vec<Vec<Poly>>,
+    /// ∂G/∂q = ∂²V/∂q², symmetric: the stiffness that linearisation needs.
+    pub gravity_jacobian: Vec<Vec<Poly>>,
     /// T(q, q̇).
     pub kinetic_energy: Poly,
     /// V(q).
@@ -99,11 +101,21 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
         gravity.push(model.algebra.diff(&model.potential, coordinate)?);
     }
 
+    let mut gravity_jacobian = vec![vec![Poly::zero(); n]; n];
+    for (i, g) in gravity.iter().enumerate() {
+        for (j, &coordinate) in model.coordinates.iter().enumerate().skip(i) {
+            let d = model.algebra.diff(g, coordinate)?;
+            gravity_jacobian[j][i] = d.clone();
+            gravity_jacobian[i][j] = d;
+        }
+    }
+
     Ok(Derived {
         mass_matrix: mass,
         coriolis_matrix: coriolis,
         gravity_vector: gravity,
         mass_matrix_dot: mass_dot,
+        gravity_jacobian,
         kinetic_energy: model.kinetic.clone(),
         potential_energy: model.potential.clone(),
     })

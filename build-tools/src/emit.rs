@@ -28,6 +28,8 @@ pub struct Programs {
     pub gravity_vector: Program,
     /// Ṁ(q, q̇), upper triangle only.
     pub mass_matrix_dot: Program,
+    /// ∂G/∂q, upper triangle only.
+    pub gravity_jacobian: Program,
     /// T(q, q̇).
     pub kinetic_energy: Program,
     /// V(q).
@@ -108,10 +110,16 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         let text = &c.domain.text;
         let lower = option_float(c.domain.lower);
         let upper = option_float(c.domain.upper);
+        let (lower_inclusive, upper_inclusive) =
+            (c.domain.lower_inclusive, c.domain.upper_inclusive);
         quote! {
             CoordinateInfo {
                 name: #name, unit: #unit, doc: #doc, actuated: #actuated,
-                domain: Interval { lower: #lower, upper: #upper, text: #text },
+                domain: Interval {
+                    lower: #lower, upper: #upper,
+                    lower_inclusive: #lower_inclusive, upper_inclusive: #upper_inclusive,
+                    text: #text,
+                },
             },
         }
     });
@@ -140,6 +148,12 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         Shape::Symmetric(n),
         Parameters::Struct,
     );
+    let gravity_jacobian = function_body(
+        &names,
+        &programs.gravity_jacobian,
+        Shape::Symmetric(n),
+        Parameters::Struct,
+    );
     let kinetic_energy = function_body(
         &names,
         &programs.kinetic_energy,
@@ -156,6 +170,7 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
     let (q_c, qd_c, p_c) = arg_names(&programs.coriolis_matrix);
     let (q_g, _, p_g) = arg_names(&programs.gravity_vector);
     let (q_md, qd_md, p_md) = arg_names(&programs.mass_matrix_dot);
+    let (q_gj, _, p_gj) = arg_names(&programs.gravity_jacobian);
     let (q_t, qd_t, p_t) = arg_names(&programs.kinetic_energy);
     let (q_v, _, p_v) = arg_names(&programs.potential_energy);
 
@@ -221,6 +236,10 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
 
             fn mass_matrix_dot<Real: RealField + Copy>(#p_md: &Params<Real>, #q_md: &SVector<Real, #size>, #qd_md: &SVector<Real, #size>) -> SMatrix<Real, #size, #size> {
                 #mass_matrix_dot
+            }
+
+            fn gravity_jacobian<Real: RealField + Copy>(#p_gj: &Params<Real>, #q_gj: &SVector<Real, #size>) -> SMatrix<Real, #size, #size> {
+                #gravity_jacobian
             }
 
             fn kinetic_energy<Real: RealField + Copy>(#p_t: &Params<Real>, #q_t: &SVector<Real, #size>, #qd_t: &SVector<Real, #size>) -> Real {

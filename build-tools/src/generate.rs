@@ -86,6 +86,7 @@ pub fn lower(alg: &Algebra, d: &Derived, derived_parameters: &[crate::symbolic::
         coriolis_matrix: matrix(&d.coriolis_matrix, false),
         gravity_vector: vector(&d.gravity_vector),
         mass_matrix_dot: matrix(&d.mass_matrix_dot, true),
+        gravity_jacobian: matrix(&d.gravity_jacobian, true),
         kinetic_energy: scalar(&d.kinetic_energy),
         potential_energy: scalar(&d.potential_energy),
         derived_parameters: derived_parameters.iter().map(scalar).collect(),

@@ -11,21 +11,39 @@ pub fn lit<Real: RealField>(value: f64) -> Real {
     nalgebra::convert(value)
 }
 
-/// The open interval a coordinate must stay in.
+/// The interval a coordinate must stay in.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Interval {
-    /// Lower bound, if any (exclusive).
+    /// Lower bound, if any.
     pub lower: Option<f64>,
-    /// Upper bound, if any (exclusive).
+    /// Upper bound, if any.
     pub upper: Option<f64>,
+    /// Whether the lower bound itself is valid.
+    pub lower_inclusive: bool,
+    /// Whether the upper bound itself is valid.
+    pub upper_inclusive: bool,
     /// The condition as written in the model file.
     pub text: &'static str,
 }
 
 impl Interval {
-    /// Whether `x` is strictly inside.
+    /// Whether `x` is inside.
     pub fn contains(&self, x: f64) -> bool {
-        x.is_finite() && self.lower.is_none_or(|lo| x > lo) && self.upper.is_none_or(|hi| x < hi)
+        let above = |lo: f64| {
+            if self.lower_inclusive {
+                x >= lo
+            } else {
+                x > lo
+            }
+        };
+        let below = |hi: f64| {
+            if self.upper_inclusive {
+                x <= hi
+            } else {
+                x < hi
+            }
+        };
+        x.is_finite() && self.lower.is_none_or(above) && self.upper.is_none_or(below)
     }
 }
 
@@ -159,6 +177,11 @@ pub trait LagrangianModel<const N: usize> {
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
+    /// ∂G/∂q = ∂²V/∂q² (symmetric), for linearisation.
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> SMatrix<Real, N, N>;
     /// Kinetic energy T(q, q̇).
     fn kinetic_energy<Real: RealField + Copy>(
         params: &Self::Params<Real>,
@@ -210,6 +233,52 @@ pub trait LagrangianModel<const N: usize> {
         Ok(())
     }
 
+    /// A = ∂f/∂x and B = ∂f/∂u of ẋ = [q̇; M⁻¹(B_in u − C q̇ − G)] at (q, q̇ = 0, u), exactly:
+    /// ∂q̈/∂q_k = M⁻¹(−∂G/∂q_k − ∂M/∂q_k q̈) with ∂M/∂q_k = Ṁ(q, e_k) and ∂G/∂q
+    /// generated symbolically; ∂q̈/∂q̇ = −2 M⁻¹ C(q, 0) = 0, since C q̇ is quadratic in q̇.
+    fn linearize(
+        params: &Self::Params<f64>,
+        q: &SVector<f64, N>,
+        u: &DVector<f64>,
+    ) -> Result<Linearization, ModelError> {
+        let input = Self::input_matrix();
+        if u.len() != input.ncols() {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: input.ncols(),
+                found: u.len(),
+            });
+        }
+        let tau: SVector<f64, N> = SVector::from_iterator((&input * u).iter().copied());
+        let cholesky = nalgebra::Cholesky::new(Self::mass_matrix(params, q))
+            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+        let qdd = cholesky.solve(&(tau - Self::gravity_vector(params, q)));
+        let stiffness = Self::gravity_jacobian(params, q);
+        let mut a = DMatrix::zeros(2 * N, 2 * N);
+        for k in 0..N {
+            a[(k, N + k)] = 1.0;
+            let direction = SVector::<f64, N>::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+            let dm = Self::mass_matrix_dot(params, q, &direction);
+            let column = cholesky.solve(&(-stiffness.column(k) - dm * qdd));
+            for i in 0..N {
+                a[(N + i, k)] = column[i];
+            }
+        }
+        let mut b = DMatrix::zeros(2 * N, input.ncols());
+        for c in 0..input.ncols() {
+            let column: SVector<f64, N> = SVector::from_iterator(input.column(c).iter().copied());
+            let response = cholesky.solve(&column);
+            for i in 0..N {
+                b[(N + i, c)] = response[i];
+            }
+        }
+        Ok(Linearization {
+            a,
+            b,
+            acceleration: DVector::from_iterator(N, qdd.iter().copied()),
+        })
+    }
+
     /// Forward dynamics q̈ = M⁻¹(τ − C q̇ − G), solved by Cholesky; an error, not NaN,
     /// when M is not positive definite.
     fn forward_dynamics<Real: RealField + Copy>(
@@ -228,6 +297,52 @@ pub trait LagrangianModel<const N: usize> {
         } else {
             Err(ModelError::MassMatrixNotPositiveDefinite)
         }
+    }
+}
+
+/// The linearisation of ẋ = f(x, u), x = [q; q̇], τ = B_in u, at a state with q̇ = 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Linearization {
+    /// A = ∂f/∂x (2N × 2N).
+    pub a: DMatrix<f64>,
+    /// B = ∂f/∂u (2N × number of inputs).
+    pub b: DMatrix<f64>,
+    /// q̈ at the point; zero (to rounding) exactly when it is an equilibrium.
+    pub acceleration: DVector<f64>,
+}
+
+impl Linearization {
+    /// Rank of the controllability matrix [B, AB, …, A^(2N−1) B], by SVD with a tolerance
+    /// relative to its largest singular value.
+    pub fn controllability_rank(&self) -> usize {
+        let n = self.a.nrows();
+        let mut blocks = Vec::with_capacity(n);
+        let mut block = self.b.clone();
+        for _ in 0..n {
+            // each block is scaled to unit norm so fast and slow modes weigh alike
+            let norm = block.norm();
+            let scaled = if norm > 0.0 {
+                &block / norm
+            } else {
+                block.clone()
+            };
+            blocks.push(scaled);
+            block = &self.a * block;
+        }
+        let columns: Vec<_> = blocks
+            .iter()
+            .flat_map(|b| b.column_iter().map(|c| c.into_owned()))
+            .collect();
+        if columns.is_empty() {
+            return 0;
+        }
+        let controllability = DMatrix::from_columns(&columns);
+        let svd = controllability.svd(false, false);
+        let largest = svd.singular_values.max();
+        svd.singular_values
+            .iter()
+            .filter(|&&s| s > 1e-9 * largest)
+            .count()
     }
 }
 
@@ -273,6 +388,12 @@ pub trait Model: Sync {
         qd: &[f64],
         tau: &[f64],
     ) -> Result<Vec<f64>, ModelError>;
+    /// Input map B_in (τ = B_in u), N × number of actuated coordinates.
+    fn input_matrix(&self) -> DMatrix<f64>;
+    /// G(q), e.g. to find the inputs that hold an equilibrium.
+    fn gravity_vector(&self, params: &[f64], q: &[f64]) -> Result<Vec<f64>, ModelError>;
+    /// The linearisation at (q, q̇ = 0, u), after checking the domain.
+    fn linearize(&self, params: &[f64], q: &[f64], u: &[f64]) -> Result<Linearization, ModelError>;
 }
 
 /// Wraps a [`LagrangianModel`] as a [`Model`].
@@ -347,6 +468,20 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
             kinetic_energy: M::kinetic_energy(&p, &q, &qd),
             potential_energy: M::potential_energy(&p, &q),
         })
+    }
+    fn input_matrix(&self) -> DMatrix<f64> {
+        M::input_matrix()
+    }
+    fn gravity_vector(&self, params: &[f64], q: &[f64]) -> Result<Vec<f64>, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        Ok(M::gravity_vector(&p, &q).iter().copied().collect())
+    }
+    fn linearize(&self, params: &[f64], q: &[f64], u: &[f64]) -> Result<Linearization, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        M::check_domain(&q)?;
+        M::linearize(&p, &q, &DVector::from_column_slice(u))
     }
     fn forward_dynamics(
         &self,

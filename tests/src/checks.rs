@@ -251,3 +251,83 @@ pub fn energy_balance<M: LagrangianModel<N>, const N: usize>(
         ))
     }
 }
+
+/// ∂G/∂q equals a central finite-difference Jacobian of G.
+pub fn gravity_jacobian_is_derivative<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+) -> Result<(), String> {
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let mut reference = SMatrix::<f64, N, N>::zeros();
+    for k in 0..N {
+        let h = 1e-6 * s.q[k].abs().max(1.0);
+        let (mut plus, mut minus) = (s.q, s.q);
+        plus[k] += h;
+        minus[k] -= h;
+        let column = (M::gravity_vector(&p, &plus) - M::gravity_vector(&p, &minus)) / (2.0 * h);
+        reference.set_column(k, &column);
+    }
+    close(
+        "∂G/∂q vs finite differences",
+        &M::gravity_jacobian(&p, &s.q),
+        &reference,
+        1e-6,
+    )
+}
+
+/// A and B of the linearisation at (q, q̇ = 0, u) equal central finite differences of the
+/// forward dynamics in x = [q; q̇] and u.
+pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+    u: &nalgebra::DVector<f64>,
+) -> Result<(), String> {
+    use nalgebra::{DMatrix, DVector};
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let input = M::input_matrix();
+    let lin = M::linearize(&p, &s.q, u).map_err(|e| e.to_string())?;
+    let f = |x: &DVector<f64>, u: &DVector<f64>| -> Result<DVector<f64>, String> {
+        let q = SVector::<f64, N>::from_fn(|i, _| x[i]);
+        let qd = SVector::<f64, N>::from_fn(|i, _| x[N + i]);
+        let tau = SVector::<f64, N>::from_iterator((&input * u).iter().copied());
+        let qdd = M::forward_dynamics(&p, &q, &qd, &tau).map_err(|e| e.to_string())?;
+        Ok(DVector::from_iterator(
+            2 * N,
+            qd.iter().chain(qdd.iter()).copied(),
+        ))
+    };
+    let x0 = DVector::from_iterator(
+        2 * N,
+        s.q.iter().copied().chain(std::iter::repeat_n(0.0, N)),
+    );
+    let mut a = DMatrix::zeros(2 * N, 2 * N);
+    for k in 0..2 * N {
+        let h = 1e-6 * x0[k].abs().max(1.0);
+        let (mut plus, mut minus) = (x0.clone(), x0.clone());
+        plus[k] += h;
+        minus[k] -= h;
+        a.set_column(k, &((f(&plus, u)? - f(&minus, u)?) / (2.0 * h)));
+    }
+    let mut b = DMatrix::zeros(2 * N, u.len());
+    for k in 0..u.len() {
+        let h = 1e-6 * u[k].abs().max(1.0);
+        let (mut plus, mut minus) = (u.clone(), u.clone());
+        plus[k] += h;
+        minus[k] -= h;
+        b.set_column(k, &((f(&x0, &plus)? - f(&x0, &minus)?) / (2.0 * h)));
+    }
+    let check = |what: &str, ours: &DMatrix<f64>, reference: &DMatrix<f64>| {
+        let scale = ours
+            .iter()
+            .chain(reference.iter())
+            .fold(1.0f64, |m, x| m.max(x.abs()));
+        let err = (ours - reference).amax();
+        if err <= 1e-6 * scale {
+            Ok(())
+        } else {
+            Err(format!(
+                "{what} vs finite differences: differs by {err:e}\n ours: {ours}\n fd: {reference}"
+            ))
+        }
+    };
+    check("A", &lin.a, &a)?;
+    check("B", &lin.b, &b)
+}

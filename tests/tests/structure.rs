@@ -47,13 +47,14 @@ macro_rules! structure_tests {
                 #[test]
                 fn structure((u, v) in unit_samples($n, Model::PARAMETERS.len())) {
                     let (s, _) = state::<Model, $n>(&u, &v);
-                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 6] = [
+                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 7] = [
                         ("M symmetric positive definite", checks::mass_matrix_spd::<Model, $n>),
                         ("Ṁ − 2C skew-symmetric", checks::skew_symmetry::<Model, $n>),
                         ("Ṁ = dM/dt", checks::mass_matrix_dot_is_derivative::<Model, $n>),
                         ("G = ∂V/∂q", checks::gravity_is_gradient::<Model, $n>),
                         ("T = ½ q̇ᵀMq̇", checks::kinetic_energy_is_quadratic_form::<Model, $n>),
                         ("Euler–Lagrange residual", checks::euler_lagrange_residual::<Model, $n>),
+                        ("∂G/∂q", checks::gravity_jacobian_is_derivative::<Model, $n>),
                     ];
                     for (name, check) in checks {
                         let result = check(&s);
@@ -72,6 +73,19 @@ macro_rules! structure_tests {
                     prop_assert!(unforced.is_ok(), "τ = 0: {}", unforced.unwrap_err());
                     let forced = checks::energy_balance::<Model, $n>(&s, &tau);
                     prop_assert!(forced.is_ok(), "τ = {}: {}", tau, forced.unwrap_err());
+                }
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig { cases: 16, failure_persistence: None, ..ProptestConfig::default() })]
+
+                #[test]
+                fn linearization((u, v) in unit_samples($n, Model::PARAMETERS.len())) {
+                    let (s, tau) = state::<Model, $n>(&u, &v);
+                    let inputs = Model::input_matrix().ncols();
+                    let input = nalgebra::DVector::from_iterator(inputs, tau.iter().copied().take(inputs));
+                    let result = checks::linearization_is_derivative::<Model, $n>(&s, &input);
+                    prop_assert!(result.is_ok(), "{}", result.unwrap_err());
                 }
             }
 

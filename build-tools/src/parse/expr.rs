@@ -68,8 +68,10 @@ pub enum ExprKind {
 pub struct Condition {
     /// The compared expressions, in order.
     pub operands: Vec<Expr>,
-    /// `true` for `<`, `false` for `>`, between consecutive operands.
+    /// `true` for `<`/`<=`, `false` for `>`/`>=`, between consecutive operands.
     pub less: Vec<bool>,
+    /// `true` for `<=`/`>=` (the bound belongs to the domain).
+    pub inclusive: Vec<bool>,
 }
 
 /// A parse error at a span.
@@ -104,6 +106,11 @@ enum Tok {
     Num(Coef),
     Ident(String),
     Sym(char),
+    /// `<`, `<=`, `>`, `>=`
+    Compare {
+        less: bool,
+        inclusive: bool,
+    },
     End,
 }
 
@@ -151,7 +158,19 @@ impl Lexer<'_> {
                 }
                 self.tokens
                     .push((Tok::Ident(self.text[start..i].to_owned()), start, i));
-            } else if b"+-*/^()[],<>".contains(&c) {
+            } else if c == b'<' || c == b'>' {
+                let inclusive = bytes.get(i + 1) == Some(&b'=');
+                let len = if inclusive { 2 } else { 1 };
+                self.tokens.push((
+                    Tok::Compare {
+                        less: c == b'<',
+                        inclusive,
+                    },
+                    i,
+                    i + len,
+                ));
+                i += len;
+            } else if b"+-*/^()[],".contains(&c) {
                 self.tokens.push((Tok::Sym(c as char), i, i + 1));
                 i += 1;
             } else {
@@ -254,10 +273,15 @@ pub fn parse_expr(text: &str, origin: Origin) -> Result<Expr, ParseError> {
 pub fn parse_condition(text: &str, origin: Origin) -> Result<Condition, ParseError> {
     let mut p = Parser::new(text, origin)?;
     let mut operands = vec![p.expr()?];
-    let mut less = Vec::new();
-    while let Tok::Sym(c @ ('<' | '>')) = p.peek().clone() {
+    let (mut less, mut inclusive) = (Vec::new(), Vec::new());
+    while let Tok::Compare {
+        less: l,
+        inclusive: incl,
+    } = p.peek().clone()
+    {
         p.pos += 1;
-        less.push(c == '<');
+        less.push(l);
+        inclusive.push(incl);
         operands.push(p.expr()?);
     }
     p.expect_end()?;
@@ -269,7 +293,11 @@ pub fn parse_condition(text: &str, origin: Origin) -> Result<Condition, ParseErr
             "a domain needs a comparison with `<` or `>`",
         ));
     }
-    Ok(Condition { operands, less })
+    Ok(Condition {
+        operands,
+        less,
+        inclusive,
+    })
 }
 
 impl Parser {
@@ -305,6 +333,7 @@ impl Parser {
             Tok::Num(_) => "a number".to_owned(),
             Tok::Ident(n) => format!("`{n}`"),
             Tok::Sym(c) => format!("`{c}`"),
+            Tok::Compare { .. } => "a comparison".to_owned(),
         };
         self.err(s, e.max(s + 1), format!("expected {wanted}, found {found}"))
     }

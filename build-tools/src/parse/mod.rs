@@ -39,7 +39,7 @@ pub struct Coordinate {
     pub domain: Domain,
 }
 
-/// An open interval `lower < q < upper`; a missing bound is unbounded.
+/// An interval of valid values; a missing bound is unbounded.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Domain {
     /// The condition as written (empty when unbounded).
@@ -48,6 +48,10 @@ pub struct Domain {
     pub lower: Option<f64>,
     /// Upper bound.
     pub upper: Option<f64>,
+    /// Whether the lower bound itself is valid (`>=`).
+    pub lower_inclusive: bool,
+    /// Whether the upper bound itself is valid (`<=`).
+    pub upper_inclusive: bool,
 }
 
 /// A model parameter.
@@ -347,8 +351,7 @@ fn parse_domain(
         .map_err(|e| Diagnostic::at(path, text, e.span, e.message))?;
     let mut domain = Domain {
         text: s.get_ref().clone(),
-        lower: None,
-        upper: None,
+        ..Domain::default()
     };
     // Find the coordinate operand; everything else must be a constant.
     let is_coord = |e: &Expr| matches!(&e.kind, ExprKind::Name(n) if n == coord);
@@ -380,6 +383,7 @@ fn parse_domain(
             ));
         }
         let less = cond.less[lo];
+        let inclusive = cond.inclusive[lo];
         // `a < q` (operand left, less) or `q > a` (operand right, greater): a lower bound
         let lower = (i < position) == less;
         if abs {
@@ -393,10 +397,14 @@ fn parse_domain(
             }
             domain.lower = Some(-value);
             domain.upper = Some(value);
+            domain.lower_inclusive = inclusive;
+            domain.upper_inclusive = inclusive;
         } else if lower {
             domain.lower = Some(value);
+            domain.lower_inclusive = inclusive;
         } else {
             domain.upper = Some(value);
+            domain.upper_inclusive = inclusive;
         }
     }
     if let (Some(lo), Some(hi)) = (domain.lower, domain.upper)

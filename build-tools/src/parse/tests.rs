@@ -61,6 +61,8 @@ fn domains() {
         ("q < 3", None, Some(3.0)),
         ("-1 < q < 2", Some(-1.0), Some(2.0)),
         ("2 > q > -1", Some(-1.0), Some(2.0)),
+        ("q >= 0", Some(0.0), None),
+        ("-1 <= q < 2", Some(-1.0), Some(2.0)),
     ];
     for (text, lower, upper) in cases {
         let file = format!(

@@ -57,6 +57,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -68,6 +70,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -79,6 +83,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
             domain: Interval {
                 lower: Some(-3.141592653589793),
                 upper: Some(3.141592653589793),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(alpha) < pi",
             },
         },
@@ -90,6 +96,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
             domain: Interval {
                 lower: Some(-3.141592653589793),
                 upper: Some(3.141592653589793),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(beta) < pi",
             },
         },
@@ -247,6 +255,26 @@ impl LagrangianModel<4> for OverheadCrane3d {
         matrix[(3, 1)] = matrix[(1, 3)];
         matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * R * R
             * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let alpha = q[2];
+        let beta = q[3];
+        let R = params.R;
+        let m_p = params.m_p;
+        let g = params.g;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = R * m_p * g * cos_beta * cos_alpha;
+        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
+        matrix[(2, 2)] = t0;
+        matrix[(2, 3)] = -R * m_p * g * sin_beta * sin_alpha;
+        matrix[(3, 2)] = matrix[(2, 3)];
+        matrix[(3, 3)] = t0;
         matrix
     }
 

@@ -53,6 +53,8 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -64,6 +66,8 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             domain: Interval {
                 lower: Some(-3.141592653589793),
                 upper: Some(3.141592653589793),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(theta) < pi",
             },
         },
@@ -170,6 +174,20 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let mut matrix = SMatrix::<Real, 2, 2>::zeros();
         matrix[(0, 1)] = theta_dot * m * L * sin_theta;
         matrix[(1, 0)] = matrix[(0, 1)];
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let theta = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(1, 1)] = m * L * g * cos_theta;
         matrix
     }
 

@@ -51,6 +51,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -62,6 +64,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             domain: Interval {
                 lower: Some(0.0),
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "L > 0",
             },
         },
@@ -73,6 +77,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             domain: Interval {
                 lower: Some(-3.141592653589793),
                 upper: Some(3.141592653589793),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(theta) < pi",
             },
         },
@@ -186,6 +192,22 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
         matrix[(2, 0)] = matrix[(0, 2)];
         matrix[(2, 2)] = m * L * L_dot * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+    ) -> SMatrix<Real, 3, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let m = params.m;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
+        matrix[(1, 2)] = m * g * sin_theta;
+        matrix[(2, 1)] = matrix[(1, 2)];
+        matrix[(2, 2)] = m * g * L * cos_theta;
         matrix
     }
 

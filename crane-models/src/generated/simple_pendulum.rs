@@ -49,6 +49,8 @@ impl LagrangianModel<1> for SimplePendulum {
             domain: Interval {
                 lower: Some(-3.141592653589793),
                 upper: Some(3.141592653589793),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(theta) < pi",
             },
         },
@@ -129,6 +131,20 @@ impl LagrangianModel<1> for SimplePendulum {
         _qd: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
         let matrix = SMatrix::<Real, 1, 1>::zeros();
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+    ) -> SMatrix<Real, 1, 1> {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        let mut matrix = SMatrix::<Real, 1, 1>::zeros();
+        matrix[(0, 0)] = m * L * g * cos_theta;
         matrix
     }
 

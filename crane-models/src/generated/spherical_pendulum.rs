@@ -49,6 +49,8 @@ impl LagrangianModel<2> for SphericalPendulum {
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(phi_x) < pi/2",
             },
         },
@@ -60,6 +62,8 @@ impl LagrangianModel<2> for SphericalPendulum {
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(phi_y) < pi/2",
             },
         },
@@ -165,6 +169,26 @@ impl LagrangianModel<2> for SphericalPendulum {
         let mut matrix = SMatrix::<Real, 2, 2>::zeros();
         matrix[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
             * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = m * L * g * cos_phi_x * cos_phi_y;
+        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
+        matrix[(0, 0)] = t0;
+        matrix[(0, 1)] = -m * L * g * sin_phi_x * sin_phi_y;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(1, 1)] = t0;
         matrix
     }
 

@@ -53,6 +53,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -64,6 +66,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -75,6 +79,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             domain: Interval {
                 lower: None,
                 upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "",
             },
         },
@@ -86,6 +92,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(phi_x) < pi/2",
             },
         },
@@ -97,6 +105,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
                 text: "abs(phi_y) < pi/2",
             },
         },
@@ -256,6 +266,26 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         matrix[(4, 2)] = matrix[(2, 4)];
         matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * L * L
             * lit::<Real>(2.0);
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> SMatrix<Real, 5, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = m * L * g * cos_phi_x * cos_phi_y;
+        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
+        matrix[(3, 3)] = t0;
+        matrix[(3, 4)] = -m * L * g * sin_phi_x * sin_phi_y;
+        matrix[(4, 3)] = matrix[(3, 4)];
+        matrix[(4, 4)] = t0;
         matrix
     }
 
