@@ -274,45 +274,41 @@ pub fn gravity_jacobian_is_derivative<M: LagrangianModel<N>, const N: usize>(
     )
 }
 
-/// A and B of the linearisation at (q, q̇ = 0, u) equal central finite differences of the
-/// forward dynamics in x = [q; q̇] and u.
+/// A and B of the linearisation at (q, q̇ = 0, u) equal the derivative of the forward
+/// dynamics in x = [q; q̇] and u, taken with dual numbers through the generated M, C, G and
+/// the Cholesky solve (so it shares nothing with the linearisation's own formula).
 pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
     s: &State<N>,
     u: &nalgebra::DVector<f64>,
 ) -> Result<(), String> {
     use nalgebra::{DMatrix, DVector};
     let p = params::<M, N, f64>(&s.params, |v| v);
+    let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
     let input = M::input_matrix();
     let lin = M::linearize(&p, &s.q, u).map_err(|e| e.to_string())?;
-    let f = |x: &DVector<f64>, u: &DVector<f64>| -> Result<DVector<f64>, String> {
-        let q = SVector::<f64, N>::from_fn(|i, _| x[i]);
-        let qd = SVector::<f64, N>::from_fn(|i, _| x[N + i]);
-        let tau = SVector::<f64, N>::from_iterator((&input * u).iter().copied());
-        let qdd = M::forward_dynamics(&p, &q, &qd, &tau).map_err(|e| e.to_string())?;
+    // f(x0 + ε dx, u0 + ε du): the ε part is A dx + B du.
+    let directional = |dx: &DVector<f64>, du: &DVector<f64>| -> Result<DVector<f64>, String> {
+        let q = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.q[i], dx[i]));
+        let qd = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(0.0, dx[N + i]));
+        let tau = SVector::<Dual64, N>::from_fn(|i, _| {
+            (0..u.len()).fold(Dual64::from(0.0), |acc, c| {
+                acc + Dual64::new(u[c], du[c]) * input[(i, c)]
+            })
+        });
+        let qdd = M::forward_dynamics(&pd, &q, &qd, &tau).map_err(|e| e.to_string())?;
         Ok(DVector::from_iterator(
             2 * N,
-            qd.iter().chain(qdd.iter()).copied(),
+            qd.iter().chain(qdd.iter()).map(|x| x.eps),
         ))
     };
-    let x0 = DVector::from_iterator(
-        2 * N,
-        s.q.iter().copied().chain(std::iter::repeat_n(0.0, N)),
-    );
+    let unit = |n: usize, k: usize| DVector::from_fn(n, |i, _| if i == k { 1.0 } else { 0.0 });
     let mut a = DMatrix::zeros(2 * N, 2 * N);
     for k in 0..2 * N {
-        let h = 1e-6 * x0[k].abs().max(1.0);
-        let (mut plus, mut minus) = (x0.clone(), x0.clone());
-        plus[k] += h;
-        minus[k] -= h;
-        a.set_column(k, &((f(&plus, u)? - f(&minus, u)?) / (2.0 * h)));
+        a.set_column(k, &directional(&unit(2 * N, k), &DVector::zeros(u.len()))?);
     }
     let mut b = DMatrix::zeros(2 * N, u.len());
     for k in 0..u.len() {
-        let h = 1e-6 * u[k].abs().max(1.0);
-        let (mut plus, mut minus) = (u.clone(), u.clone());
-        plus[k] += h;
-        minus[k] -= h;
-        b.set_column(k, &((f(&x0, &plus)? - f(&x0, &minus)?) / (2.0 * h)));
+        b.set_column(k, &directional(&DVector::zeros(2 * N), &unit(u.len(), k))?);
     }
     let check = |what: &str, ours: &DMatrix<f64>, reference: &DMatrix<f64>| {
         let scale = ours
@@ -320,11 +316,11 @@ pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
             .chain(reference.iter())
             .fold(1.0f64, |m, x| m.max(x.abs()));
         let err = (ours - reference).amax();
-        if err <= 1e-6 * scale {
+        if err <= 1e-10 * scale {
             Ok(())
         } else {
             Err(format!(
-                "{what} vs finite differences: differs by {err:e}\n ours: {ours}\n fd: {reference}"
+                "{what} vs dual numbers: differs by {err:e}\n ours: {ours}\n dual: {reference}"
             ))
         }
     };

@@ -8,6 +8,8 @@ pub mod sampling;
 /// What the papers print, transcribed by hand; compared with the derived models in
 /// `tests/papers.rs`.
 pub mod printed {
+    pub mod bifilar_crane_payload;
+    pub mod double_pendulum_crane;
     pub mod overhead_crane_3d;
     pub mod working_note;
 }

@@ -4,6 +4,8 @@
 
 use crane_models::LagrangianModel;
 use crane_models::generated::{
+    bifilar_crane_payload::BifilarCranePayload,
+    double_pendulum_crane::DoublePendulumCrane,
     overhead_crane_3d::{self, OverheadCrane3d},
     pendulum_moving_attachment::{self, PendulumMovingAttachment},
     pendulum_varying_rope::{self, PendulumVaryingRope},
@@ -13,8 +15,13 @@ use crane_models::generated::{
         self as spherical_moving, SphericalPendulumMovingAttachment,
     },
 };
-use crane_tests::printed::{overhead_crane_3d as laus, working_note as note};
+use crane_models::runtime::Linearization;
+use crane_tests::printed::{
+    bifilar_crane_payload as cibicik, double_pendulum_crane as vrabel, overhead_crane_3d as laus,
+    working_note as note,
+};
 use crane_tests::sampling::{coordinate_at, rate_at};
+use nalgebra::{DMatrix, DVector};
 use nalgebra::{SMatrix, SVector};
 
 /// Deterministic uniform numbers in [0, 1) (xorshift), so failures reproduce.
@@ -405,4 +412,256 @@ fn spherical_moving_attachment_phi_rows_are_eqs_109_to_115() {
             v.abs() + m * g * q[2].abs(),
         );
     }
+}
+
+// ---------------------------------------------------------------- Vrabel (double-pendulum crane)
+
+fn vrabel_params() -> (
+    crane_models::generated::double_pendulum_crane::Params<f64>,
+    vrabel::Params,
+) {
+    (
+        DoublePendulumCrane::default_params(),
+        vrabel::Params::section4(),
+    )
+}
+
+#[test]
+fn double_pendulum_equations_of_motion_are_the_printed_l_equations() {
+    let (p, printed) = vrabel_params();
+    for s @ [q, qd, qdd] in states::<DoublePendulumCrane, 4>(20) {
+        // the generalized forces that make the derived equations hold
+        let tau = equations_of_motion::<DoublePendulumCrane, 4>(&p, &s);
+        let r = vrabel::residuals(
+            &printed,
+            &array(&q),
+            &array(&qd),
+            &array(&qdd),
+            &array(&tau),
+        );
+        for (name, value) in ["(L_z)", "(L_l1)", "(L_theta1)", "(L_theta2)"]
+            .iter()
+            .zip(r)
+        {
+            assert_close(name, value, 0.0, tau.abs().max());
+        }
+    }
+}
+
+/// The paper's G_x(0, 0), G_u(0, 0): the derived linearisation with the raw hoisting force,
+/// composed with the paper's input substitution F_l1(x, u2) of eq. (1).
+fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (p, printed) = vrabel_params();
+    let q = SVector::<f64, 4>::zeros();
+    let x0 = [0.0; 8];
+    let hoist = vrabel::f_l1_eq1(&printed, &x0, 0.0);
+    assert_close(
+        "F_l1 at rest, Remark 4.1",
+        hoist,
+        vrabel::f_l1_limit_remark41(&printed)[1],
+        1e2,
+    );
+    let raw =
+        DoublePendulumCrane::linearize(&p, &q, &DVector::from_vec(vec![0.0, hoist, 0.0])).unwrap();
+    assert!(
+        raw.acceleration.amax() < 1e-12,
+        "x = 0 is an equilibrium: {}",
+        raw.acceleration
+    );
+    // ∂F_l1/∂x and ∂F_l1/∂u2 of the printed eq. (1), by central differences
+    let h = 1e-6;
+    let d_hoist_dx = DVector::from_fn(8, |k, _| {
+        let (mut plus, mut minus) = (x0, x0);
+        plus[k] += h;
+        minus[k] -= h;
+        (vrabel::f_l1_eq1(&printed, &plus, 0.0) - vrabel::f_l1_eq1(&printed, &minus, 0.0))
+            / (2.0 * h)
+    });
+    let d_hoist_du2 =
+        (vrabel::f_l1_eq1(&printed, &x0, h) - vrabel::f_l1_eq1(&printed, &x0, -h)) / (2.0 * h);
+    let hoist_column = raw.b.column(1).into_owned();
+    let a = &raw.a + &hoist_column * d_hoist_dx.transpose();
+    let mut columns = vec![
+        raw.b.column(0).into_owned(),
+        hoist_column * d_hoist_du2,
+        raw.b.column(2).into_owned(),
+    ];
+    if section5 {
+        // Section 5 also drives θ2: its column is [0; M⁻¹ e4]
+        let m = DoublePendulumCrane::mass_matrix(&p, &q);
+        let response = m
+            .cholesky()
+            .unwrap()
+            .solve(&SVector::<f64, 4>::new(0.0, 0.0, 0.0, 1.0));
+        columns.push(DVector::from_iterator(
+            8,
+            std::iter::repeat_n(0.0, 4).chain(response.iter().copied()),
+        ));
+    }
+    (a, DMatrix::from_columns(&columns))
+}
+
+fn dmatrix<const R: usize, const C: usize>(a: [[f64; C]; R]) -> DMatrix<f64> {
+    DMatrix::from_fn(R, C, |r, c| a[r][c])
+}
+
+fn assert_dmatrix_close(what: &str, ours: &DMatrix<f64>, printed: &DMatrix<f64>) {
+    let scale = ours
+        .iter()
+        .chain(printed.iter())
+        .fold(1.0f64, |a, x| a.max(x.abs()));
+    let err = (ours - printed).amax();
+    assert!(
+        err <= 1e-7 * scale,
+        "{what}: differs by {err:e}\nderived: {ours}\nprinted: {printed}"
+    );
+}
+
+#[test]
+fn double_pendulum_linearization_is_the_printed_g_x_and_g_u_of_section_4() {
+    let (_, printed) = vrabel_params();
+    let (a, b) = vrabel_linearization(false);
+    assert_dmatrix_close("G_x(0, 0)", &a, &dmatrix(vrabel::gx_section4(&printed)));
+    assert_dmatrix_close("G_u(0, 0)", &b, &dmatrix(vrabel::gu_section4(&printed)));
+    let rank = Linearization {
+        a,
+        b,
+        acceleration: DVector::zeros(4),
+    }
+    .controllability_rank();
+    assert_eq!(rank, vrabel::RANK_SECTION4);
+}
+
+#[test]
+fn double_pendulum_linearization_is_the_printed_g_x_and_g_u_of_section_5() {
+    let (_, printed) = vrabel_params();
+    let (a, b) = vrabel_linearization(true);
+    assert_dmatrix_close("G^_x(0, 0)", &a, &dmatrix(vrabel::gx_section5(&printed)));
+    assert_dmatrix_close("G^_u(0, 0)", &b, &dmatrix(vrabel::gu_section5(&printed)));
+    let rank = Linearization {
+        a,
+        b,
+        acceleration: DVector::zeros(4),
+    }
+    .controllability_rank();
+    assert_eq!(rank, vrabel::RANK_SECTION5);
+}
+
+// ---------------------------------------------------------------- Cibicik et al. (bifilar payload)
+
+/// The model's parameters for one of the paper's cases.
+fn cibicik_case(
+    printed: &cibicik::Params,
+) -> crane_models::generated::bifilar_crane_payload::Params<f64> {
+    let values = [
+        printed.h0,
+        printed.b,
+        printed.c,
+        printed.m1,
+        printed.m2,
+        printed.l_p,
+        printed.l_c,
+        printed.g,
+    ];
+    BifilarCranePayload::params_from_values(&values).unwrap()
+}
+
+fn cibicik_cases() -> [cibicik::Params; 3] {
+    [
+        cibicik::Params::table1(),
+        cibicik::Params::table2(),
+        cibicik::Params::fig9(),
+    ]
+}
+
+fn matrix7(a: [[f64; 7]; 7]) -> SMatrix<f64, 7, 7> {
+    SMatrix::from_fn(|r, c| a[r][c])
+}
+
+#[test]
+fn bifilar_defaults_are_table_i() {
+    assert_eq!(
+        BifilarCranePayload::default_params(),
+        cibicik_case(&cibicik::Params::table1())
+    );
+}
+
+#[test]
+fn bifilar_mass_matrix_energies_and_gravity_match_eqs_30_to_39() {
+    for printed in cibicik_cases() {
+        let p = cibicik_case(&printed);
+        for [q, qd, _] in states::<BifilarCranePayload, 7>(30).into_iter().take(50) {
+            let (qa, qda) = (array(&q), array(&qd));
+            let m = BifilarCranePayload::mass_matrix(&p, &q);
+            assert_matrix_close(
+                "M (30) + (32)",
+                &m,
+                &matrix7(cibicik::mass_matrix(&printed, &qa)),
+            );
+            let t = BifilarCranePayload::kinetic_energy(&p, &q, &qd);
+            assert_close(
+                "T (29)-(31)",
+                t,
+                cibicik::kinetic_energy(&printed, &qa, &qda),
+                t.abs(),
+            );
+            let v = BifilarCranePayload::potential_energy(&p, &q);
+            assert_close(
+                "V (33)-(34)",
+                v,
+                cibicik::potential_energy(&printed, &qa),
+                v.abs(),
+            );
+            let g = BifilarCranePayload::gravity_vector(&p, &q);
+            assert_matrix_close(
+                "G (39)",
+                &g,
+                &SVector::from(cibicik::gravity_vector(&printed, &qa)),
+            );
+            // (45): G_a, the actuated part, is the constant [0, 0, g (m1 + m2), 0]
+            let g_a = cibicik::g_a_eq45(&printed);
+            assert_matrix_close(
+                "G_a (45)",
+                &g.fixed_rows::<4>(3).into_owned(),
+                &SVector::from(g_a),
+            );
+        }
+        let g0 = BifilarCranePayload::gravity_vector(&p, &SVector::zeros());
+        assert_eq!(g0.fixed_rows::<3>(0).amax(), 0.0, "G_u(0) = 0");
+    }
+}
+
+/// (38) gives the right Coriolis vector but not a skew-symmetric Ṁ − 2C, although (53)
+/// says so; only q̇ᵀ(Ṁ − 2C)q̇ = 0 holds, which is all (53) needs.
+#[test]
+fn bifilar_eq_38_gives_the_coriolis_vector_but_not_skew_symmetry() {
+    let printed = cibicik::Params::table1();
+    let p = cibicik_case(&printed);
+    let mut not_skew = 0;
+    let states = states::<BifilarCranePayload, 7>(31);
+    for [q, qd, _] in &states {
+        let c38 = matrix7(cibicik::coriolis_matrix_eq38(
+            &printed,
+            &array(q),
+            &array(qd),
+        ));
+        let c = BifilarCranePayload::coriolis_matrix(&p, q, qd);
+        assert_matrix_close("C(38) q̇", &(c38 * qd), &(c * qd));
+        let s = BifilarCranePayload::mass_matrix_dot(&p, q, qd) - c38 * 2.0;
+        let scale = s.abs().max();
+        assert_close(
+            "q̇ᵀ(Ṁ − 2 C(38))q̇",
+            qd.dot(&(s * qd)),
+            0.0,
+            scale * qd.norm_squared(),
+        );
+        if (s + s.transpose()).abs().max() > 0.1 * scale {
+            not_skew += 1;
+        }
+    }
+    assert!(
+        not_skew > states.len() * 9 / 10,
+        "Ṁ − 2 C(38) skew at {} states",
+        states.len() - not_skew
+    );
 }

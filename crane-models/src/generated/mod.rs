@@ -4,6 +4,12 @@
 //! Every generated model, and a registry of them by id.
 
 #[rustfmt::skip]
+pub mod bifilar_crane_payload;
+
+#[rustfmt::skip]
+pub mod double_pendulum_crane;
+
+#[rustfmt::skip]
 pub mod overhead_crane_3d;
 
 #[rustfmt::skip]
@@ -25,6 +31,8 @@ use crate::runtime::{Erased, Model};
 
 /// Every generated model, ordered by id.
 pub static MODELS: &[&dyn Model] = &[
+    &Erased::<bifilar_crane_payload::BifilarCranePayload, 7>::NEW,
+    &Erased::<double_pendulum_crane::DoublePendulumCrane, 4>::NEW,
     &Erased::<overhead_crane_3d::OverheadCrane3d, 4>::NEW,
     &Erased::<pendulum_moving_attachment::PendulumMovingAttachment, 2>::NEW,
     &Erased::<pendulum_varying_rope::PendulumVaryingRope, 3>::NEW,
@@ -41,6 +49,8 @@ pub static MODELS: &[&dyn Model] = &[
 #[macro_export]
 macro_rules! for_each_model {
     ($callback:ident) => {
+        $callback!(bifilar_crane_payload, BifilarCranePayload, 7);
+        $callback!(double_pendulum_crane, DoublePendulumCrane, 4);
         $callback!(overhead_crane_3d, OverheadCrane3d, 4);
         $callback!(pendulum_moving_attachment, PendulumMovingAttachment, 2);
         $callback!(pendulum_varying_rope, PendulumVaryingRope, 3);

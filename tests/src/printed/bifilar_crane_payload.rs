@@ -23,7 +23,7 @@
 //! exactly. The rods' masses are uniformly distributed along their length
 //! (Section II-B), so rho_p a_p = m1 / l_p and rho_c a_c = m2 / l_c.
 //!
-//! Nothing here is corrected (see docs/errata-draft-vrabel-cibicik.md).
+//! Nothing here is corrected (see docs/errata.md).
 //! Frame 0: z vertical and up (eq. 33 gives the height as e3 of the
 //! position). Argument order everywhere: `q = [phi, psi, vartheta, x, y, z,
 //! alpha]`, `qd` the same order of velocities.
@@ -33,21 +33,22 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 /// Parameters as named in the paper (Table I) plus g (not given).
 pub struct Params {
-    /// distance h_0 from the cart point B to the payload CoG at rest [m]
+    /// distance h_0 from the cart point B to the payload CoG at rest (m)
     pub h0: f64,
-    /// half the sheave distance b (DF = 2b, Fig. 3(a), Fig. 5) [m]
+    /// half the sheave distance b (DF = 2b, Fig. 3(a), Fig. 5) (m)
     pub b: f64,
-    /// distance c on the cart in Fig. 3(a) (the cosine rule (11)) [m]
+    /// distance c = BA = BC from the cart point B to each cable point on the
+    /// cart (Fig. 3(a), the cosine rule (11)) (m)
     pub c: f64,
-    /// payload mass m_1 [kg]
+    /// payload mass m_1 (kg)
     pub m1: f64,
-    /// cart mass m_2 [kg]
+    /// cart mass m_2 (kg)
     pub m2: f64,
-    /// payload (slender rod) length l_p [m]
+    /// payload (slender rod) length l_p (m)
     pub l_p: f64,
-    /// cart (slender rod) length l_c [m]
+    /// cart (slender rod) length l_c (m)
     pub l_c: f64,
-    /// acceleration due to gravity g [m/s^2] (no value in the paper)
+    /// acceleration due to gravity g (m/s^2) (no value in the paper)
     pub g: f64,
 }
 
@@ -69,13 +70,20 @@ impl Params {
 
     /// Table II (Case II): as Table I but l_p = 6.0 m.
     pub fn table2() -> Self {
-        Params { l_p: 6.0, ..Self::table1() }
+        Params {
+            l_p: 6.0,
+            ..Self::table1()
+        }
     }
 
     /// Case II with the larger cable distance (Fig. 9): Table II with
     /// b = 2.5 m and c = 5.0 m.
     pub fn fig9() -> Self {
-        Params { b: 2.5, c: 5.0, ..Self::table2() }
+        Params {
+            b: 2.5,
+            c: 5.0,
+            ..Self::table2()
+        }
     }
 }
 
@@ -84,10 +92,16 @@ impl Params {
 // ---------------------------------------------------------------------------
 
 /// The arithmetic the printed formulas need.
-pub trait Num: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> {
+pub trait Num:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// A constant.
     fn cst(v: f64) -> Self;
+    /// Sine.
     fn sin(self) -> Self;
+    /// Cosine.
     fn cos(self) -> Self;
+    /// Square root.
     fn sqrt(self) -> Self;
 }
 
@@ -109,35 +123,49 @@ impl Num for f64 {
 /// A dual number v + d eps with eps^2 = 0.
 #[derive(Clone, Copy, Debug)]
 pub struct Dual {
+    /// value
     pub v: f64,
+    /// derivative (coefficient of eps)
     pub d: f64,
 }
 
 impl Add for Dual {
     type Output = Dual;
     fn add(self, o: Dual) -> Dual {
-        Dual { v: self.v + o.v, d: self.d + o.d }
+        Dual {
+            v: self.v + o.v,
+            d: self.d + o.d,
+        }
     }
 }
 
 impl Sub for Dual {
     type Output = Dual;
     fn sub(self, o: Dual) -> Dual {
-        Dual { v: self.v - o.v, d: self.d - o.d }
+        Dual {
+            v: self.v - o.v,
+            d: self.d - o.d,
+        }
     }
 }
 
 impl Mul for Dual {
     type Output = Dual;
     fn mul(self, o: Dual) -> Dual {
-        Dual { v: self.v * o.v, d: self.d * o.v + self.v * o.d }
+        Dual {
+            v: self.v * o.v,
+            d: self.d * o.v + self.v * o.d,
+        }
     }
 }
 
 impl Neg for Dual {
     type Output = Dual;
     fn neg(self) -> Dual {
-        Dual { v: -self.v, d: -self.d }
+        Dual {
+            v: -self.v,
+            d: -self.d,
+        }
     }
 }
 
@@ -146,14 +174,23 @@ impl Num for Dual {
         Dual { v, d: 0.0 }
     }
     fn sin(self) -> Self {
-        Dual { v: self.v.sin(), d: self.d * self.v.cos() }
+        Dual {
+            v: self.v.sin(),
+            d: self.d * self.v.cos(),
+        }
     }
     fn cos(self) -> Self {
-        Dual { v: self.v.cos(), d: -self.d * self.v.sin() }
+        Dual {
+            v: self.v.cos(),
+            d: -self.d * self.v.sin(),
+        }
     }
     fn sqrt(self) -> Self {
         let r = self.v.sqrt();
-        Dual { v: r, d: self.d / (2.0 * r) }
+        Dual {
+            v: r,
+            d: self.d / (2.0 * r),
+        }
     }
 }
 
@@ -263,7 +300,14 @@ fn payload_jacobian<T: Num>(p: &Params, q: &[T; 7], x3: f64) -> [[T; 7]; 3] {
     }
     let L = mm(&R_r, &pb);
     let r1 = col(&r_theta, 0);
-    let N = mv(&B_r, &[pm1[0] + r1[0] * x3, pm1[1] + r1[1] * x3, pm1[2] + r1[2] * x3]);
+    let N = mv(
+        &B_r,
+        &[
+            pm1[0] + r1[0] * x3,
+            pm1[1] + r1[1] * x3,
+            pm1[2] + r1[2] * x3,
+        ],
+    );
     let mut j = [[zero::<T>(); 7]; 3];
     for i in 0..3 {
         for k in 0..3 {
@@ -354,7 +398,10 @@ pub fn mass_matrix_cart(p: &Params, q: &[f64; 7]) -> [[f64; 7]; 7] {
 fn seeded(q: &[f64; 7], k: usize) -> [Dual; 7] {
     let mut d = [Dual { v: 0.0, d: 0.0 }; 7];
     for i in 0..7 {
-        d[i] = Dual { v: q[i], d: if i == k { 1.0 } else { 0.0 } };
+        d[i] = Dual {
+            v: q[i],
+            d: if i == k { 1.0 } else { 0.0 },
+        };
     }
     d
 }
@@ -374,11 +421,11 @@ pub fn mass_matrix_partial(p: &Params, q: &[f64; 7], k: usize) -> [[f64; 7]; 7] 
 /// M' = sum_k dM/dq_k q_k' (the first sum of eq. 38).
 pub fn mass_matrix_dot(p: &Params, q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7] {
     let mut r = [[0.0; 7]; 7];
-    for k in 0..7 {
+    for (k, &qd_k) in qd.iter().enumerate() {
         let dm = mass_matrix_partial(p, q, k);
         for i in 0..7 {
             for j in 0..7 {
-                r[i][j] += dm[i][j] * qd[k];
+                r[i][j] += dm[i][j] * qd_k;
             }
         }
     }
@@ -454,7 +501,8 @@ pub fn h(p: &Params, psi: f64, vartheta: f64) -> f64 {
 }
 
 /// Eqs. (33)-(35): V = m1 g e3 (r + R_r p_m^1) + m2 g e3 r, with eqs.
-/// (16)-(17) p_m^1 = R_2^1 [0, 0, -h].
+/// (16)-(17) p_m^1 = R_2^1 [0, 0, -h]^T (conversion noise read through: (16)
+/// appears as "[0 0 -h]^1").
 fn potential_generic<T: Num>(p: &Params, q: &[T; 7]) -> T {
     let (phi, psi, vth, z, alpha) = (q[0], q[1], q[2], q[5], q[6]);
     let h = cable_height(p, psi, vth);
@@ -473,8 +521,8 @@ pub fn potential_energy(p: &Params, q: &[f64; 7]) -> f64 {
 /// Entries 0..3 are G_u and 3..7 are G_a (eq. 44).
 pub fn gravity_vector(p: &Params, q: &[f64; 7]) -> [f64; 7] {
     let mut g = [0.0; 7];
-    for k in 0..7 {
-        g[k] = potential_generic(p, &seeded(q, k)).d;
+    for (k, g_k) in g.iter_mut().enumerate() {
+        *g_k = potential_generic(p, &seeded(q, k)).d;
     }
     g
 }

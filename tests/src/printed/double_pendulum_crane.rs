@@ -20,9 +20,8 @@
 //! with u1 = F_z, u3 = F_theta1, u4 = F_theta2 and F_l1 given by eq. (1).
 //! The equilibrium x = 0 has l1 = 0 (hook at the trolley).
 //!
-//! Nothing here is corrected (see docs/errata-draft-vrabel-cibicik.md).
-//! Only evident text-conversion noise is read through, and each such place
-//! is named in a comment.
+//! Nothing here is corrected (see docs/errata.md).
+//! The transcribed equations needed no reading through of conversion noise.
 //!
 //! Argument order everywhere: `q = [z, l1, theta1, theta2]`,
 //! `qd = [z', l1', theta1', theta2']`, `qdd = [z'', l1'', theta1'', theta2'']`.
@@ -77,7 +76,13 @@ impl Params {
 ///   + 2 m_h cos(th1) l1' th1' + 2 m_p cos(th1) l1' th1'
 ///   - l2 m_p sin(th2) th2'^2 + l2 m_p cos(th2) th2'' = F_z
 /// ```
-pub fn eq_lz_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f: &[f64; 4]) -> f64 {
+pub fn eq_lz_residual(
+    p: &Params,
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+    f: &[f64; 4],
+) -> f64 {
     let (M, m_h, m_p, l2) = (p.M, p.m_h, p.m_p, p.l2);
     let (l1, th1, th2) = (q[1], q[2], q[3]);
     let (l1d, th1d, th2d) = (qd[1], qd[2], qd[3]);
@@ -102,7 +107,13 @@ pub fn eq_lz_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f
 ///   - g m_h cos(th1) - g m_p cos(th1) - m_h l1 th1'^2 - m_p l1 th1'^2
 ///   - l2 m_p cos(th1 - th2) th2'^2 + l2 m_p sin(th1 - th2) th2'' = F_l1
 /// ```
-pub fn eq_ll1_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f: &[f64; 4]) -> f64 {
+pub fn eq_ll1_residual(
+    p: &Params,
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+    f: &[f64; 4],
+) -> f64 {
     let (m_h, m_p, l2, g) = (p.m_h, p.m_p, p.l2, p.g);
     let (l1, th1, th2) = (q[1], q[2], q[3]);
     let (th1d, th2d) = (qd[2], qd[3]);
@@ -125,13 +136,21 @@ pub fn eq_ll1_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], 
 ///   + 2 m_h l1 l1' th1' + 2 m_p l1 l1' th1' + g m_h sin(th1) l1 + g m_p sin(th1) l1
 ///   + l2 m_p l1 sin(th1 - th2) th2'^2 + l2 m_p l1 cos(th1 - th2) th2'' = F_theta1
 /// ```
-pub fn eq_ltheta1_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f: &[f64; 4]) -> f64 {
+pub fn eq_ltheta1_residual(
+    p: &Params,
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+    f: &[f64; 4],
+) -> f64 {
     let (m_h, m_p, I_h, l2, g) = (p.m_h, p.m_p, p.I_h, p.l2, p.g);
     let (l1, th1, th2) = (q[1], q[2], q[3]);
     let (l1d, th1d, th2d) = (qd[1], qd[2], qd[3]);
     let (zdd, th1dd, th2dd) = (qdd[0], qdd[2], qdd[3]);
     let (s1, c1) = (th1.sin(), th1.cos());
-    let lhs = I_h * th1dd + m_h * l1 * l1 * th1dd + m_p * l1 * l1 * th1dd
+    let lhs = I_h * th1dd
+        + m_h * l1 * l1 * th1dd
+        + m_p * l1 * l1 * th1dd
         + m_h * c1 * l1 * zdd
         + m_p * c1 * l1 * zdd
         + 2.0 * m_h * l1 * l1d * th1d
@@ -150,12 +169,19 @@ pub fn eq_ltheta1_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 
 ///   + g l2 m_p sin(th2) - l2 m_p l1 sin(th1 - th2) th1'^2
 ///   + l2 m_p l1 cos(th1 - th2) th1'' + 2 l2 m_p cos(th1 - th2) l1' th1' = F_theta2
 /// ```
-pub fn eq_ltheta2_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f: &[f64; 4]) -> f64 {
+pub fn eq_ltheta2_residual(
+    p: &Params,
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+    f: &[f64; 4],
+) -> f64 {
     let (m_p, I_p, l2, g) = (p.m_p, p.I_p, p.l2, p.g);
     let (l1, th1, th2) = (q[1], q[2], q[3]);
     let (l1d, th1d) = (qd[1], qd[2]);
     let (zdd, l1dd, th1dd, th2dd) = (qdd[0], qdd[1], qdd[2], qdd[3]);
-    let lhs = I_p * th2dd + l2 * l2 * m_p * th2dd
+    let lhs = I_p * th2dd
+        + l2 * l2 * m_p * th2dd
         + l2 * m_p * (th1 - th2).sin() * l1dd
         + l2 * m_p * th2.cos() * zdd
         + g * l2 * m_p * th2.sin()
@@ -166,7 +192,13 @@ pub fn eq_ltheta2_residual(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 
 }
 
 /// The four residuals `[(L_z), (L_l1), (L_theta1), (L_theta2)]`.
-pub fn residuals(p: &Params, q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], f: &[f64; 4]) -> [f64; 4] {
+pub fn residuals(
+    p: &Params,
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+    f: &[f64; 4],
+) -> [f64; 4] {
     [
         eq_lz_residual(p, q, qd, qdd, f),
         eq_ll1_residual(p, q, qd, qdd, f),
@@ -185,7 +217,10 @@ pub fn theta_l1(p: &Params, x: &[f64; 8]) -> f64 {
     let (M, m_h, m_p, I_h, I_p, l2) = (p.M, p.m_h, p.m_p, p.I_h, p.I_p, p.l2);
     let x4 = x[3];
     let l22 = l2 * l2;
-    I_h * (2.0 * I_p * m_h + 2.0 * I_p * m_p + 2.0 * I_p * M + l22 * m_p * m_p
+    I_h * (2.0 * I_p * m_h
+        + 2.0 * I_p * m_p
+        + 2.0 * I_p * M
+        + l22 * m_p * m_p
         + 2.0 * l22 * m_h * m_p
         - l22 * m_p * m_p * (2.0 * x4).cos()
         + 2.0 * M * l22 * m_p)
@@ -231,7 +266,8 @@ pub fn f_l1_eq1(p: &Params, x: &[f64; 8], u2: f64) -> f64 {
 pub fn f_l1_limit_remark41(p: &Params) -> [f64; 2] {
     let (M, m_h, m_p, I_p, l2, g) = (p.M, p.m_h, p.m_p, p.I_p, p.l2, p.g);
     let l22 = l2 * l2;
-    let quotient = -g * (2.0 * I_p * (m_h + m_p) * (M + m_h + m_p) + 2.0 * l22 * m_p * (M + m_h) * (m_h + m_p))
+    let quotient = -g
+        * (2.0 * I_p * (m_h + m_p) * (M + m_h + m_p) + 2.0 * l22 * m_p * (M + m_h) * (m_h + m_p))
         / (2.0 * I_p * (M + m_h + m_p) + 2.0 * l22 * m_p * (M + m_h));
     [quotient, -g * (m_h + m_p)]
 }

@@ -12,7 +12,7 @@
 //!
 //! Nothing here is corrected: where the printed text is wrong the function
 //! returns what is printed and its doc says so (see
-//! docs/errata-draft-laus-egeland.md). Only evident text-conversion noise is
+//! docs/errata.md). Only evident text-conversion noise is
 //! read through, and each such place is named in a comment.
 //!
 //! Argument order everywhere: `q = [x, y, alpha, beta]`,

@@ -20,7 +20,7 @@
 //! A suffix `_d` is one time derivative, `_dd` two.
 //!
 //! Nothing is corrected: where the printed text is wrong the function returns
-//! what is printed and its doc says so (see docs/errata-draft-laus-egeland.md).
+//! what is printed and its doc says so (see docs/errata.md).
 #![allow(non_snake_case)]
 
 // ---------------------------------------------------------------------------

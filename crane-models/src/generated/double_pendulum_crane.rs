@@ -1,0 +1,378 @@
+// @generated from models/double_pendulum_crane.toml by `cargo run --release -p build-tools -- generate`.
+// Do not edit: change the model file and regenerate. `cargo run --release -p build-tools -- check` fails while this file is stale.
+
+//! Double-pendulum overhead crane with varying hoisting rope length.
+//!
+//! Source: Vrabel, Feedback stabilization of double pendulum: application to the crane systems with time-varying rope length (2018), Section 2 (KE, PE, eqs. L_z, L_l1, L_theta1, L_theta2), Section 4 data.
+//!
+//! Generated from `models/double_pendulum_crane.toml`.
+
+#![allow(non_snake_case, clippy::all)]
+
+use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// Parameters, with the source's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    /// trolley mass, M = 0.2 \[x 10^3 kg\] (Section 4 data) (unit: 10^3 kg).
+    pub M: Real,
+    /// hook mass, m_h = 0.1 \[x 10^3 kg\] (Section 4 data) (unit: 10^3 kg).
+    pub m_h: Real,
+    /// payload mass, m_p = 10 \[x 10^3 kg\] (Section 4 data) (unit: 10^3 kg).
+    pub m_p: Real,
+    /// hook moment of inertia about its centre of mass, I_h = 0.05 \[x 10^3 kg m^2\] (Section 4 data) (unit: 10^3 kg m^2).
+    pub I_h: Real,
+    /// payload moment of inertia about its centre of mass, I_p = 4 \[x 10^3 kg m^2\] (Section 4 data) (unit: 10^3 kg m^2).
+    pub I_p: Real,
+    /// connecting rope length, hook to payload centre of mass (constant), l2 = 2 m (Section 4 data) (unit: m).
+    pub l2: Real,
+    /// gravitational acceleration (Section 4 data) (unit: m/s^2).
+    pub g: Real,
+}
+
+impl Default for Params<f64> {
+    fn default() -> Self {
+        <DoublePendulumCrane as LagrangianModel<
+            4,
+        >>::params_from_values(&[0.2, 0.1, 10.0, 0.05, 4.0, 2.0, 9.81])
+            .expect("one default per parameter")
+    }
+}
+
+/// Double-pendulum overhead crane with varying hoisting rope length (`models/double_pendulum_crane.toml`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DoublePendulumCrane;
+
+impl LagrangianModel<4> for DoublePendulumCrane {
+    type Params<Real: RealField + Copy> = Params<Real>;
+    const ID: &'static str = "double_pendulum_crane";
+    const NAME: &'static str = stringify!(DoublePendulumCrane);
+    const TITLE: &'static str = "Double-pendulum overhead crane with varying hoisting rope length";
+    const SOURCE: &'static str = "Vrabel, Feedback stabilization of double pendulum: application to the crane systems with time-varying rope length (2018), Section 2 (KE, PE, eqs. L_z, L_l1, L_theta1, L_theta2), Section 4 data";
+    const COORDINATES: &'static [CoordinateInfo] = &[
+        CoordinateInfo {
+            name: "z",
+            unit: "m",
+            doc: "trolley position z (q1)",
+            actuated: true,
+            domain: Interval {
+                lower: None,
+                upper: None,
+                lower_inclusive: false,
+                upper_inclusive: false,
+                text: "",
+            },
+        },
+        CoordinateInfo {
+            name: "l1",
+            unit: "m",
+            doc: "hoisting rope length, trolley to hook centre of mass (q2)",
+            actuated: true,
+            domain: Interval {
+                lower: Some(0.0),
+                upper: None,
+                lower_inclusive: true,
+                upper_inclusive: false,
+                text: "l1 >= 0",
+            },
+        },
+        CoordinateInfo {
+            name: "theta1",
+            unit: "rad",
+            doc: "hook angle from the negative y axis (q3), torque F_theta1",
+            actuated: true,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
+                text: "abs(theta1) < pi/2",
+            },
+        },
+        CoordinateInfo {
+            name: "theta2",
+            unit: "rad",
+            doc: "payload angle from the negative y axis (q4); F_theta2 = 0 in Section 4, actuated in Section 5",
+            actuated: false,
+            domain: Interval {
+                lower: Some(-1.5707963267948966),
+                upper: Some(1.5707963267948966),
+                lower_inclusive: false,
+                upper_inclusive: false,
+                text: "abs(theta2) < pi/2",
+            },
+        },
+    ];
+    const PARAMETERS: &'static [ParameterInfo] = &[
+        ParameterInfo {
+            name: "M",
+            unit: "10^3 kg",
+            doc: "trolley mass, M = 0.2 [x 10^3 kg] (Section 4 data)",
+            default: 0.2,
+        },
+        ParameterInfo {
+            name: "m_h",
+            unit: "10^3 kg",
+            doc: "hook mass, m_h = 0.1 [x 10^3 kg] (Section 4 data)",
+            default: 0.1,
+        },
+        ParameterInfo {
+            name: "m_p",
+            unit: "10^3 kg",
+            doc: "payload mass, m_p = 10 [x 10^3 kg] (Section 4 data)",
+            default: 10.0,
+        },
+        ParameterInfo {
+            name: "I_h",
+            unit: "10^3 kg m^2",
+            doc: "hook moment of inertia about its centre of mass, I_h = 0.05 [x 10^3 kg m^2] (Section 4 data)",
+            default: 0.05,
+        },
+        ParameterInfo {
+            name: "I_p",
+            unit: "10^3 kg m^2",
+            doc: "payload moment of inertia about its centre of mass, I_p = 4 [x 10^3 kg m^2] (Section 4 data)",
+            default: 4.0,
+        },
+        ParameterInfo {
+            name: "l2",
+            unit: "m",
+            doc: "connecting rope length, hook to payload centre of mass (constant), l2 = 2 m (Section 4 data)",
+            default: 2.0,
+        },
+        ParameterInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "gravitational acceleration (Section 4 data)",
+            default: 9.81,
+        },
+    ];
+    fn params_from_values<Real: RealField + Copy>(
+        values: &[Real],
+    ) -> Option<Params<Real>> {
+        if values.len() != 7 {
+            return None;
+        }
+        let M = values[0];
+        let m_h = values[1];
+        let m_p = values[2];
+        let I_h = values[3];
+        let I_p = values[4];
+        let l2 = values[5];
+        let g = values[6];
+        Some(Params {
+            M,
+            m_h,
+            m_p,
+            I_h,
+            I_p,
+            l2,
+            g,
+        })
+    }
+
+    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+        vec![
+            params.M, params.m_h, params.m_p, params.I_h, params.I_p, params.l2, params.g
+        ]
+    }
+
+    fn mass_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
+        matrix[(0, 0)] = M + m_h + m_p;
+        matrix[(0, 1)] = t0 * sin_theta1;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(0, 2)] = t0 * l1 * cos_theta1;
+        matrix[(2, 0)] = matrix[(0, 2)];
+        matrix[(0, 3)] = m_p * l2 * cos_theta2;
+        matrix[(3, 0)] = matrix[(0, 3)];
+        matrix[(1, 1)] = t0;
+        matrix[(1, 3)] = m_p * l2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
+        matrix[(3, 1)] = matrix[(1, 3)];
+        matrix[(2, 2)] = t0 * l1 * l1 + I_h;
+        matrix[(2, 3)] = m_p * l1 * l2
+            * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        matrix[(3, 2)] = matrix[(2, 3)];
+        matrix[(3, 3)] = m_p * l2 * l2 + I_p;
+        matrix
+    }
+
+    fn coriolis_matrix<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t1 = t0 * theta1_dot * l1;
+        let t2 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
+        matrix[(0, 1)] = t0 * theta1_dot * cos_theta1;
+        matrix[(0, 2)] = -(t0 * theta1_dot * sin_theta1 * l1 - t0 * cos_theta1 * l1_dot);
+        matrix[(0, 3)] = -m_p * theta2_dot * l2 * sin_theta2;
+        matrix[(1, 2)] = -t1;
+        matrix[(1, 3)] = -m_p * theta2_dot * l2 * t2;
+        matrix[(2, 1)] = t1;
+        matrix[(2, 2)] = t0 * l1 * l1_dot;
+        matrix[(2, 3)] = m_p * l1 * theta2_dot * l2 * t3;
+        matrix[(3, 1)] = m_p * theta1_dot * l2 * t2;
+        matrix[(3, 2)] = -m_p * l2 * (theta1_dot * l1 * t3 - l1_dot * t2);
+        matrix
+    }
+
+    fn gravity_vector<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> SVector<Real, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let sin_theta2 = theta2.sin();
+        let mut vector = SVector::<Real, 4>::zeros();
+        vector[1] = -t0 * g * cos_theta1;
+        vector[2] = t0 * g * l1 * sin_theta1;
+        vector[3] = m_p * g * l2 * sin_theta2;
+        vector
+    }
+
+    fn mass_matrix_dot<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t1 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t2 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
+        matrix[(0, 1)] = t0 * theta1_dot * cos_theta1;
+        matrix[(1, 0)] = matrix[(0, 1)];
+        matrix[(0, 2)] = -(t0 * theta1_dot * sin_theta1 * l1 - t0 * cos_theta1 * l1_dot);
+        matrix[(2, 0)] = matrix[(0, 2)];
+        matrix[(0, 3)] = -m_p * theta2_dot * l2 * sin_theta2;
+        matrix[(3, 0)] = matrix[(0, 3)];
+        matrix[(1, 3)] = m_p * l2 * (theta1_dot * t1 - theta2_dot * t1);
+        matrix[(3, 1)] = matrix[(1, 3)];
+        matrix[(2, 2)] = t0 * l1 * l1_dot * lit::<Real>(2.0);
+        matrix[(2, 3)] = -m_p * l2
+            * (l1 * (theta1_dot * t2 - theta2_dot * t2) - l1_dot * t1);
+        matrix[(3, 2)] = matrix[(2, 3)];
+        matrix
+    }
+
+    fn gravity_jacobian<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let cos_theta2 = theta2.cos();
+        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
+        matrix[(1, 2)] = t0 * g * sin_theta1;
+        matrix[(2, 1)] = matrix[(1, 2)];
+        matrix[(2, 2)] = t0 * g * l1 * cos_theta1;
+        matrix[(3, 3)] = m_p * g * l2 * cos_theta2;
+        matrix
+    }
+
+    fn kinetic_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> Real {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let z_dot = qd[0];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t0 = z_dot
+            * (z_dot + l1 * theta1_dot * cos_theta1 * lit::<Real>(2.0)
+                + l1_dot * sin_theta1 * lit::<Real>(2.0));
+        let t1 = theta1_dot * theta1_dot;
+        let t2 = l1 * l1 * t1;
+        let t3 = l1_dot * l1_dot;
+        ((theta2_dot * l2
+            * ((l1 * theta1_dot * cos_theta1 + z_dot + l1_dot * sin_theta1)
+                * lit::<Real>(2.0) * cos_theta2
+                + lit::<Real>(2.0) * (l1 * theta1_dot * sin_theta1 - cos_theta1 * l1_dot)
+                    * sin_theta2 + theta2_dot * l2) + t0 + t2 + t3) * m_p
+            + (t0 + t2 + t3) * m_h + z_dot * z_dot * M + t1 * I_h
+            + theta2_dot * theta2_dot * I_p) * lit::<Real>(0.5)
+    }
+
+    fn potential_energy<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> Real {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let cos_theta1 = theta1.cos();
+        let cos_theta2 = theta2.cos();
+        -((m_h + m_p) * cos_theta1 * l1 + m_p * l2 * cos_theta2) * g
+    }
+}
