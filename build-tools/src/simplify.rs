@@ -300,11 +300,28 @@ impl<'a> Lowering<'a> {
         }
     }
 
+    /// `p` in the trigonometric basis with the fewest terms, angle by angle: the normal form
+    /// keeps only cos powers, but `sin² u · x` is one term where `x − cos² u · x` is two.
+    fn fewest_terms(&self, p: &Poly) -> Poly {
+        let mut best = p.clone();
+        for (sin, cos) in self.alg.trig_pairs() {
+            if !best.terms().iter().any(|(m, _)| m.exponent(cos) >= 2) {
+                continue;
+            }
+            let other = Algebra::cos_squares_to_sin(&best, sin, cos);
+            if other.len() < best.len() {
+                best = other;
+            }
+        }
+        best
+    }
+
     fn lower(&mut self, p: &Poly) -> NodeId {
         if let Some(c) = p.as_constant() {
             let k = self.num(c.abs());
             return if c.is_negative() { self.neg(k) } else { k };
         }
+        let p = &self.fewest_terms(p);
         let (content, primitive) = p.primitive_part();
         let common = primitive
             .terms()

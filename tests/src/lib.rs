@@ -10,6 +10,7 @@ pub mod sampling;
 pub mod printed {
     pub mod bifilar_crane_payload;
     pub mod double_pendulum_crane;
+    pub mod knuckle_boom_crane;
     pub mod overhead_crane_3d;
     pub mod working_note;
 }

@@ -6,6 +6,7 @@ use crane_models::LagrangianModel;
 use crane_models::generated::{
     bifilar_crane_payload::BifilarCranePayload,
     double_pendulum_crane::DoublePendulumCrane,
+    knuckle_boom_crane::KnuckleBoomCrane,
     overhead_crane_3d::{self, OverheadCrane3d},
     pendulum_moving_attachment::{self, PendulumMovingAttachment},
     pendulum_varying_rope::{self, PendulumVaryingRope},
@@ -17,8 +18,8 @@ use crane_models::generated::{
 };
 use crane_models::runtime::Linearization;
 use crane_tests::printed::{
-    bifilar_crane_payload as cibicik, double_pendulum_crane as vrabel, overhead_crane_3d as laus,
-    working_note as note,
+    bifilar_crane_payload as cibicik, double_pendulum_crane as vrabel,
+    knuckle_boom_crane as ambrosino, overhead_crane_3d as laus, working_note as note,
 };
 use crane_tests::sampling::{coordinate_at, rate_at};
 use nalgebra::{DMatrix, DVector};
@@ -664,4 +665,174 @@ fn bifilar_eq_38_gives_the_coriolis_vector_but_not_skew_symmetry() {
         "Ṁ − 2 C(38) skew at {} states",
         states.len() - not_skew
     );
+}
+
+// ---------------------------------------------------------------- Ambrosino & Garone (knuckle boom)
+
+/// The model with the transcription's parameters and the paper's physics (no inertia about
+/// the beams' normal axes, as eq. (2) has none).
+fn ambrosino_model_params(
+    p: &ambrosino::Params,
+) -> crane_models::generated::knuckle_boom_crane::Params<f64> {
+    let d = KnuckleBoomCrane::default_params();
+    let values = [
+        p.m_B, p.m_J, p.m, p.l_B, p.l_J, p.I_tot, p.I_B, p.I_J, 0.0, 0.0, d.m_T, d.h_T, p.g,
+    ];
+    KnuckleBoomCrane::params_from_values(&values).unwrap()
+}
+
+fn matrix6(a: [[f64; 6]; 6]) -> SMatrix<f64, 6, 6> {
+    SMatrix::from_fn(|r, c| a[r][c])
+}
+
+/// Which of `n` printed quantities agree with the derived ones at every sampled state.
+fn agreeing(n: usize, mut differs: impl FnMut(usize, &[SVector<f64, 6>; 3]) -> bool) -> Vec<usize> {
+    let states = states::<KnuckleBoomCrane, 6>(40);
+    (0..n)
+        .filter(|&i| !states.iter().any(|s| differs(i, s)))
+        .collect()
+}
+
+fn far(a: f64, b: f64) -> bool {
+    (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+#[test]
+fn knuckle_boom_potential_and_gravity_are_eq_3_and_appendix_a() {
+    let printed = ambrosino::Params::table2();
+    let p = ambrosino_model_params(&printed);
+    // V also has the tower's constant m_T g (−h_T/2), which (3) leaves out
+    let tower = p.m_T * p.g * (-p.h_T / 2.0);
+    for [q, _, _] in states::<KnuckleBoomCrane, 6>(41) {
+        let qa = array(&q);
+        let v = KnuckleBoomCrane::potential_energy(&p, &q) - tower;
+        assert_close(
+            "U (3)",
+            v,
+            ambrosino::potential_energy(&printed, &qa),
+            v.abs(),
+        );
+        let g = KnuckleBoomCrane::gravity_vector(&p, &q);
+        assert_matrix_close(
+            "g_i (Appendix A)",
+            &g,
+            &SVector::from(ambrosino::gravity_vector(&printed, &qa)),
+        );
+    }
+}
+
+/// Appendix A's m_ij agree once A4, A5 are read as Appendix A uses them (K1), except m55
+/// and m66, which are printed with d for d² (K3).
+#[test]
+fn knuckle_boom_mass_matrix_is_appendix_a_read_with_k1_except_m55_m66() {
+    let printed = ambrosino::Params::table2();
+    let p = ambrosino_model_params(&printed);
+    let used = ambrosino::aux_as_used(&printed);
+    let entries = agreeing(36, |k, [q, _, _]| {
+        let (i, j) = (k / 6, k % 6);
+        let ours = KnuckleBoomCrane::mass_matrix(&p, q)[(i, j)];
+        far(
+            ours,
+            ambrosino::mass_matrix_with(&printed, &used, &array(q))[i][j],
+        )
+    });
+    let expected: Vec<usize> = (0..36)
+        .filter(|&k| k != 4 * 6 + 4 && k != 5 * 6 + 5)
+        .collect();
+    assert_eq!(entries, expected, "entries (row * 6 + column) that agree");
+    for [q, _, _] in states::<KnuckleBoomCrane, 6>(42) {
+        let m = KnuckleBoomCrane::mass_matrix(&p, &q);
+        let printed_m = ambrosino::mass_matrix_with(&printed, &used, &array(&q));
+        assert_close(
+            "m55 = d · printed",
+            m[(4, 4)],
+            q[3] * printed_m[4][4],
+            m[(4, 4)],
+        );
+        assert_close(
+            "m66 = d · printed",
+            m[(5, 5)],
+            q[3] * printed_m[5][5],
+            m[(5, 5)],
+        );
+    }
+    // as printed, with A4 = 2 l_B m, only the entries free of A4 and A5 agree
+    let as_printed = agreeing(36, |k, [q, _, _]| {
+        let (i, j) = (k / 6, k % 6);
+        far(
+            KnuckleBoomCrane::mass_matrix(&p, q)[(i, j)],
+            ambrosino::mass_matrix(&printed, &array(q))[i][j],
+        )
+    });
+    assert!(
+        !as_printed.contains(&1) && as_printed.contains(&(6 + 1)),
+        "{as_printed:?}"
+    );
+}
+
+/// T (2) as printed has Sα Sθ2 γ̇ where ḋ belongs (K2), so it is not the payload's energy.
+#[test]
+fn knuckle_boom_printed_kinetic_energy_has_the_k2_slip() {
+    let printed = ambrosino::Params::table2();
+    let p = ambrosino_model_params(&printed);
+    let differs = states::<KnuckleBoomCrane, 6>(43)
+        .iter()
+        .filter(|[q, qd, _]| {
+            far(
+                KnuckleBoomCrane::kinetic_energy(&p, q, qd),
+                ambrosino::kinetic_energy(&printed, &array(q), &array(qd)),
+            )
+        })
+        .count();
+    assert!(
+        differs > SAMPLES * 9 / 10,
+        "T (2) agrees at {} of {SAMPLES} states",
+        SAMPLES - differs
+    );
+}
+
+/// The printed C (read with K1) gives the right Coriolis vector only in row 4; rows 1, 2,
+/// 3, 5, 6 carry K4–K9. The printed equations of motion: only (8) agrees with K1.
+#[test]
+fn knuckle_boom_printed_c_and_equations_of_motion() {
+    let printed = ambrosino::Params::table2();
+    let p = ambrosino_model_params(&printed);
+    let used = ambrosino::aux_as_used(&printed);
+    let rows = agreeing(6, |i, [q, qd, _]| {
+        let ours = KnuckleBoomCrane::coriolis_matrix(&p, q, qd) * qd;
+        let theirs = matrix6(ambrosino::coriolis_matrix_with(
+            &printed,
+            &used,
+            &array(q),
+            &array(qd),
+        )) * qd;
+        far(ours[i], theirs[i])
+    });
+    assert_eq!(rows, vec![3], "rows of C q̇ that agree");
+    type Residual =
+        fn(&ambrosino::Params, &ambrosino::Aux, &[f64; 6], &[f64; 6], &[f64; 6], &[f64; 4]) -> f64;
+    let equations: [Residual; 6] = [
+        ambrosino::eq5_residual_with,
+        ambrosino::eq6_residual_with,
+        ambrosino::eq7_residual_with,
+        ambrosino::eq8_residual_with,
+        ambrosino::eq9_residual_with,
+        ambrosino::eq10_residual_with,
+    ];
+    let agree = agreeing(6, |i, s @ [q, qd, qdd]| {
+        // with u = 0 the printed residual is the printed left-hand side of row i
+        let row = equations_of_motion::<KnuckleBoomCrane, 6>(&p, s)[i];
+        far(
+            row,
+            equations[i](
+                &printed,
+                &used,
+                &array(q),
+                &array(qd),
+                &array(qdd),
+                &[0.0; 4],
+            ),
+        )
+    });
+    assert_eq!(agree, vec![3], "equations (5)-(10) that agree, 0 = (5)");
 }

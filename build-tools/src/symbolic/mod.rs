@@ -311,6 +311,46 @@ impl Algebra {
         (sin, cos)
     }
 
+    /// Every (sin u, cos u) atom pair, in creation order.
+    pub fn trig_pairs(&self) -> Vec<(AtomId, AtomId)> {
+        let mut pairs: Vec<(AtomId, AtomId)> =
+            self.sin_to_cos.iter().map(|(&s, &c)| (s, c)).collect();
+        pairs.sort();
+        pairs
+    }
+
+    /// `p` with every `cos^e u` (e ≥ 2) written as `cos^(e mod 2) u · (1 − sin² u)^(e div 2)`:
+    /// the same value in the other trigonometric basis, outside the normal form. The
+    /// simplify stage keeps whichever basis has fewer terms.
+    pub fn cos_squares_to_sin(p: &Poly, sin: AtomId, cos: AtomId) -> Poly {
+        let mut terms = Vec::new();
+        for (m, c) in p.terms() {
+            let e = m.exponent(cos);
+            if e < 2 {
+                terms.push((m.clone(), c.clone()));
+                continue;
+            }
+            let k = e / 2;
+            let base = m
+                .without(cos)
+                .mul(&Monomial::from_pairs(vec![(cos, e % 2)]));
+            // (1 − s²)^k = Σ_j C(k, j) (−1)^j s^(2j)
+            let mut binomial = Coef::one();
+            for j in 0..=k {
+                let sign = if j % 2 == 0 {
+                    Coef::one()
+                } else {
+                    -Coef::one()
+                };
+                let power = Monomial::from_pairs(vec![(sin, 2 * j)]);
+                terms.push((base.mul(&power), c * &binomial * sign));
+                binomial = binomial * Coef::from_integer((k - j).into())
+                    / Coef::from_integer((j + 1).into());
+            }
+        }
+        Poly::from_terms(terms)
+    }
+
     fn needs_reduction(&self, m: &Monomial) -> bool {
         m.factors().iter().any(|&(a, e)| match self.atom(a) {
             Atom::Sin(_) => e >= 2,

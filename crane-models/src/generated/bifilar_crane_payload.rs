@@ -253,22 +253,20 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m2 = params.m2;
         let l_p = params.l_p;
         let l_c = params.l_c;
+        let t0 = h0 * h0;
+        let t1 = l_p * l_p;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t0 = cos_theta * cos_theta;
-        let t1 = lit::<Real>(1.0) - t0;
-        let t2 = h0 * h0;
-        let t3 = l_p * l_p;
+        let t2 = sin_theta * sin_theta;
         let (sin_phi, cos_phi) = phi.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t4 = t1 * cos_phi * cos_phi;
-        let t5 = cos_phi * cos_phi;
-        let t6 = m1 + m2;
+        let t3 = cos_phi * cos_phi;
+        let t4 = m1 + m2;
         let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = (t1 * l_p * l_p + t2 * lit::<Real>(12.0)) * m1
+        matrix[(0, 0)] = (t0 * lit::<Real>(12.0) + t1 * t2) * m1
             * lit::<Real>(0.08333333333333333);
-        matrix[(0, 1)] = -cos_theta * m1 * lit::<Real>(0.08333333333333333) * t3
-            * cos_phi * sin_theta;
+        matrix[(0, 1)] = -t1 * sin_theta * m1 * lit::<Real>(0.08333333333333333)
+            * cos_phi * cos_theta;
         matrix[(1, 0)] = matrix[(0, 1)];
         matrix[(0, 3)] = -h0 * m1
             * (cos_phi * sin_alpha - cos_alpha * sin_psi * sin_phi);
@@ -278,12 +276,13 @@ impl LagrangianModel<7> for BifilarCranePayload {
         matrix[(0, 5)] = h0 * m1 * sin_phi * cos_psi;
         matrix[(5, 0)] = matrix[(0, 5)];
         matrix[(0, 6)] = -m1 * lit::<Real>(0.08333333333333333)
-            * (l_p * l_p * (t1 * sin_psi + cos_theta * sin_theta * sin_phi * cos_psi)
-                + t2 * lit::<Real>(12.0) * sin_psi);
+            * (l_p * l_p * sin_theta
+                * (sin_theta * sin_psi + cos_theta * sin_phi * cos_psi)
+                + t0 * lit::<Real>(12.0) * sin_psi);
         matrix[(6, 0)] = matrix[(0, 6)];
         matrix[(1, 1)] = m1 * lit::<Real>(0.08333333333333333)
-            * (l_p * l_p * (lit::<Real>(1.0) - t4) + t2 * lit::<Real>(12.0) * t5);
-        matrix[(1, 2)] = -m1 * lit::<Real>(0.08333333333333333) * t3 * sin_phi;
+            * (l_p * l_p * (lit::<Real>(1.0) - t2 * t3) + t0 * lit::<Real>(12.0) * t3);
+        matrix[(1, 2)] = -t1 * m1 * lit::<Real>(0.08333333333333333) * sin_phi;
         matrix[(2, 1)] = matrix[(1, 2)];
         matrix[(1, 3)] = -h0 * m1 * cos_phi * cos_alpha * cos_psi;
         matrix[(3, 1)] = matrix[(1, 3)];
@@ -292,31 +291,33 @@ impl LagrangianModel<7> for BifilarCranePayload {
         matrix[(1, 5)] = h0 * m1 * cos_phi * sin_psi;
         matrix[(5, 1)] = matrix[(1, 5)];
         matrix[(1, 6)] = m1 * lit::<Real>(0.08333333333333333) * cos_phi
-            * (l_p * l_p * (cos_theta * sin_theta * sin_psi - t1 * sin_phi * cos_psi)
-                + t2 * lit::<Real>(12.0) * sin_phi * cos_psi);
+            * (l_p * l_p * sin_theta
+                * (cos_theta * sin_psi - sin_theta * sin_phi * cos_psi)
+                + t0 * lit::<Real>(12.0) * sin_phi * cos_psi);
         matrix[(6, 1)] = matrix[(1, 6)];
-        matrix[(2, 2)] = m1 * lit::<Real>(0.08333333333333333) * t3;
-        matrix[(2, 6)] = m1 * lit::<Real>(0.08333333333333333) * t3 * cos_phi * cos_psi;
+        matrix[(2, 2)] = t1 * m1 * lit::<Real>(0.08333333333333333);
+        matrix[(2, 6)] = t1 * m1 * lit::<Real>(0.08333333333333333) * cos_phi * cos_psi;
         matrix[(6, 2)] = matrix[(2, 6)];
-        matrix[(3, 3)] = t6;
+        matrix[(3, 3)] = t4;
         matrix[(3, 6)] = h0 * m1 * (cos_phi * sin_alpha * sin_psi - cos_alpha * sin_phi);
         matrix[(6, 3)] = matrix[(3, 6)];
-        matrix[(4, 4)] = t6;
+        matrix[(4, 4)] = t4;
         matrix[(4, 6)] = -h0 * m1
             * (sin_alpha * sin_phi + cos_phi * cos_alpha * sin_psi);
         matrix[(6, 4)] = matrix[(4, 6)];
-        matrix[(5, 5)] = t6;
+        matrix[(5, 5)] = t4;
         matrix[(6, 6)] = lit::<Real>(0.08333333333333333)
             * (m1
                 * (l_p * l_p
-                    * (lit::<Real>(1.0)
+                    * (t2
                         + cos_psi
-                            * (cos_theta * sin_theta * sin_psi * sin_phi
-                                * lit::<Real>(2.0)
-                                - cos_psi * (lit::<Real>(1.0) - t4 - t0 * lit::<Real>(2.0)))
-                        - t0)
-                    + t2 * lit::<Real>(12.0)
-                        * (lit::<Real>(1.0) - t5 * cos_psi * cos_psi)) + m2 * l_c * l_c);
+                            * (cos_psi
+                                * (lit::<Real>(1.0)
+                                    + sin_theta * sin_theta * (t3 - lit::<Real>(2.0)))
+                                + sin_theta * cos_theta * sin_psi * sin_phi
+                                    * lit::<Real>(2.0)))
+                    + t0 * lit::<Real>(12.0)
+                        * (lit::<Real>(1.0) - t3 * cos_psi * cos_psi)) + m2 * l_c * l_c);
         matrix
     }
 
@@ -338,153 +339,140 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_p = params.l_p;
         let t0 = l_p * l_p;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let (sin_phi, cos_phi) = phi.sin_cos();
-        let t1 = psi_dot * sin_phi;
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t2 = alpha_dot * cos_psi * cos_phi;
-        let t3 = t1 - theta_dot - t2 - cos_theta * cos_theta * (t1 - theta_dot - t2);
-        let t4 = cos_theta * cos_theta;
-        let t5 = lit::<Real>(1.0) - t4;
-        let t6 = h0 * h0;
-        let t7 = cos_phi * (t1 - t2) * t6 * lit::<Real>(12.0);
-        let t8 = sin_theta * phi_dot;
-        let t9 = cos_theta * psi_dot * cos_phi;
-        let t10 = psi_dot * cos_phi;
-        let t11 = sin_phi * alpha_dot * cos_psi;
-        let t12 = t10 + t11;
-        let t13 = cos_theta
-            * (t8 - alpha_dot * (sin_theta * sin_psi + cos_theta * sin_phi * cos_psi)
-                - t9) + t10 + t11;
-        let t14 = m1 * t0 * lit::<Real>(0.08333333333333333) * t13;
-        let t15 = theta_dot * sin_phi;
-        let t16 = t1 - theta_dot;
-        let t17 = phi_dot - alpha_dot * sin_psi;
-        let t18 = cos_phi * cos_phi;
-        let t19 = lit::<Real>(1.0) - t18;
-        let t20 = cos_theta * phi_dot;
-        let t21 = sin_theta * psi_dot * cos_phi;
-        let t22 = t20 + t21
-            - alpha_dot * (cos_theta * sin_psi - sin_theta * sin_phi * cos_psi);
-        let t23 = phi_dot * t19;
-        let t24 = lit::<Real>(2.0) - t18;
-        let t25 = cos_theta
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let t1 = cos_theta * sin_psi - sin_theta * cos_psi * sin_phi;
+        let t2 = h0 * h0;
+        let t3 = sin_theta * sin_theta;
+        let t4 = t2 * lit::<Real>(12.0) - t0 * t3;
+        let t5 = cos_theta * phi_dot;
+        let t6 = sin_theta * psi_dot * cos_phi;
+        let t7 = t5 + t6 - t1 * alpha_dot;
+        let t8 = m1 * t0 * sin_theta * lit::<Real>(0.08333333333333333) * t7;
+        let t9 = sin_phi * psi_dot;
+        let t10 = cos_psi * alpha_dot * cos_phi;
+        let t11 = t9 - t10;
+        let t12 = t9 - theta_dot;
+        let t13 = sin_phi * sin_phi;
+        let t14 = lit::<Real>(1.0) - t13;
+        let t15 = cos_phi * cos_phi;
+        let t16 = cos_theta
             * (cos_psi
-                * (sin_phi * (t20 + t21)
+                * (sin_phi * (t5 + t6)
                     - alpha_dot
-                        * (sin_theta * cos_psi * (t18 - lit::<Real>(2.0))
-                            + cos_theta * sin_phi * sin_psi * lit::<Real>(2.0)))
-                + sin_psi * (t8 - t9) - sin_theta * alpha_dot);
-        let t26 = sin_psi * phi_dot - alpha_dot;
-        let t27 = cos_phi * t26 + psi_dot * sin_phi * cos_psi;
+                        * (sin_theta * cos_psi * (t15 - lit::<Real>(2.0))
+                            + cos_theta * sin_psi * sin_phi * lit::<Real>(2.0)))
+                + sin_psi * (sin_theta * phi_dot - cos_theta * psi_dot * cos_phi)
+                - sin_theta * alpha_dot);
+        let t17 = sin_psi * alpha_dot;
+        let t18 = phi_dot - t17;
+        let t19 = sin_psi * phi_dot - alpha_dot;
+        let t20 = cos_phi * t19 + cos_psi * sin_phi * psi_dot;
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t28 = sin_phi * cos_psi * phi_dot + psi_dot * cos_phi * sin_psi;
-        let t29 = psi_dot * cos_psi * cos_phi;
-        let t30 = sin_phi * t26 - t29;
+        let t21 = cos_psi * sin_phi * phi_dot + sin_psi * psi_dot * cos_phi;
+        let t22 = cos_psi * psi_dot * cos_phi;
+        let t23 = sin_phi * t19 - t22;
+        let t24 = theta_dot * sin_phi;
+        let t25 = psi_dot - t24;
+        let t26 = lit::<Real>(2.0) - t15;
         let mut matrix = SMatrix::<Real, 7, 7>::zeros();
         matrix[(0, 0)] = theta_dot * m1 * t0 * sin_theta * cos_theta
             * lit::<Real>(0.08333333333333333);
         matrix[(0, 1)] = m1 * lit::<Real>(0.08333333333333333)
-            * (t7
-                - l_p * l_p
-                    * (cos_phi * t3
-                        - alpha_dot
-                            * (sin_theta * cos_theta * sin_phi * sin_psi
-                                - cos_psi * t5)));
-        matrix[(0, 2)] = t14;
+            * (sin_phi
+                * ((l_p * l_p * sin_theta * t1
+                    + cos_psi * sin_phi * t2 * lit::<Real>(12.0)) * alpha_dot
+                    + t4 * psi_dot * cos_phi) + theta_dot * t0 * t3 * cos_phi
+                - cos_psi * t2 * lit::<Real>(12.0) * alpha_dot);
+        matrix[(0, 2)] = t8;
         matrix[(0, 6)] = -m1 * lit::<Real>(0.08333333333333333)
-            * (cos_psi * cos_phi * t6 * lit::<Real>(12.0) * t12
-                - l_p * l_p
-                    * (sin_theta * cos_theta * sin_psi * t16
-                        - cos_psi
-                            * (psi_dot * t5
-                                - cos_phi
-                                    * (psi_dot * cos_phi * t5
-                                        - alpha_dot
-                                            * (sin_theta * cos_theta * sin_psi
-                                                - sin_phi * cos_psi * t5)) - theta_dot * sin_phi * t5)));
+            * (cos_psi
+                * (t2 * lit::<Real>(12.0) * psi_dot
+                    + t0 * sin_theta * cos_theta * sin_psi * alpha_dot * cos_phi
+                    - sin_phi
+                        * (t2 * lit::<Real>(12.0) * t11
+                            - l_p * l_p * t3 * (t9 - theta_dot - t10)))
+                - t0 * sin_theta * cos_theta * sin_psi * t12);
         matrix[(1, 0)] = m1 * lit::<Real>(0.08333333333333333)
             * (l_p * l_p
-                * (cos_theta
-                    * (sin_theta * sin_phi * t17
-                        - cos_theta
-                            * (cos_phi * (theta_dot + t1 - t2) + alpha_dot * cos_psi))
-                    + alpha_dot * cos_psi * t19 + psi_dot * sin_phi * cos_phi) - t7);
+                * (sin_theta * (sin_phi * t7 + theta_dot * sin_theta * cos_phi)
+                    - theta_dot * cos_phi)
+                - t2 * lit::<Real>(12.0)
+                    * (sin_phi * psi_dot * cos_phi - cos_psi * alpha_dot * t14));
         matrix[(1, 1)] = -m1 * lit::<Real>(0.08333333333333333) * cos_phi
-            * (sin_phi * phi_dot * (t6 * lit::<Real>(12.0) - l_p * l_p * t5)
+            * (sin_phi * t4 * phi_dot
                 + theta_dot * t0 * sin_theta * cos_theta * cos_phi);
         matrix[(1, 2)] = -m1 * t0 * cos_theta * lit::<Real>(0.08333333333333333)
-            * cos_phi * t22;
+            * cos_phi * t7;
         matrix[(1, 6)] = m1 * lit::<Real>(0.08333333333333333)
-            * (cos_psi * t6 * lit::<Real>(12.0) * t17 * t18
-                - l_p * l_p
-                    * (cos_theta
+            * (cos_psi
+                * (phi_dot * (h0 * h0 * lit::<Real>(12.0) * t14 + t0 * t3 * t13)
+                    - alpha_dot
                         * (sin_psi
-                            * (sin_theta * sin_phi * phi_dot
-                                - theta_dot * cos_theta * cos_phi)
-                            - sin_theta * sin_phi * alpha_dot)
-                        - cos_psi
-                            * (t23
-                                - cos_theta
-                                    * (cos_theta * (t23 - alpha_dot * sin_psi * t24)
-                                        + sin_theta * sin_phi
-                                            * (theta_dot * cos_phi
-                                                + alpha_dot * cos_psi * lit::<Real>(2.0)))
-                                - alpha_dot * sin_psi * t19)));
-        matrix[(2, 0)] = -t14;
+                            * (t2 * lit::<Real>(12.0) * t14
+                                - l_p * l_p
+                                    * (lit::<Real>(1.0)
+                                        - sin_theta * sin_theta * (lit::<Real>(1.0) + t13)))
+                            + t0 * sin_theta * cos_theta * cos_psi * sin_phi
+                                * lit::<Real>(2.0))
+                    - theta_dot * t0 * sin_theta * cos_theta * sin_phi * cos_phi)
+                - t0 * cos_theta
+                    * (sin_psi
+                        * (sin_theta * sin_phi * phi_dot
+                            - theta_dot * cos_theta * cos_phi)
+                        - sin_theta * sin_phi * alpha_dot));
+        matrix[(2, 0)] = -t8;
         matrix[(2, 1)] = -m1 * t0 * lit::<Real>(0.08333333333333333) * cos_phi
-            * (phi_dot - cos_theta * t22);
+            * (phi_dot - cos_theta * t7);
         matrix[(2, 6)] = m1 * t0 * lit::<Real>(0.08333333333333333)
-            * (t25 - sin_phi * cos_psi * t17);
-        matrix[(3, 0)] = m1 * h0 * (t27 * cos_alpha + sin_phi * t17 * sin_alpha);
+            * (t16 - cos_psi * sin_phi * t18);
+        matrix[(3, 0)] = m1 * h0 * (t20 * cos_alpha + sin_phi * t18 * sin_alpha);
         matrix[(3, 1)] = m1 * h0
-            * (cos_alpha * t28 + alpha_dot * cos_psi * cos_phi * sin_alpha);
-        matrix[(3, 6)] = -m1 * h0 * (sin_alpha * t30 + cos_phi * t17 * cos_alpha);
-        matrix[(4, 0)] = m1 * h0 * (t27 * sin_alpha - sin_phi * t17 * cos_alpha);
+            * (cos_alpha * t21 + cos_psi * alpha_dot * cos_phi * sin_alpha);
+        matrix[(3, 6)] = -m1 * h0 * (sin_alpha * t23 + cos_phi * t18 * cos_alpha);
+        matrix[(4, 0)] = m1 * h0 * (t20 * sin_alpha - sin_phi * t18 * cos_alpha);
         matrix[(4, 1)] = m1 * h0
-            * (sin_alpha * t28 - alpha_dot * cos_psi * cos_phi * cos_alpha);
-        matrix[(4, 6)] = -m1 * h0 * (cos_phi * t17 * sin_alpha - cos_alpha * t30);
+            * (sin_alpha * t21 - cos_psi * alpha_dot * cos_phi * cos_alpha);
+        matrix[(4, 6)] = -m1 * h0 * (cos_phi * t18 * sin_alpha - cos_alpha * t23);
         matrix[(5, 0)] = m1 * h0
-            * (cos_psi * cos_phi * phi_dot - psi_dot * sin_phi * sin_psi);
-        matrix[(5, 1)] = -m1 * h0 * (sin_phi * sin_psi * phi_dot - t29);
+            * (cos_psi * cos_phi * phi_dot - sin_psi * sin_phi * psi_dot);
+        matrix[(5, 1)] = -m1 * h0 * (sin_psi * sin_phi * phi_dot - t22);
         matrix[(6, 0)] = -m1 * lit::<Real>(0.08333333333333333)
             * (cos_psi
-                * (cos_phi * (l_p * l_p * t13 - t6 * lit::<Real>(12.0) * t12)
-                    + psi_dot * t6 * lit::<Real>(12.0) + theta_dot * t0 * sin_phi * t4)
+                * (l_p * l_p
+                    * (sin_theta * (cos_phi * t7 - theta_dot * sin_theta * sin_phi)
+                        + t24) + sin_phi * t2 * lit::<Real>(12.0) * t11)
                 + theta_dot * t0 * sin_theta * cos_theta * sin_psi);
         matrix[(6, 1)] = -m1 * lit::<Real>(0.08333333333333333)
             * (l_p * l_p
-                * (cos_phi
+                * (sin_theta
                     * (cos_psi
-                        * (cos_phi * phi_dot
-                            - cos_theta
-                                * (sin_theta * (psi_dot - t15)
-                                    + cos_theta * cos_phi * phi_dot)) - t3 * sin_psi)
-                    - alpha_dot
-                        * (cos_psi
-                            * (sin_psi * (lit::<Real>(1.0) - t4 * lit::<Real>(2.0))
-                                + sin_theta * cos_theta * sin_phi * cos_psi
-                                    * lit::<Real>(2.0)) - sin_theta * cos_theta * sin_phi))
-                + t6 * lit::<Real>(12.0)
-                    * (cos_psi * (t23 - alpha_dot * sin_psi * t18)
-                        + psi_dot * sin_phi * cos_phi * sin_psi));
+                        * (cos_phi
+                            * (sin_theta * cos_phi * (phi_dot + t17) - cos_theta * t25)
+                            - alpha_dot * lit::<Real>(2.0)
+                                * (sin_theta * sin_psi + cos_theta * cos_psi * sin_phi))
+                        + cos_theta * sin_phi * alpha_dot
+                        - sin_theta * sin_psi * cos_phi * t12)
+                    + sin_psi * cos_psi * alpha_dot)
+                + t2 * lit::<Real>(12.0)
+                    * (cos_psi * (phi_dot * t13 - sin_psi * alpha_dot * t15)
+                        + sin_psi * sin_phi * psi_dot * cos_phi));
         matrix[(6, 2)] = -m1 * t0 * lit::<Real>(0.08333333333333333)
-            * (t25 + sin_psi * t12);
+            * (t16 + sin_psi * (psi_dot * cos_phi + cos_psi * sin_phi * alpha_dot));
         matrix[(6, 6)] = m1 * lit::<Real>(0.08333333333333333)
             * (l_p * l_p
                 * (cos_psi
-                    * (cos_theta
+                    * (sin_theta
                         * (sin_psi
-                            * (sin_theta * cos_phi * phi_dot
-                                - cos_theta
-                                    * (psi_dot * t24 - theta_dot * sin_phi * lit::<Real>(2.0)))
-                            + cos_psi
-                                * (sin_theta
-                                    * (psi_dot * sin_phi * lit::<Real>(2.0) - theta_dot * t24)
-                                    + cos_theta * sin_phi * cos_phi * phi_dot))
-                        + sin_psi * (psi_dot * t19 - t15)
-                        - sin_phi * cos_psi * cos_phi * phi_dot)
-                    - sin_theta * cos_theta * t16)
-                + cos_psi * cos_phi * t6 * lit::<Real>(12.0) * t28);
+                            * (sin_theta
+                                * (psi_dot * t26 - theta_dot * sin_phi * lit::<Real>(2.0))
+                                + cos_theta * cos_phi * phi_dot)
+                            - cos_psi
+                                * (sin_theta * sin_phi * cos_phi * phi_dot
+                                    - cos_theta
+                                        * (sin_phi * psi_dot * lit::<Real>(2.0) - theta_dot * t26)))
+                        - sin_psi * t25) - sin_theta * cos_theta * t12)
+                + cos_psi * t2 * lit::<Real>(12.0) * cos_phi * t21);
         matrix
     }
 
@@ -503,28 +491,28 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let a = params.a;
         let cbeta = params.cbeta;
         let sbeta = params.sbeta;
-        let (sin_theta, cos_theta) = theta.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t0 = cos_psi
-            * (b * cos_theta * lit::<Real>(2.0) - c * cos_psi
-                - lit::<Real>(2.0) * a * cbeta);
-        let t1 = lit::<Real>(2.0) * a * sbeta * sin_psi;
-        let t2 = b * b;
-        let t3 = a * a;
-        let t4 = (c * (c + t0 - t1) + t3 - t2).sqrt();
-        let t5 = (t3 + c * (c + t0 + t1) - t2).sqrt();
-        let t6 = t4 + t5;
+        let t0 = cbeta * cos_psi;
+        let t1 = sbeta * sin_psi;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t2 = cos_psi * lit::<Real>(2.0) * b * cos_theta;
+        let t3 = c * sin_psi * sin_psi;
+        let t4 = b * b;
+        let t5 = a * a;
+        let t6 = (c * (t2 + t3 - (t0 + t1) * lit::<Real>(2.0) * a) + t5 - t4).sqrt();
+        let t7 = (t5 + c * (t2 + t3 - lit::<Real>(2.0) * a * (t0 - t1)) - t4).sqrt();
+        let t8 = t6 + t7;
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t7 = lit::<Real>(1.0) / t4;
-        let t8 = lit::<Real>(1.0) / t5;
-        let t9 = t7 + t8;
+        let t9 = lit::<Real>(1.0) / t6;
+        let t10 = lit::<Real>(1.0) / t7;
+        let t11 = t9 + t10;
         let mut vector = SVector::<Real, 7>::zeros();
-        vector[0] = cos_psi * t6 * m1 * g * sin_phi * lit::<Real>(0.5);
+        vector[0] = cos_psi * t8 * m1 * g * sin_phi * lit::<Real>(0.5);
         vector[1] = m1 * g * lit::<Real>(0.5)
-            * (c * cos_psi
-                * (sin_psi * (b * cos_theta * t9 - c * cos_psi * t9 - a * cbeta * t9)
-                    + cos_psi * a * sbeta * (t7 - t8)) + sin_psi * t6) * cos_phi;
-        vector[2] = b * c * m1 * g * lit::<Real>(0.5) * t9 * cos_phi * cos_psi * cos_psi
+            * (cos_psi * c
+                * (sin_psi * (b * cos_theta * t11 - cos_psi * c * t11 - cbeta * a * t11)
+                    + cos_psi * sbeta * a * (t9 - t10)) + sin_psi * t8) * cos_phi;
+        vector[2] = b * c * m1 * g * lit::<Real>(0.5) * t11 * cos_phi * cos_psi * cos_psi
             * sin_theta;
         vector[5] = g * (m1 + m2);
         vector
@@ -548,95 +536,90 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_p = params.l_p;
         let t0 = l_p * l_p;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t1 = cos_theta * cos_theta;
         let (sin_phi, cos_phi) = phi.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t2 = phi_dot * sin_psi - alpha_dot;
-        let t3 = cos_phi * t2 + sin_phi * psi_dot * cos_psi;
+        let t1 = phi_dot * sin_psi - alpha_dot;
+        let t2 = cos_phi * t1 + sin_phi * psi_dot * cos_psi;
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t4 = phi_dot - sin_psi * alpha_dot;
-        let t5 = theta_dot * sin_phi;
-        let t6 = theta_dot * lit::<Real>(2.0) * sin_phi;
-        let t7 = psi_dot - t6;
-        let t8 = sin_theta * cos_phi * phi_dot;
-        let t9 = sin_phi * psi_dot;
-        let t10 = t9 - theta_dot * lit::<Real>(2.0);
-        let t11 = h0 * h0;
-        let t12 = lit::<Real>(1.0) - t1;
-        let t13 = phi_dot * sin_phi * cos_psi + cos_phi * sin_psi * psi_dot;
-        let t14 = cos_phi * psi_dot * cos_psi;
-        let t15 = t9 - theta_dot;
-        let t16 = cos_phi * cos_phi;
-        let t17 = sin_phi * t2 - t14;
-        let t18 = lit::<Real>(2.0) - t16;
+        let t3 = phi_dot - sin_psi * alpha_dot;
+        let t4 = theta_dot * lit::<Real>(2.0) * sin_phi;
+        let t5 = psi_dot - t4;
+        let t6 = cos_theta * cos_phi * phi_dot;
+        let t7 = sin_phi * psi_dot;
+        let t8 = t7 - theta_dot * lit::<Real>(2.0);
+        let t9 = h0 * h0;
+        let t10 = phi_dot * sin_phi * cos_psi + cos_phi * sin_psi * psi_dot;
+        let t11 = cos_phi * psi_dot * cos_psi;
+        let t12 = cos_phi * cos_phi;
+        let t13 = sin_phi * t1 - t11;
+        let t14 = lit::<Real>(2.0) - t12;
         let mut matrix = SMatrix::<Real, 7, 7>::zeros();
         matrix[(0, 0)] = theta_dot * m1 * t0 * sin_theta * cos_theta
             * lit::<Real>(0.16666666666666666);
         matrix[(0, 1)] = m1 * t0
-            * (theta_dot * (lit::<Real>(1.0) - t1 * lit::<Real>(2.0)) * cos_phi
-                + sin_theta * cos_theta * phi_dot * sin_phi)
+            * (theta_dot * (lit::<Real>(1.0) - cos_theta * cos_theta * lit::<Real>(2.0))
+                * cos_phi + sin_theta * cos_theta * phi_dot * sin_phi)
             * lit::<Real>(0.08333333333333333);
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 3)] = m1 * (t3 * cos_alpha + sin_phi * t4 * sin_alpha) * h0;
+        matrix[(0, 3)] = m1 * (t2 * cos_alpha + sin_phi * t3 * sin_alpha) * h0;
         matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = m1 * h0 * (t3 * sin_alpha - sin_phi * cos_alpha * t4);
+        matrix[(0, 4)] = m1 * h0 * (t2 * sin_alpha - sin_phi * cos_alpha * t3);
         matrix[(4, 0)] = matrix[(0, 4)];
         matrix[(0, 5)] = m1 * h0
             * (cos_phi * phi_dot * cos_psi - sin_phi * sin_psi * psi_dot);
         matrix[(5, 0)] = matrix[(0, 5)];
         matrix[(0, 6)] = -m1 * lit::<Real>(0.08333333333333333)
             * (l_p * l_p
-                * (cos_psi * (psi_dot + cos_theta * (t8 - cos_theta * t7) - t5)
-                    - sin_theta * cos_theta * sin_psi * t10)
-                + psi_dot * cos_psi * t11 * lit::<Real>(12.0));
+                * (sin_theta
+                    * (cos_psi * (sin_theta * t5 + t6) - cos_theta * sin_psi * t8)
+                    + theta_dot * sin_phi * cos_psi)
+                + psi_dot * cos_psi * t9 * lit::<Real>(12.0));
         matrix[(6, 0)] = matrix[(0, 6)];
         matrix[(1, 1)] = -m1 * lit::<Real>(0.16666666666666666) * cos_phi
-            * (phi_dot * sin_phi * (t11 * lit::<Real>(12.0) - l_p * l_p * t12)
+            * (phi_dot * sin_phi * (t9 * lit::<Real>(12.0) - t0 * sin_theta * sin_theta)
                 + theta_dot * t0 * sin_theta * cos_theta * cos_phi);
         matrix[(1, 2)] = -m1 * t0 * cos_phi * phi_dot * lit::<Real>(0.08333333333333333);
         matrix[(2, 1)] = matrix[(1, 2)];
         matrix[(1, 3)] = m1 * h0
-            * (cos_alpha * t13 + cos_phi * alpha_dot * cos_psi * sin_alpha);
+            * (cos_alpha * t10 + cos_phi * alpha_dot * cos_psi * sin_alpha);
         matrix[(3, 1)] = matrix[(1, 3)];
         matrix[(1, 4)] = m1 * h0
-            * (sin_alpha * t13 - cos_phi * alpha_dot * cos_psi * cos_alpha);
+            * (sin_alpha * t10 - cos_phi * alpha_dot * cos_psi * cos_alpha);
         matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -m1 * h0 * (phi_dot * sin_phi * sin_psi - t14);
+        matrix[(1, 5)] = -m1 * h0 * (phi_dot * sin_phi * sin_psi - t11);
         matrix[(5, 1)] = matrix[(1, 5)];
         matrix[(1, 6)] = -m1 * lit::<Real>(0.08333333333333333)
             * (l_p * l_p
-                * (cos_phi
-                    * (lit::<Real>(2.0) * cos_phi * phi_dot * cos_psi
-                        - cos_theta
-                            * (cos_psi
-                                * (sin_theta * t7
-                                    + cos_theta * lit::<Real>(2.0) * cos_phi * phi_dot)
-                                - cos_theta * sin_psi * t10) - sin_psi * t15)
-                    + phi_dot
-                        * (sin_theta * cos_theta * sin_phi * sin_psi - cos_psi * t12))
-                + t11 * lit::<Real>(12.0)
-                    * (phi_dot * cos_psi * (lit::<Real>(1.0) - lit::<Real>(2.0) * t16)
+                * (sin_theta
+                    * (cos_phi
+                        * (cos_psi
+                            * (sin_theta * lit::<Real>(2.0) * cos_phi * phi_dot
+                                - cos_theta * t5) - sin_theta * sin_psi * t8)
+                        + phi_dot
+                            * (cos_theta * sin_phi * sin_psi - sin_theta * cos_psi))
+                    - theta_dot * cos_phi * sin_psi)
+                + t9 * lit::<Real>(12.0)
+                    * (phi_dot * cos_psi * (lit::<Real>(1.0) - lit::<Real>(2.0) * t12)
                         + cos_phi * sin_phi * sin_psi * psi_dot));
         matrix[(6, 1)] = matrix[(1, 6)];
-        matrix[(2, 6)] = -m1 * t0 * lit::<Real>(0.08333333333333333) * t13;
+        matrix[(2, 6)] = -m1 * t0 * lit::<Real>(0.08333333333333333) * t10;
         matrix[(6, 2)] = matrix[(2, 6)];
-        matrix[(3, 6)] = -m1 * h0 * (sin_alpha * t17 + cos_phi * cos_alpha * t4);
+        matrix[(3, 6)] = -m1 * h0 * (sin_alpha * t13 + cos_phi * cos_alpha * t3);
         matrix[(6, 3)] = matrix[(3, 6)];
-        matrix[(4, 6)] = -m1 * h0 * (cos_phi * t4 * sin_alpha - cos_alpha * t17);
+        matrix[(4, 6)] = -m1 * h0 * (cos_phi * t3 * sin_alpha - cos_alpha * t13);
         matrix[(6, 4)] = matrix[(4, 6)];
         matrix[(6, 6)] = m1 * lit::<Real>(0.16666666666666666)
             * (l_p * l_p
                 * (cos_psi
-                    * (cos_theta
-                        * (sin_psi * (t8 - cos_theta * (psi_dot * t18 - t6))
-                            + cos_psi
-                                * (sin_theta
-                                    * (lit::<Real>(2.0) * sin_phi * psi_dot - theta_dot * t18)
-                                    + cos_theta * cos_phi * phi_dot * sin_phi))
-                        + sin_psi * (psi_dot * (lit::<Real>(1.0) - t16) - t5)
-                        - cos_phi * phi_dot * sin_phi * cos_psi)
-                    - sin_theta * cos_theta * t15)
-                + cos_phi * cos_psi * t11 * lit::<Real>(12.0) * t13);
+                    * (sin_theta
+                        * (sin_psi * (t6 + sin_theta * (psi_dot * t14 - t4))
+                            - cos_psi
+                                * (sin_theta * cos_phi * phi_dot * sin_phi
+                                    - cos_theta
+                                        * (lit::<Real>(2.0) * sin_phi * psi_dot - theta_dot * t14)))
+                        - sin_psi * (psi_dot - theta_dot * sin_phi))
+                    - sin_theta * cos_theta * (t7 - theta_dot))
+                + cos_phi * cos_psi * t9 * lit::<Real>(12.0) * t10);
         matrix
     }
 
@@ -654,80 +637,74 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let a = params.a;
         let cbeta = params.cbeta;
         let sbeta = params.sbeta;
-        let (sin_theta, cos_theta) = theta.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t0 = cos_psi
-            * (b * cos_theta * lit::<Real>(2.0) - c * cos_psi
-                - lit::<Real>(2.0) * a * cbeta);
-        let t1 = lit::<Real>(2.0) * a * sbeta * sin_psi;
-        let t2 = b * b;
-        let t3 = a * a;
-        let t4 = (c * (c + t0 - t1) + t3 - t2).sqrt();
-        let t5 = (t3 + c * (c + t0 + t1) - t2).sqrt();
-        let t6 = t4 + t5;
+        let t0 = cbeta * cos_psi;
+        let t1 = sbeta * sin_psi;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t2 = cos_psi * lit::<Real>(2.0) * b * cos_theta;
+        let t3 = c * sin_psi * sin_psi;
+        let t4 = b * b;
+        let t5 = a * a;
+        let t6 = (c * (t2 + t3 - (t0 + t1) * lit::<Real>(2.0) * a) + t5 - t4).sqrt();
+        let t7 = (t5 + c * (t2 + t3 - lit::<Real>(2.0) * a * (t0 - t1)) - t4).sqrt();
+        let t8 = t6 + t7;
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t7 = lit::<Real>(1.0) / t4;
-        let t8 = lit::<Real>(1.0) / t5;
-        let t9 = t7 + t8;
-        let t10 = b * cos_theta * t9;
-        let t11 = a * cbeta * t9;
-        let t12 = t7 - t8;
-        let t13 = cos_psi * cos_psi;
-        let t14 = t7 * t7 * t7;
-        let t15 = t8 * t8 * t8;
-        let t16 = t14 + t15;
-        let t17 = c * cos_psi * t16;
-        let t18 = lit::<Real>(2.0) * a * cbeta * t16;
-        let t19 = c * t16;
-        let t20 = t14 - t15;
-        let t21 = b * cos_theta * t16;
+        let t9 = lit::<Real>(1.0) / t6;
+        let t10 = lit::<Real>(1.0) / t7;
+        let t11 = t9 + t10;
+        let t12 = b * cos_theta * t11;
+        let t13 = cbeta * a * t11;
+        let t14 = t9 - t10;
+        let t15 = cos_psi * cos_psi;
+        let t16 = t9 * t9 * t9;
+        let t17 = t10 * t10 * t10;
+        let t18 = t16 + t17;
+        let t19 = t16 - t17;
+        let t20 = sbeta * sbeta;
         let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = cos_psi * t6 * m1 * g * cos_phi * lit::<Real>(0.5);
+        matrix[(0, 0)] = cos_psi * t8 * m1 * g * cos_phi * lit::<Real>(0.5);
         matrix[(0, 1)] = -m1 * g * lit::<Real>(0.5)
-            * (c * cos_psi
-                * (sin_psi * (t10 - c * cos_psi * t9 - t11) + cos_psi * a * sbeta * t12)
-                + sin_psi * t6) * sin_phi;
+            * (cos_psi * c
+                * (sin_psi * (t12 - cos_psi * c * t11 - t13) + cos_psi * sbeta * a * t14)
+                + sin_psi * t8) * sin_phi;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = -b * c * m1 * g * lit::<Real>(0.5) * t9 * sin_phi * t13
+        matrix[(0, 2)] = -b * c * m1 * g * lit::<Real>(0.5) * t11 * sin_phi * t15
             * sin_theta;
         matrix[(2, 0)] = matrix[(0, 2)];
         matrix[(1, 1)] = m1 * g * cos_phi * lit::<Real>(0.5)
-            * (cos_psi * t6
+            * (cos_psi * t8
                 - c
-                    * (lit::<Real>(2.0) * (t10 - t11)
-                        - cos_psi
-                            * (c
-                                * (cos_psi
-                                    * (cos_psi
+                    * (cos_psi
+                        * (c
+                            * (t9 + t10
+                                + sin_psi
+                                    * (sin_psi
                                         * (c
-                                            * (cos_psi
-                                                * (b * cos_theta * lit::<Real>(2.0) * t16 - t17 - t18) + t19
-                                                - lit::<Real>(2.0) * a * sbeta * sin_psi * t20)
+                                            * (c * (sin_psi * sin_psi * t18 - t16 - t17)
+                                                + lit::<Real>(2.0)
+                                                    * (cos_psi * b * cos_theta * t18
+                                                        - a * (cbeta * cos_psi * t18 + sbeta * sin_psi * t19)))
                                             + a
-                                                * (b * cos_theta * lit::<Real>(2.0) * cbeta * t16
-                                                    - a * (cbeta * cbeta * t16 - t16 * sbeta * sbeta))
-                                            - b * b * t16 * cos_theta * cos_theta
-                                            - t9 * lit::<Real>(4.0))
-                                        - lit::<Real>(2.0)
-                                            * (b * cos_theta * c * t16
-                                                - a
-                                                    * (cbeta * (t19 - a * sbeta * sin_psi * t20)
-                                                        + b * cos_theta * sbeta * sin_psi * t20)))
-                                    + b * cos_theta * (t21 - t18) + a * a * t16 * cbeta * cbeta
-                                    + t9 * lit::<Real>(3.0))
-                                + lit::<Real>(3.0)
-                                    * (b * cos_theta * cos_psi * t9
-                                        - a * (cos_psi * cbeta * t9 + sbeta * sin_psi * t12)))));
-        matrix[(1, 2)] = -b * c * cos_psi * m1 * g * cos_phi * lit::<Real>(0.5)
+                                                * (cbeta * lit::<Real>(2.0) * b * cos_theta * t18
+                                                    - a * (cbeta * cbeta * t18 - t18 * t20))
+                                            - b * b * t18 * cos_theta * cos_theta
+                                            - t11 * lit::<Real>(4.0))
+                                        - sbeta * lit::<Real>(2.0) * a
+                                            * (cos_psi * (b * cos_theta * t19 - cbeta * a * t19)
+                                                - c * t19)) - a * a * t18 * t20)
+                            - (cos_psi * b * cos_theta * t11
+                                - a * (cbeta * cos_psi * t11 + sbeta * sin_psi * t14))
+                                * lit::<Real>(3.0)) + lit::<Real>(2.0) * (t12 - t13)));
+        matrix[(1, 2)] = -cos_psi * b * c * m1 * g * cos_phi * lit::<Real>(0.5)
             * sin_theta
-            * (lit::<Real>(2.0) * sin_psi * t9
-                - c * cos_psi
-                    * (sin_psi * (t21 - t17 - a * cbeta * t16)
-                        + cos_psi * a * sbeta * t20));
+            * (sin_psi * lit::<Real>(2.0) * t11
+                - cos_psi * c
+                    * (sin_psi
+                        * (b * cos_theta * t18 - cos_psi * c * t18 - cbeta * a * t18)
+                        + cos_psi * sbeta * a * t19));
         matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = b * c * m1 * g * cos_phi * lit::<Real>(0.5) * t13
-            * (cos_theta * t9
-                - b * c * cos_psi * (cos_theta * cos_theta * t16 - t14 - t15));
+        matrix[(2, 2)] = b * c * m1 * g * cos_phi * lit::<Real>(0.5) * t15
+            * (cos_theta * t11 + cos_psi * b * c * t18 * sin_theta * sin_theta);
         matrix
     }
 
@@ -752,35 +729,34 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m2 = params.m2;
         let l_p = params.l_p;
         let l_c = params.l_c;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        let t0 = cos_theta * cos_theta;
-        let t1 = lit::<Real>(1.0) - t0;
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t2 = t1 * cos_phi * cos_phi;
+        let t0 = cos_phi * cos_phi;
+        let (sin_theta, cos_theta) = theta.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t3 = cos_alpha * x_dot + sin_alpha * y_dot;
-        let t4 = x_dot * x_dot;
-        let t5 = y_dot * y_dot;
-        let t6 = z_dot * z_dot;
+        let t1 = cos_alpha * x_dot + sin_alpha * y_dot;
+        let t2 = sin_theta * sin_theta;
+        let t3 = x_dot * x_dot;
+        let t4 = y_dot * y_dot;
+        let t5 = z_dot * z_dot;
         -((alpha_dot
-            * ((cos_psi
-                * (lit::<Real>(2.0)
-                    * (sin_phi
-                        * (t1 * cos_phi * psi_dot + cos_theta * sin_theta * phi_dot)
-                        - cos_phi * theta_dot)
-                    - (cos_theta * lit::<Real>(2.0) * sin_psi * sin_phi * sin_theta
-                        - (lit::<Real>(1.0) - t2 - t0 * lit::<Real>(2.0)) * cos_psi)
-                        * alpha_dot)
-                + lit::<Real>(2.0) * sin_psi
-                    * (t1 * phi_dot - cos_theta * cos_phi * sin_theta * psi_dot)
-                - t1 * alpha_dot) * l_p * l_p
+            * ((sin_theta
+                * (cos_psi
+                    * (lit::<Real>(2.0) * sin_phi
+                        * (cos_theta * phi_dot + cos_phi * sin_theta * psi_dot)
+                        - ((t0 - lit::<Real>(2.0)) * sin_theta * cos_psi
+                            + lit::<Real>(2.0) * sin_psi * sin_phi * cos_theta)
+                            * alpha_dot)
+                    + lit::<Real>(2.0) * sin_psi
+                        * (sin_theta * phi_dot - cos_phi * cos_theta * psi_dot)
+                    - sin_theta * alpha_dot)
+                - cos_psi
+                    * (lit::<Real>(2.0) * cos_phi * theta_dot + cos_psi * alpha_dot))
+                * l_p * l_p
                 + h0
                     * ((lit::<Real>(2.0)
                         * (sin_psi * phi_dot - cos_phi * cos_psi * sin_phi * psi_dot)
-                        - alpha_dot
-                            * (lit::<Real>(1.0) - cos_psi * cos_psi * cos_phi * cos_phi))
-                        * h0
+                        - alpha_dot * (lit::<Real>(1.0) - t0 * cos_psi * cos_psi)) * h0
                         - lit::<Real>(2.0)
                             * ((cos_phi * sin_psi * sin_alpha - sin_phi * cos_alpha)
                                 * x_dot
@@ -788,21 +764,22 @@ impl LagrangianModel<7> for BifilarCranePayload {
                                     * y_dot)) * lit::<Real>(12.0))
             + h0 * lit::<Real>(12.0)
                 * (cos_phi * psi_dot
-                    * (lit::<Real>(2.0) * cos_psi * t3 - cos_phi * psi_dot * h0
+                    * (lit::<Real>(2.0) * cos_psi * t1 - cos_phi * psi_dot * h0
                         - lit::<Real>(2.0) * sin_psi * z_dot)
                     - phi_dot
-                        * (lit::<Real>(2.0) * sin_phi * (sin_psi * t3 + cos_psi * z_dot)
+                        * (lit::<Real>(2.0) * sin_phi * (sin_psi * t1 + cos_psi * z_dot)
                             + phi_dot * h0
-                            - cos_phi * lit::<Real>(2.0)
+                            - lit::<Real>(2.0) * cos_phi
                                 * (sin_alpha * x_dot - cos_alpha * y_dot)))
             + l_p * l_p
                 * (psi_dot
                     * (lit::<Real>(2.0)
-                        * (cos_theta * cos_phi * sin_theta * phi_dot
-                            + sin_phi * theta_dot) - psi_dot * (lit::<Real>(1.0) - t2))
-                    - t1 * phi_dot * phi_dot - theta_dot * theta_dot)
-            - lit::<Real>(12.0) * (t4 + t5 + t6)) * m1
-            - (lit::<Real>(12.0) * t4 + lit::<Real>(12.0) * t5 + lit::<Real>(12.0) * t6
+                        * (cos_phi * sin_theta * cos_theta * phi_dot
+                            + sin_phi * theta_dot)
+                        - psi_dot * (lit::<Real>(1.0) - t0 * t2))
+                    - t2 * phi_dot * phi_dot - theta_dot * theta_dot)
+            - lit::<Real>(12.0) * (t3 + t4 + t5)) * m1
+            - (lit::<Real>(12.0) * t3 + lit::<Real>(12.0) * t4 + lit::<Real>(12.0) * t5
                 + alpha_dot * alpha_dot * l_c * l_c) * m2)
             * lit::<Real>(0.041666666666666664)
     }
@@ -823,19 +800,20 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let a = params.a;
         let cbeta = params.cbeta;
         let sbeta = params.sbeta;
-        let cos_theta = theta.cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t0 = cos_psi
-            * (b * cos_theta * lit::<Real>(2.0) - c * cos_psi
-                - lit::<Real>(2.0) * a * cbeta);
-        let t1 = lit::<Real>(2.0) * a * sbeta * sin_psi;
-        let t2 = b * b;
-        let t3 = a * a;
+        let t0 = cbeta * cos_psi;
+        let t1 = sbeta * sin_psi;
+        let cos_theta = theta.cos();
+        let t2 = cos_psi * lit::<Real>(2.0) * b * cos_theta;
+        let t3 = c * sin_psi * sin_psi;
+        let t4 = b * b;
+        let t5 = a * a;
         let cos_phi = phi.cos();
         ((lit::<Real>(2.0) * z
             - cos_psi
-                * ((c * (c + t0 - t1) + t3 - t2).sqrt()
-                    + (t3 + c * (c + t0 + t1) - t2).sqrt()) * cos_phi) * m1
-            + lit::<Real>(2.0) * z * m2) * g * lit::<Real>(0.5)
+                * ((c * (t2 + t3 - (t0 + t1) * lit::<Real>(2.0) * a) + t5 - t4).sqrt()
+                    + (t5 + c * (t2 + t3 - lit::<Real>(2.0) * a * (t0 - t1)) - t4)
+                        .sqrt()) * cos_phi) * m1 + lit::<Real>(2.0) * z * m2) * g
+            * lit::<Real>(0.5)
     }
 }

@@ -10,6 +10,9 @@ pub mod bifilar_crane_payload;
 pub mod double_pendulum_crane;
 
 #[rustfmt::skip]
+pub mod knuckle_boom_crane;
+
+#[rustfmt::skip]
 pub mod overhead_crane_3d;
 
 #[rustfmt::skip]
@@ -33,6 +36,7 @@ use crate::runtime::{Erased, Model};
 pub static MODELS: &[&dyn Model] = &[
     &Erased::<bifilar_crane_payload::BifilarCranePayload, 7>::NEW,
     &Erased::<double_pendulum_crane::DoublePendulumCrane, 4>::NEW,
+    &Erased::<knuckle_boom_crane::KnuckleBoomCrane, 6>::NEW,
     &Erased::<overhead_crane_3d::OverheadCrane3d, 4>::NEW,
     &Erased::<pendulum_moving_attachment::PendulumMovingAttachment, 2>::NEW,
     &Erased::<pendulum_varying_rope::PendulumVaryingRope, 3>::NEW,
@@ -51,6 +55,7 @@ macro_rules! for_each_model {
     ($callback:ident) => {
         $callback!(bifilar_crane_payload, BifilarCranePayload, 7);
         $callback!(double_pendulum_crane, DoublePendulumCrane, 4);
+        $callback!(knuckle_boom_crane, KnuckleBoomCrane, 6);
         $callback!(overhead_crane_3d, OverheadCrane3d, 4);
         $callback!(pendulum_moving_attachment, PendulumMovingAttachment, 2);
         $callback!(pendulum_varying_rope, PendulumVaryingRope, 3);

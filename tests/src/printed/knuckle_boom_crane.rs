@@ -64,7 +64,7 @@ impl Params {
     /// l_j = 2.3 m.
     ///
     /// Table 2 gives no inertias and no g. These are the assumed values of
-    /// models-draft/knuckle_boom_crane.toml: I_tot = 250 kg m^2 (the value in
+    /// models/knuckle_boom_crane.toml: I_tot = 250 kg m^2 (the value in
     /// the authors' released simulator), I_B = m_B l_B^2 / 12 = 100 kg m^2,
     /// I_J = m_J l_J^2 / 12 = 110.21 kg m^2 (uniform slender beams), and
     /// g = 9.81 m/s^2.
@@ -108,13 +108,32 @@ pub struct Aux {
 /// use A4 and A5 as if A4 = l_B m and A5 = l_J m. This function keeps the
 /// printed factor 2.
 pub fn aux(p: &Params) -> Aux {
+    aux_printed(p)
+}
+
+/// A1..A5 with A4 = l_B m and A5 = l_J m: how Appendix A and (5)-(10) use them (errata K1).
+pub fn aux_as_used(p: &Params) -> Aux {
+    Aux {
+        A4: p.l_B * p.m,
+        A5: p.l_J * p.m,
+        ..aux_printed(p)
+    }
+}
+
+fn aux_printed(p: &Params) -> Aux {
     let (m, m_b, m_j, l_b, l_j) = (p.m, p.m_B, p.m_J, p.l_B, p.l_J);
     let a1 = l_b * l_b * m + (l_b * l_b * m_b) / 4.0 + l_b * l_b * m_j;
     let a2 = l_j * l_j * m + (l_j * l_j * m_j) / 4.0;
     let a3 = 2.0 * l_b * l_j * m + l_b * l_j * m_j;
     let a4 = 2.0 * l_b * m;
     let a5 = 2.0 * l_j * m;
-    Aux { A1: a1, A2: a2, A3: a3, A4: a4, A5: a5 }
+    Aux {
+        A1: a1,
+        A2: a2,
+        A3: a3,
+        A4: a4,
+        A5: a5,
+    }
 }
 
 /// Sines and cosines of the coordinates, written as the paper abbreviates them.
@@ -190,7 +209,19 @@ pub fn kinetic_energy(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> f64 {
     let (i_tot, i_b, i_j) = (p.I_tot, p.I_B, p.I_J);
     let d = q[3];
     let (ad, bd, gd, dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
-    let Trig { sa, ca, sb, cb, sg, cg, s1, c1, s2, c2, .. } = trig(q);
+    let Trig {
+        sa,
+        ca,
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        ..
+    } = trig(q);
 
     // boom
     let tb1 = l_b * cb * sa * ad + l_b * ca * sb * bd;
@@ -198,15 +229,20 @@ pub fn kinetic_energy(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> f64 {
     let t_boom = 1.0 / 8.0 * (m_b * (tb1 * tb1 + tb2 * tb2 + l_b * l_b * cb * cb * bd * bd));
 
     // jib
-    let tj1 = l_b * cb * sa * ad + l_b * ca * sb * bd + 1.0 / 2.0 * (l_j * cg * sa * ad)
+    let tj1 = l_b * cb * sa * ad
+        + l_b * ca * sb * bd
+        + 1.0 / 2.0 * (l_j * cg * sa * ad)
         + 1.0 / 2.0 * (l_j * ca * sg * gd);
-    let tj2 = l_b * ca * cb * ad + 1.0 / 2.0 * (l_j * ca * cg * ad) - l_b * sa * sb * bd
+    let tj2 = l_b * ca * cb * ad + 1.0 / 2.0 * (l_j * ca * cg * ad)
+        - l_b * sa * sb * bd
         - 1.0 / 2.0 * (l_j * sa * sg * gd);
     let tj3 = l_b * cb * bd + 1.0 / 2.0 * (l_j * cg * gd);
     let t_jib = 1.0 / 2.0 * (m_j * (tj1 * tj1 + tj2 * tj2 + tj3 * tj3));
 
     // payload
-    let tp1 = c2 * sa * s1 * dd - ca * s2 * dd + l_b * cb * sa * ad + l_b * ca * sb * bd
+    let tp1 = c2 * sa * s1 * dd - ca * s2 * dd
+        + l_b * cb * sa * ad
+        + l_b * ca * sb * bd
         + l_j * cg * sa * ad
         + l_j * ca * sg * gd
         - ca * c2 * t2d * d
@@ -216,7 +252,8 @@ pub fn kinetic_energy(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> f64 {
         - sa * s1 * s2 * t2d * d;
     let tp2 = l_b * cb * bd - c1 * c2 * dd + l_j * cg * gd + c2 * s1 * t1d * d + c1 * s2 * t2d * d;
     // printed "S_alpha S_theta2 gamma'" (first term)
-    let tp3 = sa * s2 * gd + l_b * ca * cb * ad + l_j * ca * cg * ad - l_b * sa * sb * bd
+    let tp3 = sa * s2 * gd + l_b * ca * cb * ad + l_j * ca * cg * ad
+        - l_b * sa * sb * bd
         - l_j * sa * sg * gd
         + ca * s2 * ad * d
         + c2 * sa * t2d * d
@@ -272,12 +309,38 @@ pub fn potential_energy(p: &Params, q: &[f64; 6]) -> f64 {
 /// d where the derivation gives d^2, and A4, A5 are used as l_B m, l_J m
 /// (see [`aux`]).
 pub fn mass_matrix(p: &Params, q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let Aux { A1: a1, A2: a2, A3: a3, A4: a4, A5: a5 } = aux(p);
+    mass_matrix_with(p, &aux(p), q)
+}
+
+/// [`mass_matrix`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn mass_matrix_with(p: &Params, a: &Aux, q: &[f64; 6]) -> [[f64; 6]; 6] {
+    let Aux {
+        A1: a1,
+        A2: a2,
+        A3: a3,
+        A4: a4,
+        A5: a5,
+    } = *a;
     let (m, i_tot, i_b, i_j) = (p.m, p.I_tot, p.I_B, p.I_J);
     let d = q[3];
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, cbmg, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        cbmg,
+        ..
+    } = trig(q);
 
-    let m11 = i_tot + d * d * m + a1 * cb * cb + a2 * cg * cg + a3 * cb * cg
+    let m11 = i_tot
+        + d * d * m
+        + a1 * cb * cb
+        + a2 * cg * cg
+        + a3 * cb * cg
         + 2.0 * a4 * d * cb * s2
         + 2.0 * a5 * d * cg * s2
         - d * d * m * c1 * c1 * c2 * c2;
@@ -334,14 +397,39 @@ pub fn mass_matrix(p: &Params, q: &[f64; 6]) -> [[f64; 6]; 6] {
 /// - Property 1 (1/2 M' - C skew-symmetric) does not hold for this C: the
 ///   diagonal entry 1/2 m22' - c22 = -c22 is not zero.
 pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
-    let Aux { A1: a1, A2: a2, A3: a3, A4: a4, A5: a5 } = aux(p);
+    coriolis_matrix_with(p, &aux(p), q, qd)
+}
+
+/// [`coriolis_matrix`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn coriolis_matrix_with(p: &Params, a: &Aux, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
+    let Aux {
+        A1: a1,
+        A2: a2,
+        A3: a3,
+        A4: a4,
+        A5: a5,
+    } = *a;
     let m = p.m;
     let d = q[3];
     let (ad, bd, gd, dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, s2b, s2g, sbmg, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        s2b,
+        s2g,
+        sbmg,
+        ..
+    } = trig(q);
 
     // row 1
-    let c11 = 2.0 * d * dd * m - a2 * gd * s2g - a1 * bd * s2b + 2.0 * a4 * dd * cb * s2
+    let c11 = 2.0 * d * dd * m - a2 * gd * s2g - a1 * bd * s2b
+        + 2.0 * a4 * dd * cb * s2
         + 2.0 * a5 * dd * cg * s2
         - a3 * bd * cg * sb
         - a3 * gd * cb * sg
@@ -357,14 +445,17 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         - a4 * d * t2d * sb * s1 * s2;
     let c13 = a5 * dd * c2 * sg * s1 + a5 * d * gd * cg * c2 * s1 + a5 * d * t1d * c1 * c2 * sg
         - a5 * d * t2d * sg * s1 * s2;
-    let c14 = t1d * c1 * c2 * (a4 * cb + a5 * cg) - c2 * s1 * (a4 * bd * sb + a5 * gd * sg)
+    let c14 = t1d * c1 * c2 * (a4 * cb + a5 * cg)
+        - c2 * s1 * (a4 * bd * sb + a5 * gd * sg)
         - t2d * s1 * s2 * (a4 * cb + a5 * cg);
     let c15 = d * c1 * c2 * (dd * m * s2 - a4 * bd * sb - a5 * gd * sg + d * t2d * m * c2)
         + dd * c1 * c2 * (a4 * cb + a5 * cg + d * m * s2)
         - d * t1d * c2 * s1 * (a4 * cb + a5 * cg + d * m * s2)
         - d * t2d * c1 * s2 * (a4 * cb + a5 * cg + d * m * s2);
-    let c16 = -d * s1
-        * (dd * m + a4 * t2d * cb * c2 + a5 * t2d * cg * c2 - a4 * d * bd * sb * s2
+    let c16 = -d
+        * s1
+        * (dd * m + a4 * t2d * cb * c2 + a5 * t2d * cg * c2
+            - a4 * d * bd * sb * s2
             - a5 * gd * sg * s2)
         - dd * s1 * (d * m + a4 * cb * s2 + a5 * cg * s2)
         - d * t1d * c1 * (d * m + a4 * cb * s2 + a5 * cg * s2);
@@ -376,18 +467,21 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         + 1.0 / 2.0 * (3.0 * a4 * d * t1d * c1 * c2 * sb)
         - 1.0 / 2.0 * (3.0 * a4 * d * t2d * sb * s1 * s2);
     // fourth term printed "... C_theta2 S_beta", last factor printed "S_beta S_beta"
-    let c22 = 1.0 / 4.0 * (a3 * gd * sbmg) + 1.0 / 2.0 * (a4 * dd * (cb * s2 - c1 * c2 * sb))
+    let c22 = 1.0 / 4.0 * (a3 * gd * sbmg)
+        + 1.0 / 2.0 * (a4 * dd * (cb * s2 - c1 * c2 * sb))
         + 1.0 / 2.0 * (a4 * d * t2d * (cb * c2 + c1 * sb * s2))
         - 1.0 / 2.0 * (a4 * d * ad * cb * c2 * sb)
         + 1.0 / 2.0 * (a4 * d * t1d * c2 * sb * sb);
     let c23 = -1.0 / 4.0 * (a3 * sbmg) * (bd - 2.0 * gd);
     // "... C_beta C_theta2 S_beta" in the fourth term and "S_beta S_beta" in the last, as printed
-    let c24 = 1.0 / 2.0 * (a4 * bd * c1 * c2 * sb) - a4 * t2d * c2 * sb - 1.0 / 2.0 * (a4 * bd * cb * s2)
-        + a4 * t1d * cb * c2 * sb
-        + a4 * t2d * cb * c1 * s2
-        + 1.0 / 2.0 * (a4 * ad * c2 * sb * sb);
+    let c24 =
+        1.0 / 2.0 * (a4 * bd * c1 * c2 * sb) - a4 * t2d * c2 * sb - 1.0 / 2.0 * (a4 * bd * cb * s2)
+            + a4 * t1d * cb * c2 * sb
+            + a4 * t2d * cb * c1 * s2
+            + 1.0 / 2.0 * (a4 * ad * c2 * sb * sb);
     // S_beta where the derivation has S_theta1 in the first, fourth and fifth terms, as printed
-    let c25 = a4 * dd * cb * c2 * sb + 1.0 / 2.0 * (a4 * d * ad * c1 * c2 * sb)
+    let c25 = a4 * dd * cb * c2 * sb
+        + 1.0 / 2.0 * (a4 * d * ad * c1 * c2 * sb)
         + a4 * d * t1d * cb * c1 * c2
         - 1.0 / 2.0 * (a4 * d * bd * c2 * sb * sb)
         - a4 * d * t2d * cb * sb * s2;
@@ -410,10 +504,11 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         + 1.0 / 2.0 * (a5 * d * t2d * (cg * c2 + c1 * sg * s2))
         - 1.0 / 2.0 * (a5 * d * ad * cg * c2 * s1)
         + 1.0 / 2.0 * (a5 * d * t1d * c2 * sg * s1);
-    let c34 = 1.0 / 2.0 * (a5 * gd * c1 * c2 * sg) - a5 * t2d * c2 * sg - 1.0 / 2.0 * (a5 * gd * cg * s2)
-        + a5 * t1d * cg * c2 * s1
-        + a5 * t2d * cg * c1 * s2
-        + 1.0 / 2.0 * (a5 * ad * c2 * sg * s1);
+    let c34 =
+        1.0 / 2.0 * (a5 * gd * c1 * c2 * sg) - a5 * t2d * c2 * sg - 1.0 / 2.0 * (a5 * gd * cg * s2)
+            + a5 * t1d * cg * c2 * s1
+            + a5 * t2d * cg * c1 * s2
+            + 1.0 / 2.0 * (a5 * ad * c2 * sg * s1);
     // first term printed "A_5 d d' ..."
     let c35 = a5 * d * dd * cg * c2 * s1 + 1.0 / 2.0 * (a5 * d * ad * c1 * c2 * sg)
         - 1.0 / 2.0 * (a5 * d * gd * c2 * sg * s1)
@@ -467,11 +562,13 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         + 2.0 * d * dd * m * c1 * c2 * s2
         - 1.0 / 2.0 * (d * d * t1d * m * c2 * s1 * s2)
         - d * d * ad * m * c1 * c2 * c2 * s1;
-    let c52 = 1.0 / 2.0 * (a4 * dd * cb * c2 * s1) - 1.0 / 2.0 * (a4 * d * ad * c1 * c2 * sb)
+    let c52 = 1.0 / 2.0 * (a4 * dd * cb * c2 * s1)
+        - 1.0 / 2.0 * (a4 * d * ad * c1 * c2 * sb)
         - a4 * d * bd * c2 * sb * s1
         - 1.0 / 2.0 * (a4 * d * t2d * cb * s1 * s2)
         + 1.0 / 2.0 * (a4 * d * t1d * cb * c1 * c2);
-    let c53 = 1.0 / 2.0 * (a5 * dd * cg * c2 * s1) - 1.0 / 2.0 * (a5 * d * ad * c1 * c2 * sg)
+    let c53 = 1.0 / 2.0 * (a5 * dd * cg * c2 * s1)
+        - 1.0 / 2.0 * (a5 * d * ad * c1 * c2 * sg)
         - a5 * d * gd * c2 * sg * s1
         - 1.0 / 2.0 * (a5 * d * t2d * cg * s1 * s2)
         + 1.0 / 2.0 * (a5 * d * t1d * cg * c1 * c2);
@@ -486,7 +583,8 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         + 1.0 / 2.0 * (a5 * d * gd * cg * s1 * s2);
 
     // row 6
-    let c61 = 1.0 / 2.0 * (3.0 * a4 * d * bd * sb * s1 * s2) - 1.0 / 2.0 * (d * d * t1d * m * c1)
+    let c61 = 1.0 / 2.0 * (3.0 * a4 * d * bd * sb * s1 * s2)
+        - 1.0 / 2.0 * (d * d * t1d * m * c1)
         - d * d * t1d * m * c1 * c2 * c2
         - a4 * d * ad * cb * c2
         - a5 * d * ad * cg * c2
@@ -499,14 +597,16 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
         - 2.0 * d * dd * m * s1
         + 1.0 / 2.0 * (3.0 * a5 * d * gd * sg * s1 * s2)
         - d * d * ad * m * c1 * c1 * c2 * s2;
-    let c62 = 1.0 / 2.0 * (a4 * d * t2d * sb * s2) - a4 * d * bd * cb * c2
+    let c62 = 1.0 / 2.0 * (a4 * d * t2d * sb * s2)
+        - a4 * d * bd * cb * c2
         - 1.0 / 2.0 * (a4 * d * dd * c2 * sb)
         + 1.0 / 2.0 * (a4 * d * dd * cb * c1 * s2)
         - a4 * d * bd * c1 * sb * s2
         - 1.0 / 2.0 * (a4 * d * t1d * cb * s1 * s2)
         + 1.0 / 2.0 * (a4 * d * ad * sb * s1 * s2)
         + 1.0 / 2.0 * (a4 * d * t2d * cb * c1 * c2);
-    let c63 = 1.0 / 2.0 * (a5 * d * t2d * sg * s2) - a5 * d * gd * cg * c2
+    let c63 = 1.0 / 2.0 * (a5 * d * t2d * sg * s2)
+        - a5 * d * gd * cg * c2
         - 1.0 / 2.0 * (a5 * d * dd * c2 * sg)
         + 1.0 / 2.0 * (a5 * d * dd * cg * c1 * s2)
         - a5 * d * gd * c1 * sg * s2
@@ -548,7 +648,15 @@ pub fn coriolis_matrix(p: &Params, q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6]
 pub fn gravity_vector(p: &Params, q: &[f64; 6]) -> [f64; 6] {
     let (m, m_b, m_j, l_b, l_j, g) = (p.m, p.m_B, p.m_J, p.l_B, p.l_J, p.g);
     let d = q[3];
-    let Trig { cb, cg, s1, c1, s2, c2, .. } = trig(q);
+    let Trig {
+        cb,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        ..
+    } = trig(q);
     let g2 = 1.0 / 2.0 * g * l_b * cb * (2.0 * m + m_b + 2.0 * m_j);
     let g3 = 1.0 / 2.0 * g * l_j * cg * (2.0 * m + m_j);
     // printed "-gmc cos theta1 cos theta2"
@@ -572,12 +680,42 @@ pub fn gravity_vector(p: &Params, q: &[f64; 6]) -> [f64; 6] {
 /// - `A4 d theta1' C_beta C_theta1 C_theta2` and the three like it,
 /// - the use of A4 and A5 as l_B m and l_J m.
 pub fn eq5_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: &[f64; 4]) -> f64 {
-    let Aux { A1: a1, A2: a2, A3: a3, A4: a4, A5: a5 } = aux(p);
+    eq5_residual_with(p, &aux(p), q, qd, qdd, u)
+}
+
+/// [`eq5_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq5_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    u: &[f64; 4],
+) -> f64 {
+    let Aux {
+        A1: a1,
+        A2: a2,
+        A3: a3,
+        A4: a4,
+        A5: a5,
+    } = *a;
     let (m, i_tot) = (p.m, p.I_tot);
     let d = q[3];
     let (ad, bd, gd, dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, ddd, t1dd, t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, s2b, s2g, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        s2b,
+        s2g,
+        ..
+    } = trig(q);
 
     let lhs5 = i_tot * add + a1 * add * cb * cb + a2 * add * cg * cg + d * d * add * m
         + 2.0 * d * d * ad * t1d * m * c1 * c2 * c2 * s1
@@ -654,12 +792,40 @@ pub fn eq5_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: 
 /// C_theta1 S_theta2` (the derivation has theta1'', theta2''). A4 is used as
 /// l_B m. The gravity terms are right.
 pub fn eq6_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: &[f64; 4]) -> f64 {
-    let Aux { A1: a1, A3: a3, A4: a4, .. } = aux(p);
+    eq6_residual_with(p, &aux(p), q, qd, qdd, u)
+}
+
+/// [`eq6_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq6_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    u: &[f64; 4],
+) -> f64 {
+    let Aux {
+        A1: a1,
+        A3: a3,
+        A4: a4,
+        ..
+    } = *a;
     let (m, m_b, m_j, l_b, i_b, g) = (p.m, p.m_B, p.m_J, p.l_B, p.I_B, p.g);
     let d = q[3];
     let (ad, _bd, gd, _dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, ddd, _t1dd, t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, s2b, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        s2b,
+        ..
+    } = trig(q);
 
     let lhs6 = a1 * bdd + i_b * bdd + (a1 * ad * ad * s2b) / 2.0 + (a3 * ad * ad * cg * sb) / 2.0
         - (a3 * gd * gd * cb * sg) / 2.0
@@ -710,12 +876,40 @@ pub fn eq6_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: 
 /// S_theta1` and `A5 d theta2' C_gamma C_theta1 S_theta2` (the derivation
 /// has theta1'', theta2''). A5 is used as l_J m. The gravity terms are right.
 pub fn eq7_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: &[f64; 4]) -> f64 {
-    let Aux { A2: a2, A3: a3, A5: a5, .. } = aux(p);
+    eq7_residual_with(p, &aux(p), q, qd, qdd, u)
+}
+
+/// [`eq7_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq7_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    u: &[f64; 4],
+) -> f64 {
+    let Aux {
+        A2: a2,
+        A3: a3,
+        A5: a5,
+        ..
+    } = *a;
     let (m, m_j, l_j, i_j, g) = (p.m, p.m_J, p.l_J, p.I_J, p.g);
     let d = q[3];
     let (ad, bd, _gd, _dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, ddd, _t1dd, _t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, s2g, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        s2g,
+        ..
+    } = trig(q);
 
     let lhs7 = a2 * gdd + i_j * gdd + (a2 * ad * ad * s2g) / 2.0 + (a3 * ad * ad * cb * sg) / 2.0
         + (a3 * bd * bd * cb * sg) / 2.0
@@ -759,12 +953,34 @@ pub fn eq7_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: 
 /// Once A4 and A5 are read as l_B m and l_J m (see [`aux`]), this equation
 /// agrees with the derivation.
 pub fn eq8_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: &[f64; 4]) -> f64 {
-    let Aux { A4: a4, A5: a5, .. } = aux(p);
+    eq8_residual_with(p, &aux(p), q, qd, qdd, u)
+}
+
+/// [`eq8_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq8_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    u: &[f64; 4],
+) -> f64 {
+    let Aux { A4: a4, A5: a5, .. } = *a;
     let (m, g) = (p.m, p.g);
     let d = q[3];
     let (ad, bd, gd, _dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, ddd, _t1dd, _t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        ..
+    } = trig(q);
 
     // "\ddot{m}" read as m d''
     let lhs8 = m * ddd - d * ad * ad * m - d * t2d * t2d * m - a4 * ad * ad * cb * s2
@@ -802,12 +1018,34 @@ pub fn eq8_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], u: 
 /// `2 d alpha' m C_theta1 S_theta2` (the derivation has 2 d' alpha' ...),
 /// and the use of A4, A5 as l_B m, l_J m.
 pub fn eq9_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], _u: &[f64; 4]) -> f64 {
-    let Aux { A4: a4, A5: a5, .. } = aux(p);
+    eq9_residual_with(p, &aux(p), q, qd, qdd, _u)
+}
+
+/// [`eq9_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq9_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    _u: &[f64; 4],
+) -> f64 {
+    let Aux { A4: a4, A5: a5, .. } = *a;
     let (m, g) = (p.m, p.g);
     let d = q[3];
     let (ad, bd, gd, _dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, _ddd, _t1dd, _t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        ..
+    } = trig(q);
 
     let lhs9 = d
         * c2
@@ -839,13 +1077,42 @@ pub fn eq9_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], _u:
 /// `- 2 d theta2' m` (the derivation has -2 d' theta2' m),
 /// `2 d alpha' m S_theta1` (the derivation has 2 d' alpha' m S_theta1), and
 /// the use of A4, A5 as l_B m, l_J m.
-pub fn eq10_residual(p: &Params, q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], _u: &[f64; 4]) -> f64 {
-    let Aux { A4: a4, A5: a5, .. } = aux(p);
+pub fn eq10_residual(
+    p: &Params,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    _u: &[f64; 4],
+) -> f64 {
+    eq10_residual_with(p, &aux(p), q, qd, qdd, _u)
+}
+
+/// [`eq10_residual`] with the auxiliary variables `a` in place of the printed ones (for readings such as K1).
+pub fn eq10_residual_with(
+    p: &Params,
+    a: &Aux,
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    _u: &[f64; 4],
+) -> f64 {
+    let Aux { A4: a4, A5: a5, .. } = *a;
     let (m, g) = (p.m, p.g);
     let d = q[3];
     let (ad, bd, gd, _dd, t1d, t2d) = (qd[0], qd[1], qd[2], qd[3], qd[4], qd[5]);
     let (add, bdd, gdd, _ddd, _t1dd, t2dd) = (qdd[0], qdd[1], qdd[2], qdd[3], qdd[4], qdd[5]);
-    let Trig { sb, cb, sg, cg, s1, c1, s2, c2, s2t2, .. } = trig(q);
+    let Trig {
+        sb,
+        cb,
+        sg,
+        cg,
+        s1,
+        c1,
+        s2,
+        c2,
+        s2t2,
+        ..
+    } = trig(q);
 
     let lhs10 = -d
         * (a4 * ad * ad * cb * c2 - 2.0 * d * t2d * m - d * t2dd * m + a4 * bd * bd * cb * c2
