@@ -164,8 +164,18 @@ fn eval(a: &Args) -> Result<(), String> {
         "T": e.kinetic_energy,
         "V": e.potential_energy,
     });
-    println!("{out}");
-    Ok(())
+    print_json(&out)
+}
+
+/// Prints one JSON document; a closed pipe (`crane ... | head`) is not an error.
+fn print_json(value: &Value) -> Result<(), String> {
+    use std::io::Write;
+    match writeln!(std::io::stdout().lock(), "{value}") {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write the output: {e}"))
+        }
+        _ => Ok(()),
+    }
 }
 
 /// Where a coordinate rests by default: 0 when the domain allows it, else inside the domain.
@@ -228,6 +238,5 @@ fn linearize(a: &Args) -> Result<(), String> {
         "controllability_rank": lin.controllability_rank(),
         "state_dimension": 2 * q.len(),
     });
-    println!("{out}");
-    Ok(())
+    print_json(&out)
 }
