@@ -152,20 +152,20 @@ def constant_env():
     return Env({"pi": ca.SX(math.pi)}, {}, empty, empty, "only numbers and pi are allowed here")
 
 
-class Expression:
-    """One expression string of a model, parsed with `ast` and evaluated to a CasADi SX.
+class ParsedExpression:
+    """One expression string of a model, parsed with `ast`, with the error messages about it.
 
     Once `^` is written `**` the model language is a subset of Python's
     expression grammar with the same precedences: `**` binds tighter than a
     unary minus on its left and is right-associative, so `-x^2` is `-(x^2)` and
     `x^-1` parses. (Python's own `^` is a low-precedence xor that would read
-    `a*b^2` as `(a*b)^2`.) Every node the language does not have is rejected.
-    Values are SX of shape 1x1 (scalar), 3x1 (vector) or 3x3 (matrix)."""
+    `a*b^2` as `(a*b)^2`.) Subclasses evaluate the tree and reject every node
+    the language does not have."""
 
-    def __init__(self, text, env, where):
+    def __init__(self, text, where):
         if not isinstance(text, str):
             raise where.error(f"{where.key} must be an expression string")
-        self.env, self.where = env, where
+        self.where = where
         self.text = " ".join(text.split())  # line breaks of multi-line strings are blanks
         if "**" in self.text:
             raise self._syntax("`**` is not an operator (powers are written `^`)")
@@ -177,6 +177,29 @@ class Expression:
             self.tree = ast.parse(self.source, mode="eval").body
         except SyntaxError as e:
             raise self._syntax(e.msg) from None
+
+    def _segment(self, node):
+        return ast.get_source_segment(self.source, node).replace("**", "^")
+
+    def _syntax(self, message):
+        return self.where.error(f"syntax error in {self.where.key}: {message}: `{self.text}`")
+
+    def _unsupported(self, node, why):
+        return self.where.error(
+            f"unsupported construct `{self._segment(node)}` in {self.where.key}: {why}")
+
+    def _error(self, node, message):
+        return self.where.error(f"in {self.where.key}, `{self._segment(node)}`: {message}")
+
+
+class Expression(ParsedExpression):
+    """One expression string of a model, evaluated to a CasADi SX.
+
+    Values are SX of shape 1x1 (scalar), 3x1 (vector) or 3x3 (matrix)."""
+
+    def __init__(self, text, env, where):
+        super().__init__(text, where)
+        self.env = env
 
     def value(self, shape=None):
         """The value of the expression; with `shape`, it must have that shape."""
@@ -191,20 +214,7 @@ class Expression:
             raise self._error(node, f"{what} must be a constant number")
         return float(ca.evalf(value))
 
-    # -- errors ------------------------------------------------------------
-
-    def _segment(self, node):
-        return ast.get_source_segment(self.source, node).replace("**", "^")
-
-    def _syntax(self, message):
-        return self.where.error(f"syntax error in {self.where.key}: {message}: `{self.text}`")
-
-    def _unsupported(self, node, why):
-        return self.where.error(
-            f"unsupported construct `{self._segment(node)}` in {self.where.key}: {why}")
-
-    def _error(self, node, message):
-        return self.where.error(f"in {self.where.key}, `{self._segment(node)}`: {message}")
+    # -- shapes ------------------------------------------------------------
 
     def _expect(self, node, value, shape, what):
         if value.shape != shape:
@@ -463,8 +473,56 @@ def column(symbols):
     return ca.vertcat(ca.SX(0, 1), *symbols)
 
 
+@dataclass
+class ModelFile:
+    """A model file read and checked up to its expressions, for any backend to evaluate.
+
+    The [derived] and [let] names are checked (`definer`) while the backend
+    evaluates them in file order, so that errors come in the order of the file."""
+
+    model_id: str  # the file name without `.toml`
+    display: str
+    data: dict
+    lines: KeyLines
+    coordinates: dict  # name -> entry, in file order
+    parameters: dict  # name -> entry, in file order
+    defaults: list
+    domains: list  # (lower, upper) per coordinate, None for a missing bound
+    defined: dict  # name -> table, of the coordinates and parameters
+
+    def where(self, *key):
+        return Where(self.display, self.lines.line(*key), ".".join(key))
+
+    def definer(self):
+        """A function that checks a new [derived] or [let] name and returns its location."""
+        defined = dict(self.defined)
+
+        def define(table, name):
+            return _define(defined, self.where, table, name)
+
+        return define
+
+
+def _define(defined, where, table, name):
+    """Checks a new name and records it in `defined`; returns the entry's location."""
+    at = where(table, name)
+    if not IDENTIFIER.match(name):
+        raise at.error(f"`{name}` is not an identifier")
+    if name in BUILTINS:
+        raise at.error(f"`{name}` is a built-in name")
+    if name in defined:
+        raise at.error(f"`{name}` is already defined in [{defined[name]}]")
+    defined[name] = table
+    return at
+
+
 def load_model(path):
     """Reads and checks a model file and builds its T and V."""
+    return build_model(read_model(path))
+
+
+def read_model(path):
+    """Reads a model file and checks everything but the [derived], [let] and [energy] expressions."""
     display = show(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -504,16 +562,7 @@ def load_model(path):
     defined = {}
 
     def define(table, name):
-        """Checks a new name; returns the entry's location."""
-        at = where(table, name)
-        if not IDENTIFIER.match(name):
-            raise at.error(f"`{name}` is not an identifier")
-        if name in BUILTINS:
-            raise at.error(f"`{name}` is a built-in name")
-        if name in defined:
-            raise at.error(f"`{name}` is already defined in [{defined[name]}]")
-        defined[name] = table
-        return at
+        return _define(defined, where, table, name)
 
     def entries(table):
         """The name -> entry table of [coordinates] or [parameters], checked."""
@@ -544,7 +593,13 @@ def load_model(path):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             raise where("parameters", name, "value").error(f"parameters.{name}.value must be a number")
         defaults.append(float(value))
+    return ModelFile(path.stem, display, data, lines, coordinates, parameters, defaults, domains, defined)
 
+
+def build_model(file):
+    """Evaluates the expressions of a read model file to CasADi SX: T and V."""
+    data, where, define = file.data, file.where, file.definer()
+    coordinates, parameters = file.coordinates, file.parameters
     q = column(ca.SX.sym(name) for name in coordinates)
     qd = column(ca.SX.sym(f"{name}_dot") for name in coordinates)
     p = column(ca.SX.sym(name) for name in parameters)
@@ -567,12 +622,20 @@ def load_model(path):
     V = Expression(data["energy"]["V"], env, where("energy", "V")).value(SCALAR)
     if ca.depends_on(V, qd):
         raise where("energy", "V").error("V must not depend on the velocities")
-    return Model(path.stem, display, list(coordinates), list(parameters), defaults, domains,
-                 q, qd, p, T, V, where("energy", "T"))
+    return Model(file.model_id, file.display, list(coordinates), list(parameters), file.defaults,
+                 file.domains, q, qd, p, T, V, where("energy", "T"))
 
 
 def derive(model):
     """A CasADi function (q, qd, params) -> (M, C, G, Mdot, T, V)."""
+    M, C, G, dM = mass_coriolis_gravity(model)
+    n = model.q.numel()
+    Mdot = sum((dM[k] * model.qd[k] for k in range(n)), ca.SX.zeros(n, n))
+    return ca.Function("terms", [model.q, model.qd, model.p], [M, C, G, Mdot, model.T, model.V])
+
+
+def mass_coriolis_gravity(model):
+    """M, C (Christoffel symbols) and G as dense SX, and dM[k] = dM/dq_k."""
     q, qd, n = model.q, model.qd, model.q.numel()
     M = ca.densify(ca.hessian(model.T, qd)[0])
     if ca.depends_on(M, qd):
@@ -582,8 +645,7 @@ def derive(model):
     for i, j in itertools.product(range(n), repeat=2):
         C[i, j] = sum(0.5 * (dM[k][i, j] + dM[j][i, k] - dM[i][j, k]) * qd[k] for k in range(n))
     G = ca.densify(ca.gradient(model.V, q))
-    Mdot = sum((dM[k] * qd[k] for k in range(n)), ca.SX.zeros(n, n))
-    return ca.Function("terms", [q, qd, model.p], [M, C, G, Mdot, model.T, model.V])
+    return M, C, G, dM
 
 
 def sample_coordinate(rng, lower, upper):

@@ -18,6 +18,8 @@ pub struct Derived {
     pub mass_matrix: Vec<Vec<Poly>>,
     /// C(q, q̇) from Christoffel symbols of the first kind, so Ṁ − 2C is skew-symmetric.
     pub coriolis_matrix: Vec<Vec<Poly>>,
+    /// The Christoffel symbols Γ_ijk (C_ij = Σ_k Γ_ijk q̇_k), symmetric in j and k.
+    pub christoffel: Vec<Vec<Vec<Poly>>>,
     /// G(q) = ∂V/∂q.
     pub gravity_vector: Vec<Poly>,
     /// Ṁ = Σ_k ∂M/∂q_k q̇_k.
@@ -63,18 +65,30 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
     }
 
     let velocity = |k: usize| Poly::atom(vel[k]);
-    let mut coriolis = vec![vec![Poly::zero(); n]; n];
+    // Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), symmetric in j and k.
+    let mut christoffel = vec![vec![vec![Poly::zero(); n]; n]; n];
     #[allow(clippy::needless_range_loop)] // three indices into one tensor read clearer as i, j, k
+    for i in 0..n {
+        for j in 0..n {
+            for k in j..n {
+                let gamma = dm[i][j][k]
+                    .add(&dm[i][k][j])
+                    .add(&dm[j][k][i].scale(&-Coef::one()))
+                    .scale(&half);
+                christoffel[i][k][j] = gamma.clone();
+                christoffel[i][j][k] = gamma;
+            }
+        }
+    }
+    let mut coriolis = vec![vec![Poly::zero(); n]; n];
+    #[allow(clippy::needless_range_loop)]
     for i in 0..n {
         for j in 0..n {
             let mut c = Poly::zero();
             for k in 0..n {
-                // Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i); symmetric in j, k.
-                let gamma = dm[i][j][k]
-                    .add(&dm[i][k][j])
-                    .add(&dm[j][k][i].scale(&-Coef::one()));
+                let gamma = &christoffel[i][j][k];
                 if !gamma.is_zero() {
-                    let term = model.algebra.mul(&gamma.scale(&half), &velocity(k))?;
+                    let term = model.algebra.mul(gamma, &velocity(k))?;
                     c = c.add(&term);
                 }
             }
@@ -113,6 +127,7 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
     Ok(Derived {
         mass_matrix: mass,
         coriolis_matrix: coriolis,
+        christoffel,
         gravity_vector: gravity,
         mass_matrix_dot: mass_dot,
         gravity_jacobian,

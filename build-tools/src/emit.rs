@@ -22,6 +22,9 @@ pub const CHECK_COMMAND: &str = "cargo run --release -p build-tools -- check";
 pub struct Programs {
     /// M(q), upper triangle only.
     pub mass_matrix: Program,
+    /// M (upper triangle, block 0), C (block 1) and G (block 2) in one program, so the
+    /// three share sin/cos and subexpressions.
+    pub mass_coriolis_gravity: Program,
     /// C(q, q̇).
     pub coriolis_matrix: Program,
     /// G(q).
@@ -148,6 +151,12 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         Shape::Symmetric(n),
         Parameters::Struct,
     );
+    let mass_coriolis_gravity = function_body(
+        &names,
+        &programs.mass_coriolis_gravity,
+        Shape::MassCoriolisGravity(n),
+        Parameters::Struct,
+    );
     let gravity_jacobian = function_body(
         &names,
         &programs.gravity_jacobian,
@@ -171,6 +180,7 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
     let (q_g, _, p_g) = arg_names(&programs.gravity_vector);
     let (q_md, qd_md, p_md) = arg_names(&programs.mass_matrix_dot);
     let (q_gj, _, p_gj) = arg_names(&programs.gravity_jacobian);
+    let (q_mcg, qd_mcg, p_mcg) = arg_names(&programs.mass_coriolis_gravity);
     let (q_t, qd_t, p_t) = arg_names(&programs.kinetic_energy);
     let (q_v, _, p_v) = arg_names(&programs.potential_energy);
 
@@ -236,6 +246,10 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
 
             fn mass_matrix_dot<Real: RealField + Copy>(#p_md: &Params<Real>, #q_md: &SVector<Real, #size>, #qd_md: &SVector<Real, #size>) -> SMatrix<Real, #size, #size> {
                 #mass_matrix_dot
+            }
+
+            fn mass_coriolis_gravity<Real: RealField + Copy>(#p_mcg: &Params<Real>, #q_mcg: &SVector<Real, #size>, #qd_mcg: &SVector<Real, #size>) -> (SMatrix<Real, #size, #size>, SMatrix<Real, #size, #size>, SVector<Real, #size>) {
+                #mass_coriolis_gravity
             }
 
             fn gravity_jacobian<Real: RealField + Copy>(#p_gj: &Params<Real>, #q_gj: &SVector<Real, #size>) -> SMatrix<Real, #size, #size> {
@@ -439,6 +453,8 @@ enum Shape {
     Vector(usize),
     Square(usize),
     Symmetric(usize),
+    /// (M, C, G): blocks 0 (symmetric), 1 and 2.
+    MassCoriolisGravity(usize),
 }
 
 struct Body<'a> {
@@ -582,6 +598,32 @@ fn function_body(
                 #binding = SVector::<Real, #n>::zeros();
                 #(#sets)*
                 vector
+            }
+        }
+        Shape::MassCoriolisGravity(n) => {
+            let mut sets = Vec::new();
+            for o in &program.outputs {
+                let Some(v) = o.value else { continue };
+                let e = body.expr(v);
+                let (r, c) = (index(o.row), index(o.col));
+                match o.block {
+                    0 => {
+                        sets.push(quote! { mass[(#r, #c)] = #e; });
+                        if o.row != o.col {
+                            sets.push(quote! { mass[(#c, #r)] = mass[(#r, #c)]; });
+                        }
+                    }
+                    1 => sets.push(quote! { coriolis[(#r, #c)] = #e; }),
+                    _ => sets.push(quote! { gravity[#r] = #e; }),
+                }
+            }
+            let n = index(n);
+            quote! {
+                let mut mass = SMatrix::<Real, #n, #n>::zeros();
+                let mut coriolis = SMatrix::<Real, #n, #n>::zeros();
+                let mut gravity = SVector::<Real, #n>::zeros();
+                #(#sets)*
+                (mass, coriolis, gravity)
             }
         }
         Shape::Square(n) | Shape::Symmetric(n) => {

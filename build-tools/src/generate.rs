@@ -8,7 +8,7 @@ use crate::diagnostic::Diagnostic;
 use crate::emit::{Programs, emit_model, emit_registry};
 use crate::expand::expand;
 use crate::parse::{ModelFile, parse_model};
-use crate::simplify::{Lowering, OpCounts, Program};
+use crate::simplify::{Lowering, OpCounts};
 use crate::symbolic::Algebra;
 use std::path::{Path, PathBuf};
 
@@ -28,12 +28,13 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
     let mut expanded = expand(&model)?;
     let derived = derive(&mut expanded)
         .map_err(|e| model.error(model.kinetic.span, format!("the derivation stopped: {e}")))?;
-    let programs = lower(&expanded.algebra, &derived, &expanded.derived_values);
-    let mcg_ops = sum_ops(&[
-        &programs.mass_matrix,
-        &programs.coriolis_matrix,
-        &programs.gravity_vector,
-    ]);
+    let programs = lower(
+        &expanded.algebra,
+        &derived,
+        &expanded.velocity_atoms,
+        &expanded.derived_values,
+    );
+    let mcg_ops = programs.mass_coriolis_gravity.op_counts();
     let source = emit_model(&model, &programs);
     Ok(Generated {
         model,
@@ -42,20 +43,13 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
     })
 }
 
-fn sum_ops(programs: &[&Program]) -> OpCounts {
-    programs.iter().fold(OpCounts::default(), |mut acc, p| {
-        let o = p.op_counts();
-        acc.additions += o.additions;
-        acc.multiplications += o.multiplications;
-        acc.divisions += o.divisions;
-        acc.trig += o.trig;
-        acc.roots += o.roots;
-        acc
-    })
-}
-
 /// One program per generated function.
-pub fn lower(alg: &Algebra, d: &Derived, derived_parameters: &[crate::symbolic::Poly]) -> Programs {
+pub fn lower(
+    alg: &Algebra,
+    d: &Derived,
+    velocities: &[crate::symbolic::AtomId],
+    derived_parameters: &[crate::symbolic::Poly],
+) -> Programs {
     let n = d.gravity_vector.len();
     let matrix = |m: &[Vec<crate::symbolic::Poly>], upper_only: bool| {
         let mut l = Lowering::new(alg);
@@ -81,7 +75,39 @@ pub fn lower(alg: &Algebra, d: &Derived, derived_parameters: &[crate::symbolic::
         l.finish()
     };
     debug_assert_eq!(d.mass_matrix.len(), n);
+    // C two ways: from its expanded entries, or from the distinct Christoffel symbols
+    // combined with q̇; the cheaper program is kept.
+    let one_pass = |by_christoffel: bool| {
+        let mut l = Lowering::new(alg);
+        for (i, row) in d.mass_matrix.iter().enumerate() {
+            for (j, entry) in row.iter().enumerate().skip(i) {
+                l.block_output(0, i, j, entry);
+            }
+        }
+        if by_christoffel {
+            l.christoffel_outputs(1, &d.christoffel, velocities);
+        } else {
+            for (i, row) in d.coriolis_matrix.iter().enumerate() {
+                for (j, entry) in row.iter().enumerate() {
+                    l.block_output(1, i, j, entry);
+                }
+            }
+        }
+        for (i, entry) in d.gravity_vector.iter().enumerate() {
+            l.block_output(2, i, 0, entry);
+        }
+        l.finish()
+    };
+    let expanded = one_pass(false);
+    let by_christoffel = one_pass(true);
+    let mass_coriolis_gravity = if by_christoffel.op_counts().total() < expanded.op_counts().total()
+    {
+        by_christoffel
+    } else {
+        expanded
+    };
     Programs {
+        mass_coriolis_gravity,
         mass_matrix: matrix(&d.mass_matrix, true),
         coriolis_matrix: matrix(&d.coriolis_matrix, false),
         gravity_vector: vector(&d.gravity_vector),

@@ -61,6 +61,8 @@ pub enum Node {
 /// A named result of a program.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Output {
+    /// Which result of the program (for programs with several, e.g. M, C and G).
+    pub block: usize,
     /// Row (0 for scalars and vectors' only column).
     pub row: usize,
     /// Column.
@@ -202,13 +204,56 @@ impl<'a> Lowering<'a> {
 
     /// Adds an output at (`row`, `col`).
     pub fn output(&mut self, row: usize, col: usize, p: &Poly) {
-        let value = (!p.is_zero()).then(|| self.lower(p));
-        self.program.outputs.push(Output { row, col, value });
+        self.block_output(0, row, col, p);
     }
 
-    /// The finished program.
+    /// Adds an output at (`row`, `col`) of result `block`.
+    pub fn block_output(&mut self, block: usize, row: usize, col: usize, p: &Poly) {
+        let value = (!p.is_zero()).then(|| self.lower(p));
+        self.program.outputs.push(Output {
+            block,
+            row,
+            col,
+            value,
+        });
+    }
+
+    /// Adds C_ij = Σ_k Γ_ijk q̇_k as output (`block`, i, j) for every i, j, lowering each
+    /// distinct Christoffel symbol once (Γ_ijk = Γ_ikj) and combining at node level.
+    pub fn christoffel_outputs(
+        &mut self,
+        block: usize,
+        christoffel: &[Vec<Vec<Poly>>],
+        velocities: &[AtomId],
+    ) {
+        let n = christoffel.len();
+        for i in 0..n {
+            for j in 0..n {
+                let mut terms = Vec::new();
+                for k in 0..n {
+                    let gamma = &christoffel[i][j][k];
+                    if gamma.is_zero() {
+                        continue;
+                    }
+                    let g = self.lower(gamma);
+                    let v = self.atom(velocities[k]);
+                    terms.push((false, self.mul(vec![g, v])));
+                }
+                let value = (!terms.is_empty()).then(|| self.sum(terms));
+                self.program.outputs.push(Output {
+                    block,
+                    row: i,
+                    col: j,
+                    value,
+                });
+            }
+        }
+    }
+
+    /// The finished program, with products and sums that share two operands across
+    /// nodes rewritten to share them (see [`share_pairs`]).
     pub fn finish(self) -> Program {
-        self.program
+        share_pairs(self.program)
     }
 
     fn intern(&mut self, n: Node) -> NodeId {
@@ -444,4 +489,156 @@ impl<'a> Lowering<'a> {
         self.atoms.insert(a, id);
         id
     }
+}
+
+/// Multi-term common-subexpression elimination. Hash-consing shares only identical nodes;
+/// here, repeatedly, the pair of factors that occurs in most products (or the pair of terms,
+/// with their relative sign, in most sums) becomes a node of its own, and every product
+/// (sum) that contains the pair uses it. Each step saves one operation per extra use.
+pub fn share_pairs(program: Program) -> Program {
+    let mut nodes: Vec<Node> = program.nodes.iter().cloned().collect();
+    let live = program.live_nodes();
+    let mut users: Vec<usize> = live.iter().map(|id| id.0 as usize).collect();
+    loop {
+        // products
+        let mut pairs: HashMap<(NodeId, NodeId), usize> = HashMap::new();
+        let mut sums: HashMap<(NodeId, NodeId, bool), usize> = HashMap::new();
+        for &u in &users {
+            match &nodes[u] {
+                Node::Mul(f) if f.len() >= 3 => {
+                    for (x, &a) in f.iter().enumerate() {
+                        for &b in &f[x + 1..] {
+                            if a != b {
+                                *pairs.entry((a.min(b), a.max(b))).or_default() += 1;
+                            }
+                        }
+                    }
+                }
+                Node::Sum(t) if t.len() >= 3 => {
+                    for (x, &(sa, a)) in t.iter().enumerate() {
+                        for &(sb, b) in &t[x + 1..] {
+                            if a != b {
+                                let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+                                *sums.entry((lo, hi, sa == sb)).or_default() += 1;
+                            }
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        // the most frequent pair; ties go to the smallest ids, so the result is deterministic
+        let best_mul = pairs
+            .into_iter()
+            .filter(|&(_, c)| c >= 2)
+            .max_by_key(|&(k, c)| (c, std::cmp::Reverse(k)));
+        let best_sum = sums
+            .into_iter()
+            .filter(|&(_, c)| c >= 2)
+            .max_by_key(|&(k, c)| (c, std::cmp::Reverse(k)));
+        match (best_mul, best_sum) {
+            (Some(((a, b), cm)), s) if s.is_none_or(|(_, cs)| cm >= cs) => {
+                let pair = NodeId(nodes.len() as u32);
+                nodes.push(Node::Mul(vec![a, b]));
+                for &u in &users {
+                    if let Node::Mul(f) = &mut nodes[u]
+                        && f.len() >= 3
+                        && f.contains(&a)
+                        && f.contains(&b)
+                    {
+                        // one occurrence each: a product may hold a factor twice
+                        remove_one(f, |&x| x == a);
+                        remove_one(f, |&x| x == b);
+                        f.push(pair);
+                        f.sort();
+                    }
+                }
+                users.push(pair.0 as usize);
+            }
+            (_, Some(((a, b, same), _))) => {
+                let pair = NodeId(nodes.len() as u32);
+                nodes.push(Node::Sum(vec![(false, a), (!same, b)]));
+                for &u in &users {
+                    if let Node::Sum(t) = &mut nodes[u]
+                        && t.len() >= 3
+                    {
+                        let sa = t.iter().find(|&&(_, x)| x == a).map(|&(s, _)| s);
+                        let sb = t.iter().find(|&&(_, x)| x == b).map(|&(s, _)| s);
+                        if let (Some(sa), Some(sb)) = (sa, sb)
+                            && (sa == sb) == same
+                        {
+                            remove_one(t, |&(_, x)| x == a);
+                            remove_one(t, |&(_, x)| x == b);
+                            // a ± b enters with a's sign
+                            t.push((sa, pair));
+                            t.sort_by_key(|&(m, id)| (m, id));
+                        }
+                    }
+                }
+                users.push(pair.0 as usize);
+            }
+            _ => break,
+        }
+    }
+    rebuild(&nodes, &program.outputs)
+}
+
+/// Removes the first element matching `pred`.
+fn remove_one<T>(v: &mut Vec<T>, pred: impl Fn(&T) -> bool) {
+    if let Some(i) = v.iter().position(pred) {
+        v.remove(i);
+    }
+}
+
+/// A program from `nodes` (children possibly after parents) and outputs into them:
+/// reachable nodes re-interned children first, so ids are in dependency order again.
+fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
+    let mut program = Program::default();
+    let mut map: HashMap<NodeId, NodeId> = HashMap::new();
+    fn visit(
+        id: NodeId,
+        nodes: &[Node],
+        map: &mut HashMap<NodeId, NodeId>,
+        program: &mut Program,
+    ) -> NodeId {
+        if let Some(&m) = map.get(&id) {
+            return m;
+        }
+        let mut node = nodes[id.0 as usize].clone();
+        let remap = |x: NodeId, map: &mut HashMap<NodeId, NodeId>, program: &mut Program| {
+            visit(x, nodes, map, program)
+        };
+        node = match node {
+            Node::Num(_) | Node::Input(_) => node,
+            Node::Sin(a) => Node::Sin(remap(a, map, program)),
+            Node::Cos(a) => Node::Cos(remap(a, map, program)),
+            Node::Sqrt(a) => Node::Sqrt(remap(a, map, program)),
+            Node::Root(a, n) => Node::Root(remap(a, map, program), n),
+            Node::Recip(a) => Node::Recip(remap(a, map, program)),
+            Node::Pow(a, k) => Node::Pow(remap(a, map, program), k),
+            Node::Neg(a) => Node::Neg(remap(a, map, program)),
+            Node::Mul(f) => {
+                let mut f: Vec<NodeId> = f.into_iter().map(|x| remap(x, map, program)).collect();
+                f.sort();
+                Node::Mul(f)
+            }
+            Node::Sum(t) => {
+                let mut t: Vec<(bool, NodeId)> = t
+                    .into_iter()
+                    .map(|(s, x)| (s, remap(x, map, program)))
+                    .collect();
+                t.sort_by_key(|&(m, id)| (m, id));
+                Node::Sum(t)
+            }
+        };
+        let (i, _) = program.nodes.insert_full(node);
+        let new = NodeId(i as u32);
+        map.insert(id, new);
+        new
+    }
+    for o in outputs {
+        let value = o.value.map(|v| visit(v, nodes, &mut map, &mut program));
+        program.outputs.push(Output { value, ..o.clone() });
+    }
+    program
 }

@@ -177,6 +177,14 @@ pub trait LagrangianModel<const N: usize> {
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
+    /// (M, C, G) in one pass that shares every sin, cos and subexpression: what
+    /// simulation needs per step.
+    #[allow(clippy::type_complexity)]
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>, SVector<Real, N>);
     /// ∂G/∂q = ∂²V/∂q² (symmetric), for linearisation.
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Self::Params<Real>,
@@ -287,8 +295,8 @@ pub trait LagrangianModel<const N: usize> {
         qd: &SVector<Real, N>,
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
-        let m = Self::mass_matrix(params, q);
-        let rhs = tau - Self::coriolis_matrix(params, q, qd) * qd - Self::gravity_vector(params, q);
+        let (m, c, g) = Self::mass_coriolis_gravity(params, q, qd);
+        let rhs = tau - c * qd - g;
         let cholesky =
             nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         let qdd = cholesky.solve(&rhs);

@@ -59,9 +59,7 @@ fn evaluate<M: LagrangianModel<N>, const N: usize>() -> Evaluation {
         for (q, qd) in &states {
             let q = black_box(q);
             let qd = black_box(qd);
-            black_box(M::mass_matrix(&p, q));
-            black_box(M::coriolis_matrix(&p, q, qd));
-            black_box(M::gravity_vector(&p, q));
+            black_box(M::mass_coriolis_gravity(&p, q, qd));
         }
     });
     let angles: Vec<usize> = (0..N)
@@ -133,7 +131,7 @@ fn main() {
     );
 }
 
-/// Lines of the bodies of `mass_matrix`, `coriolis_matrix` and `gravity_vector`.
+/// Lines of `mass_coriolis_gravity`.
 fn mcg_lines(source: &str) -> usize {
     let mut count = 0;
     let mut inside = false;

@@ -327,3 +327,19 @@ pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
     check("A", &lin.a, &a)?;
     check("B", &lin.b, &b)
 }
+
+/// The one-pass (M, C, G) equals the three separate functions.
+pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+) -> Result<(), String> {
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
+    close("one-pass M", &m, &M::mass_matrix(&p, &s.q), 1e-14)?;
+    close(
+        "one-pass C",
+        &c,
+        &M::coriolis_matrix(&p, &s.q, &s.qd),
+        1e-14,
+    )?;
+    close("one-pass G", &g, &M::gravity_vector(&p, &s.q), 1e-14)
+}

@@ -47,7 +47,7 @@ macro_rules! structure_tests {
                 #[test]
                 fn structure((u, v) in unit_samples($n, Model::PARAMETERS.len())) {
                     let (s, _) = state::<Model, $n>(&u, &v);
-                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 7] = [
+                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 8] = [
                         ("M symmetric positive definite", checks::mass_matrix_spd::<Model, $n>),
                         ("Ṁ − 2C skew-symmetric", checks::skew_symmetry::<Model, $n>),
                         ("Ṁ = dM/dt", checks::mass_matrix_dot_is_derivative::<Model, $n>),
@@ -55,6 +55,7 @@ macro_rules! structure_tests {
                         ("T = ½ q̇ᵀMq̇", checks::kinetic_energy_is_quadratic_form::<Model, $n>),
                         ("Euler–Lagrange residual", checks::euler_lagrange_residual::<Model, $n>),
                         ("∂G/∂q", checks::gravity_jacobian_is_derivative::<Model, $n>),
+                        ("one-pass (M, C, G)", checks::one_pass_equals_separate::<Model, $n>),
                     ];
                     for (name, check) in checks {
                         let result = check(&s);

@@ -193,21 +193,22 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l2 = params.l2;
         let t0 = m_h + m_p;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t1 = t0 * l1;
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t2 = m_p * l2;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
         matrix[(0, 0)] = M + m_h + m_p;
         matrix[(0, 1)] = t0 * sin_theta1;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = t0 * l1 * cos_theta1;
+        matrix[(0, 2)] = cos_theta1 * t1;
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = m_p * l2 * cos_theta2;
+        matrix[(0, 3)] = cos_theta2 * t2;
         matrix[(3, 0)] = matrix[(0, 3)];
         matrix[(1, 1)] = t0;
-        matrix[(1, 3)] = m_p * l2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
+        matrix[(1, 3)] = t2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = t0 * l1 * l1 + I_h;
-        matrix[(2, 3)] = m_p * l1 * l2
-            * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        matrix[(2, 2)] = l1 * t1 + I_h;
+        matrix[(2, 3)] = l1 * t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
         matrix[(3, 2)] = matrix[(2, 3)];
         matrix[(3, 3)] = m_p * l2 * l2 + I_p;
         matrix
@@ -227,23 +228,27 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
-        let t0 = m_h + m_p;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = m_h + m_p;
+        let t1 = t0 * theta1_dot;
+        let t2 = t0 * l1_dot;
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let t1 = t0 * theta1_dot * l1;
-        let t2 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t3 = m_p * l2;
+        let t4 = theta2_dot * t3;
+        let t5 = t1 * l1;
+        let t6 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t7 = l1 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 1)] = t0 * theta1_dot * cos_theta1;
-        matrix[(0, 2)] = -(t0 * theta1_dot * sin_theta1 * l1 - t0 * cos_theta1 * l1_dot);
-        matrix[(0, 3)] = -m_p * theta2_dot * l2 * sin_theta2;
-        matrix[(1, 2)] = -t1;
-        matrix[(1, 3)] = -m_p * theta2_dot * l2 * t2;
-        matrix[(2, 1)] = t1;
-        matrix[(2, 2)] = t0 * l1 * l1_dot;
-        matrix[(2, 3)] = m_p * l1 * theta2_dot * l2 * t3;
-        matrix[(3, 1)] = m_p * theta1_dot * l2 * t2;
-        matrix[(3, 2)] = -m_p * l2 * (theta1_dot * l1 * t3 - l1_dot * t2);
+        matrix[(0, 1)] = cos_theta1 * t1;
+        matrix[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
+        matrix[(0, 3)] = -sin_theta2 * t4;
+        matrix[(1, 2)] = -t5;
+        matrix[(1, 3)] = -t4 * t6;
+        matrix[(2, 1)] = t5;
+        matrix[(2, 2)] = l1 * t2;
+        matrix[(2, 3)] = t4 * t7;
+        matrix[(3, 1)] = theta1_dot * t3 * t6;
+        matrix[(3, 2)] = -t3 * (theta1_dot * t7 - l1_dot * t6);
         matrix
     }
 
@@ -258,12 +263,12 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let t0 = m_h + m_p;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = (m_h + m_p) * g;
         let sin_theta2 = theta2.sin();
         let mut vector = SVector::<Real, 4>::zeros();
-        vector[1] = -t0 * g * cos_theta1;
-        vector[2] = t0 * g * l1 * sin_theta1;
+        vector[1] = -cos_theta1 * t0;
+        vector[2] = t0 * l1 * sin_theta1;
         vector[3] = m_p * g * l2 * sin_theta2;
         vector
     }
@@ -282,25 +287,90 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
-        let t0 = m_h + m_p;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = m_h + m_p;
+        let t1 = t0 * theta1_dot;
+        let t2 = t0 * l1_dot;
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let t1 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t2 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t3 = m_p * l2;
+        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t5 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 1)] = t0 * theta1_dot * cos_theta1;
+        matrix[(0, 1)] = cos_theta1 * t1;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = -(t0 * theta1_dot * sin_theta1 * l1 - t0 * cos_theta1 * l1_dot);
+        matrix[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -m_p * theta2_dot * l2 * sin_theta2;
+        matrix[(0, 3)] = -theta2_dot * sin_theta2 * t3;
         matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 3)] = m_p * l2 * (theta1_dot * t1 - theta2_dot * t1);
+        matrix[(1, 3)] = t3 * (theta1_dot * t4 - theta2_dot * t4);
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = t0 * l1 * l1_dot * lit::<Real>(2.0);
-        matrix[(2, 3)] = -m_p * l2
-            * (l1 * (theta1_dot * t2 - theta2_dot * t2) - l1_dot * t1);
+        matrix[(2, 2)] = l1 * t2 * lit::<Real>(2.0);
+        matrix[(2, 3)] = -t3 * (l1 * (theta1_dot * t5 - theta2_dot * t5) - l1_dot * t4);
         matrix[(3, 2)] = matrix[(2, 3)];
         matrix
+    }
+
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>, SVector<Real, 4>) {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t1 = t0 * l1;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t2 = m_p * l2;
+        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t4 = t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        let t5 = t0 * cos_theta1;
+        let t6 = sin_theta1 * t1;
+        let t7 = t2 * sin_theta2;
+        let t8 = t1 * theta1_dot;
+        let t9 = t2 * l1 * t3;
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut gravity = SVector::<Real, 4>::zeros();
+        mass[(0, 0)] = M + m_h + m_p;
+        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t2 * t3;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = l1 * t1 + I_h;
+        mass[(2, 3)] = l1 * t4;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        coriolis[(0, 1)] = theta1_dot * t5;
+        coriolis[(0, 2)] = t5 * l1_dot - theta1_dot * t6;
+        coriolis[(0, 3)] = -theta2_dot * t7;
+        coriolis[(1, 2)] = -t8;
+        coriolis[(1, 3)] = -t4 * theta2_dot;
+        coriolis[(2, 1)] = t8;
+        coriolis[(2, 2)] = t1 * l1_dot;
+        coriolis[(2, 3)] = theta2_dot * t9;
+        coriolis[(3, 1)] = t4 * theta1_dot;
+        coriolis[(3, 2)] = t4 * l1_dot - theta1_dot * t9;
+        gravity[1] = -t5 * g;
+        gravity[2] = t6 * g;
+        gravity[3] = t7 * g;
+        (mass, coriolis, gravity)
     }
 
     fn gravity_jacobian<Real: RealField + Copy>(
@@ -314,13 +384,13 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let t0 = m_h + m_p;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = (m_h + m_p) * g;
         let cos_theta2 = theta2.cos();
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(1, 2)] = t0 * g * sin_theta1;
+        matrix[(1, 2)] = sin_theta1 * t0;
         matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = t0 * g * l1 * cos_theta1;
+        matrix[(2, 2)] = t0 * l1 * cos_theta1;
         matrix[(3, 3)] = m_p * g * l2 * cos_theta2;
         matrix
     }
@@ -344,20 +414,19 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let I_p = params.I_p;
         let l2 = params.l2;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = l1 * theta1_dot;
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let t0 = z_dot
-            * (z_dot + l1 * theta1_dot * cos_theta1 * lit::<Real>(2.0)
-                + l1_dot * sin_theta1 * lit::<Real>(2.0));
-        let t1 = theta1_dot * theta1_dot;
-        let t2 = l1 * l1 * t1;
-        let t3 = l1_dot * l1_dot;
+        let t1 = l1_dot * l1_dot;
+        let t2 = theta1_dot * theta1_dot;
+        let t3 = z_dot
+            * (z_dot + cos_theta1 * t0 * lit::<Real>(2.0)
+                + l1_dot * sin_theta1 * lit::<Real>(2.0)) + l1 * l1 * t2;
         ((theta2_dot * l2
-            * ((l1 * theta1_dot * cos_theta1 + z_dot + l1_dot * sin_theta1)
-                * lit::<Real>(2.0) * cos_theta2
-                + lit::<Real>(2.0) * (l1 * theta1_dot * sin_theta1 - cos_theta1 * l1_dot)
-                    * sin_theta2 + theta2_dot * l2) + t0 + t2 + t3) * m_p
-            + (t0 + t2 + t3) * m_h + z_dot * z_dot * M + t1 * I_h
-            + theta2_dot * theta2_dot * I_p) * lit::<Real>(0.5)
+            * ((cos_theta1 * t0 + z_dot + l1_dot * sin_theta1) * lit::<Real>(2.0)
+                * cos_theta2
+                + lit::<Real>(2.0) * (t0 * sin_theta1 - cos_theta1 * l1_dot) * sin_theta2
+                + theta2_dot * l2) + t1 + t3) * m_p + (t1 + t3) * m_h + z_dot * z_dot * M
+            + t2 * I_h + theta2_dot * theta2_dot * I_p) * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: RealField + Copy>(

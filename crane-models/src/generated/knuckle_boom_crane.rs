@@ -310,56 +310,56 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t2 = l_J * cos_gamma;
         let t3 = t1 + t2;
         let t4 = l_J * l_J;
-        let t5 = lit::<Real>(4.0) * m;
-        let t6 = sin_beta * sin_gamma + cos_beta * cos_gamma;
-        let t7 = d * d;
+        let t5 = d * m;
+        let t6 = cos_theta2 * sin_theta1;
+        let t7 = t5 * t6;
+        let t8 = cos_theta1 * cos_theta2;
+        let t9 = lit::<Real>(4.0) * m;
+        let t10 = sin_beta * sin_gamma + cos_beta * cos_gamma;
+        let t11 = cos_theta1 * sin_theta2;
+        let t12 = d * d;
         let mut matrix = SMatrix::<Real, 6, 6>::zeros();
         matrix[(0, 0)] = ((d
-            * ((lit::<Real>(1.0) - cos_theta1 * cos_theta1 * t0) * d
-                + t3 * sin_theta2 * lit::<Real>(2.0))
-            + l_B * cos_beta * (t1 + l_J * cos_gamma * lit::<Real>(2.0))
+            * (d * (lit::<Real>(1.0) - cos_theta1 * cos_theta1 * t0)
+                + t3 * sin_theta2 * lit::<Real>(2.0)) + t1 * (t1 + t2 * lit::<Real>(2.0))
             + t4 * cos_gamma * cos_gamma) * lit::<Real>(4.0) * m
             + cos_beta
-                * (l_B * (t3 * lit::<Real>(4.0) * m_J + l_B * cos_beta * m_B)
+                * (l_B * (t3 * lit::<Real>(4.0) * m_J + t1 * m_B)
                     + cos_beta * lit::<Real>(4.0) * I_Bz)
             + cos_gamma * cos_gamma * (t4 * m_J + lit::<Real>(4.0) * I_Jz)
             + lit::<Real>(4.0) * I_tot) * lit::<Real>(0.25);
-        matrix[(0, 1)] = cos_theta2 * d * l_B * m * sin_beta * sin_theta1;
+        matrix[(0, 1)] = l_B * sin_beta * t7;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = cos_theta2 * d * l_J * m * sin_theta1 * sin_gamma;
+        matrix[(0, 2)] = l_J * t7 * sin_gamma;
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = cos_theta2 * t3 * m * sin_theta1;
+        matrix[(0, 3)] = t3 * m * t6;
         matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = cos_theta1 * cos_theta2 * d * m * (t1 + t2 + d * sin_theta2);
+        matrix[(0, 4)] = t5 * (t1 + t2 + d * sin_theta2) * t8;
         matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(0, 5)] = -d * m * sin_theta1 * (d + t3 * sin_theta2);
+        matrix[(0, 5)] = -t5 * sin_theta1 * (d + t3 * sin_theta2);
         matrix[(5, 0)] = matrix[(0, 5)];
         matrix[(1, 1)] = lit::<Real>(0.25)
-            * (l_B * l_B * (m_B + lit::<Real>(4.0) * m_J + t5) + lit::<Real>(4.0) * I_B);
-        matrix[(1, 2)] = l_B * l_J * (m_J * t6 + lit::<Real>(2.0) * m * t6)
+            * (l_B * l_B * (m_B + lit::<Real>(4.0) * m_J + t9) + lit::<Real>(4.0) * I_B);
+        matrix[(1, 2)] = l_B * l_J * (m_J * t10 + lit::<Real>(2.0) * m * t10)
             * lit::<Real>(0.5);
         matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = -l_B * m
-            * (sin_theta2 * sin_beta + cos_theta1 * cos_theta2 * cos_beta);
+        matrix[(1, 3)] = -l_B * m * (sin_theta2 * sin_beta + cos_beta * t8);
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = cos_theta2 * d * l_B * cos_beta * m * sin_theta1;
+        matrix[(1, 4)] = t1 * t7;
         matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -d * l_B * m
-            * (cos_theta2 * sin_beta - cos_theta1 * cos_beta * sin_theta2);
+        matrix[(1, 5)] = -l_B * t5 * (cos_theta2 * sin_beta - cos_beta * t11);
         matrix[(5, 1)] = matrix[(1, 5)];
         matrix[(2, 2)] = lit::<Real>(0.25)
-            * (l_J * l_J * (m_J + t5) + lit::<Real>(4.0) * I_J);
-        matrix[(2, 3)] = -l_J * m
-            * (sin_theta2 * sin_gamma + cos_theta1 * cos_theta2 * cos_gamma);
+            * (l_J * l_J * (m_J + t9) + lit::<Real>(4.0) * I_J);
+        matrix[(2, 3)] = -l_J * m * (sin_theta2 * sin_gamma + cos_gamma * t8);
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = cos_theta2 * d * l_J * cos_gamma * m * sin_theta1;
+        matrix[(2, 4)] = t2 * t7;
         matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(2, 5)] = -d * l_J * m
-            * (cos_theta2 * sin_gamma - cos_theta1 * cos_gamma * sin_theta2);
+        matrix[(2, 5)] = -l_J * t5 * (cos_theta2 * sin_gamma - cos_gamma * t11);
         matrix[(5, 2)] = matrix[(2, 5)];
         matrix[(3, 3)] = m;
-        matrix[(4, 4)] = t0 * m * t7;
-        matrix[(5, 5)] = m * t7;
+        matrix[(4, 4)] = t0 * m * t12;
+        matrix[(5, 5)] = m * t12;
         matrix
     }
 
@@ -386,146 +386,131 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
-        let t0 = cos_theta1 * cos_theta1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
         let (sin_beta, cos_beta) = beta.sin_cos();
-        let t1 = l_B * cos_beta;
+        let t0 = beta_dot * sin_beta;
         let (sin_gamma, cos_gamma) = gamma.sin_cos();
-        let t2 = l_J * cos_gamma;
-        let t3 = d * t0 * sin_theta2 + t1 + t2;
-        let t4 = l_B * beta_dot * sin_beta;
-        let t5 = l_J * gamma_dot * sin_gamma;
-        let t6 = t4 + t5;
-        let t7 = sin_theta2 * t6;
-        let t8 = sin_theta2 * d_dot;
-        let t9 = t2 + l_B * cos_beta * lit::<Real>(2.0);
-        let t10 = lit::<Real>(2.0) * t9 * m_J;
-        let t11 = l_B * cos_beta * m_B;
-        let t12 = cos_beta * lit::<Real>(4.0) * I_Bz;
-        let t13 = cos_gamma * lit::<Real>(4.0) * I_Jz;
-        let t14 = t1 + t2 + d * sin_theta2;
-        let t15 = lit::<Real>(4.0) * m * t14;
-        let t16 = t10 + t11 + t15;
-        let t17 = t1 + t2;
-        let t18 = alpha_dot * t17;
-        let t19 = theta2_dot * sin_theta1 * t17;
-        let t20 = d * cos_theta1 * theta1_dot * cos_theta2;
-        let t21 = alpha_dot * (lit::<Real>(1.0) - t0 * cos_theta2 * cos_theta2);
-        let t22 = theta2_dot * sin_theta1;
-        let t23 = cos_theta1 * theta1_dot * cos_theta2;
-        let t24 = t3 * alpha_dot;
-        let t25 = t23 - sin_theta2 * theta2_dot * sin_theta1;
-        let t26 = sin_theta1 * d_dot * cos_theta2;
-        let t27 = cos_gamma * sin_beta - cos_beta * sin_gamma;
-        let t28 = m_J * t27 + m * lit::<Real>(2.0) * t27;
-        let t29 = sin_theta1 * alpha_dot - theta2_dot;
-        let t30 = sin_beta * t29 + cos_beta * theta1_dot * sin_theta1;
-        let t31 = sin_gamma * t29 + cos_gamma * theta1_dot * sin_theta1;
-        let t32 = d * cos_theta2 * m
-            * (cos_theta1 * sin_theta2 * alpha_dot + theta1_dot * cos_theta2);
-        let t33 = d * m * t29;
-        let t34 = cos_theta1 * alpha_dot;
-        let t35 = cos_theta2 * m
-            * (cos_theta1 * cos_theta2 * alpha_dot - sin_theta2 * theta1_dot) * d * d;
+        let t1 = l_J * sin_gamma;
+        let t2 = gamma_dot * t1;
+        let t3 = l_B * t0 + t2;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t4 = sin_theta2 * d_dot;
+        let t5 = l_J * cos_gamma;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t6 = cos_theta1 * cos_theta1;
+        let t7 = sin_theta2 * d;
+        let t8 = l_B * cos_beta;
+        let t9 = t5 + t8;
+        let t10 = t6 * t7 + t9;
+        let t11 = theta1_dot * sin_theta1;
+        let t12 = cos_theta2 * cos_theta1;
+        let t13 = t3 * sin_theta2;
+        let t14 = lit::<Real>(4.0) * m;
+        let t15 = (t5 + t8 * lit::<Real>(2.0)) * m_J;
+        let t16 = lit::<Real>(2.0) * t15;
+        let t17 = t8 * m_B;
+        let t18 = cos_beta * lit::<Real>(4.0);
+        let t19 = I_Bz * t18;
+        let t20 = cos_gamma * lit::<Real>(4.0);
+        let t21 = I_Jz * t20;
+        let t22 = t7 + t9;
+        let t23 = t14 * t22;
+        let t24 = t16 + t17 + t23;
+        let t25 = sin_beta * alpha_dot;
+        let t26 = cos_theta2 * sin_theta1;
+        let t27 = d * m;
+        let t28 = t26 * lit::<Real>(4.0) * t27;
+        let t29 = sin_gamma * alpha_dot;
+        let t30 = t9 * alpha_dot;
+        let t31 = theta1_dot * t12;
+        let t32 = d * t31;
+        let t33 = t9 * theta2_dot * sin_theta1;
+        let t34 = alpha_dot * (lit::<Real>(1.0) - t6 * cos_theta2 * cos_theta2);
+        let t35 = theta2_dot * sin_theta1;
+        let t36 = theta1_dot * t22;
+        let t37 = d_dot * t9;
+        let t38 = t10 * alpha_dot;
+        let t39 = sin_theta2 * cos_theta1;
+        let t40 = sin_theta2 * sin_theta1;
+        let t41 = t31 - theta2_dot * t40;
+        let t42 = d_dot * t26;
+        let t43 = sin_beta * cos_gamma - cos_beta * sin_gamma;
+        let t44 = l_B * l_J * (m_J * t43 + m * lit::<Real>(2.0) * t43)
+            * lit::<Real>(0.5);
+        let t45 = sin_theta1 * alpha_dot - theta2_dot;
+        let t46 = sin_beta * t45 + cos_beta * t11;
+        let t47 = cos_beta * theta2_dot;
+        let t48 = l_B * m;
+        let t49 = sin_gamma * t45 + cos_gamma * t11;
+        let t50 = cos_gamma * theta2_dot;
+        let t51 = l_J * m;
+        let t52 = cos_theta2 * t27;
+        let t53 = (alpha_dot * t39 + cos_theta2 * theta1_dot) * t52;
+        let t54 = t27 * t45;
+        let t55 = cos_theta1 * alpha_dot;
+        let t56 = cos_theta2 * m * (t12 * alpha_dot - sin_theta2 * theta1_dot) * d * d;
         let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(0, 0)] = -((l_B
-            * (cos_beta * (t4 + t5 - t8) + l_J * cos_gamma * beta_dot * sin_beta)
-            + l_J * cos_gamma * (t5 - t8)
+        matrix[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
             - d
                 * (d_dot
                     + cos_theta2
-                        * (t3 * theta2_dot
-                            + cos_theta1
-                                * (d * theta1_dot * sin_theta1 - cos_theta1 * d_dot)
-                                * cos_theta2) - t7)) * lit::<Real>(4.0) * m
-            + beta_dot * sin_beta * (l_B * (t10 + t11) + t12)
-            + gamma_dot * sin_gamma * (l_J * t9 * m_J + t13)) * lit::<Real>(0.25);
+                        * (t10 * theta2_dot + (d * t11 - d_dot * cos_theta1) * t12)
+                    - t13)) * t14 + t0 * (l_B * (t16 + t17) + t19)
+            + gamma_dot * sin_gamma * (l_J * t15 + t21)) * lit::<Real>(0.25);
         matrix[(0, 1)] = -lit::<Real>(0.25)
-            * (sin_beta * (t12 + l_B * t16) * alpha_dot
-                - d * l_B * cos_beta * sin_theta1 * cos_theta2 * beta_dot
-                    * lit::<Real>(4.0) * m);
+            * ((t19 + l_B * t24) * t25 - beta_dot * t8 * t28);
         matrix[(0, 2)] = -lit::<Real>(0.25)
-            * (sin_gamma * alpha_dot * (t13 + l_J * (t15 + t9 * m_J))
-                - d * l_J * cos_gamma * sin_theta1 * cos_theta2 * gamma_dot
-                    * lit::<Real>(4.0) * m);
+            * ((t21 + l_J * (t15 + t23)) * t29 - gamma_dot * t5 * t28);
         matrix[(0, 3)] = m
-            * (sin_theta2 * (t18 + t20 - t19) + d * (t21 - t22)
-                + cos_theta1 * theta1_dot * cos_theta2 * t17);
+            * (sin_theta2 * (t30 + t32 - t33) + d * (t34 - t35) + t9 * t31);
         matrix[(0, 4)] = m
             * (d
                 * (cos_theta1
-                    * (cos_theta2 * (t8 + d * sin_theta1 * cos_theta2 * alpha_dot)
-                        - sin_theta2 * theta2_dot * t14)
-                    - theta1_dot * sin_theta1 * cos_theta2 * t14)
-                + cos_theta1 * d_dot * cos_theta2 * t17);
+                    * (cos_theta2 * (t4 + d * alpha_dot * t26)
+                        - sin_theta2 * theta2_dot * t22) - t26 * t36) + t12 * t37);
         matrix[(0, 5)] = m
-            * (d
-                * (cos_theta2 * (t24 - t19) - cos_theta1 * sin_theta2 * theta1_dot * t14
-                    - sin_theta1 * d_dot) - sin_theta2 * sin_theta1 * d_dot * t17);
+            * (d * (cos_theta2 * (t38 - t33) - t36 * t39 - d_dot * sin_theta1)
+                - t37 * t40);
         matrix[(1, 0)] = sin_beta * lit::<Real>(0.25)
-            * (l_B * (t16 * alpha_dot + lit::<Real>(4.0) * m * (d * t25 + t26))
-                + cos_beta * lit::<Real>(4.0) * I_Bz * alpha_dot);
-        matrix[(1, 2)] = l_B * l_J * gamma_dot * t28 * lit::<Real>(0.5);
-        matrix[(1, 3)] = l_B * m
-            * (cos_theta2 * t30 + cos_theta1 * sin_theta2 * cos_beta * theta2_dot);
-        matrix[(1, 4)] = l_B * m
-            * (d * (cos_beta * t25 + cos_theta1 * cos_theta2 * sin_beta * alpha_dot)
-                + cos_beta * sin_theta1 * d_dot * cos_theta2);
-        matrix[(1, 5)] = -l_B * m
-            * (d * (sin_theta2 * t30 - cos_theta1 * cos_beta * theta2_dot * cos_theta2)
-                + d_dot * (cos_theta2 * sin_beta - cos_theta1 * sin_theta2 * cos_beta));
+            * (l_B * (t24 * alpha_dot + t14 * (d * t41 + t42)) + I_Bz * t18 * alpha_dot);
+        matrix[(1, 2)] = gamma_dot * t44;
+        matrix[(1, 3)] = (cos_theta2 * t46 + t39 * t47) * t48;
+        matrix[(1, 4)] = t48 * (d * (cos_beta * t41 + t12 * t25) + cos_beta * t42);
+        matrix[(1, 5)] = -t48
+            * (d * (sin_theta2 * t46 - t12 * t47)
+                + d_dot * (sin_beta * cos_theta2 - cos_beta * t39));
         matrix[(2, 0)] = sin_gamma * lit::<Real>(0.25)
             * (l_J
-                * (lit::<Real>(4.0) * m
-                    * (t18 + t26 + d * (t23 + sin_theta2 * (alpha_dot - t22)))
-                    + t9 * m_J * alpha_dot)
-                + cos_gamma * lit::<Real>(4.0) * I_Jz * alpha_dot);
-        matrix[(2, 1)] = -l_B * l_J * beta_dot * t28 * lit::<Real>(0.5);
-        matrix[(2, 3)] = l_J * m
-            * (cos_theta2 * t31 + cos_theta1 * sin_theta2 * cos_gamma * theta2_dot);
-        matrix[(2, 4)] = l_J * m
-            * (d * (cos_gamma * t25 + cos_theta1 * cos_theta2 * sin_gamma * alpha_dot)
-                + cos_gamma * sin_theta1 * d_dot * cos_theta2);
-        matrix[(2, 5)] = -l_J * m
-            * (d * (sin_theta2 * t31 - cos_theta1 * cos_gamma * theta2_dot * cos_theta2)
-                + d_dot
-                    * (cos_theta2 * sin_gamma - cos_theta1 * sin_theta2 * cos_gamma));
+                * (t14 * (t30 + t42 + d * (t31 + sin_theta2 * (alpha_dot - t35)))
+                    + t15 * alpha_dot) + I_Jz * t20 * alpha_dot);
+        matrix[(2, 1)] = -beta_dot * t44;
+        matrix[(2, 3)] = (cos_theta2 * t49 + t39 * t50) * t51;
+        matrix[(2, 4)] = t51 * (d * (cos_gamma * t41 + t12 * t29) + cos_gamma * t42);
+        matrix[(2, 5)] = -t51
+            * (d * (sin_theta2 * t49 - t12 * t50)
+                + d_dot * (sin_gamma * cos_theta2 - cos_gamma * t39));
         matrix[(3, 0)] = -m
-            * (d * (t21 + cos_theta1 * sin_theta2 * theta1_dot * cos_theta2 - t22)
-                + sin_theta2 * alpha_dot * t17 + sin_theta1 * cos_theta2 * t6);
-        matrix[(3, 1)] = -l_B * m
-            * (sin_theta1 * cos_theta2 * sin_beta * alpha_dot
-                - beta_dot
-                    * (cos_theta1 * cos_theta2 * sin_beta - sin_theta2 * cos_beta));
-        matrix[(3, 2)] = -l_J * m
-            * (sin_theta1 * cos_theta2 * sin_gamma * alpha_dot
-                - gamma_dot
-                    * (cos_theta1 * cos_theta2 * sin_gamma - sin_theta2 * cos_gamma));
-        matrix[(3, 4)] = -t32;
-        matrix[(3, 5)] = t33;
-        matrix[(4, 0)] = -d * cos_theta1 * cos_theta2 * m
-            * (t4 + t5 + d * cos_theta2 * t29 - t8);
-        matrix[(4, 1)] = -d * l_B * cos_theta2 * sin_beta * m
-            * (t34 + sin_theta1 * beta_dot);
-        matrix[(4, 2)] = -d * l_J * cos_theta2 * sin_gamma * m
-            * (t34 + sin_theta1 * gamma_dot);
-        matrix[(4, 3)] = t32;
-        matrix[(4, 4)] = d * cos_theta2 * m
-            * (d_dot * cos_theta2 - d * sin_theta2 * theta2_dot);
-        matrix[(4, 5)] = t35;
-        matrix[(5, 0)] = -d * m * (cos_theta2 * (t20 + t24) - sin_theta1 * (t7 - d_dot));
-        matrix[(5, 1)] = d * l_B * m
-            * (sin_theta2 * sin_theta1 * sin_beta * alpha_dot
-                - beta_dot
-                    * (cos_theta1 * sin_theta2 * sin_beta + cos_beta * cos_theta2));
-        matrix[(5, 2)] = d * l_J * m
-            * (sin_theta2 * sin_theta1 * sin_gamma * alpha_dot
-                - gamma_dot
-                    * (cos_theta1 * sin_theta2 * sin_gamma + cos_gamma * cos_theta2));
-        matrix[(5, 3)] = -t33;
-        matrix[(5, 4)] = -t35;
-        matrix[(5, 5)] = d * d_dot * m;
+            * (d * (t34 + sin_theta2 * t31 - t35) + sin_theta2 * t9 * alpha_dot
+                + t3 * t26);
+        matrix[(3, 1)] = -t48
+            * (t25 * t26 - beta_dot * (sin_beta * t12 - cos_beta * sin_theta2));
+        matrix[(3, 2)] = -t51
+            * (t26 * t29 - gamma_dot * (sin_gamma * t12 - sin_theta2 * cos_gamma));
+        matrix[(3, 4)] = -t53;
+        matrix[(3, 5)] = t54;
+        matrix[(4, 0)] = -t12 * t27 * (t3 + d * cos_theta2 * t45 - t4);
+        matrix[(4, 1)] = -l_B * sin_beta * t52 * (t55 + beta_dot * sin_theta1);
+        matrix[(4, 2)] = -t1 * t52 * (t55 + gamma_dot * sin_theta1);
+        matrix[(4, 3)] = t53;
+        matrix[(4, 4)] = t52 * (d_dot * cos_theta2 - t7 * theta2_dot);
+        matrix[(4, 5)] = t56;
+        matrix[(5, 0)] = -t27 * (cos_theta2 * (t32 + t38) - sin_theta1 * (t13 - d_dot));
+        matrix[(5, 1)] = l_B * t27
+            * (t25 * t40 - beta_dot * (sin_beta * t39 + cos_beta * cos_theta2));
+        matrix[(5, 2)] = l_J * t27
+            * (t29 * t40 - gamma_dot * (sin_gamma * t39 + cos_gamma * cos_theta2));
+        matrix[(5, 3)] = -t54;
+        matrix[(5, 4)] = -t56;
+        matrix[(5, 5)] = d_dot * t27;
         matrix
     }
 
@@ -546,16 +531,18 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let g = params.g;
         let t0 = lit::<Real>(2.0) * m;
         let cos_beta = beta.cos();
+        let t1 = g * lit::<Real>(0.5);
         let cos_gamma = gamma.cos();
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t2 = m * g;
+        let t3 = cos_theta1 * t2;
         let mut vector = SVector::<Real, 6>::zeros();
-        vector[1] = (m_B + m_J * lit::<Real>(2.0) + t0) * l_B * g * cos_beta
-            * lit::<Real>(0.5);
-        vector[2] = g * lit::<Real>(0.5) * (m_J + t0) * l_J * cos_gamma;
-        vector[3] = -m * g * cos_theta1 * cos_theta2;
-        vector[4] = m * g * cos_theta2 * d * sin_theta1;
-        vector[5] = m * g * cos_theta1 * d * sin_theta2;
+        vector[1] = (m_B + m_J * lit::<Real>(2.0) + t0) * l_B * cos_beta * t1;
+        vector[2] = t1 * (m_J + t0) * l_J * cos_gamma;
+        vector[3] = -cos_theta2 * t3;
+        vector[4] = cos_theta2 * t2 * d * sin_theta1;
+        vector[5] = t3 * d * sin_theta2;
         vector
     }
 
@@ -581,110 +568,310 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
         let (sin_beta, cos_beta) = beta.sin_cos();
-        let t0 = l_B * cos_beta;
+        let t0 = beta_dot * sin_beta;
         let (sin_gamma, cos_gamma) = gamma.sin_cos();
-        let t1 = l_J * cos_gamma;
-        let t2 = l_B * beta_dot * sin_beta;
-        let t3 = l_J * gamma_dot * sin_gamma;
-        let t4 = t2 + t3;
-        let t5 = sin_theta2 * t4;
-        let t6 = sin_theta2 * d_dot;
-        let t7 = t1 + l_B * cos_beta * lit::<Real>(2.0);
-        let t8 = cos_theta1 * theta1_dot * cos_theta2
-            - sin_theta2 * theta2_dot * sin_theta1;
-        let t9 = t0 + t1;
-        let t10 = sin_theta2 * t9;
-        let t11 = theta1_dot * sin_theta1 * cos_theta2;
-        let t12 = cos_gamma * sin_beta - cos_beta * sin_gamma;
-        let t13 = m_J * t12 + m * lit::<Real>(2.0) * t12;
-        let t14 = cos_theta1 * theta2_dot;
-        let t15 = beta_dot - t14;
-        let t16 = cos_theta1 * beta_dot - theta2_dot;
-        let t17 = sin_theta2 * theta1_dot * sin_theta1;
-        let t18 = gamma_dot - t14;
-        let t19 = cos_theta1 * gamma_dot - theta2_dot;
+        let t1 = gamma_dot * sin_gamma;
+        let t2 = l_J * t1;
+        let t3 = l_B * t0 + t2;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t4 = sin_theta2 * d_dot;
+        let t5 = l_J * cos_gamma;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t6 = l_B * cos_beta;
+        let t7 = t5 + t6;
+        let t8 = cos_theta2 * cos_theta1;
+        let t9 = t3 * sin_theta2;
+        let t10 = (t5 + t6 * lit::<Real>(2.0)) * m_J;
+        let t11 = sin_theta2 * theta2_dot;
+        let t12 = theta1_dot * t8 - sin_theta1 * t11;
+        let t13 = cos_theta2 * sin_theta1;
+        let t14 = d_dot * t13;
+        let t15 = l_B * m;
+        let t16 = l_J * m;
+        let t17 = sin_theta2 * t7;
+        let t18 = d_dot * t7;
+        let t19 = sin_theta2 * sin_theta1;
+        let t20 = sin_beta * cos_gamma - cos_beta * sin_gamma;
+        let t21 = m * lit::<Real>(2.0);
+        let t22 = m_J * t20 + t20 * t21;
+        let t23 = sin_beta * (beta_dot * cos_theta1 - theta2_dot);
+        let t24 = cos_theta1 * theta2_dot;
+        let t25 = beta_dot - t24;
+        let t26 = theta1_dot * t13;
+        let t27 = theta1_dot * t19;
+        let t28 = sin_theta2 * cos_theta1;
+        let t29 = sin_gamma * (gamma_dot * cos_theta1 - theta2_dot);
+        let t30 = gamma_dot - t24;
+        let t31 = d * t21;
         let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(0, 0)] = -((l_B
-            * (cos_beta * (t2 + t3 - t6) + l_J * cos_gamma * beta_dot * sin_beta)
-            + l_J * cos_gamma * (t3 - t6)
+        matrix[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
             - d
                 * (d_dot
                     + cos_theta2
-                        * ((d * cos_theta1 * cos_theta1 * sin_theta2 + t0 + t1)
-                            * theta2_dot
-                            + cos_theta1
-                                * (d * theta1_dot * sin_theta1 - cos_theta1 * d_dot)
-                                * cos_theta2) - t5)) * lit::<Real>(4.0) * m
-            + beta_dot * sin_beta
-                * (l_B * (lit::<Real>(2.0) * t7 * m_J + l_B * cos_beta * m_B)
+                        * ((sin_theta2 * d * cos_theta1 * cos_theta1 + t7) * theta2_dot
+                            + (d * theta1_dot * sin_theta1 - d_dot * cos_theta1) * t8)
+                    - t9)) * lit::<Real>(4.0) * m
+            + t0
+                * (l_B * (lit::<Real>(2.0) * t10 + t6 * m_B)
                     + cos_beta * lit::<Real>(4.0) * I_Bz)
-            + gamma_dot * sin_gamma
-                * (l_J * t7 * m_J + cos_gamma * lit::<Real>(4.0) * I_Jz))
-            * lit::<Real>(0.5);
-        matrix[(0, 1)] = l_B * m
-            * (d * (sin_beta * t8 + cos_beta * sin_theta1 * cos_theta2 * beta_dot)
-                + sin_theta1 * d_dot * cos_theta2 * sin_beta);
+            + t1 * (l_J * t10 + cos_gamma * lit::<Real>(4.0) * I_Jz)) * lit::<Real>(0.5);
+        matrix[(0, 1)] = (d * (sin_beta * t12 + cos_beta * beta_dot * t13)
+            + sin_beta * t14) * t15;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = l_J * m
-            * (d * (sin_gamma * t8 + cos_gamma * sin_theta1 * cos_theta2 * gamma_dot)
-                + sin_theta1 * d_dot * cos_theta2 * sin_gamma);
+        matrix[(0, 2)] = (d * (sin_gamma * t12 + gamma_dot * cos_gamma * t13)
+            + sin_gamma * t14) * t16;
         matrix[(2, 0)] = matrix[(0, 2)];
         matrix[(0, 3)] = -m
-            * (sin_theta1 * (sin_theta2 * theta2_dot * t9 + cos_theta2 * t4)
-                - cos_theta1 * theta1_dot * cos_theta2 * t9);
+            * (sin_theta1 * (t7 * t11 + t3 * cos_theta2) - t7 * theta1_dot * t8);
         matrix[(3, 0)] = matrix[(0, 3)];
         matrix[(0, 4)] = -m
             * (d
                 * (cos_theta1
                     * (theta2_dot
-                        * (t10
+                        * (t17
                             + d
                                 * (lit::<Real>(1.0)
                                     - lit::<Real>(2.0) * cos_theta2 * cos_theta2))
-                        + cos_theta2 * (t2 + t3 - sin_theta2 * d_dot * lit::<Real>(2.0)))
-                    + theta1_dot * sin_theta1 * cos_theta2 * (t0 + t1 + d * sin_theta2))
-                - cos_theta1 * d_dot * cos_theta2 * t9);
+                        + cos_theta2 * (t3 - sin_theta2 * d_dot * lit::<Real>(2.0)))
+                    + theta1_dot * t13 * (t7 + sin_theta2 * d)) - t8 * t18);
         matrix[(4, 0)] = matrix[(0, 4)];
         matrix[(0, 5)] = -m
             * (d
-                * (cos_theta1 * theta1_dot * (d + t10)
+                * (cos_theta1 * theta1_dot * (d + t17)
                     - sin_theta1
-                        * (t5 - theta2_dot * cos_theta2 * t9 - d_dot * lit::<Real>(2.0)))
-                + sin_theta2 * sin_theta1 * d_dot * t9);
+                        * (t9 - cos_theta2 * t7 * theta2_dot - d_dot * lit::<Real>(2.0)))
+                + t18 * t19);
         matrix[(5, 0)] = matrix[(0, 5)];
         matrix[(1, 2)] = -l_B * l_J * lit::<Real>(0.5)
-            * (beta_dot * t13 - gamma_dot * t13);
+            * (beta_dot * t22 - gamma_dot * t22);
         matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = l_B * m
-            * (cos_theta2 * sin_beta * t16 - cos_beta * (sin_theta2 * t15 - t11));
+        matrix[(1, 3)] = t15 * (cos_theta2 * t23 - cos_beta * (sin_theta2 * t25 - t26));
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -l_B * m
-            * (d * (sin_theta1 * cos_theta2 * beta_dot * sin_beta - cos_beta * t8)
-                - cos_beta * sin_theta1 * d_dot * cos_theta2);
+        matrix[(1, 4)] = -t15 * (d * (t0 * t13 - cos_beta * t12) - cos_beta * t14);
         matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -l_B * m
-            * (d * (cos_beta * (cos_theta2 * t15 + t17) + sin_theta2 * sin_beta * t16)
-                + d_dot * (cos_theta2 * sin_beta - cos_theta1 * sin_theta2 * cos_beta));
+        matrix[(1, 5)] = -t15
+            * (d * (cos_beta * (cos_theta2 * t25 + t27) + sin_theta2 * t23)
+                + d_dot * (sin_beta * cos_theta2 - cos_beta * t28));
         matrix[(5, 1)] = matrix[(1, 5)];
-        matrix[(2, 3)] = l_J * m
-            * (cos_theta2 * sin_gamma * t19 - cos_gamma * (sin_theta2 * t18 - t11));
+        matrix[(2, 3)] = t16 * (cos_theta2 * t29 - cos_gamma * (sin_theta2 * t30 - t26));
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = -l_J * m
-            * (d * (sin_theta1 * cos_theta2 * gamma_dot * sin_gamma - cos_gamma * t8)
-                - cos_gamma * sin_theta1 * d_dot * cos_theta2);
+        matrix[(2, 4)] = -t16 * (d * (t1 * t13 - cos_gamma * t12) - cos_gamma * t14);
         matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(2, 5)] = -l_J * m
-            * (d * (cos_gamma * (t17 + cos_theta2 * t18) + sin_theta2 * sin_gamma * t19)
-                + d_dot
-                    * (cos_theta2 * sin_gamma - cos_theta1 * sin_theta2 * cos_gamma));
+        matrix[(2, 5)] = -t16
+            * (d * (cos_gamma * (t27 + cos_theta2 * t30) + sin_theta2 * t29)
+                + d_dot * (sin_gamma * cos_theta2 - cos_gamma * t28));
         matrix[(5, 2)] = matrix[(2, 5)];
-        matrix[(4, 4)] = d * cos_theta2 * m * lit::<Real>(2.0)
-            * (d_dot * cos_theta2 - d * sin_theta2 * theta2_dot);
-        matrix[(5, 5)] = d * d_dot * m * lit::<Real>(2.0);
+        matrix[(4, 4)] = cos_theta2 * (d_dot * cos_theta2 - d * t11) * t31;
+        matrix[(5, 5)] = d_dot * t31;
         matrix
+    }
+
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+        qd: &SVector<Real, 6>,
+    ) -> (SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>, SVector<Real, 6>) {
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let alpha_dot = qd[0];
+        let beta_dot = qd[1];
+        let gamma_dot = qd[2];
+        let d_dot = qd[3];
+        let theta1_dot = qd[4];
+        let theta2_dot = qd[5];
+        let m_B = params.m_B;
+        let m_J = params.m_J;
+        let m = params.m;
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let I_tot = params.I_tot;
+        let I_B = params.I_B;
+        let I_J = params.I_J;
+        let I_Bz = params.I_Bz;
+        let I_Jz = params.I_Jz;
+        let g = params.g;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = cos_theta1 * cos_theta1;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t1 = cos_theta2 * cos_theta2;
+        let t2 = d * (lit::<Real>(1.0) - t0 * t1);
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t3 = l_B * cos_beta;
+        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let t4 = l_J * cos_gamma;
+        let t5 = t3 + t4;
+        let t6 = l_J * l_J;
+        let t7 = lit::<Real>(4.0) * m;
+        let t8 = t3 * m_B;
+        let t9 = cos_beta * lit::<Real>(4.0) * I_Bz;
+        let t10 = d * m;
+        let t11 = cos_theta2 * t10;
+        let t12 = l_B * sin_theta1;
+        let t13 = sin_beta * t12;
+        let t14 = l_J * sin_theta1;
+        let t15 = sin_gamma * t14;
+        let t16 = cos_theta2 * m;
+        let t17 = t5 + d * sin_theta2;
+        let t18 = cos_theta1 * t11;
+        let t19 = t5 * sin_theta2;
+        let t20 = d + t19;
+        let t21 = t10 * sin_theta1;
+        let t22 = sin_beta * sin_gamma + cos_beta * cos_gamma;
+        let t23 = lit::<Real>(2.0) * m;
+        let t24 = l_J * lit::<Real>(0.5);
+        let t25 = l_B * t24;
+        let t26 = cos_theta1 * cos_theta2;
+        let t27 = sin_theta2 * sin_beta + cos_beta * t26;
+        let t28 = l_B * m;
+        let t29 = cos_beta * t12;
+        let t30 = cos_theta1 * sin_theta2;
+        let t31 = cos_theta2 * sin_beta - cos_beta * t30;
+        let t32 = l_B * t10;
+        let t33 = sin_theta2 * sin_gamma + cos_gamma * t26;
+        let t34 = l_J * m;
+        let t35 = cos_gamma * t14;
+        let t36 = cos_theta2 * sin_gamma - cos_gamma * t30;
+        let t37 = l_J * t10;
+        let t38 = d * d;
+        let t39 = t1 * m;
+        let t40 = m * (t2 + t19);
+        let t41 = t39 * cos_theta1 * t38;
+        let t42 = sin_theta1 * t41;
+        let t43 = t11 * (t5 + d * t0 * sin_theta2);
+        let t44 = t7 * t17;
+        let t45 = t4 + t3 * lit::<Real>(2.0);
+        let t46 = (t9 + l_B * (t8 + t44 + lit::<Real>(2.0) * m_J * t45))
+            * lit::<Real>(0.25) * sin_beta;
+        let t47 = (l_J * (t44 + m_J * t45) + cos_gamma * lit::<Real>(4.0) * I_Jz)
+            * lit::<Real>(0.25) * sin_gamma;
+        let t48 = t46 * alpha_dot;
+        let t49 = t47 * alpha_dot;
+        let t50 = t40 * alpha_dot;
+        let t51 = cos_theta1 * t17;
+        let t52 = t16 * theta1_dot;
+        let t53 = t20 * m * sin_theta1;
+        let t54 = t42 * alpha_dot;
+        let t55 = t16 * d_dot;
+        let t56 = t11 * sin_theta1;
+        let t57 = sin_theta2 * t10;
+        let t58 = theta2_dot * t57;
+        let t59 = t43 * alpha_dot;
+        let t60 = theta1_dot * t57;
+        let t61 = t18 * theta1_dot;
+        let t62 = l_B * sin_beta;
+        let t63 = cos_gamma * sin_beta - cos_beta * sin_gamma;
+        let t64 = t25 * (m_J * t63 + t23 * t63);
+        let t65 = t16 * alpha_dot;
+        let t66 = t13 * t65;
+        let t67 = t28 * t31;
+        let t68 = t18 * alpha_dot;
+        let t69 = t62 * t68;
+        let t70 = alpha_dot * t57;
+        let t71 = t13 * t70;
+        let t72 = l_J * sin_gamma;
+        let t73 = t15 * t65;
+        let t74 = t34 * t36;
+        let t75 = t68 * t72;
+        let t76 = t15 * t70;
+        let t77 = t13 * beta_dot;
+        let t78 = t15 * gamma_dot;
+        let t79 = t1 * t10;
+        let t80 = sin_theta2 * t68 + theta1_dot * t79;
+        let t81 = t21 * alpha_dot;
+        let t82 = t10 * theta2_dot;
+        let t83 = sin_theta2 * t38;
+        let t84 = t41 * alpha_dot;
+        let t85 = t52 * t83;
+        let t86 = cos_theta1 * g;
+        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
+        let mut gravity = SVector::<Real, 6>::zeros();
+        mass[(0, 0)] = ((d * (t2 + t5 * sin_theta2 * lit::<Real>(2.0))
+            + t3 * (t3 + t4 * lit::<Real>(2.0)) + t6 * cos_gamma * cos_gamma) * t7
+            + cos_beta * (l_B * (t5 * lit::<Real>(4.0) * m_J + t8) + t9)
+            + cos_gamma * cos_gamma * (t6 * m_J + lit::<Real>(4.0) * I_Jz)
+            + lit::<Real>(4.0) * I_tot) * lit::<Real>(0.25);
+        mass[(0, 1)] = t11 * t13;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = t11 * t15;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = t5 * sin_theta1 * t16;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = t17 * t18;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = -t20 * t21;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(1, 1)] = lit::<Real>(0.25)
+            * (l_B * l_B * (t7 + m_B + lit::<Real>(4.0) * m_J) + lit::<Real>(4.0) * I_B);
+        mass[(1, 2)] = (m_J * t22 + t22 * t23) * t25;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -t27 * t28;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = t11 * t29;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = -t31 * t32;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(2, 2)] = lit::<Real>(0.25)
+            * (l_J * l_J * (t7 + m_J) + lit::<Real>(4.0) * I_J);
+        mass[(2, 3)] = -t33 * t34;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t11 * t35;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(2, 5)] = -t36 * t37;
+        mass[(5, 2)] = mass[(2, 5)];
+        mass[(3, 3)] = m;
+        mass[(4, 4)] = t38 * t39;
+        mass[(5, 5)] = m * t38;
+        coriolis[(0, 0)] = d_dot * t40 + theta1_dot * t42 + theta2_dot * t43
+            - beta_dot * t46 - gamma_dot * t47;
+        coriolis[(0, 1)] = t11 * t29 * beta_dot - t48;
+        coriolis[(0, 2)] = t11 * t35 * gamma_dot - t49;
+        coriolis[(0, 3)] = t50 + t51 * t52 - theta2_dot * t53;
+        coriolis[(0, 4)] = t54 + t51 * t55 - t17 * theta1_dot * t56 - t51 * t58;
+        coriolis[(0, 5)] = t59 - d_dot * t53 - t51 * t60 - t5 * theta2_dot * t56;
+        coriolis[(1, 0)] = t48 + t13 * t55 + t61 * t62 - t13 * t58;
+        coriolis[(1, 2)] = gamma_dot * t64;
+        coriolis[(1, 3)] = t66 + t29 * t52 - theta2_dot * t67;
+        coriolis[(1, 4)] = t69 + t29 * t55 + t3 * t61 - t29 * t58;
+        coriolis[(1, 5)] = t27 * t32 * theta2_dot - t71 - d_dot * t67 - t29 * t60;
+        coriolis[(2, 0)] = t49 + t15 * t55 + t61 * t72 - t15 * t58;
+        coriolis[(2, 1)] = -beta_dot * t64;
+        coriolis[(2, 3)] = t73 + t35 * t52 - theta2_dot * t74;
+        coriolis[(2, 4)] = t75 + t35 * t55 + t4 * t61 - t35 * t58;
+        coriolis[(2, 5)] = t33 * t37 * theta2_dot - t76 - d_dot * t74 - t35 * t60;
+        coriolis[(3, 0)] = t21 * theta2_dot - t50 - t16 * t77 - t16 * t78
+            - sin_theta2 * t61;
+        coriolis[(3, 1)] = t28 * beta_dot * (sin_beta * t26 - cos_beta * sin_theta2)
+            - t66;
+        coriolis[(3, 2)] = t34 * gamma_dot * (sin_gamma * t26 - cos_gamma * sin_theta2)
+            - t73;
+        coriolis[(3, 4)] = -t80;
+        coriolis[(3, 5)] = t81 - t82;
+        coriolis[(4, 0)] = sin_theta2 * t18 * d_dot + t41 * theta2_dot - t54
+            - t18 * beta_dot * t62 - t18 * gamma_dot * t72;
+        coriolis[(4, 1)] = -(t69 + t11 * t77);
+        coriolis[(4, 2)] = -(t75 + t11 * t78);
+        coriolis[(4, 3)] = t80;
+        coriolis[(4, 4)] = d_dot * t79 - t16 * theta2_dot * t83;
+        coriolis[(4, 5)] = t84 - t85;
+        coriolis[(5, 0)] = t57 * t77 + t57 * t78 - t59 - t21 * d_dot - theta1_dot * t41;
+        coriolis[(5, 1)] = t71
+            - t32 * beta_dot * (sin_beta * t30 + cos_theta2 * cos_beta);
+        coriolis[(5, 2)] = t76
+            - t37 * gamma_dot * (sin_gamma * t30 + cos_theta2 * cos_gamma);
+        coriolis[(5, 3)] = t82 - t81;
+        coriolis[(5, 4)] = t85 - t84;
+        coriolis[(5, 5)] = t10 * d_dot;
+        gravity[1] = t3 * lit::<Real>(0.5) * (m_B + t23 + lit::<Real>(2.0) * m_J) * g;
+        gravity[2] = cos_gamma * t24 * g * (m_J + t23);
+        gravity[3] = -t16 * t86;
+        gravity[4] = t56 * g;
+        gravity[5] = t57 * t86;
+        (mass, coriolis, gravity)
     }
 
     fn gravity_jacobian<Real: RealField + Copy>(
@@ -704,22 +891,25 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let g = params.g;
         let t0 = lit::<Real>(2.0) * m;
         let sin_beta = beta.sin();
+        let t1 = g * lit::<Real>(0.5);
         let sin_gamma = gamma.sin();
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let t1 = m * g * cos_theta2 * cos_theta1 * d;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t2 = m * g;
+        let t3 = sin_theta1 * t2;
+        let t4 = t2 * cos_theta1;
+        let t5 = cos_theta2 * t4 * d;
         let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(1, 1)] = -(m_B + m_J * lit::<Real>(2.0) + t0) * l_B * g * sin_beta
-            * lit::<Real>(0.5);
-        matrix[(2, 2)] = -g * lit::<Real>(0.5) * (m_J + t0) * l_J * sin_gamma;
-        matrix[(3, 4)] = m * g * sin_theta1 * cos_theta2;
+        matrix[(1, 1)] = -(m_B + m_J * lit::<Real>(2.0) + t0) * l_B * sin_beta * t1;
+        matrix[(2, 2)] = -t1 * (m_J + t0) * l_J * sin_gamma;
+        matrix[(3, 4)] = cos_theta2 * t3;
         matrix[(4, 3)] = matrix[(3, 4)];
-        matrix[(3, 5)] = m * g * cos_theta1 * sin_theta2;
+        matrix[(3, 5)] = sin_theta2 * t4;
         matrix[(5, 3)] = matrix[(3, 5)];
-        matrix[(4, 4)] = t1;
-        matrix[(4, 5)] = -m * g * sin_theta1 * sin_theta2 * d;
+        matrix[(4, 4)] = t5;
+        matrix[(4, 5)] = -t3 * sin_theta2 * d;
         matrix[(5, 4)] = matrix[(4, 5)];
-        matrix[(5, 5)] = t1;
+        matrix[(5, 5)] = t5;
         matrix
     }
 
@@ -754,64 +944,55 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t0 = l_B * cos_beta;
         let (sin_gamma, cos_gamma) = gamma.sin_cos();
         let t1 = l_J * cos_gamma;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let t2 = t0 + t1;
-        let t3 = sin_beta * sin_gamma + cos_beta * cos_gamma;
-        let t4 = l_B * beta_dot;
-        let t5 = lit::<Real>(2.0) * cos_theta2 * sin_theta1 * d_dot;
-        let t6 = m_J * l_J * l_J;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t3 = lit::<Real>(2.0) * sin_theta1;
+        let t4 = cos_theta2 * cos_theta1;
+        let t5 = l_B * beta_dot;
+        let t6 = l_J * gamma_dot;
+        let t7 = sin_theta2 * cos_theta1;
+        let t8 = lit::<Real>(2.0) * t6;
+        let t9 = cos_theta2 * theta1_dot;
+        let t10 = sin_beta * sin_gamma + cos_beta * cos_gamma;
+        let t11 = lit::<Real>(2.0) * d_dot;
+        let t12 = t3 * cos_theta2 * d_dot;
+        let t13 = lit::<Real>(4.0) * m_J;
+        let t14 = m_J * l_J * l_J;
         ((d
             * (alpha_dot
                 * (sin_theta2 * lit::<Real>(2.0)
-                    * (alpha_dot * t2 - sin_theta1 * t2 * theta2_dot)
-                    + d * (alpha_dot - lit::<Real>(2.0) * sin_theta1 * theta2_dot)
+                    * (alpha_dot * t2 - t2 * sin_theta1 * theta2_dot)
+                    + d * (alpha_dot - theta2_dot * t3)
                     - cos_theta2
                         * (cos_theta1
-                            * (d * alpha_dot * cos_theta1 * cos_theta2
-                                - (d * sin_theta2 + t0 + t1) * lit::<Real>(2.0)
-                                    * theta1_dot)
-                            - lit::<Real>(2.0)
-                                * (l_B * beta_dot * sin_beta + l_J * gamma_dot * sin_gamma)
-                                * sin_theta1))
+                            * (d * alpha_dot * t4
+                                - lit::<Real>(2.0) * (t0 + t1 + d * sin_theta2)
+                                    * theta1_dot) - t3 * (sin_beta * t5 + sin_gamma * t6)))
                 + theta2_dot
                     * (d * theta2_dot
-                        - l_B * lit::<Real>(2.0) * beta_dot
-                            * (cos_theta2 * sin_beta
-                                - sin_theta2 * cos_beta * cos_theta1)
-                        - l_J * lit::<Real>(2.0) * gamma_dot
-                            * (cos_theta2 * sin_gamma
-                                - sin_theta2 * cos_gamma * cos_theta1))
-                + theta1_dot * cos_theta2
-                    * (lit::<Real>(2.0) * sin_theta1
-                        * (l_B * cos_beta * beta_dot + l_J * cos_gamma * gamma_dot)
-                        + d * theta1_dot * cos_theta2))
+                        - lit::<Real>(2.0) * t5 * (cos_theta2 * sin_beta - cos_beta * t7)
+                        - (cos_theta2 * sin_gamma - cos_gamma * t7) * t8)
+                + t9 * (t3 * (cos_beta * t5 + cos_gamma * t6) + d * t9))
             + l_B
                 * (beta_dot
-                    * (l_J * lit::<Real>(2.0) * gamma_dot * t3 + t4
-                        - lit::<Real>(2.0)
-                            * (sin_theta2 * sin_beta
-                                + cos_beta * cos_theta1 * cos_theta2) * d_dot)
-                    + cos_beta * alpha_dot
-                        * (alpha_dot * (t0 + l_J * cos_gamma * lit::<Real>(2.0)) + t5))
+                    * (t5 + t8 * t10 - (sin_theta2 * sin_beta + cos_beta * t4) * t11)
+                    + alpha_dot * cos_beta
+                        * (alpha_dot * (t0 + lit::<Real>(2.0) * t1) + t12))
             + l_J
-                * (gamma_dot
-                    * (l_J * gamma_dot
-                        - lit::<Real>(2.0) * d_dot
-                            * (sin_theta2 * sin_gamma
-                                + cos_gamma * cos_theta1 * cos_theta2))
-                    + cos_gamma * alpha_dot * (t5 + l_J * cos_gamma * alpha_dot))
-            + d_dot * d_dot) * lit::<Real>(4.0) * m
+                * (gamma_dot * (t6 - t11 * (sin_theta2 * sin_gamma + cos_gamma * t4))
+                    + alpha_dot * cos_gamma * (t12 + alpha_dot * t1)) + d_dot * d_dot)
+            * lit::<Real>(4.0) * m
             + alpha_dot * alpha_dot
                 * (cos_beta
-                    * (l_B * (t2 * lit::<Real>(4.0) * m_J + l_B * cos_beta * m_B)
+                    * (l_B * (t2 * t13 + l_B * cos_beta * m_B)
                         + cos_beta * lit::<Real>(4.0) * I_Bz)
-                    + cos_gamma * cos_gamma * (t6 + lit::<Real>(4.0) * I_Jz)
+                    + cos_gamma * cos_gamma * (t14 + lit::<Real>(4.0) * I_Jz)
                     + lit::<Real>(4.0) * I_tot)
             + beta_dot
-                * (l_B
-                    * (lit::<Real>(4.0) * m_J * (t4 + l_J * gamma_dot * t3)
-                        + l_B * beta_dot * m_B) + beta_dot * lit::<Real>(4.0) * I_B)
-            + (t6 + lit::<Real>(4.0) * I_J) * gamma_dot * gamma_dot) * lit::<Real>(0.125)
+                * (l_B * (t13 * (t5 + t6 * t10) + t5 * m_B)
+                    + beta_dot * lit::<Real>(4.0) * I_B)
+            + (t14 + lit::<Real>(4.0) * I_J) * gamma_dot * gamma_dot)
+            * lit::<Real>(0.125)
     }
 
     fn potential_energy<Real: RealField + Copy>(
@@ -834,10 +1015,10 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let cos_theta1 = theta1.cos();
         let cos_theta2 = theta2.cos();
         let sin_beta = beta.sin();
+        let t0 = l_B * sin_beta;
         let sin_gamma = gamma.sin();
-        let t0 = l_J * sin_gamma;
-        -((d * cos_theta1 * cos_theta2 - l_B * sin_beta - t0) * lit::<Real>(2.0) * m
-            + m_T * h_T - (t0 + l_B * sin_beta * lit::<Real>(2.0)) * m_J
-            - l_B * sin_beta * m_B) * g * lit::<Real>(0.5)
+        let t1 = l_J * sin_gamma;
+        -((d * cos_theta1 * cos_theta2 - t0 - t1) * lit::<Real>(2.0) * m + m_T * h_T
+            - (t1 + t0 * lit::<Real>(2.0)) * m_J - t0 * m_B) * g * lit::<Real>(0.5)
     }
 }

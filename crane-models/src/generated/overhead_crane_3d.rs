@@ -172,18 +172,19 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let I_p = params.I_p;
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t0 = R * R;
+        let t0 = m_p * R;
+        let t1 = R * R;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
         matrix[(0, 0)] = m_t + m_p;
-        matrix[(0, 2)] = m_p * R * cos_beta * cos_alpha;
+        matrix[(0, 2)] = cos_beta * cos_alpha * t0;
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -m_p * R * sin_beta * sin_alpha;
+        matrix[(0, 3)] = -t0 * sin_beta * sin_alpha;
         matrix[(3, 0)] = matrix[(0, 3)];
         matrix[(1, 1)] = m_t + m_p + m_b;
-        matrix[(1, 3)] = m_p * R * cos_beta;
+        matrix[(1, 3)] = cos_beta * t0;
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = m_p * t0 * cos_beta * cos_beta + I_p;
-        matrix[(3, 3)] = I_p + m_p * t0;
+        matrix[(2, 2)] = m_p * t1 * cos_beta * cos_beta + I_p;
+        matrix[(3, 3)] = I_p + m_p * t1;
         matrix
     }
 
@@ -198,19 +199,21 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta_dot = qd[3];
         let R = params.R;
         let m_p = params.m_p;
-        let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t0 = R * R;
-        let t1 = alpha_dot * cos_beta * sin_beta * m_p * t0;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t0 = alpha_dot * cos_beta;
+        let t1 = beta_dot * sin_beta;
+        let t2 = R * m_p;
+        let t3 = m_p * R * R;
+        let t4 = t0 * sin_beta * t3;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] = -(alpha_dot * cos_beta * sin_alpha
-            + beta_dot * sin_beta * cos_alpha) * R * m_p;
-        matrix[(0, 3)] = -R * m_p
-            * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
-        matrix[(1, 3)] = -beta_dot * sin_beta * R * m_p;
-        matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * t0;
-        matrix[(2, 3)] = -t1;
-        matrix[(3, 2)] = t1;
+        matrix[(0, 2)] = -(sin_alpha * t0 + cos_alpha * t1) * t2;
+        matrix[(0, 3)] = -t2
+            * (alpha_dot * cos_alpha * sin_beta + sin_alpha * cos_beta * beta_dot);
+        matrix[(1, 3)] = -t1 * t2;
+        matrix[(2, 2)] = -cos_beta * t1 * t3;
+        matrix[(2, 3)] = -t4;
+        matrix[(3, 2)] = t4;
         matrix
     }
 
@@ -225,9 +228,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let g = params.g;
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = g * R * m_p;
         let mut vector = SVector::<Real, 4>::zeros();
-        vector[2] = R * m_p * g * cos_beta * sin_alpha;
-        vector[3] = R * m_p * g * sin_beta * cos_alpha;
+        vector[2] = cos_beta * sin_alpha * t0;
+        vector[3] = t0 * sin_beta * cos_alpha;
         vector
     }
 
@@ -244,18 +248,67 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_p = params.m_p;
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = cos_beta * sin_alpha;
+        let t1 = beta_dot * sin_beta;
+        let t2 = R * m_p;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] = -(alpha_dot * cos_beta * sin_alpha
-            + beta_dot * sin_beta * cos_alpha) * R * m_p;
+        matrix[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * t2;
         matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -R * m_p
-            * (alpha_dot * sin_beta * cos_alpha + cos_beta * sin_alpha * beta_dot);
+        matrix[(0, 3)] = -t2 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
         matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 3)] = -beta_dot * sin_beta * R * m_p;
+        matrix[(1, 3)] = -t1 * t2;
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = -cos_beta * beta_dot * sin_beta * m_p * R * R
-            * lit::<Real>(2.0);
+        matrix[(2, 2)] = -cos_beta * t1 * m_p * R * R * lit::<Real>(2.0);
         matrix
+    }
+
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>, SVector<Real, 4>) {
+        let alpha = q[2];
+        let beta = q[3];
+        let alpha_dot = qd[2];
+        let beta_dot = qd[3];
+        let R = params.R;
+        let m_t = params.m_t;
+        let m_b = params.m_b;
+        let m_p = params.m_p;
+        let I_p = params.I_p;
+        let g = params.g;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t0 = m_p * R;
+        let t1 = cos_beta * t0;
+        let t2 = t0 * sin_beta;
+        let t3 = m_p * R * R;
+        let t4 = t1 * sin_alpha;
+        let t5 = cos_alpha * t2;
+        let t6 = t3 * cos_beta * sin_beta;
+        let t7 = alpha_dot * t6;
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut gravity = SVector::<Real, 4>::zeros();
+        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 2)] = cos_alpha * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = -sin_alpha * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 3)] = t1;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = cos_beta * cos_beta * t3 + I_p;
+        mass[(3, 3)] = t3 + I_p;
+        coriolis[(0, 2)] = -(alpha_dot * t4 + beta_dot * t5);
+        coriolis[(0, 3)] = -(alpha_dot * t5 + t4 * beta_dot);
+        coriolis[(1, 3)] = -t2 * beta_dot;
+        coriolis[(2, 2)] = -beta_dot * t6;
+        coriolis[(2, 3)] = -t7;
+        coriolis[(3, 2)] = t7;
+        gravity[2] = t4 * g;
+        gravity[3] = t5 * g;
+        (mass, coriolis, gravity)
     }
 
     fn gravity_jacobian<Real: RealField + Copy>(
@@ -269,12 +322,13 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let g = params.g;
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t0 = R * m_p * g * cos_beta * cos_alpha;
+        let t0 = g * R * m_p;
+        let t1 = cos_beta * cos_alpha * t0;
         let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(2, 2)] = t0;
-        matrix[(2, 3)] = -R * m_p * g * sin_beta * sin_alpha;
+        matrix[(2, 2)] = t1;
+        matrix[(2, 3)] = -t0 * sin_beta * sin_alpha;
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(3, 3)] = t0;
+        matrix[(3, 3)] = t1;
         matrix
     }
 
@@ -294,17 +348,18 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
-        let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t0 = x_dot * x_dot;
+        let t0 = x_dot * lit::<Real>(2.0);
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t1 = cos_beta * alpha_dot;
+        let t2 = x_dot * x_dot;
         ((R
-            * (cos_beta * alpha_dot
-                * (x_dot * lit::<Real>(2.0) * cos_alpha + cos_beta * R * alpha_dot)
+            * (t1 * (cos_alpha * t0 + R * t1)
                 - beta_dot
-                    * (x_dot * sin_beta * sin_alpha * lit::<Real>(2.0)
-                        - lit::<Real>(2.0) * y_dot * cos_beta - beta_dot * R)) + t0
-            + y_dot * y_dot) * m_p + y_dot * y_dot * (m_t + m_b)
-            + (alpha_dot * alpha_dot + beta_dot * beta_dot) * I_p + t0 * m_t)
+                    * (t0 * sin_beta * sin_alpha - lit::<Real>(2.0) * cos_beta * y_dot
+                        - R * beta_dot)) + t2 + y_dot * y_dot) * m_p
+            + y_dot * y_dot * (m_t + m_b)
+            + (alpha_dot * alpha_dot + beta_dot * beta_dot) * I_p + t2 * m_t)
             * lit::<Real>(0.5)
     }
 

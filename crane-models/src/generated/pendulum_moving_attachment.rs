@@ -177,6 +177,32 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         matrix
     }
 
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>, SVector<Real, 2>) {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * L;
+        let t1 = t0 * sin_theta;
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let mut gravity = SVector::<Real, 2>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -cos_theta * t0;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(1, 1)] = m * L * L;
+        coriolis[(0, 1)] = theta_dot * t1;
+        gravity[1] = t1 * g;
+        (mass, coriolis, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
@@ -203,7 +229,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let cos_theta = theta.cos();
-        (x0_dot * ((m0 + m) * x0_dot - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
+        (x0_dot * (x0_dot * (m0 + m) - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
             + m * theta_dot * theta_dot * L * L) * lit::<Real>(0.5)
     }
 

@@ -150,12 +150,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta_dot = qd[2];
         let m = params.m;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t0 = theta_dot * m * L;
+        let t0 = theta_dot * m;
+        let t1 = t0 * L;
         let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(0, 1)] = -theta_dot * m * cos_theta;
+        matrix[(0, 1)] = -cos_theta * t0;
         matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
-        matrix[(1, 2)] = -t0;
-        matrix[(2, 1)] = t0;
+        matrix[(1, 2)] = -t1;
+        matrix[(2, 1)] = t1;
         matrix[(2, 2)] = m * L * L_dot;
         matrix
     }
@@ -169,9 +170,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m = params.m;
         let g = params.g;
         let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * g;
         let mut vector = SVector::<Real, 3>::zeros();
-        vector[1] = -m * g * cos_theta;
-        vector[2] = m * g * L * sin_theta;
+        vector[1] = -cos_theta * t0;
+        vector[2] = t0 * L * sin_theta;
         vector
     }
 
@@ -195,6 +197,43 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         matrix
     }
 
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+    ) -> (SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>, SVector<Real, 3>) {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * L;
+        let t1 = m * cos_theta;
+        let t2 = sin_theta * t0;
+        let t3 = t0 * theta_dot;
+        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
+        let mut gravity = SVector::<Real, 3>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -m * sin_theta;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = -cos_theta * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(1, 1)] = m;
+        mass[(2, 2)] = m * L * L;
+        coriolis[(0, 1)] = -theta_dot * t1;
+        coriolis[(0, 2)] = theta_dot * t2 - t1 * L_dot;
+        coriolis[(1, 2)] = -t3;
+        coriolis[(2, 1)] = t3;
+        coriolis[(2, 2)] = t0 * L_dot;
+        gravity[1] = -t1 * g;
+        gravity[2] = t2 * g;
+        (mass, coriolis, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
@@ -204,10 +243,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m = params.m;
         let g = params.g;
         let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * g;
         let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(1, 2)] = m * g * sin_theta;
+        matrix[(1, 2)] = sin_theta * t0;
         matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = m * g * L * cos_theta;
+        matrix[(2, 2)] = t0 * L * cos_theta;
         matrix
     }
 

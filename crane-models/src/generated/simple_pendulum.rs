@@ -134,6 +134,24 @@ impl LagrangianModel<1> for SimplePendulum {
         matrix
     }
 
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+    ) -> (SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>, SVector<Real, 1>) {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let sin_theta = theta.sin();
+        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        let mut coriolis = SMatrix::<Real, 1, 1>::zeros();
+        let mut gravity = SVector::<Real, 1>::zeros();
+        mass[(0, 0)] = m * L * L;
+        gravity[0] = m * L * g * sin_theta;
+        (mass, coriolis, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,

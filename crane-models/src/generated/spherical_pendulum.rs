@@ -129,11 +129,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let t0 = L * L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t1 = m * t0 * sin_phi_y * cos_phi_y * phi_x_dot;
+        let t0 = m * L * L * sin_phi_y * cos_phi_y;
+        let t1 = t0 * phi_x_dot;
         let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = -phi_y_dot * m * t0 * sin_phi_y * cos_phi_y;
+        matrix[(0, 0)] = -phi_y_dot * t0;
         matrix[(0, 1)] = -t1;
         matrix[(1, 0)] = t1;
         matrix
@@ -150,9 +150,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let g = params.g;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = g * m * L;
         let mut vector = SVector::<Real, 2>::zeros();
-        vector[0] = m * L * g * sin_phi_x * cos_phi_y;
-        vector[1] = m * L * g * cos_phi_x * sin_phi_y;
+        vector[0] = sin_phi_x * cos_phi_y * t0;
+        vector[1] = t0 * cos_phi_x * sin_phi_y;
         vector
     }
 
@@ -172,6 +173,37 @@ impl LagrangianModel<2> for SphericalPendulum {
         matrix
     }
 
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>, SVector<Real, 2>) {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = m * L * L;
+        let t1 = t0 * cos_phi_y * sin_phi_y;
+        let t2 = t1 * phi_x_dot;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t3 = g * m * L;
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let mut gravity = SVector::<Real, 2>::zeros();
+        mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
+        mass[(1, 1)] = t0;
+        coriolis[(0, 0)] = -phi_y_dot * t1;
+        coriolis[(0, 1)] = -t2;
+        coriolis[(1, 0)] = t2;
+        gravity[0] = cos_phi_y * sin_phi_x * t3;
+        gravity[1] = sin_phi_y * t3 * cos_phi_x;
+        (mass, coriolis, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
@@ -183,12 +215,13 @@ impl LagrangianModel<2> for SphericalPendulum {
         let g = params.g;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t0 = m * L * g * cos_phi_x * cos_phi_y;
+        let t0 = g * m * L;
+        let t1 = cos_phi_x * cos_phi_y * t0;
         let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = t0;
-        matrix[(0, 1)] = -m * L * g * sin_phi_x * sin_phi_y;
+        matrix[(0, 0)] = t1;
+        matrix[(0, 1)] = -t0 * sin_phi_x * sin_phi_y;
         matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(1, 1)] = t0;
+        matrix[(1, 1)] = t1;
         matrix
     }
 

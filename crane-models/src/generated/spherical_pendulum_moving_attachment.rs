@@ -165,24 +165,27 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let t0 = m0 + m;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = m * L;
+        let t2 = cos_phi_y * t1;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let t1 = L * L;
+        let t3 = t1 * sin_phi_y;
+        let t4 = L * L;
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
         matrix[(0, 0)] = t0;
-        matrix[(0, 4)] = -m * L * cos_phi_y;
+        matrix[(0, 4)] = -t2;
         matrix[(4, 0)] = matrix[(0, 4)];
         matrix[(1, 1)] = t0;
-        matrix[(1, 3)] = m * L * cos_phi_y * cos_phi_x;
+        matrix[(1, 3)] = t2 * cos_phi_x;
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -m * L * sin_phi_x * sin_phi_y;
+        matrix[(1, 4)] = -sin_phi_x * t3;
         matrix[(4, 1)] = matrix[(1, 4)];
         matrix[(2, 2)] = t0;
-        matrix[(2, 3)] = m * L * cos_phi_y * sin_phi_x;
+        matrix[(2, 3)] = t2 * sin_phi_x;
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = m * L * cos_phi_x * sin_phi_y;
+        matrix[(2, 4)] = cos_phi_x * t3;
         matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(3, 3)] = m * t1 * cos_phi_y * cos_phi_y;
-        matrix[(4, 4)] = m * t1;
+        matrix[(3, 3)] = m * t4 * cos_phi_y * cos_phi_y;
+        matrix[(4, 4)] = m * t4;
         matrix
     }
 
@@ -197,23 +200,24 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y_dot = qd[4];
         let m = params.m;
         let L = params.L;
+        let t0 = m * L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = phi_y_dot * sin_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let t0 = L * L;
-        let t1 = m * sin_phi_y * phi_x_dot * cos_phi_y * t0;
+        let t2 = phi_x_dot * cos_phi_y;
+        let t3 = sin_phi_y * phi_x_dot;
+        let t4 = phi_y_dot * cos_phi_y;
+        let t5 = L * L * m * cos_phi_y;
+        let t6 = t3 * t5;
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
-        matrix[(1, 3)] = -m * L
-            * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
-        matrix[(1, 4)] = -m * L
-            * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
-        matrix[(2, 3)] = m * L
-            * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
-        matrix[(2, 4)] = -m * L
-            * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
-        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * t0;
-        matrix[(3, 4)] = -t1;
-        matrix[(4, 3)] = t1;
+        matrix[(0, 4)] = t0 * t1;
+        matrix[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
+        matrix[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
+        matrix[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
+        matrix[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
+        matrix[(3, 3)] = -t1 * t5;
+        matrix[(3, 4)] = -t6;
+        matrix[(4, 3)] = t6;
         matrix
     }
 
@@ -229,10 +233,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let g = params.g;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = L * m * g;
         let mut vector = SVector::<Real, 5>::zeros();
         vector[2] = (m0 + m) * g;
-        vector[3] = m * g * L * sin_phi_x * cos_phi_y;
-        vector[4] = m * g * L * cos_phi_x * sin_phi_y;
+        vector[3] = sin_phi_x * cos_phi_y * t0;
+        vector[4] = t0 * cos_phi_x * sin_phi_y;
         vector
     }
 
@@ -247,26 +252,84 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y_dot = qd[4];
         let m = params.m;
         let L = params.L;
+        let t0 = m * L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = phi_y_dot * sin_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t2 = phi_x_dot * cos_phi_y;
+        let t3 = sin_phi_y * phi_x_dot;
+        let t4 = phi_y_dot * cos_phi_y;
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(0, 4)] = phi_y_dot * m * L * sin_phi_y;
+        matrix[(0, 4)] = t0 * t1;
         matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(1, 3)] = -m * L
-            * (phi_x_dot * sin_phi_x * cos_phi_y + phi_y_dot * sin_phi_y * cos_phi_x);
+        matrix[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
         matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -m * L
-            * (sin_phi_y * phi_x_dot * cos_phi_x + phi_y_dot * sin_phi_x * cos_phi_y);
+        matrix[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
         matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(2, 3)] = m * L
-            * (phi_x_dot * cos_phi_y * cos_phi_x - phi_y_dot * sin_phi_y * sin_phi_x);
+        matrix[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
         matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = -m * L
-            * (sin_phi_y * phi_x_dot * sin_phi_x - phi_y_dot * cos_phi_y * cos_phi_x);
+        matrix[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
         matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(3, 3)] = -phi_y_dot * m * sin_phi_y * cos_phi_y * L * L
-            * lit::<Real>(2.0);
+        matrix[(3, 3)] = -m * t1 * cos_phi_y * L * L * lit::<Real>(2.0);
         matrix
+    }
+
+    fn mass_coriolis_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>, SVector<Real, 5>) {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let t0 = m0 + m;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = m * L;
+        let t2 = cos_phi_y * t1;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t3 = t2 * cos_phi_x;
+        let t4 = t1 * sin_phi_y;
+        let t5 = sin_phi_x * t4;
+        let t6 = t2 * sin_phi_x;
+        let t7 = cos_phi_x * t4;
+        let t8 = m * L * L;
+        let t9 = t8 * cos_phi_y * sin_phi_y;
+        let t10 = phi_x_dot * t9;
+        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        let mut gravity = SVector::<Real, 5>::zeros();
+        mass[(0, 0)] = t0;
+        mass[(0, 4)] = -t2;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t3;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -t5;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(2, 2)] = t0;
+        mass[(2, 3)] = t6;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t7;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(3, 3)] = cos_phi_y * cos_phi_y * t8;
+        mass[(4, 4)] = t8;
+        coriolis[(0, 4)] = t4 * phi_y_dot;
+        coriolis[(1, 3)] = -(t6 * phi_x_dot + t7 * phi_y_dot);
+        coriolis[(1, 4)] = -(t7 * phi_x_dot + t6 * phi_y_dot);
+        coriolis[(2, 3)] = t3 * phi_x_dot - t5 * phi_y_dot;
+        coriolis[(2, 4)] = t3 * phi_y_dot - t5 * phi_x_dot;
+        coriolis[(3, 3)] = -phi_y_dot * t9;
+        coriolis[(3, 4)] = -t10;
+        coriolis[(4, 3)] = t10;
+        gravity[2] = t0 * g;
+        gravity[3] = t6 * g;
+        gravity[4] = t7 * g;
+        (mass, coriolis, gravity)
     }
 
     fn gravity_jacobian<Real: RealField + Copy>(
@@ -280,12 +343,13 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let g = params.g;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t0 = m * L * g * cos_phi_x * cos_phi_y;
+        let t0 = g * m * L;
+        let t1 = cos_phi_x * cos_phi_y * t0;
         let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(3, 3)] = t0;
-        matrix[(3, 4)] = -m * L * g * sin_phi_x * sin_phi_y;
+        matrix[(3, 3)] = t1;
+        matrix[(3, 4)] = -t0 * sin_phi_x * sin_phi_y;
         matrix[(4, 3)] = matrix[(3, 4)];
-        matrix[(4, 4)] = t0;
+        matrix[(4, 4)] = t1;
         matrix
     }
 
@@ -306,18 +370,17 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t0 = x0_dot * x0_dot;
-        let t1 = y0_dot * y0_dot;
-        let t2 = z0_dot * z0_dot;
+        let t0 = cos_phi_y * phi_x_dot;
+        let t1 = z0_dot * z0_dot;
+        let t2 = x0_dot * x0_dot + y0_dot * y0_dot;
         -((L
             * (phi_y_dot
                 * ((y0_dot * sin_phi_x - z0_dot * cos_phi_x) * lit::<Real>(2.0)
-                    * sin_phi_y + lit::<Real>(2.0) * x0_dot * cos_phi_y - phi_y_dot * L)
-                - cos_phi_y * phi_x_dot
+                    * sin_phi_y + lit::<Real>(2.0) * x0_dot * cos_phi_y - L * phi_y_dot)
+                - t0
                     * (y0_dot * cos_phi_x * lit::<Real>(2.0)
-                        + sin_phi_x * z0_dot * lit::<Real>(2.0)
-                        + cos_phi_y * L * phi_x_dot)) - t0 - t1 - t2) * m
-            - (t0 + t1 + t2) * m0) * lit::<Real>(0.5)
+                        + sin_phi_x * z0_dot * lit::<Real>(2.0) + L * t0)) - t1 - t2) * m
+            - (t1 + t2) * m0) * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: RealField + Copy>(
