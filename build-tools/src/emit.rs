@@ -618,10 +618,29 @@ fn function_body(
                 }
             }
             let n = index(n);
+            let written = |block: usize| {
+                program
+                    .outputs
+                    .iter()
+                    .any(|o| o.block == block && o.value.is_some())
+            };
+            let binding = |block: usize, name: &str| {
+                let name = format_ident!("{}", name);
+                if written(block) {
+                    quote! { let mut #name }
+                } else {
+                    quote! { let #name }
+                }
+            };
+            let (mass, coriolis, gravity) = (
+                binding(0, "mass"),
+                binding(1, "coriolis"),
+                binding(2, "gravity"),
+            );
             quote! {
-                let mut mass = SMatrix::<Real, #n, #n>::zeros();
-                let mut coriolis = SMatrix::<Real, #n, #n>::zeros();
-                let mut gravity = SVector::<Real, #n>::zeros();
+                #mass = SMatrix::<Real, #n, #n>::zeros();
+                #coriolis = SMatrix::<Real, #n, #n>::zeros();
+                #gravity = SVector::<Real, #n>::zeros();
                 #(#sets)*
                 (mass, coriolis, gravity)
             }

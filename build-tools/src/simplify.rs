@@ -226,12 +226,10 @@ impl<'a> Lowering<'a> {
         christoffel: &[Vec<Vec<Poly>>],
         velocities: &[AtomId],
     ) {
-        let n = christoffel.len();
-        for i in 0..n {
-            for j in 0..n {
+        for (i, row) in christoffel.iter().enumerate() {
+            for (j, symbols) in row.iter().enumerate() {
                 let mut terms = Vec::new();
-                for k in 0..n {
-                    let gamma = &christoffel[i][j][k];
+                for (k, gamma) in symbols.iter().enumerate() {
                     if gamma.is_zero() {
                         continue;
                     }

@@ -145,7 +145,7 @@ impl LagrangianModel<1> for SimplePendulum {
         let g = params.g;
         let sin_theta = theta.sin();
         let mut mass = SMatrix::<Real, 1, 1>::zeros();
-        let mut coriolis = SMatrix::<Real, 1, 1>::zeros();
+        let coriolis = SMatrix::<Real, 1, 1>::zeros();
         let mut gravity = SVector::<Real, 1>::zeros();
         mass[(0, 0)] = m * L * L;
         gravity[0] = m * L * g * sin_theta;
