@@ -215,15 +215,14 @@ fn rk4_step<M: LagrangianModel<N>, const N: usize>(
 }
 
 /// Along a simulated trajectory under constant τ on the actuated coordinates,
-/// E(t) − E(0) equals the work ∫ q̇ᵀτ dt (with τ = 0 on the others, and E conserved when τ = 0).
+/// E(t) − E(0) equals the work ∫ q̇ᵀτ dt (with τ = 0 on the others, and E conserved when
+/// τ = 0) to integrator accuracy: the mismatch is either below 1e-6 relative, or shrinks
+/// like RK4's error (at least 8× when the step is halved), which wrong dynamics cannot do.
 pub fn energy_balance<M: LagrangianModel<N>, const N: usize>(
     s: &State<N>,
     tau: &SVector<f64, N>,
 ) -> Result<(), String> {
     let p = params::<M, N, f64>(&s.params, |v| v);
-    let energy = |q: &SVector<f64, N>, qd: &SVector<f64, N>| {
-        M::kinetic_energy(&p, q, qd) + M::potential_energy(&p, q)
-    };
     let tau = SVector::<f64, N>::from_fn(|i, _| {
         if M::COORDINATES[i].actuated {
             tau[i]
@@ -231,23 +230,45 @@ pub fn energy_balance<M: LagrangianModel<N>, const N: usize>(
             0.0
         }
     });
-    let (mut q, mut qd, mut work) = (s.q, s.qd, 0.0);
-    let e0 = energy(&q, &qd);
-    let h = 1e-3;
-    for _ in 0..200 {
-        let (nq, nqd, dw) = rk4_step::<M, N>(&p, &q, &qd, &tau, h)?;
-        if M::check_domain(&nq).is_err() {
-            break;
+    let energy = |q: &SVector<f64, N>, qd: &SVector<f64, N>| {
+        M::kinetic_energy(&p, q, qd) + M::potential_energy(&p, q)
+    };
+    let e0 = energy(&s.q, &s.qd);
+    // stop where the state leaves the sampled interior: near a domain edge (a rope reeled
+    // in to nothing) the motion gets too fast for a fixed step
+    let inside = |q: &SVector<f64, N>| {
+        (0..N).all(|i| {
+            let info = &M::COORDINATES[i];
+            let (lo, hi) = crate::sampling::coordinate_range(info);
+            (info.domain.lower.is_none() && info.domain.upper.is_none())
+                || (lo..=hi).contains(&q[i])
+        })
+    };
+    // (mismatch, size, steps taken) after at most `steps` steps of size h
+    let run = |h: f64, steps: usize| -> Result<(f64, f64, usize), String> {
+        let (mut q, mut qd, mut work) = (s.q, s.qd, 0.0);
+        let mut taken = 0;
+        while taken < steps {
+            let (nq, nqd, dw) = rk4_step::<M, N>(&p, &q, &qd, &tau, h)?;
+            if !inside(&nq) {
+                break;
+            }
+            (q, qd, work, taken) = (nq, nqd, work + dw, taken + 1);
         }
-        (q, qd, work) = (nq, nqd, work + dw);
+        let size = e0.abs() + work.abs() + M::kinetic_energy(&p, &q, &qd).abs() + 1.0;
+        Ok((energy(&q, &qd) - e0 - work, size, taken))
+    };
+    let (fine, size, taken) = run(5e-4, 400)?;
+    if fine.abs() <= 1e-6 * size {
+        return Ok(());
     }
-    let drift = energy(&q, &qd) - e0 - work;
-    let size = e0.abs() + work.abs() + M::kinetic_energy(&p, &q, &qd).abs() + 1.0;
-    if drift.abs() <= 1e-6 * size {
+    let (coarse, _, _) = run(1e-3, taken / 2)?;
+    let (fine, _, _) = run(5e-4, 2 * (taken / 2))?;
+    if fine.abs() * 8.0 <= coarse.abs() {
         Ok(())
     } else {
         Err(format!(
-            "energy balance off by {drift:e} (E0 = {e0:e}, work = {work:e})"
+            "energy balance off by {fine:e} with step 5e-4 and {coarse:e} with 1e-3 (E0 = {e0:e}): not integrator error"
         ))
     }
 }
