@@ -49,8 +49,10 @@ pub fn header(source_path: &str) -> String {
     )
 }
 
-/// Rust source of the module for `model`.
-pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
+/// The module for `model` as tokens: inner attributes and items of the generated file, the
+/// same for the generator (which formats them) and the `model!` macro (which wraps them in
+/// a `mod`). Paths go through `::crane_models`, which resolves inside that crate too.
+pub fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStream {
     let n = model.coordinates.len();
     let size = index(n);
     let names = Names::new(model);
@@ -188,7 +190,7 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
         #(#![doc = #module_doc])*
         #![allow(non_snake_case, clippy::all)]
 
-        use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
+        use ::crane_models::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
         use nalgebra::{RealField, SMatrix, SVector};
 
         #[doc = " Parameters, with the source's values as defaults."]
@@ -265,12 +267,22 @@ pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
             }
         }
     };
-    let file: syn::File = syn::parse2(tokens).expect("generated tokens are valid Rust");
+    tokens
+}
+
+/// Rust source of the module for `model`, as the generator writes it.
+pub fn emit_model(model: &ModelFile, programs: &Programs) -> String {
     format!(
         "{}{}",
         header(&model.path),
-        space_items(&prettyplease::unparse(&file))
+        format_module(model_tokens(model, programs))
     )
+}
+
+/// Module tokens (inner attributes and items) formatted the way generated files are.
+pub fn format_module(tokens: TokenStream) -> String {
+    let file: syn::File = syn::parse2(tokens).expect("generated tokens are valid Rust");
+    space_items(&prettyplease::unparse(&file))
 }
 
 /// Source of the registry module listing every model.

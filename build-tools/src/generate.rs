@@ -22,8 +22,9 @@ pub struct Generated {
     pub mcg_ops: OpCounts,
 }
 
-/// Runs parse → expand → derive → simplify → emit on one model file.
-pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
+/// Runs parse → expand → derive → simplify on one model file: the parsed model and one
+/// program per generated function, ready to emit.
+pub fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
     let model = parse_model(path, text)?;
     let mut expanded = expand(&model)?;
     let derived = derive(&mut expanded)
@@ -34,6 +35,12 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
         &expanded.velocity_atoms,
         &expanded.derived_values,
     );
+    Ok((model, programs))
+}
+
+/// Runs parse → expand → derive → simplify → emit on one model file.
+pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
+    let (model, programs) = derive_programs(path, text)?;
     let mcg_ops = programs.mass_coriolis_gravity.op_counts();
     let source = emit_model(&model, &programs);
     Ok(Generated {
@@ -41,6 +48,14 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
         source,
         mcg_ops,
     })
+}
+
+/// What `crane_derive::model!` expands to: `pub mod <id> { <the generated file> }`.
+pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, Diagnostic> {
+    let (model, programs) = derive_programs(path, text)?;
+    let id = quote::format_ident!("{}", model.id);
+    let body = crate::emit::model_tokens(&model, &programs);
+    Ok(quote::quote! { pub mod #id { #body } })
 }
 
 /// One program per generated function.

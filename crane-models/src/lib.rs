@@ -7,6 +7,10 @@
 //! The files in `src/generated/` are written by `cargo run --release -p build-tools -- generate`
 //! and must not be edited by hand.
 
+// Generated code names the runtime as `::crane_models::runtime`, the same inside this crate
+// and in crates that expand `crane_derive::model!`.
+extern crate self as crane_models;
+
 #[rustfmt::skip] // generated files are formatted by the generator, byte for byte
 pub mod generated;
 pub mod runtime;

@@ -106,3 +106,35 @@ fn the_staleness_check_catches_an_edited_and_an_orphaned_file() {
         "{report}"
     );
 }
+
+/// `crane_derive::model!` expands to `pub mod <id> { ... }` whose contents, formatted, are
+/// byte for byte the checked-in generated file (after its header), for every model.
+#[test]
+fn the_macro_expansion_is_the_generated_file() {
+    for file in build_tools::generate::model_files(&root().join("models")).unwrap() {
+        let name = file.file_name().unwrap().to_str().unwrap().to_owned();
+        let shown = format!("models/{name}");
+        let text = std::fs::read_to_string(&file).unwrap();
+        let expansion: syn::ItemMod =
+            syn::parse2(build_tools::generate::model_module(&shown, &text).unwrap()).unwrap();
+        let id = name.trim_end_matches(".toml");
+        assert_eq!(expansion.ident, id);
+        let (_, items) = expansion.content.expect("an inline module");
+        // syn keeps the module's inner attributes (`#![doc]`, `#![allow]`) on the module
+        let inner = &expansion.attrs;
+        assert!(
+            inner
+                .iter()
+                .all(|a| matches!(a.style, syn::AttrStyle::Inner(_)))
+        );
+        let body = quote::quote! { #(#inner)* #(#items)* };
+        let formatted = build_tools::emit::format_module(body);
+        let generated =
+            std::fs::read_to_string(root().join(format!("crane-models/src/generated/{id}.rs")))
+                .unwrap();
+        let without_header = generated
+            .strip_prefix(&build_tools::emit::header(&shown))
+            .expect("header");
+        assert_eq!(formatted, without_header, "{shown}");
+    }
+}

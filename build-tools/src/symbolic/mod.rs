@@ -73,6 +73,8 @@ pub enum AlgebraError {
     ExponentTooLarge,
     /// The expression grew past the term limit.
     TooManyTerms(usize),
+    /// The derivation did more term multiplications than the work limit.
+    TooMuchWork(u64),
 }
 
 impl std::fmt::Display for AlgebraError {
@@ -86,6 +88,10 @@ impl std::fmt::Display for AlgebraError {
                 f,
                 "expression grew to more than {n} terms; the derivation would explode"
             ),
+            AlgebraError::TooMuchWork(n) => write!(
+                f,
+                "the derivation took more than {n} term multiplications; the model is too large to derive"
+            ),
         }
     }
 }
@@ -94,10 +100,14 @@ impl std::fmt::Display for AlgebraError {
 pub const MAX_EXPONENT: i64 = 64;
 /// Largest number of terms one polynomial may have before a derivation is stopped.
 pub const MAX_TERMS: usize = 200_000;
+/// Most term-by-term multiplications one derivation may do: under a second of work, while
+/// the largest model here (the bifilar payload) needs about 4,400.
+pub const MAX_WORK: u64 = 20_000_000;
 
 /// Symbol table, atom interner and derivative caches: everything a derivation shares.
 pub struct Algebra {
     max_terms: usize,
+    work: u64,
     symbols: Vec<Symbol>,
     atoms: IndexSet<Atom>,
     /// `sin(u)` atom → `cos(u)` atom, for the `sin² = 1 − cos²` rewrite.
@@ -121,6 +131,7 @@ impl Algebra {
     pub fn with_term_limit(max_terms: usize) -> Self {
         Algebra {
             max_terms,
+            work: 0,
             symbols: Vec::new(),
             atoms: IndexSet::new(),
             sin_to_cos: HashMap::new(),
@@ -173,6 +184,10 @@ impl Algebra {
 
     /// `a · b` in normal form.
     pub fn mul(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+        self.work += (a.len() * b.len()) as u64;
+        if self.work > MAX_WORK {
+            return Err(AlgebraError::TooMuchWork(MAX_WORK));
+        }
         let mut acc: HashMap<Monomial, Coef> = HashMap::new();
         for (ma, ca) in a.terms() {
             for (mb, cb) in b.terms() {

@@ -9,7 +9,10 @@
 
 #![allow(non_snake_case, clippy::all)]
 
-use crate::runtime::{lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
+use ::crane_models::runtime::{
+
+    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+};
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.

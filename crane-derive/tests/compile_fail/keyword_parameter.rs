@@ -1,0 +1,15 @@
+crane_derive::model!(bad, r#"
+[model]
+name = "Bad"
+title = "t"
+source = "s"
+[coordinates]
+x = { unit = "m", doc = "position" }
+[parameters]
+impl = { value = 1, unit = "kg", doc = "mass" }
+[energy]
+T = "impl/2*dot(x)^2"
+V = "0"
+"#);
+
+fn main() {}

@@ -1,0 +1,3 @@
+crane_derive::model!(42);
+
+fn main() {}

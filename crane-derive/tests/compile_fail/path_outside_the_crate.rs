@@ -1,0 +1,3 @@
+crane_derive::model!("../../models/overhead_crane_3d.toml");
+
+fn main() {}

@@ -1,0 +1,16 @@
+crane_derive::model!(bad, r#"
+[model]
+name = "Bad"
+title = "t"
+source = "s"
+[coordinates]
+x = { unit = "m", doc = "position" }
+theta = { unit = "rad", doc = "angle" }
+[parameters]
+m = { value = 1, unit = "kg", doc = "mass" }
+[energy]
+T = "m/2*dot(x)^2 + m/2*dot(theta)^2"
+V = "m*cos(theta, x)"
+"#);
+
+fn main() {}
