@@ -1,0 +1,443 @@
+//! The side-by-side benchmark, one command: `cargo bench -p crane-tests --bench performance`.
+//!
+//! Per model, in one run on this machine: the Rust pipeline's derivation + simplification +
+//! emission time against CasADi's and SymPy's derivations of the same model files
+//! (`build-tools/casadi/bench.py`, run from here when Python with casadi and sympy is
+//! installed); the operation count of the generated M + C + G against CasADi's instruction
+//! count and SymPy's simplified + CSE'd count; and the evaluation time per call of the
+//! generated `mass_coriolis_gravity` against CasADi's generated C code (compiled here with
+//! `gcc -O3` and called through the same harness) and against the floor of computing the
+//! sin/cos of every angle coordinate once. Writes `docs/performance.md` with
+//! `-- --write`.
+
+use build_tools::generate::model_files;
+use build_tools::generate_model;
+use crane_models::LagrangianModel;
+use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
+use nalgebra::SVector;
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+const STATES: usize = 256;
+const ROUNDS: usize = 301;
+
+/// Median of `runs` timings of `f`.
+fn median(runs: usize, mut f: impl FnMut()) -> Duration {
+    let mut times: Vec<Duration> = (0..runs)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed()
+        })
+        .collect();
+    times.sort();
+    times[runs / 2]
+}
+
+fn per_call(d: Duration) -> f64 {
+    d.as_nanos() as f64 / STATES as f64
+}
+
+/// Deterministic varying states inside the model's domain, and the default parameters.
+struct Inputs {
+    q: Vec<Vec<f64>>,
+    qd: Vec<Vec<f64>>,
+    params: Vec<f64>,
+}
+
+fn inputs<M: LagrangianModel<N>, const N: usize>() -> Inputs {
+    let mut x = 0x2545f4914f6cdd1du64;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut q = Vec::new();
+    let mut qd = Vec::new();
+    for _ in 0..STATES {
+        q.push(
+            (0..N)
+                .map(|i| coordinate_at(&M::COORDINATES[i], next()))
+                .collect(),
+        );
+        qd.push((0..N).map(|_| rate_at(next())).collect());
+    }
+    let params = M::PARAMETERS.iter().map(|p| parameter_at(p, 0.5)).collect();
+    Inputs { q, qd, params }
+}
+
+struct Evaluation {
+    n: usize,
+    inputs: Inputs,
+    generated_ns: f64,
+    trig_floor_ns: f64,
+}
+
+fn evaluate<M: LagrangianModel<N>, const N: usize>() -> (String, Evaluation) {
+    let inputs = inputs::<M, N>();
+    let p = M::params_from_values(&inputs.params).unwrap();
+    let states: Vec<(SVector<f64, N>, SVector<f64, N>)> = inputs
+        .q
+        .iter()
+        .zip(&inputs.qd)
+        .map(|(q, qd)| {
+            (
+                SVector::from_column_slice(q),
+                SVector::from_column_slice(qd),
+            )
+        })
+        .collect();
+    let generated = median(ROUNDS, || {
+        for (q, qd) in &states {
+            black_box(M::mass_coriolis_gravity(&p, black_box(q), black_box(qd)));
+        }
+    });
+    let angles: Vec<usize> = (0..N)
+        .filter(|&i| M::COORDINATES[i].unit == "rad")
+        .collect();
+    let floor = median(ROUNDS, || {
+        for (q, _) in &states {
+            let q = black_box(q);
+            for &i in &angles {
+                black_box(q[i].sin_cos());
+            }
+        }
+    });
+    let e = Evaluation {
+        n: N,
+        inputs,
+        generated_ns: per_call(generated),
+        trig_floor_ns: per_call(floor),
+    };
+    (M::ID.to_owned(), e)
+}
+
+/// CasADi's generated `mcg_<id>`, compiled with gcc -O3 and loaded.
+struct CasadiFunction {
+    _library: libloading::Library,
+    eval: unsafe extern "C" fn(*const *const f64, *const *mut f64, *mut i64, *mut f64, i32) -> i32,
+    sizes: [i64; 4],
+}
+
+fn load_casadi(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
+    let c = dir.join(format!("{id}.c"));
+    let so = dir.join(format!("{id}.so"));
+    let status = Command::new("gcc")
+        .args(["-O3", "-shared", "-fPIC", "-o"])
+        .arg(&so)
+        .arg(&c)
+        .status()
+        .map_err(|e| format!("gcc: {e}"))?;
+    if !status.success() {
+        return Err(format!("gcc failed on {}", c.display()));
+    }
+    // SAFETY: the library is CasADi's generated C, loaded once and used through the
+    // signatures CasADi documents for it.
+    unsafe {
+        let library = libloading::Library::new(&so).map_err(|e| e.to_string())?;
+        let eval =
+            *library
+                .get::<unsafe extern "C" fn(
+                    *const *const f64,
+                    *const *mut f64,
+                    *mut i64,
+                    *mut f64,
+                    i32,
+                ) -> i32>(format!("mcg_{id}").as_bytes())
+                .map_err(|e| e.to_string())?;
+        let work = *library
+            .get::<unsafe extern "C" fn(*mut i64, *mut i64, *mut i64, *mut i64) -> i32>(
+                format!("mcg_{id}_work").as_bytes(),
+            )
+            .map_err(|e| e.to_string())?;
+        let mut sizes = [0i64; 4];
+        let [a, r, i, w] = &mut sizes;
+        if work(a, r, i, w) != 0 {
+            return Err("mcg_work failed".to_owned());
+        }
+        Ok(CasadiFunction {
+            _library: library,
+            eval,
+            sizes,
+        })
+    }
+}
+
+/// CasADi's M, C, G (column-major, dense) at each state, and the median time per call.
+fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, Vec<Vec<f64>>) {
+    let n = e.n;
+    let [sz_arg, sz_res, sz_iw, sz_w] = f.sizes.map(|s| s.max(3) as usize);
+    let mut iw = vec![0i64; sz_iw];
+    let mut w = vec![0f64; sz_w];
+    let mut m = vec![0f64; n * n];
+    let mut c = vec![0f64; n * n];
+    let mut g = vec![0f64; n];
+    let mut outputs = Vec::new();
+    let call = |q: &[f64],
+                qd: &[f64],
+                iw: &mut [i64],
+                w: &mut [f64],
+                m: &mut [f64],
+                c: &mut [f64],
+                g: &mut [f64]| {
+        let mut arg: Vec<*const f64> = vec![std::ptr::null(); sz_arg];
+        arg[..3].copy_from_slice(&[q.as_ptr(), qd.as_ptr(), e.inputs.params.as_ptr()]);
+        let mut res: Vec<*mut f64> = vec![std::ptr::null_mut(); sz_res];
+        res[..3].copy_from_slice(&[m.as_mut_ptr(), c.as_mut_ptr(), g.as_mut_ptr()]);
+        // SAFETY: every pointer refers to a live buffer of the size CasADi reported.
+        unsafe {
+            (f.eval)(
+                arg.as_ptr(),
+                res.as_ptr(),
+                iw.as_mut_ptr(),
+                w.as_mut_ptr(),
+                0,
+            )
+        };
+    };
+    for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
+        call(q, qd, &mut iw, &mut w, &mut m, &mut c, &mut g);
+        outputs.push([m.clone(), c.clone(), g.clone()].concat());
+    }
+    let d = median(ROUNDS, || {
+        for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
+            call(
+                black_box(q),
+                black_box(qd),
+                &mut iw,
+                &mut w,
+                &mut m,
+                &mut c,
+                &mut g,
+            );
+            black_box(&m);
+        }
+    });
+    (per_call(d), outputs)
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// Runs the Python side; `None` (with the reason printed) when Python, casadi or sympy is missing.
+fn python_side(out: &Path) -> Option<Value> {
+    let status = Command::new("python3")
+        .arg(root().join("build-tools/casadi/bench.py"))
+        .arg("--out")
+        .arg(out)
+        .current_dir(root())
+        .status();
+    match status {
+        Ok(s) if s.success() => {}
+        other => {
+            eprintln!(
+                "the Python side did not run ({other:?}); CasADi and SymPy columns stay empty"
+            );
+            return None;
+        }
+    }
+    let text = std::fs::read_to_string(out.join("python.json")).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_owned())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_owned());
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let version = |cmd: &str, arg: &str| {
+        Command::new(cmd)
+            .arg(arg)
+            .output()
+            .ok()
+            .and_then(|o| String::from_utf8(o.stdout).ok())
+            .and_then(|s| s.lines().next().map(str::to_owned))
+            .unwrap_or_else(|| format!("{cmd}: not found"))
+    };
+    format!(
+        "{cpu}, {cores} cores; {}; {}",
+        version("rustc", "--version"),
+        version("gcc", "--version")
+    )
+}
+
+fn main() {
+    let write = std::env::args().any(|a| a == "--write");
+    let out = root().join("target/bench-python");
+    std::fs::create_dir_all(&out).unwrap();
+    // `-- --reuse` keeps the last Python run (it takes minutes: SymPy's simplify)
+    let reuse = std::env::args().any(|a| a == "--reuse") && out.join("python.json").exists();
+    let python = if reuse {
+        serde_json::from_str(&std::fs::read_to_string(out.join("python.json")).unwrap()).ok()
+    } else {
+        python_side(&out)
+    };
+    let py_models = python
+        .as_ref()
+        .and_then(|p| p.get("models"))
+        .cloned()
+        .unwrap_or(Value::Null);
+
+    let mut evaluations: BTreeMap<String, Evaluation> = BTreeMap::new();
+    macro_rules! measure {
+        ($module:ident, $model:ident, $n:literal) => {
+            let (id, e) = evaluate::<crane_models::generated::$module::$model, $n>();
+            evaluations.insert(id, e);
+        };
+    }
+    crane_models::for_each_model!(measure);
+
+    let mut rows = Vec::new();
+    let (mut ours_total, mut casadi_total, mut sympy_total) = (0.0, 0.0, 0.0);
+    let mut sympy_complete = true;
+    for file in model_files(&root().join("models")).unwrap() {
+        let shown = format!("models/{}", file.file_name().unwrap().to_str().unwrap());
+        let text = std::fs::read_to_string(&file).unwrap();
+        let generated = generate_model(&shown, &text).expect("model generates");
+        let id = generated.model.id.clone();
+        let derive = median(11, || {
+            black_box(generate_model(&shown, &text).unwrap());
+        })
+        .as_secs_f64();
+        ours_total += derive;
+        let e = &evaluations[&id];
+        let py = py_models.get(&id);
+        let num = |path: &[&str]| {
+            let mut v = py?;
+            for k in path {
+                v = v.get(k)?;
+            }
+            v.as_f64()
+        };
+        let casadi_derive = num(&["casadi", "derive_seconds"]);
+        let casadi_ops = num(&["casadi", "nontrivial_ops"]);
+        let sympy_raw = num(&["sympy", "derive_seconds_raw"]);
+        let sympy_simplify = num(&["sympy", "derive_seconds_simplify"]);
+        let sympy_ops = num(&["sympy", "ops_simplify_cse"]);
+        casadi_total += casadi_derive.unwrap_or(0.0);
+        match sympy_simplify {
+            Some(s) => sympy_total += s,
+            None => sympy_complete = false,
+        }
+        let casadi = py.and_then(|_| {
+            load_casadi(&out, &id)
+                .map_err(|m| eprintln!("{id}: {m}"))
+                .ok()
+        });
+        let (casadi_ns, agreement) = match &casadi {
+            Some(f) => {
+                let (ns, outputs) = time_casadi(f, e);
+                (Some(ns), Some(max_difference(&id, e, &outputs)))
+            }
+            None => (None, None),
+        };
+        let o = generated.mcg_ops;
+        let fmt =
+            |v: Option<f64>, digits: usize| v.map_or("–".to_owned(), |v| format!("{v:.digits$}"));
+        let ratio =
+            |a: f64, b: Option<f64>| b.map_or("–".to_owned(), |b| format!("{:.2}", a / b));
+        rows.push(format!(
+            "| {id} | {:.1} | {} | {} | {} | {} | {} ({}+, {}×, {}÷, {} trig, {} √) | {} | {} | {:.1} | {} | {} | {:.1} | {} |",
+            derive * 1e3,
+            fmt(casadi_derive.map(|s| s * 1e3), 1),
+            fmt(sympy_raw.map(|s| s * 1e3), 0),
+            fmt(sympy_simplify, 1),
+            generated.source.lines().count(),
+            o.total(),
+            o.additions,
+            o.multiplications,
+            o.divisions,
+            o.trig,
+            o.roots,
+            fmt(casadi_ops, 0),
+            fmt(sympy_ops, 0),
+            e.generated_ns,
+            fmt(casadi_ns, 1),
+            ratio(e.generated_ns, casadi_ns),
+            e.trig_floor_ns,
+            agreement.map_or("–".to_owned(), |d| format!("{d:.0e}")),
+        ));
+    }
+    let mut report = String::new();
+    report.push_str("# Performance\n\n");
+    report.push_str("Produced by `cargo bench -p crane-tests --bench performance -- --write` (one run; the Python side,\n`build-tools/casadi/bench.py`, is run by it). Machine: ");
+    report.push_str(&machine());
+    if let Some(p) = &python {
+        report.push_str(&format!(
+            "; CasADi {}, SymPy {}",
+            p.get("casadi_version")
+                .and_then(Value::as_str)
+                .unwrap_or("?"),
+            p.get("sympy_version")
+                .and_then(Value::as_str)
+                .unwrap_or("?")
+        ));
+    }
+    report.push_str(".\n\n");
+    report.push_str("Columns: derivation = parse + expand + derive + simplify + emit of one model file (median of 11) against\nCasADi's derivation of M, C, G and SymPy's, raw and with `simplify` on every entry; ops = arithmetic operations\nof the generated M + C + G (one pass, `mass_coriolis_gravity`) against CasADi's non-trivial instructions and\nSymPy's `count_ops` after `simplify` + `cse`; eval = nanoseconds per call, median over ");
+    report.push_str(&format!("{ROUNDS} rounds of {STATES} varying states,\nagainst CasADi's generated C (gcc -O3, same harness) and against computing the sin/cos of each angle once;\nagreement = largest relative difference between the two evaluations.\n\n"));
+    report.push_str("| model | derive ours (ms) | CasADi (ms) | SymPy raw (ms) | SymPy simplify (s) | lines | ops ours | ops CasADi | ops SymPy | eval ours (ns) | CasADi (ns) | ours / CasADi | sin/cos floor (ns) | agreement |\n");
+    report.push_str("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    for r in &rows {
+        report.push_str(r);
+        report.push('\n');
+    }
+    report.push_str(&format!(
+        "\nAll models: our derivation {:.1} ms; CasADi's {:.1} ms; SymPy with simplify {}.\n",
+        ours_total * 1e3,
+        casadi_total * 1e3,
+        if sympy_complete {
+            format!("{sympy_total:.1} s ({:.0}× ours)", sympy_total / ours_total)
+        } else {
+            "not complete (a model timed out)".to_owned()
+        }
+    ));
+    println!("{report}");
+    if write {
+        std::fs::write(root().join("docs/performance.md"), &report).unwrap();
+        println!("wrote docs/performance.md");
+    }
+}
+
+/// Largest relative difference between the generated (M, C, G) and CasADi's, over states.
+fn max_difference(id: &str, e: &Evaluation, casadi: &[Vec<f64>]) -> f64 {
+    let mut worst = 0.0f64;
+    macro_rules! compare {
+        ($module:ident, $model:ident, $n:literal) => {
+            if id == stringify!($module) {
+                type M = crane_models::generated::$module::$model;
+                let p = <M as LagrangianModel<$n>>::params_from_values(&e.inputs.params).unwrap();
+                for ((q, qd), theirs) in e.inputs.q.iter().zip(&e.inputs.qd).zip(casadi) {
+                    let (m, c, g) = <M as LagrangianModel<$n>>::mass_coriolis_gravity(
+                        &p,
+                        &SVector::from_column_slice(q),
+                        &SVector::from_column_slice(qd),
+                    );
+                    // CasADi's dense outputs are column-major, as nalgebra's storage
+                    let ours: Vec<f64> =
+                        m.iter().chain(c.iter()).chain(g.iter()).copied().collect();
+                    let scale = theirs.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+                    for (a, b) in ours.iter().zip(theirs) {
+                        worst = worst.max((a - b).abs() / scale);
+                    }
+                }
+            }
+        };
+    }
+    crane_models::for_each_model!(compare);
+    worst
+}
