@@ -20,17 +20,32 @@ Output, into --out DIR:
 Usage (paths of model files relative to the working directory; without any,
 every models/*.toml of the repository):
 
-    bench.py --out DIR [--sympy-simplify-timeout SECONDS] [--selftest] [MODEL.toml ...]
+    bench.py --out DIR [--sympy-simplify-timeout SECONDS] [--sympy-seed N] [--selftest] [MODEL.toml ...]
 
 --selftest also compiles every <id>.c with `gcc -O3 -shared -fPIC`, calls it
 through ctypes and compares it with CasADi's own evaluation at a few states.
 The SymPy terms are always compared with CasADi's numerically (max_rel_diff_*).
 
+The C function follows CasADi's calling convention (casadi_real = double,
+casadi_int = long long int, no header file; `<id>_` prefixes the internal names):
+
+    int mcg_<id>(const double** arg, double** res, long long int* iw, double* w, int mem);
+    int mcg_<id>_work(long long int* sz_arg, long long int* sz_res,
+                      long long int* sz_iw, long long int* sz_w);
+
+arg[0] = q (N doubles), arg[1] = qd (N), arg[2] = p (K); res[0] = M, res[1] = C
+(N*N doubles each, column-major: entry (i, j) at i + j*N), res[2] = G (N). arg
+and res are arrays of at least sz_arg and sz_res pointers, iw holds sz_iw
+integers and w sz_w doubles, as mcg_<id>_work reports; mem = 0. A null res[i]
+skips that output, a null arg[i] reads as zeros. It returns 0. The file also
+has mcg_<id>_n_in, _n_out, _name_in, _name_out, _sparsity_in, _sparsity_out,
+_work_bytes, _checkout, _release, _incref and _decref.
+
 python.json:
 
     {"casadi_version", "sympy_version", "simplify_timeout_seconds",
      "casadi_excluded_opcodes": opcodes not counted in nontrivial_ops,
-     "sympy_symbol_assumptions": "real",
+     "sympy_symbol_assumptions": "real", "sympy_random_seed": N (see DEFAULT_SYMPY_SEED),
      "models": {id (sorted): {
         "n": N, "k": K, "source_file",
         "casadi": {
@@ -56,8 +71,9 @@ python.json:
               (replacements + reduced expressions),
           "count_ops_visual_raw": {op: count} of the same,
           "max_rel_diff_raw": largest difference from CasADi at the check states,
-          "derive_seconds_simplify": one run: T, V, M, C, G and simplify of every entry,
-              or null if the subprocess exceeded the timeout,
+          "derive_seconds_simplify": one run: T, V, M, C, G and simplify of every entry
+              (sympy.core.random reseeded before each), or null if the subprocess exceeded
+              the timeout,
           "ops_simplify_cse", "count_ops_visual", "max_rel_diff_simplify": as above, after
               simplify (null on timeout),
           "raw_error", "simplify_error": only if that subprocess failed}}}}
@@ -73,7 +89,6 @@ import ast
 import ctypes
 import fractions
 import json
-import math
 import os
 import re
 import statistics
@@ -90,12 +105,19 @@ sys.path.insert(0, str(HERE))
 import casadi as ca  # noqa: E402
 import sympy as sp  # noqa: E402
 from sympy.core.cache import clear_cache  # noqa: E402
+from sympy.core.random import seed as seed_sympy_random  # noqa: E402
 
 import crosscheck  # noqa: E402
 from crosscheck import MATRIX, SCALAR, SHAPE_NAMES, VECTOR, ModelError  # noqa: E402
 
 REPEATS = 3
 DEFAULT_SIMPLIFY_TIMEOUT = 300.0
+# SymPy's factor() (inside simplify) draws evaluation points from sympy.core.random,
+# which is seeded from the OS at import: unseeded, the time of one simplify varies from
+# run to run, by orders of magnitude for some entries. It is reseeded with this before
+# every entry, so that the result and time of each entry do not depend on the entries
+# simplified before it either.
+DEFAULT_SYMPY_SEED = 0
 # Opcodes that move or load values rather than compute: not counted as operations.
 EXCLUDED_OPCODES = ("OP_ASSIGN", "OP_CONST", "OP_INPUT", "OP_OUTPUT", "OP_PARAMETER")
 OPCODE_NAMES = {}
@@ -404,10 +426,15 @@ def row_major(matrix):
     return [float(matrix[i, j]) for i in range(matrix.size1()) for j in range(matrix.size2())]
 
 
-def sympy_worker(mode, path):
+def sympy_worker(mode, path, seed):
     """One SymPy phase of one model, run in a subprocess; prints its results as JSON."""
     file = crosscheck.read_model(path)
     n = len(file.coordinates)
+    seed_sympy_random(seed)
+
+    def simplify(entry):
+        seed_sympy_random(seed)
+        return sp.simplify(entry)
 
     def derive():
         sym = build_sympy(file)
@@ -424,7 +451,7 @@ def sympy_worker(mode, path):
         clear_cache()
         start = time.perf_counter()
         sym, M, C, G = derive()
-        M, C, G = (X.applyfunc(sp.simplify) for X in (M, C, G))
+        M, C, G = (X.applyfunc(simplify) for X in (M, C, G))
         seconds = time.perf_counter() - start
         total, kinds, census = op_census(entries(M, C, G))
         result = {"derive_seconds_simplify": seconds, "ops_simplify_cse": total, "count_ops_visual": kinds,
@@ -432,9 +459,10 @@ def sympy_worker(mode, path):
     json.dump(result, sys.stdout)
 
 
-def run_worker(mode, path, timeout):
+def run_worker(mode, path, timeout, seed):
     """Runs sympy_worker in a subprocess; (result dict or None, error text or None)."""
-    command = [sys.executable, str(Path(__file__).resolve()), "--sympy-worker", mode, str(path)]
+    command = [sys.executable, str(Path(__file__).resolve()), "--sympy-worker", mode, str(path),
+               "--sympy-seed", str(seed)]
     try:
         done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
@@ -515,7 +543,7 @@ def selftest_c(c_path, model_id, function, states, sizes, build_dir):
     return {"max_rel_diff": max_rel_diff(pairs), "states": len(states)}
 
 
-def bench_model(path, out_dir, timeout, selftest, build_dir):
+def bench_model(path, out_dir, timeout, seed, selftest, build_dir):
     file = crosscheck.read_model(path)
     model_id = file.model_id
 
@@ -553,12 +581,12 @@ def bench_model(path, out_dir, timeout, selftest, build_dir):
                        ("simplify", ("derive_seconds_simplify", "ops_simplify_cse",
                                      "count_ops_visual", "max_rel_diff_simplify"))):
         print(f"  {model_id}: sympy {mode} ...", file=sys.stderr, flush=True)
-        result, error = run_worker(mode, path, timeout)
+        result, error = run_worker(mode, path, timeout, seed)
         sympy.update({key: (result or {}).get(key) for key in keys})
         if error:
             sympy[f"{mode}_error"] = error
-    return model_id, {"n": len(file.coordinates), "k": len(file.parameters), "source_file": file.display,
-                      "casadi": casadi, "sympy": sympy}
+    return {"n": len(file.coordinates), "k": len(file.parameters), "source_file": file.display,
+            "casadi": casadi, "sympy": sympy}
 
 
 def check_results(models):
@@ -610,13 +638,15 @@ def main(argv=None):
     parser.add_argument("--out", type=Path, help="output directory (<id>.c, python.json)")
     parser.add_argument("--sympy-simplify-timeout", type=float, default=DEFAULT_SIMPLIFY_TIMEOUT,
                         metavar="SECONDS", help="limit of each SymPy subprocess per model (default 300)")
+    parser.add_argument("--sympy-seed", type=int, default=DEFAULT_SYMPY_SEED, metavar="N",
+                        help="seed of sympy.core.random, set before every simplify (default 0)")
     parser.add_argument("--selftest", action="store_true",
                         help="compile the C files with gcc and compare them with CasADi through ctypes")
     parser.add_argument("--sympy-worker", nargs=2, metavar=("MODE", "MODEL"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
 
     if args.sympy_worker:
-        sympy_worker(args.sympy_worker[0], Path(args.sympy_worker[1]))
+        sympy_worker(args.sympy_worker[0], Path(args.sympy_worker[1]), args.sympy_seed)
         return 0
     if args.out is None:
         parser.error("--out DIR is required")
@@ -643,8 +673,8 @@ def main(argv=None):
         for model_id in sorted(chosen):
             print(f"{model_id} ...", file=sys.stderr, flush=True)
             try:
-                _, models[model_id] = bench_model(chosen[model_id], args.out, args.sympy_simplify_timeout,
-                                                    args.selftest, Path(build_dir))
+                models[model_id] = bench_model(chosen[model_id], args.out, args.sympy_simplify_timeout,
+                                               args.sympy_seed, args.selftest, Path(build_dir))
             except ModelError as e:
                 print(e, file=sys.stderr)
                 return 2
@@ -654,6 +684,7 @@ def main(argv=None):
         "simplify_timeout_seconds": args.sympy_simplify_timeout,
         "casadi_excluded_opcodes": list(EXCLUDED_OPCODES),
         "sympy_symbol_assumptions": "real",
+        "sympy_random_seed": args.sympy_seed,
         "models": models,
     }
     with open(args.out / "python.json", "w", encoding="utf-8", newline="\n") as out:

@@ -74,11 +74,16 @@ fn inputs<M: LagrangianModel<N>, const N: usize>() -> Inputs {
 struct Evaluation {
     n: usize,
     inputs: Inputs,
+    /// One round of the generated `mass_coriolis_gravity` over all states.
+    round: Box<dyn Fn()>,
     generated_ns: f64,
     trig_floor_ns: f64,
 }
 
-fn evaluate<M: LagrangianModel<N>, const N: usize>() -> (String, Evaluation) {
+fn evaluate<M: LagrangianModel<N> + 'static, const N: usize>() -> (String, Evaluation)
+where
+    M::Params<f64>: 'static,
+{
     let inputs = inputs::<M, N>();
     let p = M::params_from_values(&inputs.params).unwrap();
     let states: Vec<(SVector<f64, N>, SVector<f64, N>)> = inputs
@@ -92,16 +97,22 @@ fn evaluate<M: LagrangianModel<N>, const N: usize>() -> (String, Evaluation) {
             )
         })
         .collect();
-    let generated = median(ROUNDS, || {
+    let round = move || {
         for (q, qd) in &states {
             black_box(M::mass_coriolis_gravity(&p, black_box(q), black_box(qd)));
         }
-    });
+    };
+    let generated = median(ROUNDS, &round);
     let angles: Vec<usize> = (0..N)
         .filter(|&i| M::COORDINATES[i].unit == "rad")
         .collect();
+    let qs: Vec<SVector<f64, N>> = inputs
+        .q
+        .iter()
+        .map(|q| SVector::from_column_slice(q))
+        .collect();
     let floor = median(ROUNDS, || {
-        for (q, _) in &states {
+        for q in &qs {
             let q = black_box(q);
             for &i in &angles {
                 black_box(q[i].sin_cos());
@@ -111,6 +122,7 @@ fn evaluate<M: LagrangianModel<N>, const N: usize>() -> (String, Evaluation) {
     let e = Evaluation {
         n: N,
         inputs,
+        round: Box::new(round),
         generated_ns: per_call(generated),
         trig_floor_ns: per_call(floor),
     };
@@ -168,8 +180,10 @@ fn load_casadi(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
     }
 }
 
-/// CasADi's M, C, G (column-major, dense) at each state, and the median time per call.
-fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, Vec<Vec<f64>>) {
+/// CasADi's M, C, G (column-major, dense) at each state, and the median times per call of
+/// the generated code and of CasADi's, measured in alternating rounds so that drift in the
+/// machine's speed affects both alike.
+fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, f64, Vec<Vec<f64>>) {
     let n = e.n;
     let [sz_arg, sz_res, sz_iw, sz_w] = f.sizes.map(|s| s.max(3) as usize);
     let mut iw = vec![0i64; sz_iw];
@@ -204,7 +218,13 @@ fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, Vec<Vec<f64>>) {
         call(q, qd, &mut iw, &mut w, &mut m, &mut c, &mut g);
         outputs.push([m.clone(), c.clone(), g.clone()].concat());
     }
-    let d = median(ROUNDS, || {
+    let mut ours = Vec::with_capacity(ROUNDS);
+    let mut theirs = Vec::with_capacity(ROUNDS);
+    for _ in 0..ROUNDS {
+        let start = Instant::now();
+        (e.round)();
+        ours.push(start.elapsed());
+        let start = Instant::now();
         for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
             call(
                 black_box(q),
@@ -217,8 +237,15 @@ fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, Vec<Vec<f64>>) {
             );
             black_box(&m);
         }
-    });
-    (per_call(d), outputs)
+        theirs.push(start.elapsed());
+    }
+    ours.sort();
+    theirs.sort();
+    (
+        per_call(ours[ROUNDS / 2]),
+        per_call(theirs[ROUNDS / 2]),
+        outputs,
+    )
 }
 
 fn root() -> PathBuf {
@@ -338,12 +365,12 @@ fn main() {
                 .map_err(|m| eprintln!("{id}: {m}"))
                 .ok()
         });
-        let (casadi_ns, agreement) = match &casadi {
+        let (ours_ns, casadi_ns, agreement) = match &casadi {
             Some(f) => {
-                let (ns, outputs) = time_casadi(f, e);
-                (Some(ns), Some(max_difference(&id, e, &outputs)))
+                let (ours, theirs, outputs) = time_casadi(f, e);
+                (ours, Some(theirs), Some(max_difference(&id, e, &outputs)))
             }
-            None => (None, None),
+            None => (e.generated_ns, None, None),
         };
         let o = generated.mcg_ops;
         let fmt =
@@ -365,9 +392,9 @@ fn main() {
             o.roots,
             fmt(casadi_ops, 0),
             fmt(sympy_ops, 0),
-            e.generated_ns,
+            ours_ns,
             fmt(casadi_ns, 1),
-            ratio(e.generated_ns, casadi_ns),
+            ratio(ours_ns, casadi_ns),
             e.trig_floor_ns,
             agreement.map_or("–".to_owned(), |d| format!("{d:.0e}")),
         ));
@@ -389,7 +416,8 @@ fn main() {
     }
     report.push_str(".\n\n");
     report.push_str("Columns: derivation = parse + expand + derive + simplify + emit of one model file (median of 11) against\nCasADi's derivation of M, C, G and SymPy's, raw and with `simplify` on every entry; ops = arithmetic operations\nof the generated M + C + G (one pass, `mass_coriolis_gravity`) against CasADi's non-trivial instructions and\nSymPy's `count_ops` after `simplify` + `cse`; eval = nanoseconds per call, median over ");
-    report.push_str(&format!("{ROUNDS} rounds of {STATES} varying states,\nagainst CasADi's generated C (gcc -O3, same harness) and against computing the sin/cos of each angle once;\nagreement = largest relative difference between the two evaluations.\n\n"));
+    report.push_str(&format!("{ROUNDS} rounds of {STATES} varying states,\nagainst CasADi's generated C (gcc -O3, same harness, rounds alternating with ours) and against computing the
+sin/cos of each angle once;\nagreement = largest relative difference between the two evaluations.\n\n"));
     report.push_str("| model | derive ours (ms) | CasADi (ms) | SymPy raw (ms) | SymPy simplify (s) | lines | ops ours | ops CasADi | ops SymPy | eval ours (ns) | CasADi (ns) | ours / CasADi | sin/cos floor (ns) | agreement |\n");
     report.push_str("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in &rows {
@@ -406,6 +434,7 @@ fn main() {
             "not complete (a model timed out)".to_owned()
         }
     ));
+    report.push_str(&compile_times());
     println!("{report}");
     if write {
         std::fs::write(root().join("docs/performance.md"), &report).unwrap();
@@ -440,4 +469,35 @@ fn max_difference(id: &str, e: &Evaluation, casadi: &[Vec<f64>]) -> f64 {
     }
     crane_models::for_each_model!(compare);
     worst
+}
+
+/// Compile time of `crane-models` alone (its dependencies already built), debug and release,
+/// in a target directory of its own so the numbers do not depend on what was built before.
+fn compile_times() -> String {
+    let target = root().join("target/bench-compile");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let build = |release: bool| -> Option<f64> {
+        let mut cmd = Command::new(&cargo);
+        cmd.args(["build", "-q", "-p", "crane-models", "--lib"])
+            .arg("--target-dir")
+            .arg(&target)
+            .current_dir(root());
+        if release {
+            cmd.arg("--release");
+        }
+        cmd.status().ok().filter(|s| s.success())?;
+        // touch the crate so only it is rebuilt
+        let lib = root().join("crane-models/src/lib.rs");
+        let text = std::fs::read(&lib).ok()?;
+        std::fs::write(&lib, &text).ok()?;
+        let start = Instant::now();
+        cmd.status().ok().filter(|s| s.success())?;
+        Some(start.elapsed().as_secs_f64())
+    };
+    let fmt = |v: Option<f64>| v.map_or("–".to_owned(), |s| format!("{s:.1} s"));
+    format!(
+        "\nCompile time of `crane-models` (all nine generated models, dependencies already built): debug {}, release {}.\n",
+        fmt(build(false)),
+        fmt(build(true))
+    )
 }
