@@ -7,8 +7,10 @@
 //! count and SymPy's simplified + CSE'd count; and the evaluation time per call of the
 //! generated `mass_coriolis_gravity` against CasADi's generated C code (compiled here with
 //! `gcc -O3` and called through the same harness) and against the floor of computing the
-//! sin/cos of every angle coordinate once. Writes `docs/performance.md` with
-//! `-- --write`.
+//! sin/cos of every angle coordinate once. The same derivation and evaluation figures for
+//! symplex, from the models written against its API in `tests/symplex-side` (built and run
+//! from here, its code compiled with rustc and loaded like CasADi's). Writes
+//! `docs/performance.md` with `-- --write`.
 
 use build_tools::generate::model_files;
 use build_tools::generate_model;
@@ -218,13 +220,7 @@ fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, f64, Vec<Vec<f64>>) 
         call(q, qd, &mut iw, &mut w, &mut m, &mut c, &mut g);
         outputs.push([m.clone(), c.clone(), g.clone()].concat());
     }
-    let mut ours = Vec::with_capacity(ROUNDS);
-    let mut theirs = Vec::with_capacity(ROUNDS);
-    for _ in 0..ROUNDS {
-        let start = Instant::now();
-        (e.round)();
-        ours.push(start.elapsed());
-        let start = Instant::now();
+    let (ours, theirs) = alternate(e, || {
         for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
             call(
                 black_box(q),
@@ -237,15 +233,110 @@ fn time_casadi(f: &CasadiFunction, e: &Evaluation) -> (f64, f64, Vec<Vec<f64>>) 
             );
             black_box(&m);
         }
-        theirs.push(start.elapsed());
+    });
+    (ours, theirs, outputs)
+}
+
+/// Median times per call of the generated code and of `theirs` (one round over all
+/// states), measured in alternating rounds so that drift in the machine's speed affects
+/// both alike.
+fn alternate(e: &Evaluation, mut theirs: impl FnMut()) -> (f64, f64) {
+    let mut ours_times = Vec::with_capacity(ROUNDS);
+    let mut their_times = Vec::with_capacity(ROUNDS);
+    for _ in 0..ROUNDS {
+        let start = Instant::now();
+        (e.round)();
+        ours_times.push(start.elapsed());
+        let start = Instant::now();
+        theirs();
+        their_times.push(start.elapsed());
     }
-    ours.sort();
-    theirs.sort();
+    ours_times.sort();
+    their_times.sort();
     (
-        per_call(ours[ROUNDS / 2]),
-        per_call(theirs[ROUNDS / 2]),
-        outputs,
+        per_call(ours_times[ROUNDS / 2]),
+        per_call(their_times[ROUNDS / 2]),
     )
+}
+
+/// symplex's generated `mcg` behind `symplex_mcg(q, qd, params, out)` (see
+/// `tests/symplex-side`), compiled here with rustc -O and loaded.
+struct SymplexFunction {
+    _library: libloading::Library,
+    eval: unsafe extern "C" fn(*const f64, *const f64, *const f64, *mut f64),
+}
+
+fn load_symplex(dir: &Path, id: &str) -> Result<SymplexFunction, String> {
+    let source = dir.join(format!("{id}.rs"));
+    let so = dir.join(format!("lib{id}.so"));
+    let status = Command::new("rustc")
+        .args([
+            "--edition",
+            "2024",
+            "--crate-type",
+            "cdylib",
+            "-C",
+            "opt-level=3",
+        ])
+        .arg("--crate-name")
+        .arg(format!("symplex_{id}"))
+        .arg("-o")
+        .arg(&so)
+        .arg(&source)
+        .status()
+        .map_err(|e| format!("rustc: {e}"))?;
+    if !status.success() {
+        return Err(format!("rustc failed on {}", source.display()));
+    }
+    // SAFETY: the library is the wrapper `tests/symplex-side` writes, with this signature.
+    unsafe {
+        let library = libloading::Library::new(&so).map_err(|e| e.to_string())?;
+        let eval = *library
+            .get::<unsafe extern "C" fn(*const f64, *const f64, *const f64, *mut f64)>(
+                b"symplex_mcg",
+            )
+            .map_err(|e| e.to_string())?;
+        Ok(SymplexFunction {
+            _library: library,
+            eval,
+        })
+    }
+}
+
+/// symplex's M, C, G at each state (column-major, as CasADi's) and the times per call.
+fn time_symplex(f: &SymplexFunction, e: &Evaluation) -> (f64, f64, Vec<Vec<f64>>) {
+    let n = e.n;
+    let width = 2 * n + 1;
+    let mut out = vec![0f64; n * width];
+    let call = |q: &[f64], qd: &[f64], out: &mut [f64]| {
+        // SAFETY: q and qd hold n values, params every parameter, out n (2n + 1).
+        unsafe {
+            (f.eval)(
+                q.as_ptr(),
+                qd.as_ptr(),
+                e.inputs.params.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        }
+    };
+    let mut outputs = Vec::new();
+    for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
+        call(q, qd, &mut out);
+        // row-major [M | C | G] to column-major M, C, then G
+        let column_major =
+            |offset: usize| (0..n).flat_map(move |j| (0..n).map(move |i| i * width + offset + j));
+        let mut v: Vec<f64> = column_major(0).map(|k| out[k]).collect();
+        v.extend(column_major(n).map(|k| out[k]));
+        v.extend((0..n).map(|i| out[i * width + 2 * n]));
+        outputs.push(v);
+    }
+    let (ours, theirs) = alternate(e, || {
+        for (q, qd) in e.inputs.q.iter().zip(&e.inputs.qd) {
+            call(black_box(q), black_box(qd), &mut out);
+            black_box(&out);
+        }
+    });
+    (ours, theirs, outputs)
 }
 
 fn root() -> PathBuf {
@@ -273,6 +364,30 @@ fn python_side(out: &Path) -> Option<Value> {
         }
     }
     let text = std::fs::read_to_string(out.join("python.json")).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+/// Builds and runs `tests/symplex-side`; `None` (with the reason printed) when it fails.
+fn symplex_side(out: &Path) -> Option<Value> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let status = Command::new(cargo)
+        .args(["run", "--release", "-q", "--manifest-path"])
+        .arg(root().join("tests/symplex-side/Cargo.toml"))
+        .arg("--target-dir")
+        .arg(root().join("target/symplex-side"))
+        .arg("--")
+        .arg("--out")
+        .arg(out)
+        .current_dir(root())
+        .status();
+    match status {
+        Ok(s) if s.success() => {}
+        other => {
+            eprintln!("the symplex side did not run ({other:?}); its columns stay empty");
+            return None;
+        }
+    }
+    let text = std::fs::read_to_string(out.join("symplex.json")).ok()?;
     serde_json::from_str(&text).ok()
 }
 
@@ -313,6 +428,18 @@ fn main() {
     } else {
         python_side(&out)
     };
+    let symplex_out = root().join("target/bench-symplex");
+    let symplex = if reuse && symplex_out.join("symplex.json").exists() {
+        serde_json::from_str(&std::fs::read_to_string(symplex_out.join("symplex.json")).unwrap())
+            .ok()
+    } else {
+        symplex_side(&symplex_out)
+    };
+    let symplex_models = symplex
+        .as_ref()
+        .and_then(|p| p.get("models"))
+        .cloned()
+        .unwrap_or(Value::Null);
     let py_models = python
         .as_ref()
         .and_then(|p| p.get("models"))
@@ -329,6 +456,8 @@ fn main() {
     crane_models::for_each_model!(measure);
 
     let mut rows = Vec::new();
+    let mut symplex_rows = Vec::new();
+    let mut symplex_total = (0.0, 0.0);
     let (mut ours_total, mut casadi_total, mut sympy_total) = (0.0, 0.0, 0.0);
     let mut sympy_complete = true;
     for file in model_files(&root().join("models")).unwrap() {
@@ -372,6 +501,24 @@ fn main() {
             }
             None => (e.generated_ns, None, None),
         };
+        let sx = symplex_models.get(&id);
+        let sx_num = |key: &str| sx.and_then(|v| v.get(key)).and_then(Value::as_f64);
+        let sx_raw = sx_num("derive_seconds_raw");
+        let sx_simplify = sx_num("derive_seconds_simplify");
+        symplex_total.0 += sx_raw.unwrap_or(0.0);
+        symplex_total.1 += sx_simplify.unwrap_or(0.0);
+        let sx_eval = sx.and_then(|_| {
+            load_symplex(&symplex_out, &id)
+                .map_err(|m| eprintln!("{id}: {m}"))
+                .ok()
+        });
+        let (ours_vs_sx, sx_ns, sx_agreement) = match &sx_eval {
+            Some(f) => {
+                let (ours, theirs, outputs) = time_symplex(f, e);
+                (ours, Some(theirs), Some(max_difference(&id, e, &outputs)))
+            }
+            None => (e.generated_ns, None, None),
+        };
         let o = generated.mcg_ops;
         let fmt =
             |v: Option<f64>, digits: usize| v.map_or("–".to_owned(), |v| format!("{v:.digits$}"));
@@ -397,6 +544,19 @@ fn main() {
             ratio(ours_ns, casadi_ns),
             e.trig_floor_ns,
             agreement.map_or("–".to_owned(), |d| format!("{d:.0e}")),
+        ));
+        symplex_rows.push(format!(
+            "| {id} | {:.1} | {} | {} | {} | {} | {:.1} | {} | {} | {} |",
+            derive * 1e3,
+            fmt(sx_raw.map(|s| s * 1e3), 1),
+            fmt(sx_simplify.map(|s| s * 1e3), 1),
+            generated.source.lines().count(),
+            sx.and_then(|v| v.get("lines"))
+                .map_or("–".to_owned(), |l| l.to_string()),
+            ours_vs_sx,
+            fmt(sx_ns, 1),
+            ratio(ours_vs_sx, sx_ns),
+            sx_agreement.map_or("–".to_owned(), |d| format!("{d:.0e}")),
         ));
     }
     let mut report = String::new();
@@ -433,6 +593,32 @@ sin/cos of each angle once;\nagreement = largest relative difference between the
         } else {
             "not complete (a model timed out)".to_owned()
         }
+    ));
+    report.push_str(&format!(
+        "\n## symplex\n\nThe same models written against symplex {}'s API as its user would (positions of the bodies,\n\
+         `total_time_derivative`, `dynamics::manipulator_equation`, then its `Matrix::to_rust_fn` on `[M | C | G]`;\n\
+         `tests/symplex-side`, built and run by this benchmark). Derivation = building T and V + M, C, G + code\n\
+         generation, raw and with `simplify()` on every entry (median of 5, or one run when it takes over 0.5 s);\n\
+         eval = its generated code after `simplify()`, compiled with rustc -C opt-level=3 and called through the\n\
+         same harness, rounds alternating with ours; agreement as above. Lines of symplex's code count its\n\
+         function only; ours count the whole generated module (docs, parameters, every method).\n\n",
+        symplex
+            .as_ref()
+            .and_then(|s| s.get("symplex_version"))
+            .and_then(Value::as_str)
+            .unwrap_or("?")
+    ));
+    report.push_str("| model | derive ours (ms) | symplex raw (ms) | symplex simplify (ms) | lines ours | lines symplex | eval ours (ns) | symplex (ns) | ours / symplex | agreement |\n");
+    report.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for r in &symplex_rows {
+        report.push_str(r);
+        report.push('\n');
+    }
+    report.push_str(&format!(
+        "\nAll models: our derivation {:.1} ms; symplex's {:.1} ms raw, {:.1} ms with simplify.\n",
+        ours_total * 1e3,
+        symplex_total.0 * 1e3,
+        symplex_total.1 * 1e3
     ));
     report.push_str(&compile_times());
     println!("{report}");
