@@ -2,8 +2,17 @@
 //!
 //! ```ignore
 //! crane_derive::model!("models/my_crane.toml");          // a file, relative to CARGO_MANIFEST_DIR
-//! crane_derive::model!(my_crane, r#"[model] ... "#);     // the model text inline
+//! crane_derive::model!(my_crane {                        // the model inline, as tokens
+//!     [model]
+//!     name = "MyCrane"
+//!     // ...
+//! });
+//! crane_derive::model!(my_crane, r#"[model] ... "#);     // the model text inline, as a string
 //! ```
+//!
+//! The token form reads as the model file does, with `//` comments instead of `#`, and its
+//! errors point at the offending token; the string form takes a model file's text verbatim,
+//! and its errors point at the string, naming line and column inside it.
 //!
 //! Either expands to `pub mod <id> { ... }` holding exactly the code
 //! `cargo run -p build-tools -- generate` writes for that model, implementing
@@ -11,8 +20,10 @@
 //! `nalgebra`. This crate only parses the input and reports errors; the pipeline is the
 //! `build-tools` library.
 
+mod tokens;
+
 use proc_macro::TokenStream;
-use proc_macro2::Span;
+use proc_macro2::{Delimiter, Group, Span, TokenTree};
 use quote::{quote, quote_spanned};
 use std::path::{Component, Path, PathBuf};
 use syn::parse::{Parse, ParseStream};
@@ -21,6 +32,7 @@ use syn::{Ident, LitStr, Token};
 enum Input {
     File(LitStr),
     Inline(Ident, LitStr),
+    Tokens(Ident, Group),
 }
 
 impl Parse for Input {
@@ -35,8 +47,21 @@ impl Parse for Input {
             return Ok(Input::File(path));
         }
         let id: Ident = input.parse().map_err(|e| {
-            syn::Error::new(e.span(), "expected a model file path (\"models/x.toml\") or an inline model `name, r#\"...\"#`")
+            syn::Error::new(
+                e.span(),
+                "expected a model file path (\"models/x.toml\") or an inline model `name { ... }` or `name, r#\"...\"#`",
+            )
         })?;
+        if input.peek(syn::token::Brace) {
+            let Ok(TokenTree::Group(body)) = input.parse::<TokenTree>() else {
+                return Err(input.error("expected the model in braces"));
+            };
+            if !input.is_empty() {
+                return Err(input.error("expected nothing after the model's closing brace"));
+            }
+            debug_assert_eq!(body.delimiter(), Delimiter::Brace);
+            return Ok(Input::Tokens(id, body));
+        }
         input.parse::<Token![,]>()?;
         let text: LitStr = input.parse()?;
         if !input.is_empty() {
@@ -77,6 +102,31 @@ fn expand(input: Input) -> Result<proc_macro2::TokenStream, (Span, String)> {
             let shown = format!("{id}.toml");
             build_tools::generate::model_module(&shown, &text.value())
                 .map_err(|d| (text.span(), format!("inline model `{id}`: {d}")))
+        }
+        Input::Tokens(id, body) => {
+            let layout = tokens::lay_out(body.stream(), body.span_open())?;
+            let shown = format!("{id}.toml");
+            build_tools::generate::model_module(&shown, &layout.text).map_err(|d| {
+                let at = layout.locate(d.line, d.column);
+                let message = if at.inside_string {
+                    // the span is the whole string: show which part of it is meant
+                    let offset = d
+                        .source_line
+                        .chars()
+                        .take_while(|c| c.is_whitespace())
+                        .count();
+                    let marker =
+                        " ".repeat(d.column.saturating_sub(1 + offset)) + &"^".repeat(d.width);
+                    format!(
+                        "{}\n  {}\n  {marker}",
+                        d.message,
+                        d.source_line.trim_start()
+                    )
+                } else {
+                    d.message
+                };
+                (at.span, message)
+            })
         }
     }
 }

@@ -6,37 +6,34 @@
 use crane_models::LagrangianModel;
 use nalgebra::SVector;
 
-crane_derive::model!(
-    tower_crane,
-    r#"
-[model]
-name = "TowerCrane"
-title = "Tower crane: slewing jib, trolley, spherical load pendulum"
-source = "example model"
+crane_derive::model!(tower_crane {
+    [model]
+    name = "TowerCrane"
+    title = "Tower crane: slewing jib, trolley, spherical load pendulum"
+    source = "example model"
 
-[coordinates]
-slew    = { unit = "rad", actuated = true, doc = "jib angle about the vertical tower axis" }
-r       = { unit = "m",   actuated = true, domain = "r > 0", doc = "trolley distance from the tower axis" }
-swing_r = { unit = "rad", domain = "abs(swing_r) < pi/2", doc = "rope angle in the jib plane" }
-swing_t = { unit = "rad", domain = "abs(swing_t) < pi/2", doc = "rope angle across the jib plane" }
+    [coordinates]
+    slew    = { unit = "rad", actuated = true, doc = "jib angle about the vertical tower axis" }
+    r       = { unit = "m",   actuated = true, domain = "r > 0", doc = "trolley distance from the tower axis" }
+    swing_r = { unit = "rad", domain = "abs(swing_r) < pi/2", doc = "rope angle in the jib plane" }
+    swing_t = { unit = "rad", domain = "abs(swing_t) < pi/2", doc = "rope angle across the jib plane" }
 
-[parameters]
-J_jib = { value = 4.0e4, unit = "kg m^2", doc = "jib moment of inertia about the tower axis" }
-m_t   = { value = 500,   unit = "kg",     doc = "trolley mass" }
-m     = { value = 2000,  unit = "kg",     doc = "load mass" }
-l     = { value = 15,    unit = "m",      doc = "rope length" }
-g     = { value = 9.81,  unit = "m/s^2",  doc = "gravity" }
+    [parameters]
+    J_jib = { value = 4.0e4, unit = "kg m^2", doc = "jib moment of inertia about the tower axis" }
+    m_t   = { value = 500,   unit = "kg",     doc = "trolley mass" }
+    m     = { value = 2000,  unit = "kg",     doc = "load mass" }
+    l     = { value = 15,    unit = "m",      doc = "rope length" }
+    g     = { value = 9.81,  unit = "m/s^2",  doc = "gravity" }
 
-[let]
-R = "Rz(slew)"
-trolley = "R*[r, 0, 0]"
-load = "trolley + l*R*Ry(swing_r)*Rx(swing_t)*[0, 0, -1]"
+    [let]
+    R = "Rz(slew)"
+    trolley = "R*[r, 0, 0]"
+    load = "trolley + l*R*Ry(swing_r)*Rx(swing_t)*[0, 0, -1]"
 
-[energy]
-T = "J_jib/2*dot(slew)^2 + m_t/2*norm2(dt(trolley)) + m/2*norm2(dt(load))"
-V = "m*g*load[2]"
-"#
-);
+    [energy]
+    T = "J_jib/2*dot(slew)^2 + m_t/2*norm2(dt(trolley)) + m/2*norm2(dt(load))"
+    V = "m*g*load[2]"
+});
 
 use tower_crane::TowerCrane;
 
