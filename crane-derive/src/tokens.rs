@@ -273,4 +273,46 @@ mod tests {
         assert_eq!(x.span.start().column, 4);
         assert!(x.inside_string);
     }
+
+    /// Characters that mean something in model files and in Rust tokens.
+    const ALPHABET: &[char] = &[
+        '(', ')', '[', ']', '{', '}', '*', '^', '-', ',', '=', '"', '\'', '.', ' ', '\n', '#', '/',
+        'x', 'd', '0', '1', 'e', 'r',
+    ];
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig {
+            cases: 600, failure_persistence: None, ..Default::default()
+        })]
+
+        /// Mutated models that still lex as Rust tokens: laying them out, running the
+        /// pipeline and mapping its diagnostic back to a token never panics.
+        #[test]
+        fn mutated_token_models_never_panic(
+            edits in proptest::collection::vec(
+                (proptest::prelude::any::<usize>(), 0usize..6, proptest::sample::select(ALPHABET)),
+                1..6,
+            )
+        ) {
+            let text = include_str!("../../models/overhead_crane_3d.toml");
+            let mut chars: Vec<char> = without_comments(text).chars().collect();
+            for (at, delete, insert) in edits {
+                let at = at % (chars.len() + 1);
+                let end = (at + delete).min(chars.len());
+                chars.splice(at..end, [insert]);
+            }
+            let mutated: String = chars.into_iter().collect();
+            let Ok(wrapped) = format!("{{{mutated}}}").parse::<proc_macro2::TokenStream>() else {
+                return Ok(());
+            };
+            let Some(TokenTree::Group(group)) = wrapped.into_iter().next() else {
+                return Ok(());
+            };
+            if let Ok(layout) = lay_out(group.stream(), group.span_open())
+                && let Err(d) = build_tools::generate::model_module("fuzzed.toml", &layout.text)
+            {
+                let _ = layout.locate(d.line, d.column);
+            }
+        }
+    }
 }
