@@ -489,36 +489,20 @@ fn main() {
             Some(s) => sympy_total += s,
             None => sympy_complete = false,
         }
-        let casadi = py.and_then(|_| {
-            load_casadi(&out, &id)
-                .map_err(|m| eprintln!("{id}: {m}"))
-                .ok()
-        });
-        let (ours_ns, casadi_ns, agreement) = match &casadi {
-            Some(f) => {
-                let (ours, theirs, outputs) = time_casadi(f, e);
-                (ours, Some(theirs), Some(max_difference(&id, e, &outputs)))
-            }
-            None => (e.generated_ns, None, None),
-        };
+        let (ours_ns, casadi_ns, agreement) =
+            side_by_side(&id, e, py.map(|_| load_casadi(&out, &id)), time_casadi);
         let sx = symplex_models.get(&id);
         let sx_num = |key: &str| sx.and_then(|v| v.get(key)).and_then(Value::as_f64);
         let sx_raw = sx_num("derive_seconds_raw");
         let sx_simplify = sx_num("derive_seconds_simplify");
         symplex_total.0 += sx_raw.unwrap_or(0.0);
         symplex_total.1 += sx_simplify.unwrap_or(0.0);
-        let sx_eval = sx.and_then(|_| {
-            load_symplex(&symplex_out, &id)
-                .map_err(|m| eprintln!("{id}: {m}"))
-                .ok()
-        });
-        let (ours_vs_sx, sx_ns, sx_agreement) = match &sx_eval {
-            Some(f) => {
-                let (ours, theirs, outputs) = time_symplex(f, e);
-                (ours, Some(theirs), Some(max_difference(&id, e, &outputs)))
-            }
-            None => (e.generated_ns, None, None),
-        };
+        let (ours_vs_sx, sx_ns, sx_agreement) = side_by_side(
+            &id,
+            e,
+            sx.map(|_| load_symplex(&symplex_out, &id)),
+            time_symplex,
+        );
         let o = generated.mcg_ops;
         let fmt =
             |v: Option<f64>, digits: usize| v.map_or("–".to_owned(), |v| format!("{v:.digits$}"));
@@ -625,6 +609,27 @@ sin/cos of each angle once;\nagreement = largest relative difference between the
     if write {
         std::fs::write(root().join("docs/performance.md"), &report).unwrap();
         println!("wrote docs/performance.md");
+    }
+}
+
+/// Our time per call, theirs and the largest difference between the two, for another
+/// implementation of the model's M + C + G when it was built and loaded; ours alone otherwise.
+fn side_by_side<F>(
+    id: &str,
+    e: &Evaluation,
+    loaded: Option<Result<F, String>>,
+    time: impl Fn(&F, &Evaluation) -> (f64, f64, Vec<Vec<f64>>),
+) -> (f64, Option<f64>, Option<f64>) {
+    match loaded {
+        Some(Ok(f)) => {
+            let (ours, theirs, outputs) = time(&f, e);
+            (ours, Some(theirs), Some(max_difference(id, e, &outputs)))
+        }
+        Some(Err(m)) => {
+            eprintln!("{id}: {m}");
+            (e.generated_ns, None, None)
+        }
+        None => (e.generated_ns, None, None),
     }
 }
 
