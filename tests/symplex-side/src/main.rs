@@ -101,7 +101,7 @@ fn main() {
     let out = std::path::PathBuf::from(value("--out").unwrap_or_else(|| ".".to_owned()));
     let only = value("--only");
     std::fs::create_dir_all(&out).expect("the output directory can be made");
-    let mut entries = Vec::new();
+    let mut models = serde_json::Map::new();
     for (id, build) in models::ALL {
         if only.as_deref().is_some_and(|o| o != id) {
             continue;
@@ -115,16 +115,16 @@ fn main() {
         );
         std::fs::write(out.join(format!("{id}.rs")), library(&code, &names, n))
             .expect("the generated code can be written");
-        entries.push(format!(
-            "    \"{id}\": {{ \"derive_seconds_raw\": {:e}, \"derive_seconds_simplify\": {:e}, \"lines\": {} }}",
-            raw.as_secs_f64(),
-            simplified.as_secs_f64(),
-            code.lines().count()
-        ));
+        models.insert(
+            id.to_owned(),
+            serde_json::json!({
+                "derive_seconds_raw": raw.as_secs_f64(),
+                "derive_seconds_simplify": simplified.as_secs_f64(),
+                "lines": code.lines().count(),
+            }),
+        );
     }
-    let json = format!(
-        "{{\n  \"symplex_version\": \"0.57.0\",\n  \"models\": {{\n{}\n  }}\n}}\n",
-        entries.join(",\n")
-    );
+    let summary = serde_json::json!({ "symplex_version": "0.57.0", "models": models });
+    let json = serde_json::to_string_pretty(&summary).expect("plain values serialise") + "\n";
     std::fs::write(out.join("symplex.json"), json).expect("the summary can be written");
 }
