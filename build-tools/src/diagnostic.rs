@@ -79,13 +79,21 @@ impl fmt::Display for Diagnostic {
         let pad = " ".repeat(gutter.len());
         writeln!(f, "{pad} |")?;
         writeln!(f, "{gutter} | {}", self.source_line)?;
+        write!(f, "{pad} | {}", self.underline())
+    }
+}
+
+impl Diagnostic {
+    /// The line under `source_line` that marks the offending text with carets (tabs kept, so
+    /// the carets line up however tabs are shown).
+    pub fn underline(&self) -> String {
         let lead: String = self
             .source_line
             .chars()
             .take(self.column - 1)
             .map(|c| if c == '\t' { '\t' } else { ' ' })
             .collect();
-        write!(f, "{pad} | {lead}{}", "^".repeat(self.width))
+        lead + &"^".repeat(self.width)
     }
 }
 

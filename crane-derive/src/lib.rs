@@ -110,17 +110,13 @@ fn expand(input: Input) -> Result<proc_macro2::TokenStream, (Span, String)> {
                 let at = layout.locate(d.line, d.column);
                 let message = if at.inside_string {
                     // the span is the whole string: show which part of it is meant
-                    let offset = d
-                        .source_line
-                        .chars()
-                        .take_while(|c| c.is_whitespace())
-                        .count();
-                    let marker =
-                        " ".repeat(d.column.saturating_sub(1 + offset)) + &"^".repeat(d.width);
+                    let indent = d.source_line.len() - d.source_line.trim_start().len();
+                    let underline = d.underline();
                     format!(
-                        "{}\n  {}\n  {marker}",
+                        "{}\n  {}\n  {}",
                         d.message,
-                        d.source_line.trim_start()
+                        &d.source_line[indent..],
+                        underline.get(indent..).unwrap_or(&underline)
                     )
                 } else {
                     d.message

@@ -49,9 +49,8 @@ pub fn lay_out(body: TokenStream, open: Span) -> Result<Layout, (Span, String)> 
     }
     // lines of the text are lines of the caller's file, so that a message naming a line
     // ("first at line 7") names the caller's
-    let base_line = 1;
     let mut cursor: Position = (1, 1);
-    walk(body, base_line, &mut cursor, &mut layout)?;
+    walk(body, &mut cursor, &mut layout)?;
     layout.text.push('\n');
     Ok(layout)
 }
@@ -64,71 +63,32 @@ fn no_positions() -> String {
 
 fn walk(
     stream: TokenStream,
-    base_line: usize,
     cursor: &mut Position,
     layout: &mut Layout,
 ) -> Result<(), (Span, String)> {
     for tree in stream {
-        match tree {
+        let (span, text, string_literal) = match tree {
             TokenTree::Group(group) => {
                 let (open, close) = match group.delimiter() {
-                    Delimiter::Brace => ('{', '}'),
-                    Delimiter::Bracket => ('[', ']'),
-                    Delimiter::Parenthesis => ('(', ')'),
+                    Delimiter::Brace => ("{", "}"),
+                    Delimiter::Bracket => ("[", "]"),
+                    Delimiter::Parenthesis => ("(", ")"),
                     Delimiter::None => return Err((group.span(), no_positions())),
                 };
-                place(
-                    group.span_open(),
-                    &open.to_string(),
-                    false,
-                    base_line,
-                    cursor,
-                    layout,
-                )?;
-                walk(group.stream(), base_line, cursor, layout)?;
-                place(
-                    group.span_close(),
-                    &close.to_string(),
-                    false,
-                    base_line,
-                    cursor,
-                    layout,
-                )?;
+                place(group.span_open(), open, false, cursor, layout)?;
+                walk(group.stream(), cursor, layout)?;
+                (group.span_close(), close.to_owned(), false)
             }
             TokenTree::Literal(literal) => {
                 let text = literal.to_string();
                 let string_literal =
                     text.starts_with('"') || text.starts_with("r#") || text.starts_with("r\"");
-                place(
-                    literal.span(),
-                    &text,
-                    string_literal,
-                    base_line,
-                    cursor,
-                    layout,
-                )?;
+                (literal.span(), text, string_literal)
             }
-            TokenTree::Ident(ident) => {
-                place(
-                    ident.span(),
-                    &ident.to_string(),
-                    false,
-                    base_line,
-                    cursor,
-                    layout,
-                )?;
-            }
-            TokenTree::Punct(punct) => {
-                place(
-                    punct.span(),
-                    &punct.as_char().to_string(),
-                    false,
-                    base_line,
-                    cursor,
-                    layout,
-                )?;
-            }
-        }
+            TokenTree::Ident(ident) => (ident.span(), ident.to_string(), false),
+            TokenTree::Punct(punct) => (punct.span(), punct.as_char().to_string(), false),
+        };
+        place(span, &text, string_literal, cursor, layout)?;
     }
     Ok(())
 }
@@ -138,16 +98,12 @@ fn place(
     span: Span,
     text: &str,
     string_literal: bool,
-    base_line: usize,
     cursor: &mut Position,
     layout: &mut Layout,
 ) -> Result<(), (Span, String)> {
     let start = span.start();
-    if start.line < base_line {
-        return Err((span, no_positions()));
-    }
-    let at: Position = (start.line - base_line + 1, start.column + 1);
-    if at < *cursor {
+    let at: Position = (start.line, start.column + 1);
+    if start.line == 0 || at < *cursor {
         return Err((span, no_positions()));
     }
     while cursor.0 < at.0 {
