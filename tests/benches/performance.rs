@@ -138,22 +138,27 @@ struct CasadiFunction {
     sizes: [i64; 4],
 }
 
-fn load_casadi(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
-    let c = dir.join(format!("{id}.c"));
-    let so = dir.join(format!("{id}.so"));
-    let status = Command::new("gcc")
-        .args(["-O3", "-shared", "-fPIC", "-o"])
-        .arg(&so)
-        .arg(&c)
-        .status()
-        .map_err(|e| format!("gcc: {e}"))?;
+/// Runs `compiler` (which writes the shared library `so`) and loads the result.
+fn compile_and_load(mut compiler: Command, so: &Path) -> Result<libloading::Library, String> {
+    let name = compiler.get_program().to_string_lossy().into_owned();
+    let status = compiler.status().map_err(|e| format!("{name}: {e}"))?;
     if !status.success() {
-        return Err(format!("gcc failed on {}", c.display()));
+        return Err(format!("{name} failed to build {}", so.display()));
     }
-    // SAFETY: the library is CasADi's generated C, loaded once and used through the
-    // signatures CasADi documents for it.
+    // SAFETY: loading runs no initialisers beyond those of the generated code built above.
+    unsafe { libloading::Library::new(so) }.map_err(|e| e.to_string())
+}
+
+fn load_casadi(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
+    let so = dir.join(format!("{id}.so"));
+    let mut gcc = Command::new("gcc");
+    gcc.args(["-O3", "-shared", "-fPIC", "-o"])
+        .arg(&so)
+        .arg(dir.join(format!("{id}.c")));
+    let library = compile_and_load(gcc, &so)?;
+    // SAFETY: the library is CasADi's generated C, used through the signatures CasADi
+    // documents for it.
     unsafe {
-        let library = libloading::Library::new(&so).map_err(|e| e.to_string())?;
         let eval =
             *library
                 .get::<unsafe extern "C" fn(
@@ -267,9 +272,9 @@ struct SymplexFunction {
 }
 
 fn load_symplex(dir: &Path, id: &str) -> Result<SymplexFunction, String> {
-    let source = dir.join(format!("{id}.rs"));
     let so = dir.join(format!("lib{id}.so"));
-    let status = Command::new("rustc")
+    let mut rustc = Command::new("rustc");
+    rustc
         .args([
             "--edition",
             "2024",
@@ -282,15 +287,10 @@ fn load_symplex(dir: &Path, id: &str) -> Result<SymplexFunction, String> {
         .arg(format!("symplex_{id}"))
         .arg("-o")
         .arg(&so)
-        .arg(&source)
-        .status()
-        .map_err(|e| format!("rustc: {e}"))?;
-    if !status.success() {
-        return Err(format!("rustc failed on {}", source.display()));
-    }
+        .arg(dir.join(format!("{id}.rs")));
+    let library = compile_and_load(rustc, &so)?;
     // SAFETY: the library is the wrapper `tests/symplex-side` writes, with this signature.
     unsafe {
-        let library = libloading::Library::new(&so).map_err(|e| e.to_string())?;
         let eval = *library
             .get::<unsafe extern "C" fn(*const f64, *const f64, *const f64, *mut f64)>(
                 b"symplex_mcg",
@@ -346,49 +346,44 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// Runs the Python side; `None` (with the reason printed) when Python, casadi or sympy is missing.
-fn python_side(out: &Path) -> Option<Value> {
-    let status = Command::new("python3")
-        .arg(root().join("build-tools/casadi/bench.py"))
-        .arg("--out")
-        .arg(out)
-        .current_dir(root())
-        .status();
-    match status {
-        Ok(s) if s.success() => {}
-        other => {
-            eprintln!(
-                "the Python side did not run ({other:?}); CasADi and SymPy columns stay empty"
-            );
-            return None;
+/// The JSON summary `json` that `side` writes: read back as it is with `reuse`, else made
+/// anew by running `side`. `None` (with the reason printed) when the side does not run,
+/// e.g. when Python, casadi or sympy is missing.
+fn side_summary(reuse: bool, json: &Path, mut side: Command, what: &str) -> Option<Value> {
+    if !(reuse && json.exists()) {
+        match side.current_dir(root()).status() {
+            Ok(s) if s.success() => {}
+            other => {
+                eprintln!("the {what} did not run ({other:?}); its columns stay empty");
+                return None;
+            }
         }
     }
-    let text = std::fs::read_to_string(out.join("python.json")).ok()?;
-    serde_json::from_str(&text).ok()
+    serde_json::from_str(&std::fs::read_to_string(json).ok()?).ok()
 }
 
-/// Builds and runs `tests/symplex-side`; `None` (with the reason printed) when it fails.
-fn symplex_side(out: &Path) -> Option<Value> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let status = Command::new(cargo)
+/// `build-tools/casadi/bench.py`: CasADi's and SymPy's figures and CasADi's C code.
+fn python_side(out: &Path) -> Command {
+    let mut python = Command::new("python3");
+    python
+        .arg(root().join("build-tools/casadi/bench.py"))
+        .arg("--out")
+        .arg(out);
+    python
+}
+
+/// `tests/symplex-side`, built and run: symplex's figures and generated code.
+fn symplex_side(out: &Path) -> Command {
+    let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
+    cargo
         .args(["run", "--release", "-q", "--manifest-path"])
         .arg(root().join("tests/symplex-side/Cargo.toml"))
         .arg("--target-dir")
         .arg(root().join("target/symplex-side"))
         .arg("--")
         .arg("--out")
-        .arg(out)
-        .current_dir(root())
-        .status();
-    match status {
-        Ok(s) if s.success() => {}
-        other => {
-            eprintln!("the symplex side did not run ({other:?}); its columns stay empty");
-            return None;
-        }
-    }
-    let text = std::fs::read_to_string(out.join("symplex.json")).ok()?;
-    serde_json::from_str(&text).ok()
+        .arg(out);
+    cargo
 }
 
 fn machine() -> String {
@@ -421,20 +416,22 @@ fn main() {
     let write = std::env::args().any(|a| a == "--write");
     let out = root().join("target/bench-python");
     std::fs::create_dir_all(&out).unwrap();
-    // `-- --reuse` keeps the last Python run (it takes minutes: SymPy's simplify)
-    let reuse = std::env::args().any(|a| a == "--reuse") && out.join("python.json").exists();
-    let python = if reuse {
-        serde_json::from_str(&std::fs::read_to_string(out.join("python.json")).unwrap()).ok()
-    } else {
-        python_side(&out)
-    };
+    // `-- --reuse` keeps the last Python and symplex runs (SymPy's simplify takes minutes)
+    let reuse = std::env::args().any(|a| a == "--reuse");
+    let python = side_summary(
+        reuse,
+        &out.join("python.json"),
+        python_side(&out),
+        "Python side (CasADi, SymPy)",
+    );
     let symplex_out = root().join("target/bench-symplex");
-    let symplex = if reuse && symplex_out.join("symplex.json").exists() {
-        serde_json::from_str(&std::fs::read_to_string(symplex_out.join("symplex.json")).unwrap())
-            .ok()
-    } else {
-        symplex_side(&symplex_out)
-    };
+    std::fs::create_dir_all(&symplex_out).unwrap();
+    let symplex = side_summary(
+        reuse,
+        &symplex_out.join("symplex.json"),
+        symplex_side(&symplex_out),
+        "symplex side",
+    );
     let symplex_models = symplex
         .as_ref()
         .and_then(|p| p.get("models"))
