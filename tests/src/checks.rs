@@ -30,34 +30,159 @@ fn params<M: LagrangianModel<N>, const N: usize, R: nalgebra::RealField + Copy>(
 
 /// Largest absolute entry, at least 1, as the scale for relative comparisons.
 pub fn scale<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> f64 {
-    m.iter().fold(1.0f64, |a, x| a.max(x.abs()))
+    m.iter().fold(FLOOR, |a, x| a.max(x.abs()))
 }
 
-/// Fails with a message naming `what` when `a` and `b` differ by more than `tol` relative.
-pub fn close<const R: usize, const C: usize>(
-    what: &str,
-    a: &SMatrix<f64, R, C>,
-    b: &SMatrix<f64, R, C>,
-    tol: f64,
-) -> Result<(), String> {
-    close_at_scale(what, a, b, tol, scale(a).max(scale(b)))
+/// The absolute floor of every tolerance: model quantities are in SI units of order one,
+/// so below magnitude 1 a tolerance is absolute (rounding in a cancellation lives at the
+/// scale of the terms that cancel, not of their small result).
+pub const FLOOR: f64 = 1.0;
+
+/// What a relative tolerance is relative to (never less than [`FLOOR`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Scale {
+    /// The largest magnitude among the entries of both sides, so near-zero entries are
+    /// compared at the scale of their matrix.
+    Largest,
+    /// The largest magnitude among the reference's entries only.
+    Reference,
+    /// A size the caller states, taken as given (not its absolute value), e.g. the size
+    /// of the terms that cancel when the reference is zero.
+    Of(f64),
 }
 
-/// Like [`close`], relative to a given scale (for comparisons with zero).
-pub fn close_at_scale<const R: usize, const C: usize>(
+/// Values compared entry by entry, each with a name for messages (`[2]`, `[(0, 1)]`, or
+/// nothing for a scalar).
+pub trait Entries {
+    /// The entries with their names, row by row.
+    fn entries(&self) -> Vec<(String, f64)>;
+}
+
+impl Entries for f64 {
+    fn entries(&self) -> Vec<(String, f64)> {
+        vec![(String::new(), *self)]
+    }
+}
+
+impl Entries for [f64] {
+    fn entries(&self) -> Vec<(String, f64)> {
+        self.iter()
+            .enumerate()
+            .map(|(i, &x)| (format!("[{i}]"), x))
+            .collect()
+    }
+}
+
+impl Entries for Vec<f64> {
+    fn entries(&self) -> Vec<(String, f64)> {
+        self.as_slice().entries()
+    }
+}
+
+impl<const N: usize> Entries for [f64; N] {
+    fn entries(&self) -> Vec<(String, f64)> {
+        self.as_slice().entries()
+    }
+}
+
+impl<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R, C>> Entries
+    for nalgebra::Matrix<f64, R, C, S>
+{
+    fn entries(&self) -> Vec<(String, f64)> {
+        let (rows, cols) = self.shape();
+        (0..rows)
+            .flat_map(|r| (0..cols).map(move |c| (r, c)))
+            .map(|(r, c)| {
+                let name = match (rows, cols) {
+                    (1, 1) => String::new(),
+                    (_, 1) => format!("[{r}]"),
+                    _ => format!("[({r}, {c})]"),
+                };
+                (name, self[(r, c)])
+            })
+            .collect()
+    }
+}
+
+/// The one closeness rule of the tests: every entry of `ours` is within `tol` of the
+/// same entry of `reference`, relative to `scale` with the absolute floor [`FLOOR`]:
+///
+/// |ours − reference| ≤ tol · max(s, FLOOR), s given by [`Scale`].
+///
+/// A NaN anywhere fails. The error names `what` and the worst entry with both values and
+/// their difference, and shows both sides in full when they are small.
+pub fn close<A: Entries + ?Sized, B: Entries + ?Sized>(
     what: &str,
-    a: &SMatrix<f64, R, C>,
-    b: &SMatrix<f64, R, C>,
+    ours: &A,
+    reference: &B,
     tol: f64,
-    s: f64,
+    scale: Scale,
 ) -> Result<(), String> {
-    let err = (a - b).abs().max();
-    if err <= tol * s {
-        Ok(())
-    } else {
-        Err(format!(
-            "{what}: differs by {err:e} (scale {s:e}, tol {tol:e})\n left: {a}\n right: {b}"
-        ))
+    let (a, b) = (ours.entries(), reference.entries());
+    if a.len() != b.len() {
+        return Err(format!(
+            "{what}: {} values, the reference has {}",
+            a.len(),
+            b.len()
+        ));
+    }
+    let largest = |v: &[(String, f64)]| v.iter().fold(0.0f64, |m, (_, x)| m.max(x.abs()));
+    let s = match scale {
+        Scale::Largest => largest(&a).max(largest(&b)),
+        Scale::Reference => largest(&b),
+        Scale::Of(s) => s,
+    }
+    .max(FLOOR);
+    let bound = tol * s;
+    let mut worst: Option<(usize, f64)> = None;
+    let mut failing = 0;
+    for (k, ((_, x), (_, y))) in a.iter().zip(&b).enumerate() {
+        let err = (x - y).abs();
+        if err.is_nan() || err > bound {
+            failing += 1;
+            if worst.is_none_or(|(_, e)| err > e || err.is_nan()) {
+                worst = Some((k, err));
+            }
+        }
+    }
+    let Some((k, err)) = worst else {
+        return Ok(());
+    };
+    let (name, x) = &a[k];
+    let y = b[k].1;
+    let mut message = format!("{what}{name}: {x:e} vs {y:e}, differ by {err:e} > {tol:e} · {s:e}");
+    if failing > 1 {
+        message.push_str(&format!(" ({failing} of {} entries differ)", a.len()));
+    }
+    if a.len() > 1 && a.len() <= 64 {
+        let show = |v: &[(String, f64)]| {
+            v.iter()
+                .map(|(n, x)| format!("{n} {x:e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        message.push_str(&format!(
+            "\n      ours: {}\n reference: {}",
+            show(&a),
+            show(&b)
+        ));
+    }
+    Err(message)
+}
+
+/// Panics with the message of a failed check, for tests that assert instead of
+/// collecting failures.
+pub trait Check {
+    /// Panics on `Err`.
+    fn check(self);
+}
+
+impl Check for Result<(), String> {
+    #[track_caller]
+    fn check(self) {
+        if let Err(message) = self {
+            panic!("{message}");
+        }
     }
 }
 
@@ -65,7 +190,7 @@ pub fn close_at_scale<const R: usize, const C: usize>(
 pub fn mass_matrix_spd<M: LagrangianModel<N>, const N: usize>(s: &State<N>) -> Result<(), String> {
     let p = params::<M, N, f64>(&s.params, |v| v);
     let m = M::mass_matrix(&p, &s.q);
-    close("M - Mᵀ", &m, &m.transpose(), 0.0)?;
+    close("M - Mᵀ", &m, &m.transpose(), 0.0, Scale::Largest)?;
     let eigen = nalgebra::DMatrix::from_column_slice(N, N, m.as_slice()).symmetric_eigenvalues();
     let min = eigen.min();
     if min > 1e-12 * scale(&m) {
@@ -85,20 +210,20 @@ pub fn skew_symmetry<M: LagrangianModel<N>, const N: usize>(s: &State<N>) -> Res
     let c = M::coriolis_matrix(&p, &s.q, &s.qd);
     let n = mdot - c * 2.0;
     let size = scale(&mdot).max(scale(&c));
-    close_at_scale(
+    close(
         "(Ṁ − 2C) + (Ṁ − 2C)ᵀ",
         &(n + n.transpose()),
-        &SMatrix::zeros(),
+        &SMatrix::<f64, N, N>::zeros(),
         1e-12,
-        size,
+        Scale::Of(size),
     )?;
-    let quadratic = s.qd.dot(&(n * s.qd));
-    let tol = 1e-12 * scale(&n) * s.qd.norm_squared().max(1.0);
-    if quadratic.abs() <= tol {
-        Ok(())
-    } else {
-        Err(format!("q̇ᵀ(Ṁ − 2C)q̇ = {quadratic:e}"))
-    }
+    close(
+        "q̇ᵀ(Ṁ − 2C)q̇",
+        &s.qd.dot(&(n * s.qd)),
+        &0.0,
+        1e-12,
+        Scale::Of(scale(&n) * s.qd.norm_squared().max(1.0)),
+    )
 }
 
 /// Ṁ equals the derivative of M along q̇, computed with dual numbers through M(q).
@@ -114,6 +239,7 @@ pub fn mass_matrix_dot_is_derivative<M: LagrangianModel<N>, const N: usize>(
         &M::mass_matrix_dot(&p, &s.q, &s.qd),
         &reference,
         1e-12,
+        Scale::Largest,
     )
 }
 
@@ -136,6 +262,7 @@ pub fn gravity_is_gradient<M: LagrangianModel<N>, const N: usize>(
         &M::gravity_vector(&p, &s.q),
         &reference,
         1e-6,
+        Scale::Largest,
     )
 }
 
@@ -146,12 +273,7 @@ pub fn kinetic_energy_is_quadratic_form<M: LagrangianModel<N>, const N: usize>(
     let p = params::<M, N, f64>(&s.params, |v| v);
     let t = M::kinetic_energy(&p, &s.q, &s.qd);
     let form = 0.5 * s.qd.dot(&(M::mass_matrix(&p, &s.q) * s.qd));
-    close(
-        "T vs ½ q̇ᵀMq̇",
-        &SMatrix::<f64, 1, 1>::new(t),
-        &SMatrix::<f64, 1, 1>::new(form),
-        1e-12,
-    )
+    close("T vs ½ q̇ᵀMq̇", &t, &form, 1e-12, Scale::Largest)
 }
 
 /// M q̈ + C q̇ + G equals d/dt ∂L/∂q̇ − ∂L/∂q, the latter computed with hyper-dual numbers
@@ -186,6 +308,7 @@ pub fn euler_lagrange_residual<M: LagrangianModel<N>, const N: usize>(
         &lhs,
         &reference,
         1e-10,
+        Scale::Largest,
     )
 }
 
@@ -259,7 +382,7 @@ pub fn energy_balance<M: LagrangianModel<N>, const N: usize>(
         Ok((energy(&q, &qd) - e0 - work, size, taken))
     };
     let (fine, size, taken) = run(5e-4, 400)?;
-    if fine.abs() <= 1e-6 * size {
+    if close("E(t) − E(0) − W", &fine, &0.0, 1e-6, Scale::Of(size)).is_ok() {
         return Ok(());
     }
     let (coarse, _, _) = run(1e-3, taken / 2)?;
@@ -292,6 +415,7 @@ pub fn gravity_jacobian_is_derivative<M: LagrangianModel<N>, const N: usize>(
         &M::gravity_jacobian(&p, &s.q),
         &reference,
         1e-6,
+        Scale::Largest,
     )
 }
 
@@ -331,22 +455,8 @@ pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
     for k in 0..u.len() {
         b.set_column(k, &directional(&DVector::zeros(2 * N), &unit(u.len(), k))?);
     }
-    let check = |what: &str, ours: &DMatrix<f64>, reference: &DMatrix<f64>| {
-        let scale = ours
-            .iter()
-            .chain(reference.iter())
-            .fold(1.0f64, |m, x| m.max(x.abs()));
-        let err = (ours - reference).amax();
-        if err <= 1e-10 * scale {
-            Ok(())
-        } else {
-            Err(format!(
-                "{what} vs dual numbers: differs by {err:e}\n ours: {ours}\n dual: {reference}"
-            ))
-        }
-    };
-    check("A", &lin.a, &a)?;
-    check("B", &lin.b, &b)
+    close("A vs dual numbers", &lin.a, &a, 1e-10, Scale::Largest)?;
+    close("B vs dual numbers", &lin.b, &b, 1e-10, Scale::Largest)
 }
 
 /// The one-pass (M, C, G) equals the three separate functions.
@@ -355,12 +465,70 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
 ) -> Result<(), String> {
     let p = params::<M, N, f64>(&s.params, |v| v);
     let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
-    close("one-pass M", &m, &M::mass_matrix(&p, &s.q), 1e-14)?;
+    close(
+        "one-pass M",
+        &m,
+        &M::mass_matrix(&p, &s.q),
+        1e-14,
+        Scale::Largest,
+    )?;
     close(
         "one-pass C",
         &c,
         &M::coriolis_matrix(&p, &s.q, &s.qd),
         1e-14,
+        Scale::Largest,
     )?;
-    close("one-pass G", &g, &M::gravity_vector(&p, &s.q), 1e-14)
+    close(
+        "one-pass G",
+        &g,
+        &M::gravity_vector(&p, &s.q),
+        1e-14,
+        Scale::Largest,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, Vector2};
+
+    #[test]
+    fn tolerance_is_relative_above_the_floor_and_absolute_below() {
+        assert!(close("big", &1000.0, &1000.5, 1e-3, Scale::Largest).is_ok());
+        assert!(close("big", &1000.0, &1002.0, 1e-3, Scale::Largest).is_err());
+        assert!(close("small", &1e-6, &5e-4, 1e-3, Scale::Largest).is_ok());
+        assert!(close("small", &0.0, &2e-3, 1e-3, Scale::Largest).is_err());
+    }
+
+    #[test]
+    fn scales() {
+        let ours = Vector2::new(100.0, 0.0);
+        let reference = Vector2::new(100.0, 0.5);
+        assert!(close("v", &ours, &reference, 1e-2, Scale::Largest).is_ok());
+        let small = Vector2::new(1.0, 0.5);
+        assert!(close("v", &ours, &small, 1e-2, Scale::Reference).is_err());
+        assert!(close("v", &small, &ours, 1e-2, Scale::Reference).is_err());
+        assert!(close("v", &0.0, &0.5, 1e-2, Scale::Of(100.0)).is_ok());
+        // a stated size below the floor, or negative, is the floor
+        assert!(close("v", &0.0, &0.5, 1e-2, Scale::Of(-100.0)).is_err());
+    }
+
+    #[test]
+    fn nan_and_shape_mismatch_fail() {
+        assert!(close("nan", &f64::NAN, &f64::NAN, 1.0, Scale::Largest).is_err());
+        assert!(close("nan", &1.0, &f64::NAN, 1.0, Scale::Of(1e300)).is_err());
+        assert!(close("len", &[1.0, 2.0][..], &[1.0][..], 1.0, Scale::Largest).is_err());
+    }
+
+    #[test]
+    fn message_names_the_worst_entry_and_both_values() {
+        let a = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 3.0, 4.0]);
+        let b = DMatrix::from_row_slice(2, 2, &[1.0, 2.5, 3.0, 9.0]);
+        let message = close("M", &a, &b, 1e-6, Scale::Largest).unwrap_err();
+        assert!(message.starts_with("M[(1, 1)]: 4e0 vs 9e0"), "{message}");
+        assert!(message.contains("2 of 4 entries"), "{message}");
+        let message = close("G", &[0.0, 1.0][..], &[0.0, 2.0][..], 0.0, Scale::Largest);
+        assert!(message.unwrap_err().starts_with("G[1]: "));
+    }
 }

@@ -2,11 +2,13 @@
 //! reads the same model files with its own parser, derives M, C, G, Ṁ with CasADi and
 //! writes the values at sampled states to `tests/fixtures/casadi/<model>.json`.
 //!
-//! Tolerance rule: an entry passes when |ours − CasADi| ≤ 1e-12 · s, where s is the largest
-//! absolute entry of that quantity at that sample (at least 1). Near-zero entries are
-//! thereby compared at the scale of their matrix, where rounding in a cancellation lives.
+//! Tolerance rule ([`crane_tests::checks::close`] with [`Scale::Reference`]): an entry
+//! passes when |ours − CasADi| ≤ 1e-12 · s, where s is the largest absolute entry of that
+//! quantity at that sample (at least 1). Near-zero entries are thereby compared at the
+//! scale of their matrix, where rounding in a cancellation lives.
 
 use crane_models::generated::MODELS;
+use crane_tests::checks::{Scale, close};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -37,32 +39,6 @@ const TOLERANCE: f64 = 1e-12;
 
 fn fixtures_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/casadi")
-}
-
-fn compare(what: &str, ours: &[f64], theirs: &[f64]) -> Result<(), String> {
-    if ours.len() != theirs.len() {
-        return Err(format!(
-            "{what}: {} values, CasADi has {}",
-            ours.len(),
-            theirs.len()
-        ));
-    }
-    let scale = theirs.iter().fold(1.0f64, |a, x| a.max(x.abs()));
-    for (i, (a, b)) in ours.iter().zip(theirs).enumerate() {
-        if (a - b).abs() > TOLERANCE * scale {
-            return Err(format!(
-                "{what}[{i}]: ours {a:e}, CasADi {b:e} (scale {scale:e})"
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<f64> {
-    (0..m.nrows())
-        .flat_map(|r| (0..m.ncols()).map(move |c| (r, c)))
-        .map(|(r, c)| m[(r, c)])
-        .collect()
 }
 
 #[test]
@@ -104,12 +80,30 @@ fn generated_code_matches_casadi() {
                 .expect("sample inside the domain");
             let flat = |m: &[Vec<f64>]| m.concat();
             let results = [
-                compare("M", &rows(&e.mass_matrix), &flat(&s.M)),
-                compare("C", &rows(&e.coriolis_matrix), &flat(&s.C)),
-                compare("G", e.gravity_vector.as_slice(), &s.G),
-                compare("Mdot", &rows(&e.mass_matrix_dot), &flat(&s.Mdot)),
-                compare("T", &[e.kinetic_energy], &[s.T]),
-                compare("V", &[e.potential_energy], &[s.V]),
+                close(
+                    "M",
+                    &e.mass_matrix,
+                    &flat(&s.M),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close(
+                    "C",
+                    &e.coriolis_matrix,
+                    &flat(&s.C),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close("G", &e.gravity_vector, &s.G, TOLERANCE, Scale::Reference),
+                close(
+                    "Mdot",
+                    &e.mass_matrix_dot,
+                    &flat(&s.Mdot),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close("T", &e.kinetic_energy, &s.T, TOLERANCE, Scale::Reference),
+                close("V", &e.potential_energy, &s.V, TOLERANCE, Scale::Reference),
             ];
             for r in results {
                 if let Err(msg) = r {

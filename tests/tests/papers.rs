@@ -17,6 +17,7 @@ use crane_models::generated::{
     },
 };
 use crane_models::runtime::Linearization;
+use crane_tests::checks::{Check, Scale, close};
 use crane_tests::printed::{
     bifilar_crane_payload as cibicik, double_pendulum_crane as vrabel,
     knuckle_boom_crane as ambrosino, overhead_crane_3d as laus, working_note as note,
@@ -60,29 +61,6 @@ fn equations_of_motion<M: LagrangianModel<N>, const N: usize>(
     M::mass_matrix(p, q) * qdd + M::coriolis_matrix(p, q, qd) * qd + M::gravity_vector(p, q)
 }
 
-fn assert_close(what: &str, ours: f64, printed: f64, scale: f64) {
-    assert!(
-        (ours - printed).abs() <= 1e-10 * scale.max(1.0),
-        "{what}: derived {ours}, printed {printed}"
-    );
-}
-
-fn assert_matrix_close<const R: usize, const C: usize>(
-    what: &str,
-    ours: &SMatrix<f64, R, C>,
-    printed: &SMatrix<f64, R, C>,
-) {
-    let scale = ours
-        .iter()
-        .chain(printed.iter())
-        .fold(1.0f64, |a, x| a.max(x.abs()));
-    let err = (ours - printed).abs().max();
-    assert!(
-        err <= 1e-10 * scale,
-        "{what}: differs by {err:e}\nderived: {ours}\nprinted: {printed}"
-    );
-}
-
 // ---------------------------------------------------------------- Laus et al. (overhead crane)
 
 fn laus_params() -> (overhead_crane_3d::Params<f64>, laus::Params) {
@@ -118,26 +96,41 @@ fn overhead_crane_mass_gravity_and_energies_match_eqs_2_to_7_16_18() {
     let (p, printed) = laus_params();
     for [q, qd, _] in states::<OverheadCrane3d, 4>(1) {
         let (qa, qda) = (array(&q), array(&qd));
-        assert_matrix_close(
+        close(
             "M (16)",
             &OverheadCrane3d::mass_matrix(&p, &q),
             &matrix4(laus::mass_matrix(&printed, &qa)),
-        );
+            1e-10,
+            Scale::Largest,
+        )
+        .check();
         let g = laus::gravity_vector(&printed, &qa);
-        assert_matrix_close(
+        close(
             "G (18)",
             &OverheadCrane3d::gravity_vector(&p, &q),
             &SVector::from(g),
-        );
+            1e-10,
+            Scale::Largest,
+        )
+        .check();
         let t = OverheadCrane3d::kinetic_energy(&p, &q, &qd);
-        assert_close(
+        close(
             "T (2)-(6)",
-            t,
-            laus::kinetic_energy(&printed, &qa, &qda),
-            t.abs(),
-        );
+            &t,
+            &laus::kinetic_energy(&printed, &qa, &qda),
+            1e-10,
+            Scale::Of(t.abs()),
+        )
+        .check();
         let v = OverheadCrane3d::potential_energy(&p, &q);
-        assert_close("U (7)", v, laus::potential_energy(&printed, &qa), v.abs());
+        close(
+            "U (7)",
+            &v,
+            &laus::potential_energy(&printed, &qa),
+            1e-10,
+            Scale::Of(v.abs()),
+        )
+        .check();
     }
 }
 
@@ -148,11 +141,25 @@ fn overhead_crane_printed_c_is_the_christoffel_c() {
         let c_printed = matrix4(laus::coriolis_matrix(&printed, &array(&q), &array(&qd)));
         let c = OverheadCrane3d::coriolis_matrix(&p, &q, &qd);
         // C is not unique; C q̇ is.
-        assert_matrix_close("C(17) q̇", &(c * qd), &(c_printed * qd));
+        close(
+            "C(17) q̇",
+            &(c * qd),
+            &(c_printed * qd),
+            1e-10,
+            Scale::Largest,
+        )
+        .check();
         // The printed C also makes Ṁ − 2C skew-symmetric; in fact it is the Christoffel C.
         let n = OverheadCrane3d::mass_matrix_dot(&p, &q, &qd) - c_printed * 2.0;
-        assert_matrix_close("Ṁ − 2 C(17) skew", &(n + n.transpose()), &SMatrix::zeros());
-        assert_matrix_close("C(17)", &c, &c_printed);
+        close(
+            "Ṁ − 2 C(17) skew",
+            &(n + n.transpose()),
+            &SMatrix::<f64, 4, 4>::zeros(),
+            1e-10,
+            Scale::Largest,
+        )
+        .check();
+        close("C(17)", &c, &c_printed, 1e-10, Scale::Largest).check();
     }
 }
 
@@ -165,12 +172,14 @@ fn overhead_crane_eq_37_p_is_right_and_w_is_not() {
     for [q, qd, _] in states::<OverheadCrane3d, 4>(3) {
         let (qa, qda) = (array(&q), array(&qd));
         let det = laus::det_mass_matrix(&printed, &qa);
-        assert_close(
+        close(
             "det M",
-            OverheadCrane3d::mass_matrix(&p, &q).determinant(),
-            det,
-            det.abs(),
-        );
+            &OverheadCrane3d::mass_matrix(&p, &q).determinant(),
+            &det,
+            1e-10,
+            Scale::Of(det.abs()),
+        )
+        .check();
         let pm = laus::p_matrix(&printed, &qa);
         let free = OverheadCrane3d::forward_dynamics(&p, &q, &qd, &SVector::zeros()).unwrap();
         for (k, force) in [[1.0, 0.0], [0.0, 1.0]].into_iter().enumerate() {
@@ -178,19 +187,25 @@ fn overhead_crane_eq_37_p_is_right_and_w_is_not() {
             let forced = OverheadCrane3d::forward_dynamics(&p, &q, &qd, &tau).unwrap();
             for i in 0..2 {
                 let derived = forced[i] - free[i];
-                assert_close(
+                close(
                     "P (38) / det M",
-                    derived,
-                    pm[i][k] / det,
-                    derived.abs() * 1e2,
-                );
+                    &derived,
+                    &(pm[i][k] / det),
+                    1e-10,
+                    Scale::Of(derived.abs() * 1e2),
+                )
+                .check();
             }
         }
         let printed_free = laus::eq37_r_ddot(&printed, &qa, &qda, &[0.0, 0.0]);
-        let err = (printed_free[0] - free[0])
-            .abs()
-            .max((printed_free[1] - free[1]).abs());
-        if err > 1e-6 * (1.0 + free[0].abs() + free[1].abs()) {
+        let w_close = close(
+            "r̈ (37)",
+            &printed_free[..],
+            &free.fixed_rows::<2>(0),
+            1e-6,
+            Scale::Of(1.0 + free[0].abs() + free[1].abs()),
+        );
+        if w_close.is_err() {
             w_disagrees += 1;
         }
     }
@@ -209,22 +224,40 @@ fn simple_pendulum_matches_eqs_4_5_10() {
     let simple_pendulum::Params { m, L, g } = p;
     for s @ [q, qd, qdd] in states::<SimplePendulum, 1>(10) {
         let row = equations_of_motion::<SimplePendulum, 1>(&p, &s);
-        assert_close(
+        close(
             "(10)",
-            row[0],
-            note::eq10_residual(m, L, g, q[0], qdd[0]),
-            row[0].abs(),
-        );
-        assert_close(
+            &row[0],
+            &note::eq10_residual(m, L, g, q[0], qdd[0]),
+            1e-10,
+            Scale::Of(row[0].abs()),
+        )
+        .check();
+        close(
             "(2)",
-            row[0] / (m * L * L),
-            note::eq2_residual(L, g, q[0], qdd[0]),
-            row[0].abs(),
-        );
+            &(row[0] / (m * L * L)),
+            &note::eq2_residual(L, g, q[0], qdd[0]),
+            1e-10,
+            Scale::Of(row[0].abs()),
+        )
+        .check();
         let t = SimplePendulum::kinetic_energy(&p, &q, &qd);
-        assert_close("K (4)", t, note::kinetic_energy_eq4(m, L, qd[0]), t);
+        close(
+            "K (4)",
+            &t,
+            &note::kinetic_energy_eq4(m, L, qd[0]),
+            1e-10,
+            Scale::Of(t),
+        )
+        .check();
         let v = SimplePendulum::potential_energy(&p, &q);
-        assert_close("U (5)", v, note::potential_energy_eq5(m, g, L, q[0]), v);
+        close(
+            "U (5)",
+            &v,
+            &note::potential_energy_eq5(m, g, L, q[0]),
+            1e-10,
+            Scale::Of(v),
+        )
+        .check();
     }
 }
 
@@ -234,33 +267,41 @@ fn moving_attachment_theta_row_is_eq_18() {
     let pendulum_moving_attachment::Params { m0, m, L, g } = p;
     for s @ [q, qd, qdd] in states::<PendulumMovingAttachment, 2>(11) {
         let row = equations_of_motion::<PendulumMovingAttachment, 2>(&p, &s);
-        assert_close(
+        close(
             "(18)",
-            row[1],
-            note::eq18_residual(m, L, g, q[1], qdd[1], qdd[0]),
-            row[1].abs(),
-        );
-        assert_close(
+            &row[1],
+            &note::eq18_residual(m, L, g, q[1], qdd[1], qdd[0]),
+            1e-10,
+            Scale::Of(row[1].abs()),
+        )
+        .check();
+        close(
             "(19)",
-            row[1] / (m * L * L),
-            note::eq19_residual(L, g, q[1], qdd[1], qdd[0]),
-            row[1].abs(),
-        );
+            &(row[1] / (m * L * L)),
+            &note::eq19_residual(L, g, q[1], qdd[1], qdd[0]),
+            1e-10,
+            Scale::Of(row[1].abs()),
+        )
+        .check();
         // the note's K (13) is the load alone; the cart adds m0/2 ẋ0²
         let t = PendulumMovingAttachment::kinetic_energy(&p, &q, &qd) - 0.5 * m0 * qd[0] * qd[0];
-        assert_close(
+        close(
             "K (13)",
-            t,
-            note::kinetic_energy_eq13(m, L, q[1], qd[1], qd[0]),
-            t.abs(),
-        );
+            &t,
+            &note::kinetic_energy_eq13(m, L, q[1], qd[1], qd[0]),
+            1e-10,
+            Scale::Of(t.abs()),
+        )
+        .check();
         let v = PendulumMovingAttachment::potential_energy(&p, &q);
-        assert_close(
+        close(
             "U (2.3)",
-            v,
-            note::potential_energy_sec2_3(m, g, L, q[1]),
-            v.abs(),
-        );
+            &v,
+            &note::potential_energy_sec2_3(m, g, L, q[1]),
+            1e-10,
+            Scale::Of(v.abs()),
+        )
+        .check();
     }
 }
 
@@ -284,15 +325,31 @@ fn varying_rope_theta_row_is_eq_57_and_the_notes_u_adds_a_rope_force() {
         let row = equations_of_motion::<PendulumVaryingRope, 3>(&p, &s);
         let ns = varying_rope_state(&s);
         let [q, qd, _] = s;
-        assert_close("(57)", row[2], note::eq57_residual(m, g, &ns), row[2].abs());
-        assert_close(
+        close(
+            "(57)",
+            &row[2],
+            &note::eq57_residual(m, g, &ns),
+            1e-10,
+            Scale::Of(row[2].abs()),
+        )
+        .check();
+        close(
             "(58)",
-            row[2] / (m * q[1] * q[1]),
-            note::eq58_residual(g, &ns),
-            row[2].abs(),
-        );
+            &(row[2] / (m * q[1] * q[1])),
+            &note::eq58_residual(g, &ns),
+            1e-10,
+            Scale::Of(row[2].abs()),
+        )
+        .check();
         let t = PendulumVaryingRope::kinetic_energy(&p, &q, &qd) - 0.5 * m0 * qd[0] * qd[0];
-        assert_close("K (52)", t, note::kinetic_energy_eq52(m, &ns), t.abs());
+        close(
+            "K (52)",
+            &t,
+            &note::kinetic_energy_eq52(m, &ns),
+            1e-10,
+            Scale::Of(t.abs()),
+        )
+        .check();
         // The note's U = m g L (1 − cos θ) differs from the load's height energy by m g L:
         // a spurious generalized force m g on the rope (∂/∂L of the difference).
         let h = 1e-6;
@@ -304,7 +361,14 @@ fn varying_rope_theta_row_is_eq_57_and_the_notes_u_adds_a_rope_force() {
                 - PendulumVaryingRope::potential_energy(&p, &ql)
         };
         let spurious_force = (difference(q[1] + h) - difference(q[1] - h)) / (2.0 * h);
-        assert_close("∂(U_note − V)/∂L", spurious_force, m * g, 1e3);
+        close(
+            "∂(U_note − V)/∂L",
+            &spurious_force,
+            &(m * g),
+            1e-10,
+            Scale::Of(1e3),
+        )
+        .check();
     }
 }
 
@@ -328,26 +392,72 @@ fn spherical_pendulum_matches_eqs_66_67_73_to_76() {
         let ns = spherical_state(&s);
         let [q, qd, _] = s;
         let scale = row.abs().max();
-        assert_close("(73)", row[0], note::eq73_residual(m, L, g, &ns), scale);
-        assert_close("(74)", row[1], note::eq74_residual(m, L, g, &ns), scale);
-        assert_close(
+        close(
+            "(73)",
+            &row[0],
+            &note::eq73_residual(m, L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
+            "(74)",
+            &row[1],
+            &note::eq74_residual(m, L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
             "(75)",
-            row[0] / (m * L * L * q[1].cos()),
-            note::eq75_residual(L, g, &ns),
-            scale,
-        );
-        assert_close(
+            &(row[0] / (m * L * L * q[1].cos())),
+            &note::eq75_residual(L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
             "(76)",
-            row[1] / (m * L * L),
-            note::eq76_residual(L, g, &ns),
-            scale,
-        );
+            &(row[1] / (m * L * L)),
+            &note::eq76_residual(L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
         let t = SphericalPendulum::kinetic_energy(&p, &q, &qd);
-        assert_close("K (64)-(65)", t, note::kinetic_energy_eq64_65(m, L, &ns), t);
-        assert_close("K (66)", t, note::kinetic_energy_eq66(m, L, &ns), t);
+        close(
+            "K (64)-(65)",
+            &t,
+            &note::kinetic_energy_eq64_65(m, L, &ns),
+            1e-10,
+            Scale::Of(t),
+        )
+        .check();
+        close(
+            "K (66)",
+            &t,
+            &note::kinetic_energy_eq66(m, L, &ns),
+            1e-10,
+            Scale::Of(t),
+        )
+        .check();
         let v = SphericalPendulum::potential_energy(&p, &q);
-        assert_close("U (3.1)", v, note::potential_energy_sec3_1(m, g, L, &ns), v);
-        assert_close("L (67)", t - v, note::lagrangian_eq67(m, L, g, &ns), t + v);
+        close(
+            "U (3.1)",
+            &v,
+            &note::potential_energy_sec3_1(m, g, L, &ns),
+            1e-10,
+            Scale::Of(v),
+        )
+        .check();
+        close(
+            "L (67)",
+            &(t - v),
+            &note::lagrangian_eq67(m, L, g, &ns),
+            1e-10,
+            Scale::Of(t + v),
+        )
+        .check();
     }
 }
 
@@ -372,46 +482,58 @@ fn spherical_moving_attachment_phi_rows_are_eqs_109_to_115() {
             z0_dd: qdd[2],
         };
         let scale = row.abs().max();
-        assert_close(
+        close(
             "(109)-(110)",
-            row[3],
-            note::eq109_110_residual(m, L, g, &ns),
-            scale,
-        );
-        assert_close(
+            &row[3],
+            &note::eq109_110_residual(m, L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
             "(111)-(112)",
-            row[4],
-            note::eq111_112_residual(m, L, g, &ns),
-            scale,
-        );
-        assert_close(
+            &row[4],
+            &note::eq111_112_residual(m, L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
             "(113)",
-            row[3] / (m * L * L * q[4].cos()),
-            note::eq113_residual(L, g, &ns),
-            scale,
-        );
-        assert_close(
+            &(row[3] / (m * L * L * q[4].cos())),
+            &note::eq113_residual(L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
+        close(
             "(114)-(115)",
-            row[4] / (m * L * L),
-            note::eq114_115_residual(L, g, &ns),
-            scale,
-        );
+            &(row[4] / (m * L * L)),
+            &note::eq114_115_residual(L, g, &ns),
+            1e-10,
+            Scale::Of(scale),
+        )
+        .check();
         let attachment = 0.5 * m0 * qd.fixed_rows::<3>(0).norm_squared();
         let t = SphericalPendulumMovingAttachment::kinetic_energy(&p, &q, &qd);
-        assert_close(
+        close(
             "K (81)-(84)",
-            t - attachment,
-            note::kinetic_energy_eq81_84(m, L, &ns),
-            t,
-        );
+            &(t - attachment),
+            &note::kinetic_energy_eq81_84(m, L, &ns),
+            1e-10,
+            Scale::Of(t),
+        )
+        .check();
         // the note's U leaves out the attachment height z0 (prescribed there)
         let v = SphericalPendulumMovingAttachment::potential_energy(&p, &q) - (m0 + m) * g * q[2];
-        assert_close(
+        close(
             "U (3.2)",
-            v,
-            note::potential_energy_sec3_2(m, g, L, &ns),
-            v.abs() + m * g * q[2].abs(),
-        );
+            &v,
+            &note::potential_energy_sec3_2(m, g, L, &ns),
+            1e-10,
+            Scale::Of(v.abs() + m * g * q[2].abs()),
+        )
+        .check();
     }
 }
 
@@ -444,7 +566,7 @@ fn double_pendulum_equations_of_motion_are_the_printed_l_equations() {
             .iter()
             .zip(r)
         {
-            assert_close(name, value, 0.0, tau.abs().max());
+            close(name, &value, &0.0, 1e-10, Scale::Of(tau.abs().max())).check();
         }
     }
 }
@@ -456,19 +578,25 @@ fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
     let q = SVector::<f64, 4>::zeros();
     let x0 = [0.0; 8];
     let hoist = vrabel::f_l1_eq1(&printed, &x0, 0.0);
-    assert_close(
+    close(
         "F_l1 at rest, Remark 4.1",
-        hoist,
-        vrabel::f_l1_limit_remark41(&printed)[1],
-        1e2,
-    );
+        &hoist,
+        &vrabel::f_l1_limit_remark41(&printed)[1],
+        1e-10,
+        Scale::Of(1e2),
+    )
+    .check();
     let raw =
         DoublePendulumCrane::linearize(&p, &q, &DVector::from_vec(vec![0.0, hoist, 0.0])).unwrap();
-    assert!(
-        raw.acceleration.amax() < 1e-12,
-        "x = 0 is an equilibrium: {}",
-        raw.acceleration
-    );
+    // absolute: at the floor
+    close(
+        "x = 0 is an equilibrium: q̈",
+        &raw.acceleration,
+        &DVector::<f64>::zeros(raw.acceleration.len()),
+        1e-12,
+        Scale::Of(0.0),
+    )
+    .check();
     // ∂F_l1/∂x and ∂F_l1/∂u2 of the printed eq. (1), by central differences
     let h = 1e-6;
     let d_hoist_dx = DVector::from_fn(8, |k, _| {
@@ -506,24 +634,26 @@ fn dmatrix<const R: usize, const C: usize>(a: [[f64; C]; R]) -> DMatrix<f64> {
     DMatrix::from_fn(R, C, |r, c| a[r][c])
 }
 
-fn assert_dmatrix_close(what: &str, ours: &DMatrix<f64>, printed: &DMatrix<f64>) {
-    let scale = ours
-        .iter()
-        .chain(printed.iter())
-        .fold(1.0f64, |a, x| a.max(x.abs()));
-    let err = (ours - printed).amax();
-    assert!(
-        err <= 1e-7 * scale,
-        "{what}: differs by {err:e}\nderived: {ours}\nprinted: {printed}"
-    );
-}
-
 #[test]
 fn double_pendulum_linearization_is_the_printed_g_x_and_g_u_of_section_4() {
     let (_, printed) = vrabel_params();
     let (a, b) = vrabel_linearization(false);
-    assert_dmatrix_close("G_x(0, 0)", &a, &dmatrix(vrabel::gx_section4(&printed)));
-    assert_dmatrix_close("G_u(0, 0)", &b, &dmatrix(vrabel::gu_section4(&printed)));
+    close(
+        "G_x(0, 0)",
+        &a,
+        &dmatrix(vrabel::gx_section4(&printed)),
+        1e-7,
+        Scale::Largest,
+    )
+    .check();
+    close(
+        "G_u(0, 0)",
+        &b,
+        &dmatrix(vrabel::gu_section4(&printed)),
+        1e-7,
+        Scale::Largest,
+    )
+    .check();
     let rank = Linearization {
         a,
         b,
@@ -537,8 +667,22 @@ fn double_pendulum_linearization_is_the_printed_g_x_and_g_u_of_section_4() {
 fn double_pendulum_linearization_is_the_printed_g_x_and_g_u_of_section_5() {
     let (_, printed) = vrabel_params();
     let (a, b) = vrabel_linearization(true);
-    assert_dmatrix_close("G^_x(0, 0)", &a, &dmatrix(vrabel::gx_section5(&printed)));
-    assert_dmatrix_close("G^_u(0, 0)", &b, &dmatrix(vrabel::gu_section5(&printed)));
+    close(
+        "G^_x(0, 0)",
+        &a,
+        &dmatrix(vrabel::gx_section5(&printed)),
+        1e-7,
+        Scale::Largest,
+    )
+    .check();
+    close(
+        "G^_u(0, 0)",
+        &b,
+        &dmatrix(vrabel::gu_section5(&printed)),
+        1e-7,
+        Scale::Largest,
+    )
+    .check();
     let rank = Linearization {
         a,
         b,
@@ -594,38 +738,51 @@ fn bifilar_mass_matrix_energies_and_gravity_match_eqs_30_to_39() {
         for [q, qd, _] in states::<BifilarCranePayload, 7>(30).into_iter().take(50) {
             let (qa, qda) = (array(&q), array(&qd));
             let m = BifilarCranePayload::mass_matrix(&p, &q);
-            assert_matrix_close(
+            close(
                 "M (30) + (32)",
                 &m,
                 &matrix7(cibicik::mass_matrix(&printed, &qa)),
-            );
+                1e-10,
+                Scale::Largest,
+            )
+            .check();
             let t = BifilarCranePayload::kinetic_energy(&p, &q, &qd);
-            assert_close(
+            close(
                 "T (29)-(31)",
-                t,
-                cibicik::kinetic_energy(&printed, &qa, &qda),
-                t.abs(),
-            );
+                &t,
+                &cibicik::kinetic_energy(&printed, &qa, &qda),
+                1e-10,
+                Scale::Of(t.abs()),
+            )
+            .check();
             let v = BifilarCranePayload::potential_energy(&p, &q);
-            assert_close(
+            close(
                 "V (33)-(34)",
-                v,
-                cibicik::potential_energy(&printed, &qa),
-                v.abs(),
-            );
+                &v,
+                &cibicik::potential_energy(&printed, &qa),
+                1e-10,
+                Scale::Of(v.abs()),
+            )
+            .check();
             let g = BifilarCranePayload::gravity_vector(&p, &q);
-            assert_matrix_close(
+            close(
                 "G (39)",
                 &g,
                 &SVector::from(cibicik::gravity_vector(&printed, &qa)),
-            );
+                1e-10,
+                Scale::Largest,
+            )
+            .check();
             // (45): G_a, the actuated part, is the constant [0, 0, g (m1 + m2), 0]
             let g_a = cibicik::g_a_eq45(&printed);
-            assert_matrix_close(
+            close(
                 "G_a (45)",
                 &g.fixed_rows::<4>(3).into_owned(),
                 &SVector::from(g_a),
-            );
+                1e-10,
+                Scale::Largest,
+            )
+            .check();
         }
         let g0 = BifilarCranePayload::gravity_vector(&p, &SVector::zeros());
         assert_eq!(g0.fixed_rows::<3>(0).amax(), 0.0, "G_u(0) = 0");
@@ -647,15 +804,17 @@ fn bifilar_eq_38_gives_the_coriolis_vector_but_not_skew_symmetry() {
             &array(qd),
         ));
         let c = BifilarCranePayload::coriolis_matrix(&p, q, qd);
-        assert_matrix_close("C(38) q̇", &(c38 * qd), &(c * qd));
+        close("C(38) q̇", &(c38 * qd), &(c * qd), 1e-10, Scale::Largest).check();
         let s = BifilarCranePayload::mass_matrix_dot(&p, q, qd) - c38 * 2.0;
         let scale = s.abs().max();
-        assert_close(
+        close(
             "q̇ᵀ(Ṁ − 2 C(38))q̇",
-            qd.dot(&(s * qd)),
-            0.0,
-            scale * qd.norm_squared(),
-        );
+            &qd.dot(&(s * qd)),
+            &0.0,
+            1e-10,
+            Scale::Of(scale * qd.norm_squared()),
+        )
+        .check();
         if (s + s.transpose()).abs().max() > 0.1 * scale {
             not_skew += 1;
         }
@@ -694,7 +853,7 @@ fn agreeing(n: usize, mut differs: impl FnMut(usize, &[SVector<f64, 6>; 3]) -> b
 }
 
 fn far(a: f64, b: f64) -> bool {
-    (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0)
+    close("", &a, &b, 1e-9, Scale::Largest).is_err()
 }
 
 #[test]
@@ -706,18 +865,23 @@ fn knuckle_boom_potential_and_gravity_are_eq_3_and_appendix_a() {
     for [q, _, _] in states::<KnuckleBoomCrane, 6>(41) {
         let qa = array(&q);
         let v = KnuckleBoomCrane::potential_energy(&p, &q) - tower;
-        assert_close(
+        close(
             "U (3)",
-            v,
-            ambrosino::potential_energy(&printed, &qa),
-            v.abs(),
-        );
+            &v,
+            &ambrosino::potential_energy(&printed, &qa),
+            1e-10,
+            Scale::Of(v.abs()),
+        )
+        .check();
         let g = KnuckleBoomCrane::gravity_vector(&p, &q);
-        assert_matrix_close(
+        close(
             "g_i (Appendix A)",
             &g,
             &SVector::from(ambrosino::gravity_vector(&printed, &qa)),
-        );
+            1e-10,
+            Scale::Largest,
+        )
+        .check();
     }
 }
 
@@ -743,18 +907,22 @@ fn knuckle_boom_mass_matrix_is_appendix_a_read_with_k1_except_m55_m66() {
     for [q, _, _] in states::<KnuckleBoomCrane, 6>(42) {
         let m = KnuckleBoomCrane::mass_matrix(&p, &q);
         let printed_m = ambrosino::mass_matrix_with(&printed, &used, &array(&q));
-        assert_close(
+        close(
             "m55 = d · printed",
-            m[(4, 4)],
-            q[3] * printed_m[4][4],
-            m[(4, 4)],
-        );
-        assert_close(
+            &m[(4, 4)],
+            &(q[3] * printed_m[4][4]),
+            1e-10,
+            Scale::Of(m[(4, 4)]),
+        )
+        .check();
+        close(
             "m66 = d · printed",
-            m[(5, 5)],
-            q[3] * printed_m[5][5],
-            m[(5, 5)],
-        );
+            &m[(5, 5)],
+            &(q[3] * printed_m[5][5]),
+            1e-10,
+            Scale::Of(m[(5, 5)]),
+        )
+        .check();
     }
     // as printed, with A4 = 2 l_B m, only the entries free of A4 and A5 agree
     let as_printed = agreeing(36, |k, [q, _, _]| {
