@@ -87,8 +87,16 @@ pub enum ModelError {
         /// The domain as written.
         domain: &'static str,
     },
-    /// M(q) is not positive definite (or not finite) at this state, so q̈ is undefined.
+    /// M(q) is not positive definite (its Cholesky factorisation fails) or not finite at
+    /// this state, so q̈ is undefined.
     MassMatrixNotPositiveDefinite,
+    /// A quantity other than M is infinite or NaN at this state, typically an overflow from
+    /// huge velocities, parameters or forces, so q̈ is undefined.
+    NotFinite {
+        /// The quantity, as written in the equations: `"C q̇"`, `"G"`, `"τ"`, `"τ − C q̇ − G"`
+        /// (each term finite, their sum not) or `"q̈"` (the solve with M overflows).
+        quantity: &'static str,
+    },
     /// A slice had the wrong length.
     WrongLength {
         /// What was given.
@@ -115,6 +123,12 @@ impl fmt::Display for ModelError {
             }
             ModelError::MassMatrixNotPositiveDefinite => {
                 write!(f, "the mass matrix is not positive definite at this state")
+            }
+            ModelError::NotFinite { quantity } => {
+                write!(
+                    f,
+                    "{quantity} is not finite (overflow or NaN) at this state"
+                )
             }
             ModelError::WrongLength {
                 what,
@@ -287,8 +301,9 @@ pub trait LagrangianModel<const N: usize> {
         })
     }
 
-    /// Forward dynamics q̈ = M⁻¹(τ − C q̇ − G), solved by Cholesky; an error, not NaN,
-    /// when M is not positive definite.
+    /// Forward dynamics q̈ = M⁻¹(τ − C q̇ − G), solved by Cholesky; an error, not NaN:
+    /// [`ModelError::MassMatrixNotPositiveDefinite`] when M is not finite or not positive
+    /// definite, [`ModelError::NotFinite`] naming C q̇, G, τ or q̈ when one of them overflows.
     fn forward_dynamics<Real: RealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
@@ -296,16 +311,37 @@ pub trait LagrangianModel<const N: usize> {
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
         let (m, c, g) = Self::mass_coriolis_gravity(params, q, qd);
-        let rhs = tau - c * qd - g;
+        if !all_finite(&m) {
+            return Err(ModelError::MassMatrixNotPositiveDefinite);
+        }
+        let coriolis = c * qd;
+        for (quantity, value) in [("C q̇", &coriolis), ("G", &g), ("τ", tau)] {
+            if !all_finite(value) {
+                return Err(ModelError::NotFinite { quantity });
+            }
+        }
+        let rhs = tau - coriolis - g;
+        if !all_finite(&rhs) {
+            return Err(ModelError::NotFinite {
+                quantity: "τ − C q̇ − G",
+            });
+        }
         let cholesky =
             nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         let qdd = cholesky.solve(&rhs);
-        if qdd.iter().all(|x| x.is_finite()) {
+        if all_finite(&qdd) {
             Ok(qdd)
         } else {
-            Err(ModelError::MassMatrixNotPositiveDefinite)
+            Err(ModelError::NotFinite { quantity: "q̈" })
         }
     }
+}
+
+/// Whether every entry is finite (neither infinite nor NaN).
+fn all_finite<Real: RealField + Copy, const R: usize, const C: usize>(
+    value: &SMatrix<Real, R, C>,
+) -> bool {
+    value.iter().all(|x| x.is_finite())
 }
 
 /// The linearisation of ẋ = f(x, u), x = [q; q̇], τ = B_in u, at a state with q̇ = 0.
