@@ -20,9 +20,10 @@ fn main() {
         Ok(g) => {
             let o = g.mcg_ops;
             println!(
-                "{}: {:.1} ms, {} lines, M+C+G {} ops ({} add, {} mul, {} div, {} trig, {} root)",
+                "{}: {:.1} ms, {} units of work, {} lines, M+C+G {} ops ({} add, {} mul, {} div, {} trig, {} root)",
                 g.model.id,
                 start.elapsed().as_secs_f64() * 1e3,
+                g.work,
                 g.source.lines().count(),
                 o.total(),
                 o.additions,

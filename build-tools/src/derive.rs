@@ -1,19 +1,32 @@
-//! Derive stage: energies → Euler–Lagrange quantities.
+//! Derive stage: energies → Euler–Lagrange quantities, checked at sample states.
 //!
-//! In: an [`Expanded`] model (T quadratic in q̇, V free of q̇). Out: [`Derived`]: the mass
-//! matrix M, the Christoffel-form Coriolis matrix C, the gravity vector G, Ṁ, T and V,
-//! all as polynomials in the same algebra.
+//! In: an [`Expanded`] model (T quadratic in q̇, V free of q̇) and the parsed model it came
+//! from (for domains, default parameters and diagnostics). Out: [`Derived`]: the mass
+//! matrix M, the Christoffel-form Coriolis matrix C, the gravity vector G, Ṁ, ∂G/∂q, T and
+//! V, all as polynomials of the algebra it takes over; or a diagnostic when the model is
+//! not a Lagrangian system: M not positive definite at a sample state of the domain (the
+//! state is named), or T or V not a real number at any sample state.
 //!
 //! M is read off T's coefficients (T = ½ q̇ᵀ M q̇, so M_ii is twice the coefficient of
 //! q̇_i² and M_ij the coefficient of q̇_i q̇_j), which equals ∂²T/∂q̇_i∂q̇_j exactly and
 //! costs no differentiation. Each ∂M_ij/∂q_k is computed once and shared by C and Ṁ.
 
+use crate::diagnostic::Diagnostic;
 use crate::expand::Expanded;
-use crate::symbolic::{AlgebraError, Coef, Monomial, Poly};
-use num_traits::One;
+use crate::functions::{Energy, Quantity};
+use crate::parse::{Domain, ModelFile};
+use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymKind};
 
 /// Euler–Lagrange quantities of one model, `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ`.
 pub struct Derived {
+    /// The algebra every polynomial here lives in.
+    pub algebra: Algebra,
+    /// Velocity atoms, in coordinate order.
+    pub velocities: Vec<AtomId>,
+    /// Number of base parameters; derived parameters are numbered after them.
+    pub base_parameters: usize,
+    /// Each derived parameter in terms of the base (and earlier derived) parameters.
+    pub derived_parameters: Vec<Poly>,
     /// M(q), symmetric.
     pub mass_matrix: Vec<Vec<Poly>>,
     /// C(q, q̇) from Christoffel symbols of the first kind, so Ṁ − 2C is skew-symmetric.
@@ -32,17 +45,88 @@ pub struct Derived {
     pub potential_energy: Poly,
 }
 
-/// Derives M, C, G, Ṁ from the energies of `model`.
-pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
-    let n = model.coordinates.len();
-    let vel = model.velocity_atoms.clone();
+impl Derived {
+    /// Entry (`row`, `col`) of `quantity` (0, 0 for scalars; `col` 0 for vectors).
+    pub fn entry(&self, quantity: Quantity, row: usize, col: usize) -> &Poly {
+        match quantity {
+            Quantity::MassMatrix => &self.mass_matrix[row][col],
+            Quantity::CoriolisMatrix => &self.coriolis_matrix[row][col],
+            Quantity::GravityVector => &self.gravity_vector[row],
+            Quantity::MassMatrixDot => &self.mass_matrix_dot[row][col],
+            Quantity::GravityJacobian => &self.gravity_jacobian[row][col],
+            Quantity::KineticEnergy => &self.kinetic_energy,
+            Quantity::PotentialEnergy => &self.potential_energy,
+        }
+    }
+
+    /// Number of coordinates.
+    pub fn coordinates(&self) -> usize {
+        self.gravity_vector.len()
+    }
+}
+
+/// Derives M, C, G, Ṁ and ∂G/∂q from the energies of `expanded`, then checks them at
+/// sample states of `model`'s domain.
+pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnostic> {
+    let failed = |energy: Energy| {
+        move |e: AlgebraError| {
+            let span = match energy {
+                Energy::Kinetic => model.kinetic.span,
+                Energy::Potential => model.potential.span,
+            };
+            model.error(span, format!("the derivation stopped: {e}"))
+        }
+    };
+    let Expanded {
+        mut algebra,
+        coordinates,
+        velocity_atoms: velocities,
+        derived_values,
+        kinetic,
+        potential,
+        ..
+    } = expanded;
+    let alg = &mut algebra;
+    let (mass_matrix, christoffel, coriolis_matrix, mass_matrix_dot) =
+        kinetic_quantities(alg, &kinetic, &coordinates, &velocities)
+            .map_err(failed(Energy::Kinetic))?;
+    let (gravity_vector, gravity_jacobian) =
+        potential_quantities(alg, &potential, &coordinates).map_err(failed(Energy::Potential))?;
+    let derived = Derived {
+        algebra,
+        velocities,
+        base_parameters: model.parameters.len(),
+        derived_parameters: derived_values,
+        mass_matrix,
+        coriolis_matrix,
+        christoffel,
+        gravity_vector,
+        mass_matrix_dot,
+        gravity_jacobian,
+        kinetic_energy: kinetic,
+        potential_energy: potential,
+    };
+    check_at_sample_states(model, &derived)?;
+    Ok(derived)
+}
+
+type Matrix = Vec<Vec<Poly>>;
+
+/// M, the Christoffel symbols, C and Ṁ from T.
+fn kinetic_quantities(
+    alg: &mut Algebra,
+    kinetic: &Poly,
+    coordinates: &[crate::symbolic::SymId],
+    vel: &[AtomId],
+) -> Result<(Matrix, Vec<Matrix>, Matrix, Matrix), AlgebraError> {
+    let n = coordinates.len();
     let half = Coef::new(1.into(), 2.into());
 
     let mut mass = vec![vec![Poly::zero(); n]; n];
     for i in 0..n {
         for j in i..n {
             let m = Monomial::from_pairs(vec![(vel[i], 1), (vel[j], 1)]);
-            let c = model.kinetic.coefficient_of(&vel, &m);
+            let c = kinetic.coefficient_of(vel, &m);
             mass[i][j] = if i == j {
                 c.scale(&Coef::from_integer(2.into()))
             } else {
@@ -56,8 +140,8 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
     let mut dm = vec![vec![vec![Poly::zero(); n]; n]; n];
     for i in 0..n {
         for j in i..n {
-            for (k, &coordinate) in model.coordinates.iter().enumerate() {
-                let d = model.algebra.diff(&mass[i][j], coordinate)?;
+            for (k, &coordinate) in coordinates.iter().enumerate() {
+                let d = alg.diff(&mass[i][j], coordinate)?;
                 dm[j][i][k] = d.clone();
                 dm[i][j][k] = d;
             }
@@ -71,10 +155,8 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
     for i in 0..n {
         for j in 0..n {
             for k in j..n {
-                let gamma = dm[i][j][k]
-                    .add(&dm[i][k][j])
-                    .add(&dm[j][k][i].scale(&-Coef::one()))
-                    .scale(&half);
+                let sum = alg.add(&dm[i][j][k], &dm[i][k][j])?;
+                let gamma = alg.sub(&sum, &dm[j][k][i])?.scale(&half);
                 christoffel[i][k][j] = gamma.clone();
                 christoffel[i][j][k] = gamma;
             }
@@ -88,8 +170,8 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
             for k in 0..n {
                 let gamma = &christoffel[i][j][k];
                 if !gamma.is_zero() {
-                    let term = model.algebra.mul(gamma, &velocity(k))?;
-                    c = c.add(&term);
+                    let term = alg.mul(gamma, &velocity(k))?;
+                    c = alg.add(&c, &term)?;
                 }
             }
             coriolis[i][j] = c;
@@ -102,36 +184,222 @@ pub fn derive(model: &mut Expanded) -> Result<Derived, AlgebraError> {
             let mut acc = Poly::zero();
             for (k, d) in dm[i][j].iter().enumerate() {
                 if !d.is_zero() {
-                    acc = acc.add(&model.algebra.mul(d, &velocity(k))?);
+                    let term = alg.mul(d, &velocity(k))?;
+                    acc = alg.add(&acc, &term)?;
                 }
             }
             mass_dot[j][i] = acc.clone();
             mass_dot[i][j] = acc;
         }
     }
+    Ok((mass, christoffel, coriolis, mass_dot))
+}
 
+/// G and ∂G/∂q from V.
+fn potential_quantities(
+    alg: &mut Algebra,
+    potential: &Poly,
+    coordinates: &[crate::symbolic::SymId],
+) -> Result<(Vec<Poly>, Matrix), AlgebraError> {
+    let n = coordinates.len();
     let mut gravity = Vec::with_capacity(n);
-    for &coordinate in &model.coordinates {
-        gravity.push(model.algebra.diff(&model.potential, coordinate)?);
+    for &coordinate in coordinates {
+        gravity.push(alg.diff(potential, coordinate)?);
     }
-
     let mut gravity_jacobian = vec![vec![Poly::zero(); n]; n];
     for (i, g) in gravity.iter().enumerate() {
-        for (j, &coordinate) in model.coordinates.iter().enumerate().skip(i) {
-            let d = model.algebra.diff(g, coordinate)?;
+        for (j, &coordinate) in coordinates.iter().enumerate().skip(i) {
+            let d = alg.diff(g, coordinate)?;
             gravity_jacobian[j][i] = d.clone();
             gravity_jacobian[i][j] = d;
         }
     }
+    Ok((gravity, gravity_jacobian))
+}
 
-    Ok(Derived {
-        mass_matrix: mass,
-        coriolis_matrix: coriolis,
-        christoffel,
-        gravity_vector: gravity,
-        mass_matrix_dot: mass_dot,
-        gravity_jacobian,
-        kinetic_energy: model.kinetic.clone(),
-        potential_energy: model.potential.clone(),
-    })
+/// How many states of the domain the physics is checked at.
+const SAMPLE_STATES: usize = 8;
+
+/// Coordinates of sample state `s` (of [`SAMPLE_STATES`]): strictly inside each domain,
+/// spread by a low-discrepancy sequence so no two coordinates move together.
+pub fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
+    // additive recurrence with the golden ratio, a different phase per coordinate
+    const PHI: f64 = 0.618_033_988_749_894_9;
+    domains
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            let u = (0.5 + PHI * (s + 1) as f64 + 0.414_213_562_373_095 * i as f64).fract();
+            let inside = 0.05 + 0.9 * u;
+            match (d.lower, d.upper) {
+                (Some(lo), Some(hi)) => lo + (hi - lo) * inside,
+                (Some(lo), None) => lo + 0.1 + 2.0 * inside,
+                (None, Some(hi)) => hi - 0.1 - 2.0 * inside,
+                (None, None) => 2.0 * inside - 1.0,
+            }
+        })
+        .collect()
+}
+
+/// Refuses a model whose M is not positive definite at a sample state, or whose T or V is
+/// not a real number at any of them, with the default parameters.
+fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnostic> {
+    let alg = &d.algebra;
+    let n = d.coordinates();
+    let domains: Vec<&Domain> = model.coordinates.iter().map(|c| &c.domain).collect();
+    let mut real_potential = false;
+    let mut first_bad_mass: Option<(Vec<f64>, &'static str)> = None;
+    for s in 0..SAMPLE_STATES {
+        let q = sample_state(&domains, s);
+        let mut evaluator = Evaluator::new(alg, symbol_values(model, d, &q));
+        if evaluator.poly(&d.potential_energy).is_finite() {
+            real_potential = true;
+        }
+        if first_bad_mass.is_some() {
+            continue;
+        }
+        let mass: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| evaluator.poly(&d.mass_matrix[i][j]))
+                    .collect()
+            })
+            .collect();
+        if let Some(why) = not_positive_definite(&mass) {
+            first_bad_mass = Some((q, why));
+        }
+    }
+    if let Some((q, why)) = first_bad_mass {
+        let state: Vec<String> = model
+            .coordinates
+            .iter()
+            .zip(&q)
+            .map(|(c, v)| format!("{} = {v:.4}", c.name.text))
+            .collect();
+        return Err(model.error(
+            model.kinetic.span,
+            format!(
+                "M is {why} at q = ({}) with the default parameters, so T is not a positive definite quadratic form there; give every coordinate inertia, or narrow the domains",
+                state.join(", ")
+            ),
+        ));
+    }
+    if !real_potential {
+        return Err(model.error(
+            model.potential.span,
+            format!(
+                "V is not a real number at any of {SAMPLE_STATES} states sampled in the domain (a square root of a negative number, or a division by zero?)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The value of every symbol of `d`'s algebra at coordinates `q` and default parameters
+/// (velocities 0; they do not enter M or V).
+fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
+    let alg = &d.algebra;
+    let base: Vec<f64> = model.parameters.iter().map(|p| p.value).collect();
+    let mut parameters = base.clone();
+    let mut values = Vec::new();
+    let fill = |values: &mut Vec<f64>, parameters: &[f64]| {
+        let count = alg.symbol_count();
+        values.clear();
+        values.extend(
+            (0..count).map(|i| match alg.sym(crate::symbolic::SymId(i as u32)).kind {
+                SymKind::Coordinate(k) => q[k],
+                SymKind::Parameter(k) => parameters.get(k).copied().unwrap_or(f64::NAN),
+                SymKind::Pi => std::f64::consts::PI,
+                SymKind::Velocity(_) | SymKind::Local => 0.0,
+            }),
+        );
+    };
+    // derived parameters in order, each from the ones before
+    for value in &d.derived_parameters {
+        fill(&mut values, &parameters);
+        let v = Evaluator::new(alg, values.clone()).poly(value);
+        parameters.push(v);
+    }
+    fill(&mut values, &parameters);
+    values
+}
+
+/// Why the symmetric matrix `m` is not positive definite, if it is not: Cholesky with a
+/// pivot tolerance relative to the largest diagonal entry.
+fn not_positive_definite(m: &[Vec<f64>]) -> Option<&'static str> {
+    let n = m.len();
+    if m.iter().flatten().any(|x| !x.is_finite()) {
+        return Some("not a real matrix");
+    }
+    let scale = (0..n).map(|i| m[i][i].abs()).fold(0.0, f64::max);
+    let mut l = vec![vec![0.0; n]; n];
+    for j in 0..n {
+        let pivot = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
+        if pivot.is_nan() || pivot <= 1e-12 * scale || scale == 0.0 {
+            return Some(if pivot < -1e-12 * scale {
+                "indefinite"
+            } else {
+                "singular"
+            });
+        }
+        l[j][j] = pivot.sqrt();
+        for i in j + 1..n {
+            let s = m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            l[i][j] = s / l[j][j];
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positive_definiteness() {
+        assert_eq!(
+            not_positive_definite(&[vec![2.0, 1.0], vec![1.0, 2.0]]),
+            None
+        );
+        assert_eq!(
+            not_positive_definite(&[vec![1.0, 1.0], vec![1.0, 1.0]]),
+            Some("singular")
+        );
+        assert_eq!(
+            not_positive_definite(&[vec![1.0, 2.0], vec![2.0, 1.0]]),
+            Some("indefinite")
+        );
+        assert_eq!(
+            not_positive_definite(&[vec![f64::NAN]]),
+            Some("not a real matrix")
+        );
+    }
+
+    #[test]
+    fn sample_states_stay_strictly_inside_their_domains() {
+        let domains = [
+            Domain {
+                lower: Some(-1.5),
+                upper: Some(1.5),
+                ..Domain::default()
+            },
+            Domain {
+                lower: Some(0.0),
+                lower_inclusive: true,
+                ..Domain::default()
+            },
+            Domain {
+                upper: Some(2.0),
+                ..Domain::default()
+            },
+        ];
+        let refs: Vec<&Domain> = domains.iter().collect();
+        for s in 0..SAMPLE_STATES {
+            let q = sample_state(&refs, s);
+            assert!(
+                q[0] > -1.5 && q[0] < 1.5 && q[1] > 0.0 && q[2] < 2.0,
+                "{q:?}"
+            );
+        }
+    }
 }

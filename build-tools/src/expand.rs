@@ -4,10 +4,15 @@
 //! coordinate, velocity and parameter, and T and V in normal form, with T checked to be
 //! a quadratic form in the velocities and V checked to have none. Vectors, matrices,
 //! rotations and time derivatives are resolved here and do not reach later stages.
+//!
+//! Every name in every definition is resolved first, without evaluating anything; then
+//! only the definitions T and V use (directly or through other definitions) are
+//! evaluated, in file order, so an unused definition costs nothing.
 
+use crate::builtins::{self, Builtin};
 use crate::diagnostic::{Diagnostic, Span};
 use crate::parse::ModelFile;
-use crate::parse::expr::{BinOp, Expr, ExprKind};
+use crate::parse::expr::{Expr, ExprKind};
 use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Poly, SymId, SymKind};
 use num_traits::{One, ToPrimitive};
 use std::collections::HashMap;
@@ -68,7 +73,8 @@ struct Expander<'a> {
     parameters: Vec<(SymId, Poly)>,
     pi: Poly,
     names: HashMap<String, Binding>,
-    definitions: Vec<(Value, bool)>,
+    /// Each definition's value and whether it has velocities; `None` while unused.
+    definitions: Vec<Option<(Value, bool)>>,
     locals: Vec<(SymId, Poly)>,
 }
 
@@ -134,10 +140,16 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
             .insert(d.name.text.clone(), Binding::Parameter(index));
     }
     for (i, d) in file.definitions.iter().enumerate() {
-        let value = ex.eval(&d.expr)?;
-        let moving = ex.has_velocity(&value);
-        ex.definitions.push((value, moving));
         ex.names.insert(d.name.text.clone(), Binding::Definition(i));
+    }
+    let used = ex.used_definitions()?;
+    ex.definitions = vec![None; file.definitions.len()];
+    for (i, d) in file.definitions.iter().enumerate() {
+        if used[i] {
+            let value = ex.eval(&d.expr)?;
+            let moving = ex.has_velocity(&value);
+            ex.definitions[i] = Some((value, moving));
+        }
     }
     let kinetic = ex.eval_scalar(&file.kinetic, "T")?;
     ex.check_quadratic(&kinetic, file.kinetic.span)?;
@@ -206,11 +218,18 @@ impl Expander<'_> {
         match &e.kind {
             ExprKind::Number(_) => None,
             ExprKind::Name(n) => match self.names.get(n.as_str()) {
-                Some(Binding::Definition(i)) if self.definitions[*i].1 => Some(e.span),
+                Some(Binding::Definition(i))
+                    if self.definitions[*i].as_ref().is_some_and(|d| d.1) =>
+                {
+                    Some(e.span)
+                }
                 _ => None,
             },
             ExprKind::Neg(a) => self.first_velocity_use(a),
-            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => self
+            ExprKind::Sum(operands) | ExprKind::Product(operands) => operands
+                .iter()
+                .find_map(|(_, a)| self.first_velocity_use(a)),
+            ExprKind::Power(a, b) | ExprKind::Index(a, b) => self
                 .first_velocity_use(a)
                 .or_else(|| self.first_velocity_use(b)),
             ExprKind::Call { name, args, .. } => {
@@ -235,31 +254,143 @@ impl Expander<'_> {
                 "T is not quadratic in the velocities: a velocity appears inside sin, cos, sqrt or a division",
             ));
         }
+        if t.is_zero() {
+            return Err(self.err(
+                span,
+                "T is zero: a model needs kinetic energy in every coordinate",
+            ));
+        }
         let vel_atoms: Vec<AtomId> = self
             .velocities
             .iter()
             .map(|v| v.1.terms()[0].0.factors()[0].0)
             .collect();
         for (m, c) in t.terms() {
-            let degree: i32 = m
+            let velocities: Vec<i32> = m
                 .factors()
                 .iter()
                 .filter(|(a, _)| vel_atoms.contains(a))
                 .map(|&(_, e)| e)
-                .sum();
-            if degree != 2 {
+                .collect();
+            let degree: i32 = velocities.iter().sum();
+            let negative = velocities.iter().any(|&e| e < 0);
+            if degree != 2 || negative {
                 let term = self
                     .alg
                     .display(&Poly::from_terms([(m.clone(), c.clone())]));
+                let why = if negative {
+                    "divides by a velocity".to_owned()
+                } else {
+                    format!("has degree {degree} in the velocities")
+                };
                 return Err(self.err(
                     span,
                     format!(
-                        "T is not quadratic in the velocities: the term `{term}` has degree {degree} in the velocities (every term of T needs degree 2)"
+                        "T is not quadratic in the velocities: the term `{term}` {why} (every term of T needs degree 2)"
                     ),
                 ));
             }
         }
         Ok(())
+    }
+
+    /// Which definitions T and V use, directly or through other definitions; every name
+    /// of every definition is resolved on the way, so unused ones still get their errors.
+    fn used_definitions(&self) -> Res<Vec<bool>> {
+        let file = self.file;
+        let mut references: Vec<Vec<usize>> = Vec::with_capacity(file.definitions.len());
+        for (i, d) in file.definitions.iter().enumerate() {
+            references.push(self.references(&d.expr, i)?);
+        }
+        let mut used = vec![false; file.definitions.len()];
+        let all = file.definitions.len();
+        for e in [&file.kinetic, &file.potential] {
+            for i in self.references(e, all)? {
+                used[i] = true;
+            }
+        }
+        // a definition only refers to earlier ones, so one pass from the end is enough
+        for i in (0..all).rev() {
+            if used[i] {
+                for &j in &references[i] {
+                    used[j] = true;
+                }
+            }
+        }
+        Ok(used)
+    }
+
+    /// The definitions `e` names, checking that each name exists and, for definitions, is
+    /// one of the first `visible`.
+    fn references(&self, e: &Expr, visible: usize) -> Res<Vec<usize>> {
+        let mut out = Vec::new();
+        let mut bound = Vec::new();
+        self.collect_references(e, visible, &mut bound, &mut out)?;
+        Ok(out)
+    }
+
+    fn collect_references(
+        &self,
+        e: &Expr,
+        visible: usize,
+        bound: &mut Vec<String>,
+        out: &mut Vec<usize>,
+    ) -> Res<()> {
+        match &e.kind {
+            ExprKind::Number(_) => Ok(()),
+            ExprKind::Name(n) => {
+                if bound.contains(n) || builtins::CONSTANTS.contains(&n.as_str()) {
+                    return Ok(());
+                }
+                match self.names.get(n.as_str()) {
+                    Some(Binding::Definition(i)) if *i < visible => {
+                        out.push(*i);
+                        Ok(())
+                    }
+                    Some(Binding::Definition(_)) => Err(self.err(
+                        e.span,
+                        format!("unknown name `{n}` (it is defined later in [let]; definitions may only use earlier ones)"),
+                    )),
+                    Some(_) => Ok(()),
+                    None => Err(self.unknown_name(n, e.span)),
+                }
+            }
+            ExprKind::Neg(a) => self.collect_references(a, visible, bound, out),
+            ExprKind::Sum(operands) | ExprKind::Product(operands) => {
+                for (_, a) in operands {
+                    self.collect_references(a, visible, bound, out)?;
+                }
+                Ok(())
+            }
+            ExprKind::Power(a, b) | ExprKind::Index(a, b) => {
+                self.collect_references(a, visible, bound, out)?;
+                self.collect_references(b, visible, bound, out)
+            }
+            ExprKind::List(items) => {
+                for a in items {
+                    self.collect_references(a, visible, bound, out)?;
+                }
+                Ok(())
+            }
+            ExprKind::Call { name, args, .. } => {
+                // `integrate(e, s, lo, hi)` binds `s` inside `e`
+                if name == "integrate"
+                    && let [integrand, var, lo, hi] = args.as_slice()
+                    && let ExprKind::Name(v) = &var.kind
+                {
+                    bound.push(v.clone());
+                    let inner = self.collect_references(integrand, visible, bound, out);
+                    bound.pop();
+                    inner?;
+                    self.collect_references(lo, visible, bound, out)?;
+                    return self.collect_references(hi, visible, bound, out);
+                }
+                for a in args {
+                    self.collect_references(a, visible, bound, out)?;
+                }
+                Ok(())
+            }
+        }
     }
 
     fn eval(&mut self, e: &Expr) -> Res<Value> {
@@ -270,7 +401,9 @@ impl Expander<'_> {
                 let v = self.eval(a)?;
                 Ok(map_value(v, |p| p.scale(&-Coef::one())))
             }
-            ExprKind::Binary(op, a, b) => self.binary(*op, a, b, e.span),
+            ExprKind::Sum(terms) => self.sum(terms),
+            ExprKind::Product(factors) => self.product(factors),
+            ExprKind::Power(base, exponent) => self.power(base, exponent, e.span),
             ExprKind::Call {
                 name,
                 name_span,
@@ -307,29 +440,30 @@ impl Expander<'_> {
         match self.names.get(n) {
             Some(Binding::Coordinate(i)) => Ok(Value::Scalar(self.coordinates[*i].1.clone())),
             Some(Binding::Parameter(i)) => Ok(Value::Scalar(self.parameters[*i].1.clone())),
-            Some(Binding::Definition(i)) => Ok(self.definitions[*i].0.clone()),
+            Some(Binding::Definition(i)) => match &self.definitions[*i] {
+                Some((value, _)) => Ok(value.clone()),
+                None => Err(self.err(
+                    span,
+                    format!("unknown name `{n}` (it is defined later in [let]; definitions may only use earlier ones)"),
+                )),
+            },
             Some(Binding::Local(i)) => Ok(Value::Scalar(self.locals[*i].1.clone())),
-            None => {
-                if crate::parse::names::BUILTINS.contains(&n) {
-                    return Err(
-                        self.err(span, format!("`{n}` is a function: call it as `{n}(...)`"))
-                    );
-                }
-                let later = self
-                    .file
-                    .definitions
-                    .iter()
-                    .chain(&self.file.derived)
-                    .any(|d| d.name.text == n);
-                let hint = if later {
-                    " (it is defined later in [let]; definitions may only use earlier ones)"
-                        .to_owned()
-                } else {
-                    self.suggestion(n)
-                };
-                Err(self.err(span, format!("unknown name `{n}`{hint}")))
-            }
+            None => Err(self.unknown_name(n, span)),
         }
+    }
+
+    fn unknown_name(&self, n: &str, span: Span) -> Diagnostic {
+        if builtins::function(n).is_some() {
+            return self.err(span, format!("`{n}` is a function: call it as `{n}(...)`"));
+        }
+        let later = self.file.derived.iter().any(|d| d.name.text == n);
+        let hint = if later {
+            " (it is defined later in [derived]; derived parameters may only use earlier ones)"
+                .to_owned()
+        } else {
+            self.suggestion(n)
+        };
+        self.err(span, format!("unknown name `{n}`{hint}"))
     }
 
     fn suggestion(&self, n: &str) -> String {
@@ -339,7 +473,7 @@ impl Expander<'_> {
             let d = if k.eq_ignore_ascii_case(n) {
                 0
             } else {
-                edit_distance(n, k)
+                builtins::edit_distance(n, k)
             };
             if d <= 2 && best.is_none_or(|(bd, bk)| (d, k) < (bd, bk)) {
                 best = Some((d, k));
@@ -391,77 +525,91 @@ impl Expander<'_> {
         ))
     }
 
-    fn binary(&mut self, op: BinOp, a: &Expr, b: &Expr, span: Span) -> Res<Value> {
-        let va = self.eval(a)?;
-        if op == BinOp::Pow {
-            let base = match va {
-                Value::Scalar(p) => p,
-                other => {
-                    return Err(self.err(
-                        a.span,
-                        format!(
-                            "only scalars can be raised to a power, found {}",
-                            other.shape()
-                        ),
-                    ));
+    fn sum(&mut self, terms: &[(bool, Expr)]) -> Res<Value> {
+        let (_, first) = &terms[0];
+        let mut acc = self.eval(first)?;
+        for (minus, term) in &terms[1..] {
+            let value = self.eval(term)?;
+            let span = first.span.join(term.span);
+            let shapes = format!("{} and {}", acc.shape(), value.shape());
+            let sign = if *minus { -Coef::one() } else { Coef::one() };
+            let alg = &mut self.alg;
+            let mut add = |x: &Poly, y: &Poly| alg.add(x, &y.scale(&sign));
+            let result = match (acc, value) {
+                (Value::Scalar(x), Value::Scalar(y)) => add(&x, &y).map(Value::Scalar),
+                (Value::Vector(x), Value::Vector(y)) => {
+                    try_array(|i| add(&x[i], &y[i])).map(|v| Value::Vector(Box::new(v)))
+                }
+                (Value::Matrix(x), Value::Matrix(y)) => {
+                    try_array(|i| try_array(|j| add(&x[i][j], &y[i][j])))
+                        .map(|m| Value::Matrix(Box::new(m)))
+                }
+                _ => {
+                    let verb = if *minus { "subtract" } else { "add" };
+                    return Err(self.err(span, format!("cannot {verb} {shapes}")));
                 }
             };
-            let exponent = self.eval_scalar(b, "an exponent")?;
-            let k = exponent
-                .as_constant()
-                .ok_or_else(|| self.err(b.span, "an exponent must be a constant number"))?;
-            return self
-                .alg
-                .powr(&base, &k)
-                .map(Value::Scalar)
-                .map_err(|e| self.alg_err(span, e));
+            acc = result.map_err(|e| self.alg_err(span, e))?;
         }
-        let vb = self.eval(b)?;
-        let shapes = format!("{} and {}", va.shape(), vb.shape());
-        let r = match op {
-            BinOp::Add | BinOp::Sub => {
-                let sign = if op == BinOp::Add {
-                    Coef::one()
-                } else {
-                    -Coef::one()
-                };
-                match (va, vb) {
-                    (Value::Scalar(x), Value::Scalar(y)) => Value::Scalar(x.add(&y.scale(&sign))),
-                    (Value::Vector(x), Value::Vector(y)) => {
-                        Value::Vector(Box::new(std::array::from_fn(|i| {
-                            x[i].add(&y[i].scale(&sign))
-                        })))
-                    }
-                    (Value::Matrix(x), Value::Matrix(y)) => {
-                        Value::Matrix(Box::new(std::array::from_fn(|i| {
-                            std::array::from_fn(|j| x[i][j].add(&y[i][j].scale(&sign)))
-                        })))
-                    }
-                    _ => {
-                        let verb = if op == BinOp::Add { "add" } else { "subtract" };
-                        return Err(self.err(span, format!("cannot {verb} {shapes}")));
-                    }
-                }
-            }
-            BinOp::Mul => self.multiply(va, vb).map_err(|e| match e {
-                Some(e) => self.alg_err(span, e),
-                None => self.err(span, format!("cannot multiply {shapes}")),
-            })?,
-            BinOp::Div => {
-                let d = match vb {
+        Ok(acc)
+    }
+
+    fn product(&mut self, factors: &[(bool, Expr)]) -> Res<Value> {
+        let (_, first) = &factors[0];
+        let mut acc = self.eval(first)?;
+        for (divide, factor) in &factors[1..] {
+            let value = self.eval(factor)?;
+            let span = first.span.join(factor.span);
+            acc = if *divide {
+                let d = match value {
                     Value::Scalar(d) => d,
-                    _ => return Err(self.err(b.span, format!("cannot divide by {}", vb.shape()))),
+                    _ => {
+                        return Err(
+                            self.err(factor.span, format!("cannot divide by {}", value.shape()))
+                        );
+                    }
                 };
                 if d.is_zero() {
-                    return Err(self.err(b.span, "division by zero"));
+                    return Err(self.err(factor.span, "division by zero"));
                 }
-                let inv = self.alg.recip(&d).map_err(|e| self.alg_err(b.span, e))?;
-                self.multiply(va, Value::Scalar(inv))
+                let inv = self
+                    .alg
+                    .recip(&d)
+                    .map_err(|e| self.alg_err(factor.span, e))?;
+                self.multiply(acc, Value::Scalar(inv))
                     .map_err(|e| self.alg_err(span, e.unwrap_or(AlgebraError::DivisionByZero)))?
+            } else {
+                let shapes = format!("{} and {}", acc.shape(), value.shape());
+                self.multiply(acc, value).map_err(|e| match e {
+                    Some(e) => self.alg_err(span, e),
+                    None => self.err(span, format!("cannot multiply {shapes}")),
+                })?
+            };
+        }
+        Ok(acc)
+    }
+
+    fn power(&mut self, a: &Expr, b: &Expr, span: Span) -> Res<Value> {
+        let base = match self.eval(a)? {
+            Value::Scalar(p) => p,
+            other => {
+                return Err(self.err(
+                    a.span,
+                    format!(
+                        "only scalars can be raised to a power, found {}",
+                        other.shape()
+                    ),
+                ));
             }
-            BinOp::Pow => unreachable!("handled above"),
         };
-        Ok(r)
+        let exponent = self.eval_scalar(b, "an exponent")?;
+        let k = exponent
+            .as_constant()
+            .ok_or_else(|| self.err(b.span, "an exponent must be a constant number"))?;
+        self.alg
+            .powr(&base, &k)
+            .map(Value::Scalar)
+            .map_err(|e| self.alg_err(span, e))
     }
 
     /// Products of every allowed pair of shapes; `Err(None)` for a shape mismatch.
@@ -480,7 +628,8 @@ impl Expander<'_> {
             (Value::Matrix(m), Value::Vector(v)) => Value::Vector(Box::new(try_array(|i| {
                 let mut acc = Poly::zero();
                 for k in 0..3 {
-                    acc = acc.add(&alg.mul(&m[i][k], &v[k])?);
+                    let term = alg.mul(&m[i][k], &v[k])?;
+                    acc = alg.add(&acc, &term)?;
                 }
                 Ok::<_, AlgebraError>(acc)
             })?)),
@@ -488,7 +637,8 @@ impl Expander<'_> {
                 try_array(|j| {
                     let mut acc = Poly::zero();
                     for k in 0..3 {
-                        acc = acc.add(&alg.mul(&x[i][k], &y[k][j])?);
+                        let term = alg.mul(&x[i][k], &y[k][j])?;
+                        acc = alg.add(&acc, &term)?;
                     }
                     Ok::<_, AlgebraError>(acc)
                 })
@@ -498,24 +648,19 @@ impl Expander<'_> {
     }
 
     fn call(&mut self, name: &str, name_span: Span, args: &[Expr], span: Span) -> Res<Value> {
-        let arity = match name {
-            "sin" | "cos" | "sqrt" | "dot" | "dt" | "norm2" | "transpose" | "Rx" | "Ry" | "Rz"
-            | "abs" => 1,
-            "inner" => 2,
-            "integrate" => 4,
-            _ => {
-                let known = self.names.contains_key(name) || name == "pi";
-                let msg = if known {
-                    format!("`{name}` is not a function")
-                } else {
-                    format!(
-                        "unknown function `{name}`{}",
-                        self.function_suggestion(name)
-                    )
-                };
-                return Err(self.err(name_span, msg));
-            }
+        let Some(info) = builtins::function(name) else {
+            let known = self.names.contains_key(name) || builtins::CONSTANTS.contains(&name);
+            let msg = if known {
+                format!("`{name}` is not a function")
+            } else {
+                let hint = builtins::closest_function(name)
+                    .map(|f| format!("; did you mean `{f}`?"))
+                    .unwrap_or_default();
+                format!("unknown function `{name}`{hint}")
+            };
+            return Err(self.err(name_span, msg));
         };
+        let arity = info.arity;
         if args.len() != arity {
             let plural = if arity == 1 { "" } else { "s" };
             return Err(self.err(
@@ -526,8 +671,8 @@ impl Expander<'_> {
                 ),
             ));
         }
-        match name {
-            "dot" => {
+        match info.builtin {
+            Builtin::Dot => {
                 let i = match &args[0].kind {
                     ExprKind::Name(n) => match self.names.get(n.as_str()) {
                         Some(Binding::Coordinate(i)) => Some(*i),
@@ -540,35 +685,37 @@ impl Expander<'_> {
                 })?;
                 Ok(Value::Scalar(self.velocities[i].1.clone()))
             }
-            "dt" => {
+            Builtin::Dt => {
                 let v = self.eval(&args[0])?;
                 if self.has_velocity(&v) {
                     return Err(self.err(args[0].span, "`dt` of an expression with velocities would need accelerations; T and V cannot use them"));
                 }
                 self.time_derivative(v).map_err(|e| self.alg_err(span, e))
             }
-            "abs" => Err(self.err(name_span, "`abs` is only allowed in coordinate domains")),
-            "integrate" => self.integrate(args, span),
-            "sin" | "cos" | "sqrt" => {
+            Builtin::Abs => Err(self.err(name_span, "`abs` is only allowed in coordinate domains")),
+            Builtin::Integrate => self.integrate(args, span),
+            Builtin::Sin | Builtin::Cos | Builtin::Sqrt => {
                 let u = self.eval_scalar(&args[0], &format!("the argument of `{name}`"))?;
-                Ok(Value::Scalar(match name {
-                    "sin" => self.alg.sin(&u),
-                    "cos" => self.alg.cos(&u),
-                    _ => self.alg.sqrt(&u).map_err(|e| self.alg_err(span, e))?,
-                }))
+                let value = match info.builtin {
+                    Builtin::Sin => self.alg.sin(&u),
+                    Builtin::Cos => self.alg.cos(&u),
+                    _ => self.alg.sqrt(&u),
+                };
+                value.map(Value::Scalar).map_err(|e| self.alg_err(span, e))
             }
-            "Rx" | "Ry" | "Rz" => {
+            Builtin::Rx | Builtin::Ry | Builtin::Rz => {
                 let a = self.eval_scalar(&args[0], "a rotation angle")?;
-                let (s, c) = (self.alg.sin(&a), self.alg.cos(&a));
+                let s = self.alg.sin(&a).map_err(|e| self.alg_err(span, e))?;
+                let c = self.alg.cos(&a).map_err(|e| self.alg_err(span, e))?;
                 let (o, z) = (Poly::int(1), Poly::zero());
                 let ns = s.scale(&-Coef::one());
-                let m = match name {
-                    "Rx" => [
+                let m = match info.builtin {
+                    Builtin::Rx => [
                         [o, z.clone(), z.clone()],
                         [z.clone(), c.clone(), ns],
                         [z, s, c],
                     ],
-                    "Ry" => [
+                    Builtin::Ry => [
                         [c.clone(), z.clone(), s],
                         [z.clone(), o, z.clone()],
                         [ns, z, c],
@@ -581,7 +728,7 @@ impl Expander<'_> {
                 };
                 Ok(Value::Matrix(Box::new(m)))
             }
-            "transpose" => match self.eval(&args[0])? {
+            Builtin::Transpose => match self.eval(&args[0])? {
                 Value::Matrix(m) => Ok(Value::Matrix(Box::new(std::array::from_fn(|i| {
                     std::array::from_fn(|j| m[j][i].clone())
                 })))),
@@ -590,20 +737,19 @@ impl Expander<'_> {
                     format!("`transpose` takes a matrix, found {}", other.shape()),
                 )),
             },
-            "norm2" => {
+            Builtin::Norm2 => {
                 let v = self.eval_vector(&args[0], "norm2")?;
                 self.inner(&v, &v)
                     .map(Value::Scalar)
                     .map_err(|e| self.alg_err(span, e))
             }
-            "inner" => {
+            Builtin::Inner => {
                 let a = self.eval_vector(&args[0], "inner")?;
                 let b = self.eval_vector(&args[1], "inner")?;
                 self.inner(&a, &b)
                     .map(Value::Scalar)
                     .map_err(|e| self.alg_err(span, e))
             }
-            _ => unreachable!("arity table covers every function"),
         }
     }
 
@@ -618,10 +764,10 @@ impl Expander<'_> {
                     "the second argument of `integrate` is the name of the integration variable",
                 )),
             };
-        if let Some(why) = crate::parse::names::check_name(var) {
+        if let Some(why) = crate::names::check_name(var) {
             return Err(self.err(args[1].span, why));
         }
-        if self.names.contains_key(var) || var == "pi" {
+        if self.names.contains_key(var) || builtins::is_builtin(var) {
             return Err(self.err(
                 args[1].span,
                 format!("`{var}` is already defined; the integration variable needs a fresh name"),
@@ -664,30 +810,6 @@ impl Expander<'_> {
         })
     }
 
-    fn function_suggestion(&self, name: &str) -> String {
-        let funcs = [
-            "sin",
-            "cos",
-            "sqrt",
-            "dot",
-            "dt",
-            "norm2",
-            "transpose",
-            "Rx",
-            "Ry",
-            "Rz",
-            "inner",
-            "integrate",
-        ];
-        funcs
-            .iter()
-            .map(|f| (edit_distance(name, f), *f))
-            .filter(|(d, _)| *d <= 2)
-            .min()
-            .map(|(_, f)| format!("; did you mean `{f}`?"))
-            .unwrap_or_default()
-    }
-
     fn eval_vector(&mut self, e: &Expr, func: &str) -> Res<[Poly; 3]> {
         match self.eval(e)? {
             Value::Vector(v) => Ok(*v),
@@ -701,7 +823,8 @@ impl Expander<'_> {
     fn inner(&mut self, a: &[Poly; 3], b: &[Poly; 3]) -> Result<Poly, AlgebraError> {
         let mut acc = Poly::zero();
         for i in 0..3 {
-            acc = acc.add(&self.alg.mul(&a[i], &b[i])?);
+            let term = self.alg.mul(&a[i], &b[i])?;
+            acc = self.alg.add(&acc, &term)?;
         }
         Ok(acc)
     }
@@ -735,7 +858,8 @@ impl Expander<'_> {
             let d = self.alg.diff(p, self.coordinates[i].0)?;
             if !d.is_zero() {
                 let v = self.velocities[i].1.clone();
-                acc = acc.add(&self.alg.mul(&d, &v)?);
+                let term = self.alg.mul(&d, &v)?;
+                acc = self.alg.add(&acc, &term)?;
             }
         }
         Ok(acc)
@@ -761,19 +885,4 @@ fn map_value(v: Value, f: impl Fn(&Poly) -> Poly) -> Value {
 
 fn try_array<T: Default, E>(mut f: impl FnMut(usize) -> Result<T, E>) -> Result<[T; 3], E> {
     Ok([f(0)?, f(1)?, f(2)?])
-}
-
-/// Levenshtein distance, for "did you mean" hints.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != *cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
 }

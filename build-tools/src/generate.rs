@@ -1,15 +1,16 @@
 //! The whole pipeline for one model file, and for a directory of them.
 //!
-//! In: model files. Out: the generated Rust files (text), or diagnostics. Writing and
-//! comparing files is the CLI's job; everything here is pure.
+//! In: model files. Out: the generated Rust files (text), or diagnostics. Each stage is a
+//! function from its input to its output, and this module only chains them;
+//! [`update`] writes or checks the generated directory, in one function with a [`Mode`].
 
-use crate::derive::{Derived, derive};
-use crate::diagnostic::Diagnostic;
-use crate::emit::{Programs, emit_model, emit_registry};
+use crate::derive::derive;
+use crate::diagnostic::{Diagnostic, Span};
+use crate::emit::{emit_model, emit_registry, model_tokens};
 use crate::expand::expand;
+use crate::functions::Energy;
 use crate::parse::{ModelFile, parse_model};
-use crate::simplify::{Lowering, OpCounts};
-use crate::symbolic::Algebra;
+use crate::simplify::{LoweringError, OpCounts, Programs, simplify};
 use std::path::{Path, PathBuf};
 
 /// One model's generated module and what it took.
@@ -20,33 +21,48 @@ pub struct Generated {
     pub source: String,
     /// Operations of M + C + G together.
     pub mcg_ops: OpCounts,
+    /// Units of work the derivation and simplification took (see [`crate::symbolic::MAX_WORK`]).
+    pub work: u64,
 }
 
 /// Runs parse → expand → derive → simplify on one model file: the parsed model and one
 /// program per generated function, ready to emit.
 pub fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
-    let model = parse_model(path, text)?;
-    let mut expanded = expand(&model)?;
-    let derived = derive(&mut expanded)
-        .map_err(|e| model.error(model.kinetic.span, format!("the derivation stopped: {e}")))?;
-    let programs = lower(
-        &expanded.algebra,
-        &derived,
-        &expanded.velocity_atoms,
-        &expanded.derived_values,
-    );
+    let text = text.replace("\r\n", "\n");
+    let model = parse_model(path, &text)?;
+    let expanded = expand(&model)?;
+    let derived = derive(&model, expanded)?;
+    let programs = simplify(&derived).map_err(|e| lowering_error(&model, &e))?;
     Ok((model, programs))
+}
+
+fn lowering_error(model: &ModelFile, e: &LoweringError) -> Diagnostic {
+    let span = match e.quantity.energy() {
+        Energy::Kinetic => model.kinetic.span,
+        Energy::Potential => model.potential.span,
+    };
+    model.error(span, e.to_string())
 }
 
 /// Runs parse → expand → derive → simplify → emit on one model file.
 pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
     let (model, programs) = derive_programs(path, text)?;
-    let mcg_ops = programs.mass_coriolis_gravity.op_counts();
-    let source = emit_model(&model, &programs);
+    let mcg_ops = programs
+        .get("mass_coriolis_gravity")
+        .map(|p| p.op_counts())
+        .unwrap_or_default();
+    let work = programs.work();
+    let source = emit_model(&model, &programs).map_err(|e| {
+        model.error(
+            Span::default(),
+            format!("internal error: the generated code does not parse ({e})"),
+        )
+    })?;
     Ok(Generated {
         model,
         source,
         mcg_ops,
+        work,
     })
 }
 
@@ -54,84 +70,8 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
 pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, Diagnostic> {
     let (model, programs) = derive_programs(path, text)?;
     let id = quote::format_ident!("{}", model.id);
-    let body = crate::emit::model_tokens(&model, &programs);
+    let body = model_tokens(&model, &programs);
     Ok(quote::quote! { pub mod #id { #body } })
-}
-
-/// One program per generated function.
-pub fn lower(
-    alg: &Algebra,
-    d: &Derived,
-    velocities: &[crate::symbolic::AtomId],
-    derived_parameters: &[crate::symbolic::Poly],
-) -> Programs {
-    let n = d.gravity_vector.len();
-    let matrix = |m: &[Vec<crate::symbolic::Poly>], upper_only: bool| {
-        let mut l = Lowering::new(alg);
-        for (i, row) in m.iter().enumerate() {
-            for (j, entry) in row.iter().enumerate() {
-                if !upper_only || j >= i {
-                    l.output(i, j, entry);
-                }
-            }
-        }
-        l.finish()
-    };
-    let vector = |v: &[crate::symbolic::Poly]| {
-        let mut l = Lowering::new(alg);
-        for (i, e) in v.iter().enumerate() {
-            l.output(i, 0, e);
-        }
-        l.finish()
-    };
-    let scalar = |p: &crate::symbolic::Poly| {
-        let mut l = Lowering::new(alg);
-        l.output(0, 0, p);
-        l.finish()
-    };
-    debug_assert_eq!(d.mass_matrix.len(), n);
-    // C two ways: from its expanded entries, or from the distinct Christoffel symbols
-    // combined with q̇; the cheaper program is kept.
-    let one_pass = |by_christoffel: bool| {
-        let mut l = Lowering::new(alg);
-        for (i, row) in d.mass_matrix.iter().enumerate() {
-            for (j, entry) in row.iter().enumerate().skip(i) {
-                l.block_output(0, i, j, entry);
-            }
-        }
-        if by_christoffel {
-            l.christoffel_outputs(1, &d.christoffel, velocities);
-        } else {
-            for (i, row) in d.coriolis_matrix.iter().enumerate() {
-                for (j, entry) in row.iter().enumerate() {
-                    l.block_output(1, i, j, entry);
-                }
-            }
-        }
-        for (i, entry) in d.gravity_vector.iter().enumerate() {
-            l.block_output(2, i, 0, entry);
-        }
-        l.finish()
-    };
-    let expanded = one_pass(false);
-    let by_christoffel = one_pass(true);
-    let mass_coriolis_gravity = if by_christoffel.op_counts().total() < expanded.op_counts().total()
-    {
-        by_christoffel
-    } else {
-        expanded
-    };
-    Programs {
-        mass_coriolis_gravity,
-        mass_matrix: matrix(&d.mass_matrix, true),
-        coriolis_matrix: matrix(&d.coriolis_matrix, false),
-        gravity_vector: vector(&d.gravity_vector),
-        mass_matrix_dot: matrix(&d.mass_matrix_dot, true),
-        gravity_jacobian: matrix(&d.gravity_jacobian, true),
-        kinetic_energy: scalar(&d.kinetic_energy),
-        potential_energy: scalar(&d.potential_energy),
-        derived_parameters: derived_parameters.iter().map(scalar).collect(),
-    }
 }
 
 /// Model files in `dir`, sorted by name.
@@ -162,6 +102,12 @@ pub fn generate_all(
             .unwrap_or_default()
             .to_owned();
         let shown = format!("{display_prefix}/{name}");
+        if !std::fs::metadata(&file).is_ok_and(|m| m.is_file()) {
+            errors.push(format!(
+                "{shown}: not a regular file (a model file must be a plain file, not a FIFO, device or directory)"
+            ));
+            continue;
+        }
         let bytes = match std::fs::read(&file) {
             Ok(b) => b,
             Err(e) => {
@@ -196,7 +142,8 @@ pub fn generate_all(
             w[0]
         )]);
     }
-    outputs.push(("mod.rs".to_owned(), emit_registry(&registry)));
+    let registry = emit_registry(&registry).map_err(|e| vec![format!("internal error: {e}")])?;
+    outputs.push(("mod.rs".to_owned(), registry));
     Ok(outputs)
 }
 
@@ -206,7 +153,7 @@ pub fn staleness_report(out: &Path, expected: &[(String, String)]) -> String {
     let mut report = String::new();
     for (name, text) in expected {
         let shown = format!("crane-models/src/generated/{name}");
-        match std::fs::read_to_string(out.join(name)) {
+        match std::fs::read_to_string(out.join(name)).map(|t| t.replace("\r\n", "\n")) {
             Ok(actual) if actual == *text => {}
             Ok(actual) => {
                 let diff = similar::TextDiff::from_lines(&actual, text);
@@ -243,4 +190,48 @@ pub fn orphan_files(out: &Path, expected: &[(String, String)]) -> Vec<String> {
         .collect();
     orphans.sort();
     orphans
+}
+
+/// What [`update`] does with the generated directory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Write every file that differs and remove orphans.
+    Write,
+    /// Change nothing; report what differs.
+    Check,
+}
+
+/// Generates every model in `models_dir` and writes (or checks) `out_dir`. Returns the
+/// lines to print: what was written, or the staleness report; `Err` carries diagnostics,
+/// I/O errors or, in [`Mode::Check`], the report of a stale directory.
+pub fn update(models_dir: &Path, out_dir: &Path, mode: Mode) -> Result<String, String> {
+    let files = generate_all(models_dir, "models").map_err(|errors| errors.join("\n\n"))?;
+    let shown = |name: &str| format!("crane-models/src/generated/{name}");
+    if mode == Mode::Check {
+        let report = staleness_report(out_dir, &files);
+        return if report.is_empty() {
+            Ok(format!("{} generated files are fresh\n", files.len()))
+        } else {
+            Err(format!(
+                "{report}generated code is stale: run `{}`",
+                crate::emit::GENERATE_COMMAND
+            ))
+        };
+    }
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let mut log = String::new();
+    for stale in orphan_files(out_dir, &files) {
+        std::fs::remove_file(out_dir.join(&stale)).map_err(|e| format!("{stale}: {e}"))?;
+        log.push_str(&format!("removed {}\n", shown(&stale)));
+    }
+    for (name, text) in &files {
+        let path = out_dir.join(name);
+        if std::fs::read_to_string(&path).ok().as_deref() == Some(text) {
+            continue;
+        }
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        log.push_str(&format!("wrote {}\n", shown(name)));
+    }
+    log.push_str(&format!("{} models up to date\n", files.len() - 1));
+    Ok(log)
 }

@@ -12,11 +12,14 @@
 //!
 //! [`generate`] runs them all.
 
+pub mod builtins;
 pub mod derive;
 pub mod diagnostic;
 pub mod emit;
 pub mod expand;
+pub mod functions;
 pub mod generate;
+pub mod names;
 pub mod parse;
 pub mod simplify;
 pub mod symbolic;

@@ -1,18 +1,191 @@
-//! Simplify stage: polynomials → a straight-line program with shared subexpressions.
+//! Simplify stage: derived polynomials → one straight-line program per generated function.
 //!
-//! In: derived polynomials and the algebra they live in. Out: a [`Program`]: a
-//! hash-consed DAG of arithmetic nodes (each distinct subexpression, sin, cos and
-//! reciprocal is one node) and a list of outputs pointing into it.
+//! In: a [`Derived`] model. Out: [`Programs`], one [`Program`] per row of
+//! [`FUNCTIONS`]: a hash-consed DAG of arithmetic nodes (each distinct subexpression, sin,
+//! cos and reciprocal is one node) and a list of outputs pointing into it; or an error
+//! when a constant has no finite `f64` value or the work budget runs out. Derived
+//! parameters become nodes computed from the base parameters in every function that
+//! reads them, so no stored value can go stale.
 //!
 //! Each polynomial is factored before it becomes nodes: its rational content and the
 //! common monomial of all its terms are pulled out, then the atom that occurs in most
 //! terms is factored out recursively (a multivariate Horner scheme). Identical
 //! subexpressions across all outputs of one program collapse to one node.
 
-use crate::symbolic::{Algebra, Atom, AtomId, Coef, Monomial, Poly, SymKind};
+use crate::derive::Derived;
+use crate::functions::{FUNCTIONS, Function, Quantity, Shape};
+use crate::symbolic::{Algebra, AlgebraError, Atom, AtomId, Budget, Coef, Monomial, Poly, SymKind};
 use indexmap::IndexSet;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::collections::HashMap;
+
+/// A non-negative constant of a program: exact, with the `f64` it is printed as, which is
+/// finite and either zero or normal by construction (so printing it cannot fail).
+#[derive(Clone, Debug)]
+pub struct Constant {
+    exact: Coef,
+    value: f64,
+}
+
+impl Constant {
+    /// `c` as a constant, when its `f64` value is zero or a finite normal number.
+    pub fn new(c: &Coef) -> Option<Constant> {
+        let value = c.to_f64()?;
+        let normal = value.is_finite() && value.abs() >= f64::MIN_POSITIVE;
+        (c.is_zero() || normal).then(|| Constant {
+            exact: c.clone(),
+            value: if c.is_zero() { 0.0 } else { value },
+        })
+    }
+
+    /// The `f64` value.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// Whether it is exactly 1.
+    pub fn is_one(&self) -> bool {
+        self.exact.is_one()
+    }
+}
+
+impl PartialEq for Constant {
+    fn eq(&self, other: &Self) -> bool {
+        self.exact == other.exact
+    }
+}
+
+impl Eq for Constant {}
+
+impl std::hash::Hash for Constant {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.exact.hash(state);
+    }
+}
+
+/// Why a model's programs could not be built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoweringError {
+    /// The quantity being lowered.
+    pub quantity: Quantity,
+    /// What went wrong.
+    pub kind: LoweringErrorKind,
+}
+
+/// What went wrong in lowering.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LoweringErrorKind {
+    /// A constant of about `10^exponent`, outside the range of `f64`.
+    ConstantOutOfRange {
+        /// Its decimal exponent.
+        exponent: i64,
+    },
+    /// The work budget ran out.
+    Budget(AlgebraError),
+}
+
+impl std::fmt::Display for LoweringError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let q = self.quantity.symbol();
+        match &self.kind {
+            LoweringErrorKind::ConstantOutOfRange { exponent } => write!(
+                f,
+                "{q} has a constant of about 1e{exponent}, which no f64 can hold (f64 ranges from about 1e-308 to 1e308)"
+            ),
+            LoweringErrorKind::Budget(e) => write!(f, "simplifying {q} stopped: {e}"),
+        }
+    }
+}
+
+/// Decimal exponent of a nonzero rational, to a digit or so.
+fn decimal_exponent(c: &Coef) -> i64 {
+    let bits = c.numer().bits() as i64 - c.denom().bits() as i64;
+    (bits as f64 * std::f64::consts::LOG10_2).round() as i64
+}
+
+/// One program per generated function, in [`FUNCTIONS`] order.
+pub struct Programs {
+    programs: Vec<Program>,
+    work: u64,
+}
+
+impl Programs {
+    /// Units of work the derivation and the simplification took together.
+    pub fn work(&self) -> u64 {
+        self.work
+    }
+
+    /// The program of `function`, with it.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static Function, &Program)> {
+        FUNCTIONS.iter().zip(&self.programs)
+    }
+
+    /// The program of the function called `name`.
+    pub fn get(&self, name: &str) -> Option<&Program> {
+        self.iter().find(|(f, _)| f.name == name).map(|(_, p)| p)
+    }
+}
+
+/// Builds the program of every generated function of `derived`.
+pub fn simplify(derived: &Derived) -> Result<Programs, LoweringError> {
+    let mut budget = derived.algebra.budget().clone();
+    let programs = FUNCTIONS
+        .iter()
+        .map(|function| function_program(derived, function, &mut budget))
+        .collect::<Result<_, _>>()?;
+    Ok(Programs {
+        programs,
+        work: budget.work(),
+    })
+}
+
+/// The program of one function. C comes two ways, from its expanded entries or from the
+/// distinct Christoffel symbols combined with q̇, and the cheaper program is kept.
+fn function_program(
+    derived: &Derived,
+    function: &Function,
+    budget: &mut Budget,
+) -> Result<Program, LoweringError> {
+    let expanded = lower_function(derived, function, false, budget)?;
+    if !function.outputs.contains(&Quantity::CoriolisMatrix) {
+        return Ok(expanded);
+    }
+    let by_christoffel = lower_function(derived, function, true, budget)?;
+    Ok(
+        if by_christoffel.op_counts().total() < expanded.op_counts().total() {
+            by_christoffel
+        } else {
+            expanded
+        },
+    )
+}
+
+fn lower_function(
+    derived: &Derived,
+    function: &Function,
+    by_christoffel: bool,
+    budget: &mut Budget,
+) -> Result<Program, LoweringError> {
+    let n = derived.coordinates();
+    let mut l = Lowering::new(derived);
+    for (output, &quantity) in function.outputs.iter().enumerate() {
+        l.quantity = quantity;
+        if quantity == Quantity::CoriolisMatrix && by_christoffel {
+            l.christoffel_outputs(output, &derived.christoffel, &derived.velocities);
+            continue;
+        }
+        let entries: Vec<(usize, usize)> = match quantity.shape() {
+            Shape::Scalar => vec![(0, 0)],
+            Shape::Vector => (0..n).map(|i| (i, 0)).collect(),
+            Shape::Square => (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).collect(),
+            Shape::Symmetric => (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).collect(),
+        };
+        for (row, col) in entries {
+            l.output(output, row, col, derived.entry(quantity, row, col));
+        }
+    }
+    l.finish(budget)
+}
 
 /// Index of a node in a [`Program`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -35,7 +208,9 @@ pub enum Input {
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
     /// A non-negative rational constant.
-    Num(Coef),
+    Num(Constant),
+    /// Derived parameter `k` (numbered after the base parameters), of the value `x`.
+    Derived(usize, NodeId),
     /// An argument.
     Input(Input),
     /// `sin(x)`
@@ -61,8 +236,8 @@ pub enum Node {
 /// A named result of a program.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Output {
-    /// Which result of the program (for programs with several, e.g. M, C and G).
-    pub block: usize,
+    /// Which result of the function (an index into [`Function::outputs`]).
+    pub output: usize,
     /// Row (0 for scalars and vectors' only column).
     pub row: usize,
     /// Column.
@@ -134,7 +309,7 @@ impl Program {
         let mut ops = OpCounts::default();
         for id in self.live_nodes() {
             match self.node(id) {
-                Node::Num(_) | Node::Input(_) => {}
+                Node::Num(_) | Node::Input(_) | Node::Derived(..) => {}
                 Node::Sin(_) | Node::Cos(_) => ops.trig += 1,
                 Node::Sqrt(_) | Node::Root(..) => ops.roots += 1,
                 Node::Recip(_) => ops.divisions += 1,
@@ -173,7 +348,8 @@ impl OpCounts {
 fn children(n: &Node) -> Vec<NodeId> {
     match n {
         Node::Num(_) | Node::Input(_) => Vec::new(),
-        Node::Sin(a)
+        Node::Derived(_, a)
+        | Node::Sin(a)
         | Node::Cos(a)
         | Node::Sqrt(a)
         | Node::Root(a, _)
@@ -185,33 +361,37 @@ fn children(n: &Node) -> Vec<NodeId> {
     }
 }
 
-/// Builds programs from polynomials of one algebra.
-pub struct Lowering<'a> {
+/// Builds a program from polynomials of one algebra.
+struct Lowering<'a> {
     alg: &'a Algebra,
+    base_parameters: usize,
+    derived_parameters: &'a [Poly],
     program: Program,
     atoms: HashMap<AtomId, NodeId>,
+    /// What is being lowered, for errors.
+    quantity: Quantity,
+    /// The first constant that has no `f64` value.
+    out_of_range: Option<i64>,
 }
 
 impl<'a> Lowering<'a> {
-    /// A new, empty program over `alg`.
-    pub fn new(alg: &'a Algebra) -> Self {
+    fn new(derived: &'a Derived) -> Self {
         Lowering {
-            alg,
+            alg: &derived.algebra,
+            base_parameters: derived.base_parameters,
+            derived_parameters: &derived.derived_parameters,
             program: Program::default(),
             atoms: HashMap::new(),
+            quantity: Quantity::KineticEnergy,
+            out_of_range: None,
         }
     }
 
-    /// Adds an output at (`row`, `col`).
-    pub fn output(&mut self, row: usize, col: usize, p: &Poly) {
-        self.block_output(0, row, col, p);
-    }
-
-    /// Adds an output at (`row`, `col`) of result `block`.
-    pub fn block_output(&mut self, block: usize, row: usize, col: usize, p: &Poly) {
+    /// Adds an output at (`row`, `col`) of result `output`.
+    fn output(&mut self, output: usize, row: usize, col: usize, p: &Poly) {
         let value = (!p.is_zero()).then(|| self.lower(p));
         self.program.outputs.push(Output {
-            block,
+            output,
             row,
             col,
             value,
@@ -220,9 +400,9 @@ impl<'a> Lowering<'a> {
 
     /// Adds C_ij = Σ_k Γ_ijk q̇_k as output (`block`, i, j) for every i, j, lowering each
     /// distinct Christoffel symbol once (Γ_ijk = Γ_ikj) and combining at node level.
-    pub fn christoffel_outputs(
+    fn christoffel_outputs(
         &mut self,
-        block: usize,
+        output: usize,
         christoffel: &[Vec<Vec<Poly>>],
         velocities: &[AtomId],
     ) {
@@ -239,7 +419,7 @@ impl<'a> Lowering<'a> {
                 }
                 let value = (!terms.is_empty()).then(|| self.sum(terms));
                 self.program.outputs.push(Output {
-                    block,
+                    output,
                     row: i,
                     col: j,
                     value,
@@ -250,8 +430,18 @@ impl<'a> Lowering<'a> {
 
     /// The finished program, with products and sums that share two operands across
     /// nodes rewritten to share them (see [`share_pairs`]).
-    pub fn finish(self) -> Program {
-        share_pairs(self.program)
+    fn finish(self, budget: &mut Budget) -> Result<Program, LoweringError> {
+        let quantity = self.quantity;
+        if let Some(exponent) = self.out_of_range {
+            return Err(LoweringError {
+                quantity,
+                kind: LoweringErrorKind::ConstantOutOfRange { exponent },
+            });
+        }
+        share_pairs(self.program, budget).map_err(|e| LoweringError {
+            quantity,
+            kind: LoweringErrorKind::Budget(e),
+        })
     }
 
     fn intern(&mut self, n: Node) -> NodeId {
@@ -260,7 +450,14 @@ impl<'a> Lowering<'a> {
     }
 
     fn num(&mut self, c: Coef) -> NodeId {
-        self.intern(Node::Num(c))
+        match Constant::new(&c) {
+            Some(k) => self.intern(Node::Num(k)),
+            None => {
+                self.out_of_range.get_or_insert(decimal_exponent(&c));
+                // the program is refused in `finish`; any node keeps the lowering going
+                self.intern(Node::Input(Input::Pi))
+            }
+        }
     }
 
     fn neg(&mut self, x: NodeId) -> NodeId {
@@ -360,12 +557,26 @@ impl<'a> Lowering<'a> {
     }
 
     fn lower(&mut self, p: &Poly) -> NodeId {
+        // Horner factoring recurses once per factored atom: deep for dense polynomials
+        stacker::maybe_grow(64 * 1024, 1024 * 1024, || self.lower_unbounded(p))
+    }
+
+    fn lower_unbounded(&mut self, p: &Poly) -> NodeId {
         if let Some(c) = p.as_constant() {
             let k = self.num(c.abs());
             return if c.is_negative() { self.neg(k) } else { k };
         }
         let p = &self.fewest_terms(p);
         let (content, primitive) = p.primitive_part();
+        // pulling out the content can push a coefficient out of f64's range even where
+        // every coefficient of `p` is inside it: then it stays in
+        let in_range = |c: &Coef| Constant::new(&c.abs()).is_some();
+        let (content, primitive) =
+            if in_range(&content) && primitive.terms().iter().all(|(_, c)| in_range(c)) {
+                (content, primitive)
+            } else {
+                (Coef::one(), p.clone())
+            };
         let common = primitive
             .terms()
             .iter()
@@ -456,16 +667,25 @@ impl<'a> Lowering<'a> {
             return id;
         }
         let id = match self.alg.atom(a).clone() {
-            Atom::Sym(s) => {
-                let input = match self.alg.sym(s).kind {
-                    SymKind::Coordinate(i) => Input::Coordinate(i),
-                    SymKind::Velocity(i) => Input::Velocity(i),
-                    SymKind::Parameter(i) => Input::Parameter(i),
-                    SymKind::Pi => Input::Pi,
-                    SymKind::Local => unreachable!("local symbols are eliminated before lowering"),
-                };
-                self.intern(Node::Input(input))
-            }
+            Atom::Sym(s) => match self.alg.sym(s).kind.clone() {
+                SymKind::Parameter(k) if k >= self.base_parameters => {
+                    let value = &self.derived_parameters[k - self.base_parameters];
+                    let x = self.lower(value);
+                    self.intern(Node::Derived(k, x))
+                }
+                kind => {
+                    let input = match kind {
+                        SymKind::Coordinate(i) => Input::Coordinate(i),
+                        SymKind::Velocity(i) => Input::Velocity(i),
+                        SymKind::Parameter(i) => Input::Parameter(i),
+                        SymKind::Pi => Input::Pi,
+                        SymKind::Local => {
+                            unreachable!("integration variables are integrated out in expand")
+                        }
+                    };
+                    self.intern(Node::Input(input))
+                }
+            },
             Atom::Sin(u) => {
                 let x = self.lower(&u);
                 self.intern(Node::Sin(x))
@@ -493,17 +713,20 @@ impl<'a> Lowering<'a> {
 /// here, repeatedly, the pair of factors that occurs in most products (or the pair of terms,
 /// with their relative sign, in most sums) becomes a node of its own, and every product
 /// (sum) that contains the pair uses it. Each step saves one operation per extra use.
-pub fn share_pairs(program: Program) -> Program {
+fn share_pairs(program: Program, budget: &mut Budget) -> Result<Program, AlgebraError> {
     let mut nodes: Vec<Node> = program.nodes.iter().cloned().collect();
     let live = program.live_nodes();
     let mut users: Vec<usize> = live.iter().map(|id| id.0 as usize).collect();
     loop {
+        // one unit per node looked at and per pair counted
+        let mut scanned = users.len() as u64;
         // products
         let mut pairs: HashMap<(NodeId, NodeId), usize> = HashMap::new();
         let mut sums: HashMap<(NodeId, NodeId, bool), usize> = HashMap::new();
         for &u in &users {
             match &nodes[u] {
                 Node::Mul(f) if f.len() >= 3 => {
+                    scanned += (f.len() * f.len() / 2) as u64;
                     for (x, &a) in f.iter().enumerate() {
                         for &b in &f[x + 1..] {
                             if a != b {
@@ -513,6 +736,7 @@ pub fn share_pairs(program: Program) -> Program {
                     }
                 }
                 Node::Sum(t) if t.len() >= 3 => {
+                    scanned += (t.len() * t.len() / 2) as u64;
                     for (x, &(sa, a)) in t.iter().enumerate() {
                         for &(sb, b) in &t[x + 1..] {
                             if a != b {
@@ -525,6 +749,7 @@ pub fn share_pairs(program: Program) -> Program {
                 _ => {}
             }
         }
+        budget.charge(scanned)?;
         // the most frequent pair; ties go to the smallest ids, so the result is deterministic
         let best_mul = pairs
             .into_iter()
@@ -578,7 +803,7 @@ pub fn share_pairs(program: Program) -> Program {
             _ => break,
         }
     }
-    rebuild(&nodes, &program.outputs)
+    Ok(rebuild(&nodes, &program.outputs))
 }
 
 /// Removes the first element matching `pred`.
@@ -602,12 +827,23 @@ fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
         if let Some(&m) = map.get(&id) {
             return m;
         }
+        stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
+            visit_unbounded(id, nodes, map, program)
+        })
+    }
+    fn visit_unbounded(
+        id: NodeId,
+        nodes: &[Node],
+        map: &mut HashMap<NodeId, NodeId>,
+        program: &mut Program,
+    ) -> NodeId {
         let mut node = nodes[id.0 as usize].clone();
         let remap = |x: NodeId, map: &mut HashMap<NodeId, NodeId>, program: &mut Program| {
             visit(x, nodes, map, program)
         };
         node = match node {
             Node::Num(_) | Node::Input(_) => node,
+            Node::Derived(k, a) => Node::Derived(k, remap(a, map, program)),
             Node::Sin(a) => Node::Sin(remap(a, map, program)),
             Node::Cos(a) => Node::Cos(remap(a, map, program)),
             Node::Sqrt(a) => Node::Sqrt(remap(a, map, program)),

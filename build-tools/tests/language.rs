@@ -7,11 +7,11 @@ use build_tools::parse::parse_model;
 
 fn derived_mass_matrix(text: &str) -> Vec<Vec<String>> {
     let model = parse_model("models/test_model.toml", text).unwrap_or_else(|d| panic!("{d}"));
-    let mut expanded = expand(&model).unwrap_or_else(|d| panic!("{d}"));
-    let d = derive(&mut expanded).unwrap();
+    let expanded = expand(&model).unwrap_or_else(|d| panic!("{d}"));
+    let d = derive(&model, expanded).unwrap_or_else(|d| panic!("{d}"));
     d.mass_matrix
         .iter()
-        .map(|row| row.iter().map(|p| expanded.algebra.display(p)).collect())
+        .map(|row| row.iter().map(|p| d.algebra.display(p)).collect())
         .collect()
 }
 

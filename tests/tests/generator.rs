@@ -94,11 +94,11 @@ fn the_staleness_check_catches_an_edited_and_an_orphaned_file() {
         "{report}"
     );
     assert!(
-        report.contains("-        vector[0] = m * L * g * sin_theta * lit::<Real>(1.01);"),
+        report.contains("-        gravity[0] = m * L * g * sin_theta * lit::<Real>(1.01);"),
         "{report}"
     );
     assert!(
-        report.contains("+        vector[0] = m * L * g * sin_theta;"),
+        report.contains("+        gravity[0] = m * L * g * sin_theta;"),
         "{report}"
     );
     assert!(
@@ -128,7 +128,7 @@ fn the_macro_expansion_is_the_generated_file() {
                 .all(|a| matches!(a.style, syn::AttrStyle::Inner(_)))
         );
         let body = quote::quote! { #(#inner)* #(#items)* };
-        let formatted = build_tools::emit::format_module(body);
+        let formatted = build_tools::emit::format_module(body).unwrap();
         let generated =
             std::fs::read_to_string(root().join(format!("crane-models/src/generated/{id}.rs")))
                 .unwrap();

@@ -9,8 +9,10 @@ use crate::symbolic::Coef;
 use num_bigint::BigInt;
 use num_traits::Zero;
 
-/// Deepest nesting of parentheses, brackets and operators accepted; deeper input is
-/// rejected instead of risking the stack.
+/// Deepest nesting of parentheses, brackets, calls, indexing, powers and unary signs
+/// accepted; deeper input is rejected instead of risking the stack. Chains of `+ -` and
+/// `* /` are flat nodes ([`ExprKind::Sum`], [`ExprKind::Product`]) of any length, so the
+/// depth of every expression tree, and of every recursion over one, is bounded by this.
 pub const MAX_DEPTH: usize = 64;
 
 /// A parsed expression.
@@ -22,21 +24,6 @@ pub struct Expr {
     pub span: Span,
 }
 
-/// Binary operators.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BinOp {
-    /// `+`
-    Add,
-    /// `-`
-    Sub,
-    /// `*`
-    Mul,
-    /// `/`
-    Div,
-    /// `^`
-    Pow,
-}
-
 /// Expression node kinds.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExprKind {
@@ -46,8 +33,12 @@ pub enum ExprKind {
     Name(String),
     /// Unary minus.
     Neg(Box<Expr>),
-    /// A binary operation.
-    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `a + b - c ...`: two or more terms, each `true` when subtracted (the first never is).
+    Sum(Vec<(bool, Expr)>),
+    /// `a * b / c ...`: two or more factors, each `true` when divided by (the first never is).
+    Product(Vec<(bool, Expr)>),
+    /// `base ^ exponent`.
+    Power(Box<Expr>, Box<Expr>),
     /// A function call `name(args)`.
     Call {
         /// Function name.
@@ -385,42 +376,34 @@ impl Parser {
 
     fn expr(&mut self) -> Result<Expr, ParseError> {
         self.enter()?;
-        let mut lhs = self.term()?;
+        let first = self.term()?;
+        let mut terms = vec![(false, first)];
         loop {
-            let op = match self.peek() {
-                Tok::Sym('+') => BinOp::Add,
-                Tok::Sym('-') => BinOp::Sub,
+            let minus = match self.peek() {
+                Tok::Sym('+') => false,
+                Tok::Sym('-') => true,
                 _ => break,
             };
             self.pos += 1;
-            let rhs = self.term()?;
-            let span = lhs.span.join(rhs.span);
-            lhs = Expr {
-                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-                span,
-            };
+            terms.push((minus, self.term()?));
         }
         self.depth -= 1;
-        Ok(lhs)
+        Ok(chain(terms, ExprKind::Sum))
     }
 
     fn term(&mut self) -> Result<Expr, ParseError> {
-        let mut lhs = self.unary()?;
+        let first = self.unary()?;
+        let mut factors = vec![(false, first)];
         loop {
-            let op = match self.peek() {
-                Tok::Sym('*') => BinOp::Mul,
-                Tok::Sym('/') => BinOp::Div,
+            let divide = match self.peek() {
+                Tok::Sym('*') => false,
+                Tok::Sym('/') => true,
                 _ => break,
             };
             self.pos += 1;
-            let rhs = self.unary()?;
-            let span = lhs.span.join(rhs.span);
-            lhs = Expr {
-                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-                span,
-            };
+            factors.push((divide, self.unary()?));
         }
-        Ok(lhs)
+        Ok(chain(factors, ExprKind::Product))
     }
 
     fn unary(&mut self) -> Result<Expr, ParseError> {
@@ -453,7 +436,7 @@ impl Parser {
             self.depth -= 1;
             let span = base.span.join(exponent.span);
             return Ok(Expr {
-                kind: ExprKind::Binary(BinOp::Pow, Box::new(base), Box::new(exponent)),
+                kind: ExprKind::Power(Box::new(base), Box::new(exponent)),
                 span,
             });
         }
@@ -462,11 +445,12 @@ impl Parser {
 
     fn postfix(&mut self) -> Result<Expr, ParseError> {
         let mut e = self.primary()?;
+        // each index nests the tree one level deeper, so each one counts towards the depth
+        let entered = self.depth;
         while *self.peek() == Tok::Sym('[') {
             self.pos += 1;
             self.enter()?;
             let index = self.expr()?;
-            self.depth -= 1;
             let (_, end) = self.here();
             self.expect(']')?;
             let span = e.span.join(self.origin.span(end - 1, end));
@@ -475,6 +459,7 @@ impl Parser {
                 span,
             };
         }
+        self.depth = entered;
         Ok(e)
     }
 
@@ -550,5 +535,17 @@ impl Parser {
             }
             _ => Err(self.unexpected("a number, a name, `(` or `[`")),
         }
+    }
+}
+
+/// One operand alone, or a flat chain of two or more with the span of all of them.
+fn chain(mut operands: Vec<(bool, Expr)>, kind: fn(Vec<(bool, Expr)>) -> ExprKind) -> Expr {
+    if operands.len() == 1 {
+        return operands.pop().expect("one operand").1;
+    }
+    let span = operands[0].1.span.join(operands[operands.len() - 1].1.span);
+    Expr {
+        kind: kind(operands),
+        span,
     }
 }

@@ -6,10 +6,10 @@
 //! problem. Nothing here knows about derivatives or Rust.
 
 pub mod expr;
-pub mod names;
 
 use crate::diagnostic::{Diagnostic, Span};
-use expr::{BinOp, Condition, Expr, ExprKind, Origin};
+use crate::names;
+use expr::{Condition, Expr, ExprKind, Origin};
 use indexmap::IndexMap;
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -130,15 +130,15 @@ struct RawFile {
 #[serde(deny_unknown_fields)]
 struct RawMeta {
     name: Spanned<String>,
-    title: String,
-    source: String,
+    title: Spanned<String>,
+    source: Spanned<String>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawCoordinate {
-    unit: String,
-    doc: String,
+    unit: Spanned<String>,
+    doc: Spanned<String>,
     #[serde(default)]
     actuated: bool,
     domain: Option<Spanned<String>>,
@@ -148,8 +148,8 @@ struct RawCoordinate {
 #[serde(deny_unknown_fields)]
 struct RawParameter {
     value: Spanned<toml::Value>,
-    unit: String,
-    doc: String,
+    unit: Spanned<String>,
+    doc: Spanned<String>,
 }
 
 #[derive(Deserialize)]
@@ -162,26 +162,66 @@ struct RawEnergy {
 
 /// Parses the model file `path` (shown as given) with contents `text`.
 pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
+    let whole = Span::new(0, 0);
+    if let Some((_, c)) = hidden_character(path) {
+        let shown = path.escape_debug().to_string();
+        return Err(Diagnostic::at(
+            &shown,
+            text,
+            whole,
+            format!(
+                "the model file's path contains {}; it would reach the generated code",
+                describe(c)
+            ),
+        ));
+    }
     let id = std::path::Path::new(path)
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("")
         .to_owned();
-    let whole = Span::new(0, 0);
     if let Some(why) = names::check_model_id(&id) {
         return Err(Diagnostic::at(path, text, whole, why));
+    }
+    if let Some((at, c)) = hidden_character(text) {
+        return Err(Diagnostic::at(
+            path,
+            text,
+            Span::new(at, at + c.len_utf8()),
+            format!(
+                "the model file contains {}; a reviewer would not see it",
+                describe(c)
+            ),
+        ));
     }
     let raw: RawFile = toml::from_str(text).map_err(|e| {
         let span = e.span().map_or(whole, |r| Span::new(r.start, r.end));
         Diagnostic::at(path, text, span, e.message().trim_end().to_owned())
     })?;
+    // escapes (`\r`, `\u202E`) are decoded by now: every text that reaches generated code
+    // is checked again as a value
+    let meta = raw.model.get_ref();
+    let visible = |s: &Spanned<String>| -> Result<String, Diagnostic> {
+        match hidden_character(s.get_ref()) {
+            None => Ok(s.get_ref().clone()),
+            Some((_, c)) => Err(Diagnostic::at(
+                path,
+                text,
+                spanned_range(s),
+                format!(
+                    "this text contains {}; it would reach the generated code",
+                    describe(c)
+                ),
+            )),
+        }
+    };
     let mut file = ModelFile {
         id,
         path: path.to_owned(),
         text: text.to_owned(),
         name: String::new(),
-        title: raw.model.get_ref().title.clone(),
-        source: raw.model.get_ref().source.clone(),
+        title: visible(&meta.title)?,
+        source: visible(&meta.source)?,
         coordinates: Vec::new(),
         parameters: Vec::new(),
         derived: Vec::new(),
@@ -242,8 +282,8 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         };
         file.coordinates.push(Coordinate {
             name,
-            unit: c.unit.clone(),
-            doc: c.doc.clone(),
+            unit: visible(&c.unit)?,
+            doc: visible(&c.doc)?,
             actuated: c.actuated,
             domain,
         });
@@ -267,8 +307,8 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         file.parameters.push(Parameter {
             name,
             value: v,
-            unit: p.unit.clone(),
-            doc: p.doc.clone(),
+            unit: visible(&p.unit)?,
+            doc: visible(&p.doc)?,
         });
     }
     for (key, value) in &raw.derived {
@@ -281,10 +321,44 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         let expr = parse_string_expr(path, text, value)?;
         file.definitions.push(Definition { name, expr });
     }
+    if let Some(span) = defined.get(&file.name) {
+        return Err(err(
+            *span,
+            format!(
+                "`{}` is also the model's type name; a quantity of the model cannot share it",
+                file.name
+            ),
+        ));
+    }
     let energy = raw.energy.get_ref();
     file.kinetic = parse_string_expr(path, text, &energy.T)?;
     file.potential = parse_string_expr(path, text, &energy.V)?;
     Ok(file)
+}
+
+/// The first character of `text` a reader could not see or that changes how the text
+/// around it is read: a control character other than tab and newline (a carriage return
+/// only before a newline), or a Unicode bidirectional control (the "Trojan source" pattern).
+fn hidden_character(text: &str) -> Option<(usize, char)> {
+    let mut chars = text.char_indices().peekable();
+    while let Some((at, c)) = chars.next() {
+        let line_ending = c == '\r' && chars.peek().is_some_and(|&(_, n)| n == '\n');
+        let hidden = (c.is_control() && c != '\t' && c != '\n' && !line_ending)
+            || matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' | '\u{061C}');
+        if hidden {
+            return Some((at, c));
+        }
+    }
+    None
+}
+
+fn describe(c: char) -> String {
+    let kind = if c.is_control() {
+        "a control character"
+    } else {
+        "a bidirectional text control"
+    };
+    format!("{kind} (U+{:04X})", c as u32)
 }
 
 fn placeholder() -> Expr {
@@ -334,6 +408,14 @@ fn origin_of(text: &str, span: Span, value: &str) -> Origin {
 
 fn parse_string_expr(path: &str, text: &str, s: &Spanned<String>) -> Result<Expr, Diagnostic> {
     let span = spanned_range(s);
+    if let Some((_, c)) = hidden_character(s.get_ref()) {
+        return Err(Diagnostic::at(
+            path,
+            text,
+            span,
+            format!("this expression contains {}", describe(c)),
+        ));
+    }
     let origin = origin_of(text, span, s.get_ref());
     expr::parse_expr(s.get_ref(), origin).map_err(|e| Diagnostic::at(path, text, e.span, e.message))
 }
@@ -422,16 +504,15 @@ fn constant_value(e: &Expr) -> Result<f64, (Span, String)> {
         ExprKind::Number(c) => c.to_f64().unwrap_or(f64::NAN),
         ExprKind::Name(n) if n == "pi" => std::f64::consts::PI,
         ExprKind::Neg(inner) => -constant_value(inner)?,
-        ExprKind::Binary(op, a, b) => {
-            let (a, b) = (constant_value(a)?, constant_value(b)?);
-            match op {
-                BinOp::Add => a + b,
-                BinOp::Sub => a - b,
-                BinOp::Mul => a * b,
-                BinOp::Div => a / b,
-                BinOp::Pow => a.powf(b),
-            }
-        }
+        ExprKind::Sum(terms) => terms.iter().try_fold(0.0, |acc, (minus, t)| {
+            let v = constant_value(t)?;
+            Ok(if *minus { acc - v } else { acc + v })
+        })?,
+        ExprKind::Product(factors) => factors.iter().try_fold(1.0, |acc, (divide, f)| {
+            let v = constant_value(f)?;
+            Ok(if *divide { acc / v } else { acc * v })
+        })?,
+        ExprKind::Power(a, b) => constant_value(a)?.powf(constant_value(b)?),
         _ => {
             return Err((
                 e.span,

@@ -20,24 +20,33 @@ fn parses_overhead_crane() {
 #[test]
 fn numbers_are_exact() {
     let e = expr::parse_expr("9.81 + 1e-3 + 2.5e2", Origin::Exact(0)).unwrap();
-    let ExprKind::Binary(_, lhs, rhs) = e.kind else {
+    let ExprKind::Sum(terms) = e.kind else {
+        panic!("{:?}", e.kind)
+    };
+    let values: Vec<_> = terms.into_iter().map(|(_, t)| t.kind).collect();
+    let rational =
+        |n: i64, d: i64| ExprKind::Number(crate::symbolic::Coef::new(n.into(), d.into()));
+    assert_eq!(
+        values,
+        [rational(981, 100), rational(1, 1000), rational(250, 1)]
+    );
+}
+
+#[test]
+fn chains_are_flat_and_keep_their_signs() {
+    let long = vec!["x"; 5000].join(" - ");
+    let e = expr::parse_expr(&long, Origin::Exact(0)).unwrap();
+    let ExprKind::Sum(terms) = e.kind else {
         panic!()
     };
-    assert_eq!(
-        rhs.kind,
-        ExprKind::Number(crate::symbolic::Coef::from_integer(250.into()))
-    );
-    let ExprKind::Binary(_, a, b) = lhs.kind else {
+    assert_eq!(terms.len(), 5000);
+    assert!(!terms[0].0 && terms[1..].iter().all(|(minus, _)| *minus));
+    let e = expr::parse_expr("a / b * c", Origin::Exact(0)).unwrap();
+    let ExprKind::Product(factors) = e.kind else {
         panic!()
     };
-    assert_eq!(
-        a.kind,
-        ExprKind::Number(crate::symbolic::Coef::new(981.into(), 100.into()))
-    );
-    assert_eq!(
-        b.kind,
-        ExprKind::Number(crate::symbolic::Coef::new(1.into(), 1000.into()))
-    );
+    let divided: Vec<bool> = factors.iter().map(|(d, _)| *d).collect();
+    assert_eq!(divided, [false, true, false]);
 }
 
 #[test]
@@ -82,4 +91,7 @@ fn deep_nesting_is_an_error_not_a_crash() {
     assert!(e.message.contains("nested"), "{}", e.message);
     let deep = format!("{}x", "-".repeat(10_000));
     assert!(expr::parse_expr(&deep, Origin::Exact(0)).is_err());
+    let deep = format!("v{}", "[0]".repeat(10_000));
+    let e = expr::parse_expr(&deep, Origin::Exact(0)).unwrap_err();
+    assert!(e.message.contains("nested"), "{}", e.message);
 }

@@ -18,6 +18,7 @@ pub use poly::{Coef, Monomial, Poly};
 use indexmap::IndexSet;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::collections::HashMap;
+use std::time::{Duration, Instant};
 
 /// Index of a symbol in an [`Algebra`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -69,20 +70,34 @@ pub enum Atom {
 pub enum AlgebraError {
     /// Division by a polynomial that is identically zero.
     DivisionByZero,
-    /// An exponent too large to expand.
+    /// An exponent too large to expand, or a power whose exponent would pass [`MAX_POWER`].
     ExponentTooLarge,
+    /// A coefficient grew past [`MAX_COEFFICIENT_BITS`].
+    CoefficientTooLarge,
+    /// Functions nested deeper than [`MAX_NESTING`] (e.g. a chain of `let`s of `sin`).
+    NestedTooDeep,
     /// The expression grew past the term limit.
     TooManyTerms(usize),
-    /// The derivation did more term multiplications than the work limit.
+    /// The derivation did more work than the budget allows.
     TooMuchWork(u64),
+    /// The derivation ran past its wall-clock limit.
+    TooSlow(Duration),
 }
 
 impl std::fmt::Display for AlgebraError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             AlgebraError::DivisionByZero => write!(f, "division by zero"),
-            AlgebraError::ExponentTooLarge => {
-                write!(f, "exponent too large to expand (at most {MAX_EXPONENT})")
+            AlgebraError::ExponentTooLarge => write!(
+                f,
+                "exponent too large to expand (at most {MAX_EXPONENT} for one power, {MAX_POWER} in all)"
+            ),
+            AlgebraError::CoefficientTooLarge => write!(
+                f,
+                "a constant grew past {MAX_COEFFICIENT_BITS} bits; no f64 could hold it"
+            ),
+            AlgebraError::NestedTooDeep => {
+                write!(f, "functions are nested more than {MAX_NESTING} deep")
             }
             AlgebraError::TooManyTerms(n) => write!(
                 f,
@@ -90,26 +105,87 @@ impl std::fmt::Display for AlgebraError {
             ),
             AlgebraError::TooMuchWork(n) => write!(
                 f,
-                "the derivation took more than {n} term multiplications; the model is too large to derive"
+                "the derivation needed more than {n} units of work; the model is too large to derive"
+            ),
+            AlgebraError::TooSlow(limit) => write!(
+                f,
+                "the derivation took longer than {} s; the model is too large to derive",
+                limit.as_secs()
             ),
         }
     }
 }
 
-/// Largest integer exponent that is expanded.
+/// Largest integer exponent of one power that is expanded (`(a + b)^64`).
 pub const MAX_EXPONENT: i64 = 64;
+/// Largest exponent of an atom in any monomial; also keeps exponent arithmetic far from
+/// overflowing `i32`, so an exponent can never wrap.
+pub const MAX_POWER: i32 = 4096;
+/// Largest numerator or denominator of a coefficient, in bits (f64 ends near 1024).
+pub const MAX_COEFFICIENT_BITS: u64 = 8192;
+/// Deepest nesting of sin, cos and roots inside each other.
+pub const MAX_NESTING: u32 = 64;
 /// Largest number of terms one polynomial may have before a derivation is stopped.
 pub const MAX_TERMS: usize = 200_000;
-/// Most term-by-term multiplications one derivation may do: under a second of work, while
-/// the largest model here (the bifilar payload) needs about 4,400.
-pub const MAX_WORK: u64 = 20_000_000;
+/// Most work one model may take: term multiplications and additions, each counted once.
+/// The largest model here (the bifilar payload) needs about 0.3 million; this budget is a
+/// few seconds of work, and [`MAX_TIME`] stops whatever it does not catch.
+pub const MAX_WORK: u64 = 30_000_000;
+/// Wall-clock limit of one model's derivation.
+pub const MAX_TIME: Duration = Duration::from_secs(10);
+
+/// Work done so far against the limits: a deterministic count, and a wall-clock backstop.
+#[derive(Clone, Debug)]
+pub struct Budget {
+    work: u64,
+    limit: u64,
+    started: Instant,
+    time_limit: Duration,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Budget::new(MAX_WORK, MAX_TIME)
+    }
+}
+
+impl Budget {
+    /// A budget of `limit` units of work and `time_limit` of wall-clock time, from now.
+    pub fn new(limit: u64, time_limit: Duration) -> Self {
+        Budget {
+            work: 0,
+            limit,
+            started: Instant::now(),
+            time_limit,
+        }
+    }
+
+    /// Counts `units` of work; an error once either limit is passed.
+    pub fn charge(&mut self, units: u64) -> Result<(), AlgebraError> {
+        self.work = self.work.saturating_add(units);
+        if self.work > self.limit {
+            return Err(AlgebraError::TooMuchWork(self.limit));
+        }
+        if self.started.elapsed() > self.time_limit {
+            return Err(AlgebraError::TooSlow(self.time_limit));
+        }
+        Ok(())
+    }
+
+    /// Units of work counted so far.
+    pub fn work(&self) -> u64 {
+        self.work
+    }
+}
 
 /// Symbol table, atom interner and derivative caches: everything a derivation shares.
 pub struct Algebra {
     max_terms: usize,
-    work: u64,
+    budget: Budget,
     symbols: Vec<Symbol>,
     atoms: IndexSet<Atom>,
+    /// Nesting depth of each atom (1 for a symbol), by atom id.
+    depths: Vec<u32>,
     /// `sin(u)` atom → `cos(u)` atom, for the `sin² = 1 − cos²` rewrite.
     sin_to_cos: HashMap<AtomId, AtomId>,
     atom_derivatives: HashMap<(AtomId, SymId), Poly>,
@@ -117,26 +193,37 @@ pub struct Algebra {
 
 impl Default for Algebra {
     fn default() -> Self {
-        Self::with_term_limit(MAX_TERMS)
+        Self::with_budget(Budget::default())
     }
 }
 
 impl Algebra {
-    /// An empty algebra with the default term limit [`MAX_TERMS`].
+    /// An empty algebra with the default limits.
     pub fn new() -> Self {
         Self::default()
     }
 
-    /// An empty algebra that refuses polynomials of more than `max_terms` terms.
-    pub fn with_term_limit(max_terms: usize) -> Self {
+    /// An empty algebra that stops when `budget` runs out.
+    pub fn with_budget(budget: Budget) -> Self {
         Algebra {
-            max_terms,
-            work: 0,
+            max_terms: MAX_TERMS,
+            budget,
             symbols: Vec::new(),
             atoms: IndexSet::new(),
+            depths: Vec::new(),
             sin_to_cos: HashMap::new(),
             atom_derivatives: HashMap::new(),
         }
+    }
+
+    /// The work budget so far, for later stages to go on charging their own work to.
+    pub fn budget(&self) -> &Budget {
+        &self.budget
+    }
+
+    /// Number of symbols; symbol ids are `0..symbol_count()` in creation order.
+    pub fn symbol_count(&self) -> usize {
+        self.symbols.len()
     }
 
     /// Adds a symbol and returns it as a polynomial and as an id.
@@ -146,7 +233,7 @@ impl Algebra {
             name: name.to_owned(),
             kind,
         });
-        let atom = self.intern(Atom::Sym(id));
+        let atom = self.intern(Atom::Sym(id)).expect("a symbol has depth 1");
         (id, Poly::atom(atom))
     }
 
@@ -167,32 +254,61 @@ impl Algebra {
         self.atoms.len()
     }
 
-    fn intern(&mut self, atom: Atom) -> AtomId {
+    fn intern(&mut self, atom: Atom) -> Result<AtomId, AlgebraError> {
+        if let Some(index) = self.atoms.get_index_of(&atom) {
+            return Ok(AtomId(index as u32));
+        }
+        let depth = match &atom {
+            Atom::Sym(_) => 1,
+            Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) => 1 + self.poly_depth(u),
+        };
+        if depth > MAX_NESTING {
+            return Err(AlgebraError::NestedTooDeep);
+        }
         let (index, _) = self.atoms.insert_full(atom);
-        AtomId(index as u32)
+        self.depths.push(depth);
+        Ok(AtomId(index as u32))
     }
 
-    /// `a + b`.
-    pub fn add(&self, a: &Poly, b: &Poly) -> Poly {
-        a.add(b)
+    fn poly_depth(&self, p: &Poly) -> u32 {
+        p.terms()
+            .iter()
+            .flat_map(|(m, _)| m.factors())
+            .map(|&(a, _)| self.depths[a.0 as usize])
+            .max()
+            .unwrap_or(0)
     }
 
-    /// `a − b`.
-    pub fn sub(&self, a: &Poly, b: &Poly) -> Poly {
-        a.add(&b.scale(&-Coef::one()))
+    /// `a + b`, counted as work.
+    pub fn add(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+        self.budget.charge((a.len() + b.len()) as u64)?;
+        let sum = a.add(b);
+        if sum.len() > self.max_terms {
+            return Err(AlgebraError::TooManyTerms(self.max_terms));
+        }
+        Ok(sum)
+    }
+
+    /// `a − b`, counted as work.
+    pub fn sub(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+        self.add(a, &b.scale(&-Coef::one()))
     }
 
     /// `a · b` in normal form.
     pub fn mul(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
-        self.work += (a.len() * b.len()) as u64;
-        if self.work > MAX_WORK {
-            return Err(AlgebraError::TooMuchWork(MAX_WORK));
-        }
+        self.budget.charge((a.len() * b.len()) as u64)?;
         let mut acc: HashMap<Monomial, Coef> = HashMap::new();
         for (ma, ca) in a.terms() {
             for (mb, cb) in b.terms() {
+                // every monomial stays within MAX_POWER, so one product cannot overflow i32
                 let m = ma.mul(mb);
+                if m.factors().iter().any(|&(_, e)| e.abs() > MAX_POWER) {
+                    return Err(AlgebraError::ExponentTooLarge);
+                }
                 let c = ca * cb;
+                if c.numer().bits().max(c.denom().bits()) > MAX_COEFFICIENT_BITS {
+                    return Err(AlgebraError::CoefficientTooLarge);
+                }
                 if self.needs_reduction(&m) {
                     let reduced = self.reduce(m)?;
                     for (rm, rc) in reduced.terms() {
@@ -249,7 +365,7 @@ impl Algebra {
         }
         // Pull out the rational content so `1/(2a + 2b)` and `1/(a + b)` share one atom.
         let (content, primitive) = a.primitive_part();
-        let atom = self.intern(Atom::Root(primitive, 1));
+        let atom = self.intern(Atom::Root(primitive, 1))?;
         Ok(Poly::from_terms([(
             Monomial::from_pairs(vec![(atom, -1)]),
             content.recip(),
@@ -285,7 +401,7 @@ impl Algebra {
                 Err(AlgebraError::DivisionByZero)
             };
         }
-        let atom = self.intern(Atom::Root(a.clone(), q as u32));
+        let atom = self.intern(Atom::Root(a.clone(), q as u32))?;
         let p32 = p as i32;
         self.normalize(Poly::from_terms([(
             Monomial::from_pairs(vec![(atom, p32)]),
@@ -299,31 +415,31 @@ impl Algebra {
     }
 
     /// `sin(u)` in normal form.
-    pub fn sin(&mut self, u: &Poly) -> Poly {
+    pub fn sin(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
         if u.is_zero() {
-            return Poly::zero();
+            return Ok(Poly::zero());
         }
         let (negative, arg) = canonical_sign(u);
-        let (sin, _) = self.sin_cos_atoms(arg);
+        let (sin, _) = self.sin_cos_atoms(arg)?;
         let s = Poly::atom(sin);
-        if negative { s.scale(&-Coef::one()) } else { s }
+        Ok(if negative { s.scale(&-Coef::one()) } else { s })
     }
 
     /// `cos(u)` in normal form.
-    pub fn cos(&mut self, u: &Poly) -> Poly {
+    pub fn cos(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
         if u.is_zero() {
-            return Poly::constant(Coef::one());
+            return Ok(Poly::constant(Coef::one()));
         }
         let (_, arg) = canonical_sign(u);
-        let (_, cos) = self.sin_cos_atoms(arg);
-        Poly::atom(cos)
+        let (_, cos) = self.sin_cos_atoms(arg)?;
+        Ok(Poly::atom(cos))
     }
 
-    fn sin_cos_atoms(&mut self, arg: Poly) -> (AtomId, AtomId) {
-        let sin = self.intern(Atom::Sin(arg.clone()));
-        let cos = self.intern(Atom::Cos(arg));
+    fn sin_cos_atoms(&mut self, arg: Poly) -> Result<(AtomId, AtomId), AlgebraError> {
+        let sin = self.intern(Atom::Sin(arg.clone()))?;
+        let cos = self.intern(Atom::Cos(arg))?;
         self.sin_to_cos.insert(sin, cos);
-        (sin, cos)
+        Ok((sin, cos))
     }
 
     /// Every (sin u, cos u) atom pair, in creation order.
@@ -425,10 +541,7 @@ impl Algebra {
                 let rest = m.with_exponent_at(index, e - 1);
                 let term = Poly::from_terms([(rest, c * Coef::from_integer(e.into()))]);
                 let product = self.mul(&term, &da)?;
-                result = result.add(&product);
-                if result.len() > self.max_terms {
-                    return Err(AlgebraError::TooManyTerms(self.max_terms));
-                }
+                result = self.add(&result, &product)?;
             }
         }
         Ok(result)
@@ -453,7 +566,7 @@ impl Algebra {
             }
             Atom::Cos(u) => {
                 let du = self.diff(&u, s)?;
-                let sin = self.sin(&u);
+                let sin = self.sin(&u)?;
                 self.mul(&sin.scale(&-Coef::one()), &du)?
             }
             Atom::Root(u, n) => {
@@ -501,44 +614,6 @@ impl Algebra {
         })
     }
 
-    /// `p` with symbol `s` replaced by the constant `value`.
-    pub fn substitute(&mut self, p: &Poly, s: SymId, value: &Poly) -> Result<Poly, AlgebraError> {
-        let mut result = Poly::zero();
-        for (m, c) in p.terms() {
-            let mut term = Poly::constant(c.clone());
-            for &(a, e) in m.factors() {
-                let base = self.substitute_atom(a, s, value)?;
-                let f = self.powi(&base, e as i64)?;
-                term = self.mul(&term, &f)?;
-            }
-            result = result.add(&term);
-        }
-        Ok(result)
-    }
-
-    fn substitute_atom(&mut self, a: AtomId, s: SymId, value: &Poly) -> Result<Poly, AlgebraError> {
-        Ok(match self.atom(a).clone() {
-            Atom::Sym(id) if id == s => value.clone(),
-            Atom::Sym(_) => Poly::atom(a),
-            Atom::Sin(u) => {
-                let u = self.substitute(&u, s, value)?;
-                self.sin(&u)
-            }
-            Atom::Cos(u) => {
-                let u = self.substitute(&u, s, value)?;
-                self.cos(&u)
-            }
-            Atom::Root(u, n) => {
-                let u = self.substitute(&u, s, value)?;
-                if n == 1 {
-                    self.recip(&u)?
-                } else {
-                    self.powr(&u, &Coef::new(1.into(), (n as i64).into()))?
-                }
-            }
-        })
-    }
-
     /// Human-readable form, for diagnostics and tests.
     pub fn display(&self, p: &Poly) -> String {
         if p.is_zero() {
@@ -579,6 +654,53 @@ impl Algebra {
     }
 }
 
+/// Evaluates polynomials of one algebra in `f64` at one point, each atom once.
+pub struct Evaluator<'a> {
+    alg: &'a Algebra,
+    symbols: Vec<f64>,
+    atoms: HashMap<AtomId, f64>,
+}
+
+impl<'a> Evaluator<'a> {
+    /// An evaluator at the point where symbol `i` has the value `symbols[i]`.
+    pub fn new(alg: &'a Algebra, symbols: Vec<f64>) -> Self {
+        Evaluator {
+            alg,
+            symbols,
+            atoms: HashMap::new(),
+        }
+    }
+
+    /// The value of `p`.
+    pub fn poly(&mut self, p: &Poly) -> f64 {
+        let mut sum = 0.0;
+        for (m, c) in p.terms() {
+            let mut term = c.to_f64().unwrap_or(f64::NAN);
+            for &(a, e) in m.factors() {
+                term *= self.atom(a).powi(e);
+            }
+            sum += term;
+        }
+        sum
+    }
+
+    fn atom(&mut self, a: AtomId) -> f64 {
+        if let Some(&v) = self.atoms.get(&a) {
+            return v;
+        }
+        let v = match self.alg.atom(a) {
+            Atom::Sym(s) => self.symbols.get(s.0 as usize).copied().unwrap_or(f64::NAN),
+            Atom::Sin(u) => self.poly(u).sin(),
+            Atom::Cos(u) => self.poly(u).cos(),
+            Atom::Root(u, 1) => self.poly(u),
+            Atom::Root(u, 2) => self.poly(u).sqrt(),
+            Atom::Root(u, n) => self.poly(u).powf(1.0 / f64::from(*n)),
+        };
+        self.atoms.insert(a, v);
+        v
+    }
+}
+
 /// ∫ p ds over [lo, hi] for `p` polynomial in the symbol `s` (non-negative integer powers,
 /// `s` nowhere else). `Err(None)` when `p` is not polynomial in `s`.
 pub fn integrate_polynomial(
@@ -609,12 +731,12 @@ pub fn integrate_polynomial(
         // ∫ s^k ds = (hi^(k+1) − lo^(k+1)) / (k + 1)
         let upper = alg.powi(hi, k as i64 + 1)?;
         let lower = alg.powi(lo, k as i64 + 1)?;
-        let antiderivative = upper
-            .add(&lower.scale(&-Coef::one()))
+        let antiderivative = alg
+            .sub(&upper, &lower)?
             .scale(&Coef::new(1.into(), (k as i64 + 1).into()));
         let term = Poly::from_terms([(rest, c.clone())]);
         let product = alg.mul(&term, &antiderivative)?;
-        result = result.add(&product);
+        result = alg.add(&result, &product)?;
     }
     Ok(result)
 }

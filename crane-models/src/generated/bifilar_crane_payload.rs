@@ -10,12 +10,17 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
+///
+/// Derived parameters, computed from these wherever they are used:
+///
+/// - `a = sqrt(h0^2 + b^2)`
+/// - `cbeta = b/a`
+/// - `sbeta = h0/a`
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     /// distance from the cart point B to the payload CoG E at rest (Table I) (unit: m).
@@ -34,21 +39,6 @@ pub struct Params<Real> {
     pub l_c: Real,
     /// acceleration due to gravity (not given in the paper) (unit: m/s^2).
     pub g: Real,
-    /// Derived parameter `a = sqrt(h0^2 + b^2)`, set by `params_from_values` from the parameters above.
-    pub a: Real,
-    /// Derived parameter `cbeta = b/a`, set by `params_from_values` from the parameters above.
-    pub cbeta: Real,
-    /// Derived parameter `sbeta = h0/a`, set by `params_from_values` from the parameters above.
-    pub sbeta: Real,
-}
-
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <BifilarCranePayload as LagrangianModel<
-            7,
-        >>::params_from_values(&[10.0, 0.25, 1.0, 10000.0, 1000.0, 2.0, 2.0, 9.81])
-            .expect("one default per parameter")
-    }
 }
 
 /// Bifilar crane payload (sway and skew) on a translating and rotating cart (`models/bifilar_crane_payload.toml`).
@@ -58,7 +48,7 @@ pub struct BifilarCranePayload;
 impl LagrangianModel<7> for BifilarCranePayload {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "bifilar_crane_payload";
-    const NAME: &'static str = stringify!(BifilarCranePayload);
+    const NAME: &'static str = "BifilarCranePayload";
     const TITLE: &'static str = "Bifilar crane payload (sway and skew) on a translating and rotating cart";
     const SOURCE: &'static str = "Cibicik, Myhre, Egeland: Modeling and Control of a Bifilar Crane Payload, eqs. (1)-(19), (27)-(35), Table I";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -210,29 +200,15 @@ impl LagrangianModel<7> for BifilarCranePayload {
         if values.len() != 8 {
             return None;
         }
-        let h0 = values[0];
-        let b = values[1];
-        let c = values[2];
-        let m1 = values[3];
-        let m2 = values[4];
-        let l_p = values[5];
-        let l_c = values[6];
-        let g = values[7];
-        let a = { (h0 * h0 + b * b).sqrt() };
-        let cbeta = { b * (lit::<Real>(1.0) / a) };
-        let sbeta = { h0 * (lit::<Real>(1.0) / a) };
         Some(Params {
-            h0,
-            b,
-            c,
-            m1,
-            m2,
-            l_p,
-            l_c,
-            g,
-            a,
-            cbeta,
-            sbeta,
+            h0: values[0],
+            b: values[1],
+            c: values[2],
+            m1: values[3],
+            m2: values[4],
+            l_p: values[5],
+            l_c: values[6],
+            g: values[7],
         })
     }
 
@@ -275,42 +251,42 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t12 = t7 * t11;
         let t13 = cos_phi * sin_psi;
         let t14 = m1 + m2;
-        let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = (t0 + t1 * t2) * t3;
-        matrix[(0, 1)] = -cos_phi * t4 * t5;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 3)] = -(cos_phi * sin_alpha - cos_alpha * t6) * t7;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = t7 * (sin_alpha * t6 + cos_phi * cos_alpha);
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(0, 5)] = t7 * t8;
-        matrix[(5, 0)] = matrix[(0, 5)];
-        matrix[(0, 6)] = -t3
+        let mut mass = SMatrix::<Real, 7, 7>::zeros();
+        mass[(0, 0)] = (t0 + t1 * t2) * t3;
+        mass[(0, 1)] = -cos_phi * t4 * t5;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 3)] = -(cos_phi * sin_alpha - cos_alpha * t6) * t7;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = t7 * (sin_alpha * t6 + cos_phi * cos_alpha);
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = t7 * t8;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(0, 6)] = -t3
             * ((sin_theta * sin_psi + cos_theta * t8) * t9 + t0 * sin_psi);
-        matrix[(6, 0)] = matrix[(0, 6)];
-        matrix[(1, 1)] = t3 * (l_p * l_p * (lit::<Real>(1.0) - t2 * t10) + t0 * t10);
-        matrix[(1, 2)] = -t4 * sin_phi;
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = -cos_alpha * t12;
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -sin_alpha * t12;
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = t7 * t13;
-        matrix[(5, 1)] = matrix[(1, 5)];
-        matrix[(1, 6)] = t3 * cos_phi
+        mass[(6, 0)] = mass[(0, 6)];
+        mass[(1, 1)] = t3 * (l_p * l_p * (lit::<Real>(1.0) - t2 * t10) + t0 * t10);
+        mass[(1, 2)] = -t4 * sin_phi;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -cos_alpha * t12;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_alpha * t12;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = t7 * t13;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(1, 6)] = t3 * cos_phi
             * (t9 * (cos_theta * sin_psi - sin_theta * t8) + t0 * t8);
-        matrix[(6, 1)] = matrix[(1, 6)];
-        matrix[(2, 2)] = t4;
-        matrix[(2, 6)] = t4 * t11;
-        matrix[(6, 2)] = matrix[(2, 6)];
-        matrix[(3, 3)] = t14;
-        matrix[(3, 6)] = t7 * (sin_alpha * t13 - cos_alpha * sin_phi);
-        matrix[(6, 3)] = matrix[(3, 6)];
-        matrix[(4, 4)] = t14;
-        matrix[(4, 6)] = -t7 * (sin_alpha * sin_phi + cos_alpha * t13);
-        matrix[(6, 4)] = matrix[(4, 6)];
-        matrix[(5, 5)] = t14;
-        matrix[(6, 6)] = lit::<Real>(0.08333333333333333)
+        mass[(6, 1)] = mass[(1, 6)];
+        mass[(2, 2)] = t4;
+        mass[(2, 6)] = t4 * t11;
+        mass[(6, 2)] = mass[(2, 6)];
+        mass[(3, 3)] = t14;
+        mass[(3, 6)] = t7 * (sin_alpha * t13 - cos_alpha * sin_phi);
+        mass[(6, 3)] = mass[(3, 6)];
+        mass[(4, 4)] = t14;
+        mass[(4, 6)] = -t7 * (sin_alpha * sin_phi + cos_alpha * t13);
+        mass[(6, 4)] = mass[(4, 6)];
+        mass[(5, 5)] = t14;
+        mass[(6, 6)] = lit::<Real>(0.08333333333333333)
             * (m1
                 * (l_p * l_p
                     * (t2
@@ -321,7 +297,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
                                 + t5 * t6 * lit::<Real>(2.0)))
                     + t0 * (lit::<Real>(1.0) - t10 * cos_psi * cos_psi))
                 + m2 * l_c * l_c);
-        matrix
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -341,129 +317,107 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m1 = params.m1;
         let l_p = params.l_p;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t0 = m1 * lit::<Real>(0.08333333333333333);
-        let t1 = l_p * l_p;
-        let t2 = t1 * cos_theta;
-        let t3 = theta_dot * t2;
+        let t0 = l_p * l_p;
+        let t1 = m1 * lit::<Real>(0.08333333333333333);
+        let t2 = t0 * t1;
+        let t3 = sin_theta * t2;
+        let t4 = cos_theta * t3;
         let (sin_phi, cos_phi) = phi.sin_cos();
+        let t5 = theta_dot * cos_phi;
+        let t6 = sin_theta * sin_theta;
+        let t7 = t2 * t6;
+        let t8 = h0 * h0 * lit::<Real>(12.0);
+        let t9 = t0 * t6;
+        let t10 = (t8 - t9) * sin_phi;
+        let t11 = cos_phi * psi_dot;
+        let t12 = t1 * t11;
+        let t13 = sin_phi * sin_phi;
+        let t14 = h0 * h0 * lit::<Real>(12.0);
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t4 = sin_phi * cos_psi;
-        let t5 = cos_theta * sin_psi - sin_theta * t4;
-        let t6 = h0 * h0 * lit::<Real>(12.0);
-        let t7 = sin_theta * sin_theta;
-        let t8 = t1 * t7;
-        let t9 = t6 - t8;
-        let t10 = psi_dot * cos_phi;
-        let t11 = theta_dot * cos_phi;
-        let t12 = cos_psi * alpha_dot;
-        let t13 = cos_theta * phi_dot;
-        let t14 = sin_theta * cos_phi;
-        let t15 = psi_dot * t14;
-        let t16 = t13 + t15 - t5 * alpha_dot;
-        let t17 = t0 * t1;
-        let t18 = sin_theta * t16 * t17;
-        let t19 = sin_psi * alpha_dot;
-        let t20 = sin_phi * psi_dot;
-        let t21 = cos_phi * t12;
-        let t22 = t20 - t21;
-        let t23 = t20 - theta_dot;
-        let t24 = sin_theta * sin_psi;
-        let t25 = sin_phi * sin_phi;
-        let t26 = lit::<Real>(1.0) - t25;
-        let t27 = sin_phi * phi_dot;
-        let t28 = t0 * cos_phi;
-        let t29 = sin_theta * sin_phi;
-        let t30 = cos_phi * cos_phi;
-        let t31 = sin_phi * sin_psi;
-        let t32 = cos_theta
-            * (cos_psi
-                * (sin_phi * (t13 + t15)
-                    - alpha_dot
-                        * (sin_theta * cos_psi * (t30 - lit::<Real>(2.0))
-                            + cos_theta * lit::<Real>(2.0) * t31))
-                + sin_psi * (sin_theta * phi_dot - cos_theta * t10)
-                - sin_theta * alpha_dot);
-        let t33 = phi_dot - t19;
-        let t34 = sin_psi * phi_dot - alpha_dot;
-        let t35 = cos_phi * t34 + t4 * psi_dot;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let t36 = sin_phi * t33;
-        let t37 = m1 * h0;
-        let t38 = t4 * phi_dot + sin_psi * t10;
-        let t39 = cos_psi * t10;
-        let t40 = sin_phi * t34 - t39;
-        let t41 = cos_phi * t33;
-        let t42 = cos_psi * cos_phi;
-        let t43 = theta_dot * sin_phi;
-        let t44 = psi_dot - t43;
-        let t45 = lit::<Real>(2.0) - t30;
-        let t46 = sin_phi * lit::<Real>(2.0);
-        let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = sin_theta * t0 * t3;
-        matrix[(0, 1)] = t0
-            * (sin_phi * ((l_p * t5 * sin_theta * l_p + t4 * t6) * alpha_dot + t9 * t10)
-                + t8 * t11 - t6 * t12);
-        matrix[(0, 2)] = t18;
-        matrix[(0, 6)] = -t0
-            * (cos_psi
-                * (t6 * psi_dot + t2 * t14 * t19
-                    - sin_phi * (t6 * t22 - l_p * (t20 - theta_dot - t21) * l_p * t7))
-                - t2 * t23 * t24);
-        matrix[(1, 0)] = t0
-            * (l_p * l_p * (sin_theta * (sin_phi * t16 + theta_dot * t14) - t11)
-                - t6 * (sin_phi * t10 - t12 * t26));
-        matrix[(1, 1)] = -(t9 * t27 + t3 * t14) * t28;
-        matrix[(1, 2)] = -t2 * t16 * t28;
-        matrix[(1, 6)] = t0
-            * (cos_psi
-                * (phi_dot * (h0 * t26 * h0 * lit::<Real>(12.0) + t8 * t25)
-                    - alpha_dot
-                        * (sin_psi
-                            * (t6 * t26
-                                - l_p * l_p
-                                    * (lit::<Real>(1.0)
-                                        - sin_theta * sin_theta * (lit::<Real>(1.0) + t25)))
-                            + sin_theta * t2 * t4 * lit::<Real>(2.0))
-                    - t3 * sin_phi * t14)
-                - t2 * (sin_psi * (phi_dot * t29 - cos_theta * t11) - alpha_dot * t29));
-        matrix[(2, 0)] = -t18;
-        matrix[(2, 1)] = -cos_phi * t17 * (phi_dot - cos_theta * t16);
-        matrix[(2, 6)] = t17 * (t32 - t4 * t33);
-        matrix[(3, 0)] = (t35 * cos_alpha + sin_alpha * t36) * t37;
-        matrix[(3, 1)] = t37 * (cos_alpha * t38 + t21 * sin_alpha);
-        matrix[(3, 6)] = -t37 * (sin_alpha * t40 + cos_alpha * t41);
-        matrix[(4, 0)] = t37 * (t35 * sin_alpha - cos_alpha * t36);
-        matrix[(4, 1)] = t37 * (sin_alpha * t38 - t21 * cos_alpha);
-        matrix[(4, 6)] = -t37 * (sin_alpha * t41 - cos_alpha * t40);
-        matrix[(5, 0)] = t37 * (phi_dot * t42 - psi_dot * t31);
-        matrix[(5, 1)] = -t37 * (phi_dot * t31 - t39);
-        matrix[(6, 0)] = -t0
-            * (cos_psi
-                * (l_p * l_p * (sin_theta * (cos_phi * t16 - theta_dot * t29) + t43)
-                    + sin_phi * t6 * t22) + t3 * t24);
-        matrix[(6, 1)] = -t0
-            * (l_p * l_p
-                * (sin_theta
+        let t15 = sin_phi * sin_psi;
+        let t16 = cos_theta * sin_theta;
+        let t17 = t1
+            * (((lit::<Real>(1.0) - t13) * t14 + t9 * t13) * cos_psi - t0 * t15 * t16);
+        let t18 = t10 * t12 - alpha_dot * t17;
+        let t19 = t4 * phi_dot + t7 * t11;
+        let t20 = sin_phi * cos_psi;
+        let t21 = cos_theta * sin_psi - sin_theta * t20;
+        let t22 = t3 * t21;
+        let t23 = alpha_dot * t22;
+        let t24 = cos_phi * alpha_dot;
+        let t25 = l_p * sin_theta * l_p;
+        let t26 = t1 * cos_psi;
+        let t27 = (t21 * t25 + t8 * t20) * t26;
+        let t28 = t24 * t27;
+        let t29 = t2 * cos_theta * cos_theta;
+        let t30 = cos_phi * phi_dot;
+        let t31 = cos_phi * cos_phi;
+        let t32 = t4 * t31;
+        let t33 = cos_theta * t2;
+        let t34 = t21 * t33;
+        let t35 = psi_dot * t32 - t24 * t34;
+        let t36 = sin_theta * (t31 - lit::<Real>(2.0));
+        let t37 = t1
+            * (t8 * cos_psi * sin_psi * t31
+                - l_p * l_p
                     * (cos_psi
-                        * (cos_phi * (t14 * (phi_dot + t19) - cos_theta * t44)
-                            - alpha_dot * lit::<Real>(2.0) * (t24 + cos_theta * t4))
-                        + cos_theta * sin_phi * alpha_dot - sin_psi * t14 * t23)
-                    + sin_psi * t12)
-                + t6 * (cos_psi * (phi_dot * t25 - t19 * t30) + t10 * t31));
-        matrix[(6, 2)] = -t17 * (t32 + sin_psi * (t10 + t4 * alpha_dot));
-        matrix[(6, 6)] = t0
-            * (l_p * l_p
-                * (cos_psi
-                    * (sin_theta
-                        * (sin_psi
-                            * (sin_theta * (psi_dot * t45 - theta_dot * t46)
-                                + cos_theta * cos_phi * phi_dot)
-                            - cos_psi
-                                * (t14 * t27
-                                    - cos_theta * (psi_dot * t46 - theta_dot * t45)))
-                        - sin_psi * t44) - sin_theta * cos_theta * t23)
-                + t6 * t38 * t42);
-        matrix
+                        * (sin_psi * (lit::<Real>(1.0) + sin_theta * t36)
+                            - t16 * t20 * lit::<Real>(2.0)) + sin_phi * t16));
+        let t38 = alpha_dot * t37;
+        let t39 = t2
+            * (cos_psi
+                * (t15
+                    - cos_theta * (cos_psi * t36 + cos_theta * t15 * lit::<Real>(2.0)))
+                - t16);
+        let t40 = alpha_dot * t39;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t41 = cos_phi * sin_psi;
+        let t42 = sin_phi * sin_alpha + cos_alpha * t41;
+        let t43 = m1 * h0;
+        let t44 = phi_dot * t43;
+        let t45 = cos_psi * t43;
+        let t46 = sin_phi * t45;
+        let t47 = psi_dot * t46;
+        let t48 = t15 * sin_alpha + cos_phi * cos_alpha;
+        let t49 = alpha_dot * t43;
+        let t50 = phi_dot * t46;
+        let t51 = sin_psi * t43;
+        let t52 = t11 * cos_alpha;
+        let t53 = t24 * t45;
+        let t54 = t11 * sin_alpha;
+        let t55 = sin_alpha * t41 - sin_phi * cos_alpha;
+        let t56 = cos_phi * sin_alpha - t15 * cos_alpha;
+        let t57 = t26 * (t13 * t14 + t9 * t31);
+        let t58 = sin_theta * sin_psi + cos_theta * t20;
+        let t59 = t33 * t58;
+        let t60 = t3 * t58;
+        let mut coriolis = SMatrix::<Real, 7, 7>::zeros();
+        coriolis[(0, 0)] = theta_dot * t4;
+        coriolis[(0, 1)] = t5 * t7 + t18;
+        coriolis[(0, 2)] = t19 - t23;
+        coriolis[(0, 6)] = -(psi_dot * t17 + theta_dot * t22 + t28);
+        coriolis[(1, 0)] = t4 * sin_phi * phi_dot - t18 - t5 * t29;
+        coriolis[(1, 1)] = -(t1 * t10 * t30 + theta_dot * t32);
+        coriolis[(1, 2)] = -t29 * t30 - t35;
+        coriolis[(1, 6)] = t17 * phi_dot + t5 * t34 - t38;
+        coriolis[(2, 0)] = t23 - t19;
+        coriolis[(2, 1)] = t35 - t7 * t30;
+        coriolis[(2, 6)] = phi_dot * t22 + t40 - t11 * t34;
+        coriolis[(3, 0)] = t42 * t44 + cos_alpha * t47 - t48 * t49;
+        coriolis[(3, 1)] = cos_alpha * t50 + t51 * t52 + sin_alpha * t53;
+        coriolis[(3, 6)] = t45 * t54 + t42 * t49 - t44 * t48;
+        coriolis[(4, 0)] = t44 * t55 + sin_alpha * t47 - t49 * t56;
+        coriolis[(4, 1)] = sin_alpha * t50 + t51 * t54 - cos_alpha * t53;
+        coriolis[(4, 6)] = t49 * t55 - t44 * t56 - t45 * t52;
+        coriolis[(5, 0)] = t30 * t45 - psi_dot * t15 * t43;
+        coriolis[(5, 1)] = t11 * t45 - t15 * t44;
+        coriolis[(6, 0)] = t28 - t4 * cos_psi * t30 - psi_dot * t57 - theta_dot * t59;
+        coriolis[(6, 1)] = t38 - phi_dot * t57
+            - t12 * (t8 * t15 - t25 * (sin_theta * t15 + cos_theta * cos_psi))
+            - t5 * t60;
+        coriolis[(6, 2)] = -(t40 + phi_dot * t59 + t11 * t60);
+        coriolis[(6, 6)] = t27 * t30 + psi_dot * t37 - theta_dot * t39;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -473,40 +427,43 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let phi = q[0];
         let psi = q[1];
         let theta = q[2];
+        let h0 = params.h0;
         let b = params.b;
         let c = params.c;
         let m1 = params.m1;
         let m2 = params.m2;
         let g = params.g;
-        let a = params.a;
-        let cbeta = params.cbeta;
-        let sbeta = params.sbeta;
         let (sin_psi, cos_psi) = psi.sin_cos();
         let (sin_theta, cos_theta) = theta.sin_cos();
         let t0 = b * cos_theta;
         let t1 = cos_psi * lit::<Real>(2.0) * t0 + c * sin_psi * sin_psi;
-        let t2 = cos_psi * cbeta;
-        let t3 = sin_psi * sbeta;
-        let t4 = lit::<Real>(2.0) * a;
-        let t5 = b * b - a * a;
-        let t6 = (c * (t1 - (t2 + t3) * t4) - t5).sqrt();
-        let t7 = (c * (t1 - t4 * (t2 - t3)) - t5).sqrt();
-        let t8 = t6 + t7;
+        let t2 = b * b;
+        let a = (h0 * h0 + t2).sqrt();
+        let t3 = lit::<Real>(1.0) / a;
+        let cbeta = b * t3;
+        let t4 = cos_psi * cbeta;
+        let sbeta = h0 * t3;
+        let t5 = sin_psi * sbeta;
+        let t6 = lit::<Real>(2.0) * a;
+        let t7 = t2 - a * a;
+        let t8 = (c * (t1 - (t4 + t5) * t6) - t7).sqrt();
+        let t9 = (c * (t1 - t6 * (t4 - t5)) - t7).sqrt();
+        let t10 = t8 + t9;
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t9 = lit::<Real>(0.5) * m1 * g;
-        let t10 = lit::<Real>(1.0) / t6;
-        let t11 = lit::<Real>(1.0) / t7;
-        let t12 = t10 + t11;
-        let t13 = cos_psi * c;
-        let t14 = t9 * cos_phi;
-        let mut vector = SVector::<Real, 7>::zeros();
-        vector[0] = cos_psi * t8 * sin_phi * t9;
-        vector[1] = (t13
-            * (sin_psi * (t0 * t12 - t12 * t13 - cbeta * a * t12)
-                + cos_psi * sbeta * a * (t10 - t11)) + sin_psi * t8) * t14;
-        vector[2] = c * b * t12 * t14 * cos_psi * cos_psi * sin_theta;
-        vector[5] = g * (m1 + m2);
-        vector
+        let t11 = lit::<Real>(0.5) * m1 * g;
+        let t12 = lit::<Real>(1.0) / t8;
+        let t13 = lit::<Real>(1.0) / t9;
+        let t14 = t12 + t13;
+        let t15 = cos_psi * c;
+        let t16 = t11 * cos_phi;
+        let mut gravity = SVector::<Real, 7>::zeros();
+        gravity[0] = cos_psi * t10 * sin_phi * t11;
+        gravity[1] = (t15
+            * (sin_psi * (t0 * t14 - t14 * t15 - a * cbeta * t14)
+                + cos_psi * a * sbeta * (t12 - t13)) + sin_psi * t10) * t16;
+        gravity[2] = c * b * t14 * t16 * cos_psi * cos_psi * sin_theta;
+        gravity[5] = g * (m1 + m2);
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -561,33 +518,33 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t29 = sin_phi * t8 - t26;
         let t30 = cos_phi * t11;
         let t31 = lit::<Real>(2.0) - t28;
-        let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = theta_dot * t0 * t3;
-        matrix[(0, 1)] = ((lit::<Real>(1.0) - cos_theta * cos_theta * lit::<Real>(2.0))
+        let mut mass_dot = SMatrix::<Real, 7, 7>::zeros();
+        mass_dot[(0, 0)] = theta_dot * t0 * t3;
+        mass_dot[(0, 1)] = ((lit::<Real>(1.0) - cos_theta * cos_theta * lit::<Real>(2.0))
             * t4 + t2 * t5) * t7;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 3)] = (t10 * cos_alpha + sin_alpha * t12) * t13;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = t13 * (t10 * sin_alpha - cos_alpha * t12);
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(0, 5)] = t13 * (cos_psi * t14 - sin_psi * t9);
-        matrix[(5, 0)] = matrix[(0, 5)];
-        matrix[(0, 6)] = -t6
+        mass_dot[(1, 0)] = mass_dot[(0, 1)];
+        mass_dot[(0, 3)] = (t10 * cos_alpha + sin_alpha * t12) * t13;
+        mass_dot[(3, 0)] = mass_dot[(0, 3)];
+        mass_dot[(0, 4)] = t13 * (t10 * sin_alpha - cos_alpha * t12);
+        mass_dot[(4, 0)] = mass_dot[(0, 4)];
+        mass_dot[(0, 5)] = t13 * (cos_psi * t14 - sin_psi * t9);
+        mass_dot[(5, 0)] = mass_dot[(0, 5)];
+        mass_dot[(0, 6)] = -t6
             * (l_p * l_p
                 * (sin_theta * (cos_psi * (sin_theta * t17 + t18) - t19 * t20)
                     + cos_psi * t15) + cos_psi * psi_dot * t21);
-        matrix[(6, 0)] = matrix[(0, 6)];
-        matrix[(1, 1)] = -t0 * cos_phi
+        mass_dot[(6, 0)] = mass_dot[(0, 6)];
+        mass_dot[(1, 1)] = -t0 * cos_phi
             * (t5 * (t21 - t1 * sin_theta * sin_theta) + t3 * t4);
-        matrix[(1, 2)] = -t7 * t14;
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = t13 * (cos_alpha * t23 + sin_alpha * t25);
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = t13 * (sin_alpha * t23 - cos_alpha * t25);
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -t13 * (t5 * sin_psi - t26);
-        matrix[(5, 1)] = matrix[(1, 5)];
-        matrix[(1, 6)] = -t6
+        mass_dot[(1, 2)] = -t7 * t14;
+        mass_dot[(2, 1)] = mass_dot[(1, 2)];
+        mass_dot[(1, 3)] = t13 * (cos_alpha * t23 + sin_alpha * t25);
+        mass_dot[(3, 1)] = mass_dot[(1, 3)];
+        mass_dot[(1, 4)] = t13 * (sin_alpha * t23 - cos_alpha * t25);
+        mass_dot[(4, 1)] = mass_dot[(1, 4)];
+        mass_dot[(1, 5)] = -t13 * (t5 * sin_psi - t26);
+        mass_dot[(5, 1)] = mass_dot[(1, 5)];
+        mass_dot[(1, 6)] = -t6
             * (l_p * l_p
                 * (sin_theta
                     * (cos_phi
@@ -598,14 +555,14 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 + t21
                     * (phi_dot * cos_psi * (lit::<Real>(1.0) - lit::<Real>(2.0) * t28)
                         + t9 * t22));
-        matrix[(6, 1)] = matrix[(1, 6)];
-        matrix[(2, 6)] = -t7 * t23;
-        matrix[(6, 2)] = matrix[(2, 6)];
-        matrix[(3, 6)] = -t13 * (sin_alpha * t29 + cos_alpha * t30);
-        matrix[(6, 3)] = matrix[(3, 6)];
-        matrix[(4, 6)] = -t13 * (sin_alpha * t30 - cos_alpha * t29);
-        matrix[(6, 4)] = matrix[(4, 6)];
-        matrix[(6, 6)] = t0
+        mass_dot[(6, 1)] = mass_dot[(1, 6)];
+        mass_dot[(2, 6)] = -t7 * t23;
+        mass_dot[(6, 2)] = mass_dot[(2, 6)];
+        mass_dot[(3, 6)] = -t13 * (sin_alpha * t29 + cos_alpha * t30);
+        mass_dot[(6, 3)] = mass_dot[(3, 6)];
+        mass_dot[(4, 6)] = -t13 * (sin_alpha * t30 - cos_alpha * t29);
+        mass_dot[(6, 4)] = mass_dot[(4, 6)];
+        mass_dot[(6, 6)] = t0
             * (l_p * l_p
                 * (cos_psi
                     * (sin_theta
@@ -615,7 +572,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
                                     - cos_theta * (lit::<Real>(2.0) * t9 - theta_dot * t31)))
                         - sin_psi * (psi_dot - t15)) - t2 * (t9 - theta_dot))
                 + t21 * t23 * t24);
-        matrix
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -639,167 +596,170 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_p = params.l_p;
         let l_c = params.l_c;
         let g = params.g;
-        let a = params.a;
-        let cbeta = params.cbeta;
-        let sbeta = params.sbeta;
-        let t0 = h0 * h0 * lit::<Real>(12.0);
-        let t1 = l_p * l_p;
+        let t0 = h0 * h0;
+        let t1 = t0 * lit::<Real>(12.0);
+        let t2 = l_p * l_p;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t2 = sin_theta * sin_theta;
-        let t3 = t1 * t2;
-        let t4 = m1 * lit::<Real>(0.08333333333333333);
+        let t3 = sin_theta * sin_theta;
+        let t4 = t2 * t3;
+        let t5 = m1 * lit::<Real>(0.08333333333333333);
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t5 = t1 * t4;
-        let t6 = cos_phi * t5;
-        let t7 = sin_theta * cos_theta;
+        let t6 = t2 * t5;
+        let t7 = cos_phi * t6;
+        let t8 = sin_theta * cos_theta;
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let (sin_psi, cos_psi) = psi.sin_cos();
-        let t8 = sin_psi * sin_phi;
-        let t9 = cos_phi * sin_alpha - cos_alpha * t8;
-        let t10 = h0 * m1;
-        let t11 = sin_alpha * t8 + cos_phi * cos_alpha;
-        let t12 = t10 * cos_psi;
-        let t13 = sin_phi * t12;
-        let t14 = sin_phi * cos_psi;
-        let t15 = sin_theta * sin_psi + cos_theta * t14;
-        let t16 = l_p * l_p * sin_theta;
-        let t17 = cos_phi * cos_phi;
-        let t18 = cos_phi * t12;
-        let t19 = cos_phi * sin_psi;
-        let t20 = t10 * t19;
-        let t21 = cos_theta * sin_psi - sin_theta * t14;
-        let t22 = t4 * cos_phi;
-        let t23 = (t16 * t21 + t0 * t14) * t22;
-        let t24 = m1 + m2;
-        let t25 = sin_alpha * t19 - cos_alpha * sin_phi;
-        let t26 = sin_alpha * sin_phi + cos_alpha * t19;
-        let t27 = sin_theta * (t17 - lit::<Real>(2.0));
-        let t28 = lit::<Real>(1.0) + sin_theta * t27;
-        let t29 = t7 * lit::<Real>(2.0);
-        let t30 = cos_psi * cos_psi;
-        let t31 = t5 * theta_dot;
+        let t9 = sin_psi * sin_phi;
+        let t10 = cos_phi * sin_alpha - cos_alpha * t9;
+        let t11 = h0 * m1;
+        let t12 = sin_alpha * t9 + cos_phi * cos_alpha;
+        let t13 = t11 * cos_psi;
+        let t14 = sin_phi * t13;
+        let t15 = sin_phi * cos_psi;
+        let t16 = sin_theta * sin_psi + cos_theta * t15;
+        let t17 = l_p * l_p * sin_theta;
+        let t18 = cos_phi * cos_phi;
+        let t19 = cos_phi * t13;
+        let t20 = cos_phi * sin_psi;
+        let t21 = t11 * t20;
+        let t22 = cos_theta * sin_psi - sin_theta * t15;
+        let t23 = t5 * cos_phi;
+        let t24 = (t17 * t22 + t1 * t15) * t23;
+        let t25 = m1 + m2;
+        let t26 = sin_alpha * t20 - cos_alpha * sin_phi;
+        let t27 = sin_alpha * sin_phi + cos_alpha * t20;
+        let t28 = sin_theta * (t18 - lit::<Real>(2.0));
+        let t29 = lit::<Real>(1.0) + sin_theta * t28;
+        let t30 = t8 * lit::<Real>(2.0);
+        let t31 = cos_psi * cos_psi;
         let t32 = t6 * theta_dot;
-        let t33 = t22 * (t0 - t3);
-        let t34 = sin_phi * sin_phi;
-        let t35 = h0 * h0 * lit::<Real>(12.0);
-        let t36 = cos_psi * ((lit::<Real>(1.0) - t34) * t35 + t3 * t34) - t1 * t7 * t8;
-        let t37 = t4 * t36;
-        let t38 = sin_phi * psi_dot * t33 - alpha_dot * t37;
-        let t39 = t5 * phi_dot;
-        let t40 = t6 * psi_dot;
-        let t41 = t7 * t39 + t2 * t40;
-        let t42 = sin_theta * t21;
-        let t43 = t5 * alpha_dot;
-        let t44 = t42 * t43;
-        let t45 = t4 * psi_dot;
-        let t46 = cos_psi * t23 * alpha_dot;
-        let t47 = sin_phi * phi_dot;
-        let t48 = cos_theta * cos_theta;
-        let t49 = t7 * t17;
-        let t50 = t6 * phi_dot;
-        let t51 = cos_theta * t21;
-        let t52 = t5 * psi_dot * t49 - t6 * alpha_dot * t51;
-        let t53 = t0 * sin_psi * cos_psi * t17
-            - l_p * l_p * (cos_psi * (sin_psi * t28 - t14 * t29) + t7 * sin_phi);
-        let t54 = t4 * alpha_dot * t53;
-        let t55 = cos_theta * lit::<Real>(2.0);
-        let t56 = cos_psi * (t8 - cos_theta * (cos_psi * t27 + t8 * t55)) - t7;
-        let t57 = t43 * t56;
-        let t58 = t10 * phi_dot;
-        let t59 = cos_alpha * psi_dot;
-        let t60 = t10 * alpha_dot;
-        let t61 = t12 * t47;
-        let t62 = t18 * alpha_dot;
-        let t63 = sin_alpha * psi_dot;
-        let t64 = cos_psi * phi_dot;
-        let t65 = t34 * t35 + t3 * t17;
-        let t66 = cos_theta * t15;
-        let t67 = sin_theta * t15;
-        let t68 = cos_psi * t55 * b + c * sin_psi * sin_psi;
-        let t69 = cos_psi * cbeta;
-        let t70 = sin_psi * sbeta;
-        let t71 = lit::<Real>(2.0) * a;
-        let t72 = b * b - a * a;
-        let t73 = (c * (t68 - (t69 + t70) * t71) - t72).sqrt();
-        let t74 = (c * (t68 - t71 * (t69 - t70)) - t72).sqrt();
-        let t75 = t73 + t74;
-        let t76 = lit::<Real>(0.5) * m1 * g;
-        let t77 = lit::<Real>(1.0) / t73;
-        let t78 = lit::<Real>(1.0) / t74;
-        let t79 = t77 + t78;
-        let t80 = b * t79;
-        let t81 = cos_psi * c;
-        let t82 = cos_phi * t76;
+        let t33 = t7 * theta_dot;
+        let t34 = t23 * (t1 - t4);
+        let t35 = sin_phi * sin_phi;
+        let t36 = h0 * h0 * lit::<Real>(12.0);
+        let t37 = cos_psi * ((lit::<Real>(1.0) - t35) * t36 + t4 * t35) - t2 * t8 * t9;
+        let t38 = t5 * t37;
+        let t39 = sin_phi * psi_dot * t34 - alpha_dot * t38;
+        let t40 = t6 * phi_dot;
+        let t41 = t7 * psi_dot;
+        let t42 = t8 * t40 + t3 * t41;
+        let t43 = sin_theta * t22;
+        let t44 = t6 * alpha_dot;
+        let t45 = t43 * t44;
+        let t46 = t5 * psi_dot;
+        let t47 = cos_psi * t24 * alpha_dot;
+        let t48 = sin_phi * phi_dot;
+        let t49 = cos_theta * cos_theta;
+        let t50 = t8 * t18;
+        let t51 = t7 * phi_dot;
+        let t52 = cos_theta * t22;
+        let t53 = t6 * psi_dot * t50 - t7 * alpha_dot * t52;
+        let t54 = t1 * sin_psi * cos_psi * t18
+            - l_p * l_p * (cos_psi * (sin_psi * t29 - t15 * t30) + t8 * sin_phi);
+        let t55 = t5 * alpha_dot * t54;
+        let t56 = cos_theta * lit::<Real>(2.0);
+        let t57 = cos_psi * (t9 - cos_theta * (cos_psi * t28 + t9 * t56)) - t8;
+        let t58 = t44 * t57;
+        let t59 = t11 * phi_dot;
+        let t60 = cos_alpha * psi_dot;
+        let t61 = t11 * alpha_dot;
+        let t62 = t13 * t48;
+        let t63 = t19 * alpha_dot;
+        let t64 = sin_alpha * psi_dot;
+        let t65 = cos_psi * phi_dot;
+        let t66 = t35 * t36 + t4 * t18;
+        let t67 = cos_theta * t16;
+        let t68 = sin_theta * t16;
+        let t69 = cos_psi * t56 * b + c * sin_psi * sin_psi;
+        let t70 = b * b;
+        let a = (t0 + t70).sqrt();
+        let t71 = lit::<Real>(1.0) / a;
+        let cbeta = b * t71;
+        let t72 = cos_psi * cbeta;
+        let sbeta = h0 * t71;
+        let t73 = sin_psi * sbeta;
+        let t74 = lit::<Real>(2.0) * a;
+        let t75 = t70 - a * a;
+        let t76 = (c * (t69 - (t72 + t73) * t74) - t75).sqrt();
+        let t77 = (c * (t69 - t74 * (t72 - t73)) - t75).sqrt();
+        let t78 = t76 + t77;
+        let t79 = lit::<Real>(0.5) * m1 * g;
+        let t80 = lit::<Real>(1.0) / t76;
+        let t81 = lit::<Real>(1.0) / t77;
+        let t82 = t80 + t81;
+        let t83 = b * t82;
+        let t84 = cos_psi * c;
+        let t85 = cos_phi * t79;
         let mut mass = SMatrix::<Real, 7, 7>::zeros();
-        let mut coriolis = SMatrix::<Real, 7, 7>::zeros();
-        let mut gravity = SVector::<Real, 7>::zeros();
-        mass[(0, 0)] = (t0 + t3) * t4;
-        mass[(0, 1)] = -t6 * t7;
+        mass[(0, 0)] = (t1 + t4) * t5;
+        mass[(0, 1)] = -t7 * t8;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(0, 3)] = -t9 * t10;
+        mass[(0, 3)] = -t10 * t11;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(0, 4)] = t10 * t11;
+        mass[(0, 4)] = t11 * t12;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(0, 5)] = t13;
+        mass[(0, 5)] = t14;
         mass[(5, 0)] = mass[(0, 5)];
-        mass[(0, 6)] = -t4 * (t15 * t16 + t0 * sin_psi);
+        mass[(0, 6)] = -t5 * (t16 * t17 + t1 * sin_psi);
         mass[(6, 0)] = mass[(0, 6)];
-        mass[(1, 1)] = t4 * (l_p * l_p * (lit::<Real>(1.0) - t2 * t17) + t0 * t17);
-        mass[(1, 2)] = -t5 * sin_phi;
+        mass[(1, 1)] = t5 * (l_p * l_p * (lit::<Real>(1.0) - t3 * t18) + t1 * t18);
+        mass[(1, 2)] = -t6 * sin_phi;
         mass[(2, 1)] = mass[(1, 2)];
-        mass[(1, 3)] = -cos_alpha * t18;
+        mass[(1, 3)] = -cos_alpha * t19;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(1, 4)] = -sin_alpha * t18;
+        mass[(1, 4)] = -sin_alpha * t19;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(1, 5)] = t20;
+        mass[(1, 5)] = t21;
         mass[(5, 1)] = mass[(1, 5)];
-        mass[(1, 6)] = t23;
+        mass[(1, 6)] = t24;
         mass[(6, 1)] = mass[(1, 6)];
-        mass[(2, 2)] = t5;
-        mass[(2, 6)] = t6 * cos_psi;
+        mass[(2, 2)] = t6;
+        mass[(2, 6)] = t7 * cos_psi;
         mass[(6, 2)] = mass[(2, 6)];
-        mass[(3, 3)] = t24;
-        mass[(3, 6)] = t10 * t25;
+        mass[(3, 3)] = t25;
+        mass[(3, 6)] = t11 * t26;
         mass[(6, 3)] = mass[(3, 6)];
-        mass[(4, 4)] = t24;
-        mass[(4, 6)] = -t10 * t26;
+        mass[(4, 4)] = t25;
+        mass[(4, 6)] = -t11 * t27;
         mass[(6, 4)] = mass[(4, 6)];
-        mass[(5, 5)] = t24;
+        mass[(5, 5)] = t25;
         mass[(6, 6)] = lit::<Real>(0.08333333333333333)
             * (m1
-                * (l_p * l_p * (t2 + cos_psi * (cos_psi * t28 + t8 * t29))
-                    + t0 * (lit::<Real>(1.0) - t17 * t30)) + m2 * l_c * l_c);
-        coriolis[(0, 0)] = t7 * t31;
-        coriolis[(0, 1)] = t2 * t32 + t38;
-        coriolis[(0, 2)] = t41 - t44;
-        coriolis[(0, 6)] = -(t36 * t45 + t31 * t42 + t46);
-        coriolis[(1, 0)] = t5 * t7 * t47 - t38 - t32 * t48;
-        coriolis[(1, 1)] = -(t33 * t47 + t31 * t49);
-        coriolis[(1, 2)] = -t48 * t50 - t52;
-        coriolis[(1, 6)] = t37 * phi_dot + t32 * t51 - t54;
-        coriolis[(2, 0)] = t44 - t41;
-        coriolis[(2, 1)] = t52 - t2 * t50;
-        coriolis[(2, 6)] = t39 * t42 + t57 - t40 * t51;
-        coriolis[(3, 0)] = t26 * t58 + t13 * t59 - t11 * t60;
-        coriolis[(3, 1)] = cos_alpha * t61 + t20 * t59 + sin_alpha * t62;
-        coriolis[(3, 6)] = t18 * t63 + t26 * t60 - t11 * t58;
-        coriolis[(4, 0)] = t25 * t58 + t13 * t63 - t9 * t60;
-        coriolis[(4, 1)] = sin_alpha * t61 + t20 * t63 - cos_alpha * t62;
-        coriolis[(4, 6)] = t25 * t60 - t9 * t58 - t18 * t59;
-        coriolis[(5, 0)] = t18 * phi_dot - t8 * t10 * psi_dot;
-        coriolis[(5, 1)] = t18 * psi_dot - t8 * t58;
-        coriolis[(6, 0)] = t46 - t6 * t7 * t64 - cos_psi * t45 * t65 - t31 * t66;
-        coriolis[(6, 1)] = t54 - t4 * t64 * t65
-            - t22 * psi_dot * (t0 * t8 - t16 * (sin_theta * t8 + cos_theta * cos_psi))
-            - t32 * t67;
-        coriolis[(6, 2)] = -(t57 + t39 * t66 + t40 * t67);
-        coriolis[(6, 6)] = t23 * t64 + t45 * t53 - t31 * t56;
-        gravity[0] = t14 * t75 * t76;
-        gravity[1] = (t81
-            * (sin_psi * (cos_theta * t80 - t79 * t81 - cbeta * a * t79)
-                + cos_psi * sbeta * a * (t77 - t78)) + sin_psi * t75) * t82;
-        gravity[2] = sin_theta * t30 * c * t80 * t82;
-        gravity[5] = t24 * g;
+                * (l_p * l_p * (t3 + cos_psi * (cos_psi * t29 + t9 * t30))
+                    + t1 * (lit::<Real>(1.0) - t18 * t31)) + m2 * l_c * l_c);
+        let mut coriolis = SMatrix::<Real, 7, 7>::zeros();
+        coriolis[(0, 0)] = t8 * t32;
+        coriolis[(0, 1)] = t3 * t33 + t39;
+        coriolis[(0, 2)] = t42 - t45;
+        coriolis[(0, 6)] = -(t37 * t46 + t32 * t43 + t47);
+        coriolis[(1, 0)] = t6 * t8 * t48 - t39 - t33 * t49;
+        coriolis[(1, 1)] = -(t34 * t48 + t32 * t50);
+        coriolis[(1, 2)] = -t49 * t51 - t53;
+        coriolis[(1, 6)] = t38 * phi_dot + t33 * t52 - t55;
+        coriolis[(2, 0)] = t45 - t42;
+        coriolis[(2, 1)] = t53 - t3 * t51;
+        coriolis[(2, 6)] = t40 * t43 + t58 - t41 * t52;
+        coriolis[(3, 0)] = t27 * t59 + t14 * t60 - t12 * t61;
+        coriolis[(3, 1)] = cos_alpha * t62 + t21 * t60 + sin_alpha * t63;
+        coriolis[(3, 6)] = t19 * t64 + t27 * t61 - t12 * t59;
+        coriolis[(4, 0)] = t26 * t59 + t14 * t64 - t10 * t61;
+        coriolis[(4, 1)] = sin_alpha * t62 + t21 * t64 - cos_alpha * t63;
+        coriolis[(4, 6)] = t26 * t61 - t10 * t59 - t19 * t60;
+        coriolis[(5, 0)] = t19 * phi_dot - t9 * t11 * psi_dot;
+        coriolis[(5, 1)] = t19 * psi_dot - t9 * t59;
+        coriolis[(6, 0)] = t47 - t7 * t8 * t65 - cos_psi * t46 * t66 - t32 * t67;
+        coriolis[(6, 1)] = t55 - t5 * t65 * t66
+            - t23 * psi_dot * (t1 * t9 - t17 * (sin_theta * t9 + cos_theta * cos_psi))
+            - t33 * t68;
+        coriolis[(6, 2)] = -(t58 + t40 * t67 + t41 * t68);
+        coriolis[(6, 6)] = t24 * t65 + t46 * t54 - t32 * t57;
+        let mut gravity = SVector::<Real, 7>::zeros();
+        gravity[0] = t15 * t78 * t79;
+        gravity[1] = (t84
+            * (sin_psi * (cos_theta * t83 - t82 * t84 - a * cbeta * t82)
+                + cos_psi * a * sbeta * (t80 - t81)) + sin_psi * t78) * t85;
+        gravity[2] = sin_theta * t31 * c * t83 * t85;
+        gravity[5] = t25 * g;
         (mass, coriolis, gravity)
     }
 
@@ -810,82 +770,85 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let phi = q[0];
         let psi = q[1];
         let theta = q[2];
+        let h0 = params.h0;
         let b = params.b;
         let c = params.c;
         let m1 = params.m1;
         let g = params.g;
-        let a = params.a;
-        let cbeta = params.cbeta;
-        let sbeta = params.sbeta;
         let (sin_psi, cos_psi) = psi.sin_cos();
         let (sin_theta, cos_theta) = theta.sin_cos();
         let t0 = b * cos_theta;
         let t1 = cos_psi * t0;
         let t2 = lit::<Real>(2.0) * t1 + c * sin_psi * sin_psi;
-        let t3 = cos_psi * cbeta;
-        let t4 = sin_psi * sbeta;
-        let t5 = lit::<Real>(2.0) * a;
-        let t6 = b * b - a * a;
-        let t7 = (c * (t2 - (t3 + t4) * t5) - t6).sqrt();
-        let t8 = (c * (t2 - t5 * (t3 - t4)) - t6).sqrt();
-        let t9 = t7 + t8;
+        let t3 = b * b;
+        let a = (h0 * h0 + t3).sqrt();
+        let t4 = lit::<Real>(1.0) / a;
+        let cbeta = b * t4;
+        let t5 = cos_psi * cbeta;
+        let sbeta = h0 * t4;
+        let t6 = sin_psi * sbeta;
+        let t7 = lit::<Real>(2.0) * a;
+        let t8 = t3 - a * a;
+        let t9 = (c * (t2 - (t5 + t6) * t7) - t8).sqrt();
+        let t10 = (c * (t2 - t7 * (t5 - t6)) - t8).sqrt();
+        let t11 = t9 + t10;
         let (sin_phi, cos_phi) = phi.sin_cos();
-        let t10 = lit::<Real>(0.5) * m1 * g;
-        let t11 = cos_phi * t10;
-        let t12 = lit::<Real>(1.0) / t7;
-        let t13 = lit::<Real>(1.0) / t8;
-        let t14 = t12 + t13;
-        let t15 = t0 * t14;
-        let t16 = cos_psi * c;
-        let t17 = cbeta * a;
-        let t18 = t14 * t17;
-        let t19 = t12 - t13;
-        let t20 = sbeta * a;
-        let t21 = cos_psi * t20;
-        let t22 = t10 * sin_phi;
-        let t23 = cos_psi * cos_psi * c * b;
-        let t24 = t12 * t12 * t12;
-        let t25 = t13 * t13 * t13;
-        let t26 = t24 + t25;
-        let t27 = cbeta * t26;
-        let t28 = t24 - t25;
-        let t29 = sbeta * sbeta;
-        let t30 = b * t26;
-        let mut matrix = SMatrix::<Real, 7, 7>::zeros();
-        matrix[(0, 0)] = cos_psi * t9 * t11;
-        matrix[(0, 1)] = -(t16 * (sin_psi * (t15 - t14 * t16 - t18) + t19 * t21)
-            + sin_psi * t9) * t22;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = -t14 * t22 * sin_theta * t23;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(1, 1)] = t11
-            * (cos_psi * t9
+        let t12 = lit::<Real>(0.5) * m1 * g;
+        let t13 = cos_phi * t12;
+        let t14 = lit::<Real>(1.0) / t9;
+        let t15 = lit::<Real>(1.0) / t10;
+        let t16 = t14 + t15;
+        let t17 = t0 * t16;
+        let t18 = cos_psi * c;
+        let t19 = a * cbeta;
+        let t20 = t16 * t19;
+        let t21 = t14 - t15;
+        let t22 = a * sbeta;
+        let t23 = cos_psi * t22;
+        let t24 = t12 * sin_phi;
+        let t25 = cos_psi * cos_psi * c * b;
+        let t26 = t14 * t14 * t14;
+        let t27 = t15 * t15 * t15;
+        let t28 = t26 + t27;
+        let t29 = cbeta * t28;
+        let t30 = t26 - t27;
+        let t31 = sbeta * sbeta;
+        let t32 = b * t28;
+        let mut stiffness = SMatrix::<Real, 7, 7>::zeros();
+        stiffness[(0, 0)] = cos_psi * t11 * t13;
+        stiffness[(0, 1)] = -(t18 * (sin_psi * (t17 - t16 * t18 - t20) + t21 * t23)
+            + sin_psi * t11) * t24;
+        stiffness[(1, 0)] = stiffness[(0, 1)];
+        stiffness[(0, 2)] = -t16 * t24 * sin_theta * t25;
+        stiffness[(2, 0)] = stiffness[(0, 2)];
+        stiffness[(1, 1)] = t13
+            * (cos_psi * t11
                 - c
                     * (cos_psi
                         * (c
-                            * (t12 + t13
+                            * (t14 + t15
                                 + sin_psi
                                     * (sin_psi
                                         * (c
-                                            * (c * (sin_psi * sin_psi * t26 - t24 - t25)
+                                            * (c * (sin_psi * sin_psi * t28 - t26 - t27)
                                                 + lit::<Real>(2.0)
-                                                    * (t1 * t26 - a * (cos_psi * t27 + t4 * t28)))
+                                                    * (t1 * t28 - a * (cos_psi * t29 + t6 * t30)))
                                             + a
-                                                * (lit::<Real>(2.0) * t0 * t27
-                                                    - a * (cbeta * t27 - t26 * t29))
-                                            - b * cos_theta * cos_theta * t30 - t14 * lit::<Real>(4.0))
-                                        - lit::<Real>(2.0) * t20
-                                            * (cos_psi * (t0 * t28 - t17 * t28) - c * t28))
-                                - a * t29 * a * t26)
-                            - (t1 * t14 - a * (cos_psi * cbeta * t14 + t4 * t19))
-                                * lit::<Real>(3.0)) + lit::<Real>(2.0) * (t15 - t18)));
-        matrix[(1, 2)] = -b * t11 * t16 * sin_theta
-            * (lit::<Real>(2.0) * sin_psi * t14
-                - t16 * (sin_psi * (t0 * t26 - t16 * t26 - a * t27) + t21 * t28));
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = t11 * t23
-            * (cos_theta * t14 + t16 * t30 * sin_theta * sin_theta);
-        matrix
+                                                * (lit::<Real>(2.0) * t0 * t29
+                                                    - a * (cbeta * t29 - t28 * t31))
+                                            - b * cos_theta * cos_theta * t32 - t16 * lit::<Real>(4.0))
+                                        - lit::<Real>(2.0) * t22
+                                            * (cos_psi * (t0 * t30 - t19 * t30) - c * t30))
+                                - a * t31 * a * t28)
+                            - (t1 * t16 - a * (cos_psi * cbeta * t16 + t6 * t21))
+                                * lit::<Real>(3.0)) + lit::<Real>(2.0) * (t17 - t20)));
+        stiffness[(1, 2)] = -b * t13 * t18 * sin_theta
+            * (lit::<Real>(2.0) * sin_psi * t16
+                - t18 * (sin_psi * (t0 * t28 - t18 * t28 - a * t29) + t23 * t30));
+        stiffness[(2, 1)] = stiffness[(1, 2)];
+        stiffness[(2, 2)] = t13 * t25
+            * (cos_theta * t16 + t18 * t32 * sin_theta * sin_theta);
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(
@@ -967,26 +930,29 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let psi = q[1];
         let theta = q[2];
         let z = q[5];
+        let h0 = params.h0;
         let b = params.b;
         let c = params.c;
         let m1 = params.m1;
         let m2 = params.m2;
         let g = params.g;
-        let a = params.a;
-        let cbeta = params.cbeta;
-        let sbeta = params.sbeta;
         let (sin_psi, cos_psi) = psi.sin_cos();
         let cos_theta = theta.cos();
         let t0 = lit::<Real>(2.0) * cos_psi * b * cos_theta + c * sin_psi * sin_psi;
-        let t1 = cos_psi * cbeta;
-        let t2 = sin_psi * sbeta;
-        let t3 = lit::<Real>(2.0) * a;
-        let t4 = b * b - a * a;
+        let t1 = b * b;
+        let a = (h0 * h0 + t1).sqrt();
+        let t2 = lit::<Real>(1.0) / a;
+        let cbeta = b * t2;
+        let t3 = cos_psi * cbeta;
+        let sbeta = h0 * t2;
+        let t4 = sin_psi * sbeta;
+        let t5 = lit::<Real>(2.0) * a;
+        let t6 = t1 - a * a;
         let cos_phi = phi.cos();
         ((lit::<Real>(2.0) * z
             - cos_psi
-                * ((c * (t0 - (t1 + t2) * t3) - t4).sqrt()
-                    + (c * (t0 - t3 * (t1 - t2)) - t4).sqrt()) * cos_phi) * m1
+                * ((c * (t0 - (t3 + t4) * t5) - t6).sqrt()
+                    + (c * (t0 - t5 * (t3 - t4)) - t6).sqrt()) * cos_phi) * m1
             + lit::<Real>(2.0) * z * m2) * g * lit::<Real>(0.5)
     }
 }

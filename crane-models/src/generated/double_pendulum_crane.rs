@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -34,15 +33,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <DoublePendulumCrane as LagrangianModel<
-            4,
-        >>::params_from_values(&[0.2, 0.1, 10.0, 0.05, 4.0, 2.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Double-pendulum overhead crane with varying hoisting rope length (`models/double_pendulum_crane.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DoublePendulumCrane;
@@ -50,7 +40,7 @@ pub struct DoublePendulumCrane;
 impl LagrangianModel<4> for DoublePendulumCrane {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "double_pendulum_crane";
-    const NAME: &'static str = stringify!(DoublePendulumCrane);
+    const NAME: &'static str = "DoublePendulumCrane";
     const TITLE: &'static str = "Double-pendulum overhead crane with varying hoisting rope length";
     const SOURCE: &'static str = "Vrabel, Feedback stabilization of double pendulum: application to the crane systems with time-varying rope length (2018), Section 2 (KE, PE, eqs. L_z, L_l1, L_theta1, L_theta2), Section 4 data";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -157,21 +147,14 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         if values.len() != 7 {
             return None;
         }
-        let M = values[0];
-        let m_h = values[1];
-        let m_p = values[2];
-        let I_h = values[3];
-        let I_p = values[4];
-        let l2 = values[5];
-        let g = values[6];
         Some(Params {
-            M,
-            m_h,
-            m_p,
-            I_h,
-            I_p,
-            l2,
-            g,
+            M: values[0],
+            m_h: values[1],
+            m_p: values[2],
+            I_h: values[3],
+            I_p: values[4],
+            l2: values[5],
+            g: values[6],
         })
     }
 
@@ -199,22 +182,22 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t1 = t0 * l1;
         let (sin_theta2, cos_theta2) = theta2.sin_cos();
         let t2 = m_p * l2;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 0)] = M + m_h + m_p;
-        matrix[(0, 1)] = t0 * sin_theta1;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = cos_theta1 * t1;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = cos_theta2 * t2;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 1)] = t0;
-        matrix[(1, 3)] = t2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = l1 * t1 + I_h;
-        matrix[(2, 3)] = l1 * t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(3, 3)] = m_p * l2 * l2 + I_p;
-        matrix
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        mass[(0, 0)] = M + m_h + m_p;
+        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = l1 * t1 + I_h;
+        mass[(2, 3)] = l1 * t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -241,18 +224,19 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t5 = t1 * l1;
         let t6 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
         let t7 = l1 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 1)] = cos_theta1 * t1;
-        matrix[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
-        matrix[(0, 3)] = -sin_theta2 * t4;
-        matrix[(1, 2)] = -t5;
-        matrix[(1, 3)] = -t4 * t6;
-        matrix[(2, 1)] = t5;
-        matrix[(2, 2)] = l1 * t2;
-        matrix[(2, 3)] = t4 * t7;
-        matrix[(3, 1)] = theta1_dot * t3 * t6;
-        matrix[(3, 2)] = -t3 * (theta1_dot * t7 - l1_dot * t6);
-        matrix
+        let t8 = theta1_dot * t3;
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        coriolis[(0, 1)] = cos_theta1 * t1;
+        coriolis[(0, 2)] = cos_theta1 * t2 - t1 * l1 * sin_theta1;
+        coriolis[(0, 3)] = -sin_theta2 * t4;
+        coriolis[(1, 2)] = -t5;
+        coriolis[(1, 3)] = -t4 * t6;
+        coriolis[(2, 1)] = t5;
+        coriolis[(2, 2)] = t2 * l1;
+        coriolis[(2, 3)] = t4 * t7;
+        coriolis[(3, 1)] = t6 * t8;
+        coriolis[(3, 2)] = l1_dot * t3 * t6 - t7 * t8;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -269,11 +253,11 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let t0 = (m_h + m_p) * g;
         let sin_theta2 = theta2.sin();
-        let mut vector = SVector::<Real, 4>::zeros();
-        vector[1] = -cos_theta1 * t0;
-        vector[2] = t0 * l1 * sin_theta1;
-        vector[3] = m_p * g * l2 * sin_theta2;
-        vector
+        let mut gravity = SVector::<Real, 4>::zeros();
+        gravity[1] = -cos_theta1 * t0;
+        gravity[2] = t0 * l1 * sin_theta1;
+        gravity[3] = m_p * g * l2 * sin_theta2;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -298,19 +282,20 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t3 = m_p * l2;
         let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
         let t5 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 1)] = cos_theta1 * t1;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -theta2_dot * sin_theta2 * t3;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 3)] = t3 * (theta1_dot * t4 - theta2_dot * t4);
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = l1 * t2 * lit::<Real>(2.0);
-        matrix[(2, 3)] = -t3 * (l1 * (theta1_dot * t5 - theta2_dot * t5) - l1_dot * t4);
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix
+        let mut mass_dot = SMatrix::<Real, 4, 4>::zeros();
+        mass_dot[(0, 1)] = cos_theta1 * t1;
+        mass_dot[(1, 0)] = mass_dot[(0, 1)];
+        mass_dot[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
+        mass_dot[(2, 0)] = mass_dot[(0, 2)];
+        mass_dot[(0, 3)] = -theta2_dot * sin_theta2 * t3;
+        mass_dot[(3, 0)] = mass_dot[(0, 3)];
+        mass_dot[(1, 3)] = t3 * (theta1_dot * t4 - theta2_dot * t4);
+        mass_dot[(3, 1)] = mass_dot[(1, 3)];
+        mass_dot[(2, 2)] = l1 * t2 * lit::<Real>(2.0);
+        mass_dot[(2, 3)] = -t3
+            * (l1 * (theta1_dot * t5 - theta2_dot * t5) - l1_dot * t4);
+        mass_dot[(3, 2)] = mass_dot[(2, 3)];
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -344,8 +329,6 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t8 = t1 * theta1_dot;
         let t9 = t2 * l1 * t3;
         let mut mass = SMatrix::<Real, 4, 4>::zeros();
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
-        let mut gravity = SVector::<Real, 4>::zeros();
         mass[(0, 0)] = M + m_h + m_p;
         mass[(0, 1)] = t0 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
@@ -360,6 +343,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         mass[(2, 3)] = l1 * t4;
         mass[(3, 2)] = mass[(2, 3)];
         mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
         coriolis[(0, 1)] = theta1_dot * t5;
         coriolis[(0, 2)] = t5 * l1_dot - theta1_dot * t6;
         coriolis[(0, 3)] = -theta2_dot * t7;
@@ -370,6 +354,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         coriolis[(2, 3)] = theta2_dot * t9;
         coriolis[(3, 1)] = t4 * theta1_dot;
         coriolis[(3, 2)] = t4 * l1_dot - theta1_dot * t9;
+        let mut gravity = SVector::<Real, 4>::zeros();
         gravity[1] = -t5 * g;
         gravity[2] = t6 * g;
         gravity[3] = t7 * g;
@@ -390,12 +375,12 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let t0 = (m_h + m_p) * g;
         let cos_theta2 = theta2.cos();
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(1, 2)] = sin_theta1 * t0;
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = t0 * l1 * cos_theta1;
-        matrix[(3, 3)] = m_p * g * l2 * cos_theta2;
-        matrix
+        let mut stiffness = SMatrix::<Real, 4, 4>::zeros();
+        stiffness[(1, 2)] = sin_theta1 * t0;
+        stiffness[(2, 1)] = stiffness[(1, 2)];
+        stiffness[(2, 2)] = t0 * l1 * cos_theta1;
+        stiffness[(3, 3)] = m_p * g * l2 * cos_theta2;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -46,31 +45,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <KnuckleBoomCrane as LagrangianModel<
-            6,
-        >>::params_from_values(
-                &[
-                    300.0,
-                    250.0,
-                    100.0,
-                    2.0,
-                    2.3,
-                    250.0,
-                    100.0,
-                    110.21,
-                    0.0,
-                    0.0,
-                    400.0,
-                    1.5,
-                    9.81,
-                ],
-            )
-            .expect("one default per parameter")
-    }
-}
-
 /// Knuckle boom crane (slew, boom luff, jib luff, hoist, 2-angle payload swing) (`models/knuckle_boom_crane.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct KnuckleBoomCrane;
@@ -78,7 +52,7 @@ pub struct KnuckleBoomCrane;
 impl LagrangianModel<6> for KnuckleBoomCrane {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "knuckle_boom_crane";
-    const NAME: &'static str = stringify!(KnuckleBoomCrane);
+    const NAME: &'static str = "KnuckleBoomCrane";
     const TITLE: &'static str = "Knuckle boom crane (slew, boom luff, jib luff, hoist, 2-angle payload swing)";
     const SOURCE: &'static str = "Ambrosino, Garone: Modelling and control of a knuckle boom crane (Int. J. Control, 2021), section 2, eqs. (1)-(14), Tables 1-2, Appendix A";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -247,33 +221,20 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         if values.len() != 13 {
             return None;
         }
-        let m_B = values[0];
-        let m_J = values[1];
-        let m = values[2];
-        let l_B = values[3];
-        let l_J = values[4];
-        let I_tot = values[5];
-        let I_B = values[6];
-        let I_J = values[7];
-        let I_Bz = values[8];
-        let I_Jz = values[9];
-        let m_T = values[10];
-        let h_T = values[11];
-        let g = values[12];
         Some(Params {
-            m_B,
-            m_J,
-            m,
-            l_B,
-            l_J,
-            I_tot,
-            I_B,
-            I_J,
-            I_Bz,
-            I_Jz,
-            m_T,
-            h_T,
-            g,
+            m_B: values[0],
+            m_J: values[1],
+            m: values[2],
+            l_B: values[3],
+            l_J: values[4],
+            I_tot: values[5],
+            I_B: values[6],
+            I_J: values[7],
+            I_Bz: values[8],
+            I_Jz: values[9],
+            m_T: values[10],
+            h_T: values[11],
+            g: values[12],
         })
     }
 
@@ -321,8 +282,8 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t10 = sin_beta * sin_gamma + cos_beta * cos_gamma;
         let t11 = cos_theta1 * sin_theta2;
         let t12 = d * d;
-        let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(0, 0)] = ((d
+        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        mass[(0, 0)] = ((d
             * (d * (lit::<Real>(1.0) - cos_theta1 * cos_theta1 * t0)
                 + t3 * sin_theta2 * lit::<Real>(2.0)) + t1 * (t1 + t2 * lit::<Real>(2.0))
             + t4 * cos_gamma * cos_gamma) * lit::<Real>(4.0) * m
@@ -331,39 +292,39 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                     + cos_beta * lit::<Real>(4.0) * I_Bz)
             + cos_gamma * cos_gamma * (t4 * m_J + lit::<Real>(4.0) * I_Jz)
             + lit::<Real>(4.0) * I_tot) * lit::<Real>(0.25);
-        matrix[(0, 1)] = l_B * sin_beta * t7;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = l_J * t7 * sin_gamma;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = t3 * m * t6;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = t5 * (t1 + t2 + d * sin_theta2) * t8;
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(0, 5)] = -t5 * sin_theta1 * (d + t3 * sin_theta2);
-        matrix[(5, 0)] = matrix[(0, 5)];
-        matrix[(1, 1)] = lit::<Real>(0.25)
+        mass[(0, 1)] = l_B * sin_beta * t7;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = l_J * t7 * sin_gamma;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = t3 * m * t6;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = t5 * (t1 + t2 + d * sin_theta2) * t8;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = -t5 * sin_theta1 * (d + t3 * sin_theta2);
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(1, 1)] = lit::<Real>(0.25)
             * (l_B * l_B * (m_B + lit::<Real>(4.0) * m_J + t9) + lit::<Real>(4.0) * I_B);
-        matrix[(1, 2)] = l_B * l_J * (m_J * t10 + lit::<Real>(2.0) * m * t10)
+        mass[(1, 2)] = l_B * l_J * (m_J * t10 + lit::<Real>(2.0) * m * t10)
             * lit::<Real>(0.5);
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = -l_B * m * (sin_theta2 * sin_beta + cos_beta * t8);
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = t1 * t7;
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -l_B * t5 * (cos_theta2 * sin_beta - cos_beta * t11);
-        matrix[(5, 1)] = matrix[(1, 5)];
-        matrix[(2, 2)] = lit::<Real>(0.25)
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -l_B * m * (sin_theta2 * sin_beta + cos_beta * t8);
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = t1 * t7;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = -l_B * t5 * (cos_theta2 * sin_beta - cos_beta * t11);
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(2, 2)] = lit::<Real>(0.25)
             * (l_J * l_J * (m_J + t9) + lit::<Real>(4.0) * I_J);
-        matrix[(2, 3)] = -l_J * m * (sin_theta2 * sin_gamma + cos_gamma * t8);
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = t2 * t7;
-        matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(2, 5)] = -l_J * t5 * (cos_theta2 * sin_gamma - cos_gamma * t11);
-        matrix[(5, 2)] = matrix[(2, 5)];
-        matrix[(3, 3)] = m;
-        matrix[(4, 4)] = t0 * m * t12;
-        matrix[(5, 5)] = m * t12;
-        matrix
+        mass[(2, 3)] = -l_J * m * (sin_theta2 * sin_gamma + cos_gamma * t8);
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t2 * t7;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(2, 5)] = -l_J * t5 * (cos_theta2 * sin_gamma - cos_gamma * t11);
+        mass[(5, 2)] = mass[(2, 5)];
+        mass[(3, 3)] = m;
+        mass[(4, 4)] = t0 * m * t12;
+        mass[(5, 5)] = m * t12;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -389,132 +350,120 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let t0 = beta_dot * sin_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
-        let t1 = l_J * sin_gamma;
-        let t2 = gamma_dot * t1;
-        let t3 = l_B * t0 + t2;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let t4 = sin_theta2 * d_dot;
-        let t5 = l_J * cos_gamma;
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
-        let t6 = cos_theta1 * cos_theta1;
-        let t7 = sin_theta2 * d;
-        let t8 = l_B * cos_beta;
-        let t9 = t5 + t8;
-        let t10 = t6 * t7 + t9;
-        let t11 = theta1_dot * sin_theta1;
-        let t12 = cos_theta2 * cos_theta1;
-        let t13 = t3 * sin_theta2;
-        let t14 = lit::<Real>(4.0) * m;
-        let t15 = (t5 + t8 * lit::<Real>(2.0)) * m_J;
-        let t16 = lit::<Real>(2.0) * t15;
-        let t17 = t8 * m_B;
-        let t18 = cos_beta * lit::<Real>(4.0);
-        let t19 = I_Bz * t18;
-        let t20 = cos_gamma * lit::<Real>(4.0);
-        let t21 = I_Jz * t20;
-        let t22 = t7 + t9;
-        let t23 = t14 * t22;
-        let t24 = t16 + t17 + t23;
-        let t25 = sin_beta * alpha_dot;
-        let t26 = cos_theta2 * sin_theta1;
-        let t27 = d * m;
-        let t28 = t26 * lit::<Real>(4.0) * t27;
-        let t29 = sin_gamma * alpha_dot;
-        let t30 = t9 * alpha_dot;
-        let t31 = theta1_dot * t12;
-        let t32 = d * t31;
-        let t33 = t9 * theta2_dot * sin_theta1;
-        let t34 = alpha_dot * (lit::<Real>(1.0) - t6 * cos_theta2 * cos_theta2);
-        let t35 = theta2_dot * sin_theta1;
-        let t36 = theta1_dot * t22;
-        let t37 = d_dot * t9;
-        let t38 = t10 * alpha_dot;
-        let t39 = sin_theta2 * cos_theta1;
-        let t40 = sin_theta2 * sin_theta1;
-        let t41 = t31 - theta2_dot * t40;
-        let t42 = d_dot * t26;
-        let t43 = sin_beta * cos_gamma - cos_beta * sin_gamma;
-        let t44 = l_B * l_J * (m_J * t43 + m * lit::<Real>(2.0) * t43)
-            * lit::<Real>(0.5);
-        let t45 = sin_theta1 * alpha_dot - theta2_dot;
-        let t46 = sin_beta * t45 + cos_beta * t11;
-        let t47 = cos_beta * theta2_dot;
-        let t48 = l_B * m;
-        let t49 = sin_gamma * t45 + cos_gamma * t11;
-        let t50 = cos_gamma * theta2_dot;
-        let t51 = l_J * m;
-        let t52 = cos_theta2 * t27;
-        let t53 = (alpha_dot * t39 + cos_theta2 * theta1_dot) * t52;
-        let t54 = t27 * t45;
-        let t55 = cos_theta1 * alpha_dot;
-        let t56 = cos_theta2 * m * (t12 * alpha_dot - sin_theta2 * theta1_dot) * d * d;
-        let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
-            - d
-                * (d_dot
-                    + cos_theta2
-                        * (t10 * theta2_dot + (d * t11 - d_dot * cos_theta1) * t12)
-                    - t13)) * t14 + t0 * (l_B * (t16 + t17) + t19)
-            + gamma_dot * sin_gamma * (l_J * t15 + t21)) * lit::<Real>(0.25);
-        matrix[(0, 1)] = -lit::<Real>(0.25)
-            * ((t19 + l_B * t24) * t25 - beta_dot * t8 * t28);
-        matrix[(0, 2)] = -lit::<Real>(0.25)
-            * ((t21 + l_J * (t15 + t23)) * t29 - gamma_dot * t5 * t28);
-        matrix[(0, 3)] = m
-            * (sin_theta2 * (t30 + t32 - t33) + d * (t34 - t35) + t9 * t31);
-        matrix[(0, 4)] = m
-            * (d
-                * (cos_theta1
-                    * (cos_theta2 * (t4 + d * alpha_dot * t26)
-                        - sin_theta2 * theta2_dot * t22) - t26 * t36) + t12 * t37);
-        matrix[(0, 5)] = m
-            * (d * (cos_theta2 * (t38 - t33) - t36 * t39 - d_dot * sin_theta1)
-                - t37 * t40);
-        matrix[(1, 0)] = sin_beta * lit::<Real>(0.25)
-            * (l_B * (t24 * alpha_dot + t14 * (d * t41 + t42)) + I_Bz * t18 * alpha_dot);
-        matrix[(1, 2)] = gamma_dot * t44;
-        matrix[(1, 3)] = (cos_theta2 * t46 + t39 * t47) * t48;
-        matrix[(1, 4)] = t48 * (d * (cos_beta * t41 + t12 * t25) + cos_beta * t42);
-        matrix[(1, 5)] = -t48
-            * (d * (sin_theta2 * t46 - t12 * t47)
-                + d_dot * (sin_beta * cos_theta2 - cos_beta * t39));
-        matrix[(2, 0)] = sin_gamma * lit::<Real>(0.25)
-            * (l_J
-                * (t14 * (t30 + t42 + d * (t31 + sin_theta2 * (alpha_dot - t35)))
-                    + t15 * alpha_dot) + I_Jz * t20 * alpha_dot);
-        matrix[(2, 1)] = -beta_dot * t44;
-        matrix[(2, 3)] = (cos_theta2 * t49 + t39 * t50) * t51;
-        matrix[(2, 4)] = t51 * (d * (cos_gamma * t41 + t12 * t29) + cos_gamma * t42);
-        matrix[(2, 5)] = -t51
-            * (d * (sin_theta2 * t49 - t12 * t50)
-                + d_dot * (sin_gamma * cos_theta2 - cos_gamma * t39));
-        matrix[(3, 0)] = -m
-            * (d * (t34 + sin_theta2 * t31 - t35) + sin_theta2 * t9 * alpha_dot
-                + t3 * t26);
-        matrix[(3, 1)] = -t48
-            * (t25 * t26 - beta_dot * (sin_beta * t12 - cos_beta * sin_theta2));
-        matrix[(3, 2)] = -t51
-            * (t26 * t29 - gamma_dot * (sin_gamma * t12 - sin_theta2 * cos_gamma));
-        matrix[(3, 4)] = -t53;
-        matrix[(3, 5)] = t54;
-        matrix[(4, 0)] = -t12 * t27 * (t3 + d * cos_theta2 * t45 - t4);
-        matrix[(4, 1)] = -l_B * sin_beta * t52 * (t55 + beta_dot * sin_theta1);
-        matrix[(4, 2)] = -t1 * t52 * (t55 + gamma_dot * sin_theta1);
-        matrix[(4, 3)] = t53;
-        matrix[(4, 4)] = t52 * (d_dot * cos_theta2 - t7 * theta2_dot);
-        matrix[(4, 5)] = t56;
-        matrix[(5, 0)] = -t27 * (cos_theta2 * (t32 + t38) - sin_theta1 * (t13 - d_dot));
-        matrix[(5, 1)] = l_B * t27
-            * (t25 * t40 - beta_dot * (sin_beta * t39 + cos_beta * cos_theta2));
-        matrix[(5, 2)] = l_J * t27
-            * (t29 * t40 - gamma_dot * (sin_gamma * t39 + cos_gamma * cos_theta2));
-        matrix[(5, 3)] = -t54;
-        matrix[(5, 4)] = -t56;
-        matrix[(5, 5)] = d_dot * t27;
-        matrix
+        let t0 = cos_theta1 * cos_theta1;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t1 = cos_theta2 * cos_theta2;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t2 = l_B * cos_beta;
+        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let t3 = l_J * cos_gamma;
+        let t4 = t2 + t3;
+        let t5 = sin_theta2 * t4;
+        let t6 = d * (lit::<Real>(1.0) - t0 * t1) + t5;
+        let t7 = m * d_dot;
+        let t8 = d * d;
+        let t9 = cos_theta1 * m * t1 * t8;
+        let t10 = sin_theta1 * t9;
+        let t11 = d * m;
+        let t12 = cos_theta2 * t11;
+        let t13 = (t4 + d * t0 * sin_theta2) * t12;
+        let t14 = t4 + d * sin_theta2;
+        let t15 = m * t14 * lit::<Real>(4.0);
+        let t16 = t3 + t2 * lit::<Real>(2.0);
+        let t17 = lit::<Real>(0.25)
+            * (l_B * (t15 + lit::<Real>(2.0) * t16 * m_J + t2 * m_B)
+                + cos_beta * lit::<Real>(4.0) * I_Bz) * sin_beta;
+        let t18 = sin_gamma * lit::<Real>(0.25)
+            * (l_J * (t15 + t16 * m_J) + cos_gamma * lit::<Real>(4.0) * I_Jz);
+        let t19 = sin_theta1 * t12;
+        let t20 = t17 * alpha_dot;
+        let t21 = t18 * alpha_dot;
+        let t22 = t6 * m * alpha_dot;
+        let t23 = theta1_dot * t14;
+        let t24 = cos_theta2 * m;
+        let t25 = cos_theta1 * t24;
+        let t26 = m * theta2_dot;
+        let t27 = sin_theta1 * (d + t5);
+        let t28 = t10 * alpha_dot;
+        let t29 = cos_theta1 * sin_theta2;
+        let t30 = theta2_dot * t11;
+        let t31 = t13 * alpha_dot;
+        let t32 = l_B * sin_beta;
+        let t33 = sin_theta1 * t24;
+        let t34 = d_dot * t33;
+        let t35 = cos_theta1 * t12;
+        let t36 = theta1_dot * t35;
+        let t37 = sin_theta1 * t11;
+        let t38 = sin_theta2 * t37;
+        let t39 = theta2_dot * t38;
+        let t40 = l_J * gamma_dot;
+        let t41 = cos_gamma * sin_beta - cos_beta * sin_gamma;
+        let t42 = (m_J * t41 + m * lit::<Real>(2.0) * t41) * lit::<Real>(0.5);
+        let t43 = alpha_dot * t33;
+        let t44 = t32 * t43;
+        let t45 = theta1_dot * t33;
+        let t46 = l_B * (cos_theta2 * sin_beta - cos_beta * t29);
+        let t47 = alpha_dot * t35;
+        let t48 = t32 * t47;
+        let t49 = cos_theta1 * cos_theta2;
+        let t50 = alpha_dot * t38;
+        let t51 = t32 * t50;
+        let t52 = theta1_dot * t38;
+        let t53 = l_J * sin_gamma;
+        let t54 = l_B * beta_dot;
+        let t55 = t43 * t53;
+        let t56 = l_J * (cos_theta2 * sin_gamma - cos_gamma * t29);
+        let t57 = t47 * t53;
+        let t58 = t50 * t53;
+        let t59 = beta_dot * t32;
+        let t60 = gamma_dot * t53;
+        let t61 = t1 * t11;
+        let t62 = sin_theta2 * t47 + theta1_dot * t61;
+        let t63 = alpha_dot * t37;
+        let t64 = t24 * sin_theta2 * t8;
+        let t65 = t9 * alpha_dot;
+        let t66 = theta1_dot * t64;
+        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
+        coriolis[(0, 0)] = t6 * t7 + theta1_dot * t10 + theta2_dot * t13 - beta_dot * t17
+            - gamma_dot * t18;
+        coriolis[(0, 1)] = t2 * beta_dot * t19 - t20;
+        coriolis[(0, 2)] = t3 * gamma_dot * t19 - t21;
+        coriolis[(0, 3)] = t22 + t23 * t25 - t26 * t27;
+        coriolis[(0, 4)] = t28 + d_dot * t14 * t25 - t19 * t23 - t14 * t29 * t30;
+        coriolis[(0, 5)] = t31 - t7 * t27 - t11 * t23 * t29 - t4 * theta2_dot * t19;
+        coriolis[(1, 0)] = t20 + t32 * t34 + t32 * t36 - t32 * t39;
+        coriolis[(1, 2)] = l_B * t40 * t42;
+        coriolis[(1, 3)] = t44 + t2 * t45 - t26 * t46;
+        coriolis[(1, 4)] = t48 + t2 * t34 + t2 * t36 - t2 * t39;
+        coriolis[(1, 5)] = l_B * t30 * (sin_theta2 * sin_beta + cos_beta * t49) - t51
+            - t7 * t46 - t2 * t52;
+        coriolis[(2, 0)] = t21 + t34 * t53 + t36 * t53 - t39 * t53;
+        coriolis[(2, 1)] = -l_J * t42 * t54;
+        coriolis[(2, 3)] = t55 + t3 * t45 - t26 * t56;
+        coriolis[(2, 4)] = t57 + t3 * t34 + t3 * t36 - t3 * t39;
+        coriolis[(2, 5)] = l_J * t30 * (sin_theta2 * sin_gamma + cos_gamma * t49) - t58
+            - t7 * t56 - t3 * t52;
+        coriolis[(3, 0)] = theta2_dot * t37 - t22 - t33 * t59 - t33 * t60
+            - sin_theta2 * t36;
+        coriolis[(3, 1)] = m * t54 * (sin_beta * t49 - sin_theta2 * cos_beta) - t44;
+        coriolis[(3, 2)] = m * t40 * (sin_gamma * t49 - sin_theta2 * cos_gamma) - t55;
+        coriolis[(3, 4)] = -t62;
+        coriolis[(3, 5)] = t63 - t30;
+        coriolis[(4, 0)] = sin_theta2 * d_dot * t35 + t9 * theta2_dot - t28 - t35 * t59
+            - t35 * t60;
+        coriolis[(4, 1)] = -(t48 + t19 * t59);
+        coriolis[(4, 2)] = -(t57 + t19 * t60);
+        coriolis[(4, 3)] = t62;
+        coriolis[(4, 4)] = d_dot * t61 - theta2_dot * t64;
+        coriolis[(4, 5)] = t65 - t66;
+        coriolis[(5, 0)] = t38 * t59 + t38 * t60 - t31 - d_dot * t37 - theta1_dot * t9;
+        coriolis[(5, 1)] = t51 - t11 * t54 * (sin_beta * t29 + cos_theta2 * cos_beta);
+        coriolis[(5, 2)] = t58 - t11 * t40 * (sin_gamma * t29 + cos_theta2 * cos_gamma);
+        coriolis[(5, 3)] = t30 - t63;
+        coriolis[(5, 4)] = t66 - t65;
+        coriolis[(5, 5)] = d_dot * t11;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -540,13 +489,13 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let (sin_theta1, cos_theta1) = theta1.sin_cos();
         let t2 = m * g;
         let t3 = cos_theta1 * t2;
-        let mut vector = SVector::<Real, 6>::zeros();
-        vector[1] = (m_B + m_J * lit::<Real>(2.0) + t0) * l_B * cos_beta * t1;
-        vector[2] = t1 * (m_J + t0) * l_J * cos_gamma;
-        vector[3] = -cos_theta2 * t3;
-        vector[4] = cos_theta2 * t2 * d * sin_theta1;
-        vector[5] = t3 * d * sin_theta2;
-        vector
+        let mut gravity = SVector::<Real, 6>::zeros();
+        gravity[1] = (m_B + m_J * lit::<Real>(2.0) + t0) * l_B * cos_beta * t1;
+        gravity[2] = t1 * (m_J + t0) * l_J * cos_gamma;
+        gravity[3] = -cos_theta2 * t3;
+        gravity[4] = cos_theta2 * t2 * d * sin_theta1;
+        gravity[5] = t3 * d * sin_theta2;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -607,8 +556,8 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t29 = sin_gamma * (gamma_dot * cos_theta1 - theta2_dot);
         let t30 = gamma_dot - t24;
         let t31 = d * t21;
-        let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
+        let mut mass_dot = SMatrix::<Real, 6, 6>::zeros();
+        mass_dot[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
             - d
                 * (d_dot
                     + cos_theta2
@@ -619,16 +568,16 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                 * (l_B * (lit::<Real>(2.0) * t10 + t6 * m_B)
                     + cos_beta * lit::<Real>(4.0) * I_Bz)
             + t1 * (l_J * t10 + cos_gamma * lit::<Real>(4.0) * I_Jz)) * lit::<Real>(0.5);
-        matrix[(0, 1)] = (d * (sin_beta * t12 + cos_beta * beta_dot * t13)
+        mass_dot[(0, 1)] = (d * (sin_beta * t12 + cos_beta * beta_dot * t13)
             + sin_beta * t14) * t15;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = (d * (sin_gamma * t12 + gamma_dot * cos_gamma * t13)
+        mass_dot[(1, 0)] = mass_dot[(0, 1)];
+        mass_dot[(0, 2)] = (d * (sin_gamma * t12 + gamma_dot * cos_gamma * t13)
             + sin_gamma * t14) * t16;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -m
+        mass_dot[(2, 0)] = mass_dot[(0, 2)];
+        mass_dot[(0, 3)] = -m
             * (sin_theta1 * (t7 * t11 + t3 * cos_theta2) - t7 * theta1_dot * t8);
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(0, 4)] = -m
+        mass_dot[(3, 0)] = mass_dot[(0, 3)];
+        mass_dot[(0, 4)] = -m
             * (d
                 * (cos_theta1
                     * (theta2_dot
@@ -638,36 +587,38 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                                     - lit::<Real>(2.0) * cos_theta2 * cos_theta2))
                         + cos_theta2 * (t3 - sin_theta2 * d_dot * lit::<Real>(2.0)))
                     + theta1_dot * t13 * (t7 + sin_theta2 * d)) - t8 * t18);
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(0, 5)] = -m
+        mass_dot[(4, 0)] = mass_dot[(0, 4)];
+        mass_dot[(0, 5)] = -m
             * (d
                 * (cos_theta1 * theta1_dot * (d + t17)
                     - sin_theta1
                         * (t9 - cos_theta2 * t7 * theta2_dot - d_dot * lit::<Real>(2.0)))
                 + t18 * t19);
-        matrix[(5, 0)] = matrix[(0, 5)];
-        matrix[(1, 2)] = -l_B * l_J * lit::<Real>(0.5)
+        mass_dot[(5, 0)] = mass_dot[(0, 5)];
+        mass_dot[(1, 2)] = -l_B * l_J * lit::<Real>(0.5)
             * (beta_dot * t22 - gamma_dot * t22);
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(1, 3)] = t15 * (cos_theta2 * t23 - cos_beta * (sin_theta2 * t25 - t26));
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -t15 * (d * (t0 * t13 - cos_beta * t12) - cos_beta * t14);
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(1, 5)] = -t15
+        mass_dot[(2, 1)] = mass_dot[(1, 2)];
+        mass_dot[(1, 3)] = t15
+            * (cos_theta2 * t23 - cos_beta * (sin_theta2 * t25 - t26));
+        mass_dot[(3, 1)] = mass_dot[(1, 3)];
+        mass_dot[(1, 4)] = -t15 * (d * (t0 * t13 - cos_beta * t12) - cos_beta * t14);
+        mass_dot[(4, 1)] = mass_dot[(1, 4)];
+        mass_dot[(1, 5)] = -t15
             * (d * (cos_beta * (cos_theta2 * t25 + t27) + sin_theta2 * t23)
                 + d_dot * (sin_beta * cos_theta2 - cos_beta * t28));
-        matrix[(5, 1)] = matrix[(1, 5)];
-        matrix[(2, 3)] = t16 * (cos_theta2 * t29 - cos_gamma * (sin_theta2 * t30 - t26));
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = -t16 * (d * (t1 * t13 - cos_gamma * t12) - cos_gamma * t14);
-        matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(2, 5)] = -t16
+        mass_dot[(5, 1)] = mass_dot[(1, 5)];
+        mass_dot[(2, 3)] = t16
+            * (cos_theta2 * t29 - cos_gamma * (sin_theta2 * t30 - t26));
+        mass_dot[(3, 2)] = mass_dot[(2, 3)];
+        mass_dot[(2, 4)] = -t16 * (d * (t1 * t13 - cos_gamma * t12) - cos_gamma * t14);
+        mass_dot[(4, 2)] = mass_dot[(2, 4)];
+        mass_dot[(2, 5)] = -t16
             * (d * (cos_gamma * (t27 + cos_theta2 * t30) + sin_theta2 * t29)
                 + d_dot * (sin_gamma * cos_theta2 - cos_gamma * t28));
-        matrix[(5, 2)] = matrix[(2, 5)];
-        matrix[(4, 4)] = cos_theta2 * (d_dot * cos_theta2 - d * t11) * t31;
-        matrix[(5, 5)] = d_dot * t31;
-        matrix
+        mass_dot[(5, 2)] = mass_dot[(2, 5)];
+        mass_dot[(4, 4)] = cos_theta2 * (d_dot * cos_theta2 - d * t11) * t31;
+        mass_dot[(5, 5)] = d_dot * t31;
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -791,8 +742,6 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t85 = t52 * t83;
         let t86 = cos_theta1 * g;
         let mut mass = SMatrix::<Real, 6, 6>::zeros();
-        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
-        let mut gravity = SVector::<Real, 6>::zeros();
         mass[(0, 0)] = ((d * (t2 + t5 * sin_theta2 * lit::<Real>(2.0))
             + t3 * (t3 + t4 * lit::<Real>(2.0)) + t6 * cos_gamma * cos_gamma) * t7
             + cos_beta * (l_B * (t5 * lit::<Real>(4.0) * m_J + t8) + t9)
@@ -829,6 +778,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         mass[(3, 3)] = m;
         mass[(4, 4)] = t38 * t39;
         mass[(5, 5)] = m * t38;
+        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
         coriolis[(0, 0)] = d_dot * t40 + theta1_dot * t42 + theta2_dot * t43
             - beta_dot * t46 - gamma_dot * t47;
         coriolis[(0, 1)] = t11 * t29 * beta_dot - t48;
@@ -869,6 +819,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         coriolis[(5, 3)] = t82 - t81;
         coriolis[(5, 4)] = t85 - t84;
         coriolis[(5, 5)] = t10 * d_dot;
+        let mut gravity = SVector::<Real, 6>::zeros();
         gravity[1] = t3 * lit::<Real>(0.5) * (m_B + t23 + lit::<Real>(2.0) * m_J) * g;
         gravity[2] = cos_gamma * t24 * g * (m_J + t23);
         gravity[3] = -t16 * t86;
@@ -902,18 +853,18 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t3 = sin_theta1 * t2;
         let t4 = t2 * cos_theta1;
         let t5 = cos_theta2 * t4 * d;
-        let mut matrix = SMatrix::<Real, 6, 6>::zeros();
-        matrix[(1, 1)] = -(m_B + m_J * lit::<Real>(2.0) + t0) * l_B * sin_beta * t1;
-        matrix[(2, 2)] = -t1 * (m_J + t0) * l_J * sin_gamma;
-        matrix[(3, 4)] = cos_theta2 * t3;
-        matrix[(4, 3)] = matrix[(3, 4)];
-        matrix[(3, 5)] = sin_theta2 * t4;
-        matrix[(5, 3)] = matrix[(3, 5)];
-        matrix[(4, 4)] = t5;
-        matrix[(4, 5)] = -t3 * sin_theta2 * d;
-        matrix[(5, 4)] = matrix[(4, 5)];
-        matrix[(5, 5)] = t5;
-        matrix
+        let mut stiffness = SMatrix::<Real, 6, 6>::zeros();
+        stiffness[(1, 1)] = -(m_B + m_J * lit::<Real>(2.0) + t0) * l_B * sin_beta * t1;
+        stiffness[(2, 2)] = -t1 * (m_J + t0) * l_J * sin_gamma;
+        stiffness[(3, 4)] = cos_theta2 * t3;
+        stiffness[(4, 3)] = stiffness[(3, 4)];
+        stiffness[(3, 5)] = sin_theta2 * t4;
+        stiffness[(5, 3)] = stiffness[(3, 5)];
+        stiffness[(4, 4)] = t5;
+        stiffness[(4, 5)] = -t3 * sin_theta2 * d;
+        stiffness[(5, 4)] = stiffness[(4, 5)];
+        stiffness[(5, 5)] = t5;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

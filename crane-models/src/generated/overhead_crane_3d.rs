@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -32,15 +31,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <OverheadCrane3d as LagrangianModel<
-            4,
-        >>::params_from_values(&[2.5, 23.0, 190.0, 160.0, 1.5, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// 3D overhead crane (trolley, bridge, spherical payload pendulum) (`models/overhead_crane_3d.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OverheadCrane3d;
@@ -48,7 +38,7 @@ pub struct OverheadCrane3d;
 impl LagrangianModel<4> for OverheadCrane3d {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "overhead_crane_3d";
-    const NAME: &'static str = stringify!(OverheadCrane3d);
+    const NAME: &'static str = "OverheadCrane3d";
     const TITLE: &'static str = "3D overhead crane (trolley, bridge, spherical payload pendulum)";
     const SOURCE: &'static str = "Laus, Moreno, de Pieri, Castelan: Passivity based control of a 3D overhead crane, eqs. (1)-(7), Table 1";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -149,13 +139,14 @@ impl LagrangianModel<4> for OverheadCrane3d {
         if values.len() != 6 {
             return None;
         }
-        let R = values[0];
-        let m_t = values[1];
-        let m_b = values[2];
-        let m_p = values[3];
-        let I_p = values[4];
-        let g = values[5];
-        Some(Params { R, m_t, m_b, m_p, I_p, g })
+        Some(Params {
+            R: values[0],
+            m_t: values[1],
+            m_b: values[2],
+            m_p: values[3],
+            I_p: values[4],
+            g: values[5],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -177,18 +168,18 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let t0 = m_p * R;
         let t1 = R * R;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 0)] = m_t + m_p;
-        matrix[(0, 2)] = cos_beta * cos_alpha * t0;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -t0 * sin_beta * sin_alpha;
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 1)] = m_t + m_p + m_b;
-        matrix[(1, 3)] = cos_beta * t0;
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = m_p * t1 * cos_beta * cos_beta + I_p;
-        matrix[(3, 3)] = I_p + m_p * t1;
-        matrix
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 2)] = cos_beta * cos_alpha * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = -t0 * sin_beta * sin_alpha;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 3)] = cos_beta * t0;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = m_p * t1 * cos_beta * cos_beta + I_p;
+        mass[(3, 3)] = I_p + m_p * t1;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -202,22 +193,23 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta_dot = qd[3];
         let R = params.R;
         let m_p = params.m_p;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = R * m_p;
         let (sin_beta, cos_beta) = beta.sin_cos();
-        let t0 = alpha_dot * cos_beta;
-        let t1 = beta_dot * sin_beta;
-        let t2 = R * m_p;
-        let t3 = m_p * R * R;
-        let t4 = t0 * sin_beta * t3;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] = -(sin_alpha * t0 + cos_alpha * t1) * t2;
-        matrix[(0, 3)] = -t2
-            * (alpha_dot * cos_alpha * sin_beta + sin_alpha * cos_beta * beta_dot);
-        matrix[(1, 3)] = -t1 * t2;
-        matrix[(2, 2)] = -cos_beta * t1 * t3;
-        matrix[(2, 3)] = -t4;
-        matrix[(3, 2)] = t4;
-        matrix
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t1 = t0 * cos_beta * sin_alpha;
+        let t2 = sin_beta * beta_dot;
+        let t3 = t0 * cos_alpha;
+        let t4 = alpha_dot * sin_beta;
+        let t5 = R * R * m_p * cos_beta;
+        let t6 = t4 * t5;
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        coriolis[(0, 2)] = -(alpha_dot * t1 + t2 * t3);
+        coriolis[(0, 3)] = -(t3 * t4 + t1 * beta_dot);
+        coriolis[(1, 3)] = -t0 * t2;
+        coriolis[(2, 2)] = -t2 * t5;
+        coriolis[(2, 3)] = -t6;
+        coriolis[(3, 2)] = t6;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -232,10 +224,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let (sin_beta, cos_beta) = beta.sin_cos();
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let t0 = g * R * m_p;
-        let mut vector = SVector::<Real, 4>::zeros();
-        vector[2] = cos_beta * sin_alpha * t0;
-        vector[3] = t0 * sin_beta * cos_alpha;
-        vector
+        let mut gravity = SVector::<Real, 4>::zeros();
+        gravity[2] = cos_beta * sin_alpha * t0;
+        gravity[3] = t0 * sin_beta * cos_alpha;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -254,15 +246,15 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t0 = cos_beta * sin_alpha;
         let t1 = beta_dot * sin_beta;
         let t2 = R * m_p;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * t2;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(0, 3)] = -t2 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
-        matrix[(3, 0)] = matrix[(0, 3)];
-        matrix[(1, 3)] = -t1 * t2;
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(2, 2)] = -cos_beta * t1 * m_p * R * R * lit::<Real>(2.0);
-        matrix
+        let mut mass_dot = SMatrix::<Real, 4, 4>::zeros();
+        mass_dot[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * t2;
+        mass_dot[(2, 0)] = mass_dot[(0, 2)];
+        mass_dot[(0, 3)] = -t2 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
+        mass_dot[(3, 0)] = mass_dot[(0, 3)];
+        mass_dot[(1, 3)] = -t1 * t2;
+        mass_dot[(3, 1)] = mass_dot[(1, 3)];
+        mass_dot[(2, 2)] = -cos_beta * t1 * m_p * R * R * lit::<Real>(2.0);
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -291,8 +283,6 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t6 = t3 * cos_beta * sin_beta;
         let t7 = alpha_dot * t6;
         let mut mass = SMatrix::<Real, 4, 4>::zeros();
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
-        let mut gravity = SVector::<Real, 4>::zeros();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = cos_alpha * t1;
         mass[(2, 0)] = mass[(0, 2)];
@@ -303,12 +293,14 @@ impl LagrangianModel<4> for OverheadCrane3d {
         mass[(3, 1)] = mass[(1, 3)];
         mass[(2, 2)] = cos_beta * cos_beta * t3 + I_p;
         mass[(3, 3)] = t3 + I_p;
+        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
         coriolis[(0, 2)] = -(alpha_dot * t4 + beta_dot * t5);
         coriolis[(0, 3)] = -(alpha_dot * t5 + t4 * beta_dot);
         coriolis[(1, 3)] = -t2 * beta_dot;
         coriolis[(2, 2)] = -beta_dot * t6;
         coriolis[(2, 3)] = -t7;
         coriolis[(3, 2)] = t7;
+        let mut gravity = SVector::<Real, 4>::zeros();
         gravity[2] = t4 * g;
         gravity[3] = t5 * g;
         (mass, coriolis, gravity)
@@ -327,12 +319,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         let t0 = g * R * m_p;
         let t1 = cos_beta * cos_alpha * t0;
-        let mut matrix = SMatrix::<Real, 4, 4>::zeros();
-        matrix[(2, 2)] = t1;
-        matrix[(2, 3)] = -t0 * sin_beta * sin_alpha;
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(3, 3)] = t1;
-        matrix
+        let mut stiffness = SMatrix::<Real, 4, 4>::zeros();
+        stiffness[(2, 2)] = t1;
+        stiffness[(2, 3)] = -t0 * sin_beta * sin_alpha;
+        stiffness[(3, 2)] = stiffness[(2, 3)];
+        stiffness[(3, 3)] = t1;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -28,15 +27,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <PendulumMovingAttachment as LagrangianModel<
-            2,
-        >>::params_from_values(&[10.0, 1.0, 1.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Pendulum with moving attachment point (cart of mass m0) (`models/pendulum_moving_attachment.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PendulumMovingAttachment;
@@ -44,7 +34,7 @@ pub struct PendulumMovingAttachment;
 impl LagrangianModel<2> for PendulumMovingAttachment {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "pendulum_moving_attachment";
-    const NAME: &'static str = stringify!(PendulumMovingAttachment);
+    const NAME: &'static str = "PendulumMovingAttachment";
     const TITLE: &'static str = "Pendulum with moving attachment point (cart of mass m0)";
     const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.3, eqs. (11)-(18)";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -107,11 +97,12 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         if values.len() != 4 {
             return None;
         }
-        let m0 = values[0];
-        let m = values[1];
-        let L = values[2];
-        let g = values[3];
-        Some(Params { m0, m, L, g })
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            L: values[2],
+            g: values[3],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -127,12 +118,12 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let cos_theta = theta.cos();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = m0 + m;
-        matrix[(0, 1)] = -m * L * cos_theta;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(1, 1)] = m * L * L;
-        matrix
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -m * L * cos_theta;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(1, 1)] = m * L * L;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -145,9 +136,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let sin_theta = theta.sin();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 1)] = theta_dot * m * L * sin_theta;
-        matrix
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        coriolis[(0, 1)] = theta_dot * m * L * sin_theta;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -159,9 +150,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let sin_theta = theta.sin();
-        let mut vector = SVector::<Real, 2>::zeros();
-        vector[1] = m * L * g * sin_theta;
-        vector
+        let mut gravity = SVector::<Real, 2>::zeros();
+        gravity[1] = m * L * g * sin_theta;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -174,10 +165,10 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let sin_theta = theta.sin();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 1)] = theta_dot * m * L * sin_theta;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix
+        let mut mass_dot = SMatrix::<Real, 2, 2>::zeros();
+        mass_dot[(0, 1)] = theta_dot * m * L * sin_theta;
+        mass_dot[(1, 0)] = mass_dot[(0, 1)];
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -195,13 +186,13 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let t0 = m * L;
         let t1 = t0 * sin_theta;
         let mut mass = SMatrix::<Real, 2, 2>::zeros();
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
-        let mut gravity = SVector::<Real, 2>::zeros();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -cos_theta * t0;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(1, 1)] = m * L * L;
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
         coriolis[(0, 1)] = theta_dot * t1;
+        let mut gravity = SVector::<Real, 2>::zeros();
         gravity[1] = t1 * g;
         (mass, coriolis, gravity)
     }
@@ -215,9 +206,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let cos_theta = theta.cos();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(1, 1)] = m * L * g * cos_theta;
-        matrix
+        let mut stiffness = SMatrix::<Real, 2, 2>::zeros();
+        stiffness[(1, 1)] = m * L * g * cos_theta;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -26,15 +25,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <PendulumVaryingRope as LagrangianModel<
-            3,
-        >>::params_from_values(&[10.0, 1.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Pendulum with moving attachment point and varying rope length (`models/pendulum_varying_rope.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PendulumVaryingRope;
@@ -42,7 +32,7 @@ pub struct PendulumVaryingRope;
 impl LagrangianModel<3> for PendulumVaryingRope {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "pendulum_varying_rope";
-    const NAME: &'static str = stringify!(PendulumVaryingRope);
+    const NAME: &'static str = "PendulumVaryingRope";
     const TITLE: &'static str = "Pendulum with moving attachment point and varying rope length";
     const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.8, eqs. (48)-(58)";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -112,10 +102,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         if values.len() != 3 {
             return None;
         }
-        let m0 = values[0];
-        let m = values[1];
-        let g = values[2];
-        Some(Params { m0, m, g })
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            g: values[2],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -131,15 +122,15 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m0 = params.m0;
         let m = params.m;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(0, 0)] = m0 + m;
-        matrix[(0, 1)] = -m * sin_theta;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = -m * L * cos_theta;
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(1, 1)] = m;
-        matrix[(2, 2)] = m * L * L;
-        matrix
+        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -m * sin_theta;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = -m * L * cos_theta;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(1, 1)] = m;
+        mass[(2, 2)] = m * L * L;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -153,15 +144,16 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta_dot = qd[2];
         let m = params.m;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let t0 = theta_dot * m;
-        let t1 = t0 * L;
-        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(0, 1)] = -cos_theta * t0;
-        matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
-        matrix[(1, 2)] = -t1;
-        matrix[(2, 1)] = t1;
-        matrix[(2, 2)] = m * L * L_dot;
-        matrix
+        let t0 = m * theta_dot;
+        let t1 = m * L_dot;
+        let t2 = t0 * L;
+        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
+        coriolis[(0, 1)] = -cos_theta * t0;
+        coriolis[(0, 2)] = t0 * L * sin_theta - cos_theta * t1;
+        coriolis[(1, 2)] = -t2;
+        coriolis[(2, 1)] = t2;
+        coriolis[(2, 2)] = L * t1;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -174,10 +166,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let g = params.g;
         let (sin_theta, cos_theta) = theta.sin_cos();
         let t0 = m * g;
-        let mut vector = SVector::<Real, 3>::zeros();
-        vector[1] = -cos_theta * t0;
-        vector[2] = t0 * L * sin_theta;
-        vector
+        let mut gravity = SVector::<Real, 3>::zeros();
+        gravity[1] = -cos_theta * t0;
+        gravity[2] = t0 * L * sin_theta;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -191,13 +183,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta_dot = qd[2];
         let m = params.m;
         let (sin_theta, cos_theta) = theta.sin_cos();
-        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(0, 1)] = -theta_dot * m * cos_theta;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
-        matrix[(2, 0)] = matrix[(0, 2)];
-        matrix[(2, 2)] = m * L * L_dot * lit::<Real>(2.0);
-        matrix
+        let mut mass_dot = SMatrix::<Real, 3, 3>::zeros();
+        mass_dot[(0, 1)] = -theta_dot * m * cos_theta;
+        mass_dot[(1, 0)] = mass_dot[(0, 1)];
+        mass_dot[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
+        mass_dot[(2, 0)] = mass_dot[(0, 2)];
+        mass_dot[(2, 2)] = m * L * L_dot * lit::<Real>(2.0);
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -218,8 +210,6 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let t2 = sin_theta * t0;
         let t3 = t0 * theta_dot;
         let mut mass = SMatrix::<Real, 3, 3>::zeros();
-        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
-        let mut gravity = SVector::<Real, 3>::zeros();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
@@ -227,11 +217,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         mass[(2, 0)] = mass[(0, 2)];
         mass[(1, 1)] = m;
         mass[(2, 2)] = m * L * L;
+        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
         coriolis[(0, 1)] = -theta_dot * t1;
         coriolis[(0, 2)] = theta_dot * t2 - t1 * L_dot;
         coriolis[(1, 2)] = -t3;
         coriolis[(2, 1)] = t3;
         coriolis[(2, 2)] = t0 * L_dot;
+        let mut gravity = SVector::<Real, 3>::zeros();
         gravity[1] = -t1 * g;
         gravity[2] = t2 * g;
         (mass, coriolis, gravity)
@@ -247,11 +239,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let g = params.g;
         let (sin_theta, cos_theta) = theta.sin_cos();
         let t0 = m * g;
-        let mut matrix = SMatrix::<Real, 3, 3>::zeros();
-        matrix[(1, 2)] = sin_theta * t0;
-        matrix[(2, 1)] = matrix[(1, 2)];
-        matrix[(2, 2)] = t0 * L * cos_theta;
-        matrix
+        let mut stiffness = SMatrix::<Real, 3, 3>::zeros();
+        stiffness[(1, 2)] = sin_theta * t0;
+        stiffness[(2, 1)] = stiffness[(1, 2)];
+        stiffness[(2, 2)] = t0 * L * cos_theta;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

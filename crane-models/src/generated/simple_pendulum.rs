@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -26,13 +25,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <SimplePendulum as LagrangianModel<1>>::params_from_values(&[1.0, 1.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Simple pendulum (`models/simple_pendulum.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SimplePendulum;
@@ -40,7 +32,7 @@ pub struct SimplePendulum;
 impl LagrangianModel<1> for SimplePendulum {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "simple_pendulum";
-    const NAME: &'static str = stringify!(SimplePendulum);
+    const NAME: &'static str = "SimplePendulum";
     const TITLE: &'static str = "Simple pendulum";
     const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10)";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -84,10 +76,11 @@ impl LagrangianModel<1> for SimplePendulum {
         if values.len() != 3 {
             return None;
         }
-        let m = values[0];
-        let L = values[1];
-        let g = values[2];
-        Some(Params { m, L, g })
+        Some(Params {
+            m: values[0],
+            L: values[1],
+            g: values[2],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -100,9 +93,9 @@ impl LagrangianModel<1> for SimplePendulum {
     ) -> SMatrix<Real, 1, 1> {
         let m = params.m;
         let L = params.L;
-        let mut matrix = SMatrix::<Real, 1, 1>::zeros();
-        matrix[(0, 0)] = m * L * L;
-        matrix
+        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        mass[(0, 0)] = m * L * L;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -110,8 +103,8 @@ impl LagrangianModel<1> for SimplePendulum {
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let matrix = SMatrix::<Real, 1, 1>::zeros();
-        matrix
+        let coriolis = SMatrix::<Real, 1, 1>::zeros();
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -123,9 +116,9 @@ impl LagrangianModel<1> for SimplePendulum {
         let L = params.L;
         let g = params.g;
         let sin_theta = theta.sin();
-        let mut vector = SVector::<Real, 1>::zeros();
-        vector[0] = m * L * g * sin_theta;
-        vector
+        let mut gravity = SVector::<Real, 1>::zeros();
+        gravity[0] = m * L * g * sin_theta;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -133,8 +126,8 @@ impl LagrangianModel<1> for SimplePendulum {
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let matrix = SMatrix::<Real, 1, 1>::zeros();
-        matrix
+        let mass_dot = SMatrix::<Real, 1, 1>::zeros();
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -148,9 +141,9 @@ impl LagrangianModel<1> for SimplePendulum {
         let g = params.g;
         let sin_theta = theta.sin();
         let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        mass[(0, 0)] = m * L * L;
         let coriolis = SMatrix::<Real, 1, 1>::zeros();
         let mut gravity = SVector::<Real, 1>::zeros();
-        mass[(0, 0)] = m * L * L;
         gravity[0] = m * L * g * sin_theta;
         (mass, coriolis, gravity)
     }
@@ -164,9 +157,9 @@ impl LagrangianModel<1> for SimplePendulum {
         let L = params.L;
         let g = params.g;
         let cos_theta = theta.cos();
-        let mut matrix = SMatrix::<Real, 1, 1>::zeros();
-        matrix[(0, 0)] = m * L * g * cos_theta;
-        matrix
+        let mut stiffness = SMatrix::<Real, 1, 1>::zeros();
+        stiffness[(0, 0)] = m * L * g * cos_theta;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -26,13 +25,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <SphericalPendulum as LagrangianModel<2>>::params_from_values(&[1.0, 1.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Spherical pendulum with Euler angles (`models/spherical_pendulum.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SphericalPendulum;
@@ -40,7 +32,7 @@ pub struct SphericalPendulum;
 impl LagrangianModel<2> for SphericalPendulum {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "spherical_pendulum";
-    const NAME: &'static str = stringify!(SphericalPendulum);
+    const NAME: &'static str = "SphericalPendulum";
     const TITLE: &'static str = "Spherical pendulum with Euler angles";
     const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.1, eqs. (59)-(74)";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -97,10 +89,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         if values.len() != 3 {
             return None;
         }
-        let m = values[0];
-        let L = values[1];
-        let g = values[2];
-        Some(Params { m, L, g })
+        Some(Params {
+            m: values[0],
+            L: values[1],
+            g: values[2],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -116,10 +109,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let L = params.L;
         let t0 = L * L;
         let cos_phi_y = phi_y.cos();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = m * t0 * cos_phi_y * cos_phi_y;
-        matrix[(1, 1)] = m * t0;
-        matrix
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        mass[(0, 0)] = m * t0 * cos_phi_y * cos_phi_y;
+        mass[(1, 1)] = m * t0;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -135,11 +128,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let t0 = m * L * L * sin_phi_y * cos_phi_y;
         let t1 = t0 * phi_x_dot;
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = -phi_y_dot * t0;
-        matrix[(0, 1)] = -t1;
-        matrix[(1, 0)] = t1;
-        matrix
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        coriolis[(0, 0)] = -phi_y_dot * t0;
+        coriolis[(0, 1)] = -t1;
+        coriolis[(1, 0)] = t1;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -154,10 +147,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let t0 = g * m * L;
-        let mut vector = SVector::<Real, 2>::zeros();
-        vector[0] = sin_phi_x * cos_phi_y * t0;
-        vector[1] = t0 * cos_phi_x * sin_phi_y;
-        vector
+        let mut gravity = SVector::<Real, 2>::zeros();
+        gravity[0] = sin_phi_x * cos_phi_y * t0;
+        gravity[1] = t0 * cos_phi_x * sin_phi_y;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -170,10 +163,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
+        let mut mass_dot = SMatrix::<Real, 2, 2>::zeros();
+        mass_dot[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
             * lit::<Real>(2.0);
-        matrix
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -195,13 +188,13 @@ impl LagrangianModel<2> for SphericalPendulum {
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let t3 = g * m * L;
         let mut mass = SMatrix::<Real, 2, 2>::zeros();
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
-        let mut gravity = SVector::<Real, 2>::zeros();
         mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
         mass[(1, 1)] = t0;
+        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
         coriolis[(0, 0)] = -phi_y_dot * t1;
         coriolis[(0, 1)] = -t2;
         coriolis[(1, 0)] = t2;
+        let mut gravity = SVector::<Real, 2>::zeros();
         gravity[0] = cos_phi_y * sin_phi_x * t3;
         gravity[1] = sin_phi_y * t3 * cos_phi_x;
         (mass, coriolis, gravity)
@@ -220,12 +213,12 @@ impl LagrangianModel<2> for SphericalPendulum {
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let t0 = g * m * L;
         let t1 = cos_phi_x * cos_phi_y * t0;
-        let mut matrix = SMatrix::<Real, 2, 2>::zeros();
-        matrix[(0, 0)] = t1;
-        matrix[(0, 1)] = -t0 * sin_phi_x * sin_phi_y;
-        matrix[(1, 0)] = matrix[(0, 1)];
-        matrix[(1, 1)] = t1;
-        matrix
+        let mut stiffness = SMatrix::<Real, 2, 2>::zeros();
+        stiffness[(0, 0)] = t1;
+        stiffness[(0, 1)] = -t0 * sin_phi_x * sin_phi_y;
+        stiffness[(1, 0)] = stiffness[(0, 1)];
+        stiffness[(1, 1)] = t1;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

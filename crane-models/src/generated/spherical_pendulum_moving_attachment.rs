@@ -10,7 +10,6 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-
     lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
 };
 use nalgebra::{RealField, SMatrix, SVector};
@@ -28,15 +27,6 @@ pub struct Params<Real> {
     pub g: Real,
 }
 
-impl Default for Params<f64> {
-    fn default() -> Self {
-        <SphericalPendulumMovingAttachment as LagrangianModel<
-            5,
-        >>::params_from_values(&[10.0, 1.0, 1.0, 9.81])
-            .expect("one default per parameter")
-    }
-}
-
 /// Spherical pendulum with moving attachment point (body of mass m0) (`models/spherical_pendulum_moving_attachment.toml`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SphericalPendulumMovingAttachment;
@@ -44,7 +34,7 @@ pub struct SphericalPendulumMovingAttachment;
 impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
     type Params<Real: RealField + Copy> = Params<Real>;
     const ID: &'static str = "spherical_pendulum_moving_attachment";
-    const NAME: &'static str = stringify!(SphericalPendulumMovingAttachment);
+    const NAME: &'static str = "SphericalPendulumMovingAttachment";
     const TITLE: &'static str = "Spherical pendulum with moving attachment point (body of mass m0)";
     const SOURCE: &'static str = "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.2, eqs. (77)-(112)";
     const COORDINATES: &'static [CoordinateInfo] = &[
@@ -146,11 +136,12 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         if values.len() != 4 {
             return None;
         }
-        let m0 = values[0];
-        let m = values[1];
-        let L = values[2];
-        let g = values[3];
-        Some(Params { m0, m, L, g })
+        Some(Params {
+            m0: values[0],
+            m: values[1],
+            L: values[2],
+            g: values[3],
+        })
     }
 
     fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -173,23 +164,23 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let t3 = t1 * sin_phi_y;
         let t4 = L * L;
-        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(0, 0)] = t0;
-        matrix[(0, 4)] = -t2;
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(1, 1)] = t0;
-        matrix[(1, 3)] = t2 * cos_phi_x;
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -sin_phi_x * t3;
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(2, 2)] = t0;
-        matrix[(2, 3)] = t2 * sin_phi_x;
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = cos_phi_x * t3;
-        matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(3, 3)] = m * t4 * cos_phi_y * cos_phi_y;
-        matrix[(4, 4)] = m * t4;
-        matrix
+        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        mass[(0, 0)] = t0;
+        mass[(0, 4)] = -t2;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t2 * cos_phi_x;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_phi_x * t3;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(2, 2)] = t0;
+        mass[(2, 3)] = t2 * sin_phi_x;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = cos_phi_x * t3;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(3, 3)] = m * t4 * cos_phi_y * cos_phi_y;
+        mass[(4, 4)] = m * t4;
+        mass
     }
 
     fn coriolis_matrix<Real: RealField + Copy>(
@@ -203,25 +194,27 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y_dot = qd[4];
         let m = params.m;
         let L = params.L;
-        let t0 = m * L;
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let t1 = phi_y_dot * sin_phi_y;
+        let t0 = m * L;
+        let t1 = sin_phi_y * t0;
+        let t2 = t0 * cos_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let t2 = phi_x_dot * cos_phi_y;
-        let t3 = sin_phi_y * phi_x_dot;
-        let t4 = phi_y_dot * cos_phi_y;
-        let t5 = L * L * m * cos_phi_y;
-        let t6 = t3 * t5;
-        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(0, 4)] = t0 * t1;
-        matrix[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
-        matrix[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
-        matrix[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
-        matrix[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
-        matrix[(3, 3)] = -t1 * t5;
-        matrix[(3, 4)] = -t6;
-        matrix[(4, 3)] = t6;
-        matrix
+        let t3 = sin_phi_x * phi_x_dot;
+        let t4 = phi_y_dot * cos_phi_x;
+        let t5 = phi_x_dot * cos_phi_x;
+        let t6 = phi_y_dot * sin_phi_x;
+        let t7 = sin_phi_y * m * cos_phi_y * L * L;
+        let t8 = phi_x_dot * t7;
+        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        coriolis[(0, 4)] = phi_y_dot * t1;
+        coriolis[(1, 3)] = -(t2 * t3 + t1 * t4);
+        coriolis[(1, 4)] = -(t1 * t5 + t2 * t6);
+        coriolis[(2, 3)] = t2 * t5 - t1 * t6;
+        coriolis[(2, 4)] = t2 * t4 - t1 * t3;
+        coriolis[(3, 3)] = -phi_y_dot * t7;
+        coriolis[(3, 4)] = -t8;
+        coriolis[(4, 3)] = t8;
+        coriolis
     }
 
     fn gravity_vector<Real: RealField + Copy>(
@@ -237,11 +230,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let t0 = L * m * g;
-        let mut vector = SVector::<Real, 5>::zeros();
-        vector[2] = (m0 + m) * g;
-        vector[3] = sin_phi_x * cos_phi_y * t0;
-        vector[4] = t0 * cos_phi_x * sin_phi_y;
-        vector
+        let mut gravity = SVector::<Real, 5>::zeros();
+        gravity[2] = (m0 + m) * g;
+        gravity[3] = sin_phi_x * cos_phi_y * t0;
+        gravity[4] = t0 * cos_phi_x * sin_phi_y;
+        gravity
     }
 
     fn mass_matrix_dot<Real: RealField + Copy>(
@@ -262,19 +255,19 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t2 = phi_x_dot * cos_phi_y;
         let t3 = sin_phi_y * phi_x_dot;
         let t4 = phi_y_dot * cos_phi_y;
-        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(0, 4)] = t0 * t1;
-        matrix[(4, 0)] = matrix[(0, 4)];
-        matrix[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
-        matrix[(3, 1)] = matrix[(1, 3)];
-        matrix[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
-        matrix[(4, 1)] = matrix[(1, 4)];
-        matrix[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
-        matrix[(3, 2)] = matrix[(2, 3)];
-        matrix[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
-        matrix[(4, 2)] = matrix[(2, 4)];
-        matrix[(3, 3)] = -m * t1 * cos_phi_y * L * L * lit::<Real>(2.0);
-        matrix
+        let mut mass_dot = SMatrix::<Real, 5, 5>::zeros();
+        mass_dot[(0, 4)] = t0 * t1;
+        mass_dot[(4, 0)] = mass_dot[(0, 4)];
+        mass_dot[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
+        mass_dot[(3, 1)] = mass_dot[(1, 3)];
+        mass_dot[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
+        mass_dot[(4, 1)] = mass_dot[(1, 4)];
+        mass_dot[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
+        mass_dot[(3, 2)] = mass_dot[(2, 3)];
+        mass_dot[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
+        mass_dot[(4, 2)] = mass_dot[(2, 4)];
+        mass_dot[(3, 3)] = -m * t1 * cos_phi_y * L * L * lit::<Real>(2.0);
+        mass_dot
     }
 
     fn mass_coriolis_gravity<Real: RealField + Copy>(
@@ -304,8 +297,6 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t9 = t8 * cos_phi_y * sin_phi_y;
         let t10 = phi_x_dot * t9;
         let mut mass = SMatrix::<Real, 5, 5>::zeros();
-        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
-        let mut gravity = SVector::<Real, 5>::zeros();
         mass[(0, 0)] = t0;
         mass[(0, 4)] = -t2;
         mass[(4, 0)] = mass[(0, 4)];
@@ -321,6 +312,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         mass[(4, 2)] = mass[(2, 4)];
         mass[(3, 3)] = cos_phi_y * cos_phi_y * t8;
         mass[(4, 4)] = t8;
+        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
         coriolis[(0, 4)] = t4 * phi_y_dot;
         coriolis[(1, 3)] = -(t6 * phi_x_dot + t7 * phi_y_dot);
         coriolis[(1, 4)] = -(t7 * phi_x_dot + t6 * phi_y_dot);
@@ -329,6 +321,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         coriolis[(3, 3)] = -phi_y_dot * t9;
         coriolis[(3, 4)] = -t10;
         coriolis[(4, 3)] = t10;
+        let mut gravity = SVector::<Real, 5>::zeros();
         gravity[2] = t0 * g;
         gravity[3] = t6 * g;
         gravity[4] = t7 * g;
@@ -348,12 +341,12 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
         let t0 = g * m * L;
         let t1 = cos_phi_x * cos_phi_y * t0;
-        let mut matrix = SMatrix::<Real, 5, 5>::zeros();
-        matrix[(3, 3)] = t1;
-        matrix[(3, 4)] = -t0 * sin_phi_x * sin_phi_y;
-        matrix[(4, 3)] = matrix[(3, 4)];
-        matrix[(4, 4)] = t1;
-        matrix
+        let mut stiffness = SMatrix::<Real, 5, 5>::zeros();
+        stiffness[(3, 3)] = t1;
+        stiffness[(3, 4)] = -t0 * sin_phi_x * sin_phi_y;
+        stiffness[(4, 3)] = stiffness[(3, 4)];
+        stiffness[(4, 4)] = t1;
+        stiffness
     }
 
     fn kinetic_energy<Real: RealField + Copy>(

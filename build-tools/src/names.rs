@@ -1,5 +1,12 @@
 //! Which names a model file may define, so nothing it says can break or inject into
 //! the generated Rust.
+//!
+//! Generated code is readable because it names things as the model does (`let m =
+//! params.m;`), so a model name and a name of the generated code must never meet. The
+//! generated code's own identifiers are all listed here ([`GENERATED`], [`RUST_PRELUDE`],
+//! the prefixes and suffixes of [`is_reserved`]); a test of the emitter checks that every
+//! identifier it writes is either listed or a model's own name, and the parser refuses
+//! every listed name.
 
 /// Rust keywords (2015–2024 editions, strict and reserved) and primitive type names.
 const RUST_KEYWORDS: &[&str] = &[
@@ -12,28 +19,165 @@ const RUST_KEYWORDS: &[&str] = &[
     "char", "str",
 ];
 
-/// Names with a meaning in expressions.
-pub const BUILTINS: &[&str] = &[
-    "pi",
+/// Names in scope in every Rust 2024 module: the prelude, and the crates of the extern
+/// prelude that generated code names.
+pub const RUST_PRELUDE: &[&str] = &[
+    // std::prelude::rust_2024
+    "Copy",
+    "Send",
+    "Sized",
+    "Sync",
+    "Unpin",
+    "Drop",
+    "Fn",
+    "FnMut",
+    "FnOnce",
+    "AsyncFn",
+    "AsyncFnMut",
+    "AsyncFnOnce",
+    "drop",
+    "align_of",
+    "align_of_val",
+    "size_of",
+    "size_of_val",
+    "Box",
+    "ToOwned",
+    "Clone",
+    "PartialEq",
+    "PartialOrd",
+    "Eq",
+    "Ord",
+    "AsRef",
+    "AsMut",
+    "Into",
+    "From",
+    "Default",
+    "Iterator",
+    "Extend",
+    "IntoIterator",
+    "DoubleEndedIterator",
+    "ExactSizeIterator",
+    "Option",
+    "Some",
+    "None",
+    "Result",
+    "Ok",
+    "Err",
+    "String",
+    "ToString",
+    "Vec",
+    "TryFrom",
+    "TryInto",
+    "FromIterator",
+    "Future",
+    "IntoFuture",
+    "Debug",
+    "Hash",
+    // crates of the extern prelude that generated code names
+    "std",
+    "core",
+    "alloc",
+    "nalgebra",
+    "crane_models",
+];
+
+/// Identifiers the generated code binds or imports in the scope of model names: its
+/// imports, types, generic parameter, arguments and locals. A model name equal to one of
+/// these would shadow it or be shadowed by it, so the parser refuses them.
+pub const GENERATED: &[&str] = &[
+    // imports and items
+    "lit",
+    "CoordinateInfo",
+    "Interval",
+    "LagrangianModel",
+    "ParameterInfo",
+    "RealField",
+    "SMatrix",
+    "SVector",
+    "Params",
+    "Real",
+    // arguments
+    "params",
+    "q",
+    "qd",
+    "values",
+    // the outputs of the generated functions
+    "mass",
+    "coriolis",
+    "gravity",
+    "mass_dot",
+    "stiffness",
+];
+
+/// Identifiers the generated code writes only after `.`, `::` or as a field, associated
+/// item or attribute, where no model name can meet them; the emitter's test accepts them.
+pub const MEMBERS: &[&str] = &[
+    "crane_models",
+    "runtime",
+    "nalgebra",
+    "ID",
+    "NAME",
+    "TITLE",
+    "SOURCE",
+    "COORDINATES",
+    "PARAMETERS",
+    "params_from_values",
+    "params_values",
+    "mass_matrix",
+    "coriolis_matrix",
+    "gravity_vector",
+    "mass_matrix_dot",
+    "mass_coriolis_gravity",
+    "gravity_jacobian",
+    "kinetic_energy",
+    "potential_energy",
+    "zeros",
+    "len",
+    "sin_cos",
     "sin",
     "cos",
     "sqrt",
-    "abs",
-    "dot",
-    "dt",
-    "inner",
-    "norm2",
-    "transpose",
-    "Rx",
-    "Ry",
-    "Rz",
-    "integrate",
+    "powi",
+    "powf",
+    "pi",
+    "name",
+    "unit",
+    "doc",
+    "actuated",
+    "domain",
+    "lower",
+    "upper",
+    "lower_inclusive",
+    "upper_inclusive",
+    "text",
+    "default",
+    "allow",
+    "non_snake_case",
+    "clippy",
+    "all",
+    "derive",
+    "vec",
+    "marker",
+    "PhantomData",
+    "_real",
+    "NAN",
 ];
 
-/// Names the generated code uses itself.
-const RESERVED: &[&str] = &[
-    "params", "q", "qd", "tau", "Real", "Params", "lit", "matrix", "vector",
-];
+/// Whether `name` is a Rust keyword or primitive type name.
+pub fn is_keyword(name: &str) -> bool {
+    RUST_KEYWORDS.contains(&name)
+}
+
+/// Whether `name` belongs to the generated code: listed above, or of a form the emitter
+/// makes up (`sin_x`, `cos_x`, `x_dot`, temporaries `t0`, `t1`, ...).
+pub fn is_reserved(name: &str) -> bool {
+    GENERATED.contains(&name)
+        || RUST_PRELUDE.contains(&name)
+        || name.starts_with("sin_")
+        || name.starts_with("cos_")
+        || name.ends_with("_dot")
+        || is_temporary(name)
+}
 
 /// Why a coordinate or parameter name is refused, or `None`. These become Rust locals
 /// and fields in generated code, so they must also avoid the generated code's own names.
@@ -41,13 +185,15 @@ pub fn check_rust_name(name: &str) -> Option<String> {
     if let Some(why) = check_name(name) {
         return Some(why);
     }
-    if RESERVED.contains(&name)
-        || name.starts_with("sin_")
-        || name.starts_with("cos_")
-        || name.ends_with("_dot")
-        || is_temporary(name)
-    {
-        return Some(format!("`{name}` is reserved for the generated code"));
+    if RUST_PRELUDE.contains(&name) {
+        return Some(format!(
+            "`{name}` is a name of Rust's prelude, which the generated code uses; choose another name"
+        ));
+    }
+    if is_reserved(name) {
+        return Some(format!(
+            "`{name}` is a name the generated code uses itself; choose another name"
+        ));
     }
     None
 }
@@ -71,7 +217,7 @@ pub fn check_name(name: &str) -> Option<String> {
             "`{name}` is a Rust keyword and cannot name a model quantity"
         ));
     }
-    if BUILTINS.contains(&name) {
+    if crate::builtins::is_builtin(name) {
         return Some(format!("`{name}` is a built-in of the model language"));
     }
     if name.starts_with('_') {
@@ -97,8 +243,10 @@ pub fn check_type_name(name: &str) -> Option<String> {
             "model name `{name}` must be an UpperCamelCase identifier (letters and digits, starting upper case)"
         ));
     }
-    if RUST_KEYWORDS.contains(&name) || RESERVED.contains(&name) {
-        return Some(format!("model name `{name}` is reserved"));
+    if RUST_KEYWORDS.contains(&name) || is_reserved(name) {
+        return Some(format!(
+            "model name `{name}` is a name the generated code or Rust's prelude uses; choose another name"
+        ));
     }
     None
 }

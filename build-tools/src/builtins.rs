@@ -1,0 +1,221 @@
+//! The model language's built-in names, in one table.
+//!
+//! The parser refuses them as model names, the expander dispatches on [`Builtin`] (a
+//! `match` the compiler checks for completeness), "did you mean" hints search the table,
+//! and a test holds `docs/model-language.md` to it. Scalar functions also say how they are
+//! evaluated in `f64` (for the sample-state checks) and which method prints them in Rust.
+
+/// A built-in function of the model language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Builtin {
+    /// `sin(a)`
+    Sin,
+    /// `cos(a)`
+    Cos,
+    /// `sqrt(a)`
+    Sqrt,
+    /// `abs(q)`, in coordinate domains only.
+    Abs,
+    /// `dot(q)`: the velocity of a coordinate.
+    Dot,
+    /// `dt(e)`: the total time derivative.
+    Dt,
+    /// `inner(u, v)`
+    Inner,
+    /// `norm2(v)`
+    Norm2,
+    /// `transpose(A)`
+    Transpose,
+    /// `Rx(a)`
+    Rx,
+    /// `Ry(a)`
+    Ry,
+    /// `Rz(a)`
+    Rz,
+    /// `integrate(e, s, lo, hi)`
+    Integrate,
+}
+
+/// One row of the table.
+#[derive(Clone, Copy, Debug)]
+pub struct BuiltinInfo {
+    /// Which function.
+    pub builtin: Builtin,
+    /// Its name in expressions.
+    pub name: &'static str,
+    /// Number of arguments.
+    pub arity: usize,
+    /// How it is called, as the language reference shows it.
+    pub signature: &'static str,
+    /// What it means.
+    pub doc: &'static str,
+}
+
+/// Every built-in function.
+pub const BUILTINS: &[BuiltinInfo] = &[
+    row(Builtin::Sin, "sin", 1, "sin(a)", "sine of a scalar"),
+    row(Builtin::Cos, "cos", 1, "cos(a)", "cosine of a scalar"),
+    row(
+        Builtin::Sqrt,
+        "sqrt",
+        1,
+        "sqrt(a)",
+        "square root of a scalar",
+    ),
+    row(
+        Builtin::Abs,
+        "abs",
+        1,
+        "abs(q)",
+        "absolute value of a coordinate, in domains only",
+    ),
+    row(
+        Builtin::Dot,
+        "dot",
+        1,
+        "dot(q)",
+        "velocity of the coordinate q",
+    ),
+    row(
+        Builtin::Dt,
+        "dt",
+        1,
+        "dt(e)",
+        "total time derivative of an expression without velocities",
+    ),
+    row(
+        Builtin::Inner,
+        "inner",
+        2,
+        "inner(u, v)",
+        "inner product of two 3-vectors",
+    ),
+    row(
+        Builtin::Norm2,
+        "norm2",
+        1,
+        "norm2(v)",
+        "squared norm of a 3-vector",
+    ),
+    row(
+        Builtin::Transpose,
+        "transpose",
+        1,
+        "transpose(A)",
+        "transpose of a 3×3 matrix",
+    ),
+    row(
+        Builtin::Rx,
+        "Rx",
+        1,
+        "Rx(a)",
+        "rotation by a about the x axis",
+    ),
+    row(
+        Builtin::Ry,
+        "Ry",
+        1,
+        "Ry(a)",
+        "rotation by a about the y axis",
+    ),
+    row(
+        Builtin::Rz,
+        "Rz",
+        1,
+        "Rz(a)",
+        "rotation by a about the z axis",
+    ),
+    row(
+        Builtin::Integrate,
+        "integrate",
+        4,
+        "integrate(e, s, lo, hi)",
+        "exact integral over s from lo to hi of e, a polynomial in the fresh variable s",
+    ),
+];
+
+/// Built-in constants: `pi`.
+pub const CONSTANTS: &[&str] = &["pi"];
+
+const fn row(
+    builtin: Builtin,
+    name: &'static str,
+    arity: usize,
+    signature: &'static str,
+    doc: &'static str,
+) -> BuiltinInfo {
+    BuiltinInfo {
+        builtin,
+        name,
+        arity,
+        signature,
+        doc,
+    }
+}
+
+/// The built-in function called `name`.
+pub fn function(name: &str) -> Option<&'static BuiltinInfo> {
+    BUILTINS.iter().find(|b| b.name == name)
+}
+
+/// Whether `name` means something in expressions (a function or a constant).
+pub fn is_builtin(name: &str) -> bool {
+    function(name).is_some() || CONSTANTS.contains(&name)
+}
+
+/// The function whose name is closest to `name` (edit distance at most 2), for hints.
+pub fn closest_function(name: &str) -> Option<&'static str> {
+    BUILTINS
+        .iter()
+        .filter(|b| b.builtin != Builtin::Abs)
+        .map(|b| (edit_distance(name, b.name), b.name))
+        .filter(|(d, _)| *d <= 2)
+        .min()
+        .map(|(_, n)| n)
+}
+
+/// Levenshtein distance, for "did you mean" hints.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The language reference lists every built-in with its signature, and no other.
+    #[test]
+    fn the_language_reference_documents_every_builtin() {
+        let doc = include_str!("../../docs/model-language.md");
+        for b in BUILTINS {
+            assert!(
+                doc.contains(&format!("`{}`", b.signature)),
+                "docs/model-language.md does not document `{}`",
+                b.signature
+            );
+        }
+        for c in CONSTANTS {
+            assert!(doc.contains(&format!("`{c}`")), "`{c}` is undocumented");
+        }
+    }
+
+    #[test]
+    fn names_are_unique_and_hints_find_slips() {
+        for (i, a) in BUILTINS.iter().enumerate() {
+            assert!(BUILTINS[i + 1..].iter().all(|b| b.name != a.name));
+        }
+        assert_eq!(closest_function("sine"), Some("sin"));
+        assert_eq!(closest_function("norm"), Some("norm2"));
+        assert_eq!(closest_function("xyzzy"), None);
+    }
+}

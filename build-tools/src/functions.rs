@@ -1,0 +1,154 @@
+//! What is generated for every model: one table of functions, read by the simplify stage
+//! (which quantities each function's program computes) and by the emit stage (its
+//! signature, its locals and how it returns). Adding a function of existing quantities is
+//! one row of [`FUNCTIONS`].
+
+/// An argument of a generated function after `params`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Argument {
+    /// `q`, the coordinates.
+    Coordinates,
+    /// `qd`, the velocities.
+    Velocities,
+}
+
+/// The shape of a derived quantity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A scalar.
+    Scalar,
+    /// An N-vector.
+    Vector,
+    /// An N × N matrix.
+    Square,
+    /// A symmetric N × N matrix: only the upper triangle is computed.
+    Symmetric,
+}
+
+/// Which energy a quantity is derived from, for diagnostics about it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Energy {
+    /// T.
+    Kinetic,
+    /// V.
+    Potential,
+}
+
+/// A quantity the derive stage produces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// M(q).
+    MassMatrix,
+    /// C(q, q̇), Christoffel form.
+    CoriolisMatrix,
+    /// G(q) = ∂V/∂q.
+    GravityVector,
+    /// Ṁ(q, q̇).
+    MassMatrixDot,
+    /// ∂G/∂q.
+    GravityJacobian,
+    /// T(q, q̇).
+    KineticEnergy,
+    /// V(q).
+    PotentialEnergy,
+}
+
+impl Quantity {
+    /// Its shape.
+    pub fn shape(self) -> Shape {
+        match self {
+            Quantity::MassMatrix | Quantity::MassMatrixDot | Quantity::GravityJacobian => {
+                Shape::Symmetric
+            }
+            Quantity::CoriolisMatrix => Shape::Square,
+            Quantity::GravityVector => Shape::Vector,
+            Quantity::KineticEnergy | Quantity::PotentialEnergy => Shape::Scalar,
+        }
+    }
+
+    /// The local that holds it in generated code (listed in [`crate::names::GENERATED`]).
+    pub fn local(self) -> &'static str {
+        match self {
+            Quantity::MassMatrix => "mass",
+            Quantity::CoriolisMatrix => "coriolis",
+            Quantity::GravityVector => "gravity",
+            Quantity::MassMatrixDot => "mass_dot",
+            Quantity::GravityJacobian => "stiffness",
+            // scalars are returned as expressions, never bound
+            Quantity::KineticEnergy | Quantity::PotentialEnergy => "",
+        }
+    }
+
+    /// The energy it comes from.
+    pub fn energy(self) -> Energy {
+        match self {
+            Quantity::GravityVector | Quantity::GravityJacobian | Quantity::PotentialEnergy => {
+                Energy::Potential
+            }
+            _ => Energy::Kinetic,
+        }
+    }
+
+    /// How diagnostics name it.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Quantity::MassMatrix => "M",
+            Quantity::CoriolisMatrix => "C",
+            Quantity::GravityVector => "G",
+            Quantity::MassMatrixDot => "Ṁ",
+            Quantity::GravityJacobian => "∂G/∂q",
+            Quantity::KineticEnergy => "T",
+            Quantity::PotentialEnergy => "V",
+        }
+    }
+}
+
+/// A generated function: `fn name(params, arguments...) -> outputs`.
+#[derive(Clone, Copy, Debug)]
+pub struct Function {
+    /// Its name, as in `crane_models::LagrangianModel`.
+    pub name: &'static str,
+    /// Its arguments after `params`.
+    pub arguments: &'static [Argument],
+    /// What it returns: one quantity, or a tuple of several computed in one pass.
+    pub outputs: &'static [Quantity],
+}
+
+use Argument::{Coordinates as Q, Velocities as Qd};
+
+/// Every generated function, in the order the generated file defines them.
+pub const FUNCTIONS: &[Function] = &[
+    function("mass_matrix", &[Q], &[Quantity::MassMatrix]),
+    function("coriolis_matrix", &[Q, Qd], &[Quantity::CoriolisMatrix]),
+    function("gravity_vector", &[Q], &[Quantity::GravityVector]),
+    function("mass_matrix_dot", &[Q, Qd], &[Quantity::MassMatrixDot]),
+    function(
+        "mass_coriolis_gravity",
+        &[Q, Qd],
+        &[
+            Quantity::MassMatrix,
+            Quantity::CoriolisMatrix,
+            Quantity::GravityVector,
+        ],
+    ),
+    function("gravity_jacobian", &[Q], &[Quantity::GravityJacobian]),
+    function("kinetic_energy", &[Q, Qd], &[Quantity::KineticEnergy]),
+    function("potential_energy", &[Q], &[Quantity::PotentialEnergy]),
+];
+
+const fn function(
+    name: &'static str,
+    arguments: &'static [Argument],
+    outputs: &'static [Quantity],
+) -> Function {
+    Function {
+        name,
+        arguments,
+        outputs,
+    }
+}
+
+/// The function called `name`.
+pub fn function_named(name: &str) -> Option<&'static Function> {
+    FUNCTIONS.iter().find(|f| f.name == name)
+}
