@@ -1,32 +1,131 @@
-//! `crane list` prints the model ids; `crane eval MODEL ...` prints M, C, G, Ṁ, T and V at one
-//! state as JSON; `crane linearize MODEL ...` prints A, B and the controllability rank of the
-//! linearisation about an equilibrium.
+//! `crane`: the generated models from the command line.
+//!
+//! - `crane list` prints the model ids, one a line;
+//! - `crane show MODEL` describes a model: title, source, coordinates and parameters, as text or
+//!   (`--json`) as one JSON object;
+//! - `crane eval MODEL --q ...` prints M, C, G, Ṁ, T and V at one state as JSON;
+//! - `crane linearize MODEL ...` prints A, B and the controllability rank of the linearisation
+//!   about an equilibrium as JSON.
+//!
+//! An error (a malformed or repeated argument, a state outside the domain, a result that is not
+//! finite) goes to stderr with exit status 2; `--help` and `help` exit 0.
 
+use clap::{Args, Parser, Subcommand};
 use crane_models::Model;
 use crane_models::generated::MODELS;
+use crane_models::runtime::{CoordinateInfo, Interval, Linearization, ParameterInfo};
 use nalgebra::{DMatrix, DVector};
 use serde_json::{Map, Value, json};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage:
-  crane list
-  crane eval MODEL --q v1,v2,... [--qd v1,v2,...] [--param name=value ...]
-  crane linearize MODEL [--q v1,v2,...] [--u v1,...] [--param name=value ...]";
+#[derive(Parser)]
+#[command(
+    name = "crane",
+    version,
+    about = "Evaluate, linearise and describe the generated Euler–Lagrange crane models",
+    long_about = "Evaluate, linearise and describe the generated Euler–Lagrange crane models.\n\n\
+        Each model obeys M(q) q̈ + C(q, q̇) q̇ + G(q) = τ; its parameters default to the values \
+        of its source (see `crane show MODEL`). Results are JSON on stdout; errors go to stderr \
+        with exit status 2.",
+    after_help = "Value lists are comma-separated and may start with a minus sign: \
+        --q -0.1,-0.2,0.3,-0.4"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the id of every model, one a line
+    List,
+    /// Describe a model: title, id, type, source, coordinates and parameters
+    Show(ShowArgs),
+    /// Print M, C, G, Mdot (row-major), T and V at one state as JSON
+    #[command(
+        long_about = "Print M, C, G, Mdot (row-major), T and V at one state (q, q̇) as one \
+            JSON object, with the coordinates, the state and the parameters used. A state \
+            outside a coordinate's domain, a wrong number of values or a result that is not \
+            finite (an overflow) is an error."
+    )]
+    Eval(EvalArgs),
+    /// Print A, B and the controllability rank of the linearisation about an equilibrium as JSON
+    #[command(
+        long_about = "Print A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u), x = [q; q̇], u the forces \
+            on the actuated coordinates, about an equilibrium (q̇ = 0), with the \
+            controllability rank and the equilibrium used, as one JSON object. By default q is \
+            at rest (0, or inside the coordinate's domain) and u holds the actuated \
+            coordinates against gravity. A point that is not an equilibrium is refused."
+    )]
+    Linearize(LinearizeArgs),
+}
+
+#[derive(Args)]
+struct ShowArgs {
+    /// Model id, as printed by `crane list`
+    #[arg(value_name = "MODEL", value_parser = parse_model)]
+    model: &'static dyn Model,
+    /// Print one JSON object instead of aligned text
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct EvalArgs {
+    /// Model id, as printed by `crane list`
+    #[arg(value_name = "MODEL", value_parser = parse_model)]
+    model: &'static dyn Model,
+    /// Generalized coordinates q, one value per coordinate in `crane show` order
+    #[arg(long = "q", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    q: Values,
+    /// Generalized velocities q̇, one per coordinate [default: all 0]
+    #[arg(long = "qd", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    qd: Option<Values>,
+    #[command(flatten)]
+    params: ParamArgs,
+}
+
+#[derive(Args)]
+struct LinearizeArgs {
+    /// Model id, as printed by `crane list`
+    #[arg(value_name = "MODEL", value_parser = parse_model)]
+    model: &'static dyn Model,
+    /// Coordinates q of the equilibrium, one per coordinate [default: at rest]
+    #[arg(long = "q", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    q: Option<Values>,
+    /// Forces u on the actuated coordinates, in order [default: those holding q against gravity]
+    #[arg(long = "u", value_name = "V1,...", allow_hyphen_values = true, value_parser = parse_values)]
+    u: Option<Values>,
+    #[command(flatten)]
+    params: ParamArgs,
+}
+
+#[derive(Args)]
+struct ParamArgs {
+    /// Override one parameter's default (names and defaults: `crane show MODEL`); repeat for
+    /// other parameters
+    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = parse_param)]
+    param: Vec<ParamOverride>,
+}
+
+/// A comma-separated list of finite numbers. A type of its own so that clap takes the flag once
+/// (a `Vec` would make it repeatable).
+#[derive(Clone)]
+struct Values(Vec<f64>);
+
+/// One `--param NAME=VALUE`, checked against the model once the model is known.
+#[derive(Clone)]
+struct ParamOverride {
+    name: String,
+    value: f64,
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("list") if args.len() == 1 => {
-            for m in MODELS {
-                println!("{}", m.id());
-            }
-            Ok(())
-        }
-        Some("eval") => parse(&args[1..], &["--q", "--qd", "--param"]).and_then(|a| eval(&a)),
-        Some("linearize") => {
-            parse(&args[1..], &["--q", "--u", "--param"]).and_then(|a| linearize(&a))
-        }
-        _ => Err(USAGE.to_owned()),
+    let result = match Cli::parse().command {
+        Command::List => list(),
+        Command::Show(a) => show(&a),
+        Command::Eval(a) => eval(&a),
+        Command::Linearize(a) => linearize(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -37,7 +136,10 @@ fn main() -> ExitCode {
     }
 }
 
-fn find_model(id: &str) -> Result<&'static dyn Model, String> {
+// ---------------------------------------------------------------------------------------------
+// Argument values
+
+fn parse_model(id: &str) -> Result<&'static dyn Model, String> {
     MODELS
         .iter()
         .copied()
@@ -48,118 +150,100 @@ fn find_model(id: &str) -> Result<&'static dyn Model, String> {
         })
 }
 
-/// Parsed arguments. Values are taken verbatim after their flag, so negative numbers
-/// (`--q -0.3,1e-3`) need no quoting.
-struct Args {
-    model: &'static dyn Model,
-    q: Option<Vec<f64>>,
-    qd: Option<Vec<f64>>,
-    u: Option<Vec<f64>>,
-    params: Vec<f64>,
-}
-
-fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>, String> {
+fn parse_values(text: &str) -> Result<Values, String> {
     text.split(',')
-        .map(|v| {
-            let v = v.trim();
-            v.parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| format!("{flag}: `{v}` is not a finite number"))
-        })
-        .collect()
+        .map(parse_number)
+        .collect::<Result<_, _>>()
+        .map(Values)
 }
 
-fn parse(args: &[String], allowed: &[&str]) -> Result<Args, String> {
-    let (id, rest) = args
-        .split_first()
-        .ok_or_else(|| format!("a model id is missing\n{USAGE}"))?;
-    let model = find_model(id)?;
-    let mut parsed = Args {
-        model,
-        q: None,
-        qd: None,
-        u: None,
-        params: model.parameters().iter().map(|p| p.default).collect(),
-    };
-    let mut i = 0;
-    while i < rest.len() {
-        let flag = rest[i].as_str();
-        if !allowed.contains(&flag) {
-            return Err(format!("unknown option `{flag}`\n{USAGE}"));
-        }
-        let value = rest
-            .get(i + 1)
-            .ok_or_else(|| format!("{flag} needs a value"))?;
-        match flag {
-            "--q" => parsed.q = Some(parse_list(flag, value)?),
-            "--qd" => parsed.qd = Some(parse_list(flag, value)?),
-            "--u" => parsed.u = Some(parse_list(flag, value)?),
-            _ => {
-                let (name, v) = value
-                    .split_once('=')
-                    .ok_or_else(|| format!("--param takes name=value, found `{value}`"))?;
-                let index = model
-                    .parameters()
-                    .iter()
-                    .position(|p| p.name == name.trim())
-                    .ok_or_else(|| {
-                        let names: Vec<&str> = model.parameters().iter().map(|p| p.name).collect();
-                        format!(
-                            "`{}` has no parameter `{name}`; parameters: {}",
-                            model.id(),
-                            names.join(", ")
-                        )
-                    })?;
-                match parse_list(flag, v)?.as_slice() {
-                    [x] => parsed.params[index] = *x,
-                    _ => return Err(format!("--param {name} takes one number")),
-                }
-            }
-        }
-        i += 2;
+fn parse_number(text: &str) -> Result<f64, String> {
+    let text = text.trim();
+    text.parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| format!("`{text}` is not a finite number"))
+}
+
+fn parse_param(text: &str) -> Result<ParamOverride, String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("takes NAME=VALUE, found `{text}`"))?;
+    let name = name.trim();
+    if value.contains(',') {
+        return Err(format!("{name} takes one number"));
     }
-    Ok(parsed)
+    Ok(ParamOverride {
+        name: name.to_owned(),
+        value: parse_number(value)?,
+    })
 }
 
-fn matrix_json(m: &DMatrix<f64>) -> Value {
-    // + 0.0 turns -0.0 into 0.0, which reads better and compares equal anyway
-    Value::Array(
-        (0..m.nrows())
-            .map(|r| json!((0..m.ncols()).map(|c| m[(r, c)] + 0.0).collect::<Vec<_>>()))
-            .collect(),
-    )
+/// The model's parameter values: its defaults with the `--param` overrides, each name at most
+/// once.
+fn parameter_values(model: &dyn Model, overrides: &[ParamOverride]) -> Result<Vec<f64>, String> {
+    let infos = model.parameters();
+    let mut values: Vec<f64> = infos.iter().map(|p| p.default).collect();
+    let mut given = vec![false; infos.len()];
+    for o in overrides {
+        let index = infos.iter().position(|p| p.name == o.name).ok_or_else(|| {
+            let names: Vec<&str> = infos.iter().map(|p| p.name).collect();
+            format!(
+                "`{}` has no parameter `{}`; parameters: {}",
+                model.id(),
+                o.name,
+                names.join(", ")
+            )
+        })?;
+        if std::mem::replace(&mut given[index], true) {
+            return Err(format!("--param {} is given more than once", o.name));
+        }
+        values[index] = o.value;
+    }
+    Ok(values)
 }
 
-fn params_json(a: &Args) -> Map<String, Value> {
-    a.model
-        .parameters()
-        .iter()
-        .zip(&a.params)
-        .map(|(info, v)| (info.name.to_owned(), json!(v)))
-        .collect()
+// ---------------------------------------------------------------------------------------------
+// Commands
+
+fn list() -> Result<(), String> {
+    let ids: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
+    print_text(&(ids.join("\n") + "\n"))
 }
 
-fn coordinates(model: &dyn Model) -> Vec<&'static str> {
-    model.coordinates().iter().map(|c| c.name).collect()
+fn show(a: &ShowArgs) -> Result<(), String> {
+    if a.json {
+        print_json(&describe_json(a.model))
+    } else {
+        print_text(&describe_text(a.model))
+    }
 }
 
-fn eval(a: &Args) -> Result<(), String> {
-    let q = a.q.clone().ok_or("eval needs --q")?;
-    let qd = a.qd.clone().unwrap_or_else(|| vec![0.0; q.len()]);
-    let e = a
-        .model
-        .evaluate(&a.params, &q, &qd)
-        .map_err(|e| e.to_string())?;
+fn eval(a: &EvalArgs) -> Result<(), String> {
+    let model = a.model;
+    let params = parameter_values(model, &a.params.param)?;
+    let q = &a.q.0;
+    let qd =
+        a.qd.as_ref()
+            .map_or_else(|| vec![0.0; q.len()], |v| v.0.clone());
+    let e = model.evaluate(&params, q, &qd).map_err(|e| e.to_string())?;
+    require_finite(&[
+        ("M", e.mass_matrix.as_slice()),
+        ("C", e.coriolis_matrix.as_slice()),
+        ("G", e.gravity_vector.as_slice()),
+        ("Mdot", e.mass_matrix_dot.as_slice()),
+        ("T", std::slice::from_ref(&e.kinetic_energy)),
+        ("V", std::slice::from_ref(&e.potential_energy)),
+    ])?;
     let out = json!({
-        "model": a.model.id(),
-        "coordinates": coordinates(a.model),
+        "model": model.id(),
+        "coordinates": coordinate_names(model),
         "q": q,
         "qd": qd,
-        "params": params_json(a),
+        "params": params_json(model, &params),
         "M": matrix_json(&e.mass_matrix),
         "C": matrix_json(&e.coriolis_matrix),
-        "G": e.gravity_vector.iter().copied().collect::<Vec<_>>(),
+        "G": e.gravity_vector.as_slice(),
         "Mdot": matrix_json(&e.mass_matrix_dot),
         "T": e.kinetic_energy,
         "V": e.potential_energy,
@@ -167,52 +251,42 @@ fn eval(a: &Args) -> Result<(), String> {
     print_json(&out)
 }
 
-/// Prints one JSON document; a closed pipe (`crane ... | head`) is not an error.
-fn print_json(value: &Value) -> Result<(), String> {
-    use std::io::Write;
-    match writeln!(std::io::stdout().lock(), "{value}") {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(format!("cannot write the output: {e}"))
-        }
-        _ => Ok(()),
-    }
-}
-
-/// Where a coordinate rests by default: 0 when the domain allows it, else inside the domain.
-fn rest_position(domain: &crane_models::runtime::Interval) -> f64 {
-    if domain.contains(0.0) {
-        return 0.0;
-    }
-    match (domain.lower, domain.upper) {
-        (Some(lo), Some(hi)) => 0.5 * (lo + hi),
-        (Some(lo), None) => lo + 1.0,
-        (None, Some(hi)) => hi - 1.0,
-        (None, None) => 0.0,
-    }
-}
-
-fn linearize(a: &Args) -> Result<(), String> {
+fn linearize(a: &LinearizeArgs) -> Result<(), String> {
     let model = a.model;
-    let q = a.q.clone().unwrap_or_else(|| {
-        model
-            .coordinates()
-            .iter()
-            .map(|c| rest_position(&c.domain))
-            .collect()
-    });
-    let input = model.input_matrix();
-    // Default inputs hold the actuated coordinates against gravity: u = B_inᵀ G(q).
-    let g = DVector::from_vec(
-        model
-            .gravity_vector(&a.params, &q)
-            .map_err(|e| e.to_string())?,
+    let params = parameter_values(model, &a.params.param)?;
+    let q = a.q.as_ref().map_or_else(
+        || {
+            model
+                .coordinates()
+                .iter()
+                .map(|c| rest_position(&c.domain))
+                .collect()
+        },
+        |v| v.0.clone(),
     );
-    let u =
-        a.u.clone()
-            .unwrap_or_else(|| (input.transpose() * &g).iter().copied().collect());
-    let lin = model
-        .linearize(&a.params, &q, &u)
+    // M and G at rest: M must be finite for the linearisation to mean anything, and the default
+    // inputs hold the actuated coordinates against gravity, u = B_inᵀ G(q).
+    let at_rest = model
+        .evaluate(&params, &q, &vec![0.0; q.len()])
         .map_err(|e| e.to_string())?;
+    require_finite(&[
+        ("M", at_rest.mass_matrix.as_slice()),
+        ("G", at_rest.gravity_vector.as_slice()),
+    ])?;
+    let g = at_rest.gravity_vector;
+    let input = model.input_matrix();
+    let u = a.u.as_ref().map_or_else(
+        || (input.transpose() * &g).iter().copied().collect(),
+        |v| v.0.clone(),
+    );
+    let lin = model
+        .linearize(&params, &q, &u)
+        .map_err(|e| e.to_string())?;
+    require_finite(&[
+        ("A", lin.a.as_slice()),
+        ("B", lin.b.as_slice()),
+        ("q̈", lin.acceleration.as_slice()),
+    ])?;
     let scale = 1.0 + g.amax() + (&input * DVector::from_column_slice(&u)).amax();
     if lin.acceleration.amax() > 1e-9 * scale {
         return Err(format!(
@@ -228,15 +302,239 @@ fn linearize(a: &Args) -> Result<(), String> {
         .collect();
     let out = json!({
         "model": model.id(),
-        "coordinates": coordinates(model),
+        "coordinates": coordinate_names(model),
         "state": "x = [q; qd]",
         "inputs": inputs,
         "equilibrium": { "q": q, "qd": vec![0.0; q.len()], "u": u },
-        "params": params_json(a),
+        "params": params_json(model, &params),
         "A": matrix_json(&lin.a),
         "B": matrix_json(&lin.b),
-        "controllability_rank": lin.controllability_rank(),
+        "controllability_rank": controllability_rank(&lin),
         "state_dimension": 2 * q.len(),
     });
     print_json(&out)
+}
+
+/// Where a coordinate rests by default: 0 when the domain allows it, else inside the domain.
+fn rest_position(domain: &Interval) -> f64 {
+    if domain.contains(0.0) {
+        return 0.0;
+    }
+    match (domain.lower, domain.upper) {
+        (Some(lo), Some(hi)) => 0.5 * (lo + hi),
+        (Some(lo), None) => lo + 1.0,
+        (None, Some(hi)) => hi - 1.0,
+        (None, None) => 0.0,
+    }
+}
+
+/// The rank of [B, AB, …], computed on A and B scaled by powers of two to entries below 2.
+///
+/// `Linearization::controllability_rank` multiplies unscaled powers A^k B, which overflow for
+/// a finite but huge A (`--param g=1e300`) and leave its SVD iterating on NaN for ever. Scaling
+/// A and B by powers of two changes no block's direction and rounds exactly, so for every A
+/// whose powers stay finite the rank is the one computed on A and B themselves, to the bit.
+fn controllability_rank(lin: &Linearization) -> usize {
+    Linearization {
+        a: scaled_by_power_of_two(&lin.a),
+        b: scaled_by_power_of_two(&lin.b),
+        acceleration: lin.acceleration.clone(),
+    }
+    .controllability_rank()
+}
+
+/// `m` times the power of two that brings its largest entry into [1, 2); `m` itself when that
+/// entry is 0.
+fn scaled_by_power_of_two(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let largest = m.amax();
+    if largest == 0.0 {
+        return m.clone();
+    }
+    let exponent = largest.log2().floor() as i32;
+    m * 2f64.powi(-exponent)
+}
+
+/// Refuses results with an infinite or NaN entry, naming every such quantity: JSON has no such
+/// numbers, and an overflow is not an answer.
+fn require_finite(quantities: &[(&str, &[f64])]) -> Result<(), String> {
+    let bad: Vec<&str> = quantities
+        .iter()
+        .filter(|(_, values)| values.iter().any(|x| !x.is_finite()))
+        .map(|(name, _)| *name)
+        .collect();
+    match bad.as_slice() {
+        [] => Ok(()),
+        [one] => Err(format!(
+            "{one} is not finite (overflow or NaN) at this state; use smaller values"
+        )),
+        [first @ .., last] => Err(format!(
+            "{} and {last} are not finite (overflow or NaN) at this state; use smaller values",
+            first.join(", ")
+        )),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// `crane show`
+
+/// The domain as written in the model file, or "unbounded".
+fn domain_text(domain: &Interval) -> &'static str {
+    if domain.text.is_empty() {
+        "unbounded"
+    } else {
+        domain.text
+    }
+}
+
+fn describe_text(model: &dyn Model) -> String {
+    let header = table(&[
+        vec!["id", model.id()],
+        vec!["type", model.name()],
+        vec!["source", model.source()],
+    ]);
+    let mut coordinates = vec![vec!["name", "unit", "domain", "actuated", "doc"]];
+    coordinates.extend(model.coordinates().iter().map(|c| {
+        vec![
+            c.name,
+            unit_text(c.unit),
+            domain_text(&c.domain),
+            if c.actuated { "yes" } else { "no" },
+            c.doc,
+        ]
+    }));
+    let defaults: Vec<String> = model
+        .parameters()
+        .iter()
+        .map(|p| p.default.to_string())
+        .collect();
+    let mut parameters = vec![vec!["name", "unit", "default", "doc"]];
+    parameters.extend(
+        model
+            .parameters()
+            .iter()
+            .zip(&defaults)
+            .map(|(p, default)| vec![p.name, unit_text(p.unit), default.as_str(), p.doc]),
+    );
+    format!(
+        "{}\n\n{header}\ncoordinates\n{}\nparameters\n{}",
+        model.title(),
+        indent(&table(&coordinates)),
+        indent(&table(&parameters)),
+    )
+}
+
+fn unit_text(unit: &str) -> &str {
+    if unit.is_empty() { "-" } else { unit }
+}
+
+/// Rows as text, each column padded to its widest cell, the last one not padded.
+fn table(rows: &[Vec<&str>]) -> String {
+    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let widths: Vec<usize> = (0..columns)
+        .map(|c| {
+            rows.iter()
+                .filter_map(|r| r.get(c))
+                .map(|cell| cell.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = String::new();
+    for row in rows {
+        let mut line = String::new();
+        for (c, cell) in row.iter().enumerate() {
+            if c + 1 < row.len() {
+                let pad = widths[c] - cell.chars().count();
+                line.push_str(cell);
+                line.push_str(&" ".repeat(pad + 2));
+            } else {
+                line.push_str(cell);
+            }
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn indent(text: &str) -> String {
+    text.lines().map(|l| format!("  {l}\n")).collect()
+}
+
+fn describe_json(model: &dyn Model) -> Value {
+    json!({
+        "id": model.id(),
+        "title": model.title(),
+        "type": model.name(),
+        "source": model.source(),
+        "coordinates": model.coordinates().iter().map(coordinate_json).collect::<Vec<_>>(),
+        "parameters": model.parameters().iter().map(parameter_json).collect::<Vec<_>>(),
+    })
+}
+
+/// A coordinate; its domain is `null` when unbounded.
+fn coordinate_json(c: &CoordinateInfo) -> Value {
+    let d = &c.domain;
+    let domain = if d.text.is_empty() && d.lower.is_none() && d.upper.is_none() {
+        Value::Null
+    } else {
+        json!({
+            "text": d.text,
+            "lower": d.lower,
+            "lower_inclusive": d.lower_inclusive,
+            "upper": d.upper,
+            "upper_inclusive": d.upper_inclusive,
+        })
+    };
+    json!({
+        "name": c.name,
+        "unit": c.unit,
+        "domain": domain,
+        "actuated": c.actuated,
+        "doc": c.doc,
+    })
+}
+
+fn parameter_json(p: &ParameterInfo) -> Value {
+    json!({ "name": p.name, "unit": p.unit, "default": p.default, "doc": p.doc })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output
+
+fn coordinate_names(model: &dyn Model) -> Vec<&'static str> {
+    model.coordinates().iter().map(|c| c.name).collect()
+}
+
+fn params_json(model: &dyn Model, values: &[f64]) -> Map<String, Value> {
+    model
+        .parameters()
+        .iter()
+        .zip(values)
+        .map(|(info, v)| (info.name.to_owned(), json!(v)))
+        .collect()
+}
+
+fn matrix_json(m: &DMatrix<f64>) -> Value {
+    // + 0.0 turns -0.0 into 0.0, which reads better and compares equal anyway
+    Value::Array(
+        (0..m.nrows())
+            .map(|r| json!((0..m.ncols()).map(|c| m[(r, c)] + 0.0).collect::<Vec<_>>()))
+            .collect(),
+    )
+}
+
+fn print_json(value: &Value) -> Result<(), String> {
+    print_text(&format!("{value}\n"))
+}
+
+/// Writes to stdout; a closed pipe (`crane ... | head`) is not an error.
+fn print_text(text: &str) -> Result<(), String> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write the output: {e}"))
+        }
+        _ => Ok(()),
+    }
 }

@@ -1,0 +1,785 @@
+//! The `crane` binary as a user runs it: exit status, stdout and stderr of real invocations,
+//! and the runtime's forward-dynamics errors the binary's messages build on.
+
+use crane_models::generated::MODELS;
+use crane_models::{Model, ModelError};
+use serde_json::Value;
+use std::io::Read;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// What one run of `crane` left behind.
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+impl Run {
+    /// Asserts exit 0 and an empty stderr; returns stdout.
+    fn ok(&self) -> &str {
+        assert_eq!(
+            self.code, 0,
+            "expected success\nstdout: {}\nstderr: {}",
+            self.stdout, self.stderr
+        );
+        assert_eq!(self.stderr, "", "stderr of a successful run");
+        &self.stdout
+    }
+
+    /// Asserts exit 2 and no stdout; returns stderr.
+    fn fails(&self) -> &str {
+        assert_eq!(
+            self.code, 2,
+            "expected failure\nstdout: {}\nstderr: {}",
+            self.stdout, self.stderr
+        );
+        assert_eq!(self.stdout, "", "stdout of a failed run");
+        &self.stderr
+    }
+
+    fn json(&self) -> Value {
+        serde_json::from_str(self.ok()).expect("stdout is one JSON document")
+    }
+}
+
+/// Runs the binary with `args`, killing it (and failing) if it has not ended within a minute.
+fn crane(args: &[&str]) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_crane"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the crane binary starts");
+    let reader = |mut pipe: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut text = String::new();
+            pipe.read_to_string(&mut text).expect("UTF-8 output");
+            text
+        })
+    };
+    let stdout = reader(Box::new(child.stdout.take().unwrap()));
+    let stderr = reader(Box::new(child.stderr.take().unwrap()));
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            child.kill().unwrap();
+            panic!("`crane {}` did not end within a minute", args.join(" "));
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    Run {
+        code: status.code().expect("exited, not killed by a signal"),
+        stdout: stdout.join().unwrap(),
+        stderr: stderr.join().unwrap(),
+    }
+}
+
+fn model(id: &str) -> &'static dyn Model {
+    MODELS.iter().copied().find(|m| m.id() == id).unwrap()
+}
+
+/// Equal to rounding: serde_json reads floats back to within an ulp or so.
+fn assert_close(found: &[f64], expected: &[f64]) {
+    assert_eq!(found.len(), expected.len());
+    for (f, e) in found.iter().zip(expected) {
+        assert!(
+            (f - e).abs() <= 1e-14 * e.abs(),
+            "{found:?} != {expected:?}"
+        );
+    }
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    v.as_object().unwrap().keys().map(String::as_str).collect()
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// help
+
+#[test]
+fn help_describes_every_command() {
+    for args in [&["--help"][..], &["-h"], &["help"]] {
+        let out = crane(args);
+        let text = out.ok();
+        for line in [
+            "list       Print the id of every model",
+            "show       Describe a model",
+            "eval       Print M, C, G, Mdot",
+            "linearize  Print A, B and the controllability rank",
+        ] {
+            assert!(
+                text.contains(line),
+                "`crane {args:?}` lacks {line:?}:\n{text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn help_of_each_command_describes_its_flags() {
+    let expected: &[(&str, &[&str])] = &[
+        ("list", &["Print the id of every model"]),
+        (
+            "show",
+            &[
+                "<MODEL>",
+                "Model id, as printed by `crane list`",
+                "--json",
+                "JSON object",
+            ],
+        ),
+        (
+            "eval",
+            &[
+                "<MODEL>",
+                "--q <V1,V2,...>",
+                "Generalized coordinates q",
+                "--qd <V1,V2,...>",
+                "Generalized velocities",
+                "--param <NAME=VALUE>",
+                "Override one parameter's default",
+            ],
+        ),
+        (
+            "linearize",
+            &[
+                "<MODEL>",
+                "--q <V1,V2,...>",
+                "Coordinates q of the equilibrium",
+                "--u <V1,...>",
+                "Forces u on the actuated coordinates",
+                "--param <NAME=VALUE>",
+            ],
+        ),
+    ];
+    for (command, phrases) in expected {
+        for out in [crane(&[command, "--help"]), crane(&["help", command])] {
+            let text = out.ok();
+            for phrase in *phrases {
+                assert!(
+                    text.contains(phrase),
+                    "`{command}` help lacks {phrase:?}:\n{text}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn no_command_is_an_error_that_shows_the_commands() {
+    let out = crane(&[]);
+    assert_eq!(out.code, 2);
+    assert!(
+        out.stderr.contains("Usage: crane <COMMAND>"),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stderr.contains("linearize"), "{}", out.stderr);
+}
+
+#[test]
+fn unknown_command_and_unknown_flag_are_errors() {
+    assert!(crane(&["frobnicate"]).fails().contains("frobnicate"));
+    let out = crane(&["eval", "simple_pendulum", "--q", "0", "--x", "1"]);
+    assert!(out.fails().contains("--x"), "{}", out.stderr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// list
+
+#[test]
+fn list_prints_every_model_id_on_its_own_line() {
+    let out = crane(&["list"]);
+    let ids: Vec<&str> = out.ok().lines().collect();
+    let expected: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
+    assert_eq!(ids, expected);
+}
+
+// ---------------------------------------------------------------------------------------------
+// eval
+
+#[test]
+fn eval_takes_unquoted_negative_values_and_keeps_its_keys() {
+    let out = crane(&[
+        "eval",
+        "overhead_crane_3d",
+        "--q",
+        "-0.1,-0.2,0.3,-0.4",
+        "--qd",
+        "-1e-3,0,0,0",
+        "--param",
+        "m_p=100",
+    ]);
+    let v = out.json();
+    assert_eq!(
+        keys(&v),
+        [
+            "model",
+            "coordinates",
+            "q",
+            "qd",
+            "params",
+            "M",
+            "C",
+            "G",
+            "Mdot",
+            "T",
+            "V"
+        ]
+    );
+    assert_eq!(v["model"], "overhead_crane_3d");
+    assert_eq!(numbers(&v["q"]), [-0.1, -0.2, 0.3, -0.4]);
+    assert_eq!(numbers(&v["qd"]), [-1e-3, 0.0, 0.0, 0.0]);
+    assert_eq!(v["params"]["m_p"], 100.0);
+
+    let m = model("overhead_crane_3d");
+    let mut params: Vec<f64> = m.parameters().iter().map(|p| p.default).collect();
+    let index = m.parameters().iter().position(|p| p.name == "m_p").unwrap();
+    params[index] = 100.0;
+    let e = m
+        .evaluate(&params, &[-0.1, -0.2, 0.3, -0.4], &[-1e-3, 0.0, 0.0, 0.0])
+        .unwrap();
+    let row: Vec<f64> = e.mass_matrix.row(0).iter().copied().collect();
+    assert_close(&numbers(&v["M"][0]), &row);
+    assert_close(&numbers(&v["G"]), e.gravity_vector.as_slice());
+    assert_close(&[v["T"].as_f64().unwrap()], &[e.kinetic_energy]);
+    assert_close(&[v["V"].as_f64().unwrap()], &[e.potential_energy]);
+}
+
+#[test]
+fn eval_without_qd_is_at_rest() {
+    let v = crane(&["eval", "simple_pendulum", "--q", "0.5"]).json();
+    assert_eq!(numbers(&v["qd"]), [0.0]);
+    assert_eq!(v["T"], 0.0);
+}
+
+#[test]
+fn eval_refuses_an_overflowing_kinetic_energy() {
+    let out = crane(&[
+        "eval",
+        "overhead_crane_3d",
+        "--q",
+        "0,0,0,0",
+        "--qd",
+        "1e200,0,0,0",
+    ]);
+    let stderr = out.fails();
+    assert!(
+        stderr.contains("T is not finite"),
+        "the message names T: {stderr}"
+    );
+}
+
+#[test]
+fn eval_names_every_quantity_that_overflows() {
+    let out = crane(&[
+        "eval",
+        "overhead_crane_3d",
+        "--q",
+        "0,0,0.3,0",
+        "--param",
+        "R=1e200",
+    ]);
+    assert!(
+        out.fails().contains("M and C are not finite"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&[
+        "eval",
+        "overhead_crane_3d",
+        "--q",
+        "0,0,0.3,0",
+        "--param",
+        "m_p=1e200",
+        "--param",
+        "g=1e200",
+    ]);
+    assert!(
+        out.fails().contains("G and V are not finite"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn eval_refuses_states_outside_the_domain_and_wrong_lengths() {
+    let out = crane(&["eval", "simple_pendulum", "--q", "4"]);
+    assert!(
+        out.fails().contains("outside its domain `abs(theta) < pi`"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&["eval", "overhead_crane_3d", "--q", "0,0"]);
+    assert!(
+        out.fails().contains("expected 4 values for q, found 2"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&["eval", "overhead_crane_3d", "--q", "0,0,0,0", "--qd", "0"]);
+    assert!(
+        out.fails().contains("expected 4 values for qd, found 1"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn eval_needs_q() {
+    let out = crane(&["eval", "simple_pendulum"]);
+    assert!(out.fails().contains("--q <V1,V2,...>"), "{}", out.stderr);
+}
+
+#[test]
+fn values_must_be_finite_numbers() {
+    for bad in ["abc", "1e400", "nan", "inf", "1,,2"] {
+        let out = crane(&["eval", "simple_pendulum", "--q", bad]);
+        assert!(
+            out.fails().contains("is not a finite number"),
+            "{bad}: {}",
+            out.stderr
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// repeated flags and --param
+
+#[test]
+fn a_repeated_flag_is_an_error() {
+    let cases: &[&[&str]] = &[
+        &["eval", "simple_pendulum", "--q", "1", "--q", "2"],
+        &[
+            "eval",
+            "simple_pendulum",
+            "--q",
+            "1",
+            "--qd",
+            "0",
+            "--qd",
+            "1",
+        ],
+        &["linearize", "simple_pendulum", "--q", "0", "--q", "0"],
+        &["linearize", "overhead_crane_3d", "--u", "0,0", "--u", "0,0"],
+        &["show", "simple_pendulum", "--json", "--json"],
+    ];
+    for args in cases {
+        let out = crane(args);
+        assert!(
+            out.fails().contains("cannot be used multiple times"),
+            "{args:?}: {}",
+            out.stderr
+        );
+    }
+}
+
+#[test]
+fn the_same_param_twice_is_an_error() {
+    for command in ["eval", "linearize"] {
+        let out = crane(&[
+            command,
+            "simple_pendulum",
+            "--q",
+            "0",
+            "--param",
+            "m=1",
+            "--param",
+            "m=2",
+        ]);
+        assert!(
+            out.fails().contains("--param m is given more than once"),
+            "{}",
+            out.stderr
+        );
+    }
+}
+
+#[test]
+fn params_with_different_names_may_repeat() {
+    let v = crane(&[
+        "eval",
+        "simple_pendulum",
+        "--q",
+        "0.5",
+        "--param",
+        "m=2",
+        "--param",
+        "L=-3",
+        "--param",
+        "g=1.5",
+    ])
+    .json();
+    assert_eq!(
+        v["params"],
+        serde_json::json!({ "m": 2.0, "L": -3.0, "g": 1.5 })
+    );
+}
+
+#[test]
+fn a_malformed_or_unknown_param_is_an_error() {
+    let out = crane(&["eval", "simple_pendulum", "--q", "0", "--param", "m"]);
+    assert!(
+        out.fails().contains("takes NAME=VALUE, found `m`"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&["eval", "simple_pendulum", "--q", "0", "--param", "m=1,2"]);
+    assert!(out.fails().contains("m takes one number"), "{}", out.stderr);
+    let out = crane(&["eval", "simple_pendulum", "--q", "0", "--param", "m=x"]);
+    assert!(
+        out.fails().contains("`x` is not a finite number"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&["eval", "simple_pendulum", "--q", "0", "--param", "mass=1"]);
+    assert!(
+        out.fails()
+            .contains("`simple_pendulum` has no parameter `mass`; parameters: m, L, g"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn an_unknown_model_lists_the_known_ones() {
+    let all: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
+    let expected = format!("unknown model `crane9`; models: {}", all.join(", "));
+    for args in [
+        &["eval", "crane9", "--q", "0"][..],
+        &["linearize", "crane9"],
+        &["show", "crane9"],
+        &["show", "crane9", "--json"],
+    ] {
+        let out = crane(args);
+        assert!(out.fails().contains(&expected), "{args:?}: {}", out.stderr);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// linearize
+
+#[test]
+fn linearize_keeps_its_keys_and_finds_full_rank() {
+    let v = crane(&["linearize", "overhead_crane_3d"]).json();
+    assert_eq!(
+        keys(&v),
+        [
+            "model",
+            "coordinates",
+            "state",
+            "inputs",
+            "equilibrium",
+            "params",
+            "A",
+            "B",
+            "controllability_rank",
+            "state_dimension"
+        ]
+    );
+    assert_eq!(v["controllability_rank"], 8);
+    assert_eq!(v["state_dimension"], 8);
+    assert_eq!(v["inputs"], serde_json::json!(["x", "y"]));
+}
+
+#[test]
+fn linearize_at_a_given_equilibrium() {
+    let v = crane(&[
+        "linearize",
+        "overhead_crane_3d",
+        "--q",
+        "1,-2,0,0",
+        "--u",
+        "0,0",
+    ])
+    .json();
+    assert_eq!(numbers(&v["equilibrium"]["q"]), [1.0, -2.0, 0.0, 0.0]);
+    assert_eq!(numbers(&v["equilibrium"]["u"]), [0.0, 0.0]);
+}
+
+#[test]
+fn linearize_refuses_a_point_that_is_not_an_equilibrium() {
+    let out = crane(&["linearize", "overhead_crane_3d", "--q", "0,0,0.3,0"]);
+    assert!(
+        out.fails().contains("is not an equilibrium"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn linearize_refuses_non_finite_results() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--param", "R=1e200"], "M is not finite"),
+        (
+            &[
+                "--param",
+                "m_p=1e200",
+                "--param",
+                "g=1e200",
+                "--q",
+                "0,0,0.3,0",
+            ],
+            "G is not finite",
+        ),
+    ];
+    for (extra, message) in cases {
+        let mut args = vec!["linearize", "overhead_crane_3d"];
+        args.extend_from_slice(extra);
+        let out = crane(&args);
+        assert!(out.fails().contains(message), "{args:?}: {}", out.stderr);
+    }
+    let out = crane(&[
+        "linearize",
+        "simple_pendulum",
+        "--param",
+        "g=1e300",
+        "--param",
+        "L=1e-10",
+    ]);
+    assert!(out.fails().contains("A is not finite"), "{}", out.stderr);
+}
+
+#[test]
+fn linearize_ends_when_powers_of_a_huge_a_overflow() {
+    // A is finite (entries near 1e292) but A^k B is not: the rank must still come back.
+    let v = crane(&[
+        "linearize",
+        "overhead_crane_3d",
+        "--param",
+        "g=1e300",
+        "--param",
+        "R=1e-10",
+    ])
+    .json();
+    assert!(v["controllability_rank"].as_u64().unwrap() <= 8);
+}
+
+// ---------------------------------------------------------------------------------------------
+// show
+
+#[test]
+fn show_prints_the_model_as_aligned_text() {
+    let m = model("overhead_crane_3d");
+    let out = crane(&["show", "overhead_crane_3d"]);
+    let text = out.ok();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], m.title());
+    assert!(lines.contains(&"id      overhead_crane_3d"), "{text}");
+    assert!(lines.contains(&"type    OverheadCrane3d"), "{text}");
+    assert!(
+        lines.contains(&format!("source  {}", m.source()).as_str()),
+        "{text}"
+    );
+
+    let header = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("name") && l.contains("actuated"))
+        .expect("a coordinate table");
+    assert_eq!(lines[header - 1], "coordinates");
+    let columns = ["unit", "domain", "actuated", "doc"].map(|c| lines[header].find(c).unwrap());
+    for (row, c) in lines[header + 1..].iter().zip(m.coordinates()) {
+        let domain = if c.domain.text.is_empty() {
+            "unbounded"
+        } else {
+            c.domain.text
+        };
+        let actuated = if c.actuated { "yes" } else { "no" };
+        for (column, cell) in columns.iter().zip([c.unit, domain, actuated, c.doc]) {
+            assert_eq!(&row[*column..*column + cell.len()], cell, "row {row:?}");
+        }
+        assert_eq!(row[..columns[0]].trim(), c.name);
+    }
+
+    let header = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("name") && l.contains("default"))
+        .expect("a parameter table");
+    assert_eq!(lines[header - 1], "parameters");
+    let columns = ["unit", "default", "doc"].map(|c| lines[header].find(c).unwrap());
+    let rows = &lines[header + 1..];
+    assert_eq!(rows.len(), m.parameters().len());
+    for (row, p) in rows.iter().zip(m.parameters()) {
+        let default = p.default.to_string();
+        for (column, cell) in columns.iter().zip([p.unit, default.as_str(), p.doc]) {
+            assert_eq!(&row[*column..*column + cell.len()], cell, "row {row:?}");
+        }
+        assert_eq!(row[..columns[0]].trim(), p.name);
+    }
+    assert!(
+        text.lines().all(|l| l == l.trim_end()),
+        "no trailing spaces"
+    );
+}
+
+#[test]
+fn show_marks_bounded_and_unbounded_domains_and_actuation() {
+    let out = crane(&["show", "overhead_crane_3d"]);
+    let text = out.ok();
+    let row = |name: &str| {
+        text.lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap_or_else(|| panic!("no row {name}: {text}"))
+            .split_whitespace()
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(row("x")[..4], ["x", "m", "unbounded", "yes"]);
+    assert_eq!(row("alpha")[..2], ["alpha", "rad"]);
+    assert!(row("alpha").contains(&"no"));
+    assert!(text.contains("abs(alpha) < pi"), "{text}");
+}
+
+#[test]
+fn show_json_matches_the_model_for_every_model() {
+    for m in MODELS {
+        let v = crane(&["show", m.id(), "--json"]).json();
+        assert_eq!(
+            keys(&v),
+            ["id", "title", "type", "source", "coordinates", "parameters"]
+        );
+        assert_eq!(v["id"], m.id());
+        assert_eq!(v["title"], m.title());
+        assert_eq!(v["type"], m.name());
+        assert_eq!(v["source"], m.source());
+        let coordinates = v["coordinates"].as_array().unwrap();
+        assert_eq!(coordinates.len(), m.coordinates().len());
+        for (j, c) in coordinates.iter().zip(m.coordinates()) {
+            assert_eq!(keys(j), ["name", "unit", "domain", "actuated", "doc"]);
+            assert_eq!(j["name"], c.name);
+            assert_eq!(j["unit"], c.unit);
+            assert_eq!(j["actuated"], c.actuated);
+            assert_eq!(j["doc"], c.doc);
+            if c.domain.text.is_empty() {
+                assert_eq!(j["domain"], Value::Null, "{}", c.name);
+            } else {
+                assert_eq!(j["domain"]["text"], c.domain.text);
+                assert_eq!(j["domain"]["lower"].as_f64(), c.domain.lower);
+                assert_eq!(j["domain"]["upper"].as_f64(), c.domain.upper);
+                assert_eq!(j["domain"]["lower_inclusive"], c.domain.lower_inclusive);
+                assert_eq!(j["domain"]["upper_inclusive"], c.domain.upper_inclusive);
+            }
+        }
+        let parameters = v["parameters"].as_array().unwrap();
+        assert_eq!(parameters.len(), m.parameters().len());
+        for (j, p) in parameters.iter().zip(m.parameters()) {
+            assert_eq!(keys(j), ["name", "unit", "default", "doc"]);
+            assert_eq!(j["name"], p.name);
+            assert_eq!(j["unit"], p.unit);
+            assert_eq!(j["default"].as_f64().unwrap(), p.default);
+            assert_eq!(j["doc"], p.doc);
+        }
+    }
+}
+
+#[test]
+fn every_model_shows_as_text() {
+    for m in MODELS {
+        let out = crane(&["show", m.id()]);
+        let text = out.ok();
+        assert!(text.starts_with(m.title()), "{text}");
+        for c in m.coordinates() {
+            assert!(text.contains(c.doc), "{}: {}", m.id(), c.name);
+        }
+        for p in m.parameters() {
+            assert!(text.contains(p.doc), "{}: {}", m.id(), p.name);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// forward dynamics: which error for which overflow
+
+fn defaults(m: &dyn Model) -> Vec<f64> {
+    m.parameters().iter().map(|p| p.default).collect()
+}
+
+fn with(m: &dyn Model, name: &str, value: f64) -> Vec<f64> {
+    let mut p = defaults(m);
+    p[m.parameters().iter().position(|i| i.name == name).unwrap()] = value;
+    p
+}
+
+#[test]
+fn forward_dynamics_names_the_quantity_that_overflows() {
+    let crane3d = model("overhead_crane_3d");
+    let rest = [0.0; 4];
+    let q = [0.0, 0.0, 0.3, 0.1];
+    let not_finite = |quantity| Err(ModelError::NotFinite { quantity });
+
+    // C q̇ is quadratic in q̇: 1e200 overflows it while M, G and τ stay finite.
+    let fast = [0.0, 0.0, 1e200, 0.0];
+    let p = defaults(crane3d);
+    assert_eq!(
+        crane3d.forward_dynamics(&p, &q, &fast, &rest),
+        not_finite("C q̇")
+    );
+
+    // g enters G but not M.
+    let p = with(crane3d, "g", 1e308);
+    assert_eq!(
+        crane3d.forward_dynamics(&p, &q, &rest, &rest),
+        not_finite("G")
+    );
+
+    let p = defaults(crane3d);
+    let tau = [f64::INFINITY, 0.0, 0.0, 0.0];
+    assert_eq!(
+        crane3d.forward_dynamics(&p, &q, &rest, &tau),
+        not_finite("τ")
+    );
+
+    // Each term finite, their difference not: τ = 1.5e308 against G = -1.5e308.
+    let pendulum = model("simple_pendulum");
+    let p = with(pendulum, "g", 1.5e308);
+    let down = [-std::f64::consts::FRAC_PI_2];
+    assert_eq!(
+        pendulum.forward_dynamics(&p, &down, &[0.0], &[1.5e308]),
+        not_finite("τ − C q̇ − G")
+    );
+
+    // M = m L² = 1e-300 is positive definite; q̈ = τ / M overflows.
+    let p = with(pendulum, "m", 1e-300);
+    assert_eq!(
+        pendulum.forward_dynamics(&p, &[0.0], &[0.0], &[1e10]),
+        not_finite("q̈")
+    );
+}
+
+#[test]
+fn forward_dynamics_keeps_mass_matrix_errors_for_m() {
+    let crane3d = model("overhead_crane_3d");
+    let q = [0.0, 0.0, 0.3, 0.1];
+    let p = with(crane3d, "R", 1e200);
+    assert_eq!(
+        crane3d.forward_dynamics(&p, &q, &[0.0; 4], &[0.0; 4]),
+        Err(ModelError::MassMatrixNotPositiveDefinite)
+    );
+    // m = 0 leaves M singular.
+    let pendulum = model("simple_pendulum");
+    let p = with(pendulum, "m", 0.0);
+    assert_eq!(
+        pendulum.forward_dynamics(&p, &[0.0], &[0.0], &[0.0]),
+        Err(ModelError::MassMatrixNotPositiveDefinite)
+    );
+}
+
+#[test]
+fn not_finite_says_which_quantity() {
+    let e = ModelError::NotFinite { quantity: "C q̇" };
+    assert_eq!(
+        e.to_string(),
+        "C q̇ is not finite (overflow or NaN) at this state"
+    );
+}
