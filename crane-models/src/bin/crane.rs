@@ -49,7 +49,7 @@ enum Command {
             finite (an overflow) is an error."
     )]
     Eval(EvalArgs),
-    /// Print A, B and the controllability rank of the linearisation about an equilibrium as JSON
+    /// Print A, B and the controllability rank of a linearisation about an equilibrium as JSON
     #[command(
         long_about = "Print A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u), x = [q; q̇], u the forces \
             on the actuated coordinates, about an equilibrium (q̇ = 0), with the \
@@ -76,10 +76,20 @@ struct EvalArgs {
     #[arg(value_name = "MODEL", value_parser = parse_model)]
     model: &'static dyn Model,
     /// Generalized coordinates q, one value per coordinate in `crane show` order
-    #[arg(long = "q", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    #[arg(
+        long = "q",
+        value_name = "V1,V2,...",
+        allow_hyphen_values = true,
+        value_parser = parse_values,
+    )]
     q: Values,
     /// Generalized velocities q̇, one per coordinate [default: all 0]
-    #[arg(long = "qd", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    #[arg(
+        long = "qd",
+        value_name = "V1,V2,...",
+        allow_hyphen_values = true,
+        value_parser = parse_values,
+    )]
     qd: Option<Values>,
     #[command(flatten)]
     params: ParamArgs,
@@ -91,10 +101,20 @@ struct LinearizeArgs {
     #[arg(value_name = "MODEL", value_parser = parse_model)]
     model: &'static dyn Model,
     /// Coordinates q of the equilibrium, one per coordinate [default: at rest]
-    #[arg(long = "q", value_name = "V1,V2,...", allow_hyphen_values = true, value_parser = parse_values)]
+    #[arg(
+        long = "q",
+        value_name = "V1,V2,...",
+        allow_hyphen_values = true,
+        value_parser = parse_values,
+    )]
     q: Option<Values>,
     /// Forces u on the actuated coordinates, in order [default: those holding q against gravity]
-    #[arg(long = "u", value_name = "V1,...", allow_hyphen_values = true, value_parser = parse_values)]
+    #[arg(
+        long = "u",
+        value_name = "V1,...",
+        allow_hyphen_values = true,
+        value_parser = parse_values,
+    )]
     u: Option<Values>,
     #[command(flatten)]
     params: ParamArgs,
