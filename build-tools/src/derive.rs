@@ -252,7 +252,8 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
     for s in 0..SAMPLE_STATES {
         let q = sample_state(&domains, s);
         let mut evaluator = Evaluator::new(alg, symbol_values(model, d, &q));
-        if evaluator.poly(&d.potential_energy).is_finite() {
+        // an infinite value is a constant beyond f64, which the simplify stage names
+        if !evaluator.poly(&d.potential_energy).is_nan() {
             real_potential = true;
         }
         if first_bad_mass.is_some() {
@@ -328,8 +329,12 @@ fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
 /// pivot tolerance relative to the largest diagonal entry.
 fn not_positive_definite(m: &[Vec<f64>]) -> Option<&'static str> {
     let n = m.len();
-    if m.iter().flatten().any(|x| !x.is_finite()) {
+    if m.iter().flatten().any(|x| x.is_nan()) {
         return Some("not a real matrix");
+    }
+    // an infinite entry is a constant beyond f64, which the simplify stage names
+    if m.iter().flatten().any(|x| x.is_infinite()) {
+        return None;
     }
     let scale = (0..n).map(|i| m[i][i].abs()).fold(0.0, f64::max);
     let mut l = vec![vec![0.0; n]; n];

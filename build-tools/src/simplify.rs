@@ -75,10 +75,10 @@ pub struct LoweringError {
 /// What went wrong in lowering.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LoweringErrorKind {
-    /// A constant of about `10^exponent`, outside the range of `f64`.
+    /// A constant outside the range of `f64`.
     ConstantOutOfRange {
-        /// Its decimal exponent.
-        exponent: i64,
+        /// Its value in scientific notation, e.g. `3.0e308`.
+        value: String,
     },
     /// The work budget ran out.
     Budget(AlgebraError),
@@ -88,19 +88,28 @@ impl std::fmt::Display for LoweringError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let q = self.quantity.symbol();
         match &self.kind {
-            LoweringErrorKind::ConstantOutOfRange { exponent } => write!(
+            LoweringErrorKind::ConstantOutOfRange { value } => write!(
                 f,
-                "{q} has a constant of about 1e{exponent}, which no f64 can hold (f64 ranges from about 1e-308 to 1e308)"
+                "{q} has the constant {value}, which no f64 can hold (f64 reaches from about 2.2e-308 to 1.8e308)"
             ),
             LoweringErrorKind::Budget(e) => write!(f, "simplifying {q} stopped: {e}"),
         }
     }
 }
 
-/// Decimal exponent of a nonzero rational, to a digit or so.
-fn decimal_exponent(c: &Coef) -> i64 {
-    let bits = c.numer().bits() as i64 - c.denom().bits() as i64;
-    (bits as f64 * std::f64::consts::LOG10_2).round() as i64
+/// A nonzero rational in scientific notation with two significant digits, e.g. `3.0e308`.
+fn scientific(c: &Coef) -> String {
+    let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len() as i64;
+    let mut exponent = digits(c.numer()) - digits(c.denom());
+    let ten = Coef::from_integer(10.into());
+    let scale = num_traits::pow(ten, exponent.unsigned_abs() as usize);
+    let scaled = if exponent >= 0 { c / scale } else { c * scale };
+    let mut mantissa = scaled.abs().to_f64().unwrap_or(f64::NAN);
+    if mantissa < 1.0 {
+        mantissa *= 10.0;
+        exponent -= 1;
+    }
+    format!("{mantissa:.1}e{exponent}")
 }
 
 /// One program per generated function, in [`FUNCTIONS`] order.
@@ -371,7 +380,7 @@ struct Lowering<'a> {
     /// What is being lowered, for errors.
     quantity: Quantity,
     /// The first constant that has no `f64` value.
-    out_of_range: Option<i64>,
+    out_of_range: Option<String>,
 }
 
 impl<'a> Lowering<'a> {
@@ -432,10 +441,10 @@ impl<'a> Lowering<'a> {
     /// nodes rewritten to share them (see [`share_pairs`]).
     fn finish(self, budget: &mut Budget) -> Result<Program, LoweringError> {
         let quantity = self.quantity;
-        if let Some(exponent) = self.out_of_range {
+        if let Some(value) = self.out_of_range {
             return Err(LoweringError {
                 quantity,
-                kind: LoweringErrorKind::ConstantOutOfRange { exponent },
+                kind: LoweringErrorKind::ConstantOutOfRange { value },
             });
         }
         share_pairs(self.program, budget).map_err(|e| LoweringError {
@@ -453,7 +462,7 @@ impl<'a> Lowering<'a> {
         match Constant::new(&c) {
             Some(k) => self.intern(Node::Num(k)),
             None => {
-                self.out_of_range.get_or_insert(decimal_exponent(&c));
+                self.out_of_range.get_or_insert_with(|| scientific(&c));
                 // the program is refused in `finish`; any node keeps the lowering going
                 self.intern(Node::Input(Input::Pi))
             }

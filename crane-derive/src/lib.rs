@@ -163,6 +163,14 @@ fn load(root: &Path, relative: &str) -> Result<(PathBuf, String), String> {
             "`{relative}` leaves the crate directory (through a link); model files must be inside it"
         ));
     }
+    // reading a FIFO or a device would block the compiler or read without end
+    let metadata =
+        std::fs::metadata(&file).map_err(|e| format!("cannot read `{relative}`: {e}"))?;
+    if !metadata.is_file() {
+        return Err(format!(
+            "`{relative}` is not a regular file; a model file must be a plain file"
+        ));
+    }
     let bytes = std::fs::read(&file).map_err(|e| format!("cannot read `{relative}`: {e}"))?;
     let text = String::from_utf8(bytes).map_err(|_| format!("`{relative}` is not UTF-8 text"))?;
     Ok((file, text))
@@ -192,5 +200,21 @@ mod tests {
         assert!(err("../models/overhead_crane_3d.toml").contains("leaves the crate directory"));
         assert!(err("tests/../../models/x.toml").contains("leaves the crate directory"));
         assert!(err("/etc/passwd").contains("absolute"));
+        assert!(err("tests").contains("not a regular file"));
+    }
+
+    #[test]
+    fn refuses_a_fifo_instead_of_blocking() {
+        let dir = std::env::temp_dir().join(format!("crane-derive-fifo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("pipe.toml");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if !made.is_ok_and(|s| s.success()) {
+            eprintln!("no mkfifo on this machine; skipped");
+            return;
+        }
+        let result = load(&dir, "pipe.toml");
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert!(result.unwrap_err().contains("not a regular file"));
     }
 }

@@ -183,8 +183,8 @@ mod tests {
             .join("\n")
     }
 
-    #[test]
-    fn every_model_laid_out_from_tokens_generates_the_same_code() {
+    /// Every model file of the workspace, whatever is in `models/`.
+    fn model_files() -> Vec<std::path::PathBuf> {
         let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
         let mut files: Vec<_> = std::fs::read_dir(&models)
             .unwrap()
@@ -192,8 +192,13 @@ mod tests {
             .filter(|p| p.extension().is_some_and(|e| e == "toml"))
             .collect();
         files.sort();
-        assert_eq!(files.len(), 9);
-        for file in files {
+        assert!(!files.is_empty(), "no model files in {}", models.display());
+        files
+    }
+
+    #[test]
+    fn every_model_laid_out_from_tokens_generates_the_same_code() {
+        for file in model_files() {
             let text = std::fs::read_to_string(&file).unwrap();
             let plain = without_comments(&text);
             assert!(
@@ -245,13 +250,15 @@ mod tests {
         /// pipeline and mapping its diagnostic back to a token never panics.
         #[test]
         fn mutated_token_models_never_panic(
+            model in proptest::prelude::any::<usize>(),
             edits in proptest::collection::vec(
                 (proptest::prelude::any::<usize>(), 0usize..6, proptest::sample::select(ALPHABET)),
                 1..6,
             )
         ) {
-            let text = include_str!("../../models/overhead_crane_3d.toml");
-            let mut chars: Vec<char> = without_comments(text).chars().collect();
+            let files = model_files();
+            let text = std::fs::read_to_string(&files[model % files.len()]).unwrap();
+            let mut chars: Vec<char> = without_comments(&text).chars().collect();
             for (at, delete, insert) in edits {
                 let at = at % (chars.len() + 1);
                 let end = (at + delete).min(chars.len());
@@ -270,5 +277,33 @@ mod tests {
                 let _ = layout.locate(d.line, d.column);
             }
         }
+    }
+
+    /// A flat sum or product of thousands of terms, inline in the macro, runs on a stack
+    /// far smaller than the compiler's: no stage recurses along a chain.
+    #[test]
+    fn long_chains_in_the_token_form_need_little_stack() {
+        let sum = vec!["x"; 5000].join(" + ");
+        let product = vec!["(1 + x/1000)"; 2000].join("*");
+        let source = format!(
+            "[model]\nname = \"Chain\"\ntitle = \"t\"\nsource = \"s\"\n[coordinates]\n\
+             x = {{ unit = \"m\", doc = \"x\" }}\n[energy]\nT = \"dot(x)^2/2\"\n\
+             V = \"{sum} - {product}\"\n"
+        );
+        let layout = laid_out(&source);
+        let result = std::thread::Builder::new()
+            .stack_size(1 << 20)
+            .spawn(move || {
+                build_tools::generate::model_module("chain.toml", &layout.text).map(|_| ())
+            })
+            .unwrap()
+            .join()
+            .expect("no stack overflow");
+        // the product has degree 2000, past what one power expands: refused, not crashed
+        let message = result.unwrap_err().message;
+        assert!(
+            message.contains("exponent") || message.contains("work"),
+            "{message}"
+        );
     }
 }

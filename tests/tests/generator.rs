@@ -138,3 +138,130 @@ fn the_macro_expansion_is_the_generated_file() {
         assert_eq!(formatted, without_header, "{shown}");
     }
 }
+
+/// A small valid model with `extra` inserted before its `[energy]` table and the given V.
+fn pendulum(extra: &str, potential: &str) -> String {
+    format!(
+        "[model]\nname = \"Pendulum\"\ntitle = \"pendulum\"\nsource = \"s\"\n\
+         [coordinates]\ntheta = {{ unit = \"rad\", domain = \"abs(theta) < pi\", doc = \"swing\" }}\n\
+         [parameters]\nm = {{ value = 2, unit = \"kg\", doc = \"mass\" }}\n\
+         L = {{ value = 0.5, unit = \"m\", doc = \"length\" }}\n\
+         {extra}\n[energy]\nT = \"m/2*L^2*dot(theta)^2\"\nV = \"{potential}\"\n"
+    )
+}
+
+#[test]
+fn a_path_that_would_break_the_header_is_refused() {
+    let text = pendulum("", "-m*9.81*L*cos(theta)");
+    for path in [
+        "models/x\n#![allow(warnings)] fn evil() {}\n/pendulum.toml",
+        "models/\u{202e}/pendulum.toml",
+        "models/a\rb/pendulum.toml",
+    ] {
+        let d = generate_model(path, &text).err().expect("refused");
+        assert!(d.message.contains("path"), "{d}");
+        assert!(
+            !d.to_string().lines().next().unwrap().contains('\u{202e}'),
+            "{d}"
+        );
+    }
+    // an unusual but visible path is fine, and stays on the header's comment line
+    let g = generate_model("models/with `ticks` [and] spaces/pendulum.toml", &text).unwrap();
+    assert!(
+        g.source
+            .lines()
+            .next()
+            .unwrap()
+            .contains("with `ticks` [and] spaces")
+    );
+    syn::parse_file(&g.source).expect("valid Rust");
+}
+
+#[test]
+fn crlf_line_endings_generate_the_same_code() {
+    let text = pendulum("[let]\nh = \"L*cos(theta)\"\n", "-m*9.81*h");
+    let lf = generate_model("models/pendulum.toml", &text)
+        .unwrap()
+        .source;
+    let crlf = generate_model("models/pendulum.toml", &text.replace('\n', "\r\n"))
+        .unwrap()
+        .source;
+    assert_eq!(lf, crlf);
+}
+
+/// Each definition squares the one before, so evaluating all 60 would need terms beyond any
+/// budget: unused definitions must cost nothing (their names still resolve).
+#[test]
+fn unused_definitions_cost_nothing() {
+    let mut lets = String::from("[let]\na0 = \"(theta + m + 1)^2\"\n");
+    for i in 1..60 {
+        lets.push_str(&format!("a{i} = \"(a{} + theta + 1)^2\"\n", i - 1));
+    }
+    generate_model(
+        "models/pendulum.toml",
+        &pendulum(&lets, "-m*9.81*L*cos(theta)"),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    let misspelt = lets.replace("a59 = \"(a58", "a59 = \"(b58");
+    let d = generate_model("models/pendulum.toml", &pendulum(&misspelt, "0"))
+        .err()
+        .expect("an unknown name in an unused definition is still an error");
+    assert!(d.message.contains("unknown name `b58`"), "{d}");
+}
+
+/// Long flat chains and deep index chains derive on a 1 MiB stack, and the result is right.
+#[test]
+fn long_chains_need_no_deep_stack() {
+    let result = std::thread::Builder::new()
+        .stack_size(1 << 20)
+        .spawn(|| {
+            let sum = vec!["m*L*theta"; 4000].join(" + ");
+            let product = vec!["(1 + theta/1000)"; 50].join("*");
+            let index = format!("[[1, 2, 3], [4, 5, 6], [7, 8, 9]]{}", "[1]".repeat(1));
+            let v = format!("{sum} - 4000*m*L*theta + {product} - {product} + {index}[0]*theta");
+            generate_model("models/pendulum.toml", &pendulum("", &v)).map(|g| g.source)
+        })
+        .unwrap()
+        .join()
+        .expect("no stack overflow");
+    let source = result.unwrap_or_else(|d| panic!("{d}"));
+    // V = 4θ: the chains cancel exactly, so G is the constant 4
+    assert!(
+        source.contains("gravity[0] = lit::<Real>(4.0);"),
+        "{source}"
+    );
+}
+
+/// Every identifier in every generated file is a keyword, a name the generated code owns
+/// (`build_tools::names`) or one of the model's own names: so refusing the owned names in
+/// model files is enough to keep the two apart.
+#[test]
+fn generated_code_uses_only_its_own_names_and_the_models() {
+    fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
+        for t in tokens {
+            match t {
+                proc_macro2::TokenTree::Ident(i) => out.push(i.to_string()),
+                proc_macro2::TokenTree::Group(g) => idents(g.stream(), out),
+                _ => {}
+            }
+        }
+    }
+    for file in build_tools::generate::model_files(&root().join("models")).unwrap() {
+        let name = file.file_name().unwrap().to_str().unwrap().to_owned();
+        let shown = format!("models/{name}");
+        let text = std::fs::read_to_string(&file).unwrap();
+        let generated = generate_model(&shown, &text).unwrap();
+        let mut found = Vec::new();
+        idents(generated.source.parse().unwrap(), &mut found);
+        found.sort();
+        found.dedup();
+        let unexpected: Vec<&String> = found
+            .iter()
+            .filter(|i| !build_tools::emit::is_expected_identifier(&generated.model, i))
+            .collect();
+        assert!(
+            unexpected.is_empty(),
+            "{shown}: the generated code writes {unexpected:?}, which build_tools::names does not list"
+        );
+    }
+}

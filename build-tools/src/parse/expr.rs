@@ -15,6 +15,10 @@ use num_traits::Zero;
 /// depth of every expression tree, and of every recursion over one, is bounded by this.
 pub const MAX_DEPTH: usize = 64;
 
+/// Largest decimal exponent of a number literal (`1e2000`): far past `f64`, well inside the
+/// symbolic core's coefficient limit.
+pub const MAX_DECIMAL_EXPONENT: i64 = 2000;
+
 /// A parsed expression.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Expr {
@@ -214,11 +218,21 @@ impl Lexer<'_> {
             if *i == digits_start {
                 return Err(self.err(e_start, *i, "exponent of a number needs digits"));
             }
+            // exact numbers may go beyond f64 on the way; a constant that ends up in
+            // generated code is checked against f64's range there
             exponent = self.text[digits_start..*i]
                 .parse::<i64>()
                 .ok()
-                .filter(|e| *e <= 300)
-                .ok_or_else(|| self.err(start, *i, "exponent of a number is too large"))?;
+                .filter(|e| *e <= MAX_DECIMAL_EXPONENT)
+                .ok_or_else(|| {
+                    self.err(
+                        start,
+                        *i,
+                        format!(
+                            "exponent of a number is too large (at most {MAX_DECIMAL_EXPONENT})"
+                        ),
+                    )
+                })?;
             if negative {
                 exponent = -exponent;
             }

@@ -163,7 +163,12 @@ struct RawEnergy {
 /// Parses the model file `path` (shown as given) with contents `text`.
 pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
     let whole = Span::new(0, 0);
-    if let Some((_, c)) = hidden_character(path) {
+    // a path is one line: no control character at all, newlines included
+    let in_path = path
+        .chars()
+        .find(|&c| c.is_control())
+        .or_else(|| hidden_character(path).map(|(_, c)| c));
+    if let Some(c) = in_path {
         let shown = path.escape_debug().to_string();
         return Err(Diagnostic::at(
             &shown,

@@ -127,10 +127,10 @@ pub const MAX_COEFFICIENT_BITS: u64 = 8192;
 pub const MAX_NESTING: u32 = 64;
 /// Largest number of terms one polynomial may have before a derivation is stopped.
 pub const MAX_TERMS: usize = 200_000;
-/// Most work one model may take: term multiplications and additions, each counted once.
-/// The largest model here (the bifilar payload) needs about 0.3 million; this budget is a
-/// few seconds of work, and [`MAX_TIME`] stops whatever it does not catch.
-pub const MAX_WORK: u64 = 30_000_000;
+/// Most work one model may take, in units of about one factor of one term touched by a
+/// product or a sum. The largest models here need about 0.2 million; this budget is a few
+/// seconds of work, and [`MAX_TIME`] stops whatever it does not catch.
+pub const MAX_WORK: u64 = 50_000_000;
 /// Wall-clock limit of one model's derivation.
 pub const MAX_TIME: Duration = Duration::from_secs(10);
 
@@ -281,7 +281,7 @@ impl Algebra {
 
     /// `a + b`, counted as work.
     pub fn add(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
-        self.budget.charge((a.len() + b.len()) as u64)?;
+        self.budget.charge(weight(a) + weight(b))?;
         let sum = a.add(b);
         if sum.len() > self.max_terms {
             return Err(AlgebraError::TooManyTerms(self.max_terms));
@@ -296,7 +296,10 @@ impl Algebra {
 
     /// `a · b` in normal form.
     pub fn mul(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
-        self.budget.charge((a.len() * b.len()) as u64)?;
+        // each term product costs about the size of the two terms
+        let (na, nb) = (a.len() as u64, b.len() as u64);
+        self.budget
+            .charge(na.saturating_mul(weight(b)) + nb.saturating_mul(weight(a)))?;
         let mut acc: HashMap<Monomial, Coef> = HashMap::new();
         for (ma, ca) in a.terms() {
             for (mb, cb) in b.terms() {
@@ -739,6 +742,18 @@ pub fn integrate_polynomial(
         result = alg.add(&result, &product)?;
     }
     Ok(result)
+}
+
+/// The size of `p` as work: per term, its factors, and its coefficient's bits squared over
+/// 64 (exact products reduce by a binary gcd, which shifts every word once per bit).
+fn weight(p: &Poly) -> u64 {
+    p.terms()
+        .iter()
+        .map(|(m, c)| {
+            let bits = c.numer().bits() + c.denom().bits();
+            1 + m.factors().len() as u64 + bits * bits / 64
+        })
+        .sum()
 }
 
 /// Splits `u` into (was negated, `±u` with positive leading coefficient).
