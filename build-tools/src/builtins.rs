@@ -52,7 +52,7 @@ pub struct BuiltinInfo {
 }
 
 /// Every built-in function.
-pub const BUILTINS: &[BuiltinInfo] = &[
+pub(crate) const BUILTINS: &[BuiltinInfo] = &[
     row(Builtin::Sin, "sin", 1, "sin(a)", "sine of a scalar"),
     row(Builtin::Cos, "cos", 1, "cos(a)", "cosine of a scalar"),
     row(
@@ -135,7 +135,7 @@ pub const BUILTINS: &[BuiltinInfo] = &[
 ];
 
 /// Built-in constants: `pi`.
-pub const CONSTANTS: &[&str] = &["pi"];
+pub(crate) const CONSTANTS: &[&str] = &["pi"];
 
 const fn row(
     builtin: Builtin,
@@ -154,17 +154,17 @@ const fn row(
 }
 
 /// The built-in function called `name`.
-pub fn function(name: &str) -> Option<&'static BuiltinInfo> {
+pub(crate) fn function(name: &str) -> Option<&'static BuiltinInfo> {
     BUILTINS.iter().find(|b| b.name == name)
 }
 
 /// Whether `name` means something in expressions (a function or a constant).
-pub fn is_builtin(name: &str) -> bool {
+pub(crate) fn is_builtin(name: &str) -> bool {
     function(name).is_some() || CONSTANTS.contains(&name)
 }
 
 /// The function whose name is closest to `name` (edit distance at most 2), for hints.
-pub fn closest_function(name: &str) -> Option<&'static str> {
+pub(crate) fn closest_function(name: &str) -> Option<&'static str> {
     BUILTINS
         .iter()
         .filter(|b| b.builtin != Builtin::Abs)
@@ -175,7 +175,7 @@ pub fn closest_function(name: &str) -> Option<&'static str> {
 }
 
 /// Levenshtein distance, for "did you mean" hints.
-pub fn edit_distance(a: &str, b: &str) -> usize {
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut prev: Vec<usize> = (0..=b.len()).collect();
     for (i, ca) in a.chars().enumerate() {

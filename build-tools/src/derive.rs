@@ -47,7 +47,7 @@ pub struct Derived {
 
 impl Derived {
     /// Entry (`row`, `col`) of `quantity` (0, 0 for scalars; `col` 0 for vectors).
-    pub fn entry(&self, quantity: Quantity, row: usize, col: usize) -> &Poly {
+    pub(crate) fn entry(&self, quantity: Quantity, row: usize, col: usize) -> &Poly {
         match quantity {
             Quantity::MassMatrix => &self.mass_matrix[row][col],
             Quantity::CoriolisMatrix => &self.coriolis_matrix[row][col],
@@ -60,7 +60,7 @@ impl Derived {
     }
 
     /// Number of coordinates.
-    pub fn coordinates(&self) -> usize {
+    pub(crate) fn coordinates(&self) -> usize {
         self.gravity_vector.len()
     }
 }
@@ -84,7 +84,6 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         derived_values,
         kinetic,
         potential,
-        ..
     } = expanded;
     let alg = &mut algebra;
     let (mass_matrix, christoffel, coriolis_matrix, mass_matrix_dot) =
@@ -222,7 +221,7 @@ const SAMPLE_STATES: usize = 8;
 
 /// Coordinates of sample state `s` (of [`SAMPLE_STATES`]): strictly inside each domain,
 /// spread by a low-discrepancy sequence so no two coordinates move together.
-pub fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
+pub(crate) fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
     // additive recurrence with the golden ratio, a different phase per coordinate
     const PHI: f64 = 0.618_033_988_749_894_9;
     domains

@@ -33,7 +33,7 @@ pub fn header(source_path: &str) -> String {
 /// The module for `model` as tokens: inner attributes and items of the generated file, the
 /// same for the generator (which formats them) and the `model!` macro (which wraps them in
 /// a `mod`). Paths go through `::crane_models`, which resolves inside that crate too.
-pub fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStream {
+pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStream {
     let n = model.coordinates.len();
     let size = index(n);
     let names = Names::new(model);
@@ -230,7 +230,7 @@ fn quantity_type(quantity: Quantity, n: usize) -> TokenStream {
 }
 
 /// Rust source of the module for `model`, as the generator writes it.
-pub fn emit_model(model: &ModelFile, programs: &Programs) -> Result<String, String> {
+pub(crate) fn emit_model(model: &ModelFile, programs: &Programs) -> Result<String, String> {
     Ok(format!(
         "{}{}",
         header(&model.path),
@@ -246,7 +246,7 @@ pub fn format_module(tokens: TokenStream) -> Result<String, String> {
 }
 
 /// Source of the registry module listing every model: (id, type name, coordinates).
-pub fn emit_registry(models: &[(String, String, usize)]) -> Result<String, String> {
+pub(crate) fn emit_registry(models: &[(String, String, usize)]) -> Result<String, String> {
     let mods = models.iter().map(|(id, _, _)| {
         let m = format_ident!("{}", id);
         quote! { #[rustfmt::skip] pub mod #m; }

@@ -23,12 +23,8 @@ pub struct Expanded {
     pub algebra: Algebra,
     /// Coordinate symbols, in order.
     pub coordinates: Vec<SymId>,
-    /// Velocity symbols, in coordinate order.
-    pub velocities: Vec<SymId>,
     /// Velocity atoms, in coordinate order.
     pub velocity_atoms: Vec<AtomId>,
-    /// Parameter symbols, in order: the base parameters, then the derived ones.
-    pub parameters: Vec<SymId>,
     /// The value of each derived parameter in terms of the base (and earlier derived) ones.
     pub derived_values: Vec<Poly>,
     /// Kinetic energy, a quadratic form in the velocities.
@@ -162,9 +158,7 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
     Ok(Expanded {
         algebra: ex.alg,
         coordinates: ex.coordinates.iter().map(|c| c.0).collect(),
-        velocities: ex.velocities.iter().map(|c| c.0).collect(),
         velocity_atoms,
-        parameters: ex.parameters.iter().map(|c| c.0).collect(),
         derived_values,
         kinetic,
         potential,

@@ -55,7 +55,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Its shape.
-    pub fn shape(self) -> Shape {
+    pub(crate) fn shape(self) -> Shape {
         match self {
             Quantity::MassMatrix | Quantity::MassMatrixDot | Quantity::GravityJacobian => {
                 Shape::Symmetric
@@ -67,7 +67,7 @@ impl Quantity {
     }
 
     /// The local that holds it in generated code (listed in [`crate::names::GENERATED`]).
-    pub fn local(self) -> &'static str {
+    pub(crate) fn local(self) -> &'static str {
         match self {
             Quantity::MassMatrix => "mass",
             Quantity::CoriolisMatrix => "coriolis",
@@ -80,7 +80,7 @@ impl Quantity {
     }
 
     /// The energy it comes from.
-    pub fn energy(self) -> Energy {
+    pub(crate) fn energy(self) -> Energy {
         match self {
             Quantity::GravityVector | Quantity::GravityJacobian | Quantity::PotentialEnergy => {
                 Energy::Potential
@@ -90,7 +90,7 @@ impl Quantity {
     }
 
     /// How diagnostics name it.
-    pub fn symbol(self) -> &'static str {
+    pub(crate) fn symbol(self) -> &'static str {
         match self {
             Quantity::MassMatrix => "M",
             Quantity::CoriolisMatrix => "C",
@@ -117,7 +117,7 @@ pub struct Function {
 use Argument::{Coordinates as Q, Velocities as Qd};
 
 /// Every generated function, in the order the generated file defines them.
-pub const FUNCTIONS: &[Function] = &[
+pub(crate) const FUNCTIONS: &[Function] = &[
     function("mass_matrix", &[Q], &[Quantity::MassMatrix]),
     function("coriolis_matrix", &[Q, Qd], &[Quantity::CoriolisMatrix]),
     function("gravity_vector", &[Q], &[Quantity::GravityVector]),
@@ -146,9 +146,4 @@ const fn function(
         arguments,
         outputs,
     }
-}
-
-/// The function called `name`.
-pub fn function_named(name: &str) -> Option<&'static Function> {
-    FUNCTIONS.iter().find(|f| f.name == name)
 }

@@ -27,7 +27,7 @@ pub struct Generated {
 
 /// Runs parse → expand → derive → simplify on one model file: the parsed model and one
 /// program per generated function, ready to emit.
-pub fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
+pub(crate) fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
     let text = text.replace("\r\n", "\n");
     let model = parse_model(path, &text)?;
     let expanded = expand(&model)?;
@@ -180,7 +180,7 @@ pub fn staleness_report(out: &Path, expected: &[(String, String)]) -> String {
 }
 
 /// `.rs` files in `out` that no model produces (a model was removed or renamed).
-pub fn orphan_files(out: &Path, expected: &[(String, String)]) -> Vec<String> {
+pub(crate) fn orphan_files(out: &Path, expected: &[(String, String)]) -> Vec<String> {
     let mut orphans: Vec<String> = std::fs::read_dir(out)
         .into_iter()
         .flatten()

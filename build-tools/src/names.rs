@@ -21,7 +21,7 @@ const RUST_KEYWORDS: &[&str] = &[
 
 /// Names in scope in every Rust 2024 module: the prelude, and the crates of the extern
 /// prelude that generated code names.
-pub const RUST_PRELUDE: &[&str] = &[
+pub(crate) const RUST_PRELUDE: &[&str] = &[
     // std::prelude::rust_2024
     "Copy",
     "Send",
@@ -84,7 +84,7 @@ pub const RUST_PRELUDE: &[&str] = &[
 /// Identifiers the generated code binds or imports in the scope of model names: its
 /// imports, types, generic parameter, arguments and locals. A model name equal to one of
 /// these would shadow it or be shadowed by it, so the parser refuses them.
-pub const GENERATED: &[&str] = &[
+pub(crate) const GENERATED: &[&str] = &[
     // imports and items
     "lit",
     "CoordinateInfo",
@@ -111,7 +111,7 @@ pub const GENERATED: &[&str] = &[
 
 /// Identifiers the generated code writes only after `.`, `::` or as a field, associated
 /// item or attribute, where no model name can meet them; the emitter's test accepts them.
-pub const MEMBERS: &[&str] = &[
+pub(crate) const MEMBERS: &[&str] = &[
     "crane_models",
     "runtime",
     "nalgebra",
@@ -164,13 +164,13 @@ pub const MEMBERS: &[&str] = &[
 ];
 
 /// Whether `name` is a Rust keyword or primitive type name.
-pub fn is_keyword(name: &str) -> bool {
+pub(crate) fn is_keyword(name: &str) -> bool {
     RUST_KEYWORDS.contains(&name)
 }
 
 /// Whether `name` belongs to the generated code: listed above, or of a form the emitter
 /// makes up (`sin_x`, `cos_x`, `x_dot`, temporaries `t0`, `t1`, ...).
-pub fn is_reserved(name: &str) -> bool {
+pub(crate) fn is_reserved(name: &str) -> bool {
     GENERATED.contains(&name)
         || RUST_PRELUDE.contains(&name)
         || name.starts_with("sin_")
@@ -181,7 +181,7 @@ pub fn is_reserved(name: &str) -> bool {
 
 /// Why a coordinate or parameter name is refused, or `None`. These become Rust locals
 /// and fields in generated code, so they must also avoid the generated code's own names.
-pub fn check_rust_name(name: &str) -> Option<String> {
+pub(crate) fn check_rust_name(name: &str) -> Option<String> {
     if let Some(why) = check_name(name) {
         return Some(why);
     }
@@ -199,7 +199,7 @@ pub fn check_rust_name(name: &str) -> Option<String> {
 }
 
 /// Why a name is refused, or `None` when it is fine (any name in a model file).
-pub fn check_name(name: &str) -> Option<String> {
+pub(crate) fn check_name(name: &str) -> Option<String> {
     let mut chars = name.chars();
     let first_ok = chars
         .next()
@@ -229,12 +229,12 @@ pub fn check_name(name: &str) -> Option<String> {
 }
 
 /// Temporaries in generated code are `t` followed by digits.
-pub fn is_temporary(name: &str) -> bool {
+pub(crate) fn is_temporary(name: &str) -> bool {
     name.len() > 1 && name.starts_with('t') && name[1..].chars().all(|c| c.is_ascii_digit())
 }
 
 /// Why a model type name is refused (must be UpperCamelCase), or `None`.
-pub fn check_type_name(name: &str) -> Option<String> {
+pub(crate) fn check_type_name(name: &str) -> Option<String> {
     let ok = name.chars().next().is_some_and(|c| c.is_ascii_uppercase())
         && name.chars().all(|c| c.is_ascii_alphanumeric())
         && name.len() <= 64;
@@ -252,7 +252,7 @@ pub fn check_type_name(name: &str) -> Option<String> {
 }
 
 /// Why a model id (file stem) is refused (must be snake_case), or `None`.
-pub fn check_model_id(id: &str) -> Option<String> {
+pub(crate) fn check_model_id(id: &str) -> Option<String> {
     let ok = id.chars().next().is_some_and(|c| c.is_ascii_lowercase())
         && id
             .chars()

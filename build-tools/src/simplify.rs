@@ -29,7 +29,7 @@ pub struct Constant {
 
 impl Constant {
     /// `c` as a constant, when its `f64` value is zero or a finite normal number.
-    pub fn new(c: &Coef) -> Option<Constant> {
+    pub(crate) fn new(c: &Coef) -> Option<Constant> {
         let value = c.to_f64()?;
         let normal = value.is_finite() && value.abs() >= f64::MIN_POSITIVE;
         (c.is_zero() || normal).then(|| Constant {
@@ -39,12 +39,12 @@ impl Constant {
     }
 
     /// The `f64` value.
-    pub fn value(&self) -> f64 {
+    pub(crate) fn value(&self) -> f64 {
         self.value
     }
 
     /// Whether it is exactly 1.
-    pub fn is_one(&self) -> bool {
+    pub(crate) fn is_one(&self) -> bool {
         self.exact.is_one()
     }
 }
@@ -120,17 +120,17 @@ pub struct Programs {
 
 impl Programs {
     /// Units of work the derivation and the simplification took together.
-    pub fn work(&self) -> u64 {
+    pub(crate) fn work(&self) -> u64 {
         self.work
     }
 
     /// The program of `function`, with it.
-    pub fn iter(&self) -> impl Iterator<Item = (&'static Function, &Program)> {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (&'static Function, &Program)> {
         FUNCTIONS.iter().zip(&self.programs)
     }
 
     /// The program of the function called `name`.
-    pub fn get(&self, name: &str) -> Option<&Program> {
+    pub(crate) fn get(&self, name: &str) -> Option<&Program> {
         self.iter().find(|(f, _)| f.name == name).map(|(_, p)| p)
     }
 }
@@ -265,24 +265,14 @@ pub struct Program {
 
 impl Program {
     /// The node behind `id`.
-    pub fn node(&self, id: NodeId) -> &Node {
+    pub(crate) fn node(&self, id: NodeId) -> &Node {
         self.nodes
             .get_index(id.0 as usize)
             .expect("node ids come from this program")
     }
 
-    /// Number of nodes.
-    pub fn len(&self) -> usize {
-        self.nodes.len()
-    }
-
-    /// Whether there are no nodes.
-    pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
-    }
-
     /// Ids of the nodes the outputs need, in dependency order.
-    pub fn live_nodes(&self) -> Vec<NodeId> {
+    pub(crate) fn live_nodes(&self) -> Vec<NodeId> {
         let mut live = vec![false; self.nodes.len()];
         let mut stack: Vec<NodeId> = self.outputs.iter().filter_map(|o| o.value).collect();
         while let Some(id) = stack.pop() {
@@ -298,7 +288,7 @@ impl Program {
     }
 
     /// Number of times each node is used by another live node or an output.
-    pub fn use_counts(&self) -> Vec<u32> {
+    pub(crate) fn use_counts(&self) -> Vec<u32> {
         let mut counts = vec![0u32; self.nodes.len()];
         for id in self.live_nodes() {
             for c in children(self.node(id)) {
@@ -314,7 +304,7 @@ impl Program {
     }
 
     /// Arithmetic operations the program performs, by kind.
-    pub fn op_counts(&self) -> OpCounts {
+    pub(crate) fn op_counts(&self) -> OpCounts {
         let mut ops = OpCounts::default();
         for id in self.live_nodes() {
             match self.node(id) {

@@ -357,21 +357,34 @@ pub struct Linearization {
 
 impl Linearization {
     /// Rank of the controllability matrix [B, AB, …, A^(2N−1) B], by SVD with a tolerance
-    /// relative to its largest singular value.
+    /// relative to its largest singular value; 0 when A or B is not finite.
+    ///
+    /// Each block is normalised before the next is formed from it, and A is first scaled
+    /// by a power of two (exact, and no change of any block's direction), so no power of A
+    /// can overflow however large its entries are.
     pub fn controllability_rank(&self) -> usize {
-        let n = self.a.nrows();
+        let finite = |m: &DMatrix<f64>| m.iter().all(|x| x.is_finite());
+        if !finite(&self.a) || !finite(&self.b) {
+            return 0;
+        }
+        let largest = self.a.amax();
+        let a = if largest > 0.0 {
+            &self.a * 2f64.powi(-(largest.log2().floor() as i32))
+        } else {
+            self.a.clone()
+        };
+        let n = a.nrows();
         let mut blocks = Vec::with_capacity(n);
         let mut block = self.b.clone();
         for _ in 0..n {
             // each block is scaled to unit norm so fast and slow modes weigh alike
             let norm = block.norm();
-            let scaled = if norm > 0.0 {
-                &block / norm
-            } else {
-                block.clone()
-            };
-            blocks.push(scaled);
-            block = &self.a * block;
+            if norm > 0.0 {
+                block /= norm;
+            }
+            let next = &a * &block;
+            blocks.push(block);
+            block = next;
         }
         let columns: Vec<_> = blocks
             .iter()

@@ -267,7 +267,7 @@ struct Parser {
 }
 
 /// Parses one expression string.
-pub fn parse_expr(text: &str, origin: Origin) -> Result<Expr, ParseError> {
+pub(crate) fn parse_expr(text: &str, origin: Origin) -> Result<Expr, ParseError> {
     let mut p = Parser::new(text, origin)?;
     let e = p.expr()?;
     p.expect_end()?;
@@ -275,7 +275,7 @@ pub fn parse_expr(text: &str, origin: Origin) -> Result<Expr, ParseError> {
 }
 
 /// Parses a domain condition such as `abs(q) < pi/2` or `0 < q < 1`.
-pub fn parse_condition(text: &str, origin: Origin) -> Result<Condition, ParseError> {
+pub(crate) fn parse_condition(text: &str, origin: Origin) -> Result<Condition, ParseError> {
     let mut p = Parser::new(text, origin)?;
     let mut operands = vec![p.expr()?];
     let (mut less, mut inclusive) = (Vec::new(), Vec::new());

@@ -151,7 +151,7 @@ impl Default for Budget {
 
 impl Budget {
     /// A budget of `limit` units of work and `time_limit` of wall-clock time, from now.
-    pub fn new(limit: u64, time_limit: Duration) -> Self {
+    pub(crate) fn new(limit: u64, time_limit: Duration) -> Self {
         Budget {
             work: 0,
             limit,
@@ -161,7 +161,7 @@ impl Budget {
     }
 
     /// Counts `units` of work; an error once either limit is passed.
-    pub fn charge(&mut self, units: u64) -> Result<(), AlgebraError> {
+    pub(crate) fn charge(&mut self, units: u64) -> Result<(), AlgebraError> {
         self.work = self.work.saturating_add(units);
         if self.work > self.limit {
             return Err(AlgebraError::TooMuchWork(self.limit));
@@ -173,7 +173,7 @@ impl Budget {
     }
 
     /// Units of work counted so far.
-    pub fn work(&self) -> u64 {
+    pub(crate) fn work(&self) -> u64 {
         self.work
     }
 }
@@ -199,12 +199,12 @@ impl Default for Algebra {
 
 impl Algebra {
     /// An empty algebra with the default limits.
-    pub fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Self::default()
     }
 
     /// An empty algebra that stops when `budget` runs out.
-    pub fn with_budget(budget: Budget) -> Self {
+    pub(crate) fn with_budget(budget: Budget) -> Self {
         Algebra {
             max_terms: MAX_TERMS,
             budget,
@@ -217,17 +217,17 @@ impl Algebra {
     }
 
     /// The work budget so far, for later stages to go on charging their own work to.
-    pub fn budget(&self) -> &Budget {
+    pub(crate) fn budget(&self) -> &Budget {
         &self.budget
     }
 
     /// Number of symbols; symbol ids are `0..symbol_count()` in creation order.
-    pub fn symbol_count(&self) -> usize {
+    pub(crate) fn symbol_count(&self) -> usize {
         self.symbols.len()
     }
 
     /// Adds a symbol and returns it as a polynomial and as an id.
-    pub fn symbol(&mut self, name: &str, kind: SymKind) -> (SymId, Poly) {
+    pub(crate) fn symbol(&mut self, name: &str, kind: SymKind) -> (SymId, Poly) {
         let id = SymId(self.symbols.len() as u32);
         self.symbols.push(Symbol {
             name: name.to_owned(),
@@ -238,20 +238,15 @@ impl Algebra {
     }
 
     /// The symbol behind `id`.
-    pub fn sym(&self, id: SymId) -> &Symbol {
+    pub(crate) fn sym(&self, id: SymId) -> &Symbol {
         &self.symbols[id.0 as usize]
     }
 
     /// The atom behind `id`.
-    pub fn atom(&self, id: AtomId) -> &Atom {
+    pub(crate) fn atom(&self, id: AtomId) -> &Atom {
         self.atoms
             .get_index(id.0 as usize)
             .expect("atom ids come from this algebra")
-    }
-
-    /// Number of interned atoms; atom ids are `0..atom_count()` in creation order.
-    pub fn atom_count(&self) -> usize {
-        self.atoms.len()
     }
 
     fn intern(&mut self, atom: Atom) -> Result<AtomId, AlgebraError> {
@@ -280,7 +275,7 @@ impl Algebra {
     }
 
     /// `a + b`, counted as work.
-    pub fn add(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn add(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
         self.budget.charge(weight(a) + weight(b))?;
         let sum = a.add(b);
         if sum.len() > self.max_terms {
@@ -290,12 +285,12 @@ impl Algebra {
     }
 
     /// `a − b`, counted as work.
-    pub fn sub(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn sub(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
         self.add(a, &b.scale(&-Coef::one()))
     }
 
     /// `a · b` in normal form.
-    pub fn mul(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn mul(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
         // each term product costs about the size of the two terms
         let (na, nb) = (a.len() as u64, b.len() as u64);
         self.budget
@@ -329,7 +324,7 @@ impl Algebra {
     }
 
     /// `a^n` for an integer `n` (negative powers of sums become reciprocal atoms).
-    pub fn powi(&mut self, a: &Poly, n: i64) -> Result<Poly, AlgebraError> {
+    pub(crate) fn powi(&mut self, a: &Poly, n: i64) -> Result<Poly, AlgebraError> {
         if n.abs() > MAX_EXPONENT {
             return Err(AlgebraError::ExponentTooLarge);
         }
@@ -356,7 +351,7 @@ impl Algebra {
     }
 
     /// `1 / a`.
-    pub fn recip(&mut self, a: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn recip(&mut self, a: &Poly) -> Result<Poly, AlgebraError> {
         if a.is_zero() {
             return Err(AlgebraError::DivisionByZero);
         }
@@ -375,14 +370,8 @@ impl Algebra {
         )]))
     }
 
-    /// `a / b`.
-    pub fn div(&mut self, a: &Poly, b: &Poly) -> Result<Poly, AlgebraError> {
-        let inv = self.recip(b)?;
-        self.mul(a, &inv)
-    }
-
     /// `a^(p/q)` for a rational exponent.
-    pub fn powr(&mut self, a: &Poly, exponent: &Coef) -> Result<Poly, AlgebraError> {
+    pub(crate) fn powr(&mut self, a: &Poly, exponent: &Coef) -> Result<Poly, AlgebraError> {
         let p = exponent
             .numer()
             .to_i64()
@@ -413,12 +402,12 @@ impl Algebra {
     }
 
     /// `sqrt(a)`.
-    pub fn sqrt(&mut self, a: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn sqrt(&mut self, a: &Poly) -> Result<Poly, AlgebraError> {
         self.powr(a, &Coef::new(1.into(), 2.into()))
     }
 
     /// `sin(u)` in normal form.
-    pub fn sin(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn sin(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
         if u.is_zero() {
             return Ok(Poly::zero());
         }
@@ -429,7 +418,7 @@ impl Algebra {
     }
 
     /// `cos(u)` in normal form.
-    pub fn cos(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn cos(&mut self, u: &Poly) -> Result<Poly, AlgebraError> {
         if u.is_zero() {
             return Ok(Poly::constant(Coef::one()));
         }
@@ -446,7 +435,7 @@ impl Algebra {
     }
 
     /// Every (sin u, cos u) atom pair, in creation order.
-    pub fn trig_pairs(&self) -> Vec<(AtomId, AtomId)> {
+    pub(crate) fn trig_pairs(&self) -> Vec<(AtomId, AtomId)> {
         let mut pairs: Vec<(AtomId, AtomId)> =
             self.sin_to_cos.iter().map(|(&s, &c)| (s, c)).collect();
         pairs.sort();
@@ -456,7 +445,7 @@ impl Algebra {
     /// `p` with every `cos^e u` (e ≥ 2) written as `cos^(e mod 2) u · (1 − sin² u)^(e div 2)`:
     /// the same value in the other trigonometric basis, outside the normal form. The
     /// simplify stage keeps whichever basis has fewer terms.
-    pub fn cos_squares_to_sin(p: &Poly, sin: AtomId, cos: AtomId) -> Poly {
+    pub(crate) fn cos_squares_to_sin(p: &Poly, sin: AtomId, cos: AtomId) -> Poly {
         let mut terms = Vec::new();
         for (m, c) in p.terms() {
             let e = m.exponent(cos);
@@ -528,12 +517,12 @@ impl Algebra {
     }
 
     /// Brings a polynomial built from raw monomials into normal form.
-    pub fn normalize(&mut self, p: Poly) -> Result<Poly, AlgebraError> {
+    pub(crate) fn normalize(&mut self, p: Poly) -> Result<Poly, AlgebraError> {
         self.mul(&p, &Poly::constant(Coef::one()))
     }
 
     /// ∂p/∂s.
-    pub fn diff(&mut self, p: &Poly, s: SymId) -> Result<Poly, AlgebraError> {
+    pub(crate) fn diff(&mut self, p: &Poly, s: SymId) -> Result<Poly, AlgebraError> {
         let mut result = Poly::zero();
         for (m, c) in p.terms() {
             for (index, &(a, e)) in m.factors().iter().enumerate() {
@@ -592,7 +581,7 @@ impl Algebra {
     }
 
     /// Whether any atom of `p` (recursively, through arguments) is one of `syms`.
-    pub fn depends_on(&self, p: &Poly, syms: &dyn Fn(SymId) -> bool) -> bool {
+    pub(crate) fn depends_on(&self, p: &Poly, syms: &dyn Fn(SymId) -> bool) -> bool {
         p.terms().iter().any(|(m, _)| {
             m.factors()
                 .iter()
@@ -609,7 +598,11 @@ impl Algebra {
 
     /// Whether `p` has an atom other than a plain symbol that depends on one of `syms`
     /// (e.g. a velocity inside `sin`).
-    pub fn has_nonpolynomial_dependence(&self, p: &Poly, syms: &dyn Fn(SymId) -> bool) -> bool {
+    pub(crate) fn has_nonpolynomial_dependence(
+        &self,
+        p: &Poly,
+        syms: &dyn Fn(SymId) -> bool,
+    ) -> bool {
         p.terms().iter().any(|(m, _)| {
             m.factors().iter().any(|&(a, _)| {
                 !matches!(self.atom(a), Atom::Sym(_)) && self.atom_depends_on(a, syms)
@@ -666,7 +659,7 @@ pub struct Evaluator<'a> {
 
 impl<'a> Evaluator<'a> {
     /// An evaluator at the point where symbol `i` has the value `symbols[i]`.
-    pub fn new(alg: &'a Algebra, symbols: Vec<f64>) -> Self {
+    pub(crate) fn new(alg: &'a Algebra, symbols: Vec<f64>) -> Self {
         Evaluator {
             alg,
             symbols,
@@ -675,7 +668,7 @@ impl<'a> Evaluator<'a> {
     }
 
     /// The value of `p`.
-    pub fn poly(&mut self, p: &Poly) -> f64 {
+    pub(crate) fn poly(&mut self, p: &Poly) -> f64 {
         let mut sum = 0.0;
         for (m, c) in p.terms() {
             let mut term = c.to_f64().unwrap_or(f64::NAN);
@@ -706,7 +699,7 @@ impl<'a> Evaluator<'a> {
 
 /// ∫ p ds over [lo, hi] for `p` polynomial in the symbol `s` (non-negative integer powers,
 /// `s` nowhere else). `Err(None)` when `p` is not polynomial in `s`.
-pub fn integrate_polynomial(
+pub(crate) fn integrate_polynomial(
     alg: &mut Algebra,
     p: &Poly,
     s: SymId,

@@ -16,12 +16,12 @@ pub struct Monomial(Vec<(AtomId, i32)>);
 
 impl Monomial {
     /// The empty product, 1.
-    pub fn one() -> Self {
+    pub(crate) fn one() -> Self {
         Monomial(Vec::new())
     }
 
     /// From (atom, exponent) pairs in any order; zero exponents are dropped, repeats merged.
-    pub fn from_pairs(mut pairs: Vec<(AtomId, i32)>) -> Self {
+    pub(crate) fn from_pairs(mut pairs: Vec<(AtomId, i32)>) -> Self {
         pairs.sort_by_key(|&(a, _)| a);
         let mut merged: Vec<(AtomId, i32)> = Vec::with_capacity(pairs.len());
         for (a, e) in pairs {
@@ -35,12 +35,12 @@ impl Monomial {
     }
 
     /// The (atom, exponent) factors, sorted by atom.
-    pub fn factors(&self) -> &[(AtomId, i32)] {
+    pub(crate) fn factors(&self) -> &[(AtomId, i32)] {
         &self.0
     }
 
     /// Exponent of `atom` (0 when absent).
-    pub fn exponent(&self, atom: AtomId) -> i32 {
+    pub(crate) fn exponent(&self, atom: AtomId) -> i32 {
         self.0
             .binary_search_by_key(&atom, |&(a, _)| a)
             .map(|i| self.0[i].1)
@@ -48,7 +48,7 @@ impl Monomial {
     }
 
     /// Product of two monomials.
-    pub fn mul(&self, other: &Monomial) -> Monomial {
+    pub(crate) fn mul(&self, other: &Monomial) -> Monomial {
         let (a, b) = (&self.0, &other.0);
         let mut out = Vec::with_capacity(a.len() + b.len());
         let (mut i, mut j) = (0, 0);
@@ -78,12 +78,12 @@ impl Monomial {
     }
 
     /// Every exponent multiplied by `k`.
-    pub fn pow(&self, k: i32) -> Monomial {
+    pub(crate) fn pow(&self, k: i32) -> Monomial {
         Monomial::from_pairs(self.0.iter().map(|&(a, e)| (a, e * k)).collect())
     }
 
     /// This monomial with the factor at `index` given exponent `e`.
-    pub fn with_exponent_at(&self, index: usize, e: i32) -> Monomial {
+    pub(crate) fn with_exponent_at(&self, index: usize, e: i32) -> Monomial {
         let mut f = self.0.clone();
         if e == 0 {
             f.remove(index);
@@ -94,12 +94,12 @@ impl Monomial {
     }
 
     /// This monomial without `atom`.
-    pub fn without(&self, atom: AtomId) -> Monomial {
+    pub(crate) fn without(&self, atom: AtomId) -> Monomial {
         Monomial(self.0.iter().copied().filter(|&(a, _)| a != atom).collect())
     }
 
     /// Common factor of two monomials (minimum exponent of each shared atom, same sign only).
-    pub fn gcd(&self, other: &Monomial) -> Monomial {
+    pub(crate) fn gcd(&self, other: &Monomial) -> Monomial {
         let mut out = Vec::new();
         for &(a, e) in &self.0 {
             let f = other.exponent(a);
@@ -113,7 +113,7 @@ impl Monomial {
     }
 
     /// `self / other`, exponent by exponent.
-    pub fn div(&self, other: &Monomial) -> Monomial {
+    pub(crate) fn div(&self, other: &Monomial) -> Monomial {
         self.mul(&other.pow(-1))
     }
 }
@@ -124,27 +124,27 @@ pub struct Poly(Vec<(Monomial, Coef)>);
 
 impl Poly {
     /// 0.
-    pub fn zero() -> Self {
+    pub(crate) fn zero() -> Self {
         Poly(Vec::new())
     }
 
     /// A rational constant.
-    pub fn constant(c: Coef) -> Self {
+    pub(crate) fn constant(c: Coef) -> Self {
         Poly::from_terms([(Monomial::one(), c)])
     }
 
     /// An integer constant.
-    pub fn int(n: i64) -> Self {
+    pub(crate) fn int(n: i64) -> Self {
         Poly::constant(Coef::from_integer(BigInt::from(n)))
     }
 
     /// A single atom.
-    pub fn atom(a: AtomId) -> Self {
+    pub(crate) fn atom(a: AtomId) -> Self {
         Poly(vec![(Monomial(vec![(a, 1)]), Coef::one())])
     }
 
     /// From terms in any order; like monomials are collected, zero terms dropped.
-    pub fn from_terms(terms: impl IntoIterator<Item = (Monomial, Coef)>) -> Self {
+    pub(crate) fn from_terms(terms: impl IntoIterator<Item = (Monomial, Coef)>) -> Self {
         let mut acc: HashMap<Monomial, Coef> = HashMap::new();
         for (m, c) in terms {
             *acc.entry(m).or_insert_with(Coef::zero) += c;
@@ -155,27 +155,22 @@ impl Poly {
     }
 
     /// The terms, sorted by monomial.
-    pub fn terms(&self) -> &[(Monomial, Coef)] {
+    pub(crate) fn terms(&self) -> &[(Monomial, Coef)] {
         &self.0
     }
 
     /// Number of terms.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.0.len()
     }
 
-    /// Whether there are no terms (the polynomial is 0).
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-
     /// Whether this is 0.
-    pub fn is_zero(&self) -> bool {
+    pub(crate) fn is_zero(&self) -> bool {
         self.0.is_empty()
     }
 
     /// `Some(c)` when this is a constant (0 included).
-    pub fn as_constant(&self) -> Option<Coef> {
+    pub(crate) fn as_constant(&self) -> Option<Coef> {
         match self.0.as_slice() {
             [] => Some(Coef::zero()),
             [(m, c)] if m.factors().is_empty() => Some(c.clone()),
@@ -184,7 +179,7 @@ impl Poly {
     }
 
     /// The only term, when there is exactly one.
-    pub fn single_term(&self) -> Option<(&Monomial, &Coef)> {
+    pub(crate) fn single_term(&self) -> Option<(&Monomial, &Coef)> {
         match self.0.as_slice() {
             [(m, c)] => Some((m, c)),
             _ => None,
@@ -192,7 +187,7 @@ impl Poly {
     }
 
     /// `self + other` (sorted merge).
-    pub fn add(&self, other: &Poly) -> Poly {
+    pub(crate) fn add(&self, other: &Poly) -> Poly {
         let (a, b) = (&self.0, &other.0);
         let mut out = Vec::with_capacity(a.len() + b.len());
         let (mut i, mut j) = (0, 0);
@@ -222,21 +217,16 @@ impl Poly {
     }
 
     /// `c · self`.
-    pub fn scale(&self, c: &Coef) -> Poly {
+    pub(crate) fn scale(&self, c: &Coef) -> Poly {
         if c.is_zero() {
             return Poly::zero();
         }
         Poly(self.0.iter().map(|(m, k)| (m.clone(), k * c)).collect())
     }
 
-    /// `self` times a monomial; no normal-form rewriting (callers keep exponents in range).
-    pub fn mul_monomial(&self, m: &Monomial) -> Poly {
-        Poly::from_terms(self.0.iter().map(|(n, c)| (n.mul(m), c.clone())))
-    }
-
     /// (content, primitive part): `self = content · primitive`, the primitive part has
     /// coprime integer coefficients and a positive leading coefficient.
-    pub fn primitive_part(&self) -> (Coef, Poly) {
+    pub(crate) fn primitive_part(&self) -> (Coef, Poly) {
         let mut num_gcd = BigInt::zero();
         let mut den_lcm = BigInt::one();
         for (_, c) in &self.0 {
@@ -256,7 +246,7 @@ impl Poly {
 
     /// Coefficient polynomial of the monomial `m` in the atoms `vars`: the sum of the
     /// terms whose exponents in `vars` equal those of `m`, with those factors removed.
-    pub fn coefficient_of(&self, vars: &[AtomId], m: &Monomial) -> Poly {
+    pub(crate) fn coefficient_of(&self, vars: &[AtomId], m: &Monomial) -> Poly {
         Poly::from_terms(self.0.iter().filter_map(|(n, c)| {
             let matches = vars.iter().all(|&v| n.exponent(v) == m.exponent(v));
             matches.then(|| {

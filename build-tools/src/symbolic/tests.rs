@@ -149,7 +149,8 @@ fn evaluation_matches_the_polynomial() {
     let c2 = alg.mul(&c, &c).unwrap();
     let c2b = alg.mul(&c2, &b).unwrap();
     let num = s2.add(&c2b);
-    let p = alg.div(&num, &a.add(&b)).unwrap();
+    let inverse = alg.recip(&a.add(&b)).unwrap();
+    let p = alg.mul(&num, &inverse).unwrap();
     let value = Evaluator::new(&alg, vec![0.3, 2.0]).poly(&p);
     let expected = (0.3f64.sin().powi(2) + 0.3f64.cos().powi(2) * 2.0) / 2.3;
     assert!((value - expected).abs() < 1e-15, "{value} vs {expected}");

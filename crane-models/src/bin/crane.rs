@@ -13,7 +13,7 @@
 use clap::{Args, Parser, Subcommand};
 use crane_models::Model;
 use crane_models::generated::MODELS;
-use crane_models::runtime::{CoordinateInfo, Interval, Linearization, ParameterInfo};
+use crane_models::runtime::{CoordinateInfo, Interval, ParameterInfo};
 use nalgebra::{DMatrix, DVector};
 use serde_json::{Map, Value, json};
 use std::process::ExitCode;
@@ -329,7 +329,7 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         "params": params_json(model, &params),
         "A": matrix_json(&lin.a),
         "B": matrix_json(&lin.b),
-        "controllability_rank": controllability_rank(&lin),
+        "controllability_rank": lin.controllability_rank(),
         "state_dimension": 2 * q.len(),
     });
     print_json(&out)
@@ -346,32 +346,6 @@ fn rest_position(domain: &Interval) -> f64 {
         (None, Some(hi)) => hi - 1.0,
         (None, None) => 0.0,
     }
-}
-
-/// The rank of [B, AB, …], computed on A and B scaled by powers of two to entries below 2.
-///
-/// `Linearization::controllability_rank` multiplies unscaled powers A^k B, which overflow for
-/// a finite but huge A (`--param g=1e300`) and leave its SVD iterating on NaN for ever. Scaling
-/// A and B by powers of two changes no block's direction and rounds exactly, so for every A
-/// whose powers stay finite the rank is the one computed on A and B themselves, to the bit.
-fn controllability_rank(lin: &Linearization) -> usize {
-    Linearization {
-        a: scaled_by_power_of_two(&lin.a),
-        b: scaled_by_power_of_two(&lin.b),
-        acceleration: lin.acceleration.clone(),
-    }
-    .controllability_rank()
-}
-
-/// `m` times the power of two that brings its largest entry into [1, 2); `m` itself when that
-/// entry is 0.
-fn scaled_by_power_of_two(m: &DMatrix<f64>) -> DMatrix<f64> {
-    let largest = m.amax();
-    if largest == 0.0 {
-        return m.clone();
-    }
-    let exponent = largest.log2().floor() as i32;
-    m * 2f64.powi(-exponent)
 }
 
 /// Refuses results with an infinite or NaN entry, naming every such quantity: JSON has no such
