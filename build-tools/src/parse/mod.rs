@@ -162,71 +162,45 @@ struct RawEnergy {
 
 /// Parses the model file `path` (shown as given) with contents `text`.
 pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
-    let whole = Span::new(0, 0);
-    // a path is one line: no control character at all, newlines included
-    let in_path = path
-        .chars()
-        .find(|&c| c.is_control())
-        .or_else(|| hidden_character(path).map(|(_, c)| c));
-    if let Some(c) = in_path {
-        let shown = path.escape_debug().to_string();
-        return Err(Diagnostic::at(
-            &shown,
-            text,
-            whole,
-            format!(
-                "the model file's path contains {}; it would reach the generated code",
-                describe(c)
-            ),
-        ));
-    }
+    check_path(path, text)?;
     let id = std::path::Path::new(path)
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("")
         .to_owned();
+    let whole = Span::new(0, 0);
     if let Some(why) = names::check_model_id(&id) {
         return Err(Diagnostic::at(path, text, whole, why));
     }
     if let Some((at, c)) = hidden_character(text) {
-        return Err(Diagnostic::at(
-            path,
-            text,
-            Span::new(at, at + c.len_utf8()),
-            format!(
-                "the model file contains {}; a reviewer would not see it",
-                describe(c)
-            ),
-        ));
+        let span = Span::new(at, at + c.len_utf8());
+        let why = format!(
+            "the model file contains {}; a reviewer would not see it",
+            describe(c)
+        );
+        return Err(Diagnostic::at(path, text, span, why));
     }
     let raw: RawFile = toml::from_str(text).map_err(|e| {
         let span = e.span().map_or(whole, |r| Span::new(r.start, r.end));
         Diagnostic::at(path, text, span, e.message().trim_end().to_owned())
     })?;
-    // escapes (`\r`, `\u202E`) are decoded by now: every text that reaches generated code
-    // is checked again as a value
-    let meta = raw.model.get_ref();
-    let visible = |s: &Spanned<String>| -> Result<String, Diagnostic> {
-        match hidden_character(s.get_ref()) {
-            None => Ok(s.get_ref().clone()),
-            Some((_, c)) => Err(Diagnostic::at(
-                path,
-                text,
-                spanned_range(s),
-                format!(
-                    "this text contains {}; it would reach the generated code",
-                    describe(c)
-                ),
-            )),
-        }
+    let mut reader = Reader {
+        path,
+        text,
+        defined: HashMap::new(),
     };
+    let meta = raw.model.get_ref();
+    let name = &meta.name;
+    if let Some(why) = names::check_type_name(name.get_ref()) {
+        return Err(reader.err(spanned_range(name), why));
+    }
     let mut file = ModelFile {
         id,
         path: path.to_owned(),
         text: text.to_owned(),
-        name: String::new(),
-        title: visible(&meta.title)?,
-        source: visible(&meta.source)?,
+        name: name.get_ref().clone(),
+        title: reader.visible(&meta.title)?,
+        source: reader.visible(&meta.source)?,
         coordinates: Vec::new(),
         parameters: Vec::new(),
         derived: Vec::new(),
@@ -234,28 +208,103 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         kinetic: placeholder(),
         potential: placeholder(),
     };
-    let err = |span: Span, msg: String| Diagnostic::at(path, text, span, msg);
-
-    let name = &raw.model.get_ref().name;
-    if let Some(why) = names::check_type_name(name.get_ref()) {
-        return Err(err(string_span(name), why));
+    if raw.coordinates.get_ref().is_empty() {
+        let why = "a model needs at least one coordinate".to_owned();
+        return Err(reader.err(spanned_range(&raw.coordinates), why));
     }
-    file.name = name.get_ref().clone();
+    for (key, value) in raw.coordinates.get_ref() {
+        file.coordinates
+            .push(reader.coordinate(key, value.get_ref())?);
+    }
+    for (key, value) in &raw.parameters {
+        file.parameters
+            .push(reader.parameter(key, value.get_ref())?);
+    }
+    for (key, value) in &raw.derived {
+        let name = reader.define(key, true)?;
+        let expr = parse_string_expr(path, text, value)?;
+        file.derived.push(Definition { name, expr });
+    }
+    for (key, value) in &raw.definitions {
+        let name = reader.define(key, false)?;
+        let expr = parse_string_expr(path, text, value)?;
+        file.definitions.push(Definition { name, expr });
+    }
+    if let Some(&span) = reader.defined.get(&file.name) {
+        let why = format!(
+            "`{}` is also the model's type name; a quantity of the model cannot share it",
+            file.name
+        );
+        return Err(reader.err(span, why));
+    }
+    let energy = raw.energy.get_ref();
+    file.kinetic = parse_string_expr(path, text, &energy.T)?;
+    file.potential = parse_string_expr(path, text, &energy.V)?;
+    Ok(file)
+}
 
-    let mut defined: HashMap<String, Span> = HashMap::new();
-    let mut define = |n: &Spanned<String>, rust: bool| -> Result<Name, Diagnostic> {
-        let span = key_span(text, n);
+/// Refuses a path that would not stay on one line of the generated header: it may hold no
+/// control character at all (newlines included) and no bidirectional control.
+fn check_path(path: &str, text: &str) -> Result<(), Diagnostic> {
+    let hidden = path
+        .chars()
+        .find(|&c| c.is_control())
+        .or_else(|| hidden_character(path).map(|(_, c)| c));
+    match hidden {
+        None => Ok(()),
+        Some(c) => Err(Diagnostic::at(
+            &path.escape_debug().to_string(),
+            text,
+            Span::new(0, 0),
+            format!(
+                "the model file's path contains {}; it would reach the generated code",
+                describe(c)
+            ),
+        )),
+    }
+}
+
+/// Reads the tables of one model file, remembering every name it defines.
+struct Reader<'a> {
+    path: &'a str,
+    text: &'a str,
+    defined: HashMap<String, Span>,
+}
+
+impl Reader<'_> {
+    fn err(&self, span: Span, message: String) -> Diagnostic {
+        Diagnostic::at(self.path, self.text, span, message)
+    }
+
+    /// A decoded string that reaches generated code; escapes (`\r`, `\u202E`) are decoded
+    /// by now, so it is checked again as a value.
+    fn visible(&self, s: &Spanned<String>) -> Result<String, Diagnostic> {
+        match hidden_character(s.get_ref()) {
+            None => Ok(s.get_ref().clone()),
+            Some((_, c)) => Err(self.err(
+                spanned_range(s),
+                format!(
+                    "this text contains {}; it would reach the generated code",
+                    describe(c)
+                ),
+            )),
+        }
+    }
+
+    /// A newly defined name: valid (for Rust too when `rust`), and not defined before.
+    fn define(&mut self, n: &Spanned<String>, rust: bool) -> Result<Name, Diagnostic> {
+        let span = key_span(self.text, n);
         let check = if rust {
             names::check_rust_name
         } else {
             names::check_name
         };
         if let Some(why) = check(n.get_ref()) {
-            return Err(err(span, why));
+            return Err(self.err(span, why));
         }
-        if let Some(first) = defined.get(n.get_ref()) {
-            let first = Diagnostic::at(path, text, *first, "");
-            return Err(err(
+        if let Some(first) = self.defined.get(n.get_ref()) {
+            let first = Diagnostic::at(self.path, self.text, *first, "");
+            return Err(self.err(
                 span,
                 format!(
                     "`{}` is defined twice (first at line {}, column {})",
@@ -265,80 +314,56 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
                 ),
             ));
         }
-        defined.insert(n.get_ref().clone(), span);
+        self.defined.insert(n.get_ref().clone(), span);
         Ok(Name {
             text: n.get_ref().clone(),
             span,
         })
-    };
-
-    if raw.coordinates.get_ref().is_empty() {
-        return Err(err(
-            spanned_range(&raw.coordinates),
-            "a model needs at least one coordinate".into(),
-        ));
     }
-    for (key, value) in raw.coordinates.get_ref() {
-        let name = define(key, true)?;
-        let c = value.get_ref();
+
+    fn coordinate(
+        &mut self,
+        key: &Spanned<String>,
+        c: &RawCoordinate,
+    ) -> Result<Coordinate, Diagnostic> {
+        let name = self.define(key, true)?;
         let domain = match &c.domain {
             None => Domain::default(),
-            Some(d) => parse_domain(path, text, d, &name.text)?,
+            Some(d) => parse_domain(self.path, self.text, d, &name.text)?,
         };
-        file.coordinates.push(Coordinate {
+        Ok(Coordinate {
             name,
-            unit: visible(&c.unit)?,
-            doc: visible(&c.doc)?,
+            unit: self.visible(&c.unit)?,
+            doc: self.visible(&c.doc)?,
             actuated: c.actuated,
             domain,
-        });
+        })
     }
-    for (key, value) in &raw.parameters {
-        let name = define(key, true)?;
-        let p = value.get_ref();
-        let v = match p.value.get_ref() {
+
+    fn parameter(
+        &mut self,
+        key: &Spanned<String>,
+        p: &RawParameter,
+    ) -> Result<Parameter, Diagnostic> {
+        let name = self.define(key, true)?;
+        let value = match p.value.get_ref() {
             toml::Value::Integer(i) => *i as f64,
             toml::Value::Float(f) if f.is_finite() => *f,
             _ => {
-                return Err(err(
-                    spanned_range(&p.value),
-                    format!(
-                        "parameter `{}` needs a finite number as its value",
-                        name.text
-                    ),
-                ));
+                let why = format!(
+                    "parameter `{}` needs a finite number as its value",
+                    name.text
+                );
+                return Err(self.err(spanned_range(&p.value), why));
             }
         };
-        file.parameters.push(Parameter {
+        Ok(Parameter {
             name,
-            value: v,
-            unit: visible(&p.unit)?,
-            doc: visible(&p.doc)?,
-        });
+            value,
+            unit: self.visible(&p.unit)?,
+            doc: self.visible(&p.doc)?,
+        })
     }
-    for (key, value) in &raw.derived {
-        let name = define(key, true)?;
-        let expr = parse_string_expr(path, text, value)?;
-        file.derived.push(Definition { name, expr });
-    }
-    for (key, value) in &raw.definitions {
-        let name = define(key, false)?;
-        let expr = parse_string_expr(path, text, value)?;
-        file.definitions.push(Definition { name, expr });
-    }
-    if let Some(span) = defined.get(&file.name) {
-        return Err(err(
-            *span,
-            format!(
-                "`{}` is also the model's type name; a quantity of the model cannot share it",
-                file.name
-            ),
-        ));
-    }
-    let energy = raw.energy.get_ref();
-    file.kinetic = parse_string_expr(path, text, &energy.T)?;
-    file.potential = parse_string_expr(path, text, &energy.V)?;
-    Ok(file)
 }
 
 /// The first character of `text` a reader could not see or that changes how the text
@@ -376,11 +401,6 @@ fn placeholder() -> Expr {
 fn spanned_range<T>(s: &Spanned<T>) -> Span {
     let r = s.span();
     Span::new(r.start, r.end)
-}
-
-/// Span of a string value; for a key, the span covers the key text.
-fn string_span(s: &Spanned<String>) -> Span {
-    spanned_range(s)
 }
 
 fn key_span(text: &str, key: &Spanned<String>) -> Span {
