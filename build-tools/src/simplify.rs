@@ -371,6 +371,8 @@ struct Lowering<'a> {
     quantity: Quantity,
     /// The first constant that has no `f64` value.
     out_of_range: Option<String>,
+    /// Terms factored so far, charged to the budget when the program is finished.
+    work: u64,
 }
 
 impl<'a> Lowering<'a> {
@@ -383,6 +385,7 @@ impl<'a> Lowering<'a> {
             atoms: HashMap::new(),
             quantity: Quantity::KineticEnergy,
             out_of_range: None,
+            work: 0,
         }
     }
 
@@ -431,16 +434,18 @@ impl<'a> Lowering<'a> {
     /// nodes rewritten to share them (see [`share_pairs`]).
     fn finish(self, budget: &mut Budget) -> Result<Program, LoweringError> {
         let quantity = self.quantity;
+        let over_budget = |e| LoweringError {
+            quantity,
+            kind: LoweringErrorKind::Budget(e),
+        };
+        budget.charge(self.work).map_err(over_budget)?;
         if let Some(value) = self.out_of_range {
             return Err(LoweringError {
                 quantity,
                 kind: LoweringErrorKind::ConstantOutOfRange { value },
             });
         }
-        share_pairs(self.program, budget).map_err(|e| LoweringError {
-            quantity,
-            kind: LoweringErrorKind::Budget(e),
-        })
+        share_pairs(self.program, budget).map_err(over_budget)
     }
 
     fn intern(&mut self, n: Node) -> NodeId {
@@ -561,6 +566,7 @@ impl<'a> Lowering<'a> {
     }
 
     fn lower_unbounded(&mut self, p: &Poly) -> NodeId {
+        self.work += p.len() as u64;
         if let Some(c) = p.as_constant() {
             let k = self.num(c.abs());
             return if c.is_negative() { self.neg(k) } else { k };
