@@ -9,6 +9,8 @@ expressions and lets CasADi differentiate them:
     C_ij = sum_k 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k   (Christoffel symbols)
     G    = dV / dq
     Mdot = sum_k dM/dq_k qd_k
+    ID   = M qdd + C qd + G                (inverse dynamics)
+    dID_dq[i][j] = d ID_i / d q_j,  dID_dqd[i][j] = d ID_i / d qd_j
 
 The terms are evaluated at deterministic samples and written as JSON fixtures,
 tests/fixtures/casadi/<model id>.json, that the Rust tests compare against.
@@ -21,6 +23,9 @@ by coordinate and then qd from uniform(-2, 2). A coordinate whose domain has
 both bounds is drawn from the inner 90% of the interval, one with only a lower
 bound lo from uniform(lo + 0.1, lo + 3), one with only an upper bound hi from
 uniform(hi - 3, hi - 0.1), and one without a domain from uniform(-2, 2).
+The accelerations qdd of sample k (counted from 0) come from a stream of their
+own, random.Random seeded with zlib.crc32 of "<model id> qdd <k>", one
+uniform(-2, 2) per coordinate, so that they leave the other samples as they are.
 
 Usage (paths of model files are relative to the working directory; without
 any, every models/*.toml of the repository is used):
@@ -634,6 +639,16 @@ def derive(model):
     return ca.Function("terms", [model.q, model.qd, model.p], [M, C, G, Mdot, model.T, model.V])
 
 
+def inverse_dynamics(model):
+    """A CasADi function (q, qd, qdd, params) -> (ID, dID/dq, dID/dqd) with ID = M qdd + C qd + G."""
+    M, C, G, _ = mass_coriolis_gravity(model)
+    qdd = column(ca.SX.sym(f"{name}_ddot") for name in model.coordinates)
+    ID = ca.densify(ca.mtimes(M, qdd) + ca.mtimes(C, model.qd) + G)
+    dID_dq = ca.densify(ca.jacobian(ID, model.q))
+    dID_dqd = ca.densify(ca.jacobian(ID, model.qd))
+    return ca.Function("inverse_dynamics", [model.q, model.qd, qdd, model.p], [ID, dID_dq, dID_dqd])
+
+
 def mass_coriolis_gravity(model):
     """M, C (Christoffel symbols) and G as dense SX, and dM[k] = dM/dq_k."""
     q, qd, n = model.q, model.qd, model.q.numel()
@@ -673,15 +688,23 @@ def sample_inputs(model):
             yield params, q, qd
 
 
+def sample_accelerations(model, number):
+    """The qdd of sample `number`, from its own stream as the module docstring describes."""
+    rng = random.Random(zlib.crc32(f"{model.model_id} qdd {number}".encode("utf-8")))
+    return [rng.uniform(-2, 2) for _ in model.domains]
+
+
 def rows(matrix):
     return [[float(matrix[i, j]) for j in range(matrix.size2())] for i in range(matrix.size1())]
 
 
 def build_fixture(model):
-    terms = derive(model)
+    terms, dynamics = derive(model), inverse_dynamics(model)
     samples = []
     for number, (params, q, qd) in enumerate(sample_inputs(model)):
         M, C, G, Mdot, T, V = terms(q, qd, params)
+        qdd = sample_accelerations(model, number)
+        ID, dID_dq, dID_dqd = dynamics(q, qd, qdd, params)
         sample = {
             "params": dict(zip(model.parameters, params)),
             "q": q,
@@ -692,9 +715,14 @@ def build_fixture(model):
             "Mdot": rows(Mdot),
             "T": float(T),
             "V": float(V),
+            "qdd": qdd,
+            "ID": [float(x) for x in ID.elements()],
+            "dID_dq": rows(dID_dq),
+            "dID_dqd": rows(dID_dqd),
         }
-        values = [sample["T"], sample["V"], *sample["G"],
-                  *itertools.chain(*sample["M"], *sample["C"], *sample["Mdot"])]
+        values = [sample["T"], sample["V"], *sample["G"], *sample["ID"],
+                  *itertools.chain(*sample["M"], *sample["C"], *sample["Mdot"], *sample["dID_dq"],
+                                   *sample["dID_dqd"])]
         if not all(math.isfinite(v) for v in values):
             raise model.kinetic.error(f"the terms are not finite at sample {number} (q = {q}, params = {params})")
         # With M the Hessian, T = qd' M qd / 2 holds only without velocity-free or linear terms.
@@ -769,7 +797,8 @@ def write(rendered, out_dir):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description="Derive the models' M, C, G with CasADi into JSON fixtures.")
+    parser = argparse.ArgumentParser(
+        description="Derive the models' M, C, G and inverse dynamics with CasADi into JSON fixtures.")
     parser.add_argument("models", nargs="*", type=Path, help="model files (default: every models/*.toml)")
     parser.add_argument("--check", action="store_true", help="compare with the fixtures instead of writing")
     parser.add_argument("--out", type=Path, default=FIXTURES_DIR, help="fixture directory")
