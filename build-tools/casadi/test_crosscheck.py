@@ -170,6 +170,124 @@ class Structure(Case):
         self.assertEqual(result.returncode, 0, result.stderr)
 
 
+def central_differences(f, x, h=1e-6):
+    """J[i][j] = (f(x + h e_j)_i - f(x - h e_j)_i) / 2h for a vector function f of the list x."""
+    columns = []
+    for j in range(len(x)):
+        up, down = list(x), list(x)
+        up[j] += h
+        down[j] -= h
+        columns.append([(a - b) / (2 * h) for a, b in zip(f(up), f(down))])
+    return [list(row) for row in zip(*columns)]
+
+
+class InverseDynamics(Case):
+    """ID = M qdd + C qd + G and its derivatives in q and qd against hand-derived forms and
+    central finite differences."""
+
+    FD_TOLERANCE = 1e-6  # h = 1e-6: truncation ~1e-12, rounding ~1e-16 |ID| / h
+
+    def check_hand_form(self, model_id, inverse_dynamics, dID_dq, dID_dqd):
+        """The fixture's qdd, ID, dID_dq and dID_dqd against functions (p, q, qd, qdd) -> value."""
+        fixture = fixture_of(model_id)
+        for s in fixture["samples"]:
+            p, q, qd, qdd = s["params"], s["q"], s["qd"], s["qdd"]
+            self.assertEqual(len(qdd), len(q))
+            self.assertTrue(all(abs(a) <= 2 for a in qdd))
+            self.assertClose(s["ID"], inverse_dynamics(p, q, qd, qdd))
+            self.assertClose(s["dID_dq"], dID_dq(p, q, qd, qdd))
+            self.assertClose(s["dID_dqd"], dID_dqd(p, q, qd, qdd))
+            # the derivatives of the hand-derived ID, numerically
+            self.assertClose(s["dID_dq"], central_differences(lambda x: inverse_dynamics(p, x, qd, qdd), q),
+                             self.FD_TOLERANCE)
+            self.assertClose(s["dID_dqd"], central_differences(lambda x: inverse_dynamics(p, q, x, qdd), qd),
+                             self.FD_TOLERANCE)
+
+    def test_simple_pendulum(self):
+        # m L^2 theta'' + m g L sin(theta): no velocity terms
+        def ID(p, q, qd, qdd):
+            return [p["m"] * p["L"] ** 2 * qdd[0] + p["m"] * p["g"] * p["L"] * math.sin(q[0])]
+
+        def dID_dq(p, q, qd, qdd):
+            return [[p["m"] * p["g"] * p["L"] * math.cos(q[0])]]
+
+        self.check_hand_form("simple_pendulum", ID, dID_dq, lambda p, q, qd, qdd: [[0.0]])
+
+    def test_cart_pendulum(self):
+        # pendulum_moving_attachment: r = [x0 - L sin(theta), 0, -L cos(theta)], so
+        #   ID_x0    = (m0 + m) x0'' - m L cos(theta) theta'' + m L sin(theta) theta'^2
+        #   ID_theta = -m L cos(theta) x0'' + m L^2 theta'' + m g L sin(theta)
+        def ID(p, q, qd, qdd):
+            m0, m, L, g = (p[k] for k in ("m0", "m", "L", "g"))
+            (_, theta), (_, w), (a, b) = q, qd, qdd
+            c, s = math.cos(theta), math.sin(theta)
+            return [(m0 + m) * a - m * L * c * b + m * L * s * w**2,
+                    -m * L * c * a + m * L**2 * b + m * g * L * s]
+
+        def dID_dq(p, q, qd, qdd):
+            m, L, g = (p[k] for k in ("m", "L", "g"))
+            (_, theta), (_, w), (a, b) = q, qd, qdd
+            c, s = math.cos(theta), math.sin(theta)
+            return [[0.0, m * L * s * b + m * L * c * w**2],
+                    [0.0, m * L * s * a + m * g * L * c]]
+
+        def dID_dqd(p, q, qd, qdd):
+            m, L = p["m"], p["L"]
+            (_, theta), (_, w) = q, qd
+            return [[0.0, 2 * m * L * math.sin(theta) * w], [0.0, 0.0]]
+
+        self.check_hand_form("pendulum_moving_attachment", ID, dID_dq, dID_dqd)
+
+    def test_every_model(self):
+        for path in MODELS:
+            with self.subTest(model=path.stem):
+                model = crosscheck.load_model(path)
+                fixture = crosscheck.build_fixture(model)
+                dynamics = crosscheck.inverse_dynamics(model)
+                for s in fixture["samples"]:
+                    q, qd, qdd, p = s["q"], s["qd"], s["qdd"], list(s["params"].values())
+                    n = len(q)
+                    # ID from the sample's own M, C and G
+                    expected = [sum(s["M"][i][j] * qdd[j] + s["C"][i][j] * qd[j] for j in range(n)) + s["G"][i]
+                                for i in range(n)]
+                    scale = max(1.0, *(abs(x) for row in s["M"] + s["C"] for x in row), *map(abs, s["G"]))
+                    for a, e in zip(s["ID"], expected):
+                        self.assertLessEqual(abs(a - e), 1e-12 * scale)
+
+                    def ID(q, qd):
+                        return dynamics(q, qd, qdd, p)[0].elements()
+
+                    for key, derivative in (("dID_dq", central_differences(lambda x: ID(x, qd), q)),
+                                            ("dID_dqd", central_differences(lambda x: ID(q, x), qd))):
+                        scale = max(1.0, *(abs(x) for row in s[key] for x in row))
+                        for row, fd_row in zip(s[key], derivative):
+                            for a, e in zip(row, fd_row):
+                                self.assertLessEqual(abs(a - e), self.FD_TOLERANCE * scale, key)
+
+    def test_accelerations_have_their_own_stream(self):
+        # Drawing qdd leaves the (params, q, qd) of the samples as sample_inputs draws them.
+        model = crosscheck.load_model(crosscheck.MODELS_DIR / "overhead_crane_3d.toml")
+        fixture = crosscheck.build_fixture(model)
+        inputs = list(crosscheck.sample_inputs(model))
+        self.assertEqual([(list(s["params"].values()), s["q"], s["qd"]) for s in fixture["samples"]], inputs)
+        accelerations = [s["qdd"] for s in fixture["samples"]]
+        self.assertEqual(accelerations, [crosscheck.sample_accelerations(model, k) for k in range(len(inputs))])
+        self.assertEqual(len({json.dumps(a) for a in accelerations}), len(accelerations))
+
+    def test_fixture_without_inverse_dynamics_is_stale(self):
+        path = crosscheck.MODELS_DIR / "simple_pendulum.toml"
+        with tempfile.TemporaryDirectory() as directory:
+            fixture = crosscheck.build_fixture(crosscheck.load_model(path))
+            for s in fixture["samples"]:
+                for key in ("qdd", "ID", "dID_dq", "dID_dqd"):
+                    del s[key]
+            (Path(directory) / "simple_pendulum.json").write_text(crosscheck.render(fixture))
+            result = subprocess.run([sys.executable, str(SCRIPT), "--check", str(path), "--out", directory],
+                                    capture_output=True, text=True)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("stale: ", result.stderr)
+
+
 class Language(Case):
     """Constructs the current models do not use: [derived], integrate, powers, matrices."""
 
