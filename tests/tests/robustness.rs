@@ -25,7 +25,7 @@ use build_tools::generate_model;
 use crane_tests::checks::{Scale, close};
 use num_dual::{Dual64, DualNum};
 use proptest::prelude::*;
-use proptest::test_runner::TestCaseError;
+use proptest::test_runner::{TestCaseError, TestRunner};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::PathBuf;
@@ -93,23 +93,33 @@ fn in_child_process() -> bool {
     std::env::var_os(FORK_FILE).is_some() || std::env::var_os(LISTED_INPUT).is_some()
 }
 
-/// Where proptest's parent tells a forked child its replay file: unique to one run.
+/// Set by proptest in a forked child: the file it reports its cases to.
 const FORK_FILE: &str = "_PROPTEST_FORKFILE";
 
-/// A file next to the run's replay file that says a case of this run hung. Shrinking
+/// The file that says a case of the run of `test` by process `parent` hung. Shrinking
 /// a hang costs [`LIMIT`] a step, so once one hangs the run stops shrinking: every
-/// later case passes, and the one reported is the last that failed.
-fn hang_marker() -> Option<PathBuf> {
-    let fork_file = std::env::var_os(FORK_FILE)?;
-    let mut marker = fork_file;
-    marker.push(".hung");
-    Some(PathBuf::from(marker))
+/// later case passes, and the one reported is the last that failed. [`fuzz`] removes
+/// it before and after its run.
+fn hang_marker(parent: u32, test: &str) -> PathBuf {
+    let test = test.replace("::", "-");
+    std::env::temp_dir().join(format!("crane-robustness-{parent}-{test}.hung"))
+}
+
+/// In a forked child of the [`fuzz`] run of `test`, the hang marker of that run.
+fn own_hang_marker(test: Option<&str>) -> Option<PathBuf> {
+    std::env::var_os(FORK_FILE)?;
+    Some(hang_marker(std::os::unix::process::parent_id(), test?))
 }
 
 /// Runs `generate_model` on the case in a thread with a [`STACK`] stack and checks
 /// every property.
 fn check(case: &Case) -> Result<(), String> {
-    if hang_marker().is_some_and(|m| m.exists()) {
+    check_in(None, case)
+}
+
+/// [`check`] as a case of the fuzzing test `test`.
+fn check_in(test: Option<&str>, case: &Case) -> Result<(), String> {
+    if own_hang_marker(test).is_some_and(|m| m.exists()) {
         return Ok(());
     }
     let text = case.text.clone();
@@ -132,7 +142,7 @@ fn check(case: &Case) -> Result<(), String> {
             if in_child_process() {
                 // the thread cannot be stopped; the process can
                 eprintln!("{message}\n{case:?}");
-                if let Some(marker) = hang_marker() {
+                if let Some(marker) = own_hang_marker(test) {
                     let _ = std::fs::write(marker, &case.label);
                 }
                 std::process::exit(3);
@@ -170,8 +180,34 @@ fn check(case: &Case) -> Result<(), String> {
     Ok(())
 }
 
-fn property(case: &Case) -> Result<(), TestCaseError> {
-    check(case).map_err(TestCaseError::fail)
+/// Runs `cases` cases of `strategy` through [`check`] as the test `name`
+/// (`module::function`), each in a forked child (see the module docs).
+fn fuzz(name: &'static str, cases: u32, strategy: impl Strategy<Value = Case>) {
+    let marker = hang_marker(std::process::id(), name);
+    let _ = std::fs::remove_file(&marker);
+    let mut runner = TestRunner::new(ProptestConfig {
+        test_name: Some(name),
+        source_file: Some(file!()),
+        ..config(cases)
+    });
+    let result = runner.run(&strategy, |case| {
+        check_in(Some(name), &case).map_err(TestCaseError::fail)
+    });
+    let _ = std::fs::remove_file(&marker);
+    if let Err(e) = result {
+        panic!("{e}\n{runner}");
+    }
+}
+
+/// A `#[test]` that runs [`fuzz`] under its own name.
+macro_rules! fuzz_test {
+    ($(#[$attr:meta])* $name:ident, $cases:expr, $strategy:expr $(,)?) => {
+        $(#[$attr])*
+        #[test]
+        fn $name() {
+            fuzz(concat!(module_path!(), "::", stringify!($name)), $cases, $strategy);
+        }
+    };
 }
 
 // ---------------------------------------------------------------- what Ok output must be
@@ -1772,78 +1808,68 @@ fn mutated_generated_model() -> impl Strategy<Value = Case> {
 // abort reads "failed in other process", with the child's "has overflowed its stack"
 // above it.
 
-proptest! {
-    #![proptest_config(config(400))]
+fuzz_test!(
+    arbitrary_text,
+    400,
+    "\\PC{0,400}".prop_map(|text| Case {
+        label: "arbitrary text".into(),
+        text,
+        reference: None,
+    }),
+);
 
-    #[test]
-    fn arbitrary_text(text in "\\PC{0,400}") {
-        property(&Case { label: "arbitrary text".into(), text, reference: None })?;
-    }
+fuzz_test!(
+    mutated_model_files,
+    400,
+    (model_file(), proptest::collection::vec(mutation(), 1..6)).prop_map(
+        |((name, text), mutations)| Case {
+            label: format!("{name} after {mutations:?}"),
+            text: apply(&text, &mutations),
+            reference: None,
+        }
+    ),
+);
 
-    #[test]
-    fn mutated_model_files(
-        (name, text) in model_file(),
-        mutations in proptest::collection::vec(mutation(), 1..6),
-    ) {
-        let label = format!("{name} after {mutations:?}");
-        property(&Case { label, text: apply(&text, &mutations), reference: None })?;
-    }
-}
+fuzz_test!(
+    constants_without_a_finite_f64,
+    150,
+    model_with(huge_constant(), "huge or tiny constants"),
+);
 
-proptest! {
-    #![proptest_config(config(150))]
+fuzz_test!(
+    exponents_past_i32,
+    150,
+    model_with(
+        prop_oneof![3 => power_tower(), 1 => root_tower()],
+        "power towers"
+    ),
+);
 
-    #[test]
-    fn constants_without_a_finite_f64(
-        case in model_with(huge_constant(), "huge or tiny constants"),
-    ) {
-        property(&case)?;
-    }
+fuzz_test!(
+    text_with_control_and_bidi_characters,
+    150,
+    hostile_text_model(),
+);
 
-    #[test]
-    fn exponents_past_i32(
-        case in model_with(prop_oneof![3 => power_tower(), 1 => root_tower()], "power towers"),
-    ) {
-        property(&case)?;
-    }
+fuzz_test!(odd_energies, 150, model_with(odd_energy(), "odd energies"),);
 
-    #[test]
-    fn text_with_control_and_bidi_characters(case in hostile_text_model()) {
-        property(&case)?;
-    }
+fuzz_test!(
+    long_sums_products_and_chains,
+    40,
+    model_with(
+        prop_oneof![long_flat(), index_chain(), unary_chain()],
+        "long chains"
+    ),
+);
 
-    #[test]
-    fn odd_energies(case in model_with(odd_energy(), "odd energies")) {
-        property(&case)?;
-    }
-}
+fuzz_test!(mutated_generated_models, 40, mutated_generated_model());
 
-proptest! {
-    #![proptest_config(config(40))]
-
-    #[test]
-    fn long_sums_products_and_chains(
-        case in model_with(prop_oneof![long_flat(), index_chain(), unary_chain()], "long chains"),
-    ) {
-        property(&case)?;
-    }
-
-
-    #[test]
-    fn mutated_generated_models(case in mutated_generated_model()) {
-        property(&case)?;
-    }
-}
-
-proptest! {
+fuzz_test!(
     // the pipeline takes seconds to refuse a long chain of rotations
-    #![proptest_config(config(24))]
-
-    #[test]
-    fn let_chains_rotations_and_powers_of_sums(case in let_chain_model()) {
-        property(&case)?;
-    }
-}
+    let_chains_rotations_and_powers_of_sums,
+    24,
+    let_chain_model(),
+);
 
 // ---------------------------------------------------------------- the listed inputs
 
