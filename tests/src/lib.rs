@@ -1,6 +1,9 @@
 //! Shared pieces of the workspace tests: state sampling inside each model's domain,
 //! independent reference computations (dual numbers, finite differences, an integrator),
 //! and the papers' printed equations transcribed by hand.
+//!
+//! Every comparison of computed values with reference values goes through
+//! [`checks::close`]: relative to a stated scale, with an absolute floor of 1.
 
 pub mod checks;
 pub mod sampling;
