@@ -43,6 +43,12 @@ pub struct Derived {
     pub kinetic_energy: Poly,
     /// V(q).
     pub potential_energy: Poly,
+    /// ID(q, q̇, q̈) = M q̈ + C q̇ + G, in acceleration symbols of its own.
+    pub inverse_dynamics: Vec<Poly>,
+    /// ∂ID/∂q.
+    pub inverse_dynamics_by_coordinates: Matrix,
+    /// ∂ID/∂q̇.
+    pub inverse_dynamics_by_velocities: Matrix,
 }
 
 impl Derived {
@@ -56,6 +62,11 @@ impl Derived {
             Quantity::GravityJacobian => &self.gravity_jacobian[row][col],
             Quantity::KineticEnergy => &self.kinetic_energy,
             Quantity::PotentialEnergy => &self.potential_energy,
+            Quantity::InverseDynamics => &self.inverse_dynamics[row],
+            Quantity::InverseDynamicsByCoordinates => {
+                &self.inverse_dynamics_by_coordinates[row][col]
+            }
+            Quantity::InverseDynamicsByVelocities => &self.inverse_dynamics_by_velocities[row][col],
         }
     }
 
@@ -91,6 +102,17 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
             .map_err(failed(Energy::Kinetic))?;
     let (gravity_vector, gravity_jacobian) =
         potential_quantities(alg, &potential, &coordinates).map_err(failed(Energy::Potential))?;
+    let inverse = InverseDynamics {
+        mass: &mass_matrix,
+        coriolis: &coriolis_matrix,
+        gravity: &gravity_vector,
+        coordinates: &coordinates,
+        velocities: &velocities,
+    };
+    let (inverse_dynamics, inverse_dynamics_by_coordinates, inverse_dynamics_by_velocities) =
+        inverse
+            .derive(alg, model)
+            .map_err(failed(Energy::Kinetic))?;
     let derived = Derived {
         algebra,
         velocities,
@@ -104,12 +126,74 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         gravity_jacobian,
         kinetic_energy: kinetic,
         potential_energy: potential,
+        inverse_dynamics,
+        inverse_dynamics_by_coordinates,
+        inverse_dynamics_by_velocities,
     };
     check_at_sample_states(model, &derived)?;
     Ok(derived)
 }
 
 type Matrix = Vec<Vec<Poly>>;
+
+/// What the inverse dynamics is built from.
+struct InverseDynamics<'a> {
+    mass: &'a Matrix,
+    coriolis: &'a Matrix,
+    gravity: &'a [Poly],
+    coordinates: &'a [crate::symbolic::SymId],
+    velocities: &'a [AtomId],
+}
+
+impl InverseDynamics<'_> {
+    /// ID = M q̈ + C q̇ + G with fresh acceleration symbols, and its Jacobians by q and q̇:
+    /// what optimal control needs at any state, not only at rest.
+    fn derive(
+        &self,
+        alg: &mut Algebra,
+        model: &ModelFile,
+    ) -> Result<(Vec<Poly>, Matrix, Matrix), AlgebraError> {
+        let n = self.coordinates.len();
+        let accelerations: Vec<Poly> = model
+            .coordinates
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                alg.symbol(&format!("{}_ddot", c.name.text), SymKind::Acceleration(i))
+                    .1
+            })
+            .collect();
+        let velocity_symbols: Vec<crate::symbolic::SymId> = self
+            .velocities
+            .iter()
+            .map(|&a| match alg.atom(a) {
+                crate::symbolic::Atom::Sym(s) => *s,
+                _ => unreachable!("a velocity atom is a symbol"),
+            })
+            .collect();
+        let mut inverse = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut id = self.gravity[i].clone();
+            for (j, acceleration) in accelerations.iter().enumerate() {
+                let inertial = alg.mul(&self.mass[i][j], acceleration)?;
+                id = alg.add(&id, &inertial)?;
+                let velocity = Poly::atom(self.velocities[j]);
+                let coriolis = alg.mul(&self.coriolis[i][j], &velocity)?;
+                id = alg.add(&id, &coriolis)?;
+            }
+            inverse.push(id);
+        }
+        let mut by_coordinates = vec![vec![Poly::zero(); n]; n];
+        let mut by_velocities = vec![vec![Poly::zero(); n]; n];
+        for i in 0..n {
+            for j in 0..n {
+                by_coordinates[i][j] = alg.diff(&inverse[i], self.coordinates[j])?;
+                by_velocities[i][j] = alg.diff(&inverse[i], velocity_symbols[j])?;
+            }
+        }
+        Ok((inverse, by_coordinates, by_velocities))
+    }
+}
 
 /// M, the Christoffel symbols, C and Ṁ from T.
 fn kinetic_quantities(
@@ -310,7 +394,7 @@ fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
                 SymKind::Coordinate(k) => q[k],
                 SymKind::Parameter(k) => parameters.get(k).copied().unwrap_or(f64::NAN),
                 SymKind::Pi => std::f64::consts::PI,
-                SymKind::Velocity(_) | SymKind::Local => 0.0,
+                SymKind::Velocity(_) | SymKind::Acceleration(_) | SymKind::Local => 0.0,
             }),
         );
     };

@@ -1,9 +1,9 @@
 //! Emit stage: straight-line programs → formatted Rust source for one model.
 //!
 //! In: the parsed model (names, docs, parameters) and [`Programs`], one per row of
-//! [`FUNCTIONS`](crate::functions::FUNCTIONS). Out: the text of
+//! `FUNCTIONS` (in `functions.rs`). Out: the text of
 //! `crane-models/src/generated/<id>.rs`, formatted by prettyplease. Signatures, locals and
-//! returns come from the function table; [`Printer`] turns one program into statements.
+//! returns come from the function table; a `Printer` turns one program into statements.
 //! Every identifier is a validated model name or one of [`crate::names`], and every text
 //! from the model file enters as a string literal or an escaped doc line, so a model file
 //! cannot inject code.
@@ -202,6 +202,10 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
             let qd = argument(used.velocities, "qd");
             quote! { #qd: &SVector<Real, #size> }
         }
+        Argument::Accelerations => {
+            let qdd = argument(used.accelerations, "qdd");
+            quote! { #qdd: &SVector<Real, #size> }
+        }
     });
     let types: Vec<TokenStream> = function
         .outputs
@@ -299,7 +303,7 @@ fn markdown_text(text: &str) -> String {
         if matches!(c, '[' | ']' | '<' | '>' | '`' | '\\' | '*') {
             out.push('\\');
         }
-        out.push(if c == '\n' || c == '\r' { ' ' } else { c });
+        out.push(if c.is_control() { ' ' } else { c });
     }
     out
 }
@@ -383,6 +387,7 @@ struct UsedInputs {
     parameters: bool,
     coordinates: bool,
     velocities: bool,
+    accelerations: bool,
 }
 
 fn used_inputs(program: &Program) -> UsedInputs {
@@ -390,11 +395,13 @@ fn used_inputs(program: &Program) -> UsedInputs {
         parameters: false,
         coordinates: false,
         velocities: false,
+        accelerations: false,
     };
     for id in program.live_nodes() {
         match program.node(id) {
             Node::Input(Input::Coordinate(_)) => used.coordinates = true,
             Node::Input(Input::Velocity(_)) => used.velocities = true,
+            Node::Input(Input::Acceleration(_)) => used.accelerations = true,
             Node::Input(Input::Parameter(_)) => used.parameters = true,
             _ => {}
         }
@@ -443,6 +450,7 @@ impl Names {
         match input {
             Input::Coordinate(i) => format_ident!("{}", self.coordinates[i]),
             Input::Velocity(i) => format_ident!("{}_dot", self.coordinates[i]),
+            Input::Acceleration(i) => format_ident!("{}_ddot", self.coordinates[i]),
             Input::Parameter(i) => self.parameter(i),
             Input::Pi => format_ident!("pi"),
         }
@@ -521,6 +529,10 @@ impl<'a> Printer<'a> {
                 Input::Velocity(i) => {
                     let i = index(i);
                     quote! { qd[#i] }
+                }
+                Input::Acceleration(i) => {
+                    let i = index(i);
+                    quote! { qdd[#i] }
                 }
                 Input::Parameter(k) => {
                     let name = self.names.parameter(k);
@@ -679,7 +691,7 @@ impl<'a> Printer<'a> {
                 quote! { #x.powf(lit::<Real>(#e)) }
             }
             Node::Recip(x) => {
-                let x = self.factor(*x);
+                let x = self.divisor(*x);
                 quote! { lit::<Real>(1.0) / #x }
             }
             Node::Pow(x, k) => {
@@ -741,6 +753,12 @@ impl<'a> Printer<'a> {
             Node::Sum(_) | Node::Neg(_) | Node::Recip(_) => quote! { (#e) },
             _ => e,
         }
+    }
+
+    /// `id` after `/`: anything but a name, a number or a method call in parentheses, since
+    /// `1 / a * b` would divide by `a` alone.
+    fn divisor(&self, id: NodeId) -> TokenStream {
+        self.operand(id)
     }
 
     /// `id` as the receiver of a method call: anything compound in parentheses.

@@ -10,6 +10,8 @@ pub enum Argument {
     Coordinates,
     /// `qd`, the velocities.
     Velocities,
+    /// `qdd`, the accelerations.
+    Accelerations,
 }
 
 /// The shape of a derived quantity.
@@ -51,6 +53,12 @@ pub enum Quantity {
     KineticEnergy,
     /// V(q).
     PotentialEnergy,
+    /// τ = ID(q, q̇, q̈) = M q̈ + C q̇ + G, the inverse dynamics.
+    InverseDynamics,
+    /// ∂ID/∂q.
+    InverseDynamicsByCoordinates,
+    /// ∂ID/∂q̇.
+    InverseDynamicsByVelocities,
 }
 
 impl Quantity {
@@ -60,8 +68,10 @@ impl Quantity {
             Quantity::MassMatrix | Quantity::MassMatrixDot | Quantity::GravityJacobian => {
                 Shape::Symmetric
             }
-            Quantity::CoriolisMatrix => Shape::Square,
-            Quantity::GravityVector => Shape::Vector,
+            Quantity::CoriolisMatrix
+            | Quantity::InverseDynamicsByCoordinates
+            | Quantity::InverseDynamicsByVelocities => Shape::Square,
+            Quantity::GravityVector | Quantity::InverseDynamics => Shape::Vector,
             Quantity::KineticEnergy | Quantity::PotentialEnergy => Shape::Scalar,
         }
     }
@@ -74,6 +84,9 @@ impl Quantity {
             Quantity::GravityVector => "gravity",
             Quantity::MassMatrixDot => "mass_dot",
             Quantity::GravityJacobian => "stiffness",
+            Quantity::InverseDynamics => "tau",
+            Quantity::InverseDynamicsByCoordinates => "dtau_dq",
+            Quantity::InverseDynamicsByVelocities => "dtau_dqd",
             // scalars are returned as expressions, never bound
             Quantity::KineticEnergy | Quantity::PotentialEnergy => "",
         }
@@ -99,6 +112,9 @@ impl Quantity {
             Quantity::GravityJacobian => "∂G/∂q",
             Quantity::KineticEnergy => "T",
             Quantity::PotentialEnergy => "V",
+            Quantity::InverseDynamics => "ID",
+            Quantity::InverseDynamicsByCoordinates => "∂ID/∂q",
+            Quantity::InverseDynamicsByVelocities => "∂ID/∂q̇",
         }
     }
 }
@@ -114,10 +130,10 @@ pub struct Function {
     pub outputs: &'static [Quantity],
 }
 
-use Argument::{Coordinates as Q, Velocities as Qd};
+use Argument::{Accelerations as Qdd, Coordinates as Q, Velocities as Qd};
 
 /// Every generated function, in the order the generated file defines them.
-pub(crate) const FUNCTIONS: &[Function] = &[
+pub const FUNCTIONS: &[Function] = &[
     function("mass_matrix", &[Q], &[Quantity::MassMatrix]),
     function("coriolis_matrix", &[Q, Qd], &[Quantity::CoriolisMatrix]),
     function("gravity_vector", &[Q], &[Quantity::GravityVector]),
@@ -134,6 +150,19 @@ pub(crate) const FUNCTIONS: &[Function] = &[
     function("gravity_jacobian", &[Q], &[Quantity::GravityJacobian]),
     function("kinetic_energy", &[Q, Qd], &[Quantity::KineticEnergy]),
     function("potential_energy", &[Q], &[Quantity::PotentialEnergy]),
+    function(
+        "inverse_dynamics",
+        &[Q, Qd, Qdd],
+        &[Quantity::InverseDynamics],
+    ),
+    function(
+        "inverse_dynamics_derivatives",
+        &[Q, Qd, Qdd],
+        &[
+            Quantity::InverseDynamicsByCoordinates,
+            Quantity::InverseDynamicsByVelocities,
+        ],
+    ),
 ];
 
 const fn function(

@@ -21,7 +21,7 @@ const RUST_KEYWORDS: &[&str] = &[
 
 /// Names in scope in every Rust 2024 module: the prelude, and the crates of the extern
 /// prelude that generated code names.
-pub(crate) const RUST_PRELUDE: &[&str] = &[
+pub const RUST_PRELUDE: &[&str] = &[
     // std::prelude::rust_2024
     "Copy",
     "Send",
@@ -84,7 +84,7 @@ pub(crate) const RUST_PRELUDE: &[&str] = &[
 /// Identifiers the generated code binds or imports in the scope of model names: its
 /// imports, types, generic parameter, arguments and locals. A model name equal to one of
 /// these would shadow it or be shadowed by it, so the parser refuses them.
-pub(crate) const GENERATED: &[&str] = &[
+pub const GENERATED: &[&str] = &[
     // imports and items
     "lit",
     "CoordinateInfo",
@@ -100,6 +100,7 @@ pub(crate) const GENERATED: &[&str] = &[
     "params",
     "q",
     "qd",
+    "qdd",
     "values",
     // the outputs of the generated functions
     "mass",
@@ -107,11 +108,14 @@ pub(crate) const GENERATED: &[&str] = &[
     "gravity",
     "mass_dot",
     "stiffness",
+    "tau",
+    "dtau_dq",
+    "dtau_dqd",
 ];
 
 /// Identifiers the generated code writes only after `.`, `::` or as a field, associated
 /// item or attribute, where no model name can meet them; the emitter's test accepts them.
-pub(crate) const MEMBERS: &[&str] = &[
+pub const MEMBERS: &[&str] = &[
     "crane_models",
     "runtime",
     "nalgebra",
@@ -131,6 +135,8 @@ pub(crate) const MEMBERS: &[&str] = &[
     "gravity_jacobian",
     "kinetic_energy",
     "potential_energy",
+    "inverse_dynamics",
+    "inverse_dynamics_derivatives",
     "zeros",
     "len",
     "sin_cos",
@@ -169,13 +175,14 @@ pub(crate) fn is_keyword(name: &str) -> bool {
 }
 
 /// Whether `name` belongs to the generated code: listed above, or of a form the emitter
-/// makes up (`sin_x`, `cos_x`, `x_dot`, temporaries `t0`, `t1`, ...).
-pub(crate) fn is_reserved(name: &str) -> bool {
+/// makes up (`sin_x`, `cos_x`, `x_dot`, `x_ddot`, temporaries `t0`, `t1`, ...).
+pub fn is_reserved(name: &str) -> bool {
     GENERATED.contains(&name)
         || RUST_PRELUDE.contains(&name)
         || name.starts_with("sin_")
         || name.starts_with("cos_")
         || name.ends_with("_dot")
+        || name.ends_with("_ddot")
         || is_temporary(name)
 }
 

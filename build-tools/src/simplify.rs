@@ -207,6 +207,8 @@ pub enum Input {
     Coordinate(usize),
     /// `qd[i]`
     Velocity(usize),
+    /// `qdd[i]`
+    Acceleration(usize),
     /// `params.<name>`
     Parameter(usize),
     /// π
@@ -682,6 +684,7 @@ impl<'a> Lowering<'a> {
                     let input = match kind {
                         SymKind::Coordinate(i) => Input::Coordinate(i),
                         SymKind::Velocity(i) => Input::Velocity(i),
+                        SymKind::Acceleration(i) => Input::Acceleration(i),
                         SymKind::Parameter(i) => Input::Parameter(i),
                         SymKind::Pi => Input::Pi,
                         SymKind::Local => {

@@ -215,6 +215,21 @@ pub trait LagrangianModel<const N: usize> {
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> Real;
+    /// Inverse dynamics τ = ID(q, q̇, q̈) = M(q) q̈ + C(q, q̇) q̇ + G(q).
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        qdd: &SVector<Real, N>,
+    ) -> SVector<Real, N>;
+    /// (∂ID/∂q, ∂ID/∂q̇) at any state, in one pass; row i is the derivative of τ_i.
+    #[allow(clippy::type_complexity)]
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        qdd: &SVector<Real, N>,
+    ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>);
 
     /// The parameters with the source's values.
     fn default_params() -> Self::Params<f64> {
@@ -255,12 +270,45 @@ pub trait LagrangianModel<const N: usize> {
         Ok(())
     }
 
-    /// A = ∂f/∂x and B = ∂f/∂u of ẋ = [q̇; M⁻¹(B_in u − C q̇ − G)] at (q, q̇ = 0, u), exactly:
-    /// ∂q̈/∂q_k = M⁻¹(−∂G/∂q_k − ∂M/∂q_k q̈) with ∂M/∂q_k = Ṁ(q, e_k) and ∂G/∂q
-    /// generated symbolically; ∂q̈/∂q̇ = −2 M⁻¹ C(q, 0) = 0, since C q̇ is quadratic in q̇.
+    /// q̈ and its derivatives at any state: ∂q̈/∂q = −M⁻¹ ∂ID/∂q and ∂q̈/∂q̇ = −M⁻¹ ∂ID/∂q̇,
+    /// both at the acceleration q̈ itself, and ∂q̈/∂τ = M⁻¹; from the generated derivatives of
+    /// the inverse dynamics and one Cholesky factorisation of M.
+    fn forward_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        tau: &SVector<Real, N>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError> {
+        let acceleration = Self::forward_dynamics(params, q, qd, tau)?;
+        let cholesky = nalgebra::Cholesky::new(Self::mass_matrix(params, q))
+            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+        let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
+        let by_coordinates = -cholesky.solve(&by_q);
+        let by_velocities = -cholesky.solve(&by_qd);
+        let by_forces = cholesky.inverse();
+        for (quantity, value) in [
+            ("∂q̈/∂q", &by_coordinates),
+            ("∂q̈/∂q̇", &by_velocities),
+            ("M⁻¹", &by_forces),
+        ] {
+            if !all_finite(value) {
+                return Err(ModelError::NotFinite { quantity });
+            }
+        }
+        Ok(ForwardDynamicsDerivatives {
+            acceleration,
+            by_coordinates,
+            by_velocities,
+            by_forces,
+        })
+    }
+
+    /// A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u) = [q̇; q̈(q, q̇, B_in u)] at any (q, q̇, u),
+    /// exactly, from [`Self::forward_dynamics_derivatives`].
     fn linearize(
         params: &Self::Params<f64>,
         q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
         u: &DVector<f64>,
     ) -> Result<Linearization, ModelError> {
         let input = Self::input_matrix();
@@ -272,32 +320,22 @@ pub trait LagrangianModel<const N: usize> {
             });
         }
         let tau: SVector<f64, N> = SVector::from_iterator((&input * u).iter().copied());
-        let cholesky = nalgebra::Cholesky::new(Self::mass_matrix(params, q))
-            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
-        let qdd = cholesky.solve(&(tau - Self::gravity_vector(params, q)));
-        let stiffness = Self::gravity_jacobian(params, q);
+        let d = Self::forward_dynamics_derivatives(params, q, qd, &tau)?;
         let mut a = DMatrix::zeros(2 * N, 2 * N);
-        for k in 0..N {
-            a[(k, N + k)] = 1.0;
-            let direction = SVector::<f64, N>::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
-            let dm = Self::mass_matrix_dot(params, q, &direction);
-            let column = cholesky.solve(&(-stiffness.column(k) - dm * qdd));
-            for i in 0..N {
-                a[(N + i, k)] = column[i];
-            }
-        }
         let mut b = DMatrix::zeros(2 * N, input.ncols());
-        for c in 0..input.ncols() {
-            let column: SVector<f64, N> = SVector::from_iterator(input.column(c).iter().copied());
-            let response = cholesky.solve(&column);
-            for i in 0..N {
-                b[(N + i, c)] = response[i];
+        for i in 0..N {
+            a[(i, N + i)] = 1.0;
+            for k in 0..N {
+                a[(N + i, k)] = d.by_coordinates[(i, k)];
+                a[(N + i, N + k)] = d.by_velocities[(i, k)];
             }
         }
+        let response = DMatrix::from_iterator(N, N, d.by_forces.iter().copied()) * &input;
+        b.view_mut((N, 0), (N, input.ncols())).copy_from(&response);
         Ok(Linearization {
             a,
             b,
-            acceleration: DVector::from_iterator(N, qdd.iter().copied()),
+            acceleration: DVector::from_iterator(N, d.acceleration.iter().copied()),
         })
     }
 
@@ -344,14 +382,27 @@ fn all_finite<Real: RealField + Copy, const R: usize, const C: usize>(
     value.iter().all(|x| x.is_finite())
 }
 
-/// The linearisation of ẋ = f(x, u), x = [q; q̇], τ = B_in u, at a state with q̇ = 0.
+/// q̈ = M⁻¹(τ − C q̇ − G) at one state, with its derivatives by q, q̇ and τ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForwardDynamicsDerivatives<Real: RealField + Copy, const N: usize> {
+    /// q̈.
+    pub acceleration: SVector<Real, N>,
+    /// ∂q̈/∂q.
+    pub by_coordinates: SMatrix<Real, N, N>,
+    /// ∂q̈/∂q̇.
+    pub by_velocities: SMatrix<Real, N, N>,
+    /// ∂q̈/∂τ = M⁻¹.
+    pub by_forces: SMatrix<Real, N, N>,
+}
+
+/// The linearisation of ẋ = f(x, u), x = [q; q̇], τ = B_in u, at one state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Linearization {
     /// A = ∂f/∂x (2N × 2N).
     pub a: DMatrix<f64>,
     /// B = ∂f/∂u (2N × number of inputs).
     pub b: DMatrix<f64>,
-    /// q̈ at the point; zero (to rounding) exactly when it is an equilibrium.
+    /// q̈ at the point; zero (to rounding) at an equilibrium with q̇ = 0.
     pub acceleration: DVector<f64>,
 }
 
@@ -450,7 +501,23 @@ pub trait Model: Sync {
     /// G(q), e.g. to find the inputs that hold an equilibrium.
     fn gravity_vector(&self, params: &[f64], q: &[f64]) -> Result<Vec<f64>, ModelError>;
     /// The linearisation at (q, q̇ = 0, u), after checking the domain.
-    fn linearize(&self, params: &[f64], q: &[f64], u: &[f64]) -> Result<Linearization, ModelError>;
+    fn linearize(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<Linearization, ModelError>;
+    /// (ID, ∂ID/∂q, ∂ID/∂q̇) of the inverse dynamics ID = M q̈ + C q̇ + G at a state,
+    /// after checking lengths and the domain.
+    #[allow(clippy::type_complexity)]
+    fn inverse_dynamics_derivatives(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<(Vec<f64>, DMatrix<f64>, DMatrix<f64>), ModelError>;
 }
 
 /// Wraps a [`LagrangianModel`] as a [`Model`].
@@ -534,11 +601,35 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
         let q: SVector<f64, N> = state("q", q)?;
         Ok(M::gravity_vector(&p, &q).iter().copied().collect())
     }
-    fn linearize(&self, params: &[f64], q: &[f64], u: &[f64]) -> Result<Linearization, ModelError> {
+    fn linearize(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<Linearization, ModelError> {
         let p = Self::params(params)?;
         let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
         M::check_domain(&q)?;
-        M::linearize(&p, &q, &DVector::from_column_slice(u))
+        M::linearize(&p, &q, &qd, &DVector::from_column_slice(u))
+    }
+    fn inverse_dynamics_derivatives(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<(Vec<f64>, DMatrix<f64>, DMatrix<f64>), ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
+        let qdd: SVector<f64, N> = state("qdd", qdd)?;
+        M::check_domain(&q)?;
+        let tau = M::inverse_dynamics(&p, &q, &qd, &qdd);
+        let (by_q, by_qd) = M::inverse_dynamics_derivatives(&p, &q, &qd, &qdd);
+        let dynamic = |m: SMatrix<f64, N, N>| DMatrix::from_iterator(N, N, m.iter().copied());
+        Ok((tau.iter().copied().collect(), dynamic(by_q), dynamic(by_qd)))
     }
     fn forward_dynamics(
         &self,

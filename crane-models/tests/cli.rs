@@ -482,6 +482,7 @@ fn linearize_keeps_its_keys_and_finds_full_rank() {
             "state",
             "inputs",
             "equilibrium",
+            "acceleration",
             "params",
             "A",
             "B",
@@ -549,7 +550,35 @@ fn linearize_refuses_non_finite_results() {
         "--param",
         "L=1e-10",
     ]);
-    assert!(out.fails().contains("A is not finite"), "{}", out.stderr);
+    // q̈ is finite, its derivative by q overflows (g/L = 1e310) and is named
+    assert!(
+        out.fails().contains("∂q̈/∂q is not finite"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn linearize_about_a_moving_state() {
+    // the swing of a spherical pendulum about φ_y = 0.3 at φ̇_x = 1: ∂q̈/∂q̇ is nonzero
+    let v = crane(&[
+        "linearize",
+        "spherical_pendulum",
+        "--q",
+        "0.2,0.3",
+        "--qd",
+        "1,-0.5",
+    ]);
+    let v = v.json();
+    assert!(v.get("equilibrium").is_none());
+    assert_eq!(v["point"]["qd"], serde_json::json!([1.0, -0.5]));
+    let a = &v["A"];
+    let velocity_block: f64 = (2..4)
+        .flat_map(|i| (2..4).map(move |j| (i, j)))
+        .map(|(i, j)| a[i][j].as_f64().unwrap().abs())
+        .sum();
+    assert!(velocity_block > 1e-3, "{a}");
+    assert!(v["acceleration"][0].as_f64().unwrap().abs() > 1e-3);
 }
 
 #[test]

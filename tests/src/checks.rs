@@ -430,11 +430,11 @@ pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
     let p = params::<M, N, f64>(&s.params, |v| v);
     let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
     let input = M::input_matrix();
-    let lin = M::linearize(&p, &s.q, u).map_err(|e| e.to_string())?;
+    let lin = M::linearize(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
     // f(x0 + ε dx, u0 + ε du): the ε part is A dx + B du.
     let directional = |dx: &DVector<f64>, du: &DVector<f64>| -> Result<DVector<f64>, String> {
         let q = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.q[i], dx[i]));
-        let qd = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(0.0, dx[N + i]));
+        let qd = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.qd[i], dx[N + i]));
         let tau = SVector::<Dual64, N>::from_fn(|i, _| {
             (0..u.len()).fold(Dual64::from(0.0), |acc, c| {
                 acc + Dual64::new(u[c], du[c]) * input[(i, c)]
@@ -484,6 +484,51 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
         &g,
         &M::gravity_vector(&p, &s.q),
         1e-14,
+        Scale::Largest,
+    )
+}
+
+/// The generated inverse dynamics is M q̈ + C q̇ + G, and its generated derivatives by q and
+/// q̇ are those of M q̈ + C q̇ + G evaluated in dual numbers through the generated M, C, G.
+pub fn inverse_dynamics_derivatives_are_derivatives<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+) -> Result<(), String> {
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
+    let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
+    let tau = M::inverse_dynamics(&p, &s.q, &s.qd, &s.qdd);
+    let terms = (m * s.qdd).abs() + (c * s.qd).abs() + g.abs();
+    close(
+        "ID = M q̈ + C q̇ + G",
+        &tau,
+        &(m * s.qdd + c * s.qd + g),
+        1e-12,
+        Scale::Of(terms.amax().max(FLOOR)),
+    )?;
+    let qdd = s.qdd.map(Dual64::from);
+    let (mut by_q, mut by_qd) = (SMatrix::<f64, N, N>::zeros(), SMatrix::<f64, N, N>::zeros());
+    for k in 0..N {
+        let seed = |x: &SVector<f64, N>, on: bool| {
+            SVector::<Dual64, N>::from_fn(|i, _| {
+                Dual64::new(x[i], if on && i == k { 1.0 } else { 0.0 })
+            })
+        };
+        for (by, (q, qd)) in [
+            (&mut by_q, (seed(&s.q, true), seed(&s.qd, false))),
+            (&mut by_qd, (seed(&s.q, false), seed(&s.qd, true))),
+        ] {
+            let (m, c, g) = M::mass_coriolis_gravity(&pd, &q, &qd);
+            let tau = m * qdd + c * qd + g;
+            by.set_column(k, &tau.map(|x| x.eps));
+        }
+    }
+    let (dq, dqd) = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
+    close("∂ID/∂q vs dual numbers", &dq, &by_q, 1e-10, Scale::Largest)?;
+    close(
+        "∂ID/∂q̇ vs dual numbers",
+        &dqd,
+        &by_qd,
+        1e-10,
         Scale::Largest,
     )
 }

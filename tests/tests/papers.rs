@@ -586,8 +586,13 @@ fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
         Scale::Of(1e2),
     )
     .check();
-    let raw =
-        DoublePendulumCrane::linearize(&p, &q, &DVector::from_vec(vec![0.0, hoist, 0.0])).unwrap();
+    let raw = DoublePendulumCrane::linearize(
+        &p,
+        &q,
+        &SVector::zeros(),
+        &DVector::from_vec(vec![0.0, hoist, 0.0]),
+    )
+    .unwrap();
     // absolute: at the floor
     close(
         "x = 0 is an equilibrium: q̈",

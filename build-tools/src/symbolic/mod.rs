@@ -35,6 +35,8 @@ pub enum SymKind {
     Coordinate(usize),
     /// Generalized velocity `qd[i]`.
     Velocity(usize),
+    /// Generalized acceleration `qdd[i]`, an argument of the inverse dynamics.
+    Acceleration(usize),
     /// Model parameter (a field of `Params`).
     Parameter(usize),
     /// The constant π.

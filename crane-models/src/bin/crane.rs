@@ -49,13 +49,15 @@ enum Command {
             finite (an overflow) is an error."
     )]
     Eval(EvalArgs),
-    /// Print A, B and the controllability rank of a linearisation about an equilibrium as JSON
+    /// Print A, B and the controllability rank of a linearisation as JSON
     #[command(
         long_about = "Print A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u), x = [q; q̇], u the forces \
-            on the actuated coordinates, about an equilibrium (q̇ = 0), with the \
-            controllability rank and the equilibrium used, as one JSON object. By default q is \
+            on the actuated coordinates, with the controllability rank and the point used, as \
+            one JSON object. Without --qd the point is an equilibrium (q̇ = 0): by default q is \
             at rest (0, or inside the coordinate's domain) and u holds the actuated \
-            coordinates against gravity. A point that is not an equilibrium is refused."
+            coordinates against gravity, and a point that is not an equilibrium is refused. \
+            With --qd the linearisation is about that state, moving or not, and q̈ there is \
+            printed as `acceleration`."
     )]
     Linearize(LinearizeArgs),
 }
@@ -108,6 +110,14 @@ struct LinearizeArgs {
         value_parser = parse_values,
     )]
     q: Option<Values>,
+    /// Generalized velocities q̇ of a moving point to linearise about [default: an equilibrium]
+    #[arg(
+        long = "qd",
+        value_name = "V1,V2,...",
+        allow_hyphen_values = true,
+        value_parser = parse_values,
+    )]
+    qd: Option<Values>,
     /// Forces u on the actuated coordinates, in order [default: those holding q against gravity]
     #[arg(
         long = "u",
@@ -299,8 +309,11 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         || (input.transpose() * &g).iter().copied().collect(),
         |v| v.0.clone(),
     );
+    let qd =
+        a.qd.as_ref()
+            .map_or_else(|| vec![0.0; q.len()], |v| v.0.clone());
     let lin = model
-        .linearize(&params, &q, &u)
+        .linearize(&params, &q, &qd, &u)
         .map_err(|e| e.to_string())?;
     require_finite(&[
         ("A", lin.a.as_slice()),
@@ -308,7 +321,7 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         ("q̈", lin.acceleration.as_slice()),
     ])?;
     let scale = 1.0 + g.amax() + (&input * DVector::from_column_slice(&u)).amax();
-    if lin.acceleration.amax() > 1e-9 * scale {
+    if a.qd.is_none() && lin.acceleration.amax() > 1e-9 * scale {
         return Err(format!(
             "(q, u) is not an equilibrium: q̈ = {:?}; choose q with the unactuated coordinates at rest, or give --u",
             lin.acceleration.as_slice()
@@ -320,12 +333,20 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         .filter(|c| c.actuated)
         .map(|c| c.name)
         .collect();
+    let point = json!({ "q": &q, "qd": &qd, "u": &u });
+    // the point is an equilibrium exactly when no --qd was given: it was checked above
+    let label = if a.qd.is_none() {
+        "equilibrium"
+    } else {
+        "point"
+    };
     let out = json!({
         "model": model.id(),
         "coordinates": coordinate_names(model),
         "state": "x = [q; qd]",
         "inputs": inputs,
-        "equilibrium": { "q": q, "qd": vec![0.0; q.len()], "u": u },
+        label: point,
+        "acceleration": lin.acceleration.as_slice(),
         "params": params_json(model, &params),
         "A": matrix_json(&lin.a),
         "B": matrix_json(&lin.b),

@@ -955,4 +955,701 @@ impl LagrangianModel<7> for BifilarCranePayload {
                     + (c * (t0 - t5 * (t3 - t4)) - t6).sqrt()) * cos_phi) * m1
             + lit::<Real>(2.0) * z * m2) * g * lit::<Real>(0.5)
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 7>,
+        qd: &SVector<Real, 7>,
+        qdd: &SVector<Real, 7>,
+    ) -> SVector<Real, 7> {
+        let phi = q[0];
+        let psi = q[1];
+        let theta = q[2];
+        let alpha = q[6];
+        let phi_dot = qd[0];
+        let psi_dot = qd[1];
+        let theta_dot = qd[2];
+        let alpha_dot = qd[6];
+        let phi_ddot = qdd[0];
+        let psi_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let x_ddot = qdd[3];
+        let y_ddot = qdd[4];
+        let z_ddot = qdd[5];
+        let alpha_ddot = qdd[6];
+        let h0 = params.h0;
+        let b = params.b;
+        let c = params.c;
+        let m1 = params.m1;
+        let m2 = params.m2;
+        let l_p = params.l_p;
+        let l_c = params.l_c;
+        let g = params.g;
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let t0 = psi_dot * lit::<Real>(2.0);
+        let t1 = sin_phi * t0;
+        let t2 = cos_psi * alpha_dot;
+        let t3 = cos_phi * t2;
+        let t4 = h0 * h0;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t5 = sin_theta * sin_theta;
+        let t6 = lit::<Real>(2.0) * theta_dot;
+        let t7 = cos_psi * cos_theta;
+        let t8 = lit::<Real>(2.0) * b * t7 + c * sin_psi * sin_psi;
+        let t9 = b * b;
+        let a = (t4 + t9).sqrt();
+        let t10 = lit::<Real>(1.0) / a;
+        let cbeta = b * t10;
+        let t11 = cos_psi * cbeta;
+        let sbeta = h0 * t10;
+        let t12 = sin_psi * sbeta;
+        let t13 = lit::<Real>(2.0) * a;
+        let t14 = t9 - a * a;
+        let t15 = (c * (t8 - (t11 + t12) * t13) - t14).sqrt();
+        let t16 = (c * (t8 - t13 * (t11 - t12)) - t14).sqrt();
+        let t17 = t15 + t16;
+        let t18 = lit::<Real>(6.0) * g;
+        let t19 = h0 * lit::<Real>(12.0);
+        let t20 = l_p * l_p;
+        let t21 = sin_theta * cos_theta;
+        let t22 = t20 * t21;
+        let t23 = t4 * lit::<Real>(12.0) - t5 * t20;
+        let t24 = psi_dot * cos_phi;
+        let t25 = lit::<Real>(2.0) * sin_psi;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t26 = sin_alpha * y_ddot;
+        let t27 = cos_alpha * x_ddot;
+        let t28 = alpha_dot * sin_psi;
+        let t29 = phi_dot - t28;
+        let t30 = t6 * t29;
+        let t31 = alpha_dot * alpha_dot;
+        let t32 = t0 * cos_phi;
+        let t33 = sin_psi * alpha_ddot - phi_ddot;
+        let t34 = theta_dot * t32 - t33;
+        let t35 = m1 * lit::<Real>(0.08333333333333333);
+        let t36 = t0 * phi_dot;
+        let t37 = cos_phi * psi_ddot;
+        let t38 = sin_phi * t36 - t37;
+        let t39 = lit::<Real>(1.0) / t15;
+        let t40 = lit::<Real>(1.0) / t16;
+        let t41 = t39 + t40;
+        let t42 = b * t41;
+        let t43 = c * t18;
+        let t44 = lit::<Real>(2.0) * phi_dot;
+        let t45 = sin_phi * t6;
+        let t46 = sin_phi * alpha_ddot;
+        let t47 = sin_phi * psi_dot;
+        let t48 = phi_dot * phi_dot;
+        let t49 = cos_theta * phi_dot;
+        let t50 = cos_phi * cos_phi;
+        let t51 = psi_dot * psi_dot;
+        let t52 = cos_psi * alpha_ddot;
+        let t53 = sin_phi * (cos_psi * t36 + sin_psi * phi_ddot - alpha_ddot)
+            - cos_phi
+                * (alpha_dot * t44 + cos_psi * psi_ddot - sin_psi * (t31 + t48 + t51));
+        let t54 = alpha_dot * (sin_phi * (t25 * phi_dot - alpha_dot) - cos_psi * t32)
+            - cos_phi * t33 - sin_phi * t48;
+        let t55 = cos_phi * (t0 * (phi_dot + t28) - t52)
+            + sin_phi * (psi_ddot + t2 * t44);
+        let t56 = phi_dot - alpha_dot * t25;
+        let t57 = psi_dot * sin_theta;
+        let t58 = alpha_dot * lit::<Real>(2.0);
+        let t59 = cos_phi * sin_psi;
+        let mut tau = SVector::<Real, 7>::zeros();
+        tau[0] = (sin_phi
+            * (cos_psi
+                * (alpha_dot
+                    * ((t1 - t3) * t4 * lit::<Real>(12.0)
+                        - l_p * t5 * l_p * (t1 - t3 - t6)) + t17 * t18 + z_ddot * t19
+                    - alpha_ddot * t22) + psi_dot * (t23 * t24 + alpha_dot * t22 * t25)
+                + sin_psi * t19 * (t26 + t27))
+            + l_p
+                * (cos_theta * (t30 - cos_phi * (cos_psi * sin_psi * t31 + psi_ddot))
+                    + sin_theta * t34) * l_p * sin_theta
+            - t19
+                * (h0 * (t33 + t0 * t2)
+                    + cos_phi * (sin_alpha * x_ddot - y_ddot * cos_alpha))) * t35;
+        tau[1] = -t35
+            * (cos_phi
+                * (lit::<Real>(6.0)
+                    * (lit::<Real>(2.0) * h0 * (h0 * t38 - sin_psi * z_ddot)
+                        - sin_psi * t17 * g)
+                    - cos_psi
+                        * ((sin_psi
+                            * (cos_theta * t42 - cos_psi * c * t41 - a * cbeta * t41)
+                            + cos_psi * a * sbeta * (t39 - t40)) * t43
+                            + alpha_dot * (cos_phi * (t23 * t44 - t23 * t28) - t22 * t45)
+                            + t19 * (h0 * t46 - t26 - t27) - t5 * t20 * t46)
+                    - l_p * l_p
+                        * (sin_theta
+                            * (sin_theta * (t44 * (theta_dot + t47) - t37 - t6 * t28)
+                                - cos_theta * t34) - t30))
+                + t20
+                    * (alpha_dot
+                        * (sin_theta
+                            * (alpha_dot
+                                * (cos_psi * lit::<Real>(2.0)
+                                    * (sin_theta * sin_psi + sin_phi * t7)
+                                    - sin_phi * cos_theta)
+                                + t44
+                                    * (sin_phi * cos_theta * sin_psi - cos_psi * sin_theta))
+                            - t2 * sin_psi) - psi_ddot
+                        - sin_phi * (t21 * t48 - theta_ddot)));
+        tau[2] = -t35
+            * (l_p * l_p
+                * (sin_theta
+                    * (phi_dot * (t49 + sin_theta * t32)
+                        - alpha_dot
+                            * (t25 * (t49 + sin_theta * t24)
+                                - cos_psi
+                                    * (sin_phi * lit::<Real>(2.0)
+                                        * (sin_theta * phi_dot - cos_theta * t24)
+                                        - alpha_dot
+                                            * (sin_phi * sin_theta * t25
+                                                - t7 * (t50 - lit::<Real>(2.0)))) - alpha_dot * cos_theta)
+                        - cos_theta * t50 * t51) + t28 * (t32 + sin_phi * t2)
+                    + sin_phi * psi_ddot - theta_ddot - cos_phi * t52)
+                - cos_phi * sin_theta * t42 * t43 * cos_psi * cos_psi);
+        tau[3] = m1 * (x_ddot + h0 * (cos_alpha * t53 - sin_alpha * t54)) + x_ddot * m2;
+        tau[4] = m1 * (y_ddot + h0 * (sin_alpha * t53 + cos_alpha * t54)) + y_ddot * m2;
+        tau[5] = -(m1
+            * (h0
+                * (sin_psi * t38
+                    - cos_psi * (cos_phi * (t48 + t51) + sin_phi * phi_ddot)) - g
+                - z_ddot) - m2 * (g + z_ddot));
+        tau[6] = -lit::<Real>(0.08333333333333333)
+            * (m1
+                * (l_p * l_p
+                    * (sin_theta
+                        * (cos_psi
+                            * (cos_phi
+                                * (sin_theta * t55
+                                    - cos_theta
+                                        * (psi_dot * (psi_dot - t45) + cos_phi * t2 * t6
+                                            - phi_dot * t56))
+                                - sin_phi
+                                    * (cos_theta
+                                        * (psi_dot * t2 * lit::<Real>(4.0) + alpha_ddot * t25
+                                            - phi_ddot) + sin_theta * t6 * t56)
+                                - lit::<Real>(2.0)
+                                    * ((sin_psi * t57 - theta_dot * t7) * t58
+                                        - sin_theta * t52))
+                            + sin_psi
+                                * (t6 * cos_theta * phi_dot + sin_theta * phi_ddot
+                                    - cos_phi * (t57 * (t47 - t6) + cos_theta * psi_ddot))
+                            + cos_theta * t58 * (t47 - theta_dot)
+                            - sin_theta * alpha_ddot)
+                        + cos_psi * (t29 * t45 + t0 * t28 - t52 - cos_phi * theta_ddot))
+                    + t19
+                        * (h0
+                            * (cos_psi * (t36 - cos_phi * t55)
+                                + sin_psi * (phi_ddot + sin_phi * cos_phi * t51)
+                                - alpha_ddot)
+                            + cos_alpha * (y_ddot * t59 + sin_phi * x_ddot)
+                            - sin_alpha * (x_ddot * t59 - sin_phi * y_ddot)))
+                - alpha_ddot * m2 * l_c * l_c);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 7>,
+        qd: &SVector<Real, 7>,
+        qdd: &SVector<Real, 7>,
+    ) -> (SMatrix<Real, 7, 7>, SMatrix<Real, 7, 7>) {
+        let phi = q[0];
+        let psi = q[1];
+        let theta = q[2];
+        let alpha = q[6];
+        let phi_dot = qd[0];
+        let psi_dot = qd[1];
+        let theta_dot = qd[2];
+        let alpha_dot = qd[6];
+        let phi_ddot = qdd[0];
+        let psi_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let x_ddot = qdd[3];
+        let y_ddot = qdd[4];
+        let z_ddot = qdd[5];
+        let alpha_ddot = qdd[6];
+        let h0 = params.h0;
+        let b = params.b;
+        let c = params.c;
+        let m1 = params.m1;
+        let l_p = params.l_p;
+        let g = params.g;
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = psi_dot * lit::<Real>(2.0);
+        let t1 = sin_theta * t0;
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let t2 = alpha_dot * alpha_dot;
+        let t3 = psi_dot * psi_dot;
+        let t4 = cos_psi * cos_psi;
+        let t5 = t3 - t2 * t4;
+        let t6 = l_p * sin_theta * l_p;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t7 = sin_alpha * x_ddot - y_ddot * cos_alpha;
+        let t8 = h0 * lit::<Real>(12.0);
+        let t9 = sin_phi * t0;
+        let t10 = cos_psi * alpha_dot;
+        let t11 = cos_phi * t10;
+        let t12 = t9 - t11;
+        let t13 = h0 * h0;
+        let t14 = lit::<Real>(12.0) * t13;
+        let t15 = sin_theta * sin_theta;
+        let t16 = l_p * l_p * t15;
+        let t17 = lit::<Real>(2.0) * alpha_dot;
+        let t18 = lit::<Real>(2.0) * cos_psi;
+        let t19 = cos_theta * b;
+        let t20 = t18 * t19 + c * sin_psi * sin_psi;
+        let t21 = b * b;
+        let a = (t13 + t21).sqrt();
+        let t22 = lit::<Real>(1.0) / a;
+        let cbeta = b * t22;
+        let t23 = cos_psi * cbeta;
+        let sbeta = h0 * t22;
+        let t24 = sin_psi * sbeta;
+        let t25 = lit::<Real>(2.0) * a;
+        let t26 = t21 - a * a;
+        let t27 = (c * (t20 - (t23 + t24) * t25) - t26).sqrt();
+        let t28 = (c * (t20 - t25 * (t23 - t24)) - t26).sqrt();
+        let t29 = t27 + t28;
+        let t30 = lit::<Real>(6.0) * g;
+        let t31 = t8 * z_ddot;
+        let t32 = l_p * l_p;
+        let t33 = sin_theta * cos_theta;
+        let t34 = t32 * t33;
+        let t35 = alpha_ddot * t34;
+        let t36 = t31 - t35;
+        let t37 = t15 * t32;
+        let t38 = t14 - t37;
+        let t39 = psi_dot * cos_phi;
+        let t40 = t38 * t39;
+        let t41 = sin_psi * alpha_dot;
+        let t42 = sin_alpha * y_ddot + x_ddot * cos_alpha;
+        let t43 = h0 * lit::<Real>(6.0);
+        let t44 = m1 * lit::<Real>(0.08333333333333333);
+        let t45 = lit::<Real>(2.0) * t4;
+        let t46 = t45 - lit::<Real>(1.0);
+        let t47 = alpha_dot * cos_phi;
+        let t48 = theta_dot * lit::<Real>(2.0);
+        let t49 = lit::<Real>(1.0) / t27;
+        let t50 = lit::<Real>(1.0) / t28;
+        let t51 = t49 + t50;
+        let t52 = t19 * t51;
+        let t53 = cos_psi * c;
+        let t54 = a * cbeta;
+        let t55 = t51 * t54;
+        let t56 = t30 * (t27 + t28 + t53 * (t52 - t51 * t53 - t55));
+        let t57 = sin_phi * psi_dot;
+        let t58 = t57 - t11;
+        let t59 = t14 * t58 - t16 * (t58 - theta_dot);
+        let t60 = t42 * t43;
+        let t61 = alpha_dot * t34;
+        let t62 = psi_dot * t61;
+        let t63 = t49 - t50;
+        let t64 = g * t63;
+        let t65 = a * sbeta;
+        let t66 = t53 * t65;
+        let t67 = cos_psi * alpha_ddot;
+        let t68 = t12 - t48;
+        let t69 = t48 * phi_dot;
+        let t70 = t41 * t68 + t69;
+        let t71 = theta_dot * cos_phi;
+        let t72 = t0 * t71;
+        let t73 = sin_psi * alpha_ddot - phi_ddot;
+        let t74 = sin_phi * cos_psi;
+        let t75 = psi_ddot * cos_phi;
+        let t76 = alpha_ddot * t74 + t75;
+        let t77 = lit::<Real>(2.0) * cos_theta;
+        let t78 = sin_phi * sin_theta;
+        let t79 = c * b;
+        let t80 = t30 * t79;
+        let t81 = t4 * t80;
+        let t82 = t51 * t78 * t81;
+        let t83 = sin_phi * sin_psi;
+        let t84 = h0 * m1;
+        let t85 = sin_theta * phi_dot;
+        let t86 = t48 * t85;
+        let t87 = lit::<Real>(2.0) * phi_dot;
+        let t88 = t10 * t87;
+        let t89 = psi_ddot + t88;
+        let t90 = sin_theta * t89;
+        let t91 = theta_dot * cos_theta;
+        let t92 = lit::<Real>(2.0) * cos_phi;
+        let t93 = cos_theta * phi_ddot;
+        let t94 = lit::<Real>(1.0) - t15;
+        let t95 = t0 * phi_dot;
+        let t96 = sin_psi * phi_dot;
+        let t97 = cos_psi * cos_phi;
+        let t98 = lit::<Real>(1.0) - t45;
+        let t99 = alpha_dot * t98;
+        let t100 = phi_dot * phi_dot;
+        let t101 = cos_theta * t48;
+        let t102 = sin_theta * alpha_ddot;
+        let t103 = alpha_dot * t101 + t102;
+        let t104 = cos_phi * theta_ddot;
+        let t105 = cos_phi * cos_phi;
+        let t106 = lit::<Real>(2.0) * t105;
+        let t107 = lit::<Real>(1.0) - t106;
+        let t108 = t106 - lit::<Real>(1.0);
+        let t109 = sin_phi * sin_phi;
+        let t110 = lit::<Real>(1.0) - t109;
+        let t111 = h0 * t8;
+        let t112 = t110 * t111 + t37 * t109;
+        let t113 = cos_psi * t18;
+        let t114 = lit::<Real>(1.0) + t109;
+        let t115 = sin_psi * lit::<Real>(4.0);
+        let t116 = t49 * t49 * t49;
+        let t117 = t50 * t50 * t50;
+        let t118 = t116 + t117;
+        let t119 = cbeta * t118;
+        let t120 = t116 - t117;
+        let t121 = sbeta * sbeta;
+        let t122 = cos_theta * cos_theta;
+        let t123 = b * t118;
+        let t124 = cos_psi * t51;
+        let t125 = t39 + sin_phi * t10;
+        let t126 = sin_phi * cos_theta;
+        let t127 = sin_theta * sin_psi + cos_theta * t74;
+        let t128 = lit::<Real>(2.0) * sin_psi;
+        let t129 = t51 * t128;
+        let t130 = t53
+            * (sin_psi * (t19 * t118 - t53 * t118 - a * t119) + cos_psi * t65 * t120);
+        let t131 = t85 - cos_theta * t39;
+        let t132 = cos_theta * cos_phi;
+        let t133 = sin_theta * lit::<Real>(2.0);
+        let t134 = sin_psi * cos_phi;
+        let t135 = cos_theta * t32;
+        let t136 = phi_dot - sin_psi * t17;
+        let t137 = sin_psi * t131;
+        let t138 = sin_theta * alpha_dot;
+        let t139 = sin_phi * alpha_dot;
+        let t140 = lit::<Real>(1.0) - lit::<Real>(2.0) * t15;
+        let t141 = phi_dot * t140;
+        let t142 = t33 * lit::<Real>(4.0);
+        let t143 = t2 + t3 + t100;
+        let t144 = t17 * phi_dot + cos_psi * psi_ddot - sin_psi * t143;
+        let t145 = cos_psi * t95 + sin_psi * phi_ddot - alpha_ddot;
+        let t146 = sin_phi * t144 + cos_phi * t145;
+        let t147 = sin_psi * t87 - alpha_dot;
+        let t148 = alpha_dot * (cos_phi * t147 + t0 * t74) + sin_phi * t73
+            - cos_phi * t100;
+        let t149 = sin_phi * t95 - t75;
+        let t150 = sin_phi * phi_ddot;
+        let t151 = sin_psi * t149 - cos_psi * (cos_phi * t143 + t150);
+        let t152 = phi_dot * t74 + sin_psi * t39;
+        let t153 = t17 * t152 - alpha_ddot * t97;
+        let t154 = sin_phi * t145 - cos_phi * t144;
+        let t155 = alpha_dot * (sin_phi * t147 - t0 * t97) - cos_phi * t73
+            - sin_phi * t100;
+        let t156 = t3 + t100;
+        let t157 = sin_phi * psi_ddot;
+        let t158 = t41 + phi_dot;
+        let t159 = t0 * t158 - t67;
+        let t160 = t57 - theta_dot;
+        let t161 = sin_psi * t160;
+        let t162 = t10 * lit::<Real>(4.0);
+        let t163 = sin_phi * theta_dot;
+        let t164 = phi_ddot - alpha_ddot * t128;
+        let t165 = phi_dot * t136;
+        let t166 = phi_dot - t41;
+        let t167 = cos_phi * t166;
+        let t168 = sin_phi * t48;
+        let t169 = psi_dot - t168;
+        let t170 = phi_dot * t97;
+        let t171 = lit::<Real>(2.0) - t105;
+        let t172 = t9 - theta_dot * t171;
+        let t173 = sin_phi * phi_dot;
+        let t174 = t17 * t173 - cos_phi * alpha_ddot;
+        let t175 = psi_dot - t163;
+        let t176 = sin_theta * (psi_dot * t171 - t168) + phi_dot * t132;
+        let t177 = psi_dot * t74;
+        let t178 = psi_dot * t169 + t11 * t48 - t165;
+        let t179 = psi_dot * t162 - t164;
+        let t180 = sin_theta * psi_dot;
+        let t181 = t96 - alpha_dot;
+        let t182 = m1 * lit::<Real>(0.16666666666666666);
+        let t183 = theta_dot * t34;
+        let t184 = cos_theta * sin_psi - sin_theta * t74;
+        let t185 = cos_theta * phi_dot;
+        let t186 = sin_theta * t39;
+        let t187 = t185 + t186 - alpha_dot * t184;
+        let t188 = t32 * t182;
+        let t189 = t187 * t188;
+        let t190 = sin_theta * t189;
+        let t191 = cos_theta
+            * (t137
+                + cos_psi
+                    * (sin_phi * (t185 + t186)
+                        - alpha_dot
+                            * (sin_theta * cos_psi * (t105 - lit::<Real>(2.0))
+                                + t77 * t83)) - t138);
+        let t192 = t177 + cos_phi * t181;
+        let t193 = sin_phi * t166;
+        let t194 = lit::<Real>(2.0) * t84;
+        let t195 = cos_psi * t39;
+        let t196 = sin_phi * t181 - t195;
+        let mut dtau_dq = SMatrix::<Real, 7, 7>::zeros();
+        dtau_dq[(0, 0)] = -((sin_phi
+            * (theta_dot * t1 - cos_theta * (cos_psi * sin_psi * t2 + psi_ddot))
+            - sin_theta * t5) * t6 + (t5 * h0 - sin_phi * t7) * t8
+            - cos_phi
+                * (cos_psi
+                    * ((t12 * t14 - (t12 - theta_dot) * t16) * t17 + t29 * t30 + t36)
+                    + lit::<Real>(2.0)
+                        * (psi_dot * (t40 + t34 * t41) + sin_psi * t42 * t43))) * t44;
+        dtau_dq[(0, 1)] = t44
+            * (alpha_dot
+                * (psi_dot * sin_psi * t13 * lit::<Real>(24.0)
+                    - l_p * t33 * l_p * (t46 * t47 + cos_psi * t48))
+                - sin_phi
+                    * (sin_psi * (t36 + t56 + t17 * t59)
+                        - t18 * (t60 + t62 - lit::<Real>(3.0) * t64 * t66))
+                - (t14 + t37) * t67);
+        dtau_dq[(0, 2)] = -t44
+            * (l_p * l_p
+                * (t70 - t76
+                    - (sin_theta * (t72 - sin_phi * (t10 * t68 + t3 * cos_phi) - t73)
+                        + cos_theta * (t70 - t76)) * t77) + t82);
+        dtau_dq[(0, 6)] = -(sin_alpha * (x_ddot * t83 + y_ddot * cos_phi)
+            - cos_alpha * (y_ddot * t83 - x_ddot * cos_phi)) * t84;
+        dtau_dq[(1, 0)] = t44
+            * (sin_phi
+                * (l_p * l_p * (t69 - sin_theta * (t86 - (t90 + t0 * t91) * t92 - t93))
+                    - sin_psi
+                        * (t31 + t35 + t56
+                            + t17
+                                * (l_p * l_p * (theta_dot * t94 + t11 * t15) - t11 * t14))
+                    - lit::<Real>(6.0)
+                        * (cos_psi
+                            * (lit::<Real>(2.0) * h0
+                                * (h0 * t47 * phi_dot * lit::<Real>(4.0) - t42) + t64 * t66)
+                            + psi_ddot * cos_phi * t13 * lit::<Real>(4.0)))
+                + l_p * l_p
+                    * (sin_theta
+                        * (cos_phi
+                            * (sin_theta * t92 * (t95 - t67)
+                                - cos_theta
+                                    * (alpha_dot * (lit::<Real>(2.0) * (t96 + t48 * t97) - t99)
+                                        - t100)) + cos_psi * t103 - sin_theta * t95) - t104)
+                + t14 * (t95 * t107 + t67 * t108));
+        dtau_dq[(1, 1)] = -t44
+            * (alpha_dot
+                * (t87 * (sin_psi * t112 + t34 * t74)
+                    - alpha_dot
+                        * (t14 * (lit::<Real>(1.0) - t109 - t110 * t113)
+                            - l_p * l_p
+                                * (lit::<Real>(1.0) - t45
+                                    - sin_theta
+                                        * (sin_theta * (lit::<Real>(1.0) + t109 - t113 * t114)
+                                            + cos_theta * t74 * t115))))
+                - cos_phi
+                    * (t30
+                        * (cos_psi * t29
+                            - c
+                                * (cos_psi
+                                    * (c
+                                        * (t49 + t50
+                                            + sin_psi
+                                                * (sin_psi
+                                                    * (c
+                                                        * (c * (sin_psi * sin_psi * t118 - t116 - t117)
+                                                            + lit::<Real>(2.0)
+                                                                * (cos_psi * t19 * t118
+                                                                    - a * (cos_psi * t119 + t24 * t120)))
+                                                        + a
+                                                            * (lit::<Real>(2.0) * t19 * t119
+                                                                - a * (cbeta * t119 - t118 * t121)) - b * t122 * t123
+                                                        - t51 * lit::<Real>(4.0))
+                                                    - lit::<Real>(2.0) * t65
+                                                        * (cos_psi * (t19 * t120 - t54 * t120) - c * t120))
+                                            - a * t121 * a * t118)
+                                        - lit::<Real>(3.0)
+                                            * (t19 * t124 - a * (cbeta * t124 + t24 * t63)))
+                                    + lit::<Real>(2.0) * (t52 - t55)))
+                        + sin_psi
+                            * (t32 * t78 * t103 - t8 * (sin_phi * h0 * alpha_ddot - t42))
+                        + cos_psi * (t31 + l_p * t103 * cos_theta * l_p)));
+        dtau_dq[(1, 2)] = t44
+            * (l_p * l_p
+                * (t77
+                    * (cos_phi
+                        * (sin_theta
+                            * (t87 * (theta_dot + t58) - t76 - t41 * (t48 - t11))
+                            - cos_theta * (t48 * t125 - t73)) + t100 * t126
+                        - alpha_dot
+                            * (alpha_dot * (t18 * t127 - t126)
+                                + t87 * (cos_theta * t83 - sin_theta * cos_psi)))
+                    + sin_phi
+                        * (alpha_dot * (lit::<Real>(2.0) * (t96 + theta_dot * t97) - t99)
+                            - t100) + cos_phi * (t72 - t73))
+                - sin_theta * t80 * t97 * (t129 - t130));
+        dtau_dq[(1, 6)] = t7 * t84 * t97;
+        dtau_dq[(2, 0)] = t44
+            * (l_p * l_p
+                * (sin_phi * (t1 * t131 - t67) - t75
+                    - alpha_dot
+                        * (cos_psi
+                            * (cos_phi
+                                * (t41 + (t85 - alpha_dot * t127 - t0 * t132) * t133)
+                                + t0 * t33) - t0 * t83 * t94)) - t82);
+        dtau_dq[(2, 1)] = t44
+            * (t18
+                * (sin_theta
+                    * (cos_phi
+                        * (g * lit::<Real>(3.0) * t79 * (t130 - t129) + t2 * t134 * t135)
+                        + alpha_dot * t135 * t136)
+                    - alpha_dot * t32
+                        * (t39 * t122
+                            - sin_phi * t10
+                                * (lit::<Real>(1.0) - lit::<Real>(2.0) * t122)))
+                + t32 * ((alpha_dot + t133 * (t137 - t138)) * t139 - alpha_ddot * t134));
+        dtau_dq[(2, 2)] = -t44
+            * (l_p * l_p
+                * (phi_dot * (t141 + t39 * t142)
+                    - alpha_dot
+                        * (t128 * (t141 + t0 * cos_phi * t33)
+                            - cos_psi
+                                * (sin_phi * lit::<Real>(2.0) * (t33 * t87 - t39 * t140)
+                                    - alpha_dot
+                                        * (cos_psi
+                                            * (lit::<Real>(2.0) * t140 - cos_phi * cos_phi * t140)
+                                            + t83 * t142)) - alpha_dot * t140) - t3 * t105 * t140)
+                - cos_phi * t81 * (cos_theta * t51 + t15 * t53 * t123));
+        dtau_dq[(3, 0)] = t84 * (cos_alpha * t146 - sin_alpha * t148);
+        dtau_dq[(3, 1)] = -t84 * (cos_alpha * t151 + sin_alpha * t153);
+        dtau_dq[(3, 6)] = -t84 * (sin_alpha * t154 + cos_alpha * t155);
+        dtau_dq[(4, 0)] = t84 * (sin_alpha * t146 + cos_alpha * t148);
+        dtau_dq[(4, 1)] = -t84 * (sin_alpha * t151 - cos_alpha * t153);
+        dtau_dq[(4, 6)] = t84 * (cos_alpha * t154 - sin_alpha * t155);
+        dtau_dq[(5, 0)] = -t84
+            * (cos_psi * (sin_phi * t156 - cos_phi * phi_ddot)
+                + sin_psi * (cos_phi * t95 + t157));
+        dtau_dq[(5, 1)] = -t84 * (sin_psi * (t150 + cos_phi * t156) + cos_psi * t149);
+        dtau_dq[(6, 0)] = -t44
+            * (cos_psi
+                * (t14 * (psi_ddot + t88 + t92 * (sin_phi * t159 - cos_phi * t89))
+                    - l_p * l_p
+                        * (sin_theta
+                            * (t90
+                                + cos_phi
+                                    * (t133
+                                        * (phi_dot * (theta_dot + t9 - t10 * t92) + t17 * t161
+                                            - t76)
+                                        - cos_theta
+                                            * (psi_dot * lit::<Real>(4.0) * (t71 - t10) + t162 * t163
+                                                + t164))
+                                - cos_theta * (sin_phi * (t3 - t165) - theta_dot * t0))
+                            - t48 * t167 - sin_phi * theta_ddot)) + t92 * (t60 + t62)
+                - sin_psi
+                    * (psi_dot
+                        * (psi_dot * (t107 * t111 + t37 * t108) + sin_phi * t37 * t48)
+                        - sin_phi * (t7 * t8 + psi_ddot * t34)));
+        dtau_dq[(6, 1)] = t44
+            * (l_p * l_p
+                * (sin_theta
+                    * (sin_psi
+                        * (cos_phi
+                            * (psi_dot * (t85 * t92 - cos_theta * t169)
+                                + cos_theta * t100 + psi_ddot * t78)
+                            - sin_phi * (t86 - t93))
+                        - cos_psi
+                            * (cos_theta
+                                * (t69 - t75
+                                    - alpha_dot * lit::<Real>(4.0) * (t170 - sin_psi * t172)
+                                    - alpha_ddot * t74 * lit::<Real>(4.0))
+                                - sin_theta
+                                    * (cos_phi
+                                        * (psi_dot * (t57 - t48 - t11 * lit::<Real>(4.0))
+                                            + t128 * t174) + t10 * t175 * lit::<Real>(8.0)
+                                        + alpha_ddot * t115 - phi_ddot))
+                        - lit::<Real>(2.0) * (alpha_dot * t176 + alpha_ddot * t126))
+                    + t17 * (psi_dot * t98 + t46 * t163)
+                    + sin_psi * (t48 * t173 - t104 - t18 * alpha_ddot))
+                + t8
+                    * (h0
+                        * (sin_psi * t95
+                            - cos_phi
+                                * (psi_dot * (t177 + t92 * (t96 + t99))
+                                    + sin_psi * (t157 + t18 * t174)) - cos_psi * phi_ddot)
+                        + t7 * t97));
+        dtau_dq[(6, 2)] = -t32 * t44
+            * (cos_psi
+                * (t77
+                    * (cos_phi
+                        * (sin_theta * (cos_phi * t159 + sin_phi * t89)
+                            - cos_theta * t178)
+                        - sin_phi * (cos_theta * t179 + sin_theta * t48 * t136)
+                        - lit::<Real>(2.0)
+                            * (t17 * (sin_psi * t180 - cos_psi * t91) - sin_theta * t67))
+                    + cos_phi * t178 + sin_phi * t179 - theta_dot * t162)
+                + t77
+                    * (sin_psi
+                        * (phi_dot * t101 + sin_theta * phi_ddot
+                            - cos_phi * (t180 * (t57 - t48) + cos_theta * psi_ddot))
+                        + cos_theta * t17 * t160 - t102) + psi_ddot * t134 - t48 * t181
+                - t0 * t139);
+        dtau_dq[(6, 6)] = t84
+            * (sin_alpha * (y_ddot * t134 + sin_phi * x_ddot)
+                + cos_alpha * (x_ddot * t134 - sin_phi * y_ddot));
+        let mut dtau_dqd = SMatrix::<Real, 7, 7>::zeros();
+        dtau_dqd[(0, 0)] = t182 * t183;
+        dtau_dqd[(0, 1)] = t182
+            * (sin_phi * (t40 + alpha_dot * (t6 * t184 + t14 * t74)) + t37 * t71
+                - t10 * t14);
+        dtau_dqd[(0, 2)] = t190;
+        dtau_dqd[(0, 6)] = -t182
+            * (cos_psi * (psi_dot * t14 + t61 * t134 - sin_phi * t59) - t34 * t161);
+        dtau_dqd[(1, 0)] = t182
+            * (l_p * l_p * (sin_theta * (sin_phi * t187 + sin_theta * t71) - t71)
+                - t14 * (sin_phi * t39 - t10 * t110));
+        dtau_dqd[(1, 1)] = -cos_phi * t182 * (t38 * t173 + t34 * t71);
+        dtau_dqd[(1, 2)] = -t132 * t189;
+        dtau_dqd[(1, 6)] = t182
+            * (cos_psi
+                * (phi_dot * t112
+                    - alpha_dot
+                        * (sin_psi
+                            * (t14 * t110
+                                - l_p * l_p
+                                    * (lit::<Real>(1.0) - sin_theta * sin_theta * t114))
+                            + lit::<Real>(2.0) * t34 * t74) - sin_phi * t34 * t71)
+                - t135
+                    * (sin_psi * (phi_dot * t78 - cos_theta * t71) - alpha_dot * t78));
+        dtau_dqd[(2, 0)] = -t190;
+        dtau_dqd[(2, 1)] = -cos_phi * t188 * (phi_dot - cos_theta * t187);
+        dtau_dqd[(2, 6)] = t188 * (t191 - t74 * t166);
+        dtau_dqd[(3, 0)] = (cos_alpha * t192 + sin_alpha * t193) * t194;
+        dtau_dqd[(3, 1)] = t194 * (cos_alpha * t152 + sin_alpha * t11);
+        dtau_dqd[(3, 6)] = -t194 * (sin_alpha * t196 + cos_alpha * t167);
+        dtau_dqd[(4, 0)] = t194 * (sin_alpha * t192 - cos_alpha * t193);
+        dtau_dqd[(4, 1)] = t194 * (sin_alpha * t152 - cos_alpha * t11);
+        dtau_dqd[(4, 6)] = -t194 * (sin_alpha * t167 - cos_alpha * t196);
+        dtau_dqd[(5, 0)] = t194 * (t170 - psi_dot * t83);
+        dtau_dqd[(5, 1)] = -t194 * (phi_dot * t83 - t195);
+        dtau_dqd[(6, 0)] = -t182
+            * (cos_psi
+                * (l_p * l_p * (t163 + sin_theta * (cos_phi * t187 - theta_dot * t78))
+                    + sin_phi * t14 * t58) + sin_psi * t183);
+        dtau_dqd[(6, 1)] = -t182
+            * (l_p * l_p
+                * (sin_theta
+                    * (cos_psi
+                        * (cos_phi * (sin_theta * cos_phi * t158 - cos_theta * t175)
+                            - t17 * t127) + cos_theta * t139 - sin_theta * t134 * t160)
+                    + sin_psi * t10)
+                + t14 * (cos_psi * (phi_dot * t109 - t41 * t105) + t39 * t83));
+        dtau_dqd[(6, 2)] = -t188 * (t191 + sin_psi * t125);
+        dtau_dqd[(6, 6)] = t182
+            * (l_p * l_p
+                * (cos_psi
+                    * (sin_theta
+                        * (sin_psi * t176
+                            - cos_psi * (cos_phi * phi_dot * t78 - cos_theta * t172))
+                        - sin_psi * t175) - t33 * t160) + t14 * t97 * t152);
+        (dtau_dq, dtau_dqd)
+    }
 }

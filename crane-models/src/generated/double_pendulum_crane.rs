@@ -432,4 +432,140 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let cos_theta2 = theta2.cos();
         -((m_h + m_p) * cos_theta1 * l1 + m_p * l2 * cos_theta2) * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        qdd: &SVector<Real, 4>,
+    ) -> SVector<Real, 4> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let z_ddot = qdd[0];
+        let l1_ddot = qdd[1];
+        let theta1_ddot = qdd[2];
+        let theta2_ddot = qdd[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t0 = theta1_dot * theta1_dot;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t1 = lit::<Real>(2.0) * theta1_dot * l1_dot;
+        let t2 = (t0 * sin_theta1 - cos_theta1 * theta1_ddot) * l1 - cos_theta1 * t1;
+        let t3 = sin_theta1 * l1_ddot + z_ddot;
+        let t4 = t2 - t3;
+        let t5 = sin_theta2 * sin_theta1 + cos_theta2 * cos_theta1;
+        let t6 = cos_theta2 * sin_theta1 - sin_theta2 * cos_theta1;
+        let t7 = cos_theta1 * g - sin_theta1 * z_ddot;
+        let t8 = l1_ddot - t0 * l1;
+        let t9 = t1 + theta1_ddot * l1;
+        let t10 = sin_theta1 * g + cos_theta1 * z_ddot;
+        let mut tau = SVector::<Real, 4>::zeros();
+        tau[0] = -(((theta2_dot * theta2_dot * sin_theta2 - cos_theta2 * theta2_ddot)
+            * l2 + t2 - t3) * m_p + t4 * m_h - z_ddot * M);
+        tau[1] = -(m_p
+            * (l2 * (theta2_dot * theta2_dot * t5 - theta2_ddot * t6) + t7 - t8)
+            + m_h * (t7 - t8));
+        tau[2] = l1
+            * (m_p * (l2 * (theta2_dot * theta2_dot * t6 + theta2_ddot * t5) + t9 + t10)
+                + m_h * (t9 + t10)) + theta1_ddot * I_h;
+        tau[3] = -(l2 * m_p
+            * (cos_theta2 * t4
+                - sin_theta2
+                    * (g + l1 * (t0 * cos_theta1 + sin_theta1 * theta1_ddot)
+                        + sin_theta1 * t1 - cos_theta1 * l1_ddot) - theta2_ddot * l2)
+            - theta2_ddot * I_p);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        qdd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>) {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let z_ddot = qdd[0];
+        let l1_ddot = qdd[1];
+        let theta1_ddot = qdd[2];
+        let theta2_ddot = qdd[3];
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = m_h + m_p;
+        let t1 = theta1_dot * t0;
+        let t2 = sin_theta1 * t1;
+        let t3 = t0 * cos_theta1;
+        let t4 = theta1_dot * cos_theta1;
+        let t5 = lit::<Real>(2.0) * l1_dot;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t6 = m_p * l2;
+        let t7 = theta1_dot * theta1_dot;
+        let t8 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t9 = theta2_dot * t8;
+        let t10 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t11 = theta2_dot * t9 + theta2_ddot * t10;
+        let t12 = l2 * t11;
+        let t13 = sin_theta1 * g + cos_theta1 * z_ddot;
+        let t14 = l1 * lit::<Real>(2.0);
+        let t15 = theta1_ddot * t14 + theta1_dot * t5;
+        let t16 = theta2_dot * t10;
+        let t17 = theta2_dot * t16 - theta2_ddot * t8;
+        let t18 = cos_theta1 * g;
+        let t19 = sin_theta1 * z_ddot;
+        let t20 = theta1_dot * t8;
+        let t21 = theta1_dot * t10;
+        let t22 = lit::<Real>(2.0) * t6;
+        let t23 = t1 * t14;
+        let mut dtau_dq = SMatrix::<Real, 4, 4>::zeros();
+        dtau_dq[(0, 1)] = -(theta1_dot * t2 - theta1_ddot * t3);
+        dtau_dq[(0, 2)] = -((t1 * t4 + sin_theta1 * t0 * theta1_ddot) * l1 + t2 * t5
+            - t3 * l1_ddot);
+        dtau_dq[(0, 3)] = -(theta2_dot * theta2_dot * cos_theta2
+            + sin_theta2 * theta2_ddot) * t6;
+        dtau_dq[(1, 1)] = -t0 * t7;
+        dtau_dq[(1, 2)] = m_p * (t12 + t13) + m_h * t13;
+        dtau_dq[(1, 3)] = -t6 * t11;
+        dtau_dq[(2, 1)] = m_p * (t12 + t13 + t15) + m_h * (t13 + t15);
+        dtau_dq[(2, 2)] = l1 * (m_p * (l2 * t17 + t18 - t19) + m_h * (t18 - t19));
+        dtau_dq[(2, 3)] = -l1 * t6 * t17;
+        dtau_dq[(3, 1)] = -t6 * (theta1_dot * t20 - theta1_ddot * t10);
+        dtau_dq[(3, 2)] = -t6
+            * (l1 * (theta1_dot * t21 + theta1_ddot * t8) + t5 * t20 - l1_ddot * t10);
+        dtau_dq[(3, 3)] = t6
+            * (sin_theta2
+                * (l1 * (sin_theta1 * t7 - theta1_ddot * cos_theta1) - z_ddot - t4 * t5
+                    - sin_theta1 * l1_ddot)
+                + cos_theta2
+                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t7)
+                        + theta1_dot * sin_theta1 * t5 - cos_theta1 * l1_ddot));
+        let mut dtau_dqd = SMatrix::<Real, 4, 4>::zeros();
+        dtau_dqd[(0, 1)] = t1 * cos_theta1 * lit::<Real>(2.0);
+        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (t2 * l1 - t3 * l1_dot);
+        dtau_dqd[(0, 3)] = -theta2_dot * sin_theta2 * t22;
+        dtau_dqd[(1, 2)] = -t23;
+        dtau_dqd[(1, 3)] = -t16 * t22;
+        dtau_dqd[(2, 1)] = t23;
+        dtau_dqd[(2, 2)] = t0 * l1 * t5;
+        dtau_dqd[(2, 3)] = l1 * t9 * t22;
+        dtau_dqd[(3, 1)] = t21 * t22;
+        dtau_dqd[(3, 2)] = -t22 * (l1 * t20 - l1_dot * t10);
+        (dtau_dq, dtau_dqd)
+    }
 }

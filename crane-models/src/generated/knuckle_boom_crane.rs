@@ -975,4 +975,604 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         -((d * cos_theta1 * cos_theta2 - t0 - t1) * lit::<Real>(2.0) * m + m_T * h_T
             - (t1 + t0 * lit::<Real>(2.0)) * m_J - t0 * m_B) * g * lit::<Real>(0.5)
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+        qd: &SVector<Real, 6>,
+        qdd: &SVector<Real, 6>,
+    ) -> SVector<Real, 6> {
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let alpha_dot = qd[0];
+        let beta_dot = qd[1];
+        let gamma_dot = qd[2];
+        let d_dot = qd[3];
+        let theta1_dot = qd[4];
+        let theta2_dot = qd[5];
+        let alpha_ddot = qdd[0];
+        let beta_ddot = qdd[1];
+        let gamma_ddot = qdd[2];
+        let d_ddot = qdd[3];
+        let theta1_ddot = qdd[4];
+        let theta2_ddot = qdd[5];
+        let m_B = params.m_B;
+        let m_J = params.m_J;
+        let m = params.m;
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let I_tot = params.I_tot;
+        let I_B = params.I_B;
+        let I_J = params.I_J;
+        let I_Bz = params.I_Bz;
+        let I_Jz = params.I_Jz;
+        let g = params.g;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t0 = beta_dot * sin_beta;
+        let t1 = l_B * t0;
+        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let t2 = gamma_dot * sin_gamma;
+        let t3 = l_J * t2;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t4 = t1 + t3 - sin_theta2 * d_dot;
+        let t5 = alpha_dot * lit::<Real>(2.0);
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t6 = cos_theta1 * cos_theta2;
+        let t7 = theta1_dot * t6;
+        let t8 = sin_theta2 * theta2_dot;
+        let t9 = d_dot * lit::<Real>(2.0);
+        let t10 = l_B * cos_beta;
+        let t11 = l_J * cos_gamma;
+        let t12 = cos_theta2 * sin_theta1;
+        let t13 = d_ddot * t12;
+        let t14 = t2 * t5;
+        let t15 = alpha_dot - sin_theta1 * theta2_dot;
+        let t16 = t6 * d;
+        let t17 = t10 + t11 + sin_theta2 * d;
+        let t18 = beta_dot * beta_dot;
+        let t19 = theta2_dot * theta2_dot;
+        let t20 = sin_beta * beta_ddot;
+        let t21 = gamma_dot * gamma_dot;
+        let t22 = sin_gamma * gamma_ddot;
+        let t23 = lit::<Real>(2.0) * theta2_dot;
+        let t24 = t10 + t11;
+        let t25 = alpha_dot * t6;
+        let t26 = lit::<Real>(2.0) * theta1_dot;
+        let t27 = cos_theta1 * theta2_dot * t26 + sin_theta1 * theta2_ddot;
+        let t28 = t27 - lit::<Real>(2.0) * alpha_ddot;
+        let t29 = t0 * t5;
+        let t30 = lit::<Real>(4.0) * m;
+        let t31 = l_B * lit::<Real>(2.0);
+        let t32 = alpha_ddot * t24;
+        let t33 = t29 - cos_beta * alpha_ddot;
+        let t34 = m_J * l_J * l_J + lit::<Real>(4.0) * I_Jz;
+        let t35 = l_J * (t22 + cos_gamma * t21);
+        let t36 = alpha_dot - sin_theta1 * t23;
+        let t37 = sin_theta1 * alpha_ddot - theta2_ddot;
+        let t38 = alpha_dot * t24;
+        let t39 = cos_theta2 * t9;
+        let t40 = d
+            * (alpha_dot * (sin_theta2 * t36 + t6 * t26) + cos_theta2 * t37
+                + sin_theta2 * t19) + alpha_dot * (t38 + t9 * t12)
+            - (theta2_dot * t39 + sin_theta2 * d_ddot);
+        let t41 = sin_gamma * t21 - cos_gamma * gamma_ddot;
+        let t42 = l_J * t41 - g;
+        let t43 = t8 * t26 - cos_theta2 * theta1_ddot;
+        let t44 = theta1_dot * theta1_dot;
+        let t45 = t6 * d_ddot
+            + d
+                * (sin_theta1 * t43
+                    - cos_theta1 * (cos_theta2 * (t19 + t44) + sin_theta2 * theta2_ddot))
+            - t9 * (theta1_dot * t12 + cos_theta1 * t8);
+        let t46 = alpha_dot * alpha_dot;
+        let t47 = t22 + cos_gamma * (t21 + t46);
+        let t48 = cos_beta * sin_beta;
+        let t49 = l_B * (beta_ddot + t46 * t48);
+        let t50 = lit::<Real>(2.0) * g;
+        let t51 = l_B * (t20 + cos_beta * t18);
+        let t52 = l_B * (sin_beta * t18 - cos_beta * beta_ddot);
+        let t53 = t18 + t46;
+        let t54 = sin_gamma * cos_gamma;
+        let t55 = t42 + t52;
+        let t56 = cos_theta2 * d;
+        let t57 = sin_theta1 * (t5 * (t1 + t3) - t32) + t44 * t56;
+        let t58 = alpha_dot * sin_theta1;
+        let mut tau = SVector::<Real, 6>::zeros();
+        tau[0] = -((l_B
+            * (cos_beta
+                * (t4 * t5 - (t7 - sin_theta1 * t8) * t9
+                    - alpha_ddot * (t10 + lit::<Real>(2.0) * t11) - t13) + t0 * t5 * t11)
+            + t11
+                * (l_J * (t14 - alpha_ddot * cos_gamma) - t13
+                    - t9 * (t7 + sin_theta2 * t15))
+            - d
+                * (cos_theta2
+                    * (sin_theta1
+                        * (theta1_dot * (t5 * t16 - theta1_dot * t17)
+                            + l_B * (cos_beta * (t18 - t19) + t20)
+                            + l_J * (cos_gamma * (t21 - t19) + t22))
+                        + cos_theta1
+                            * (d
+                                * ((sin_theta2 * alpha_dot * cos_theta1
+                                    + theta1_dot * cos_theta2) * t23 + sin_theta2 * theta1_ddot
+                                    - t6 * alpha_ddot) + theta1_ddot * t24
+                                - t9 * (t25 - sin_theta2 * theta1_dot))
+                        + t5 * theta2_dot * t24) + t9 * t15
+                    - sin_theta2
+                        * (l_B * (cos_beta * t28 + t29) + l_J * (t14 + cos_gamma * t28))
+                    - d * (t27 - alpha_ddot))) * t30
+            + cos_beta
+                * (l_B
+                    * (lit::<Real>(4.0) * (alpha_dot * (t3 + t0 * t31) - t32) * m_J
+                        + l_B * t33 * m_B) + lit::<Real>(4.0) * t33 * I_Bz)
+            + cos_gamma
+                * (t5 * (t2 * t34 + t0 * l_J * t31 * m_J) - alpha_ddot * cos_gamma * t34)
+            - alpha_ddot * lit::<Real>(4.0) * I_tot) * lit::<Real>(0.25);
+        tau[1] = lit::<Real>(0.25)
+            * (l_B
+                * (t30
+                    * (sin_beta * (t35 + t40) + l_B * beta_ddot - cos_beta * (t42 + t45))
+                    + lit::<Real>(2.0) * m_J
+                        * (l_J * (sin_beta * t47 - cos_beta * t41)
+                            + lit::<Real>(2.0) * (t49 + cos_beta * g))
+                    + m_B * (t49 + cos_beta * t50))
+                + lit::<Real>(4.0) * (I_Bz * t46 * t48 + beta_ddot * I_B));
+        tau[2] = lit::<Real>(0.25)
+            * (l_J
+                * (t30
+                    * (sin_gamma * (t40 + t51) + l_J * gamma_ddot
+                        - cos_gamma * (t45 + t52 - g))
+                    + m_J
+                        * (t31
+                            * (cos_beta * (sin_gamma * t53 + cos_gamma * beta_ddot)
+                                - sin_beta * (cos_gamma * t18 - sin_gamma * beta_ddot))
+                            + l_J * (gamma_ddot + t46 * t54) + cos_gamma * t50))
+                + lit::<Real>(4.0) * (I_Jz * t46 * t54 + gamma_ddot * I_J));
+        tau[3] = -m
+            * (cos_theta2
+                * (cos_theta1 * (alpha_dot * d * (sin_theta2 * t26 - t25) - t55) + t57)
+                + sin_theta2 * (l_B * (t20 + cos_beta * t53) + l_J * t47)
+                + d * (t19 + alpha_dot * t36) - d_ddot);
+        tau[4] = -m * t56
+            * (sin_theta1 * t55 + d * t43
+                - cos_theta1
+                    * (alpha_ddot * t17
+                        - alpha_dot * (t4 * lit::<Real>(2.0) + t56 * (t58 - t23)))
+                - theta1_dot * t39);
+        tau[5] = -d * m
+            * (sin_theta2 * (cos_theta1 * (t55 + t16 * t46) - t57)
+                + cos_theta2 * (t35 + t51 + alpha_dot * (t38 + t16 * t26)) + d * t37
+                + t9 * (t58 - theta2_dot));
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+        qd: &SVector<Real, 6>,
+        qdd: &SVector<Real, 6>,
+    ) -> (SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>) {
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let alpha_dot = qd[0];
+        let beta_dot = qd[1];
+        let gamma_dot = qd[2];
+        let d_dot = qd[3];
+        let theta1_dot = qd[4];
+        let theta2_dot = qd[5];
+        let alpha_ddot = qdd[0];
+        let beta_ddot = qdd[1];
+        let gamma_ddot = qdd[2];
+        let d_ddot = qdd[3];
+        let theta1_ddot = qdd[4];
+        let theta2_ddot = qdd[5];
+        let m_B = params.m_B;
+        let m_J = params.m_J;
+        let m = params.m;
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let I_Bz = params.I_Bz;
+        let I_Jz = params.I_Jz;
+        let g = params.g;
+        let t0 = beta_dot * beta_dot;
+        let t1 = theta1_dot * theta1_dot;
+        let t2 = theta2_dot * theta2_dot;
+        let t3 = t1 + t2;
+        let t4 = t0 - t3;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t5 = alpha_dot * lit::<Real>(2.0);
+        let t6 = theta2_dot * t5 + cos_theta1 * theta1_ddot;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t7 = theta1_dot * lit::<Real>(2.0);
+        let t8 = theta2_dot * t7;
+        let t9 = sin_theta1 * theta2_ddot;
+        let t10 = cos_theta1 * t8 + t9;
+        let t11 = lit::<Real>(2.0) * alpha_ddot;
+        let t12 = t10 - t11;
+        let t13 = t12 * sin_theta2;
+        let t14 = l_B * lit::<Real>(2.0);
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t15 = alpha_ddot * cos_beta;
+        let t16 = theta2_dot * sin_theta1;
+        let t17 = alpha_dot - t16;
+        let t18 = cos_theta1 * cos_theta2;
+        let t19 = theta1_dot * t18;
+        let t20 = sin_theta2 * t17 + t19;
+        let t21 = lit::<Real>(2.0) * d_dot;
+        let t22 = sin_theta1 * cos_theta2;
+        let t23 = d_ddot * t22;
+        let t24 = t20 * t21 + t23;
+        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let t25 = alpha_dot * sin_gamma;
+        let t26 = sin_theta2 * d;
+        let t27 = t14 * cos_beta;
+        let t28 = cos_gamma * l_J;
+        let t29 = cos_theta2 * d;
+        let t30 = sin_theta1 * t29;
+        let t31 = lit::<Real>(2.0) * m;
+        let t32 = t27 + t28;
+        let t33 = lit::<Real>(2.0) * m_J;
+        let t34 = t32 * t33;
+        let t35 = l_B * cos_beta * m_B;
+        let t36 = t34 + t35;
+        let t37 = lit::<Real>(1.0) - lit::<Real>(2.0) * cos_beta * cos_beta;
+        let t38 = gamma_dot * sin_gamma;
+        let t39 = alpha_dot * t37;
+        let t40 = lit::<Real>(4.0) * I_Bz;
+        let t41 = gamma_dot * gamma_dot;
+        let t42 = t41 - t3;
+        let t43 = beta_dot * sin_beta;
+        let t44 = l_B * cos_beta;
+        let t45 = lit::<Real>(2.0) * t28;
+        let t46 = lit::<Real>(1.0) - lit::<Real>(2.0) * cos_gamma * cos_gamma;
+        let t47 = alpha_ddot * sin_gamma;
+        let t48 = alpha_dot * t46;
+        let t49 = lit::<Real>(4.0) * I_Jz;
+        let t50 = alpha_dot * lit::<Real>(4.0);
+        let t51 = cos_theta1 * t29;
+        let t52 = t28 + t44;
+        let t53 = lit::<Real>(2.0) * t26 + t52;
+        let t54 = sin_beta * beta_ddot;
+        let t55 = sin_gamma * gamma_ddot;
+        let t56 = cos_theta1 * sin_theta2;
+        let t57 = alpha_dot * t56 + theta1_dot * cos_theta2;
+        let t58 = theta2_dot * lit::<Real>(2.0);
+        let t59 = theta1_ddot * sin_theta2;
+        let t60 = alpha_ddot * t18;
+        let t61 = theta1_ddot * t52;
+        let t62 = alpha_dot * t18;
+        let t63 = theta1_dot * sin_theta2;
+        let t64 = t62 - t63;
+        let t65 = theta2_dot * t52;
+        let t66 = t5 * t65;
+        let t67 = t5 * t43;
+        let t68 = t5 * t38;
+        let t69 = sin_theta1 * sin_theta2;
+        let t70 = t19 - theta2_dot * t69;
+        let t71 = d_dot * t22;
+        let t72 = l_B * (t54 + t4 * cos_beta) + l_J * (t55 + cos_gamma * t42);
+        let t73 = t26 + t52;
+        let t74 = theta2_dot * t29;
+        let t75 = sin_theta2 * d_dot;
+        let t76 = d + sin_theta2 * t52;
+        let t77 = theta1_dot * sin_theta1;
+        let t78 = cos_theta1 * d_dot;
+        let t79 = d_ddot * t52;
+        let t80 = theta1_dot * t52;
+        let t81 = theta1_dot * t51;
+        let t82 = cos_theta1 * alpha_ddot;
+        let t83 = t5 * cos_theta1;
+        let t84 = d_dot * t83;
+        let t85 = lit::<Real>(2.0) * cos_theta2;
+        let t86 = theta1_ddot + theta2_dot * t83;
+        let t87 = t9 - t11;
+        let t88 = t1 * lit::<Real>(2.0);
+        let t89 = alpha_dot * t52;
+        let t90 = sin_theta1 * t65;
+        let t91 = t21 * t22;
+        let t92 = l_J * (t55 + cos_gamma * t41);
+        let t93 = alpha_dot - sin_theta1 * t58;
+        let t94 = sin_theta1 * alpha_ddot;
+        let t95 = t94 - theta2_ddot;
+        let t96 = alpha_dot * (sin_theta2 * t93 + t7 * t18) + cos_theta2 * t95
+            + t2 * sin_theta2;
+        let t97 = sin_theta2 * d_ddot - (d * t96 - theta2_dot * cos_theta2 * t21);
+        let t98 = sin_gamma * t41 - cos_gamma * gamma_ddot;
+        let t99 = l_J * t98 - g;
+        let t100 = theta2_dot * t56 + theta1_dot * t22;
+        let t101 = t8 * sin_theta2 - theta1_ddot * cos_theta2;
+        let t102 = t3 * cos_theta2 + theta2_ddot * sin_theta2;
+        let t103 = sin_theta1 * t101 - cos_theta1 * t102;
+        let t104 = t21 * t100 - (t18 * d_ddot + d * t103);
+        let t105 = alpha_dot * alpha_dot;
+        let t106 = m * lit::<Real>(4.0);
+        let t107 = l_B * alpha_dot * t39;
+        let t108 = t41 + t105;
+        let t109 = t55 + cos_gamma * t108;
+        let t110 = lit::<Real>(2.0) * g;
+        let t111 = t31 + m_J;
+        let t112 = alpha_dot * alpha_dot * t111;
+        let t113 = cos_gamma * t111;
+        let t114 = sin_gamma * t111;
+        let t115 = l_B * l_J;
+        let t116 = lit::<Real>(0.5) * t115;
+        let t117 = l_B * m;
+        let t118 = sin_theta1 * t102 + cos_theta1 * t101;
+        let t119 = t5 * t100 - t60;
+        let t120 = alpha_dot * sin_beta;
+        let t121 = cos_beta * t70 + t18 * t120;
+        let t122 = sin_theta2 * t95 - alpha_dot * (cos_theta2 * t93 - t7 * t56)
+            - t2 * cos_theta2;
+        let t123 = cos_theta1 * (t3 * sin_theta2 - cos_theta2 * theta2_ddot)
+            + sin_theta1 * (t59 + cos_theta2 * t8);
+        let t124 = sin_theta1 * alpha_dot;
+        let t125 = t124 - theta2_dot;
+        let t126 = sin_beta * t125 + cos_beta * t77;
+        let t127 = theta2_dot * cos_beta;
+        let t128 = sin_theta2 * t126 - t18 * t127;
+        let t129 = cos_theta2 * sin_beta - cos_beta * t56;
+        let t130 = l_B * (t54 + t0 * cos_beta);
+        let t131 = l_B * (t0 * sin_beta - cos_beta * beta_ddot);
+        let t132 = t0 + t105;
+        let t133 = l_J * m;
+        let t134 = cos_gamma * t70 + t18 * t25;
+        let t135 = sin_gamma * t125 + cos_gamma * t77;
+        let t136 = theta2_dot * cos_gamma;
+        let t137 = sin_theta2 * t135 - t18 * t136;
+        let t138 = cos_theta2 * sin_gamma - cos_gamma * t56;
+        let t139 = sin_theta1 * t5;
+        let t140 = beta_dot * (t139 - beta_dot * cos_theta1);
+        let t141 = t94 - cos_theta1 * beta_ddot;
+        let t142 = gamma_dot * (t139 - cos_theta1 * gamma_dot);
+        let t143 = t94 - cos_theta1 * gamma_ddot;
+        let t144 = cos_theta1 * cos_theta1;
+        let t145 = cos_theta2 * cos_theta2;
+        let t146 = alpha_dot * (lit::<Real>(1.0) - t144 * t145);
+        let t147 = theta1_dot * sin_theta2 * t18;
+        let t148 = t5 * d;
+        let t149 = t99 + t131;
+        let t150 = l_J * t38;
+        let t151 = l_B * t43 + t150;
+        let t152 = alpha_ddot * t52;
+        let t153 = t5 * t151 - t152;
+        let t154 = cos_theta1 * t153;
+        let t155 = d * t83;
+        let t156 = t149 + lit::<Real>(2.0) * t51 * t105;
+        let t157 = cos_theta1 * t156;
+        let t158 = sin_theta1 * t153 + t29 * t88;
+        let t159 = sin_theta2 * (t157 - t158)
+            + cos_theta2 * (t92 + t130 + alpha_dot * (t89 + lit::<Real>(4.0) * t81));
+        let t160 = beta_dot * sin_theta1;
+        let t161 = beta_dot * cos_beta;
+        let t162 = sin_theta1 * gamma_dot;
+        let t163 = t75 - t151;
+        let t164 = lit::<Real>(2.0) * t145;
+        let t165 = lit::<Real>(1.0) - t164;
+        let t166 = sin_theta1 * t156;
+        let t167 = d * m;
+        let t168 = t52 + t26 * t144;
+        let t169 = sin_theta2 * t151;
+        let t170 = cos_beta * t40;
+        let t171 = t32 * m_J;
+        let t172 = cos_gamma * t49;
+        let t173 = t73 * t106;
+        let t174 = t34 + t35 + t173;
+        let t175 = t30 * t106;
+        let t176 = theta1_dot * t73;
+        let t177 = d_dot * t52;
+        let t178 = alpha_dot * t168;
+        let t179 = cos_gamma * sin_beta - cos_beta * sin_gamma;
+        let t180 = t115 * (m_J * t179 + t31 * t179);
+        let t181 = l_B * t31;
+        let t182 = l_J * t31;
+        let t183 = t29 * t31;
+        let t184 = t57 * t183;
+        let t185 = d * t31;
+        let t186 = t125 * t185;
+        let t187 = alpha_dot * cos_theta1;
+        let t188 = cos_theta2 * t31 * t64 * d * d;
+        let mut dtau_dq = SMatrix::<Real, 6, 6>::zeros();
+        dtau_dq[(0, 1)] = -(l_B
+            * (((((t4 * sin_theta1 + t6) * cos_theta2 - t13) * d + t14 * t15 + t24
+                - lit::<Real>(2.0) * (gamma_dot * t25 - alpha_ddot * cos_gamma) * l_J)
+                * sin_beta + beta_dot * t5 * (cos_beta * (t26 + t27 + t28) - l_B)
+                - cos_beta * beta_ddot * t30) * t31 + alpha_ddot * sin_beta * t36
+                - alpha_dot
+                    * (beta_dot
+                        * (l_B * (m_B * t37 + m_J * t37 * lit::<Real>(4.0))
+                            - cos_beta * t28 * t33) + l_J * sin_beta * t33 * t38))
+            - (beta_dot * t39 - t15 * sin_beta) * t40) * lit::<Real>(0.5);
+        dtau_dq[(0, 2)] = -lit::<Real>(0.5)
+            * (l_J
+                * (t31
+                    * (sin_gamma
+                        * (t24 + d * (cos_theta2 * (t6 + sin_theta1 * t42) - t13)
+                            + t11 * t28 - t14 * (alpha_dot * t43 - t15))
+                        + t5 * gamma_dot * (cos_gamma * (t26 + t44 + t45) - l_J)
+                        - cos_gamma * t30 * gamma_ddot)
+                    - m_J
+                        * (alpha_dot
+                            * (t14 * sin_gamma * t43
+                                - gamma_dot * (t14 * cos_beta * cos_gamma - l_J * t46))
+                            - t32 * t47)) - (gamma_dot * t48 - cos_gamma * t47) * t49);
+        dtau_dq[(0, 3)] = m
+            * (cos_theta2
+                * (sin_theta1
+                    * (theta1_dot * (t50 * t51 - theta1_dot * t53)
+                        + l_B * (cos_beta * (t0 - t2) + t54)
+                        + l_J * (cos_gamma * (t41 - t2) + t55))
+                    + cos_theta1
+                        * (lit::<Real>(2.0) * d * (t57 * t58 + t59 - t60) + t61
+                            - t21 * t64) + t66)
+                - sin_theta2
+                    * (l_B * (t12 * cos_beta + t67) + l_J * (t12 * cos_gamma + t68))
+                - lit::<Real>(2.0) * (d * (t10 - alpha_ddot) - t17 * d_dot));
+        dtau_dq[(0, 4)] = m
+            * (d
+                * (cos_theta2
+                    * (cos_theta1
+                        * (d * (t50 * t70 + t11 * t22 - t1 * sin_theta2) + t50 * t71
+                            + t72) - sin_theta1 * (theta1_ddot * t73 + t7 * (t74 + t75))
+                        - theta1_dot * t5 * t29) + t58 * (t76 * t77 - t78)
+                    - cos_theta1 * theta2_ddot * t76) + t18 * t79
+                - t21 * (t22 * t80 + t56 * t65));
+        dtau_dq[(0, 5)] = -m
+            * (d
+                * (sin_theta2
+                    * (t66 + sin_theta1 * (t72 + t50 * t81)
+                        + cos_theta1 * (t61 + (d * (t8 - t82) - t84) * t85))
+                    + d * (cos_theta1 * t86 - t1 * sin_theta1)
+                    + theta1_dot * cos_theta1 * t21
+                    - cos_theta2
+                        * (lit::<Real>(2.0) * cos_theta1
+                            * (theta1_dot * (cos_theta2 * t21 - t65) + t29 * t86)
+                            - l_B * (t67 + cos_beta * t87)
+                            - l_J * (t68 + cos_gamma * t87) - t30 * t88)) + t69 * t79
+                - t21 * (cos_theta2 * (t89 - t90) - t56 * t80));
+        dtau_dq[(1, 1)] = (l_B
+            * ((cos_beta * (alpha_dot * (alpha_dot * t32 + t91) + t92 - t97)
+                + sin_beta * (t99 - t104) - l_B * t105) * t106
+                - t33
+                    * (lit::<Real>(2.0) * (t107 + sin_beta * g)
+                        - l_J * (cos_beta * t109 + sin_beta * t98))
+                - m_B * (t107 + sin_beta * t110)) - t37 * t40 * t105)
+            * lit::<Real>(0.25);
+        dtau_dq[(1, 2)] = -(sin_beta
+            * (sin_gamma * (t112 + t41 * t111) - gamma_ddot * t113)
+            + cos_beta * (gamma_dot * gamma_dot * t113 + gamma_ddot * t114)) * t116;
+        dtau_dq[(1, 3)] = (sin_beta * t96 - cos_beta * t103) * t117;
+        dtau_dq[(1, 4)] = -t117
+            * (d * (cos_beta * t118 + sin_beta * t119) - t21 * t121 - cos_beta * t23);
+        dtau_dq[(1, 5)] = -t117
+            * (d * (sin_beta * t122 + cos_beta * t123) + t21 * t128 + d_ddot * t129);
+        dtau_dq[(2, 1)] = -t116
+            * (sin_beta * (sin_gamma * (t112 + t0 * t111) + beta_ddot * t113)
+                + cos_beta * (beta_dot * beta_dot * t113 - beta_ddot * t114));
+        dtau_dq[(2, 2)] = lit::<Real>(0.25)
+            * (l_J
+                * (t106
+                    * (cos_gamma
+                        * (alpha_dot * (t91 + alpha_dot * (t44 + t45)) + t130 - t97)
+                        + sin_gamma * (t131 - g - t104) - l_J * t105)
+                    + m_J
+                        * (t14
+                            * (cos_beta * (cos_gamma * t132 - sin_gamma * beta_ddot)
+                                + sin_beta * (cos_gamma * beta_ddot + t0 * sin_gamma))
+                            - alpha_dot * l_J * t48 - sin_gamma * t110))
+                - t46 * t49 * t105);
+        dtau_dq[(2, 3)] = (sin_gamma * t96 - cos_gamma * t103) * t133;
+        dtau_dq[(2, 4)] = -t133
+            * (d * (cos_gamma * t118 + sin_gamma * t119) - t21 * t134 - t23 * cos_gamma);
+        dtau_dq[(2, 5)] = -t133
+            * (d * (sin_gamma * t122 + cos_gamma * t123) + t21 * t137 + d_ddot * t138);
+        dtau_dq[(3, 1)] = -t117
+            * (cos_beta * (cos_theta2 * t140 + sin_theta2 * beta_ddot)
+                - sin_beta * (sin_theta2 * t132 - cos_theta2 * t141));
+        dtau_dq[(3, 2)] = -t133
+            * (cos_gamma * (cos_theta2 * t142 + sin_theta2 * gamma_ddot)
+                - sin_gamma * (sin_theta2 * t108 - cos_theta2 * t143));
+        dtau_dq[(3, 3)] = -m
+            * (t2 + alpha_dot * (t146 + lit::<Real>(2.0) * (t147 - t16)) + t1 * t145);
+        dtau_dq[(3, 4)] = m
+            * (cos_theta2 * (sin_theta1 * ((t63 - t62) * t148 - t149) - t154)
+                + theta2_dot * t155);
+        dtau_dq[(3, 5)] = m * (theta1_dot * t155 - t159);
+        dtau_dq[(4, 1)] = -t29 * t117
+            * ((t83 + t160) * t161 + sin_beta * (t82 + sin_theta1 * beta_ddot));
+        dtau_dq[(4, 2)] = -t29 * t133
+            * (gamma_dot * cos_gamma * (t83 + t162)
+                + sin_gamma * (t82 + sin_theta1 * gamma_ddot));
+        dtau_dq[(4, 3)] = cos_theta2 * m
+            * (cos_theta1 * (alpha_ddot * t53 - t5 * (t29 * (t124 - t58) - t163))
+                - sin_theta1 * t149
+                - lit::<Real>(2.0) * (d * t101 - theta1_dot * cos_theta2 * d_dot));
+        dtau_dq[(4, 4)] = t29 * m
+            * (t29 * t105 - t157 - sin_theta1 * (t5 * (t74 + t163) + alpha_ddot * t73));
+        dtau_dq[(4, 5)] = (d
+            * (t8 * t165 + cos_theta1 * alpha_ddot * (t164 - lit::<Real>(1.0)))
+            - sin_theta2
+                * (cos_theta1 * (t152 + t5 * (t29 * t58 - t151))
+                    + t85 * (theta1_ddot * d + theta1_dot * t21) - t166)
+            - d_dot * t83 * t165) * t167;
+        dtau_dq[(5, 1)] = d * t117
+            * (sin_beta * (sin_theta2 * t141 + cos_theta2 * t132)
+                + cos_beta * (sin_theta2 * t140 - cos_theta2 * beta_ddot));
+        dtau_dq[(5, 2)] = d * t133
+            * (sin_gamma * (sin_theta2 * t143 + cos_theta2 * t108)
+                + cos_gamma * (sin_theta2 * t142 - cos_theta2 * gamma_ddot));
+        dtau_dq[(5, 3)] = -m * (t159 + lit::<Real>(2.0) * (d * t95 + d_dot * t125));
+        dtau_dq[(5, 4)] = t167
+            * (sin_theta2 * (t154 + t166) + d * (t5 * t77 * t145 - t82) - t84);
+        dtau_dq[(5, 5)] = t167
+            * (cos_theta2 * (t158 + cos_theta1 * (t148 * (t7 * sin_theta2 - t62) - t149))
+                + sin_theta2 * (l_B * (t54 + cos_beta * t132) + l_J * t109)
+                + d * (t105 * t144 - t1));
+        let mut dtau_dqd = SMatrix::<Real, 6, 6>::zeros();
+        dtau_dqd[(0, 0)] = -lit::<Real>(0.5)
+            * (t106
+                * (l_B * (cos_beta * (t151 - t75) + t28 * t43) + t28 * (t150 - t75)
+                    - d
+                        * (d_dot
+                            + cos_theta2 * (theta2_dot * t168 + t18 * (d * t77 - t78))
+                            - t169)) + t43 * (l_B * t36 + t170)
+                + t38 * (l_J * t171 + t172));
+        dtau_dqd[(0, 1)] = -lit::<Real>(0.5)
+            * (t120 * (t170 + l_B * t174) - l_B * t161 * t175);
+        dtau_dqd[(0, 2)] = -lit::<Real>(0.5)
+            * (t25 * (t172 + l_J * (t171 + t173)) - gamma_dot * t28 * t175);
+        dtau_dqd[(0, 3)] = t31
+            * (sin_theta2 * (t81 + t89 - t90) + d * (t146 - t16) + t18 * t80);
+        dtau_dqd[(0, 4)] = t31
+            * (d
+                * (cos_theta1
+                    * (cos_theta2 * (t75 + alpha_dot * t30)
+                        - theta2_dot * sin_theta2 * t73) - t22 * t176) + t18 * t177);
+        dtau_dqd[(0, 5)] = t31
+            * (d * (cos_theta2 * (t178 - t90) - t56 * t176 - sin_theta1 * d_dot)
+                - t69 * t177);
+        dtau_dqd[(1, 0)] = sin_beta * lit::<Real>(0.5)
+            * (l_B * (alpha_dot * t174 + t106 * (t71 + d * t70))
+                + cos_beta * I_Bz * t50);
+        dtau_dqd[(1, 2)] = gamma_dot * t180;
+        dtau_dqd[(1, 3)] = (cos_theta2 * t126 + t56 * t127) * t181;
+        dtau_dqd[(1, 4)] = t181 * (d * t121 + cos_beta * t71);
+        dtau_dqd[(1, 5)] = -t181 * (d * t128 + d_dot * t129);
+        dtau_dqd[(2, 0)] = sin_gamma * lit::<Real>(0.5)
+            * (l_J * (t106 * (t71 + t89 + d * t20) + alpha_dot * t171)
+                + cos_gamma * I_Jz * t50);
+        dtau_dqd[(2, 1)] = -beta_dot * t180;
+        dtau_dqd[(2, 3)] = (cos_theta2 * t135 + t56 * t136) * t182;
+        dtau_dqd[(2, 4)] = t182 * (d * t134 + cos_gamma * t71);
+        dtau_dqd[(2, 5)] = -t182 * (d * t137 + d_dot * t138);
+        dtau_dqd[(3, 0)] = -t31
+            * (d * (t146 + t147 - t16) + alpha_dot * sin_theta2 * t52 + t22 * t151);
+        dtau_dqd[(3, 1)] = -t181
+            * (t22 * t120 - beta_dot * (t18 * sin_beta - sin_theta2 * cos_beta));
+        dtau_dqd[(3, 2)] = -t182
+            * (t22 * t25 - gamma_dot * (t18 * sin_gamma - sin_theta2 * cos_gamma));
+        dtau_dqd[(3, 4)] = -t184;
+        dtau_dqd[(3, 5)] = t186;
+        dtau_dqd[(4, 0)] = -t31 * t51 * (t29 * t125 - t163);
+        dtau_dqd[(4, 1)] = -sin_beta * t29 * t181 * (t160 + t187);
+        dtau_dqd[(4, 2)] = -sin_gamma * t29 * t182 * (t162 + t187);
+        dtau_dqd[(4, 3)] = t184;
+        dtau_dqd[(4, 4)] = t183 * (cos_theta2 * d_dot - theta2_dot * t26);
+        dtau_dqd[(4, 5)] = t188;
+        dtau_dqd[(5, 0)] = -t185
+            * (cos_theta2 * (t81 + t178) - sin_theta1 * (t169 - d_dot));
+        dtau_dqd[(5, 1)] = d * t181
+            * (t69 * t120 - beta_dot * (sin_beta * t56 + cos_theta2 * cos_beta));
+        dtau_dqd[(5, 2)] = d * t182
+            * (t25 * t69 - gamma_dot * (sin_gamma * t56 + cos_theta2 * cos_gamma));
+        dtau_dqd[(5, 3)] = -t186;
+        dtau_dqd[(5, 4)] = -t188;
+        dtau_dqd[(5, 5)] = d_dot * t185;
+        (dtau_dq, dtau_dqd)
+    }
 }

@@ -371,4 +371,105 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let cos_alpha = alpha.cos();
         (lit::<Real>(1.0) - cos_beta * cos_alpha) * R * m_p * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        qdd: &SVector<Real, 4>,
+    ) -> SVector<Real, 4> {
+        let alpha = q[2];
+        let beta = q[3];
+        let alpha_dot = qd[2];
+        let beta_dot = qd[3];
+        let x_ddot = qdd[0];
+        let y_ddot = qdd[1];
+        let alpha_ddot = qdd[2];
+        let beta_ddot = qdd[3];
+        let R = params.R;
+        let m_t = params.m_t;
+        let m_b = params.m_b;
+        let m_p = params.m_p;
+        let I_p = params.I_p;
+        let g = params.g;
+        let t0 = alpha_dot * alpha_dot;
+        let t1 = beta_dot * beta_dot;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t2 = lit::<Real>(2.0) * alpha_dot * beta_dot;
+        let t3 = cos_beta * R;
+        let mut tau = SVector::<Real, 4>::zeros();
+        tau[0] = -(((((t0 + t1) * sin_alpha - cos_alpha * alpha_ddot) * cos_beta
+            + (cos_alpha * t2 + sin_alpha * beta_ddot) * sin_beta) * R - x_ddot) * m_p
+            - x_ddot * m_t);
+        tau[1] = -(m_p * (R * (t1 * sin_beta - cos_beta * beta_ddot) - y_ddot)
+            - y_ddot * (m_t + m_b));
+        tau[2] = -(m_p
+            * (R * (t2 * sin_beta - alpha_ddot * cos_beta) - sin_alpha * g
+                - cos_alpha * x_ddot) * t3 - alpha_ddot * I_p);
+        tau[3] = R * m_p
+            * (sin_beta * (t0 * t3 + cos_alpha * g - sin_alpha * x_ddot) + beta_ddot * R
+                + cos_beta * y_ddot) + beta_ddot * I_p;
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        qdd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>) {
+        let alpha = q[2];
+        let beta = q[3];
+        let alpha_dot = qd[2];
+        let beta_dot = qd[3];
+        let x_ddot = qdd[0];
+        let y_ddot = qdd[1];
+        let alpha_ddot = qdd[2];
+        let beta_ddot = qdd[3];
+        let R = params.R;
+        let m_p = params.m_p;
+        let g = params.g;
+        let t0 = beta_dot * lit::<Real>(2.0);
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t1 = alpha_dot * sin_alpha;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t2 = alpha_dot * alpha_dot;
+        let t3 = beta_dot * beta_dot;
+        let t4 = t2 + t3;
+        let t5 = R * m_p;
+        let t6 = alpha_dot * cos_alpha;
+        let t7 = cos_alpha * g;
+        let t8 = sin_alpha * x_ddot;
+        let t9 = sin_beta * cos_beta;
+        let t10 = lit::<Real>(2.0) * R;
+        let t11 = sin_alpha * g + cos_alpha * x_ddot;
+        let t12 = sin_beta * t5;
+        let t13 = lit::<Real>(2.0) * t5;
+        let t14 = t9 * m_p * R * R;
+        let t15 = lit::<Real>(2.0) * alpha_dot * t14;
+        let mut dtau_dq = SMatrix::<Real, 4, 4>::zeros();
+        dtau_dq[(0, 2)] = ((t0 * t1 - cos_alpha * beta_ddot) * sin_beta
+            - (cos_alpha * t4 + sin_alpha * alpha_ddot) * cos_beta) * t5;
+        dtau_dq[(0, 3)] = -t5
+            * (cos_beta * (t0 * t6 + sin_alpha * beta_ddot)
+                - sin_beta * (sin_alpha * t4 - cos_alpha * alpha_ddot));
+        dtau_dq[(1, 3)] = -t5 * (t3 * cos_beta + beta_ddot * sin_beta);
+        dtau_dq[(2, 2)] = cos_beta * t5 * (t7 - t8);
+        dtau_dq[(2, 3)] = t5
+            * ((beta_dot * alpha_dot
+                * (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_beta * cos_beta)
+                - alpha_ddot * t9) * t10 - sin_beta * t11);
+        dtau_dq[(3, 2)] = -t11 * t12;
+        dtau_dq[(3, 3)] = -t5
+            * (t2 * R + sin_beta * y_ddot - cos_beta * (t7 + t2 * cos_beta * t10 - t8));
+        let mut dtau_dqd = SMatrix::<Real, 4, 4>::zeros();
+        dtau_dqd[(0, 2)] = -(t1 * cos_beta + beta_dot * cos_alpha * sin_beta) * t13;
+        dtau_dqd[(0, 3)] = -t13 * (sin_beta * t6 + beta_dot * sin_alpha * cos_beta);
+        dtau_dqd[(1, 3)] = -t0 * t12;
+        dtau_dqd[(2, 2)] = -t0 * t14;
+        dtau_dqd[(2, 3)] = -t15;
+        dtau_dqd[(3, 2)] = t15;
+        (dtau_dq, dtau_dqd)
+    }
 }

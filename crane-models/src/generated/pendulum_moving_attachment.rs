@@ -238,4 +238,50 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let cos_theta = theta.cos();
         (lit::<Real>(1.0) - cos_theta) * m * L * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        qdd: &SVector<Real, 2>,
+    ) -> SVector<Real, 2> {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let x0_ddot = qdd[0];
+        let theta_ddot = qdd[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let mut tau = SVector::<Real, 2>::zeros();
+        tau[0] = ((theta_dot * theta_dot * sin_theta - cos_theta * theta_ddot) * L
+            + x0_ddot) * m + x0_ddot * m0;
+        tau[1] = L * m * (theta_ddot * L + sin_theta * g - cos_theta * x0_ddot);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        qdd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>) {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let x0_ddot = qdd[0];
+        let theta_ddot = qdd[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * L;
+        let mut dtau_dq = SMatrix::<Real, 2, 2>::zeros();
+        dtau_dq[(0, 1)] = (theta_dot * theta_dot * cos_theta + sin_theta * theta_ddot)
+            * t0;
+        dtau_dq[(1, 1)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
+        let mut dtau_dqd = SMatrix::<Real, 2, 2>::zeros();
+        dtau_dqd[(0, 1)] = theta_dot * sin_theta * t0 * lit::<Real>(2.0);
+        (dtau_dq, dtau_dqd)
+    }
 }

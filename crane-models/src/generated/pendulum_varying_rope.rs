@@ -277,4 +277,74 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let cos_theta = theta.cos();
         -L * m * g * cos_theta
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+        qdd: &SVector<Real, 3>,
+    ) -> SVector<Real, 3> {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let x0_ddot = qdd[0];
+        let L_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let g = params.g;
+        let t0 = theta_dot * theta_dot;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t1 = theta_dot * L_dot;
+        let mut tau = SVector::<Real, 3>::zeros();
+        tau[0] = ((t0 * sin_theta - cos_theta * theta_ddot) * L + x0_ddot
+            - cos_theta * lit::<Real>(2.0) * t1 - sin_theta * L_ddot) * m + x0_ddot * m0;
+        tau[1] = -m * (t0 * L + cos_theta * g + sin_theta * x0_ddot - L_ddot);
+        tau[2] = L * m
+            * (theta_ddot * L + lit::<Real>(2.0) * t1 + sin_theta * g
+                - cos_theta * x0_ddot);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+        qdd: &SVector<Real, 3>,
+    ) -> (SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>) {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let x0_ddot = qdd[0];
+        let L_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let m = params.m;
+        let g = params.g;
+        let t0 = theta_dot * theta_dot;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t1 = theta_dot * lit::<Real>(2.0);
+        let t2 = sin_theta * g;
+        let t3 = cos_theta * x0_ddot;
+        let t4 = m * L;
+        let t5 = t1 * t4;
+        let mut dtau_dq = SMatrix::<Real, 3, 3>::zeros();
+        dtau_dq[(0, 1)] = (t0 * sin_theta - cos_theta * theta_ddot) * m;
+        dtau_dq[(0, 2)] = m
+            * ((t0 * cos_theta + sin_theta * theta_ddot) * L + sin_theta * L_dot * t1
+                - cos_theta * L_ddot);
+        dtau_dq[(1, 1)] = -t0 * m;
+        dtau_dq[(1, 2)] = m * (t2 - t3);
+        dtau_dq[(2, 1)] = m * (t2 + theta_ddot * L * lit::<Real>(2.0) + L_dot * t1 - t3);
+        dtau_dq[(2, 2)] = (cos_theta * g + sin_theta * x0_ddot) * t4;
+        let mut dtau_dqd = SMatrix::<Real, 3, 3>::zeros();
+        dtau_dqd[(0, 1)] = -cos_theta * m * t1;
+        dtau_dqd[(0, 2)] = m * lit::<Real>(2.0)
+            * (theta_dot * sin_theta * L - cos_theta * L_dot);
+        dtau_dqd[(1, 2)] = -t5;
+        dtau_dqd[(2, 1)] = t5;
+        dtau_dqd[(2, 2)] = L_dot * lit::<Real>(2.0) * t4;
+        (dtau_dq, dtau_dqd)
+    }
 }

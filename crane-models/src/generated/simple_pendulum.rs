@@ -184,4 +184,38 @@ impl LagrangianModel<1> for SimplePendulum {
         let cos_theta = theta.cos();
         (lit::<Real>(1.0) - cos_theta) * m * L * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+        qdd: &SVector<Real, 1>,
+    ) -> SVector<Real, 1> {
+        let theta = q[0];
+        let theta_ddot = qdd[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let sin_theta = theta.sin();
+        let mut tau = SVector::<Real, 1>::zeros();
+        tau[0] = L * (L * theta_ddot + g * sin_theta) * m;
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+        _qdd: &SVector<Real, 1>,
+    ) -> (SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>) {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let cos_theta = theta.cos();
+        let mut dtau_dq = SMatrix::<Real, 1, 1>::zeros();
+        dtau_dq[(0, 0)] = m * L * g * cos_theta;
+        let dtau_dqd = SMatrix::<Real, 1, 1>::zeros();
+        (dtau_dq, dtau_dqd)
+    }
 }

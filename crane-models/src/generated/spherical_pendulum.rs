@@ -249,4 +249,70 @@ impl LagrangianModel<2> for SphericalPendulum {
         let cos_phi_y = phi_y.cos();
         (lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * m * L * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        qdd: &SVector<Real, 2>,
+    ) -> SVector<Real, 2> {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let phi_x_ddot = qdd[0];
+        let phi_y_ddot = qdd[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t0 = L * m;
+        let mut tau = SVector::<Real, 2>::zeros();
+        tau[0] = -cos_phi_y
+            * ((phi_x_dot * phi_y_dot * sin_phi_y * lit::<Real>(2.0)
+                - cos_phi_y * phi_x_ddot) * L - g * sin_phi_x) * t0;
+        tau[1] = t0
+            * (L * (cos_phi_y * sin_phi_y * phi_x_dot * phi_x_dot + phi_y_ddot)
+                + sin_phi_y * g * cos_phi_x);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        qdd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>) {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let phi_x_ddot = qdd[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = m * L;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t1 = g * cos_phi_x;
+        let t2 = (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
+            * phi_x_dot;
+        let t3 = cos_phi_y * sin_phi_y;
+        let t4 = g * sin_phi_y;
+        let t5 = m * lit::<Real>(2.0) * t3 * L * L;
+        let t6 = phi_x_dot * t5;
+        let mut dtau_dq = SMatrix::<Real, 2, 2>::zeros();
+        dtau_dq[(0, 0)] = cos_phi_y * t0 * t1;
+        dtau_dq[(0, 1)] = t0
+            * (L * lit::<Real>(2.0) * (phi_y_dot * t2 - phi_x_ddot * t3)
+                - sin_phi_x * t4);
+        dtau_dq[(1, 0)] = -t0 * sin_phi_x * t4;
+        dtau_dq[(1, 1)] = -t0 * (L * phi_x_dot * t2 - cos_phi_y * t1);
+        let mut dtau_dqd = SMatrix::<Real, 2, 2>::zeros();
+        dtau_dqd[(0, 0)] = -phi_y_dot * t5;
+        dtau_dqd[(0, 1)] = -t6;
+        dtau_dqd[(1, 0)] = t6;
+        (dtau_dq, dtau_dqd)
+    }
 }

@@ -394,4 +394,114 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let cos_phi_y = phi_y.cos();
         (((lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * L + z0) * m + z0 * m0) * g
     }
+
+    fn inverse_dynamics<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+        qdd: &SVector<Real, 5>,
+    ) -> SVector<Real, 5> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let x0_ddot = qdd[0];
+        let y0_ddot = qdd[1];
+        let z0_ddot = qdd[2];
+        let phi_x_ddot = qdd[3];
+        let phi_y_ddot = qdd[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let t0 = phi_y_dot * phi_y_dot;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = phi_x_dot * phi_x_dot;
+        let t2 = cos_phi_y * (t0 + t1) + sin_phi_y * phi_y_ddot;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t3 = phi_y_dot * sin_phi_y * phi_x_dot * lit::<Real>(2.0)
+            - cos_phi_y * phi_x_ddot;
+        let t4 = g + z0_ddot;
+        let t5 = cos_phi_y * L;
+        let mut tau = SVector::<Real, 5>::zeros();
+        tau[0] = ((t0 * sin_phi_y - cos_phi_y * phi_y_ddot) * L + x0_ddot) * m
+            + x0_ddot * m0;
+        tau[1] = -(m * (L * (t2 * sin_phi_x + t3 * cos_phi_x) - y0_ddot) - m0 * y0_ddot);
+        tau[2] = -(m * (L * (sin_phi_x * t3 - t2 * cos_phi_x) - g - z0_ddot) - m0 * t4);
+        tau[3] = -m * (L * t3 - sin_phi_x * t4 - cos_phi_x * y0_ddot) * t5;
+        tau[4] = L * m
+            * (sin_phi_y * (cos_phi_x * t4 + t1 * t5 - sin_phi_x * y0_ddot)
+                + phi_y_ddot * L - cos_phi_y * x0_ddot);
+        tau
+    }
+
+    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+        qdd: &SVector<Real, 5>,
+    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>) {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let x0_ddot = qdd[0];
+        let y0_ddot = qdd[1];
+        let z0_ddot = qdd[2];
+        let phi_x_ddot = qdd[3];
+        let phi_y_ddot = qdd[4];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let t0 = phi_y_dot * phi_y_dot;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = sin_phi_y * phi_y_ddot;
+        let t2 = m * L;
+        let t3 = phi_y_dot * sin_phi_y;
+        let t4 = phi_x_dot * lit::<Real>(2.0) * t3 - cos_phi_y * phi_x_ddot;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t5 = phi_x_dot * phi_x_dot;
+        let t6 = t0 + t5;
+        let t7 = t1 + cos_phi_y * t6;
+        let t8 = cos_phi_y * lit::<Real>(2.0);
+        let t9 = phi_y_dot * phi_x_dot;
+        let t10 = t8 * t9 + sin_phi_y * phi_x_ddot;
+        let t11 = sin_phi_y * t6 - cos_phi_y * phi_y_ddot;
+        let t12 = g + z0_ddot;
+        let t13 = cos_phi_x * t12;
+        let t14 = sin_phi_x * y0_ddot;
+        let t15 = sin_phi_x * t12;
+        let t16 = L * t8;
+        let t17 = cos_phi_x * y0_ddot;
+        let t18 = t2 * lit::<Real>(2.0);
+        let t19 = cos_phi_y * phi_x_dot;
+        let t20 = sin_phi_y * phi_x_dot;
+        let t21 = phi_y_dot * cos_phi_y;
+        let t22 = t8 * m * L * L;
+        let t23 = t20 * t22;
+        let mut dtau_dq = SMatrix::<Real, 5, 5>::zeros();
+        dtau_dq[(0, 4)] = (t0 * cos_phi_y + t1) * t2;
+        dtau_dq[(1, 3)] = t2 * (t4 * sin_phi_x - t7 * cos_phi_x);
+        dtau_dq[(1, 4)] = -t2 * (cos_phi_x * t10 - sin_phi_x * t11);
+        dtau_dq[(2, 3)] = -t2 * (sin_phi_x * t7 + t4 * cos_phi_x);
+        dtau_dq[(2, 4)] = -t2 * (cos_phi_x * t11 + sin_phi_x * t10);
+        dtau_dq[(3, 3)] = cos_phi_y * t2 * (t13 - t14);
+        dtau_dq[(3, 4)] = t2
+            * (L * lit::<Real>(2.0) * t9
+                * (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
+                - sin_phi_y * (t15 + phi_x_ddot * t16 + t17));
+        dtau_dq[(4, 3)] = -sin_phi_y * t2 * (t15 + t17);
+        dtau_dq[(4, 4)] = -t2
+            * (L * t5 - cos_phi_y * (t13 + t5 * t16 - t14) - sin_phi_y * x0_ddot);
+        let mut dtau_dqd = SMatrix::<Real, 5, 5>::zeros();
+        dtau_dqd[(0, 4)] = t3 * t18;
+        dtau_dqd[(1, 3)] = -t18 * (sin_phi_x * t19 + t3 * cos_phi_x);
+        dtau_dqd[(1, 4)] = -t18 * (cos_phi_x * t20 + sin_phi_x * t21);
+        dtau_dqd[(2, 3)] = t18 * (cos_phi_x * t19 - t3 * sin_phi_x);
+        dtau_dqd[(2, 4)] = -t18 * (sin_phi_x * t20 - cos_phi_x * t21);
+        dtau_dqd[(3, 3)] = -t3 * t22;
+        dtau_dqd[(3, 4)] = -t23;
+        dtau_dqd[(4, 3)] = t23;
+        (dtau_dq, dtau_dqd)
+    }
 }
