@@ -32,6 +32,9 @@ fn main() {
                 o.trig,
                 o.roots
             );
+            for (name, ops) in &g.function_ops {
+                println!("  {name}: {} ops", ops.total());
+            }
         }
         Err(d) => {
             eprintln!("{d}");

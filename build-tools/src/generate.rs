@@ -21,6 +21,8 @@ pub struct Generated {
     pub source: String,
     /// Operations of M + C + G together.
     pub mcg_ops: OpCounts,
+    /// Operations of every generated function, by name, in the order of the table.
+    pub function_ops: Vec<(&'static str, OpCounts)>,
     /// Units of work the derivation and simplification took (see [`crate::symbolic::MAX_WORK`]).
     pub work: u64,
 }
@@ -52,6 +54,10 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
         .map(|p| p.op_counts())
         .unwrap_or_default();
     let work = programs.work();
+    let function_ops = programs
+        .iter()
+        .map(|(f, p)| (f.name, p.op_counts()))
+        .collect();
     let source = emit_model(&model, &programs).map_err(|e| {
         model.error(
             Span::default(),
@@ -62,6 +68,7 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
         model,
         source,
         mcg_ops,
+        function_ops,
         work,
     })
 }

@@ -130,7 +130,7 @@ pub const MAX_NESTING: u32 = 64;
 /// Largest number of terms one polynomial may have before a derivation is stopped.
 pub const MAX_TERMS: usize = 200_000;
 /// Most work one model may take, in units of about one factor of one term touched by a
-/// product or a sum. The largest models here need about 0.2 million; this budget is a few
+/// product or a sum. The largest models here need about 0.6 million; this budget is a few
 /// seconds of work, and [`MAX_TIME`] stops whatever it does not catch.
 pub const MAX_WORK: u64 = 50_000_000;
 /// Wall-clock limit of one model's derivation.
