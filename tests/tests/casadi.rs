@@ -1,6 +1,7 @@
 //! The generated code against an independent derivation: `build-tools/casadi/crosscheck.py`
-//! reads the same model files with its own parser, derives M, C, G, Ṁ with CasADi and
-//! writes the values at sampled states to `tests/fixtures/casadi/<model>.json`.
+//! reads the same model files with its own parser, derives M, C, G, Ṁ, the inverse dynamics
+//! ID = M q̈ + C q̇ + G and its Jacobians ∂ID/∂q, ∂ID/∂q̇ with CasADi and writes the values at
+//! sampled states (each with its own q̈) to `tests/fixtures/casadi/<model>.json`.
 //!
 //! Tolerance rule ([`crane_tests::checks::close`] with [`Scale::Reference`]): an entry
 //! passes when |ours − CasADi| ≤ 1e-12 · s, where s is the largest absolute entry of that
@@ -25,6 +26,12 @@ struct Sample {
     Mdot: Vec<Vec<f64>>,
     T: f64,
     V: f64,
+    qdd: Vec<f64>,
+    ID: Vec<f64>,
+    /// Row i is ∂ID_i/∂q.
+    dID_dq: Vec<Vec<f64>>,
+    /// Row i is ∂ID_i/∂q̇.
+    dID_dqd: Vec<Vec<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -78,6 +85,9 @@ fn generated_code_matches_casadi() {
             let e = model
                 .evaluate(&values, &s.q, &s.qd)
                 .expect("sample inside the domain");
+            let (id, by_q, by_qd) = model
+                .inverse_dynamics_derivatives(&values, &s.q, &s.qd, &s.qdd)
+                .expect("sample inside the domain");
             let flat = |m: &[Vec<f64>]| m.concat();
             let results = [
                 close(
@@ -104,6 +114,21 @@ fn generated_code_matches_casadi() {
                 ),
                 close("T", &e.kinetic_energy, &s.T, TOLERANCE, Scale::Reference),
                 close("V", &e.potential_energy, &s.V, TOLERANCE, Scale::Reference),
+                close("ID", &id, &s.ID, TOLERANCE, Scale::Reference),
+                close(
+                    "dID_dq",
+                    &by_q,
+                    &flat(&s.dID_dq),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close(
+                    "dID_dqd",
+                    &by_qd,
+                    &flat(&s.dID_dqd),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
             ];
             for r in results {
                 if let Err(msg) = r {
