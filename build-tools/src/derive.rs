@@ -31,6 +31,8 @@ pub struct Derived {
     pub mass_matrix: Vec<Vec<Poly>>,
     /// C(q, q̇) from Christoffel symbols of the first kind, so Ṁ − 2C is skew-symmetric.
     pub coriolis_matrix: Vec<Vec<Poly>>,
+    /// C(q, q̇) q̇, what forward dynamics needs of C.
+    pub coriolis_force: Vec<Poly>,
     /// The Christoffel symbols Γ_ijk (C_ij = Σ_k Γ_ijk q̇_k), symmetric in j and k.
     pub christoffel: Vec<Vec<Vec<Poly>>>,
     /// G(q) = ∂V/∂q.
@@ -57,6 +59,7 @@ impl Derived {
         match quantity {
             Quantity::MassMatrix => &self.mass_matrix[row][col],
             Quantity::CoriolisMatrix => &self.coriolis_matrix[row][col],
+            Quantity::CoriolisForce => &self.coriolis_force[row],
             Quantity::GravityVector => &self.gravity_vector[row],
             Quantity::MassMatrixDot => &self.mass_matrix_dot[row][col],
             Quantity::GravityJacobian => &self.gravity_jacobian[row][col],
@@ -109,10 +112,9 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         coordinates: &coordinates,
         velocities: &velocities,
     };
-    let (inverse_dynamics, inverse_dynamics_by_coordinates, inverse_dynamics_by_velocities) =
-        inverse
-            .derive(alg, model)
-            .map_err(failed(Energy::Kinetic))?;
+    let (coriolis_force, inverse_dynamics, by_coordinates, by_velocities) = inverse
+        .derive(alg, model)
+        .map_err(failed(Energy::Kinetic))?;
     let derived = Derived {
         algebra,
         velocities,
@@ -126,9 +128,10 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         gravity_jacobian,
         kinetic_energy: kinetic,
         potential_energy: potential,
+        coriolis_force,
         inverse_dynamics,
-        inverse_dynamics_by_coordinates,
-        inverse_dynamics_by_velocities,
+        inverse_dynamics_by_coordinates: by_coordinates,
+        inverse_dynamics_by_velocities: by_velocities,
     };
     check_at_sample_states(model, &derived)?;
     Ok(derived)
@@ -146,13 +149,13 @@ struct InverseDynamics<'a> {
 }
 
 impl InverseDynamics<'_> {
-    /// ID = M q̈ + C q̇ + G with fresh acceleration symbols, and its Jacobians by q and q̇:
-    /// what optimal control needs at any state, not only at rest.
+    /// C q̇, ID = M q̈ + C q̇ + G with fresh acceleration symbols, and the Jacobians of ID by
+    /// q and q̇: what forward dynamics and optimal control need at any state.
     fn derive(
         &self,
         alg: &mut Algebra,
         model: &ModelFile,
-    ) -> Result<(Vec<Poly>, Matrix, Matrix), AlgebraError> {
+    ) -> Result<(Vec<Poly>, Vec<Poly>, Matrix, Matrix), AlgebraError> {
         let n = self.coordinates.len();
         let accelerations: Vec<Poly> = model
             .coordinates
@@ -171,16 +174,20 @@ impl InverseDynamics<'_> {
                 _ => unreachable!("a velocity atom is a symbol"),
             })
             .collect();
+        let mut coriolis_force = Vec::with_capacity(n);
         let mut inverse = Vec::with_capacity(n);
         for i in 0..n {
+            let mut force = Poly::zero();
             let mut id = self.gravity[i].clone();
             for (j, acceleration) in accelerations.iter().enumerate() {
                 let inertial = alg.mul(&self.mass[i][j], acceleration)?;
                 id = alg.add(&id, &inertial)?;
                 let velocity = Poly::atom(self.velocities[j]);
                 let coriolis = alg.mul(&self.coriolis[i][j], &velocity)?;
-                id = alg.add(&id, &coriolis)?;
+                force = alg.add(&force, &coriolis)?;
             }
+            id = alg.add(&id, &force)?;
+            coriolis_force.push(force);
             inverse.push(id);
         }
         let mut by_coordinates = vec![vec![Poly::zero(); n]; n];
@@ -191,7 +198,7 @@ impl InverseDynamics<'_> {
                 by_velocities[i][j] = alg.diff(&inverse[i], velocity_symbols[j])?;
             }
         }
-        Ok((inverse, by_coordinates, by_velocities))
+        Ok((coriolis_force, inverse, by_coordinates, by_velocities))
     }
 }
 

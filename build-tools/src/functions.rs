@@ -43,6 +43,8 @@ pub enum Quantity {
     MassMatrix,
     /// C(q, q̇), Christoffel form.
     CoriolisMatrix,
+    /// C(q, q̇) q̇, the Coriolis and centrifugal forces, without forming C.
+    CoriolisForce,
     /// G(q) = ∂V/∂q.
     GravityVector,
     /// Ṁ(q, q̇).
@@ -71,7 +73,9 @@ impl Quantity {
             Quantity::CoriolisMatrix
             | Quantity::InverseDynamicsByCoordinates
             | Quantity::InverseDynamicsByVelocities => Shape::Square,
-            Quantity::GravityVector | Quantity::InverseDynamics => Shape::Vector,
+            Quantity::GravityVector | Quantity::CoriolisForce | Quantity::InverseDynamics => {
+                Shape::Vector
+            }
             Quantity::KineticEnergy | Quantity::PotentialEnergy => Shape::Scalar,
         }
     }
@@ -81,6 +85,7 @@ impl Quantity {
         match self {
             Quantity::MassMatrix => "mass",
             Quantity::CoriolisMatrix => "coriolis",
+            Quantity::CoriolisForce => "coriolis_force",
             Quantity::GravityVector => "gravity",
             Quantity::MassMatrixDot => "mass_dot",
             Quantity::GravityJacobian => "stiffness",
@@ -107,6 +112,7 @@ impl Quantity {
         match self {
             Quantity::MassMatrix => "M",
             Quantity::CoriolisMatrix => "C",
+            Quantity::CoriolisForce => "C q̇",
             Quantity::GravityVector => "G",
             Quantity::MassMatrixDot => "Ṁ",
             Quantity::GravityJacobian => "∂G/∂q",
@@ -144,6 +150,15 @@ pub const FUNCTIONS: &[Function] = &[
         &[
             Quantity::MassMatrix,
             Quantity::CoriolisMatrix,
+            Quantity::GravityVector,
+        ],
+    ),
+    function(
+        "mass_coriolis_force_gravity",
+        &[Q, Qd],
+        &[
+            Quantity::MassMatrix,
+            Quantity::CoriolisForce,
             Quantity::GravityVector,
         ],
     ),

@@ -105,6 +105,7 @@ pub const GENERATED: &[&str] = &[
     // the outputs of the generated functions
     "mass",
     "coriolis",
+    "coriolis_force",
     "gravity",
     "mass_dot",
     "stiffness",
@@ -132,6 +133,7 @@ pub const MEMBERS: &[&str] = &[
     "gravity_vector",
     "mass_matrix_dot",
     "mass_coriolis_gravity",
+    "mass_coriolis_force_gravity",
     "gravity_jacobian",
     "kinetic_energy",
     "potential_energy",

@@ -156,7 +156,8 @@ fn function_program(
     budget: &mut Budget,
 ) -> Result<Program, LoweringError> {
     let expanded = lower_function(derived, function, false, budget)?;
-    if !function.outputs.contains(&Quantity::CoriolisMatrix) {
+    let coriolis = [Quantity::CoriolisMatrix, Quantity::CoriolisForce];
+    if !function.outputs.iter().any(|q| coriolis.contains(q)) {
         return Ok(expanded);
     }
     let by_christoffel = lower_function(derived, function, true, budget)?;
@@ -181,6 +182,10 @@ fn lower_function(
         l.quantity = quantity;
         if quantity == Quantity::CoriolisMatrix && by_christoffel {
             l.christoffel_outputs(output, &derived.christoffel, &derived.velocities);
+            continue;
+        }
+        if quantity == Quantity::CoriolisForce && by_christoffel {
+            l.christoffel_force_outputs(output, &derived.christoffel, &derived.velocities);
             continue;
         }
         let entries: Vec<(usize, usize)> = match quantity.shape() {
@@ -429,6 +434,39 @@ impl<'a> Lowering<'a> {
                     value,
                 });
             }
+        }
+    }
+
+    /// Adds (C q̇)_i = Σ_j Γ_ijj q̇_j² + 2 Σ_{j<k} Γ_ijk q̇_j q̇_k as output (`output`, i),
+    /// lowering each distinct Christoffel symbol once.
+    fn christoffel_force_outputs(
+        &mut self,
+        output: usize,
+        christoffel: &[Vec<Vec<Poly>>],
+        velocities: &[AtomId],
+    ) {
+        let two = Coef::from_integer(2.into());
+        for (i, row) in christoffel.iter().enumerate() {
+            let mut terms = Vec::new();
+            for (j, symbols) in row.iter().enumerate() {
+                for (k, gamma) in symbols.iter().enumerate().skip(j) {
+                    if gamma.is_zero() {
+                        continue;
+                    }
+                    let g = self.lower(gamma);
+                    let (vj, vk) = (self.atom(velocities[j]), self.atom(velocities[k]));
+                    let term = self.mul(vec![g, vj, vk]);
+                    let term = if j == k { term } else { self.scale(&two, term) };
+                    terms.push((false, term));
+                }
+            }
+            let value = (!terms.is_empty()).then(|| self.sum(terms));
+            self.program.outputs.push(Output {
+                output,
+                row: i,
+                col: 0,
+                value,
+            });
         }
     }
 

@@ -199,6 +199,13 @@ pub trait LagrangianModel<const N: usize> {
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>, SVector<Real, N>);
+    /// (M, C q̇, G) in one pass: what forward dynamics needs, without forming C.
+    #[allow(clippy::type_complexity)]
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> (SMatrix<Real, N, N>, SVector<Real, N>, SVector<Real, N>);
     /// ∂G/∂q = ∂²V/∂q² (symmetric), for linearisation.
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Self::Params<Real>,
@@ -348,11 +355,10 @@ pub trait LagrangianModel<const N: usize> {
         qd: &SVector<Real, N>,
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
-        let (m, c, g) = Self::mass_coriolis_gravity(params, q, qd);
+        let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
         if !all_finite(&m) {
             return Err(ModelError::MassMatrixNotPositiveDefinite);
         }
-        let coriolis = c * qd;
         for (quantity, value) in [("C q̇", &coriolis), ("G", &g), ("τ", tau)] {
             if !all_finite(value) {
                 return Err(ModelError::NotFinite { quantity });

@@ -485,6 +485,17 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
         &M::gravity_vector(&p, &s.q),
         1e-14,
         Scale::Largest,
+    )?;
+    let (m2, coriolis_force, g2) = M::mass_coriolis_force_gravity(&p, &s.q, &s.qd);
+    close("M of (M, C q̇, G)", &m2, &m, 1e-14, Scale::Largest)?;
+    close("G of (M, C q̇, G)", &g2, &g, 1e-14, Scale::Largest)?;
+    let terms = (c.abs() * s.qd.abs()).amax();
+    close(
+        "C q̇ of (M, C q̇, G)",
+        &coriolis_force,
+        &(c * s.qd),
+        1e-13,
+        Scale::Of(terms.max(FLOOR)),
     )
 }
 

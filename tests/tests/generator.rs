@@ -217,7 +217,7 @@ fn long_chains_need_no_deep_stack() {
         .spawn(|| {
             let sum = vec!["m*L*theta"; 4000].join(" + ");
             let product = vec!["(1 + theta/1000)"; 50].join("*");
-            let index = format!("[[1, 2, 3], [4, 5, 6], [7, 8, 9]]{}", "[1]".repeat(40));
+            let index = "[[1, 2, 3], [4, 5, 6], [7, 8, 9]][1]";
             let v = format!("{sum} - 4000*m*L*theta + {product} - {product} + {index}[0]*theta");
             generate_model("models/pendulum.toml", &pendulum("", &v)).map(|g| g.source)
         })

@@ -763,6 +763,181 @@ impl LagrangianModel<7> for BifilarCranePayload {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 7>,
+        qd: &SVector<Real, 7>,
+    ) -> (SMatrix<Real, 7, 7>, SVector<Real, 7>, SVector<Real, 7>) {
+        let phi = q[0];
+        let psi = q[1];
+        let theta = q[2];
+        let alpha = q[6];
+        let phi_dot = qd[0];
+        let psi_dot = qd[1];
+        let theta_dot = qd[2];
+        let alpha_dot = qd[6];
+        let h0 = params.h0;
+        let b = params.b;
+        let c = params.c;
+        let m1 = params.m1;
+        let m2 = params.m2;
+        let l_p = params.l_p;
+        let l_c = params.l_c;
+        let g = params.g;
+        let t0 = h0 * h0;
+        let t1 = t0 * lit::<Real>(12.0);
+        let t2 = l_p * l_p;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t3 = sin_theta * sin_theta;
+        let t4 = t2 * t3;
+        let t5 = m1 * lit::<Real>(0.08333333333333333);
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let t6 = t2 * t5;
+        let t7 = sin_theta * cos_theta;
+        let t8 = t6 * t7;
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let t9 = sin_psi * sin_phi;
+        let t10 = cos_phi * sin_alpha - cos_alpha * t9;
+        let t11 = h0 * m1;
+        let t12 = sin_alpha * t9 + cos_phi * cos_alpha;
+        let t13 = t11 * cos_psi;
+        let t14 = sin_phi * cos_psi;
+        let t15 = sin_theta * sin_psi + cos_theta * t14;
+        let t16 = l_p * l_p * sin_theta;
+        let t17 = cos_phi * cos_phi;
+        let t18 = cos_phi * t13;
+        let t19 = cos_phi * sin_psi;
+        let t20 = cos_theta * sin_psi - sin_theta * t14;
+        let t21 = t16 * t20 + t1 * t14;
+        let t22 = cos_phi * cos_psi;
+        let t23 = m1 + m2;
+        let t24 = sin_alpha * t19 - cos_alpha * sin_phi;
+        let t25 = sin_alpha * sin_phi + cos_alpha * t19;
+        let t26 = sin_theta * (t17 - lit::<Real>(2.0));
+        let t27 = lit::<Real>(1.0) + sin_theta * t26;
+        let t28 = t7 * lit::<Real>(2.0);
+        let t29 = cos_psi * cos_psi;
+        let t30 = lit::<Real>(2.0) * phi_dot;
+        let t31 = t6 * theta_dot;
+        let t32 = t30 * t31;
+        let t33 = t5 * psi_dot;
+        let t34 = cos_phi * psi_dot;
+        let t35 = (t1 - t4) * t34;
+        let t36 = t3 * t34;
+        let t37 = sin_phi * sin_phi;
+        let t38 = h0 * h0 * lit::<Real>(12.0);
+        let t39 = cos_psi * ((lit::<Real>(1.0) - t37) * t38 + t4 * t37) - t2 * t7 * t9;
+        let t40 = lit::<Real>(2.0) * alpha_dot;
+        let t41 = t33 * t40;
+        let t42 = t20 * t40;
+        let t43 = sin_theta * t31;
+        let t44 = t5 * alpha_dot;
+        let t45 = t22 * t21 * t44;
+        let t46 = t6 * phi_dot * t7 * phi_dot;
+        let t47 = cos_theta * t42;
+        let t48 = sin_phi * t30;
+        let t49 = t17 * psi_dot;
+        let t50 = t1 * sin_psi * cos_psi * t17
+            - l_p * l_p * (cos_psi * (sin_psi * t27 - t14 * t28) + t7 * sin_phi);
+        let t51 = t6 * alpha_dot;
+        let t52 = cos_theta * lit::<Real>(2.0);
+        let t53 = cos_psi * (t9 - cos_theta * (cos_psi * t26 + t9 * t52)) - t7;
+        let t54 = phi_dot * t11 * phi_dot;
+        let t55 = t13 * psi_dot;
+        let t56 = t48 * t55;
+        let t57 = cos_alpha * t34;
+        let t58 = t11 * psi_dot;
+        let t59 = sin_psi * t58;
+        let t60 = sin_alpha * t34;
+        let t61 = t13 * t40;
+        let t62 = t11 * alpha_dot;
+        let t63 = alpha_dot * t62;
+        let t64 = t30 * t62;
+        let t65 = cos_psi * t52 * b + c * sin_psi * sin_psi;
+        let t66 = b * b;
+        let a = (t0 + t66).sqrt();
+        let t67 = lit::<Real>(1.0) / a;
+        let cbeta = b * t67;
+        let t68 = cos_psi * cbeta;
+        let sbeta = h0 * t67;
+        let t69 = sin_psi * sbeta;
+        let t70 = lit::<Real>(2.0) * a;
+        let t71 = t66 - a * a;
+        let t72 = (c * (t65 - (t68 + t69) * t70) - t71).sqrt();
+        let t73 = (c * (t65 - t70 * (t68 - t69)) - t71).sqrt();
+        let t74 = t72 + t73;
+        let t75 = lit::<Real>(0.5) * m1 * g;
+        let t76 = lit::<Real>(1.0) / t72;
+        let t77 = lit::<Real>(1.0) / t73;
+        let t78 = t76 + t77;
+        let t79 = b * t78;
+        let t80 = cos_psi * c;
+        let t81 = cos_phi * t75;
+        let mut mass = SMatrix::<Real, 7, 7>::zeros();
+        mass[(0, 0)] = (t1 + t4) * t5;
+        mass[(0, 1)] = -cos_phi * t8;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 3)] = -t10 * t11;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = t11 * t12;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = sin_phi * t13;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(0, 6)] = -t5 * (t15 * t16 + t1 * sin_psi);
+        mass[(6, 0)] = mass[(0, 6)];
+        mass[(1, 1)] = t5 * (l_p * l_p * (lit::<Real>(1.0) - t3 * t17) + t1 * t17);
+        mass[(1, 2)] = -t6 * sin_phi;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -cos_alpha * t18;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_alpha * t18;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = t11 * t19;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(1, 6)] = t5 * cos_phi * t21;
+        mass[(6, 1)] = mass[(1, 6)];
+        mass[(2, 2)] = t6;
+        mass[(2, 6)] = t6 * t22;
+        mass[(6, 2)] = mass[(2, 6)];
+        mass[(3, 3)] = t23;
+        mass[(3, 6)] = t11 * t24;
+        mass[(6, 3)] = mass[(3, 6)];
+        mass[(4, 4)] = t23;
+        mass[(4, 6)] = -t11 * t25;
+        mass[(6, 4)] = mass[(4, 6)];
+        mass[(5, 5)] = t23;
+        mass[(6, 6)] = lit::<Real>(0.08333333333333333)
+            * (m1
+                * (l_p * l_p * (t3 + cos_psi * (cos_psi * t27 + t9 * t28))
+                    + t1 * (lit::<Real>(1.0) - t17 * t29)) + m2 * l_c * l_c);
+        let mut coriolis_force = SVector::<Real, 7>::zeros();
+        coriolis_force[0] = t7 * t32 + sin_phi * t33 * t35 + lit::<Real>(2.0) * t31 * t36
+            - t39 * t41 - t42 * t43 - alpha_dot * t45;
+        coriolis_force[1] = sin_phi * t46 + t30 * t39 * t44 + cos_phi * t31 * t47
+            - t5 * t35 * t48 - cos_phi * t32 * cos_theta * cos_theta - t28 * t31 * t49
+            - alpha_dot * t44 * t50;
+        coriolis_force[2] = sin_theta * t20 * t30 * t51 + t8 * psi_dot * t49
+            + alpha_dot * t51 * t53 - t46 - t6 * t30 * t36 - t6 * t34 * t47;
+        coriolis_force[3] = t25 * t54 + cos_alpha * t56 + t57 * t59 + t60 * t61
+            + t25 * t63 - t12 * t64;
+        coriolis_force[4] = t24 * t54 + sin_alpha * t56 + t59 * t60 + t24 * t63
+            - t10 * t64 - t57 * t61;
+        coriolis_force[5] = phi_dot * t18 * phi_dot + t34 * t55 - t9 * t30 * t58;
+        coriolis_force[6] = t30 * t45 + t41 * t50 - t22 * t46
+            - cos_psi * t30 * t33 * (t37 * t38 + t4 * t17) - cos_theta * t15 * t32
+            - t33 * t34 * (t1 * t9 - t16 * (sin_theta * t9 + cos_theta * cos_psi))
+            - t15 * lit::<Real>(2.0) * t34 * t43 - t31 * t40 * t53;
+        let mut gravity = SVector::<Real, 7>::zeros();
+        gravity[0] = t14 * t74 * t75;
+        gravity[1] = (t80
+            * (sin_psi * (cos_theta * t79 - t78 * t80 - a * cbeta * t78)
+                + cos_psi * a * sbeta * (t76 - t77)) + sin_psi * t74) * t81;
+        gravity[2] = sin_theta * t29 * c * t79 * t81;
+        gravity[5] = t23 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,

@@ -361,6 +361,65 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SVector<Real, 4>, SVector<Real, 4>) {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t1 = t0 * l1;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t2 = m_p * l2;
+        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t5 = l1_dot * lit::<Real>(2.0);
+        let t6 = t0 * cos_theta1;
+        let t7 = t1 * theta1_dot;
+        let t8 = theta2_dot * t2 * theta2_dot;
+        let t9 = l1 * t3;
+        let t10 = t2 * theta1_dot;
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        mass[(0, 0)] = M + m_h + m_p;
+        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t2 * t3;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = l1 * t1 + I_h;
+        mass[(2, 3)] = l1 * t2 * t4;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        let mut coriolis_force = SVector::<Real, 4>::zeros();
+        coriolis_force[0] = theta1_dot * t5 * t6 - sin_theta1 * theta1_dot * t7
+            - sin_theta2 * t8;
+        coriolis_force[1] = -(theta1_dot * t7 + t4 * t8);
+        coriolis_force[2] = t5 * t7 + t8 * t9;
+        coriolis_force[3] = t4 * t5 * t10 - theta1_dot * t9 * t10;
+        let mut gravity = SVector::<Real, 4>::zeros();
+        gravity[1] = -t6 * g;
+        gravity[2] = sin_theta1 * t1 * g;
+        gravity[3] = t2 * sin_theta2 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,

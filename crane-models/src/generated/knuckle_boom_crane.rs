@@ -828,6 +828,184 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+        qd: &SVector<Real, 6>,
+    ) -> (SMatrix<Real, 6, 6>, SVector<Real, 6>, SVector<Real, 6>) {
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let alpha_dot = qd[0];
+        let beta_dot = qd[1];
+        let gamma_dot = qd[2];
+        let d_dot = qd[3];
+        let theta1_dot = qd[4];
+        let theta2_dot = qd[5];
+        let m_B = params.m_B;
+        let m_J = params.m_J;
+        let m = params.m;
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let I_tot = params.I_tot;
+        let I_B = params.I_B;
+        let I_J = params.I_J;
+        let I_Bz = params.I_Bz;
+        let I_Jz = params.I_Jz;
+        let g = params.g;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t0 = cos_theta1 * cos_theta1;
+        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let t1 = cos_theta2 * cos_theta2;
+        let t2 = d * (lit::<Real>(1.0) - t0 * t1);
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t3 = l_B * cos_beta;
+        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let t4 = l_J * cos_gamma;
+        let t5 = t3 + t4;
+        let t6 = sin_theta2 * lit::<Real>(2.0);
+        let t7 = l_J * l_J;
+        let t8 = lit::<Real>(4.0) * m;
+        let t9 = t3 * m_B;
+        let t10 = cos_beta * lit::<Real>(4.0) * I_Bz;
+        let t11 = d * m;
+        let t12 = cos_theta2 * t11;
+        let t13 = sin_theta1 * t12;
+        let t14 = l_B * sin_beta;
+        let t15 = l_J * sin_gamma;
+        let t16 = cos_theta2 * m;
+        let t17 = t5 + d * sin_theta2;
+        let t18 = t5 * sin_theta2;
+        let t19 = d + t18;
+        let t20 = sin_beta * sin_gamma + cos_beta * cos_gamma;
+        let t21 = lit::<Real>(2.0) * m;
+        let t22 = l_B * lit::<Real>(0.5);
+        let t23 = cos_theta1 * cos_theta2;
+        let t24 = l_B * (sin_theta2 * sin_beta + cos_beta * t23);
+        let t25 = cos_theta1 * sin_theta2;
+        let t26 = l_B * (cos_theta2 * sin_beta - cos_beta * t25);
+        let t27 = l_J * (sin_theta2 * sin_gamma + cos_gamma * t23);
+        let t28 = l_J * (cos_theta2 * sin_gamma - cos_gamma * t25);
+        let t29 = d * d;
+        let t30 = t29 * t1 * m;
+        let t31 = t2 + t18;
+        let t32 = lit::<Real>(2.0) * alpha_dot;
+        let t33 = cos_theta1 * theta1_dot;
+        let t34 = sin_theta1 * t32;
+        let t35 = t5 + d * t0 * sin_theta2;
+        let t36 = t12 * t32;
+        let t37 = l_B * beta_dot;
+        let t38 = beta_dot * t37;
+        let t39 = t13 * t38;
+        let t40 = l_J * gamma_dot;
+        let t41 = gamma_dot * t40;
+        let t42 = t13 * t41;
+        let t43 = lit::<Real>(2.0) * d_dot;
+        let t44 = t17 * t33;
+        let t45 = lit::<Real>(0.25) * t32;
+        let t46 = t8 * t17;
+        let t47 = t4 + t3 * lit::<Real>(2.0);
+        let t48 = sin_beta * (t10 + l_B * (t9 + t46 + lit::<Real>(2.0) * m_J * t47));
+        let t49 = sin_gamma
+            * (l_J * (t46 + m_J * t47) + cos_gamma * lit::<Real>(4.0) * I_Jz);
+        let t50 = m * theta2_dot;
+        let t51 = sin_theta1 * t43;
+        let t52 = t11 * theta2_dot;
+        let t53 = t6 * t52;
+        let t54 = alpha_dot * lit::<Real>(0.25) * alpha_dot;
+        let t55 = t16 * t34;
+        let t56 = d_dot * t55;
+        let t57 = t33 * t36;
+        let t58 = cos_gamma * sin_beta - cos_beta * sin_gamma;
+        let t59 = m_J * t58 + t21 * t58;
+        let t60 = t16 * theta1_dot;
+        let t61 = t51 * t60;
+        let t62 = t33 * t12 * theta1_dot;
+        let t63 = theta2_dot * t52;
+        let t64 = sin_theta2 * t34;
+        let t65 = t52 * t64;
+        let t66 = t43 * t50;
+        let t67 = t53 * sin_theta1 * theta1_dot;
+        let t68 = sin_beta * t37;
+        let t69 = sin_gamma * t40;
+        let t70 = t11 * t1 * theta1_dot;
+        let t71 = t30 * t32;
+        let t72 = cos_theta1 * t36;
+        let t73 = t29 * t60;
+        let t74 = t11 * t64;
+        let t75 = lit::<Real>(0.5) * g;
+        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        mass[(0, 0)] = ((d * (t2 + t5 * t6) + t3 * (t3 + t4 * lit::<Real>(2.0))
+            + t7 * cos_gamma * cos_gamma) * t8
+            + cos_beta * (l_B * (t5 * lit::<Real>(4.0) * m_J + t9) + t10)
+            + cos_gamma * cos_gamma * (t7 * m_J + lit::<Real>(4.0) * I_Jz)
+            + lit::<Real>(4.0) * I_tot) * lit::<Real>(0.25);
+        mass[(0, 1)] = t13 * t14;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = t13 * t15;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = t5 * sin_theta1 * t16;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = cos_theta1 * t12 * t17;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = -sin_theta1 * t11 * t19;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(1, 1)] = lit::<Real>(0.25)
+            * (l_B * l_B * (t8 + m_B + lit::<Real>(4.0) * m_J) + lit::<Real>(4.0) * I_B);
+        mass[(1, 2)] = l_J * (m_J * t20 + t20 * t21) * t22;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -m * t24;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = t3 * t13;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = -t11 * t26;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(2, 2)] = lit::<Real>(0.25)
+            * (l_J * l_J * (t8 + m_J) + lit::<Real>(4.0) * I_J);
+        mass[(2, 3)] = -m * t27;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t4 * t13;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(2, 5)] = -t11 * t28;
+        mass[(5, 2)] = mass[(2, 5)];
+        mass[(3, 3)] = m;
+        mass[(4, 4)] = t30;
+        mass[(5, 5)] = m * t29;
+        let mut coriolis_force = SVector::<Real, 6>::zeros();
+        coriolis_force[0] = m * t31 * d_dot * t32 + t30 * t33 * t34
+            + t35 * theta2_dot * t36 + cos_beta * t39 + cos_gamma * t42 + t16 * t43 * t44
+            - beta_dot * t45 * t48 - gamma_dot * t45 * t49 - t19 * t50 * t51
+            - t13 * theta1_dot * t17 * theta1_dot - t44 * t53
+            - t13 * theta2_dot * t5 * theta2_dot;
+        coriolis_force[1] = t48 * t54 + t14 * t56 + t14 * t57 + t22 * t41 * t59
+            + t3 * t61 + t3 * t62 + t24 * t63 - t14 * t65 - t26 * t66 - t3 * t67;
+        coriolis_force[2] = t49 * t54 + t15 * t56 + t15 * t57 + t4 * t61 + t4 * t62
+            + t27 * t63 - t15 * t65 - l_J * lit::<Real>(0.5) * t38 * t59 - t28 * t66
+            - t4 * t67;
+        coriolis_force[3] = t34 * t52
+            + m * t38 * (sin_beta * t23 - cos_beta * sin_theta2)
+            + m * t41 * (sin_gamma * t23 - cos_gamma * sin_theta2) - t63
+            - t31 * alpha_dot * m * alpha_dot - t55 * t68 - t55 * t69 - sin_theta2 * t57
+            - theta1_dot * t70;
+        coriolis_force[4] = t25 * d_dot * t36 + cos_theta1 * theta2_dot * t71 + t43 * t70
+            - sin_theta1 * t30 * alpha_dot * cos_theta1 * alpha_dot - t68 * t72
+            - t69 * t72 - sin_beta * t39 - sin_gamma * t42 - t6 * theta2_dot * t73;
+        coriolis_force[5] = t68 * t74 + t69 * t74 + t43 * t52
+            + sin_theta2 * theta1_dot * t73 - t12 * alpha_dot * alpha_dot * t35
+            - t11 * d_dot * t34 - t33 * t71
+            - t11 * t38 * (sin_beta * t25 + cos_theta2 * cos_beta)
+            - t11 * t41 * (sin_gamma * t25 + cos_theta2 * cos_gamma);
+        let mut gravity = SVector::<Real, 6>::zeros();
+        gravity[1] = t3 * (m_B + t21 + lit::<Real>(2.0) * m_J) * t75;
+        gravity[2] = t4 * t75 * (m_J + t21);
+        gravity[3] = -cos_theta1 * t16 * g;
+        gravity[4] = t13 * g;
+        gravity[5] = t11 * t25 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,

@@ -306,6 +306,53 @@ impl LagrangianModel<4> for OverheadCrane3d {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+    ) -> (SMatrix<Real, 4, 4>, SVector<Real, 4>, SVector<Real, 4>) {
+        let alpha = q[2];
+        let beta = q[3];
+        let alpha_dot = qd[2];
+        let beta_dot = qd[3];
+        let R = params.R;
+        let m_t = params.m_t;
+        let m_b = params.m_b;
+        let m_p = params.m_p;
+        let I_p = params.I_p;
+        let g = params.g;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = m_p * R;
+        let t1 = t0 * sin_beta;
+        let t2 = m_p * R * R;
+        let t3 = cos_beta * sin_alpha;
+        let t4 = beta_dot * lit::<Real>(2.0);
+        let t5 = beta_dot * beta_dot;
+        let t6 = t2 * cos_beta * sin_beta;
+        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 2)] = cos_beta * cos_alpha * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = -sin_alpha * t1;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 3)] = cos_beta * t0;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = cos_beta * cos_beta * t2 + I_p;
+        mass[(3, 3)] = t2 + I_p;
+        let mut coriolis_force = SVector::<Real, 4>::zeros();
+        coriolis_force[0] = -t0
+            * (alpha_dot * (alpha_dot * t3 + cos_alpha * sin_beta * t4) + t3 * t5);
+        coriolis_force[1] = -t1 * t5;
+        coriolis_force[2] = -alpha_dot * t4 * t6;
+        coriolis_force[3] = t6 * alpha_dot * alpha_dot;
+        let mut gravity = SVector::<Real, 4>::zeros();
+        gravity[2] = t0 * t3 * g;
+        gravity[3] = cos_alpha * t1 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,

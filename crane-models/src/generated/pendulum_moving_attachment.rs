@@ -197,6 +197,32 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SVector<Real, 2>, SVector<Real, 2>) {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * L;
+        let t1 = t0 * sin_theta;
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -cos_theta * t0;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(1, 1)] = m * L * L;
+        let mut coriolis_force = SVector::<Real, 2>::zeros();
+        coriolis_force[0] = theta_dot * theta_dot * t1;
+        let mut gravity = SVector::<Real, 2>::zeros();
+        gravity[1] = t1 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,

@@ -229,6 +229,41 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+    ) -> (SMatrix<Real, 3, 3>, SVector<Real, 3>, SVector<Real, 3>) {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        let t0 = m * L;
+        let t1 = m * theta_dot;
+        let t2 = L * t1;
+        let t3 = L_dot * lit::<Real>(2.0);
+        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -m * sin_theta;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = -cos_theta * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(1, 1)] = m;
+        mass[(2, 2)] = m * L * L;
+        let mut coriolis_force = SVector::<Real, 3>::zeros();
+        coriolis_force[0] = sin_theta * theta_dot * t2 - cos_theta * t1 * t3;
+        coriolis_force[1] = -theta_dot * t2;
+        coriolis_force[2] = t2 * t3;
+        let mut gravity = SVector::<Real, 3>::zeros();
+        gravity[1] = -m * cos_theta * g;
+        gravity[2] = sin_theta * t0 * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,

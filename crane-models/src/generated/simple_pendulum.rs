@@ -148,6 +148,24 @@ impl LagrangianModel<1> for SimplePendulum {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+    ) -> (SMatrix<Real, 1, 1>, SVector<Real, 1>, SVector<Real, 1>) {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let sin_theta = theta.sin();
+        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        mass[(0, 0)] = m * L * L;
+        let coriolis_force = SVector::<Real, 1>::zeros();
+        let mut gravity = SVector::<Real, 1>::zeros();
+        gravity[0] = m * L * g * sin_theta;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,

@@ -200,6 +200,35 @@ impl LagrangianModel<2> for SphericalPendulum {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+    ) -> (SMatrix<Real, 2, 2>, SVector<Real, 2>, SVector<Real, 2>) {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t0 = m * L * L;
+        let t1 = cos_phi_y * phi_x_dot * t0 * sin_phi_y;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t2 = g * m * L;
+        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
+        mass[(1, 1)] = t0;
+        let mut coriolis_force = SVector::<Real, 2>::zeros();
+        coriolis_force[0] = -phi_y_dot * lit::<Real>(2.0) * t1;
+        coriolis_force[1] = phi_x_dot * t1;
+        let mut gravity = SVector::<Real, 2>::zeros();
+        gravity[0] = cos_phi_y * sin_phi_x * t2;
+        gravity[1] = sin_phi_y * t2 * cos_phi_x;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,

@@ -328,6 +328,63 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         (mass, coriolis, gravity)
     }
 
+    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+    ) -> (SMatrix<Real, 5, 5>, SVector<Real, 5>, SVector<Real, 5>) {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let t0 = m0 + m;
+        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let t1 = m * L;
+        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let t2 = t1 * cos_phi_x;
+        let t3 = t1 * sin_phi_x;
+        let t4 = m * L * L;
+        let t5 = t1 * phi_y_dot;
+        let t6 = phi_y_dot * t5;
+        let t7 = cos_phi_y * phi_x_dot;
+        let t8 = phi_x_dot * t7;
+        let t9 = sin_phi_y * phi_x_dot;
+        let t10 = t9 * t5 * lit::<Real>(2.0);
+        let t11 = cos_phi_y * t6;
+        let t12 = t4 * t7;
+        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        mass[(0, 0)] = t0;
+        mass[(0, 4)] = -cos_phi_y * t1;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = cos_phi_y * t2;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_phi_y * t3;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(2, 2)] = t0;
+        mass[(2, 3)] = cos_phi_y * t3;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t2 * sin_phi_y;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(3, 3)] = cos_phi_y * cos_phi_y * t4;
+        mass[(4, 4)] = t4;
+        let mut coriolis_force = SVector::<Real, 5>::zeros();
+        coriolis_force[0] = sin_phi_y * t6;
+        coriolis_force[1] = -(t3 * t8 + cos_phi_x * t10 + sin_phi_x * t11);
+        coriolis_force[2] = t2 * t8 + cos_phi_x * t11 - sin_phi_x * t10;
+        coriolis_force[3] = -sin_phi_y * phi_y_dot * lit::<Real>(2.0) * t12;
+        coriolis_force[4] = t9 * t12;
+        let mut gravity = SVector::<Real, 5>::zeros();
+        gravity[2] = t0 * g;
+        gravity[3] = cos_phi_y * t3 * g;
+        gravity[4] = t2 * sin_phi_y * g;
+        (mass, coriolis_force, gravity)
+    }
+
     fn gravity_jacobian<Real: RealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
