@@ -57,6 +57,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     let functions = programs
         .iter()
         .map(|(f, program)| function_item(&names, f, program, n));
+    let pattern = cholesky_pattern(programs, n);
     let items = quote! {
         #params
 
@@ -73,6 +74,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
             const SOURCE: &'static str = #source;
             const COORDINATES: &'static [CoordinateInfo] = &[#(#coordinates)*];
             const PARAMETERS: &'static [ParameterInfo] = &[#(#parameters)*];
+            const CHOLESKY_PATTERN: [[bool; #size]; #size] = #pattern;
 
             fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
                 if values.len() != #param_count {
@@ -222,6 +224,29 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
             #body
         }
     }
+}
+
+/// Which entries of the Cholesky factor L of M (row ≥ column) can be nonzero: those of M
+/// that are not identically zero, and the fill-in they cause. The runtime's factorisation
+/// skips the rest, so a structural zero of M costs nothing.
+fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
+    let mut nonzero = vec![vec![false; n]; n];
+    if let Some(mass) = programs.get("mass_matrix") {
+        for o in mass.outputs.iter().filter(|o| o.value.is_some()) {
+            nonzero[o.row][o.col] = true;
+            nonzero[o.col][o.row] = true;
+        }
+    }
+    // L_ij (i > j) fills in where some earlier column k has L_ik and L_jk
+    for j in 0..n {
+        for i in j + 1..n {
+            let fill = (0..j).any(|k| nonzero[i][k] && nonzero[j][k]);
+            nonzero[i][j] |= fill;
+            nonzero[j][i] = nonzero[i][j];
+        }
+    }
+    let rows = nonzero.iter().map(|row| quote! { [#(#row),*] });
+    quote! { [#(#rows),*] }
 }
 
 fn quantity_type(quantity: Quantity, n: usize) -> TokenStream {

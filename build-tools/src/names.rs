@@ -126,6 +126,7 @@ pub const MEMBERS: &[&str] = &[
     "SOURCE",
     "COORDINATES",
     "PARAMETERS",
+    "CHOLESKY_PATTERN",
     "params_from_values",
     "params_values",
     "mass_matrix",

@@ -163,6 +163,9 @@ pub trait LagrangianModel<const N: usize> {
     const COORDINATES: &'static [CoordinateInfo];
     /// The parameters, in order.
     const PARAMETERS: &'static [ParameterInfo];
+    /// Which entries of the Cholesky factor of M can be nonzero (`[i][j]`, symmetric): the
+    /// structure of M with its fill-in, known when the model is generated.
+    const CHOLESKY_PATTERN: [[bool; N]; N];
 
     /// Parameters from values in [`Self::PARAMETERS`] order; `None` on a length mismatch.
     fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Self::Params<Real>>;
@@ -370,15 +373,70 @@ pub trait LagrangianModel<const N: usize> {
                 quantity: "τ − C q̇ − G",
             });
         }
-        let cholesky =
-            nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
-        let qdd = cholesky.solve(&rhs);
+        let qdd = solve_positive_definite(&m, &rhs, &Self::CHOLESKY_PATTERN)
+            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         if all_finite(&qdd) {
             Ok(qdd)
         } else {
             Err(ModelError::NotFinite { quantity: "q̈" })
         }
     }
+}
+
+/// x with M x = b for a symmetric positive definite M, by a Cholesky factorisation that
+/// computes only the entries of the factor `pattern` allows (M's structure with its
+/// fill-in): `None` when a pivot is not positive. Written out here because the factor's
+/// zeros are known per model and N is fixed, which a general factorisation cannot use.
+#[inline(always)]
+pub fn solve_positive_definite<Real: RealField + Copy, const N: usize>(
+    m: &SMatrix<Real, N, N>,
+    b: &SVector<Real, N>,
+    pattern: &[[bool; N]; N],
+) -> Option<SVector<Real, N>> {
+    // U = Lᵀ, so the sums over k below run down contiguous columns; the reciprocal of each
+    // diagonal entry, so each row costs one division. Entries outside the pattern stay
+    // exactly zero, so the sums need no test of their own.
+    let mut u = SMatrix::<Real, N, N>::zeros();
+    let mut inverse_diagonal = SVector::<Real, N>::zeros();
+    for j in 0..N {
+        let mut pivot = m[(j, j)];
+        for k in 0..j {
+            pivot -= u[(k, j)] * u[(k, j)];
+        }
+        // NaN compares false, so it is refused with every pivot that is not positive
+        if pivot.partial_cmp(&Real::zero()) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        let inverse = Real::one() / pivot.sqrt();
+        inverse_diagonal[j] = inverse;
+        for i in j + 1..N {
+            if !pattern[i][j] {
+                continue;
+            }
+            let mut s = m[(i, j)];
+            for k in 0..j {
+                s -= u[(k, i)] * u[(k, j)];
+            }
+            u[(j, i)] = s * inverse;
+        }
+    }
+    // L y = b, then Lᵀ x = y
+    let mut x = *b;
+    for i in 0..N {
+        for k in 0..i {
+            let t = u[(k, i)] * x[k];
+            x[i] -= t;
+        }
+        x[i] *= inverse_diagonal[i];
+    }
+    for i in (0..N).rev() {
+        for k in i + 1..N {
+            let t = u[(i, k)] * x[k];
+            x[i] -= t;
+        }
+        x[i] *= inverse_diagonal[i];
+    }
+    Some(x)
 }
 
 /// Whether every entry is finite (neither infinite nor NaN).
@@ -653,5 +711,43 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
             .iter()
             .copied()
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A banded SPD matrix with the pattern of its factor, against nalgebra's Cholesky.
+    #[test]
+    fn the_structured_solve_agrees_with_a_general_one() {
+        let m = SMatrix::<f64, 5, 5>::from_fn(|i, j| match i.abs_diff(j) {
+            0 => 4.0 + i as f64,
+            1 => -1.0 + 0.1 * (i + j) as f64,
+            _ => 0.0,
+        });
+        let b = SVector::<f64, 5>::from_fn(|i, _| 1.0 - 0.3 * i as f64);
+        // a tridiagonal matrix factors without fill-in
+        let pattern: [[bool; 5]; 5] =
+            std::array::from_fn(|i| std::array::from_fn(|j| i.abs_diff(j) <= 1));
+        let ours = solve_positive_definite(&m, &b, &pattern).unwrap();
+        let general = nalgebra::Cholesky::new(m).unwrap().solve(&b);
+        assert!((ours - general).amax() < 1e-14, "{ours} vs {general}");
+        assert!((m * ours - b).amax() < 1e-14);
+        // a full pattern gives the same answer
+        let full = [[true; 5]; 5];
+        assert!((solve_positive_definite(&m, &b, &full).unwrap() - general).amax() < 1e-14);
+    }
+
+    #[test]
+    fn the_structured_solve_refuses_what_is_not_positive_definite() {
+        let full = [[true; 2]; 2];
+        let b = SVector::<f64, 2>::from([1.0, 1.0]);
+        let indefinite = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 1.0);
+        assert!(solve_positive_definite(&indefinite, &b, &full).is_none());
+        let singular = SMatrix::<f64, 2, 2>::new(1.0, 1.0, 1.0, 1.0);
+        assert!(solve_positive_definite(&singular, &b, &full).is_none());
+        let nan = SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0);
+        assert!(solve_positive_definite(&nan, &b, &full).is_none());
     }
 }

@@ -2,8 +2,10 @@
 //! `cargo bench -p crane-tests --bench dynamics`.
 //!
 //! - what forward dynamics needs of the model, (M, C q̇, G), from the generated one-pass
-//!   `mass_coriolis_force_gravity` against the full (M, C, G) and a C·q̇ product; and
-//!   `forward_dynamics` itself (that, with its finiteness checks and a Cholesky solve);
+//!   `mass_coriolis_force_gravity` against the full (M, C, G) and a C·q̇ product;
+//!   - `forward_dynamics` (that, its finiteness checks and the Cholesky solve that skips M's
+//!     structural zeros) against the same checks around (M, C, G), C·q̇ and nalgebra's
+//!     general Cholesky, which is how forward dynamics was computed before;
 //! - ∂q̈/∂(q, q̇) from the generated derivatives of the inverse dynamics
 //!   (`forward_dynamics_derivatives`) against forward-mode dual numbers through
 //!   `forward_dynamics` (2N evaluations, the generic way to get the same Jacobians).
@@ -100,7 +102,14 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
             black_box(M::forward_dynamics(&p, &s.q[k], &s.qd[k], &s.tau[k]).ok());
         }
     };
-    let (fd, _) = alternate(forward, || {});
+    let general = || {
+        for k in 0..STATES {
+            black_box(general_forward_dynamics::<M, N>(
+                &p, &s.q[k], &s.qd[k], &s.tau[k],
+            ));
+        }
+    };
+    let (fd, fd_general) = alternate(forward, general);
     let analytic = || {
         for k in 0..STATES {
             black_box(M::forward_dynamics_derivatives(&p, &s.q[k], &s.qd[k], &s.tau[k]).ok());
@@ -122,10 +131,30 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
     };
     let (d, d_dual) = alternate(analytic, dual);
     println!(
-        "| {id} | {force:.1} | {full:.1} | {:.2} | {fd:.1} | {d:.1} | {d_dual:.1} | {:.2} |",
+        "| {id} | {force:.1} | {full:.1} | {:.2} | {fd:.1} | {fd_general:.1} | {:.2} | {d:.1} | {d_dual:.1} | {:.2} |",
         force / full,
+        fd / fd_general,
         d / d_dual
     );
+}
+
+/// Forward dynamics as it was computed before the C q̇ path and the structured solve: the
+/// same finiteness checks around the full (M, C, G), a C·q̇ product and nalgebra's Cholesky.
+fn general_forward_dynamics<M: LagrangianModel<N>, const N: usize>(
+    p: &M::Params<f64>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    let (m, c, g) = M::mass_coriolis_gravity(p, q, qd);
+    let coriolis = c * qd;
+    if !finite(m.as_slice()) || !finite(coriolis.as_slice()) || !finite(g.as_slice()) {
+        return None;
+    }
+    let rhs = tau - coriolis - g;
+    let qdd = nalgebra::Cholesky::new(m)?.solve(&rhs);
+    finite(qdd.as_slice()).then_some(qdd)
 }
 
 macro_rules! bench_row {
@@ -140,8 +169,8 @@ fn main() {
         return;
     }
     println!(
-        "| model | (M, C q̇, G) (ns) | (M, C, G), C·q̇ (ns) | ratio | forward_dynamics (ns) | ∂q̈/∂(q, q̇) generated (ns) | by dual numbers (ns) | ratio |"
+        "| model | (M, C q̇, G) (ns) | (M, C, G), C·q̇ (ns) | ratio | forward_dynamics (ns) | general Cholesky (ns) | ratio | ∂q̈/∂(q, q̇) generated (ns) | by dual numbers (ns) | ratio |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     crane_models::for_each_model!(bench_row);
 }

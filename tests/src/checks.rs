@@ -499,6 +499,33 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
     )
 }
 
+/// The Cholesky pattern the generator derived covers the factor: wherever it says zero,
+/// a general factorisation of M finds zero too.
+pub fn cholesky_pattern_covers_the_factor<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+) -> Result<(), String> {
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let m = M::mass_matrix(&p, &s.q);
+    let l = nalgebra::Cholesky::new(m)
+        .ok_or("M is not positive definite")?
+        .unpack();
+    let size = scale(&l);
+    for i in 0..N {
+        for j in 0..=i {
+            if !M::CHOLESKY_PATTERN[i][j] && l[(i, j)].abs() > 1e-14 * size {
+                return Err(format!(
+                    "L[({i}, {j})] = {} where the pattern says it is zero",
+                    l[(i, j)]
+                ));
+            }
+            if M::CHOLESKY_PATTERN[i][j] != M::CHOLESKY_PATTERN[j][i] {
+                return Err(format!("the pattern is not symmetric at ({i}, {j})"));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The generated inverse dynamics is M q̈ + C q̇ + G, and its generated derivatives by q and
 /// q̇ are those of M q̈ + C q̇ + G evaluated in dual numbers through the generated M, C, G.
 pub fn inverse_dynamics_derivatives_are_derivatives<M: LagrangianModel<N>, const N: usize>(

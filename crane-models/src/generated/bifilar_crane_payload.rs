@@ -194,6 +194,15 @@ impl LagrangianModel<7> for BifilarCranePayload {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 7]; 7] = [
+        [true, true, false, true, true, true, true],
+        [true, true, true, true, true, true, true],
+        [false, true, true, true, true, true, true],
+        [true, true, true, true, true, true, true],
+        [true, true, true, true, true, true, true],
+        [true, true, true, true, true, true, true],
+        [true, true, true, true, true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -141,6 +141,12 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 4]; 4] = [
+        [true, true, true, true],
+        [true, true, true, true],
+        [true, true, true, true],
+        [true, true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -215,6 +215,14 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 6]; 6] = [
+        [true, true, true, true, true, true],
+        [true, true, true, true, true, true],
+        [true, true, true, true, true, true],
+        [true, true, true, true, true, true],
+        [true, true, true, true, true, true],
+        [true, true, true, true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

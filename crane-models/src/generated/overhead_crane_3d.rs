@@ -133,6 +133,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 4]; 4] = [
+        [true, false, true, true],
+        [false, true, false, true],
+        [true, false, true, true],
+        [true, true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -91,6 +91,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, true], [true, true]];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -96,6 +96,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 3]; 3] = [
+        [true, true, true],
+        [true, true, true],
+        [true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -70,6 +70,7 @@ impl LagrangianModel<1> for SimplePendulum {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 1]; 1] = [[true]];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -83,6 +83,7 @@ impl LagrangianModel<2> for SphericalPendulum {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, false], [false, true]];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {

@@ -130,6 +130,13 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             default: 9.81,
         },
     ];
+    const CHOLESKY_PATTERN: [[bool; 5]; 5] = [
+        [true, false, false, false, true],
+        [false, true, false, true, true],
+        [false, false, true, true, true],
+        [false, true, true, true, true],
+        [true, true, true, true, true],
+    ];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
