@@ -289,9 +289,10 @@ pub trait LagrangianModel<const N: usize> {
         qd: &SVector<Real, N>,
         tau: &SVector<Real, N>,
     ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError> {
-        let acceleration = Self::forward_dynamics(params, q, qd, tau)?;
-        let cholesky = nalgebra::Cholesky::new(Self::mass_matrix(params, q))
-            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+        let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
+        let acceleration = accelerations(&m, &coriolis, &g, tau, &Self::CHOLESKY_PATTERN)?;
+        let cholesky =
+            nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
         let by_coordinates = -cholesky.solve(&by_q);
         let by_velocities = -cholesky.solve(&by_qd);
@@ -359,27 +360,38 @@ pub trait LagrangianModel<const N: usize> {
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
         let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
-        if !all_finite(&m) {
-            return Err(ModelError::MassMatrixNotPositiveDefinite);
+        accelerations(&m, &coriolis, &g, tau, &Self::CHOLESKY_PATTERN)
+    }
+}
+
+/// q̈ = M⁻¹(τ − C q̇ − G) from M, C q̇ and G, refusing what is not finite by name.
+fn accelerations<Real: RealField + Copy, const N: usize>(
+    m: &SMatrix<Real, N, N>,
+    coriolis: &SVector<Real, N>,
+    g: &SVector<Real, N>,
+    tau: &SVector<Real, N>,
+    pattern: &[[bool; N]; N],
+) -> Result<SVector<Real, N>, ModelError> {
+    if !all_finite(m) {
+        return Err(ModelError::MassMatrixNotPositiveDefinite);
+    }
+    for (quantity, value) in [("C q̇", coriolis), ("G", g), ("τ", tau)] {
+        if !all_finite(value) {
+            return Err(ModelError::NotFinite { quantity });
         }
-        for (quantity, value) in [("C q̇", &coriolis), ("G", &g), ("τ", tau)] {
-            if !all_finite(value) {
-                return Err(ModelError::NotFinite { quantity });
-            }
-        }
-        let rhs = tau - coriolis - g;
-        if !all_finite(&rhs) {
-            return Err(ModelError::NotFinite {
-                quantity: "τ − C q̇ − G",
-            });
-        }
-        let qdd = solve_positive_definite(&m, &rhs, &Self::CHOLESKY_PATTERN)
-            .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
-        if all_finite(&qdd) {
-            Ok(qdd)
-        } else {
-            Err(ModelError::NotFinite { quantity: "q̈" })
-        }
+    }
+    let rhs = tau - coriolis - g;
+    if !all_finite(&rhs) {
+        return Err(ModelError::NotFinite {
+            quantity: "τ − C q̇ − G",
+        });
+    }
+    let qdd = solve_positive_definite(m, &rhs, pattern)
+        .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+    if all_finite(&qdd) {
+        Ok(qdd)
+    } else {
+        Err(ModelError::NotFinite { quantity: "q̈" })
     }
 }
 
