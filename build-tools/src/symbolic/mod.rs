@@ -132,9 +132,9 @@ pub const MAX_TERMS: usize = 200_000;
 /// Most work one model may take, in units of about one factor of one term touched by a
 /// product or a sum. The largest models here need about 0.6 million; this budget is a few
 /// seconds of work, and [`MAX_TIME`] stops whatever it does not catch.
-pub const MAX_WORK: u64 = 50_000_000;
+pub const MAX_WORK: u64 = 10_000_000;
 /// Wall-clock limit of one model's derivation.
-pub const MAX_TIME: Duration = Duration::from_secs(10);
+pub const MAX_TIME: Duration = Duration::from_secs(6);
 
 /// Work done so far against the limits: a deterministic count, and a wall-clock backstop.
 #[derive(Clone, Debug)]
