@@ -290,9 +290,11 @@ pub trait LagrangianModel<const N: usize> {
         tau: &SVector<Real, N>,
     ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError> {
         let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
-        let acceleration = accelerations(&m, &coriolis, &g, tau, &Self::CHOLESKY_PATTERN)?;
-        let cholesky =
-            nalgebra::Cholesky::new(m).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+        // one factorisation serves q̈ and the matrix right-hand sides of its derivatives
+        let factor = nalgebra::Cholesky::new(m);
+        let solve = |rhs: &SVector<Real, N>| factor.as_ref().map(|l| l.solve(rhs));
+        let acceleration = accelerations(&m, &coriolis, &g, tau, solve)?;
+        let cholesky = factor.ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
         let by_coordinates = -cholesky.solve(&by_q);
         let by_velocities = -cholesky.solve(&by_qd);
@@ -360,17 +362,20 @@ pub trait LagrangianModel<const N: usize> {
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
         let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
-        accelerations(&m, &coriolis, &g, tau, &Self::CHOLESKY_PATTERN)
+        let solve =
+            |rhs: &SVector<Real, N>| solve_positive_definite(&m, rhs, &Self::CHOLESKY_PATTERN);
+        accelerations(&m, &coriolis, &g, tau, solve)
     }
 }
 
-/// q̈ = M⁻¹(τ − C q̇ − G) from M, C q̇ and G, refusing what is not finite by name.
+/// q̈ = M⁻¹(τ − C q̇ − G) from M, C q̇ and G, refusing what is not finite by name; `solve`
+/// is M⁻¹ applied to a vector, `None` where M is not positive definite.
 fn accelerations<Real: RealField + Copy, const N: usize>(
     m: &SMatrix<Real, N, N>,
     coriolis: &SVector<Real, N>,
     g: &SVector<Real, N>,
     tau: &SVector<Real, N>,
-    pattern: &[[bool; N]; N],
+    solve: impl FnOnce(&SVector<Real, N>) -> Option<SVector<Real, N>>,
 ) -> Result<SVector<Real, N>, ModelError> {
     if !all_finite(m) {
         return Err(ModelError::MassMatrixNotPositiveDefinite);
@@ -386,8 +391,7 @@ fn accelerations<Real: RealField + Copy, const N: usize>(
             quantity: "τ − C q̇ − G",
         });
     }
-    let qdd = solve_positive_definite(m, &rhs, pattern)
-        .ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+    let qdd = solve(&rhs).ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
     if all_finite(&qdd) {
         Ok(qdd)
     } else {
