@@ -81,6 +81,14 @@ pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, 
     Ok(quote::quote! { pub mod #id { #body } })
 }
 
+/// Where generated files live, relative to the workspace, as reports name them.
+pub const GENERATED_DIR: &str = "crane-models/src/generated";
+
+/// How reports show the generated file `name`.
+fn shown(name: &str) -> String {
+    format!("{GENERATED_DIR}/{name}")
+}
+
 /// Model files in `dir`, sorted by name.
 pub fn model_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
@@ -159,7 +167,7 @@ pub fn generate_all(
 pub fn staleness_report(out: &Path, expected: &[(String, String)]) -> String {
     let mut report = String::new();
     for (name, text) in expected {
-        let shown = format!("crane-models/src/generated/{name}");
+        let shown = shown(name);
         match std::fs::read_to_string(out.join(name)).map(|t| t.replace("\r\n", "\n")) {
             Ok(actual) if actual == *text => {}
             Ok(actual) => {
@@ -179,9 +187,7 @@ pub fn staleness_report(out: &Path, expected: &[(String, String)]) -> String {
         }
     }
     for n in orphan_files(out, expected) {
-        report.push_str(&format!(
-            "crane-models/src/generated/{n}: no model produces this file\n"
-        ));
+        report.push_str(&format!("{}: no model produces this file\n", shown(&n)));
     }
     report
 }
@@ -213,7 +219,6 @@ pub enum Mode {
 /// I/O errors or, in [`Mode::Check`], the report of a stale directory.
 pub fn update(models_dir: &Path, out_dir: &Path, mode: Mode) -> Result<String, String> {
     let files = generate_all(models_dir, "models").map_err(|errors| errors.join("\n\n"))?;
-    let shown = |name: &str| format!("crane-models/src/generated/{name}");
     if mode == Mode::Check {
         let report = staleness_report(out_dir, &files);
         return if report.is_empty() {

@@ -36,7 +36,7 @@ fn main() -> ExitCode {
         }
     };
     let root = workspace_root();
-    let out = root.join("crane-models/src/generated");
+    let out = root.join(build_tools::generate::GENERATED_DIR);
     match update(&root.join("models"), &out, mode) {
         Ok(log) => {
             print!("{log}");
