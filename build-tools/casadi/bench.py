@@ -248,8 +248,10 @@ class SymExpression(crosscheck.ParsedExpression):
         arg = node.args[0]
         value = self._eval(arg, local)
         match name:
-            case "sin" | "cos" | "sqrt":
+            case "sin" | "cos" | "sqrt" | "tanh" | "exp":
                 return getattr(sp, name)(self._expect(arg, value, SCALAR, f"the argument of {name}"))
+            case "abs":
+                return sp.Abs(self._expect(arg, value, SCALAR, "the argument of abs"))
             case "Rx" | "Ry" | "Rz":
                 return rotation(name, self._expect(arg, value, SCALAR, f"the angle of {name}"))
             case "transpose":

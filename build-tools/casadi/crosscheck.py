@@ -12,6 +12,18 @@ expressions and lets CasADi differentiate them:
     ID   = M qdd + C qd + G                (inverse dynamics)
     dID_dq[i][j] = d ID_i / d q_j,  dID_dqd[i][j] = d ID_i / d qd_j
 
+and, from the inputs u ([inputs], or one per `actuated = true` coordinate), the
+Rayleigh function D(q, qd) of [dissipation] and the [forces] entries, the total
+generalized force
+
+    tau  = sum over the forces of Q - dD/dqd (+ u_i on each actuated coordinate i)
+           Q = J_p' F for a force F `at` a point p(q), J_p = dp/dq;
+           Q = J_w' torque for a torque on a body of `angular_velocity` w = J_w qd;
+           Q = F e_i for a force `on` coordinate i
+    B    = dtau / du                       (checked to be a function of q only)
+    R    = d^2 D / d qd^2                  (the damping matrix, D = qd' R qd / 2)
+    dtau_dq[i][j] = d tau_i / d q_j,  dtau_dqd[i][j] = d tau_i / d qd_j
+
 The terms are evaluated at deterministic samples and written as JSON fixtures,
 tests/fixtures/casadi/<model id>.json, that the Rust tests compare against.
 
@@ -26,6 +38,19 @@ uniform(hi - 3, hi - 0.1), and one without a domain from uniform(-2, 2).
 The accelerations qdd of sample k (counted from 0) come from a stream of their
 own, random.Random seeded with zlib.crc32 of "<model id> qdd <k>", one
 uniform(-2, 2) per coordinate, so that they leave the other samples as they are.
+The inputs u of sample k likewise come from random.Random seeded with zlib.crc32
+of "<model id> u <k>", one uniform(-2, 2) per input in input order.
+
+A fixture holds "model", "source_file", "casadi_version", "coordinates",
+"parameters", "inputs" (the input names in input order; [] without inputs) and
+"samples", each with params, q, qd, M, C, G, Mdot, T, V, qdd, ID, dID_dq,
+dID_dqd, then u, B (N rows of m entries, rows of [] for m = 0), tau, dtau_dq,
+dtau_dqd, D and R (D = 0 and R = 0 without [dissipation]). Matrices are lists
+of rows.
+
+At the samples it is also checked that D has no term of degree 0 or 1 in the
+velocities, that R is positive semidefinite, that no angular velocity has a
+velocity-free term and that B has full column rank.
 
 Usage (paths of model files are relative to the working directory; without
 any, every models/*.toml of the repository is used):
@@ -48,10 +73,11 @@ import re
 import sys
 import tomllib
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import casadi as ca
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS_DIR = ROOT / "models"
@@ -64,7 +90,7 @@ MAX_INTEGRAND_DEGREE = 12
 # --check tolerance: another machine's libm may round sin/cos differently.
 CHECK_TOLERANCE = 1e-9
 
-BUILTINS = frozenset("pi sin cos sqrt abs dot dt inner norm2 transpose Rx Ry Rz integrate".split())
+BUILTINS = frozenset("pi sin cos sqrt tanh exp abs dot dt inner norm2 transpose Rx Ry Rz integrate".split())
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 # Numbers as the model language writes them. Signs are unary minus; Python's
 # hex, digit separators and complex literals are not numbers of the language.
@@ -73,17 +99,24 @@ NUMBER = re.compile(r"(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?\Z")
 SCALAR, VECTOR, MATRIX = (1, 1), (3, 1), (3, 3)
 SHAPE_NAMES = {SCALAR: "a scalar", VECTOR: "a 3-vector", MATRIX: "a 3x3 matrix"}
 
-TABLES = ("model", "coordinates", "parameters", "derived", "let", "energy")
+TABLES = ("model", "coordinates", "parameters", "derived", "let", "energy", "inputs", "dissipation", "forces")
 KEYS = {
     "model": {"name", "title", "source"},
     "coordinates": {"unit", "doc", "actuated", "domain"},
     "parameters": {"value", "unit", "doc"},
     "energy": {"T", "V"},
+    "inputs": {"unit", "doc", "min", "max"},
+    "dissipation": {"D"},
+    "forces": {"at", "force", "angular_velocity", "torque", "on", "doc"},
 }
+# The kinds of [forces.<name>]: the key that names the kind, and the key of the force it applies.
+FORCE_KINDS = {"at": "force", "angular_velocity": "torque", "on": "force"}
 ARITY = {
-    "sin": 1, "cos": 1, "sqrt": 1, "dot": 1, "dt": 1, "Rx": 1, "Ry": 1, "Rz": 1,
-    "transpose": 1, "inner": 2, "norm2": 1, "integrate": 4,
+    "sin": 1, "cos": 1, "sqrt": 1, "tanh": 1, "exp": 1, "abs": 1, "dot": 1, "dt": 1, "Rx": 1, "Ry": 1,
+    "Rz": 1, "transpose": 1, "inner": 2, "norm2": 1, "integrate": 4,
 }
+# Relative tolerance of the checks at the sample states (quadratic forms, semidefiniteness, rank).
+SAMPLE_TOLERANCE = 1e-9
 DOMAIN_FORMS = "`abs(q) < c`, `q > c`, `q < c` or `a < q < b` (or with `<=`, `>=`)"
 
 
@@ -150,6 +183,8 @@ class Env:
     q: ca.SX
     qd: ca.SX
     allowed: str  # which names are allowed, for the unknown-name message
+    refused: dict = field(default_factory=dict)  # name -> why it cannot be used here
+    u: ca.SX = field(default_factory=lambda: ca.SX(0, 1))  # the inputs, if they may be used here
 
 
 def constant_env():
@@ -247,6 +282,8 @@ class Expression(ParsedExpression):
                     return local[name]
                 if name in self.env.names:
                     return self.env.names[name]
+                if name in self.env.refused:
+                    raise self._error(node, self.env.refused[name])
                 raise self._error(node, f"unknown name ({self.env.allowed})")
             case ast.UnaryOp(op=ast.USub(), operand=operand):
                 return -self._eval(operand, local)
@@ -300,8 +337,11 @@ class Expression(ParsedExpression):
         arg = node.args[0]
         value = self._eval(arg, local)
         match name:
-            case "sin" | "cos" | "sqrt":
+            case "sin" | "cos" | "sqrt" | "tanh" | "exp":
                 return getattr(ca, name)(self._expect(arg, value, SCALAR, f"the argument of {name}"))
+            case "abs":
+                # CasADi differentiates fabs to sign (sign(0) = 0) and sign to 0, as the language does.
+                return ca.fabs(self._expect(arg, value, SCALAR, "the argument of abs"))
             case "Rx" | "Ry" | "Rz":
                 return rotation(name, self._expect(arg, value, SCALAR, f"the angle of {name}"))
             case "transpose":
@@ -316,6 +356,9 @@ class Expression(ParsedExpression):
             case "dt":
                 if ca.depends_on(value, self.env.qd):
                     raise self._error(node, "dt() of an expression with velocities in it")
+                # The inputs are no functions of q, so the chain rule through q would drop du/dt.
+                if ca.depends_on(value, self.env.u):
+                    raise self._error(node, "dt() of an expression with inputs in it")
                 return time_derivative(value, self.env.q, self.env.qd)
 
     def _velocity(self, arg):
@@ -448,6 +491,21 @@ def parse_domain(text, coordinate, where):
 
 
 @dataclass
+class Force:
+    """One [forces.<name>] entry evaluated: its generalized force Q(q, qd, u) and its parts."""
+
+    name: str
+    kind: str  # "at", "angular_velocity" or "on"
+    where: Where  # where its `force` or `torque` is defined
+    Q: ca.SX  # N x 1
+    applied: ca.SX  # the force (3-vector, or scalar for `on`) or the torque
+    point: ca.SX = None  # `at`: the point, a function of q
+    angular_velocity: ca.SX = None  # `angular_velocity`: linear in qd
+    coordinate: int = None  # `on`: the index of the coordinate
+    kind_where: Where = None  # where its `at`, `angular_velocity` or `on` is defined
+
+
+@dataclass
 class Model:
     """A model read from its file: the symbols, T and V, and what sampling needs."""
 
@@ -463,6 +521,14 @@ class Model:
     T: ca.SX
     V: ca.SX
     kinetic: Where  # where T is defined, for errors found while deriving
+    # Inputs and applied forces; a model without them has m = 0, D = 0 and tau = 0.
+    inputs: list = field(default_factory=list)  # input names in input order
+    u: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
+    input_wheres: list = field(default_factory=list)  # where each input is declared
+    D: ca.SX = field(default_factory=lambda: ca.SX(0))
+    dissipation: Where = None  # where D is defined, None without [dissipation]
+    forces: list = field(default_factory=list)  # Force, in file order
+    tau: ca.SX = None  # sum of the forces' Q - dD/dqd + the shorthand inputs
 
 
 def show(path):
@@ -493,7 +559,11 @@ class ModelFile:
     parameters: dict  # name -> entry, in file order
     defaults: list
     domains: list  # (lower, upper) per coordinate, None for a missing bound
-    defined: dict  # name -> table, of the coordinates and parameters
+    defined: dict  # name -> table, of the coordinates, parameters and inputs
+    inputs: dict = field(default_factory=dict)  # name -> entry of [inputs], in file order
+    input_names: list = field(default_factory=list)  # [inputs] or the shorthand's actuated coordinates
+    actuated: list = field(default_factory=list)  # indices of `actuated = true` coordinates (shorthand)
+    forces: dict = field(default_factory=dict)  # name -> entry of [forces], in file order
 
     def where(self, *key):
         return Where(self.display, self.lines.line(*key), ".".join(key))
@@ -587,6 +657,10 @@ def read_model(path):
     for name, entry in coordinates.items():
         if not isinstance(entry.get("actuated", False), bool):
             raise where("coordinates", name, "actuated").error(f"coordinates.{name}.actuated must be true or false")
+        if entry.get("actuated", False) and "inputs" in data:
+            raise where("coordinates", name, "actuated").error(
+                f"ambiguous actuation: coordinates.{name}.actuated = true and an [inputs] table "
+                "(a model declares its inputs with one or the other)")
         domain = entry.get("domain")
         at = where("coordinates", name, "domain")
         domains.append(parse_domain(domain, name, at) if domain is not None else (None, None))
@@ -598,27 +672,82 @@ def read_model(path):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             raise where("parameters", name, "value").error(f"parameters.{name}.value must be a number")
         defaults.append(float(value))
-    return ModelFile(path.stem, display, data, lines, coordinates, parameters, defaults, domains, defined)
+
+    inputs = entries("inputs")
+    for name, entry in inputs.items():
+        for key in ("unit", "doc"):
+            if key not in entry:
+                raise where("inputs", name).error(f"missing key inputs.{name}.{key}")
+            if not isinstance(entry[key], str):
+                raise where("inputs", name, key).error(f"inputs.{name}.{key} must be a string")
+        for key in ("min", "max"):
+            value = entry.get(key, 0.0)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise where("inputs", name, key).error(f"inputs.{name}.{key} must be a number")
+        if "min" in entry and "max" in entry and not entry["min"] < entry["max"]:
+            raise where("inputs", name, "min").error(f"inputs.{name}: min must be less than max")
+    actuated = [i for i, entry in enumerate(coordinates.values()) if entry.get("actuated", False)]
+    input_names = list(inputs) if inputs else [list(coordinates)[i] for i in actuated]
+
+    dissipation = data.get("dissipation")
+    if dissipation is not None:
+        for key in dissipation:
+            if key not in KEYS["dissipation"]:
+                raise where("dissipation", key).error(f"unsupported construct: key dissipation.{key}")
+        if "D" not in dissipation:
+            raise where("dissipation").error("missing key dissipation.D")
+
+    forces = data.get("forces", {})
+    for name, entry in forces.items():
+        at = where("forces", name)
+        if not isinstance(entry, dict):
+            raise at.error(f"forces.{name} must be a table")
+        for key in entry:
+            if key not in KEYS["forces"]:
+                raise where("forces", name, key).error(f"unsupported construct: key forces.{name}.{key}")
+        kinds = [kind for kind in FORCE_KINDS if kind in entry]
+        if len(kinds) != 1:
+            given = f" (it has {' and '.join(f'`{k}`' for k in kinds)})" if kinds else ""
+            raise at.error(f"forces.{name} needs exactly one of `at`, `angular_velocity` or `on`{given}")
+        kind = kinds[0]
+        applied = FORCE_KINDS[kind]
+        if applied not in entry:
+            raise at.error(f"missing key forces.{name}.{applied} (a force with `{kind}` applies a `{applied}`)")
+        for other in ("force", "torque"):
+            if other != applied and other in entry:
+                raise where("forces", name, other).error(
+                    f"forces.{name}.{other}: a force with `{kind}` applies a `{applied}`, not a `{other}`")
+        if not isinstance(entry.get("doc", ""), str):
+            raise where("forces", name, "doc").error(f"forces.{name}.doc must be a string")
+        if kind == "on" and not (isinstance(entry["on"], str) and entry["on"] in coordinates):
+            raise where("forces", name, "on").error(
+                f"forces.{name}.on must name a coordinate ({', '.join(coordinates)}), "
+                f"not {json.dumps(entry['on'])}")
+    return ModelFile(path.stem, display, data, lines, coordinates, parameters, defaults, domains, defined,
+                     inputs=inputs, input_names=input_names, actuated=actuated, forces=forces)
 
 
 def build_model(file):
-    """Evaluates the expressions of a read model file to CasADi SX: T and V."""
+    """Evaluates the expressions of a read model file to CasADi SX: T and V, D, the forces and tau."""
     data, where, define = file.data, file.where, file.definer()
     coordinates, parameters = file.coordinates, file.parameters
     q = column(ca.SX.sym(name) for name in coordinates)
     qd = column(ca.SX.sym(f"{name}_dot") for name in coordinates)
     p = column(ca.SX.sym(name) for name in parameters)
 
+    # Inputs are no names of T, V, D, [derived] or [let]; saying why beats "unknown name".
+    refused = {name: f"`{name}` is an input, and inputs may appear only in the `force` or `torque` of a "
+                     "[forces] entry" for name in file.inputs}
     names = {"pi": ca.SX(math.pi), **{name: p[i] for i, name in enumerate(parameters)}}
     derived_env = Env(names, {}, ca.SX(0, 1), ca.SX(0, 1),
-                      "derived parameters use numbers, pi, parameters and earlier derived parameters")
+                      "derived parameters use numbers, pi, parameters and earlier derived parameters", refused)
     for name, text in data.get("derived", {}).items():
         at = define("derived", name)
         names[name] = Expression(text, derived_env, at).value(SCALAR)
 
     names.update({name: q[i] for i, name in enumerate(coordinates)})
     env = Env(names, {name: i for i, name in enumerate(coordinates)}, q, qd,
-              "not a coordinate, parameter, derived parameter, earlier let or pi")
+              "not a coordinate, parameter, derived parameter, earlier let or pi", refused)
     for name, text in data.get("let", {}).items():
         at = define("let", name)
         names[name] = Expression(text, env, at).value()
@@ -627,8 +756,81 @@ def build_model(file):
     V = Expression(data["energy"]["V"], env, where("energy", "V")).value(SCALAR)
     if ca.depends_on(V, qd):
         raise where("energy", "V").error("V must not depend on the velocities")
-    return Model(file.model_id, file.display, list(coordinates), list(parameters), file.defaults,
-                 file.domains, q, qd, p, T, V, where("energy", "T"))
+    model = Model(file.model_id, file.display, list(coordinates), list(parameters), file.defaults,
+                  file.domains, q, qd, p, T, V, where("energy", "T"))
+    build_forces(file, model, env)
+    return model
+
+
+def build_forces(file, model, env):
+    """Evaluates [dissipation] and [forces] into `model`: its inputs u, D, the forces and tau.
+
+    Structural checks are made here; the ones that need numbers (D semidefinite, no
+    velocity-free terms, B of full rank) at the samples, by check_applied."""
+    data, where = file.data, file.where
+    q, qd, n = model.q, model.qd, model.q.numel()
+    if file.inputs:
+        u = column(ca.SX.sym(name) for name in file.input_names)
+        model.input_wheres = [where("inputs", name) for name in file.input_names]
+    else:
+        u = column(ca.SX.sym(f"u_{name}") for name in file.input_names)
+        model.input_wheres = [where("coordinates", name, "actuated") for name in file.input_names]
+    model.inputs, model.u = list(file.input_names), u
+
+    if "dissipation" in data:
+        model.dissipation = where("dissipation", "D")
+        model.D = Expression(data["dissipation"]["D"], env, model.dissipation).value(SCALAR)
+        if ca.depends_on(ca.hessian(model.D, qd)[0], qd):
+            raise model.dissipation.error(
+                "D is not a quadratic form in the velocities (its Hessian in them depends on them)")
+
+    force_env = Env({**env.names, **{name: u[i] for i, name in enumerate(file.inputs)}}, env.coordinates, q, qd,
+                    "not a coordinate, parameter, derived parameter, let, input or pi", u=u)
+    for name, entry in file.forces.items():
+        kind = next(kind for kind in FORCE_KINDS if kind in entry)
+        applied_key = FORCE_KINDS[kind]
+        at_kind, at_applied = where("forces", name, kind), where("forces", name, applied_key)
+        force = Force(name, kind, at_applied, None, None, kind_where=at_kind)
+        if kind == "on":
+            force.coordinate = model.coordinates.index(entry["on"])
+            force.applied = Expression(entry["force"], force_env, at_applied).value(SCALAR)
+            force.Q = ca.SX.zeros(n, 1)
+            force.Q[force.coordinate] = force.applied
+        elif kind == "at":
+            force.point = Expression(entry["at"], env, at_kind).value(VECTOR)
+            if ca.depends_on(force.point, qd):
+                raise at_kind.error(f"forces.{name}.at is a point and must not depend on the velocities")
+            force.applied = Expression(entry["force"], force_env, at_applied).value(VECTOR)
+            # virtual work: F . dp = sum_i F . dp/dq_i dq_i
+            force.Q = ca.mtimes(ca.jacobian(force.point, q).T, force.applied)
+        else:
+            force.angular_velocity = Expression(entry["angular_velocity"], env, at_kind).value(VECTOR)
+            gain = ca.jacobian(force.angular_velocity, qd)
+            if ca.depends_on(gain, qd):
+                raise at_kind.error(f"forces.{name}.angular_velocity is not linear in the velocities "
+                                    "(its Jacobian in them depends on them)")
+            force.applied = Expression(entry["torque"], force_env, at_applied).value(VECTOR)
+            force.Q = ca.mtimes(gain.T, force.applied)
+        force.Q = ca.densify(force.Q)
+        # Only the forces bring inputs into tau, so each one's part of B must be B(q) already.
+        part = ca.jacobian(force.Q, u)
+        if ca.depends_on(part, u):
+            raise at_applied.error(f"tau is not affine in the inputs: the {applied_key} of force `{name}` "
+                                   "is not linear in them")
+        if ca.depends_on(part, qd):
+            raise at_applied.error(f"tau is not affine in the inputs with B = B(q): in force `{name}`, "
+                                   "an input multiplies a velocity")
+        model.forces.append(force)
+
+    tau = ca.SX.zeros(n, 1) - ca.densify(ca.gradient(model.D, qd))
+    for force in model.forces:
+        tau = tau + force.Q
+    for number, i in enumerate(file.actuated):
+        tau[i] = tau[i] + u[number]
+    model.tau = ca.densify(tau)
+    for number, name in enumerate(model.inputs):
+        if not ca.depends_on(model.tau, u[number]):
+            raise model.input_wheres[number].error(f"input `{name}` is used by no force (its column of B is zero)")
 
 
 def derive(model):
@@ -647,6 +849,28 @@ def inverse_dynamics(model):
     dID_dq = ca.densify(ca.jacobian(ID, model.q))
     dID_dqd = ca.densify(ca.jacobian(ID, model.qd))
     return ca.Function("inverse_dynamics", [model.q, model.qd, qdd, model.p], [ID, dID_dq, dID_dqd])
+
+
+def applied_forces(model):
+    """A CasADi function (q, qd, u, params) -> (B, tau, dtau/dq, dtau/dqd, D, R), all dense,
+    with tau = sum of the forces' Q - dD/dqd (+ the shorthand's e_i u_i), B = dtau/du and
+    R = d^2 D / d qd^2."""
+    q, qd, u, tau = model.q, model.qd, model.u, model.tau
+    outputs = [ca.jacobian(tau, u), tau, ca.jacobian(tau, q), ca.jacobian(tau, qd), model.D,
+               ca.hessian(model.D, qd)[0]]
+    return ca.Function("applied_forces", [q, qd, u, model.p], [ca.densify(x) for x in outputs])
+
+
+def rest_terms(model):
+    """A CasADi function (q, params) -> (D and dD/dqd at qd = 0, then w at qd = 0 for each
+    `angular_velocity` force w in file order, then each one's dw/dqd), for check_applied."""
+    q, qd, n = model.q, model.qd, model.q.numel()
+    zero = ca.SX.zeros(n, 1)
+    angular = [force.angular_velocity for force in model.forces if force.kind == "angular_velocity"]
+    at_rest = [model.D, ca.gradient(model.D, qd), *angular]
+    rest = [ca.densify(ca.substitute(x, qd, zero)) for x in at_rest]
+    gains = [ca.densify(ca.jacobian(omega, qd)) for omega in angular]
+    return ca.Function("rest_terms", [q, model.p], [*rest, *gains])
 
 
 def mass_coriolis_gravity(model):
@@ -694,12 +918,66 @@ def sample_accelerations(model, number):
     return [rng.uniform(-2, 2) for _ in model.domains]
 
 
+def sample_controls(model, number):
+    """The inputs u of sample `number`, from their own stream as the module docstring describes."""
+    rng = random.Random(zlib.crc32(f"{model.model_id} u {number}".encode("utf-8")))
+    return [rng.uniform(-2, 2) for _ in model.inputs]
+
+
+def check_applied(model, number, sample, at_rest):
+    """The checks of D, the angular velocities and B that need numbers, at one sample.
+
+    `at_rest` is rest_terms' value at the sample's q and parameters."""
+    state = f"sample {number} (q = {sample['q']}, params = {list(sample['params'].values())})"
+    R = np.array(sample["R"], dtype=float).reshape(len(sample["q"]), len(sample["q"]))
+    D0, dD0, *angular = at_rest
+    scale = 1.0 + float(np.max(np.abs(R), initial=0.0))
+    if model.dissipation is not None:
+        # With R independent of qd, D = qd' R qd / 2 exactly when D and dD/dqd vanish at qd = 0.
+        if abs(float(D0)) > SAMPLE_TOLERANCE * scale:
+            raise model.dissipation.error(f"D is not a quadratic form in the velocities: it has a term "
+                                          f"without velocities (D = {float(D0)} at qd = 0 at {state})")
+        if any(abs(x) > SAMPLE_TOLERANCE * scale for x in dD0.elements()):
+            raise model.dissipation.error(f"D is not a quadratic form in the velocities: it has a term "
+                                          f"linear in them (dD/dqd = {dD0.elements()} at qd = 0 at {state})")
+        lowest = float(np.linalg.eigvalsh((R + R.T) / 2)[0])
+        if lowest < -SAMPLE_TOLERANCE * scale:
+            raise model.dissipation.error(
+                f"D is not positive semidefinite: R = d^2 D / d qd^2 has the eigenvalue {lowest} at {state}")
+    forces = [force for force in model.forces if force.kind == "angular_velocity"]
+    for force, omega, gain in zip(forces, angular[:len(forces)], angular[len(forces):]):
+        size = 1.0 + max(abs(x) for x in gain.elements())
+        if any(abs(x) > SAMPLE_TOLERANCE * size for x in omega.elements()):
+            raise force.kind_where.error(
+                f"forces.{force.name}.angular_velocity is not linear in the velocities: it has a term "
+                f"without velocities ({omega.elements()} at qd = 0 at {state})")
+    m = len(model.inputs)
+    if m:
+        B = np.array(sample["B"], dtype=float)
+        norms = np.linalg.norm(B, axis=0)
+        for j in range(m):
+            if norms[j] == 0:
+                raise model.input_wheres[j].error(
+                    f"the columns of B are linearly dependent: input `{model.inputs[j]}` acts on nothing at {state}")
+        # Columns scaled to length 1, so that inputs of different units weigh the same.
+        unit = B / norms
+        for j in range(1, m):
+            singular = np.linalg.svd(unit[:, :j + 1], compute_uv=False)
+            if singular[-1] <= SAMPLE_TOLERANCE * singular[0]:
+                weights = np.linalg.lstsq(unit[:, :j], unit[:, j], rcond=None)[0]
+                others = [model.inputs[i] for i in range(j) if abs(weights[i]) > 1e-6]
+                raise model.input_wheres[j].error(
+                    f"the columns of B are linearly dependent: input `{model.inputs[j]}` acts as a "
+                    f"combination of {', '.join(f'`{name}`' for name in others)} at {state}")
+
+
 def rows(matrix):
     return [[float(matrix[i, j]) for j in range(matrix.size2())] for i in range(matrix.size1())]
 
 
 def build_fixture(model):
     terms, dynamics = derive(model), inverse_dynamics(model)
+    applied, rest = applied_forces(model), rest_terms(model)
     samples = []
     for number, (params, q, qd) in enumerate(sample_inputs(model)):
         M, C, G, Mdot, T, V = terms(q, qd, params)
@@ -729,6 +1007,23 @@ def build_fixture(model):
         quadratic = 0.5 * sum(qd[i] * sample["M"][i][j] * qd[j] for i in range(len(q)) for j in range(len(q)))
         if abs(sample["T"] - quadratic) > 1e-9 * (1 + abs(sample["T"])):
             raise model.kinetic.error(f"T is not quadratic in the velocities (T != qd' M qd / 2 at sample {number})")
+        u = sample_controls(model, number)
+        B, tau, dtau_dq, dtau_dqd, D, R = applied(q, qd, u, params)
+        sample.update({
+            "u": u,
+            "B": rows(B),
+            "tau": [float(x) for x in tau.elements()],
+            "dtau_dq": rows(dtau_dq),
+            "dtau_dqd": rows(dtau_dqd),
+            "D": float(D),
+            "R": rows(R),
+        })
+        values = [sample["D"], *sample["tau"],
+                  *itertools.chain(*sample["B"], *sample["dtau_dq"], *sample["dtau_dqd"], *sample["R"])]
+        if not all(math.isfinite(v) for v in values):
+            where = model.dissipation or (model.forces[0].where if model.forces else model.kinetic)
+            raise where.error(f"the applied forces are not finite at sample {number} (q = {q}, params = {params})")
+        check_applied(model, number, sample, rest(q, params))
         samples.append(sample)
     return {
         "model": model.model_id,
@@ -736,6 +1031,7 @@ def build_fixture(model):
         "casadi_version": ca.__version__,
         "coordinates": model.coordinates,
         "parameters": model.parameters,
+        "inputs": model.inputs,
         "samples": samples,
     }
 
@@ -805,7 +1101,8 @@ def write(rendered, out_dir):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        description="Derive the models' M, C, G and inverse dynamics with CasADi into JSON fixtures.")
+        description="Derive the models' M, C, G, inverse dynamics and applied forces with CasADi "
+                    "into JSON fixtures.")
     parser.add_argument("models", nargs="*", type=Path, help="model files (default: every models/*.toml)")
     parser.add_argument("--check", action="store_true", help="compare with the fixtures instead of writing")
     parser.add_argument("--out", type=Path, default=FIXTURES_DIR, help="fixture directory")

@@ -19,6 +19,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import casadi as ca  # noqa: E402
+import numpy as np  # noqa: E402
 import crosscheck  # noqa: E402
 
 SCRIPT = HERE / "crosscheck.py"
@@ -53,6 +54,47 @@ def model_text(let="r = \"[-L*sin(theta), 0, -L*cos(theta)]\"", T="m/2*norm2(dt(
         T = {T}
         V = {V}
         """).format(let=let, T=json.dumps(T), V=json.dumps(V), extra=extra)
+
+
+def forced_text(D="b/2*dot(x)^2 + c/2*dot(theta)^2", drive='on = "x"\nforce = "F"',
+                 inputs='F = { unit = "N", min = -10, max = 10, doc = "cart force" }',
+                 coordinate="", T="m0/2*dot(x)^2 + m/2*norm2(dt(p))", extra=""):
+    """A cart pendulum driven by an input, with damping and replaceable pieces; `extra` is
+    appended at the end (more [forces] entries)."""
+    return textwrap.dedent("""\
+        [model]
+        name = "Forced"
+        title = "forced test model"
+        source = "none"
+
+        [coordinates]
+        x = {{ unit = "m", {coordinate}doc = "cart position" }}
+        theta = {{ unit = "rad", domain = "abs(theta) < pi", doc = "angle" }}
+
+        [parameters]
+        m0 = {{ value = 3, unit = "kg", doc = "cart mass" }}
+        m = {{ value = 2, unit = "kg", doc = "mass" }}
+        L = {{ value = 1.5, unit = "m", doc = "length" }}
+        g = {{ value = 9.81, unit = "m/s^2", doc = "gravity" }}
+        b = {{ value = 4, unit = "N s/m", doc = "cart friction" }}
+        c = {{ value = 0.5, unit = "N m s", doc = "joint friction" }}
+
+        [inputs]
+        {inputs}
+
+        [let]
+        p = "[x + L*sin(theta), 0, -L*cos(theta)]"
+
+        [energy]
+        T = {T}
+        V = "m*g*p[2]"
+
+        [dissipation]
+        D = {D}
+
+        [forces.drive]
+        {drive}
+        """).format(D=json.dumps(D), drive=drive, inputs=inputs, coordinate=coordinate, T=json.dumps(T)) + extra
 
 
 class Case(unittest.TestCase):
@@ -359,7 +401,7 @@ class Language(Case):
             self.assertClose(s["V"], s["q"][0] ** 2 - 1)
 
 
-class Errors(Case):
+class ScriptErrors(Case):
     """Invalid models give `file:line: message` and exit status 2, never a traceback."""
 
     def run_on(self, text):
@@ -377,6 +419,10 @@ class Errors(Case):
     def line_of(self, text, prefix):
         return next(n for n, line in enumerate(text.splitlines(), 1) if line.startswith(prefix))
 
+
+class Errors(ScriptErrors):
+    """The diagnostics of T, V, the syntax and the tables."""
+
     def test_unsupported_function(self):
         text = model_text(let='r = "[-L*tan(theta), 0, -L*cos(theta)]"')
         self.assertEqual(self.run_on(text),
@@ -389,9 +435,9 @@ class Errors(Case):
                                             r"`m\*g\*r\[2\] % 2` in energy\.V")
 
     def test_unsupported_table(self):
-        text = model_text() + "\n[dissipation]\nD = \"0\"\n"
+        text = model_text() + "\n[constraints]\nh = \"0\"\n"
         self.assertRegex(self.run_on(text),
-                         rf"^bad\.toml:{self.line_of(text, '[dissipation]')}: unsupported construct \[dissipation\]")
+                         rf"^bad\.toml:{self.line_of(text, '[constraints]')}: unsupported construct \[constraints\]")
 
     def test_unsupported_domain(self):
         text = model_text().replace("abs(theta) < pi", "theta != 0")
@@ -417,6 +463,306 @@ class Errors(Case):
         for name, (text, prefix) in cases.items():
             with self.subTest(name):
                 self.assertRegex(self.run_on(text), rf"^bad\.toml:{self.line_of(text, prefix)}: ")
+
+
+def winch_model():
+    return crosscheck.load_model(crosscheck.MODELS_DIR / "overhead_crane_winch.toml")
+
+
+class AppliedForces(Case):
+    """u, B, tau, D and R: closed forms for the winch model, the power balance, finite
+    differences and the models without [inputs]."""
+
+    FD_TOLERANCE = 1e-6
+
+    @staticmethod
+    def payload_velocity(q, qd):
+        """dt(p) of the winch model by hand, p = [x + l cb sa, y + l sb, -l ca cb]."""
+        _, _, l, a, b = q
+        xd, yd, ld, ad, bd = qd
+        sa, ca_, sb, cb = math.sin(a), math.cos(a), math.sin(b), math.cos(b)
+        return [xd + ld * cb * sa - l * sb * sa * bd + l * cb * ca_ * ad,
+                yd + ld * sb + l * cb * bd,
+                -ld * ca_ * cb + l * sa * cb * ad + l * ca_ * sb * bd]
+
+    def test_winch_closed_forms(self):
+        fixture = fixture_of("overhead_crane_winch")
+        self.assertEqual(fixture["inputs"], ["F_x", "F_y", "tau_w"])
+        self.assertEqual(list(fixture)[list(fixture).index("parameters") + 1], "inputs")
+        for s in fixture["samples"]:
+            p = s["params"]
+            self.assertClose(s["B"], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1 / p["r_d"]],
+                                      [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+            damping = [p["b_x"], p["b_y"], p["b_l"], p["c_s"], p["c_s"]]
+            self.assertClose(s["R"], [[damping[i] if i == j else 0.0 for j in range(5)] for i in range(5)])
+            self.assertClose(s["D"], sum(d / 2 * v**2 for d, v in zip(damping, s["qd"])))
+            # tau by hand: drives, smoothed Coulomb friction, viscous damping, winch, drag at p
+            xd, yd, ld, _, _ = s["qd"]
+            F_x, F_y, tau_w = s["u"]
+            v = self.payload_velocity(s["q"], s["qd"])
+            wind = [p["w_x"], p["w_y"], 0.0]
+            drag = [-p["k_d"] * abs(vi - wi) * (vi - wi) for vi, wi in zip(v, wind)]
+            _, _, l, a, b = s["q"]
+            # dp/dq columns: the partial velocities of the payload
+            dp = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
+                  [math.cos(b) * math.sin(a), math.sin(b), -math.cos(a) * math.cos(b)],
+                  [l * math.cos(b) * math.cos(a), 0.0, l * math.sin(a) * math.cos(b)],
+                  [-l * math.sin(b) * math.sin(a), l * math.cos(b), l * math.cos(a) * math.sin(b)]]
+            Q_drag = [sum(f * d for f, d in zip(drag, column)) for column in dp]
+            friction = [F_x - p["F_cx"] * math.tanh(xd / p["v_s"]), F_y - p["F_cy"] * math.tanh(yd / p["v_s"]),
+                        -tau_w / p["r_d"], 0.0, 0.0]
+            expected = [f + qd_drag - d * w for f, qd_drag, d, w in zip(friction, Q_drag, damping, s["qd"])]
+            self.assertClose(s["tau"], expected, 1e-10)
+
+    def test_power_balance(self):
+        """d/dt (T + V) along M qdd = tau - C qd - G is the power of the forces, qd . (B u + Q) - qd . dD/dqd,
+        with T and V differentiated by CasADi and the power of the forces written by hand."""
+        model = winch_model()
+        E = model.T + model.V
+        qdd = ca.SX.sym("qdd", model.q.numel())
+        rate = ca.Function("rate", [model.q, model.qd, qdd, model.p],
+                           [ca.mtimes(ca.jacobian(E, model.q), model.qd) + ca.mtimes(ca.jacobian(E, model.qd), qdd)])
+        fixture = crosscheck.build_fixture(model)
+        for s in fixture["samples"][::4]:
+            p, q, qd = s["params"], s["q"], s["qd"]
+            M, C, G, tau = (np.array(s[k]) for k in ("M", "C", "G", "tau"))
+            accelerations = np.linalg.solve(M, tau - C @ np.array(qd) - G)
+            dE_dt = float(rate(q, qd, accelerations, list(p.values())))
+            F_x, F_y, tau_w = s["u"]
+            xd, yd, ld, ad, bd = qd
+            v = self.payload_velocity(q, qd)
+            drag = [-p["k_d"] * abs(vi - wi) * (vi - wi) for vi, wi in zip(v, (p["w_x"], p["w_y"], 0.0))]
+            drives = F_x * xd + F_y * yd + tau_w * (-ld / p["r_d"])
+            friction = -p["F_cx"] * math.tanh(xd / p["v_s"]) * xd - p["F_cy"] * math.tanh(yd / p["v_s"]) * yd
+            # qd . dD/dqd = qd' R qd = 2 D for a quadratic form
+            dissipated = p["b_x"] * xd**2 + p["b_y"] * yd**2 + p["b_l"] * ld**2 + p["c_s"] * (ad**2 + bd**2)
+            self.assertClose(2 * s["D"], sum(qd[i] * s["R"][i][j] * qd[j] for i in range(5) for j in range(5)))
+            power = drives + friction + sum(f * w for f, w in zip(drag, v)) - dissipated
+            scale = max(1.0, abs(drives), abs(friction), abs(dissipated))
+            self.assertLessEqual(abs(dE_dt - power), 1e-9 * scale, f"{dE_dt} != {power}")
+
+    def test_B_is_the_derivative_in_u(self):
+        for path in MODELS:
+            with self.subTest(model=path.stem):
+                model = crosscheck.load_model(path)
+                applied = crosscheck.applied_forces(model)
+                for s in crosscheck.build_fixture(model)["samples"]:
+                    p = list(s["params"].values())
+                    self.assertEqual(len(s["u"]), len(model.inputs))
+                    if not s["u"]:
+                        self.assertEqual(s["B"], [[]] * len(s["q"]))
+                        continue
+                    derivative = central_differences(lambda x: applied(s["q"], s["qd"], x, p)[1].elements(), s["u"])
+                    self.assertClose(s["B"], derivative, self.FD_TOLERANCE)
+                    # tau is affine in u: B u is all of tau's dependence on u
+                    at_zero = applied(s["q"], s["qd"], [0.0] * len(s["u"]), p)[1].elements()
+                    B_u = [sum(b * x for b, x in zip(row, s["u"])) for row in s["B"]]
+                    self.assertClose(s["tau"], [a + b for a, b in zip(at_zero, B_u)], 1e-10)
+
+    def test_tau_derivatives(self):
+        for path in MODELS:
+            with self.subTest(model=path.stem):
+                model = crosscheck.load_model(path)
+                applied = crosscheck.applied_forces(model)
+                for s in crosscheck.build_fixture(model)["samples"][::3]:
+                    p = list(s["params"].values())
+
+                    def tau(q, qd):
+                        return applied(q, qd, s["u"], p)[1].elements()
+
+                    self.assertClose(s["dtau_dq"], central_differences(lambda x: tau(x, s["qd"]), s["q"]),
+                                     self.FD_TOLERANCE)
+                    # h well below the velocity scale v_s of the smoothed Coulomb friction
+                    self.assertClose(s["dtau_dqd"], central_differences(lambda x: tau(s["q"], x), s["qd"], 1e-7),
+                                     1e-5)
+
+    def test_force_at_a_point_is_virtual_work(self):
+        """Q of a force `at` p(q) is the gradient in q of F . p(q), F held at its value."""
+        model = winch_model()
+        (drag,) = [force for force in model.forces if force.kind == "at"]
+        args = [model.q, model.qd, model.u, model.p]
+        applied = ca.Function("F", args, [drag.applied, drag.Q])
+        point = ca.Function("p", [model.q, model.p], [drag.point])
+        for s in fixture_of("overhead_crane_winch")["samples"]:
+            p = list(s["params"].values())
+            F, Q = applied(s["q"], s["qd"], s["u"], p)
+            F = F.elements()
+            self.assertGreater(max(map(abs, F)), 0.0)
+
+            def work(x):
+                return [sum(f * c for f, c in zip(F, point(x, p).elements()))]
+
+            (gradient,) = central_differences(work, s["q"])
+            self.assertClose(Q.elements(), gradient, self.FD_TOLERANCE)
+
+    def test_models_without_inputs_or_forces(self):
+        for model_id in ("simple_pendulum", "spherical_pendulum"):
+            fixture = fixture_of(model_id)
+            self.assertEqual(fixture["inputs"], [])
+            for s in fixture["samples"]:
+                n = len(s["q"])
+                self.assertEqual(s["u"], [])
+                self.assertEqual(s["B"], [[]] * n)
+                self.assertEqual(s["tau"], [0.0] * n)
+                self.assertEqual(s["D"], 0.0)
+                self.assertEqual(s["R"], [[0.0] * n] * n)
+
+    def test_actuated_shorthand(self):
+        # overhead_crane_3d: x and y actuated, B = [e_x, e_y] and tau = B u
+        fixture = fixture_of("overhead_crane_3d")
+        self.assertEqual(fixture["inputs"], ["x", "y"])
+        for s in fixture["samples"]:
+            self.assertEqual(s["B"], [[1.0, 0.0], [0.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
+            self.assertEqual(s["tau"], [*s["u"], 0.0, 0.0])
+            self.assertEqual(s["dtau_dq"], [[0.0] * 4] * 4)
+
+    def test_inputs_have_their_own_stream(self):
+        model = winch_model()
+        fixture = crosscheck.build_fixture(model)
+        self.assertEqual([(list(s["params"].values()), s["q"], s["qd"]) for s in fixture["samples"]],
+                         list(crosscheck.sample_inputs(model)))
+        self.assertEqual([s["qdd"] for s in fixture["samples"]],
+                         [crosscheck.sample_accelerations(model, k) for k in range(20)])
+        self.assertEqual([s["u"] for s in fixture["samples"]],
+                         [crosscheck.sample_controls(model, k) for k in range(20)])
+        self.assertTrue(all(abs(x) <= 2 for s in fixture["samples"] for x in s["u"]))
+        self.assertEqual(list(fixture["samples"][0])[-7:], ["u", "B", "tau", "dtau_dq", "dtau_dqd", "D", "R"])
+
+    def test_torque_on_a_body_and_new_functions(self):
+        # A torque tau_j on the pendulum, whose angular velocity is [0, -dot(theta), 0] about y; a force `on`
+        # theta with tanh, exp and abs; abs in V differentiates to sign.
+        text = forced_text(extra=textwrap.dedent("""\
+
+            [forces.joint]
+            angular_velocity = "[0, -dot(theta), 0]"
+            torque = "[1, tau_j, 2]"
+
+            [forces.nonlinear]
+            on = "theta"
+            force = "tanh(dot(theta)) + exp(theta) - abs(theta*dot(x))"
+            """), inputs='F = { unit = "N", doc = "cart force" }\ntau_j = { unit = "N m", doc = "joint torque" }')
+        text = text.replace('V = "m*g*p[2]"', 'V = "m*g*p[2] + abs(theta)"')
+        with tempfile.TemporaryDirectory() as directory:
+            path = Path(directory) / "forced.toml"
+            path.write_text(text)
+            fixture = crosscheck.build_fixture(crosscheck.load_model(path))
+        self.assertEqual(fixture["inputs"], ["F", "tau_j"])
+        for s in fixture["samples"]:
+            p = s["params"]
+            (x, theta), (xd, wd), (F, tau_j) = s["q"], s["qd"], s["u"]
+            self.assertClose(s["B"], [[1.0, 0.0], [0.0, -1.0]])
+            self.assertClose(s["tau"], [F - p["b"] * xd,
+                                        -tau_j + math.tanh(wd) + math.exp(theta) - abs(theta * xd) - p["c"] * wd])
+            self.assertClose(s["G"], [0.0, p["m"] * p["g"] * p["L"] * math.sin(theta) + math.copysign(1.0, theta)])
+            sign = math.copysign(1.0, theta * xd)
+            self.assertClose(s["dtau_dq"], [[0.0, 0.0], [0.0, math.exp(theta) - sign * xd]])
+            self.assertClose(s["dtau_dqd"], [[-p["b"], 0.0], [-sign * theta, 1 - math.tanh(wd) ** 2 - p["c"]]])
+
+
+class ForceErrors(ScriptErrors):
+    """The diagnostics of [inputs], [dissipation] and [forces]."""
+
+    def assertError(self, text, prefix, pattern):
+        self.assertRegex(self.run_on(text), rf"^bad\.toml:{self.line_of(text, prefix)}: {pattern}")
+
+    def test_valid_text(self):
+        with tempfile.TemporaryDirectory() as directory:
+            path = Path(directory) / "forced.toml"
+            path.write_text(forced_text())
+            self.assertEqual(crosscheck.build_fixture(crosscheck.load_model(path))["inputs"], ["F"])
+
+    def test_linear_term_in_D(self):
+        self.assertError(forced_text(D="b/2*dot(x)^2 + c*dot(theta)"), "D =", "D is not a quadratic form.*linear")
+
+    def test_velocity_free_term_in_D(self):
+        self.assertError(forced_text(D="b/2*dot(x)^2 + c*theta^2"), "D =", "D is not a quadratic form.*without")
+
+    def test_velocity_inside_a_function_in_D(self):
+        self.assertError(forced_text(D="b*abs(dot(x))*dot(x)"), "D =", "D is not a quadratic form")
+
+    def test_D_not_semidefinite(self):
+        self.assertError(forced_text(D="b/2*dot(x)^2 - c/2*dot(theta)^2"), "D =",
+                         "D is not positive semidefinite: .* eigenvalue")
+
+    def test_unknown_coordinate_in_on(self):
+        self.assertError(forced_text(drive='on = "z"\nforce = "F"'), 'on = "z"',
+                         r'forces\.drive\.on must name a coordinate \(x, theta\), not "z"')
+
+    def test_input_used_nowhere(self):
+        text = forced_text(inputs='F = { unit = "N", doc = "cart force" }\nF2 = { unit = "N", doc = "unused" }')
+        self.assertError(text, "F2 =", "input `F2` is used by no force")
+
+    def test_actuated_and_inputs(self):
+        self.assertError(forced_text(coordinate="actuated = true, "), "x =", "ambiguous actuation")
+
+    def test_input_multiplying_a_velocity(self):
+        self.assertError(forced_text(drive='on = "x"\nforce = "F*(1 + dot(theta))"'), 'force = "F*',
+                         "tau is not affine in the inputs with B = B\\(q\\): in force `drive`, an input multiplies "
+                         "a velocity")
+
+    def test_input_not_affine(self):
+        self.assertError(forced_text(drive='on = "x"\nforce = "F^2"'), 'force = "F^2"',
+                         "tau is not affine in the inputs: the force of force `drive` is not linear")
+
+    def test_angular_velocity_not_linear(self):
+        for omega, why in (("[0, dot(theta)^2, 0]", r"\(its Jacobian"),
+                           ("[0, sin(dot(theta)), 0]", r"\(its Jacobian"),
+                           ("[0, dot(theta) + 1, 0]", "it has a term without velocities")):
+            with self.subTest(omega):
+                text = forced_text(extra=f'\n[forces.joint]\nangular_velocity = "{omega}"\ntorque = "[0, 1, 0]"\n')
+                self.assertError(text, "angular_velocity =",
+                                 f"forces\\.joint\\.angular_velocity is not linear in the velocities.*{why}")
+
+    def test_point_with_velocities(self):
+        text = forced_text(extra='\n[forces.push]\nat = "dt(p)"\nforce = "[F, 0, 0]"\n')
+        self.assertError(text, "at =", "forces\\.push\\.at is a point and must not depend on the velocities")
+
+    def test_dependent_inputs(self):
+        text = forced_text(inputs='F = { unit = "N", doc = "cart force" }\nF2 = { unit = "N", doc = "also" }',
+                           extra='\n[forces.second]\non = "x"\nforce = "-3*F2"\n')
+        self.assertError(text, "F2 =", "the columns of B are linearly dependent: input `F2` acts as a combination "
+                                       "of `F`")
+
+    def test_inputs_only_in_forces(self):
+        for where, text in (("T =", forced_text(T="m0/2*dot(x)^2 + m/2*norm2(dt(p)) + F*dot(x)^2")),
+                            ("D =", forced_text(D="F*dot(x)^2")),
+                            ('p = "', forced_text().replace('-L*cos(theta)]', '-L*cos(theta) + F]'))):
+            with self.subTest(where):
+                self.assertError(text, where, "in .*, `F`: `F` is an input, and inputs may appear only in the "
+                                              "`force` or `torque` of a \\[forces\\] entry")
+
+    def test_force_kinds(self):
+        cases = {
+            "two kinds": ('on = "x"\nat = "p"\nforce = "F"', "[forces.drive]", "forces.drive needs exactly one of"),
+            "no kind": ('force = "F"', "[forces.drive]", "forces.drive needs exactly one of"),
+            "torque for a force": ('on = "x"\ntorque = "F"', "[forces.drive]", "missing key forces.drive.force"),
+            "torque and force": ('on = "x"\nforce = "F"\ntorque = "F"', "torque =",
+                                 "forces.drive.torque: a force with `on` applies a `force`, not"),
+            "unknown key": ('on = "x"\nforce = "F"\nwhere = "p"', "where =", "unsupported construct: key"),
+            "vector on a coordinate": ('on = "x"\nforce = "[F, 0, 0]"', "force =", ".*must be a scalar"),
+            "scalar at a point": ('at = "p"\nforce = "F"', "force =", ".*must be a 3-vector"),
+            "doc not a string": ('on = "x"\nforce = "F"\ndoc = 1', "doc =", "forces.drive.doc must be a string"),
+        }
+        for name, (drive, prefix, pattern) in cases.items():
+            with self.subTest(name):
+                self.assertError(forced_text(drive=drive), prefix, pattern)
+
+    def test_input_keys(self):
+        cases = {
+            "no doc": ('F = { unit = "N" }', "missing key inputs.F.doc"),
+            "min not below max": ('F = { unit = "N", doc = "d", min = 1, max = 1 }', "inputs.F: min must be less"),
+            "min not a number": ('F = { unit = "N", doc = "d", min = "low" }', "inputs.F.min must be a number"),
+            "unknown key": ('F = { unit = "N", doc = "d", value = 1 }', "unsupported construct: key inputs.F.value"),
+            "built-in name": ('exp = { unit = "N", doc = "d" }', "`exp` is a built-in name"),
+        }
+        for name, (inputs, pattern) in cases.items():
+            with self.subTest(name):
+                text = forced_text(inputs=inputs)
+                self.assertError(text, inputs.split()[0] + " =", pattern)
+
+    def test_dissipation_keys(self):
+        text = forced_text().replace("D = ", "R = ")
+        self.assertError(text, "R =", "unsupported construct: key dissipation.R")
 
 
 if __name__ == "__main__":

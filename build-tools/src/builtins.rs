@@ -14,8 +14,12 @@ pub enum Builtin {
     Cos,
     /// `sqrt(a)`
     Sqrt,
-    /// `abs(q)`, in coordinate domains only.
+    /// `abs(a)`
     Abs,
+    /// `tanh(a)`
+    Tanh,
+    /// `exp(a)`
+    Exp,
     /// `dot(q)`: the velocity of a coordinate.
     Dot,
     /// `dt(e)`: the total time derivative.
@@ -66,9 +70,17 @@ pub(crate) const BUILTINS: &[BuiltinInfo] = &[
         Builtin::Abs,
         "abs",
         1,
-        "abs(q)",
-        "absolute value of a coordinate, in domains only",
+        "abs(a)",
+        "absolute value of a scalar (in a domain: of the coordinate)",
     ),
+    row(
+        Builtin::Tanh,
+        "tanh",
+        1,
+        "tanh(a)",
+        "hyperbolic tangent of a scalar (smoothed Coulomb friction)",
+    ),
+    row(Builtin::Exp, "exp", 1, "exp(a)", "exponential of a scalar"),
     row(
         Builtin::Dot,
         "dot",
@@ -167,7 +179,6 @@ pub(crate) fn is_builtin(name: &str) -> bool {
 pub(crate) fn closest_function(name: &str) -> Option<&'static str> {
     BUILTINS
         .iter()
-        .filter(|b| b.builtin != Builtin::Abs)
         .map(|b| (edit_distance(name, b.name), b.name))
         .filter(|(d, _)| *d <= 2)
         .min()

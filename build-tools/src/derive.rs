@@ -15,7 +15,9 @@ use crate::diagnostic::Diagnostic;
 use crate::expand::Expanded;
 use crate::functions::{Energy, Quantity};
 use crate::parse::{Domain, ModelFile};
-use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymKind};
+use crate::symbolic::{
+    Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymId, SymKind,
+};
 
 /// Euler–Lagrange quantities of one model, `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ`.
 pub struct Derived {
@@ -51,6 +53,20 @@ pub struct Derived {
     pub inverse_dynamics_by_coordinates: Matrix,
     /// ∂ID/∂q̇.
     pub inverse_dynamics_by_velocities: Matrix,
+    /// Number of inputs m.
+    pub inputs: usize,
+    /// B(q) = ∂τ/∂u, N × m.
+    pub input_matrix: Matrix,
+    /// τ(q, q̇, u) = B(q) u + Q(q, q̇) − ∂D/∂q̇: every generalized force but C q̇ and G.
+    pub generalized_forces: Vec<Poly>,
+    /// ∂τ/∂q.
+    pub generalized_forces_by_coordinates: Matrix,
+    /// ∂τ/∂q̇.
+    pub generalized_forces_by_velocities: Matrix,
+    /// The Rayleigh dissipation function D(q, q̇).
+    pub dissipation: Poly,
+    /// R(q) = ∂²D/∂q̇², so that D = ½ q̇ᵀ R q̇ and ∂D/∂q̇ = R q̇.
+    pub damping_matrix: Matrix,
 }
 
 impl Derived {
@@ -70,6 +86,16 @@ impl Derived {
                 &self.inverse_dynamics_by_coordinates[row][col]
             }
             Quantity::InverseDynamicsByVelocities => &self.inverse_dynamics_by_velocities[row][col],
+            Quantity::InputMatrix => &self.input_matrix[row][col],
+            Quantity::GeneralizedForces => &self.generalized_forces[row],
+            Quantity::GeneralizedForcesByCoordinates => {
+                &self.generalized_forces_by_coordinates[row][col]
+            }
+            Quantity::GeneralizedForcesByVelocities => {
+                &self.generalized_forces_by_velocities[row][col]
+            }
+            Quantity::Dissipation => &self.dissipation,
+            Quantity::DampingMatrix => &self.damping_matrix[row][col],
         }
     }
 
@@ -87,6 +113,7 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
             let span = match energy {
                 Energy::Kinetic => model.kinetic.span,
                 Energy::Potential => model.potential.span,
+                Energy::Applied => model.kinetic.span,
             };
             model.error(span, format!("the derivation stopped: {e}"))
         }
@@ -98,6 +125,9 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         derived_values,
         kinetic,
         potential,
+        inputs,
+        dissipation,
+        forces,
     } = expanded;
     let alg = &mut algebra;
     let (mass_matrix, christoffel, coriolis_matrix, mass_matrix_dot) =
@@ -115,6 +145,14 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
     let (coriolis_force, inverse_dynamics, by_coordinates, by_velocities) = inverse
         .derive(alg, model)
         .map_err(failed(Energy::Kinetic))?;
+    let applied = AppliedForces {
+        inputs: &inputs,
+        dissipation: &dissipation,
+        forces: &forces,
+        coordinates: &coordinates,
+        velocities: &velocities,
+    }
+    .derive(alg, model)?;
     let derived = Derived {
         algebra,
         velocities,
@@ -132,6 +170,13 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         inverse_dynamics,
         inverse_dynamics_by_coordinates: by_coordinates,
         inverse_dynamics_by_velocities: by_velocities,
+        inputs: inputs.len(),
+        input_matrix: applied.input_matrix,
+        generalized_forces: applied.total,
+        generalized_forces_by_coordinates: applied.by_coordinates,
+        generalized_forces_by_velocities: applied.by_velocities,
+        dissipation,
+        damping_matrix: applied.damping,
     };
     check_at_sample_states(model, &derived)?;
     Ok(derived)
@@ -202,6 +247,150 @@ impl InverseDynamics<'_> {
     }
 }
 
+/// What the generalized forces beyond C q̇ and G are built from.
+struct AppliedForces<'a> {
+    inputs: &'a [SymId],
+    dissipation: &'a Poly,
+    /// Per force of the model file, then per shorthand input.
+    forces: &'a [Vec<Poly>],
+    coordinates: &'a [SymId],
+    velocities: &'a [AtomId],
+}
+
+/// τ, B, R and the Jacobians of τ.
+struct AppliedQuantities {
+    total: Vec<Poly>,
+    input_matrix: Matrix,
+    damping: Matrix,
+    by_coordinates: Matrix,
+    by_velocities: Matrix,
+}
+
+impl AppliedForces<'_> {
+    /// τ = Σ Q − ∂D/∂q̇ and B = ∂τ/∂u; refuses a force that is not affine in the inputs
+    /// with B(q) free of velocities, and an input no force uses.
+    fn derive(
+        &self,
+        alg: &mut Algebra,
+        model: &ModelFile,
+    ) -> Result<AppliedQuantities, Diagnostic> {
+        let n = self.coordinates.len();
+        let m = self.inputs.len();
+        let failed = |span: crate::diagnostic::Span| {
+            move |e: AlgebraError| model.error(span, format!("the derivation stopped: {e}"))
+        };
+        let velocity_symbols: Vec<SymId> = self
+            .velocities
+            .iter()
+            .map(|&a| match alg.atom(a) {
+                crate::symbolic::Atom::Sym(s) => *s,
+                _ => unreachable!("a velocity atom is a symbol"),
+            })
+            .collect();
+        let inputs = self.inputs;
+        let moving_or_driven = |s: SymId| velocity_symbols.contains(&s) || inputs.contains(&s);
+        for (f, force) in self.forces.iter().enumerate() {
+            // shorthand inputs come after the file's forces and are affine by construction
+            let Some(declared) = model.forces.get(f) else {
+                break;
+            };
+            let span = declared.value().span;
+            for (j, &u) in inputs.iter().enumerate() {
+                for q in force {
+                    let b = alg.diff(q, u).map_err(failed(span))?;
+                    if alg.depends_on(&b, &moving_or_driven) {
+                        let name = model.input_names()[j];
+                        return Err(model.error(
+                            span,
+                            format!(
+                                "force `{}` is not affine in the inputs with an input map B(q): its factor of `{name}`, `{}`, depends on velocities or inputs",
+                                declared.name.text,
+                                alg.display(&b)
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        let damping = hessian_of_quadratic_form(self.dissipation, self.velocities);
+        let span = model
+            .dissipation
+            .as_ref()
+            .map_or(model.kinetic.span, |d| d.span);
+        let mut total = vec![Poly::zero(); n];
+        for (i, t) in total.iter_mut().enumerate() {
+            for force in self.forces {
+                *t = alg.add(t, &force[i]).map_err(failed(span))?;
+            }
+            // −∂D/∂q̇_i = −Σ_j R_ij q̇_j
+            for (r, &v) in damping[i].iter().zip(self.velocities) {
+                let term = alg.mul(r, &Poly::atom(v)).map_err(failed(span))?;
+                *t = alg.sub(t, &term).map_err(failed(span))?;
+            }
+        }
+        let mut input_matrix = vec![vec![Poly::zero(); m]; n];
+        for (j, &u) in inputs.iter().enumerate() {
+            for i in 0..n {
+                input_matrix[i][j] = alg.diff(&total[i], u).map_err(failed(span))?;
+            }
+            if input_matrix.iter().all(|row| row[j].is_zero()) {
+                let at = model
+                    .inputs
+                    .get(j)
+                    .map_or(model.kinetic.span, |i| i.name.span);
+                return Err(model.error(
+                    at,
+                    format!(
+                        "input `{}` is used nowhere: no force of [forces] depends on it",
+                        model.input_names()[j]
+                    ),
+                ));
+            }
+        }
+        let mut by_coordinates = vec![vec![Poly::zero(); n]; n];
+        let mut by_velocities = vec![vec![Poly::zero(); n]; n];
+        for i in 0..n {
+            for j in 0..n {
+                by_coordinates[i][j] = alg
+                    .diff(&total[i], self.coordinates[j])
+                    .map_err(failed(span))?;
+                by_velocities[i][j] = alg
+                    .diff(&total[i], velocity_symbols[j])
+                    .map_err(failed(span))?;
+            }
+        }
+        Ok(AppliedQuantities {
+            total,
+            input_matrix,
+            damping,
+            by_coordinates,
+            by_velocities,
+        })
+    }
+}
+
+/// The symmetric matrix A of a quadratic form ½ q̇ᵀ A q̇ in the velocities, read off its
+/// coefficients: A_ii is twice the coefficient of q̇_i², A_ij that of q̇_i q̇_j. This equals
+/// the Hessian by q̇ exactly and costs no differentiation.
+fn hessian_of_quadratic_form(form: &Poly, vel: &[AtomId]) -> Matrix {
+    let n = vel.len();
+    let mut matrix = vec![vec![Poly::zero(); n]; n];
+    for (i, &vi) in vel.iter().enumerate() {
+        for (j, &vj) in vel.iter().enumerate().skip(i) {
+            let pair = Monomial::from_pairs(vec![(vi, 1), (vj, 1)]);
+            let c = form.coefficient_of(vel, &pair);
+            let entry = if i == j {
+                c.scale(&Coef::from_integer(2.into()))
+            } else {
+                c
+            };
+            matrix[j][i] = entry.clone();
+            matrix[i][j] = entry;
+        }
+    }
+    matrix
+}
+
 /// M, the Christoffel symbols, C and Ṁ from T.
 fn kinetic_quantities(
     alg: &mut Algebra,
@@ -212,19 +401,7 @@ fn kinetic_quantities(
     let n = coordinates.len();
     let half = Coef::new(1.into(), 2.into());
 
-    let mut mass = vec![vec![Poly::zero(); n]; n];
-    for i in 0..n {
-        for j in i..n {
-            let m = Monomial::from_pairs(vec![(vel[i], 1), (vel[j], 1)]);
-            let c = kinetic.coefficient_of(vel, &m);
-            mass[i][j] = if i == j {
-                c.scale(&Coef::from_integer(2.into()))
-            } else {
-                c
-            };
-            mass[j][i] = mass[i][j].clone();
-        }
-    }
+    let mass = hessian_of_quadratic_form(kinetic, vel);
 
     // dm[i][j][k] = ∂M_ij/∂q_k, computed for i ≤ j and mirrored.
     let mut dm = vec![vec![vec![Poly::zero(); n]; n]; n];
@@ -358,6 +535,46 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
             .collect();
         if let Some(why) = not_positive_definite(&mass) {
             first_bad_mass = Some((q, why));
+            continue;
+        }
+        let damping: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| evaluator.poly(&d.damping_matrix[i][j]))
+                    .collect()
+            })
+            .collect();
+        if model.dissipation.is_some() && not_positive_semidefinite(&damping) {
+            return Err(model.error(
+                model.dissipation.as_ref().map_or(model.kinetic.span, |e| e.span),
+                format!(
+                    "D is not positive semidefinite in the velocities at q = ({}) with the default parameters: it would feed energy in instead of dissipating it",
+                    shown(model, &q)
+                ),
+            ));
+        }
+        let input: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..d.inputs)
+                    .map(|j| evaluator.poly(&d.input_matrix[i][j]))
+                    .collect()
+            })
+            .collect();
+        if let Some(j) = dependent_column(&input) {
+            let names = model.input_names();
+            let span = model
+                .inputs
+                .get(j)
+                .map_or(model.kinetic.span, |i| i.name.span);
+            return Err(model.error(
+                span,
+                format!(
+                    "ambiguous actuation: the input map's column of `{}` is a combination of the columns of {} at q = ({}), so the inputs cannot be told apart by their effect",
+                    names[j],
+                    names[..j].iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "),
+                    shown(model, &q)
+                ),
+            ));
         }
     }
     if let Some((q, why)) = first_bad_mass {
@@ -386,6 +603,58 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
     Ok(())
 }
 
+fn shown(model: &ModelFile, q: &[f64]) -> String {
+    let state: Vec<String> = model
+        .coordinates
+        .iter()
+        .zip(q)
+        .map(|(c, v)| format!("{} = {v:.4}", c.name.text))
+        .collect();
+    state.join(", ")
+}
+
+/// Whether the symmetric `m` has a negative eigenvalue beyond rounding: Cholesky of `m`
+/// shifted by a tolerance relative to its largest diagonal entry.
+fn not_positive_semidefinite(m: &[Vec<f64>]) -> bool {
+    let scale = (0..m.len()).map(|i| m[i][i].abs()).fold(0.0, f64::max);
+    let shift = 1e-9 * scale.max(f64::MIN_POSITIVE);
+    let shifted: Vec<Vec<f64>> = m
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .map(|(j, &x)| if i == j { x + shift } else { x })
+                .collect()
+        })
+        .collect();
+    not_positive_definite(&shifted) == Some("indefinite")
+}
+
+/// The first column of `b` (rows of a matrix) that is a linear combination of the columns
+/// before it, by Gram–Schmidt with a tolerance relative to the column's own norm.
+fn dependent_column(b: &[Vec<f64>]) -> Option<usize> {
+    let columns = b.first().map_or(0, Vec::len);
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for j in 0..columns {
+        let mut v: Vec<f64> = b.iter().map(|row| row[j]).collect();
+        if v.iter().any(|x| !x.is_finite()) {
+            return None;
+        }
+        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for e in &basis {
+            let p: f64 = v.iter().zip(e).map(|(a, b)| a * b).sum();
+            v.iter_mut().zip(e).for_each(|(a, b)| *a -= p * b);
+        }
+        let rest = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if rest <= 1e-9 * norm || norm == 0.0 {
+            return Some(j);
+        }
+        basis.push(v.iter().map(|x| x / rest).collect());
+    }
+    None
+}
+
 /// The value of every symbol of `d`'s algebra at coordinates `q` and default parameters
 /// (velocities 0; they do not enter M or V).
 fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
@@ -401,7 +670,10 @@ fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
                 SymKind::Coordinate(k) => q[k],
                 SymKind::Parameter(k) => parameters.get(k).copied().unwrap_or(f64::NAN),
                 SymKind::Pi => std::f64::consts::PI,
-                SymKind::Velocity(_) | SymKind::Acceleration(_) | SymKind::Local => 0.0,
+                SymKind::Velocity(_)
+                | SymKind::Acceleration(_)
+                | SymKind::Input(_)
+                | SymKind::Local => 0.0,
             }),
         );
     };

@@ -12,6 +12,7 @@ use crate::functions::{Argument, Function, Quantity, Shape};
 use crate::names;
 use crate::parse::ModelFile;
 use crate::simplify::{Input, Node, NodeId, Program, Programs};
+use crate::symbolic::Elementary;
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
 use quote::{format_ident, quote};
 use std::collections::HashMap;
@@ -48,6 +49,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     let struct_doc = format!(" {} (`{path}`).", markdown_text(title));
     let params = params_struct(model);
     let (coordinates, parameters) = (coordinate_infos(model), parameter_infos(model));
+    let inputs = input_infos(model);
     let param_names: Vec<Ident> = names.base_parameters().collect();
     let param_indices = (0..param_names.len()).map(index);
     let param_count = index(param_names.len());
@@ -74,6 +76,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
             const SOURCE: &'static str = #source;
             const COORDINATES: &'static [CoordinateInfo] = &[#(#coordinates)*];
             const PARAMETERS: &'static [ParameterInfo] = &[#(#parameters)*];
+            const INPUTS: &'static [InputInfo] = &[#(#inputs)*];
             const CHOLESKY_PATTERN: [[bool; #size]; #size] = #pattern;
 
             fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
@@ -95,8 +98,8 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         #(#![doc = #module_doc])*
         #![allow(non_snake_case, clippy::all)]
 
-        use ::crane_models::runtime::{#lit CoordinateInfo, Interval, LagrangianModel, ParameterInfo};
-        use nalgebra::{RealField, SMatrix, SVector};
+        use ::crane_models::runtime::{#lit CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo};
+        use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
         #items
     }
@@ -170,6 +173,34 @@ fn coordinate_infos(model: &ModelFile) -> Vec<TokenStream> {
         .collect()
 }
 
+fn input_infos(model: &ModelFile) -> Vec<TokenStream> {
+    let info = |name: &str, unit: &str, doc: &str, min: Option<f64>, max: Option<f64>| {
+        let (min, max) = (option_float(min), option_float(max));
+        quote! { InputInfo { name: #name, unit: #unit, doc: #doc, min: #min, max: #max }, }
+    };
+    if !model.shorthand_inputs() {
+        return model
+            .inputs
+            .iter()
+            .map(|i| info(&i.name.text, &i.unit, &i.doc, i.min, i.max))
+            .collect();
+    }
+    model
+        .coordinates
+        .iter()
+        .filter(|c| c.actuated)
+        .map(|c| {
+            let doc = format!("generalized force on `{}` (`actuated = true`)", c.name.text);
+            let unit = match c.unit.as_str() {
+                "m" => "N".to_owned(),
+                "rad" => "N m".to_owned(),
+                other => format!("generalized force of {other}"),
+            };
+            info(&c.name.text, &unit, &doc, None, None)
+        })
+        .collect()
+}
+
 fn parameter_infos(model: &ModelFile) -> Vec<TokenStream> {
     model
         .parameters
@@ -208,6 +239,8 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
             let qdd = argument(used.accelerations, "qdd");
             quote! { #qdd: &SVector<Real, #size> }
         }
+        // always read: its length is checked
+        Argument::Inputs => quote! { u: &[Real] },
     });
     let types: Vec<TokenStream> = function
         .outputs
@@ -219,6 +252,21 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         many => quote! { (#(#many),*) },
     };
     let body = Printer::new(names, program).function_body(function.outputs, n);
+    let takes_inputs = function.arguments.contains(&Argument::Inputs);
+    let (returns, body) = if takes_inputs {
+        let m = index(names.inputs.len());
+        (
+            quote! { Result<#returns, ModelError> },
+            quote! {
+                if u.len() != #m {
+                    return Err(ModelError::WrongLength { what: "u", expected: #m, found: u.len() });
+                }
+                Ok({ #body })
+            },
+        )
+    } else {
+        (returns, body)
+    };
     quote! {
         fn #name<Real: RealField + Copy>(#params: &Params<Real>, #(#arguments),*) -> #returns {
             #body
@@ -252,6 +300,7 @@ fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
 fn quantity_type(quantity: Quantity, n: usize) -> TokenStream {
     let n = index(n);
     match quantity.shape() {
+        Shape::InputColumns => quote! { DMatrix<Real> },
         Shape::Scalar => quote! { Real },
         Shape::Vector => quote! { SVector<Real, #n> },
         Shape::Square | Shape::Symmetric => quote! { SMatrix<Real, #n, #n> },
@@ -454,6 +503,8 @@ struct Names {
     /// Base parameters, then derived ones.
     parameters: Vec<String>,
     base_parameters: usize,
+    /// Input names; `None` for the `actuated = true` shorthand, read as `u[k]`.
+    inputs: Vec<Option<String>>,
 }
 
 impl Names {
@@ -472,6 +523,11 @@ impl Names {
                 .map(|n| n.text.clone())
                 .collect(),
             base_parameters: model.parameters.len(),
+            inputs: model
+                .input_names()
+                .into_iter()
+                .map(|name| (!model.shorthand_inputs()).then(|| name.to_owned()))
+                .collect(),
         }
     }
 
@@ -485,8 +541,20 @@ impl Names {
         format_ident!("{}", self.parameters[k])
     }
 
+    /// The local an argument is read into; `None` for a shorthand input, read in place.
+    fn local(&self, input: Input) -> Option<Ident> {
+        match input {
+            Input::Control(k) => self.inputs[k].as_ref().map(|n| format_ident!("{}", n)),
+            _ => Some(self.input(input)),
+        }
+    }
+
     fn input(&self, input: Input) -> Ident {
         match input {
+            Input::Control(k) => match &self.inputs[k] {
+                Some(n) => format_ident!("{}", n),
+                None => format_ident!("u"),
+            },
             Input::Coordinate(i) => format_ident!("{}", self.coordinates[i]),
             Input::Velocity(i) => format_ident!("{}_dot", self.coordinates[i]),
             Input::Acceleration(i) => format_ident!("{}_ddot", self.coordinates[i]),
@@ -578,8 +646,14 @@ impl<'a> Printer<'a> {
                     quote! { params.#name }
                 }
                 Input::Pi => quote! { Real::pi() },
+                Input::Control(k) => {
+                    let k = index(k);
+                    quote! { u[#k] }
+                }
             };
-            self.bind(id, self.names.input(input), value);
+            if let Some(local) = self.names.local(input) {
+                self.bind(id, local, value);
+            }
         }
         // the arguments of sin/cos are bound, so each angle's sin and cos are computed once
         let mut trig_args: Vec<NodeId> = live
@@ -683,6 +757,10 @@ impl<'a> Printer<'a> {
         let size = index(n);
         let zeros = match shape {
             Shape::Vector => quote! { SVector::<Real, #size>::zeros() },
+            Shape::InputColumns => {
+                let m = index(self.names.inputs.len());
+                quote! { DMatrix::<Real>::zeros(#size, #m) }
+            }
             _ => quote! { SMatrix::<Real, #size, #size>::zeros() },
         };
         let mut statements = vec![quote! { #binding = #zeros; }];
@@ -703,6 +781,10 @@ impl<'a> Printer<'a> {
             Node::Num(c) => {
                 let v = float(c.value());
                 quote! { lit::<Real>(#v) }
+            }
+            Node::Input(Input::Control(k)) if self.names.local(Input::Control(*k)).is_none() => {
+                let k = index(*k);
+                quote! { u[#k] }
             }
             Node::Input(i) => {
                 let name = self.names.input(*i);
@@ -728,6 +810,19 @@ impl<'a> Printer<'a> {
                 let x = self.operand(*x);
                 let e = float(1.0 / f64::from(*n));
                 quote! { #x.powf(lit::<Real>(#e)) }
+            }
+            Node::Apply(f, x) => {
+                let x = self.operand(*x);
+                let method = format_ident!(
+                    "{}",
+                    match f {
+                        Elementary::Tanh => "tanh",
+                        Elementary::Exp => "exp",
+                        Elementary::Abs => "abs",
+                        Elementary::Sign => "signum",
+                    }
+                );
+                quote! { #x.#method() }
             }
             Node::Recip(x) => {
                 let x = self.divisor(*x);
@@ -807,7 +902,12 @@ impl<'a> Printer<'a> {
             return e;
         }
         match self.program.node(id) {
-            Node::Num(_) | Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) | Node::Root(..) => e,
+            Node::Num(_)
+            | Node::Sin(_)
+            | Node::Cos(_)
+            | Node::Sqrt(_)
+            | Node::Root(..)
+            | Node::Apply(..) => e,
             _ => quote! { (#e) },
         }
     }
@@ -833,6 +933,7 @@ pub fn is_expected_identifier(model: &ModelFile, name: &str) -> bool {
         .map(|c| &c.name)
         .chain(model.parameters.iter().map(|p| &p.name))
         .chain(model.derived.iter().map(|d| &d.name))
+        .chain(model.inputs.iter().map(|i| &i.name))
         .any(|n| n.text == name);
     model_names
         || name == model.name

@@ -11,9 +11,9 @@
 
 use crate::builtins::{self, Builtin};
 use crate::diagnostic::{Diagnostic, Span};
-use crate::parse::ModelFile;
 use crate::parse::expr::{Expr, ExprKind};
-use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Poly, SymId, SymKind};
+use crate::parse::{Force, ForceKind, ModelFile};
+use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Elementary, Poly, SymId, SymKind};
 use num_traits::{One, ToPrimitive};
 use std::collections::HashMap;
 
@@ -31,6 +31,14 @@ pub struct Expanded {
     pub kinetic: Poly,
     /// Potential energy, free of velocities.
     pub potential: Poly,
+    /// Input symbols, in input order.
+    pub inputs: Vec<SymId>,
+    /// The Rayleigh dissipation function D, a quadratic form in the velocities (zero when
+    /// the model has none).
+    pub dissipation: Poly,
+    /// The generalized force of each `[forces]` entry, by virtual work, in file order;
+    /// then one per `actuated = true` coordinate (its input on it alone).
+    pub forces: Vec<Vec<Poly>>,
 }
 
 /// A value in the model language.
@@ -59,6 +67,8 @@ enum Binding {
     Definition(usize),
     /// An integration variable, bound inside its `integrate(...)`.
     Local(usize),
+    /// A declared input.
+    Input(usize),
 }
 
 struct Expander<'a> {
@@ -72,6 +82,9 @@ struct Expander<'a> {
     /// Each definition's value and whether it has velocities; `None` while unused.
     definitions: Vec<Option<(Value, bool)>>,
     locals: Vec<(SymId, Poly)>,
+    inputs: Vec<(SymId, Poly)>,
+    /// Whether inputs may be read: only in the value of a force or torque.
+    inputs_allowed: bool,
 }
 
 type Res<T> = Result<T, Diagnostic>;
@@ -117,7 +130,16 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         names,
         definitions: Vec::new(),
         locals: Vec::new(),
+        inputs: Vec::new(),
+        inputs_allowed: false,
     };
+    for (k, name) in file.input_names().into_iter().enumerate() {
+        let symbol = ex.alg.symbol(name, SymKind::Input(k));
+        ex.inputs.push(symbol);
+        if !file.shorthand_inputs() {
+            ex.names.insert(name.to_owned(), Binding::Input(k));
+        }
+    }
     let mut derived_values = Vec::new();
     for (k, d) in file.derived.iter().enumerate() {
         let value = ex.eval_scalar(&d.expr, "a derived parameter")?;
@@ -150,6 +172,26 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
     let kinetic = ex.eval_scalar(&file.kinetic, "T")?;
     ex.check_quadratic(&kinetic, file.kinetic.span)?;
     let potential = ex.eval_potential(&file.potential)?;
+    let dissipation = match &file.dissipation {
+        Some(d) => {
+            let value = ex.eval_scalar(d, "D")?;
+            ex.check_quadratic_form(&value, d.span, "D", false)?;
+            value
+        }
+        None => Poly::zero(),
+    };
+    let mut forces = Vec::new();
+    for force in &file.forces {
+        forces.push(ex.generalized_force(force)?);
+    }
+    for (i, c) in file.coordinates.iter().enumerate() {
+        if c.actuated && file.shorthand_inputs() {
+            let k = forces.len() - file.forces.len();
+            let mut q = vec![Poly::zero(); file.coordinates.len()];
+            q[i] = ex.inputs[k].1.clone();
+            forces.push(q);
+        }
+    }
     let velocity_atoms = ex
         .velocities
         .iter()
@@ -162,6 +204,9 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         derived_values,
         kinetic,
         potential,
+        inputs: ex.inputs.iter().map(|i| i.0).collect(),
+        dissipation,
+        forces,
     })
 }
 
@@ -238,54 +283,164 @@ impl Expander<'_> {
     }
 
     fn check_quadratic(&self, t: &Poly, span: Span) -> Res<()> {
-        let vel: Vec<SymId> = self.velocities.iter().map(|v| v.0).collect();
-        if self
-            .alg
-            .has_nonpolynomial_dependence(t, &|s| vel.contains(&s))
-        {
+        self.check_quadratic_form(t, span, "T", true)
+    }
+
+    /// `p` (T or D, named `what`) is a quadratic form in the velocities: every term of
+    /// degree exactly 2 in them, none inside a function or a denominator.
+    fn check_quadratic_form(&self, t: &Poly, span: Span, what: &str, nonzero: bool) -> Res<()> {
+        if self.has_nonpolynomial_velocity(t) {
             return Err(self.err(
                 span,
-                "T is not quadratic in the velocities: a velocity appears inside sin, cos, sqrt or a division",
+                format!("{what} is not quadratic in the velocities: a velocity appears inside a function (sin, cos, sqrt, tanh, exp, abs) or a division"),
             ));
         }
-        if t.is_zero() {
+        if nonzero && t.is_zero() {
             return Err(self.err(
                 span,
                 "T is zero: a model needs kinetic energy in every coordinate",
             ));
         }
+        if let Some((term, degree, negative)) = self.term_of_wrong_velocity_degree(t, 2) {
+            let why = if negative {
+                "divides by a velocity".to_owned()
+            } else {
+                format!("has degree {degree} in the velocities")
+            };
+            return Err(self.err(
+                span,
+                format!(
+                    "{what} is not quadratic in the velocities: the term `{term}` {why} (every term of {what} needs degree 2)"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn has_nonpolynomial_velocity(&self, p: &Poly) -> bool {
+        let vel: Vec<SymId> = self.velocities.iter().map(|v| v.0).collect();
+        self.alg
+            .has_nonpolynomial_dependence(p, &|s| vel.contains(&s))
+    }
+
+    /// The first term of `p` whose degree in the velocities is not `degree`, shown, with
+    /// its degree and whether it divides by a velocity.
+    fn term_of_wrong_velocity_degree(&self, p: &Poly, degree: i32) -> Option<(String, i32, bool)> {
         let vel_atoms: Vec<AtomId> = self
             .velocities
             .iter()
             .map(|v| v.1.terms()[0].0.factors()[0].0)
             .collect();
-        for (m, c) in t.terms() {
+        for (m, c) in p.terms() {
             let velocities: Vec<i32> = m
                 .factors()
                 .iter()
                 .filter(|(a, _)| vel_atoms.contains(a))
                 .map(|&(_, e)| e)
                 .collect();
-            let degree: i32 = velocities.iter().sum();
+            let found: i32 = velocities.iter().sum();
             let negative = velocities.iter().any(|&e| e < 0);
-            if degree != 2 || negative {
+            if found != degree || negative {
                 let term = self
                     .alg
                     .display(&Poly::from_terms([(m.clone(), c.clone())]));
-                let why = if negative {
-                    "divides by a velocity".to_owned()
-                } else {
-                    format!("has degree {degree} in the velocities")
-                };
-                return Err(self.err(
-                    span,
-                    format!(
-                        "T is not quadratic in the velocities: the term `{term}` {why} (every term of T needs degree 2)"
-                    ),
-                ));
+                return Some((term, found, negative));
             }
         }
-        Ok(())
+        None
+    }
+
+    /// The generalized force of one `[forces]` entry, by virtual work.
+    fn generalized_force(&mut self, force: &Force) -> Res<Vec<Poly>> {
+        let n = self.coordinates.len();
+        let label = &force.name.text;
+        let value = force.value();
+        self.inputs_allowed = true;
+        let evaluated = self.eval(value);
+        self.inputs_allowed = false;
+        let evaluated = evaluated?;
+        let mut q = vec![Poly::zero(); n];
+        match &force.kind {
+            ForceKind::OnCoordinate { coordinate, .. } => {
+                q[*coordinate] = scalar(evaluated).ok_or_else(|| {
+                    self.err(
+                        value.span,
+                        format!("the force of `{label}` on a coordinate must be a scalar"),
+                    )
+                })?;
+            }
+            ForceKind::AtPoint { point, .. } => {
+                let Value::Vector(f) = evaluated else {
+                    return Err(self.err(
+                        value.span,
+                        format!("the force of `{label}` must be a 3-vector"),
+                    ));
+                };
+                if let Some(span) = self.first_velocity_use(point) {
+                    return Err(self.err(span, format!("the point `{label}` acts at must not depend on velocities: it is a position p(q)")));
+                }
+                let p = self.eval_vector(point, "at")?;
+                // Q_i = F · ∂p/∂q_i
+                for (i, qi) in q.iter_mut().enumerate() {
+                    for k in 0..3 {
+                        let d = self
+                            .alg
+                            .diff(&p[k], self.coordinates[i].0)
+                            .map_err(|e| self.alg_err(point.span, e))?;
+                        let term = self
+                            .alg
+                            .mul(&f[k], &d)
+                            .map_err(|e| self.alg_err(value.span, e))?;
+                        *qi = self
+                            .alg
+                            .add(qi, &term)
+                            .map_err(|e| self.alg_err(value.span, e))?;
+                    }
+                }
+            }
+            ForceKind::Torque {
+                angular_velocity, ..
+            } => {
+                let Value::Vector(t) = evaluated else {
+                    return Err(self.err(
+                        value.span,
+                        format!("the torque of `{label}` must be a 3-vector"),
+                    ));
+                };
+                let w = self.eval_vector(angular_velocity, "angular_velocity")?;
+                for wk in &w {
+                    let nonlinear = self
+                        .has_nonpolynomial_velocity(wk)
+                        .then(|| "a velocity inside a function or a division".to_owned());
+                    let wrong = self
+                        .term_of_wrong_velocity_degree(wk, 1)
+                        .map(|(term, d, _)| {
+                            format!("the term `{term}` of degree {d} in the velocities")
+                        });
+                    if let Some(why) = nonlinear.or(wrong) {
+                        return Err(self.err(angular_velocity.span, format!("the angular velocity of `{label}` must be linear in the velocities, but has {why}")));
+                    }
+                }
+                // Q_i = τ · ∂ω/∂q̇_i
+                for (i, qi) in q.iter_mut().enumerate() {
+                    for k in 0..3 {
+                        let d = self
+                            .alg
+                            .diff(&w[k], self.velocities[i].0)
+                            .map_err(|e| self.alg_err(angular_velocity.span, e))?;
+                        let term = self
+                            .alg
+                            .mul(&t[k], &d)
+                            .map_err(|e| self.alg_err(value.span, e))?;
+                        *qi = self
+                            .alg
+                            .add(qi, &term)
+                            .map_err(|e| self.alg_err(value.span, e))?;
+                    }
+                }
+            }
+        }
+        Ok(q)
     }
 
     /// Which definitions T and V use, directly or through other definitions; every name
@@ -298,7 +453,19 @@ impl Expander<'_> {
         }
         let mut used = vec![false; file.definitions.len()];
         let all = file.definitions.len();
-        for e in [&file.kinetic, &file.potential] {
+        let forces = file.forces.iter().flat_map(|f| match &f.kind {
+            ForceKind::AtPoint { point, force } => [point, force],
+            ForceKind::Torque {
+                angular_velocity,
+                torque,
+            } => [angular_velocity, torque],
+            ForceKind::OnCoordinate { force, .. } => [force, force],
+        });
+        let roots = [&file.kinetic, &file.potential]
+            .into_iter()
+            .chain(file.dissipation.as_ref())
+            .chain(forces);
+        for e in roots {
             for i in self.references(e, all)? {
                 used[i] = true;
             }
@@ -442,6 +609,13 @@ impl Expander<'_> {
                 )),
             },
             Some(Binding::Local(i)) => Ok(Value::Scalar(self.locals[*i].1.clone())),
+            Some(Binding::Input(k)) if self.inputs_allowed => {
+                Ok(Value::Scalar(self.inputs[*k].1.clone()))
+            }
+            Some(Binding::Input(_)) => Err(self.err(
+                span,
+                format!("input `{n}` can only be used in the `force` or `torque` of [forces]; it acts on the model through them"),
+            )),
             None => Err(self.unknown_name(n, span)),
         }
     }
@@ -686,7 +860,18 @@ impl Expander<'_> {
                 }
                 self.time_derivative(v).map_err(|e| self.alg_err(span, e))
             }
-            Builtin::Abs => Err(self.err(name_span, "`abs` is only allowed in coordinate domains")),
+            Builtin::Abs | Builtin::Tanh | Builtin::Exp => {
+                let u = self.eval_scalar(&args[0], &format!("the argument of `{name}`"))?;
+                let f = match info.builtin {
+                    Builtin::Abs => Elementary::Abs,
+                    Builtin::Tanh => Elementary::Tanh,
+                    _ => Elementary::Exp,
+                };
+                self.alg
+                    .apply(f, &u)
+                    .map(Value::Scalar)
+                    .map_err(|e| self.alg_err(span, e))
+            }
             Builtin::Integrate => self.integrate(args, span),
             Builtin::Sin | Builtin::Cos | Builtin::Sqrt => {
                 let u = self.eval_scalar(&args[0], &format!("the argument of `{name}`"))?;

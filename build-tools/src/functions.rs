@@ -12,6 +12,8 @@ pub enum Argument {
     Velocities,
     /// `qdd`, the accelerations.
     Accelerations,
+    /// `u`, the inputs (a slice whose length is checked).
+    Inputs,
 }
 
 /// The shape of a derived quantity.
@@ -25,6 +27,8 @@ pub enum Shape {
     Square,
     /// A symmetric N × N matrix: only the upper triangle is computed.
     Symmetric,
+    /// N × m, one column per input.
+    InputColumns,
 }
 
 /// Which energy a quantity is derived from, for diagnostics about it.
@@ -34,6 +38,8 @@ pub enum Energy {
     Kinetic,
     /// V.
     Potential,
+    /// D and the applied forces.
+    Applied,
 }
 
 /// A quantity the derive stage produces.
@@ -61,22 +67,41 @@ pub enum Quantity {
     InverseDynamicsByCoordinates,
     /// ∂ID/∂q̇.
     InverseDynamicsByVelocities,
+    /// B(q) = ∂τ/∂u.
+    InputMatrix,
+    /// τ(q, q̇, u) = B u + Q − ∂D/∂q̇.
+    GeneralizedForces,
+    /// ∂τ/∂q.
+    GeneralizedForcesByCoordinates,
+    /// ∂τ/∂q̇.
+    GeneralizedForcesByVelocities,
+    /// The Rayleigh dissipation function D(q, q̇).
+    Dissipation,
+    /// R(q) = ∂²D/∂q̇².
+    DampingMatrix,
 }
 
 impl Quantity {
     /// Its shape.
     pub(crate) fn shape(self) -> Shape {
         match self {
-            Quantity::MassMatrix | Quantity::MassMatrixDot | Quantity::GravityJacobian => {
-                Shape::Symmetric
-            }
+            Quantity::MassMatrix
+            | Quantity::MassMatrixDot
+            | Quantity::GravityJacobian
+            | Quantity::DampingMatrix => Shape::Symmetric,
             Quantity::CoriolisMatrix
             | Quantity::InverseDynamicsByCoordinates
-            | Quantity::InverseDynamicsByVelocities => Shape::Square,
-            Quantity::GravityVector | Quantity::CoriolisForce | Quantity::InverseDynamics => {
-                Shape::Vector
+            | Quantity::InverseDynamicsByVelocities
+            | Quantity::GeneralizedForcesByCoordinates
+            | Quantity::GeneralizedForcesByVelocities => Shape::Square,
+            Quantity::GravityVector
+            | Quantity::CoriolisForce
+            | Quantity::InverseDynamics
+            | Quantity::GeneralizedForces => Shape::Vector,
+            Quantity::KineticEnergy | Quantity::PotentialEnergy | Quantity::Dissipation => {
+                Shape::Scalar
             }
-            Quantity::KineticEnergy | Quantity::PotentialEnergy => Shape::Scalar,
+            Quantity::InputMatrix => Shape::InputColumns,
         }
     }
 
@@ -92,8 +117,13 @@ impl Quantity {
             Quantity::InverseDynamics => "tau",
             Quantity::InverseDynamicsByCoordinates => "dtau_dq",
             Quantity::InverseDynamicsByVelocities => "dtau_dqd",
+            Quantity::InputMatrix => "input",
+            Quantity::GeneralizedForces => "forces",
+            Quantity::GeneralizedForcesByCoordinates => "dforces_dq",
+            Quantity::GeneralizedForcesByVelocities => "dforces_dqd",
+            Quantity::DampingMatrix => "damping",
             // scalars are returned as expressions, never bound
-            Quantity::KineticEnergy | Quantity::PotentialEnergy => "",
+            Quantity::KineticEnergy | Quantity::PotentialEnergy | Quantity::Dissipation => "",
         }
     }
 
@@ -103,6 +133,12 @@ impl Quantity {
             Quantity::GravityVector | Quantity::GravityJacobian | Quantity::PotentialEnergy => {
                 Energy::Potential
             }
+            Quantity::InputMatrix
+            | Quantity::GeneralizedForces
+            | Quantity::GeneralizedForcesByCoordinates
+            | Quantity::GeneralizedForcesByVelocities
+            | Quantity::Dissipation
+            | Quantity::DampingMatrix => Energy::Applied,
             _ => Energy::Kinetic,
         }
     }
@@ -121,6 +157,12 @@ impl Quantity {
             Quantity::InverseDynamics => "ID",
             Quantity::InverseDynamicsByCoordinates => "∂ID/∂q",
             Quantity::InverseDynamicsByVelocities => "∂ID/∂q̇",
+            Quantity::InputMatrix => "B",
+            Quantity::GeneralizedForces => "τ",
+            Quantity::GeneralizedForcesByCoordinates => "∂τ/∂q",
+            Quantity::GeneralizedForcesByVelocities => "∂τ/∂q̇",
+            Quantity::Dissipation => "D",
+            Quantity::DampingMatrix => "R",
         }
     }
 }
@@ -136,7 +178,7 @@ pub struct Function {
     pub outputs: &'static [Quantity],
 }
 
-use Argument::{Accelerations as Qdd, Coordinates as Q, Velocities as Qd};
+use Argument::{Accelerations as Qdd, Coordinates as Q, Inputs as U, Velocities as Qd};
 
 /// Every generated function, in the order the generated file defines them.
 pub const FUNCTIONS: &[Function] = &[
@@ -178,6 +220,22 @@ pub const FUNCTIONS: &[Function] = &[
             Quantity::InverseDynamicsByVelocities,
         ],
     ),
+    function("input_matrix", &[Q], &[Quantity::InputMatrix]),
+    function(
+        "generalized_forces",
+        &[Q, Qd, U],
+        &[Quantity::GeneralizedForces],
+    ),
+    function(
+        "generalized_forces_derivatives",
+        &[Q, Qd, U],
+        &[
+            Quantity::GeneralizedForcesByCoordinates,
+            Quantity::GeneralizedForcesByVelocities,
+        ],
+    ),
+    function("dissipation", &[Q, Qd], &[Quantity::Dissipation]),
+    function("damping_matrix", &[Q], &[Quantity::DampingMatrix]),
 ];
 
 const fn function(

@@ -42,8 +42,18 @@ fn lowering_error(model: &ModelFile, e: &LoweringError) -> Diagnostic {
     let span = match e.quantity.energy() {
         Energy::Kinetic => model.kinetic.span,
         Energy::Potential => model.potential.span,
+        Energy::Applied => applied_span(model),
     };
     model.error(span, e.to_string())
+}
+
+/// Where a diagnostic about D or the applied forces points: D, else the first force.
+fn applied_span(model: &ModelFile) -> crate::diagnostic::Span {
+    model
+        .dissipation
+        .as_ref()
+        .or(model.forces.first().map(|f| f.value()))
+        .map_or(model.kinetic.span, |e| e.span)
 }
 
 /// Runs parse → expand → derive → simplify → emit on one model file.

@@ -14,7 +14,9 @@
 
 use crate::derive::Derived;
 use crate::functions::{FUNCTIONS, Function, Quantity, Shape};
-use crate::symbolic::{Algebra, AlgebraError, Atom, AtomId, Budget, Coef, Monomial, Poly, SymKind};
+use crate::symbolic::{
+    Algebra, AlgebraError, Atom, AtomId, Budget, Coef, Elementary, Monomial, Poly, SymKind,
+};
 use indexmap::IndexSet;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::collections::HashMap;
@@ -193,6 +195,9 @@ fn lower_function(
             Shape::Vector => (0..n).map(|i| (i, 0)).collect(),
             Shape::Square => (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).collect(),
             Shape::Symmetric => (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).collect(),
+            Shape::InputColumns => (0..n)
+                .flat_map(|i| (0..derived.inputs).map(move |j| (i, j)))
+                .collect(),
         };
         for (row, col) in entries {
             l.output(output, row, col, derived.entry(quantity, row, col));
@@ -216,6 +221,8 @@ pub enum Input {
     Acceleration(usize),
     /// `params.<name>`
     Parameter(usize),
+    /// `u[k]`, input k
+    Control(usize),
     /// π
     Pi,
 }
@@ -237,6 +244,8 @@ pub enum Node {
     Sqrt(NodeId),
     /// `x^(1/n)`, n ≥ 3
     Root(NodeId, u32),
+    /// `f(x)`: tanh, exp, abs or sign
+    Apply(Elementary, NodeId),
     /// `1/x`
     Recip(NodeId),
     /// `x^k`, k ≥ 2
@@ -317,7 +326,7 @@ impl Program {
             match self.node(id) {
                 Node::Num(_) | Node::Input(_) | Node::Derived(..) => {}
                 Node::Sin(_) | Node::Cos(_) => ops.trig += 1,
-                Node::Sqrt(_) | Node::Root(..) => ops.roots += 1,
+                Node::Sqrt(_) | Node::Root(..) | Node::Apply(..) => ops.roots += 1,
                 Node::Recip(_) => ops.divisions += 1,
                 Node::Pow(_, k) => ops.multiplications += *k as usize - 1,
                 Node::Mul(f) => ops.multiplications += f.len() - 1,
@@ -340,7 +349,7 @@ pub struct OpCounts {
     pub divisions: usize,
     /// sin and cos evaluations (a sin/cos pair of one angle counts twice).
     pub trig: usize,
-    /// Square and higher roots.
+    /// Square and higher roots, and tanh, exp, abs and sign.
     pub roots: usize,
 }
 
@@ -359,6 +368,7 @@ fn children(n: &Node) -> Vec<NodeId> {
         | Node::Cos(a)
         | Node::Sqrt(a)
         | Node::Root(a, _)
+        | Node::Apply(_, a)
         | Node::Recip(a)
         | Node::Pow(a, _)
         | Node::Neg(a) => vec![*a],
@@ -724,6 +734,7 @@ impl<'a> Lowering<'a> {
                         SymKind::Velocity(i) => Input::Velocity(i),
                         SymKind::Acceleration(i) => Input::Acceleration(i),
                         SymKind::Parameter(i) => Input::Parameter(i),
+                        SymKind::Input(k) => Input::Control(k),
                         SymKind::Pi => Input::Pi,
                         SymKind::Local => {
                             unreachable!("integration variables are integrated out in expand")
@@ -748,6 +759,10 @@ impl<'a> Lowering<'a> {
             Atom::Root(u, n) => {
                 let x = self.lower(&u);
                 self.intern(Node::Root(x, n))
+            }
+            Atom::Apply(f, u) => {
+                let x = self.lower(&u);
+                self.intern(Node::Apply(f, x))
             }
         };
         self.atoms.insert(a, id);
@@ -894,6 +909,7 @@ fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
             Node::Cos(a) => Node::Cos(remap(a, map, program)),
             Node::Sqrt(a) => Node::Sqrt(remap(a, map, program)),
             Node::Root(a, n) => Node::Root(remap(a, map, program), n),
+            Node::Apply(f, a) => Node::Apply(f, remap(a, map, program)),
             Node::Recip(a) => Node::Recip(remap(a, map, program)),
             Node::Pow(a, k) => Node::Pow(remap(a, map, program), k),
             Node::Neg(a) => Node::Neg(remap(a, map, program)),

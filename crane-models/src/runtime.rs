@@ -75,6 +75,21 @@ pub struct ParameterInfo {
     pub default: f64,
 }
 
+/// An input u_k: what drives the model through its generalized forces τ = B(q) u + ….
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputInfo {
+    /// Name in the model file (for `actuated = true`, the coordinate's).
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Meaning.
+    pub doc: &'static str,
+    /// Lower bound, if the model gives one.
+    pub min: Option<f64>,
+    /// Upper bound, if the model gives one.
+    pub max: Option<f64>,
+}
+
 /// Why a state or an evaluation was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ModelError {
@@ -163,6 +178,8 @@ pub trait LagrangianModel<const N: usize> {
     const COORDINATES: &'static [CoordinateInfo];
     /// The parameters, in order.
     const PARAMETERS: &'static [ParameterInfo];
+    /// The inputs u, in order.
+    const INPUTS: &'static [InputInfo];
     /// Which entries of the Cholesky factor of M can be nonzero (`[i][j]`, symmetric): the
     /// structure of M with its fill-in, known when the model is generated.
     const CHOLESKY_PATTERN: [[bool; N]; N];
@@ -241,6 +258,39 @@ pub trait LagrangianModel<const N: usize> {
         qdd: &SVector<Real, N>,
     ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>);
 
+    /// B(q) = ∂τ/∂u (N × number of inputs): how the inputs enter the generalized forces.
+    fn input_matrix<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> DMatrix<Real>;
+    /// τ(q, q̇, u) = B(q) u + Q(q, q̇) − ∂D/∂q̇: every generalized force but C q̇ and G (the
+    /// inputs, the applied forces and dissipation); an error when u has not one value per input.
+    fn generalized_forces<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        u: &[Real],
+    ) -> Result<SVector<Real, N>, ModelError>;
+    /// (∂τ/∂q, ∂τ/∂q̇) of [`Self::generalized_forces`] in one pass.
+    #[allow(clippy::type_complexity)]
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, N, N>, SMatrix<Real, N, N>), ModelError>;
+    /// The Rayleigh dissipation function D(q, q̇) (zero for a model without one).
+    fn dissipation<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+    ) -> Real;
+    /// R(q) = ∂²D/∂q̇², symmetric positive semidefinite: D = ½ q̇ᵀ R q̇.
+    fn damping_matrix<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> SMatrix<Real, N, N>;
+
     /// The parameters with the source's values.
     fn default_params() -> Self::Params<f64> {
         let values: Vec<f64> = Self::PARAMETERS.iter().map(|p| p.default).collect();
@@ -252,28 +302,20 @@ pub trait LagrangianModel<const N: usize> {
         std::array::from_fn(|i| Self::COORDINATES[i].name)
     }
 
-    /// Input map B (N × number of actuated coordinates): τ = B u.
-    fn input_matrix() -> DMatrix<f64> {
-        let actuated: Vec<usize> = (0..N).filter(|&i| Self::COORDINATES[i].actuated).collect();
-        DMatrix::from_fn(
-            N,
-            actuated.len(),
-            |r, c| if actuated[c] == r { 1.0 } else { 0.0 },
-        )
+    /// Input names, in order.
+    fn input_names() -> Vec<&'static str> {
+        Self::INPUTS.iter().map(|i| i.name).collect()
     }
 
-    /// τ = B u for the inputs u on the actuated coordinates ([`Self::input_matrix`]); an error
-    /// when u has not one value per input.
-    fn input_forces(u: &DVector<f64>) -> Result<SVector<f64, N>, ModelError> {
-        let input = Self::input_matrix();
-        if u.len() != input.ncols() {
-            return Err(ModelError::WrongLength {
-                what: "u",
-                expected: input.ncols(),
-                found: u.len(),
-            });
-        }
-        Ok(SVector::from_iterator((&input * u).iter().copied()))
+    /// Forward dynamics under the inputs: M q̈ = B(q) u + Q(q, q̇) − ∂D/∂q̇ − C q̇ − G.
+    fn forward_dynamics_from_inputs<Real: RealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+        qd: &SVector<Real, N>,
+        u: &[Real],
+    ) -> Result<SVector<Real, N>, ModelError> {
+        let tau = Self::generalized_forces(params, q, qd, u)?;
+        Self::forward_dynamics(params, q, qd, &tau)
     }
 
     /// Checks that every coordinate of `q` is inside its domain.
@@ -330,17 +372,36 @@ pub trait LagrangianModel<const N: usize> {
         })
     }
 
-    /// A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u) = [q̇; q̈(q, q̇, B_in u)] at any (q, q̇, u),
-    /// exactly, from [`Self::forward_dynamics_derivatives`].
+    /// The generalized forces at (q, q̇, u) with their derivatives by q, q̇ and u.
+    fn generalized_forces_with_derivatives(
+        params: &Self::Params<f64>,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        u: &[f64],
+    ) -> Result<ForceDerivatives<N>, ModelError> {
+        let forces = Self::generalized_forces(params, q, qd, u)?;
+        let (by_coordinates, by_velocities) =
+            Self::generalized_forces_derivatives(params, q, qd, u)?;
+        Ok(ForceDerivatives {
+            forces,
+            by_coordinates,
+            by_velocities,
+            by_inputs: Self::input_matrix(params, q),
+        })
+    }
+
+    /// A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u) = [q̇; q̈(q, q̇, τ(q, q̇, u))] at any
+    /// (q, q̇, u), exactly, from [`Self::forward_dynamics_derivatives`] and the derivatives
+    /// of the generalized forces.
     fn linearize(
         params: &Self::Params<f64>,
         q: &SVector<f64, N>,
         qd: &SVector<f64, N>,
         u: &DVector<f64>,
     ) -> Result<Linearization, ModelError> {
-        let tau = Self::input_forces(u)?;
-        let d = Self::forward_dynamics_derivatives(params, q, qd, &tau)?;
-        let (a, b) = d.state_space(&Self::input_matrix());
+        let forces = Self::generalized_forces_with_derivatives(params, q, qd, u.as_slice())?;
+        let d = Self::forward_dynamics_derivatives(params, q, qd, &forces.forces)?;
+        let (a, b) = d.state_space(&forces);
         Ok(Linearization {
             a,
             b,
@@ -471,18 +532,34 @@ pub struct ForwardDynamicsDerivatives<Real: RealField + Copy, const N: usize> {
     pub by_forces: SMatrix<Real, N, N>,
 }
 
+/// τ(q, q̇, u) at one state with its derivatives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForceDerivatives<const N: usize> {
+    /// τ.
+    pub forces: SVector<f64, N>,
+    /// ∂τ/∂q.
+    pub by_coordinates: SMatrix<f64, N, N>,
+    /// ∂τ/∂q̇.
+    pub by_velocities: SMatrix<f64, N, N>,
+    /// ∂τ/∂u = B(q), N × m.
+    pub by_inputs: DMatrix<f64>,
+}
+
 impl<const N: usize> ForwardDynamicsDerivatives<f64, N> {
-    /// A = ∂f/∂x (2N × 2N) and B = ∂f/∂u (2N × m) of ẋ = f(x, u) = [q̇; q̈], x = [q; q̇], for
-    /// the input map τ = `input` u.
-    pub fn state_space(&self, input: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
+    /// A = ∂f/∂x (2N × 2N) and B = ∂f/∂u (2N × m) of ẋ = f(x, u) = [q̇; q̈], x = [q; q̇],
+    /// with q̈ also moved by τ(q, q̇, u) through its derivatives `forces`.
+    pub fn state_space(&self, forces: &ForceDerivatives<N>) -> (DMatrix<f64>, DMatrix<f64>) {
+        let by_coordinates = self.by_coordinates + self.by_forces * forces.by_coordinates;
+        let by_velocities = self.by_velocities + self.by_forces * forces.by_velocities;
         let mut a = DMatrix::zeros(2 * N, 2 * N);
         for i in 0..N {
             a[(i, N + i)] = 1.0;
             for k in 0..N {
-                a[(N + i, k)] = self.by_coordinates[(i, k)];
-                a[(N + i, N + k)] = self.by_velocities[(i, k)];
+                a[(N + i, k)] = by_coordinates[(i, k)];
+                a[(N + i, N + k)] = by_velocities[(i, k)];
             }
         }
+        let input = &forces.by_inputs;
         let mut b = DMatrix::zeros(2 * N, input.ncols());
         let response = DMatrix::from_iterator(N, N, self.by_forces.iter().copied()) * input;
         b.view_mut((N, 0), (N, input.ncols())).copy_from(&response);
@@ -490,7 +567,7 @@ impl<const N: usize> ForwardDynamicsDerivatives<f64, N> {
     }
 }
 
-/// The linearisation of ẋ = f(x, u), x = [q; q̇], τ = B_in u, at one state.
+/// The linearisation of ẋ = f(x, u), x = [q; q̇], at one state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Linearization {
     /// A = ∂f/∂x (2N × 2N).
@@ -566,6 +643,23 @@ pub struct Evaluation {
     pub potential_energy: f64,
 }
 
+/// The generalized forces beyond C q̇ and G at one state and input, as plain `f64`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForceEvaluation {
+    /// B(q), N × m.
+    pub input_matrix: DMatrix<f64>,
+    /// τ(q, q̇, u) = B u + Q − ∂D/∂q̇.
+    pub generalized_forces: DVector<f64>,
+    /// ∂τ/∂q.
+    pub by_coordinates: DMatrix<f64>,
+    /// ∂τ/∂q̇.
+    pub by_velocities: DMatrix<f64>,
+    /// D(q, q̇).
+    pub dissipation: f64,
+    /// R(q) = ∂²D/∂q̇².
+    pub damping_matrix: DMatrix<f64>,
+}
+
 /// An object-safe `f64` view of a [`LagrangianModel`], for registries and tools that
 /// pick a model by name at run time.
 pub trait Model: Sync {
@@ -591,8 +685,27 @@ pub trait Model: Sync {
         qd: &[f64],
         tau: &[f64],
     ) -> Result<Vec<f64>, ModelError>;
-    /// Input map B_in (τ = B_in u), N × number of actuated coordinates.
-    fn input_matrix(&self) -> DMatrix<f64>;
+    /// The inputs.
+    fn inputs(&self) -> &'static [InputInfo];
+    /// B(q), N × number of inputs, after checking lengths and the domain.
+    fn input_matrix(&self, params: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError>;
+    /// τ(q, q̇, u) = B(q) u + Q(q, q̇) − ∂D/∂q̇, after checking lengths and the domain.
+    fn generalized_forces(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<Vec<f64>, ModelError>;
+    /// B, τ, its derivatives, D and R at a state and input, after checking lengths and the
+    /// domain.
+    fn evaluate_forces(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<ForceEvaluation, ModelError>;
     /// G(q), e.g. to find the inputs that hold an equilibrium.
     fn gravity_vector(&self, params: &[f64], q: &[f64]) -> Result<Vec<f64>, ModelError>;
     /// The linearisation at (q, q̇ = 0, u), after checking the domain.
@@ -698,8 +811,53 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
             potential_energy: M::potential_energy(&p, &q),
         })
     }
-    fn input_matrix(&self) -> DMatrix<f64> {
-        M::input_matrix()
+    fn inputs(&self) -> &'static [InputInfo] {
+        M::INPUTS
+    }
+    fn input_matrix(&self, params: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        M::check_domain(&q)?;
+        Ok(M::input_matrix(&p, &q))
+    }
+    fn generalized_forces(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<Vec<f64>, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
+        M::check_domain(&q)?;
+        Ok(M::generalized_forces(&p, &q, &qd, u)?
+            .iter()
+            .copied()
+            .collect())
+    }
+    fn evaluate_forces(
+        &self,
+        params: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        u: &[f64],
+    ) -> Result<ForceEvaluation, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        let qd: SVector<f64, N> = state("qd", qd)?;
+        M::check_domain(&q)?;
+        let forces = M::generalized_forces(&p, &q, &qd, u)?;
+        let (by_q, by_qd) = M::generalized_forces_derivatives(&p, &q, &qd, u)?;
+        let dynamic = |m: SMatrix<f64, N, N>| DMatrix::from_iterator(N, N, m.iter().copied());
+        Ok(ForceEvaluation {
+            input_matrix: M::input_matrix(&p, &q),
+            generalized_forces: DVector::from_iterator(N, forces.iter().copied()),
+            by_coordinates: dynamic(by_q),
+            by_velocities: dynamic(by_qd),
+            dissipation: M::dissipation(&p, &q, &qd),
+            damping_matrix: dynamic(M::damping_matrix(&p, &q)),
+        })
     }
     fn gravity_vector(&self, params: &[f64], q: &[f64]) -> Result<Vec<f64>, ModelError> {
         let p = Self::params(params)?;

@@ -8,7 +8,7 @@
 
 use crate::integrate::State;
 use crane_models::{LagrangianModel, ModelError};
-use nalgebra::{DMatrix, DVector, SVector};
+use nalgebra::{DMatrix, DVector};
 
 /// One RK4 step and its Jacobians.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,7 +17,7 @@ pub struct StepJacobians<const N: usize> {
     pub next: State<N>,
     /// ∂x_{k+1}/∂x_k, 2N × 2N, x = [q; q̇].
     pub by_state: DMatrix<f64>,
-    /// ∂x_{k+1}/∂u_k, 2N × m, u the forces on the actuated coordinates.
+    /// ∂x_{k+1}/∂u_k, 2N × m, u the model's inputs.
     pub by_input: DMatrix<f64>,
 }
 
@@ -25,11 +25,12 @@ pub struct StepJacobians<const N: usize> {
 fn stage<M: LagrangianModel<N>, const N: usize>(
     params: &M::Params<f64>,
     x: &State<N>,
-    tau: &SVector<f64, N>,
-    input: &DMatrix<f64>,
+    u: &[f64],
 ) -> Result<(State<N>, DMatrix<f64>, DMatrix<f64>), ModelError> {
-    let d = M::forward_dynamics_derivatives(params, &x.q, &x.qd, tau)?;
-    let (a, b) = d.state_space(input);
+    // τ(q, q̇, u) moves with the stage's state: friction, drag and B(q) are re-evaluated there
+    let forces = M::generalized_forces_with_derivatives(params, &x.q, &x.qd, u)?;
+    let d = M::forward_dynamics_derivatives(params, &x.q, &x.qd, &forces.forces)?;
+    let (a, b) = d.state_space(&forces);
     Ok((State::new(x.qd, d.acceleration), a, b))
 }
 
@@ -40,20 +41,19 @@ pub fn rk4_step_jacobians<M: LagrangianModel<N>, const N: usize>(
     u: &DVector<f64>,
     h: f64,
 ) -> Result<StepJacobians<N>, ModelError> {
-    let input = M::input_matrix();
-    let tau = M::input_forces(u)?;
+    let u = u.as_slice();
     let identity = DMatrix::<f64>::identity(2 * N, 2 * N);
     // stage i is evaluated at x + c_i h k_{i-1}; its state Jacobian chains through that point
-    let (k1, a1, b1) = stage::<M, N>(params, x, &tau, &input)?;
+    let (k1, a1, b1) = stage::<M, N>(params, x, u)?;
     let dk1_dx = a1;
     let dk1_du = b1;
-    let (k2, a2, b2) = stage::<M, N>(params, &x.add_scaled(0.5 * h, &k1), &tau, &input)?;
+    let (k2, a2, b2) = stage::<M, N>(params, &x.add_scaled(0.5 * h, &k1), u)?;
     let dk2_dx = &a2 * (&identity + &dk1_dx * (0.5 * h));
     let dk2_du = &a2 * &dk1_du * (0.5 * h) + b2;
-    let (k3, a3, b3) = stage::<M, N>(params, &x.add_scaled(0.5 * h, &k2), &tau, &input)?;
+    let (k3, a3, b3) = stage::<M, N>(params, &x.add_scaled(0.5 * h, &k2), u)?;
     let dk3_dx = &a3 * (&identity + &dk2_dx * (0.5 * h));
     let dk3_du = &a3 * &dk2_du * (0.5 * h) + b3;
-    let (k4, a4, b4) = stage::<M, N>(params, &x.add_scaled(h, &k3), &tau, &input)?;
+    let (k4, a4, b4) = stage::<M, N>(params, &x.add_scaled(h, &k3), u)?;
     let dk4_dx = &a4 * (&identity + &dk3_dx * h);
     let dk4_du = &a4 * &dk3_du * h + b4;
     let next = x

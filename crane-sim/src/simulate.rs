@@ -517,8 +517,13 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let actuated = self.actuated.clone();
         let saturation = self.setup.saturation.clone();
         let mut u = held.to_vec();
+        let unforced = vec![0.0; M::INPUTS.len()];
         let mut f = |t: f64, x: &State<N>| -> Result<State<N>, Stop> {
-            let mut tau = disturbance;
+            // the model's own forces (friction, drag, dissipation) act with its inputs at
+            // rest; the plant's actuators come on top as forces on their coordinates
+            let mut tau = M::generalized_forces(&params, &x.q, &x.qd, &unforced)
+                .map_err(|error| Stop::Dynamics(t, error))?
+                + disturbance;
             if continuous {
                 controller.inputs(t, x.q.as_slice(), x.qd.as_slice(), &mut u);
                 for (value, limit) in u.iter_mut().zip(&saturation) {

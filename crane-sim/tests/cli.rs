@@ -161,8 +161,8 @@ fn help_of_each_command_describes_its_flags() {
                 "<MODEL>",
                 "--q <V1,V2,...>",
                 "Coordinates q of the equilibrium",
-                "--u <V1,...>",
-                "Forces u on the actuated coordinates",
+                "--u <V1,... | NAME=V,...>",
+                "Inputs u, in `crane show` order",
                 "--param <NAME=VALUE>",
             ],
         ),
@@ -239,7 +239,11 @@ fn eval_takes_unquoted_negative_values_and_keeps_its_keys() {
             "G",
             "Mdot",
             "T",
-            "V"
+            "V",
+            "inputs",
+            "u",
+            "B",
+            "tau"
         ]
     );
     assert_eq!(v["model"], "overhead_crane_3d");
@@ -510,6 +514,57 @@ fn linearize_at_a_given_equilibrium() {
     .json();
     assert_eq!(numbers(&v["equilibrium"]["q"]), [1.0, -2.0, 0.0, 0.0]);
     assert_eq!(numbers(&v["equilibrium"]["u"]), [0.0, 0.0]);
+}
+
+/// Inputs by name: the winch torque reaches the rope length through −1/r_d, friction and
+/// drag act with the inputs at rest, and an unknown name is refused with the list.
+#[test]
+fn eval_takes_inputs_by_name_and_prints_the_input_map() {
+    let v = crane(&[
+        "eval",
+        "overhead_crane_winch",
+        "--q",
+        "0,0,2,0,0",
+        "--u",
+        "tau_w=2",
+        "--param",
+        "w_x=0",
+    ])
+    .json();
+    assert_eq!(v["inputs"], serde_json::json!(["F_x", "F_y", "tau_w"]));
+    assert_eq!(numbers(&v["u"]), [0.0, 0.0, 2.0]);
+    let r_d = 0.05;
+    assert_eq!(numbers(&v["B"][2]), [0.0, 0.0, -1.0 / r_d]);
+    let tau = numbers(&v["tau"]);
+    assert!((tau[2] + 2.0 / r_d).abs() < 1e-12, "{tau:?}");
+    assert!(tau.iter().enumerate().all(|(i, t)| i == 2 || t.abs() < 1e-12), "{tau:?}");
+    let out = crane(&["eval", "overhead_crane_winch", "--q", "0,0,2,0,0", "--u", "F_z=1"]);
+    assert!(out.fails().contains("its inputs are: F_x, F_y, tau_w"), "{}", out.stderr);
+    let out = crane(&["eval", "overhead_crane_winch", "--q", "0,0,2,0,0", "--u", "1,2"]);
+    assert!(out.fails().contains("--u has 2 values"), "{}", out.stderr);
+}
+
+/// Three inputs for five coordinates: the equilibrium input is found by least squares, and
+/// the wind's drag on the hanging payload is a force no input can balance.
+#[test]
+fn linearize_solves_the_equilibrium_input_by_least_squares() {
+    let v = crane(&[
+        "linearize",
+        "overhead_crane_winch",
+        "--q",
+        "0,0,2,0,0",
+        "--param",
+        "w_x=0",
+    ])
+    .json();
+    let u = numbers(&v["equilibrium"]["u"]);
+    // the winch holds the payload: tau_w = −r_d · G_l = r_d m_p g
+    let (r_d, m_p, g) = (0.05, 5.0, 9.81);
+    assert!((u[2] - r_d * m_p * g).abs() < 1e-9, "{u:?}");
+    assert!(u[0].abs() < 1e-12 && u[1].abs() < 1e-12, "{u:?}");
+    let windy = crane(&["linearize", "overhead_crane_winch", "--q", "0,0,2,0,0"]);
+    let message = windy.fails();
+    assert!(message.contains("is not an equilibrium") && message.contains("alpha"), "{message}");
 }
 
 #[test]

@@ -19,8 +19,7 @@ fn inside(domain: &Interval, s: f64) -> f64 {
 
 fn check<M: LagrangianModel<N>, const N: usize>() {
     let params = M::default_params();
-    let input = M::input_matrix();
-    let m = input.ncols();
+    let m = M::INPUTS.len();
     let mut seed = 0x2545_f491_4f6c_dd1du64;
     let mut next = move || {
         seed ^= seed << 13;
@@ -36,9 +35,9 @@ fn check<M: LagrangianModel<N>, const N: usize>() {
         );
         let u = DVector::from_fn(m, |_, _| 20.0 * (next() - 0.5));
         let step = |x: &State<N>, u: &DVector<f64>| -> DVector<f64> {
-            let tau = SVector::<f64, N>::from_iterator((&input * u).iter().copied());
             let mut f = |_: f64, y: &State<N>| {
-                M::forward_dynamics(&params, &y.q, &y.qd, &tau).map(|qdd| State::new(y.qd, qdd))
+                M::forward_dynamics_from_inputs(&params, &y.q, &y.qd, u.as_slice())
+                    .map(|qdd| State::new(y.qd, qdd))
             };
             let y = rk4_step(&mut f, 0.0, x, h).expect("a step inside the domain");
             DVector::from_iterator(2 * N, y.q.iter().chain(y.qd.iter()).copied())

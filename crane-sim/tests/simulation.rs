@@ -87,9 +87,22 @@ fn moving_start(model: &dyn Model) -> (Vec<f64>, Vec<f64>) {
     (q0, qd0)
 }
 
+/// Whether the model's own forces vanish with its inputs at rest (no friction, drag or
+/// dissipation), at its moving start: then T + V is conserved in open loop.
+fn conservative(model: &dyn Model) -> bool {
+    let (q0, qd0) = moving_start(model);
+    let params: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
+    let u = vec![0.0; model.inputs().len()];
+    model
+        .generalized_forces(&params, &q0, &qd0, &u)
+        .expect("the start is inside the domain")
+        .iter()
+        .all(|t| *t == 0.0)
+}
+
 #[test]
 fn open_loop_energy_is_conserved_by_every_model_within_the_integrators_tolerance() {
-    for &model in MODELS {
+    for &model in MODELS.iter().filter(|m| conservative(**m)) {
         let (q0, qd0) = moving_start(model);
         let drift = |rtol: f64| {
             // unforced, the actuated coordinates fall or drift: a domain exit is reported, not
@@ -139,6 +152,47 @@ fn open_loop_energy_is_conserved_by_every_model_within_the_integrators_tolerance
             model.id()
         );
     }
+}
+
+/// With the wind at rest, friction, damping and drag only take energy out: in open loop
+/// T + V never rises (beyond the integrator's tolerance) and falls by a clear amount,
+/// for every model whose own forces do not vanish.
+#[test]
+fn open_loop_energy_only_falls_under_the_models_own_dissipation() {
+    let mut checked = 0;
+    for &model in MODELS.iter().filter(|m| !conservative(**m)) {
+        let (q0, qd0) = moving_start(model);
+        let mut s = setup(model, q0, qd0.iter().map(|v| 20.0 * v).collect(), 5.0, dopri(1e-10));
+        // a wind would do work on the load; without it every force dissipates
+        for (value, p) in s.params.iter_mut().zip(model.parameters()) {
+            if p.name.starts_with("w_") {
+                *value = 0.0;
+            }
+        }
+        s.on_domain_exit = OnDomainExit::Report;
+        let trajectory = run(model, &s, &mut OpenLoop);
+        assert!(trajectory.ending.is_ok(), "{}: {:?}", model.id(), trajectory.ending);
+        let energy = &trajectory.energy;
+        let scale = energy[0].abs() + trajectory.kinetic[0] + 1.0;
+        for pair in energy.windows(2) {
+            assert!(
+                pair[1] <= pair[0] + 1e-8 * scale,
+                "{}: T + V rose from {} to {}",
+                model.id(),
+                pair[0],
+                pair[1]
+            );
+        }
+        let last = energy[energy.len() - 1];
+        assert!(
+            energy[0] - last > 0.1 * trajectory.kinetic[0],
+            "{}: T + V fell only from {} to {last}",
+            model.id(),
+            energy[0]
+        );
+        checked += 1;
+    }
+    assert!(checked > 0, "no model dissipates: the test would check nothing");
 }
 
 #[test]

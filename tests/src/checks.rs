@@ -419,44 +419,89 @@ pub fn gravity_jacobian_is_derivative<M: LagrangianModel<N>, const N: usize>(
     )
 }
 
-/// A and B of the linearisation at (q, q̇ = 0, u) equal the derivative of the forward
-/// dynamics in x = [q; q̇] and u, taken with dual numbers through the generated M, C, G and
-/// the Cholesky solve (so it shares nothing with the linearisation's own formula).
+/// A and B of the linearisation at (q, q̇, u) equal the derivative of the forward dynamics
+/// in x = [q; q̇] and u, taken with dual numbers through the generated M, C, G, τ(q, q̇, u)
+/// and the Cholesky solve (so it shares nothing with the linearisation's own formula, which
+/// uses the symbolic derivatives of ID and τ).
 pub fn linearization_is_derivative<M: LagrangianModel<N>, const N: usize>(
     s: &State<N>,
     u: &nalgebra::DVector<f64>,
 ) -> Result<(), String> {
-    use nalgebra::{DMatrix, DVector};
+    use nalgebra::DVector;
     let p = params::<M, N, f64>(&s.params, |v| v);
     let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
-    let input = M::input_matrix();
     let lin = M::linearize(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
     // f(x0 + ε dx, u0 + ε du): the ε part is A dx + B du.
     let directional = |dx: &DVector<f64>, du: &DVector<f64>| -> Result<DVector<f64>, String> {
         let q = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.q[i], dx[i]));
         let qd = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.qd[i], dx[N + i]));
-        let tau = SVector::<Dual64, N>::from_fn(|i, _| {
-            (0..u.len()).fold(Dual64::from(0.0), |acc, c| {
-                acc + Dual64::new(u[c], du[c]) * input[(i, c)]
-            })
-        });
-        let qdd = M::forward_dynamics(&pd, &q, &qd, &tau).map_err(|e| e.to_string())?;
+        let inputs: Vec<Dual64> = (0..u.len()).map(|c| Dual64::new(u[c], du[c])).collect();
+        let qdd =
+            M::forward_dynamics_from_inputs(&pd, &q, &qd, &inputs).map_err(|e| e.to_string())?;
         Ok(DVector::from_iterator(
             2 * N,
             qd.iter().chain(qdd.iter()).map(|x| x.eps),
         ))
     };
+    // num-dual's tanh is sinh/cosh, NaN beyond |x| ≈ 710 (a saturated Coulomb friction):
+    // such a column is taken by central differences instead, at a looser tolerance
+    let difference = |dx: &DVector<f64>, du: &DVector<f64>| -> Result<DVector<f64>, String> {
+        let h = 1e-6;
+        let at = |sign: f64| -> Result<DVector<f64>, String> {
+            let q = SVector::<f64, N>::from_fn(|i, _| s.q[i] + sign * h * dx[i]);
+            let qd = SVector::<f64, N>::from_fn(|i, _| s.qd[i] + sign * h * dx[N + i]);
+            let inputs: Vec<f64> = (0..u.len()).map(|c| u[c] + sign * h * du[c]).collect();
+            let qdd =
+                M::forward_dynamics_from_inputs(&p, &q, &qd, &inputs).map_err(|e| e.to_string())?;
+            Ok(DVector::from_iterator(
+                2 * N,
+                qd.iter().chain(qdd.iter()).copied(),
+            ))
+        };
+        Ok((at(1.0)? - at(-1.0)?) / (2.0 * h))
+    };
     let unit = |n: usize, k: usize| DVector::from_fn(n, |i, _| if i == k { 1.0 } else { 0.0 });
-    let mut a = DMatrix::zeros(2 * N, 2 * N);
+    let size = scale(&SMatrix::<f64, 1, 1>::new(lin.a.amax().max(lin.b.amax())));
+    let compare = |what: &str, ours: DVector<f64>, dx: DVector<f64>, du: DVector<f64>| {
+        let dual = directional(&dx, &du)?;
+        if dual.iter().all(|x| x.is_finite()) {
+            close(
+                &format!("{what} vs dual numbers"),
+                &ours,
+                &dual,
+                1e-10,
+                Scale::Of(size),
+            )
+        } else {
+            let reference = difference(&dx, &du)?;
+            close(
+                &format!("{what} vs central differences"),
+                &ours,
+                &reference,
+                1e-5,
+                Scale::Of(size),
+            )
+        }
+    };
     for k in 0..2 * N {
-        a.set_column(k, &directional(&unit(2 * N, k), &DVector::zeros(u.len()))?);
+        let column = lin.a.column(k).into_owned();
+        compare(
+            &format!("A column {k}"),
+            column,
+            unit(2 * N, k),
+            DVector::zeros(u.len()),
+        )?;
     }
-    let mut b = DMatrix::zeros(2 * N, u.len());
     for k in 0..u.len() {
-        b.set_column(k, &directional(&DVector::zeros(2 * N), &unit(u.len(), k))?);
+        let column = lin.b.column(k).into_owned();
+        compare(
+            &format!("B column {k}"),
+            column,
+            DVector::zeros(2 * N),
+            unit(u.len(), k),
+        )?;
     }
-    close("A vs dual numbers", &lin.a, &a, 1e-10, Scale::Largest)?;
-    close("B vs dual numbers", &lin.b, &b, 1e-10, Scale::Largest)
+    Ok(())
 }
 
 /// The one-pass (M, C, G) equals the three separate functions.
@@ -569,6 +614,139 @@ pub fn inverse_dynamics_derivatives_are_derivatives<M: LagrangianModel<N>, const
         1e-10,
         Scale::Largest,
     )
+}
+
+/// The power balance, pointwise: with q̈ from the generated forward dynamics under the
+/// inputs, d/dt(T + V) (dual numbers through the generated T and V along (q̇, q̈)) equals
+/// q̇ᵀ(B u + Q) − q̇ᵀ ∂D/∂q̇, where B u + Q is τ(q, q̇, u) + ∂D/∂q̇ and ∂D/∂q̇ is taken with
+/// dual numbers through the generated D. Also: D = ½ q̇ᵀ R q̇ ≥ 0 with R symmetric
+/// positive semidefinite, q̇ᵀ ∂D/∂q̇ = 2D (Euler, D quadratic), τ affine in u with B(q) its
+/// slope, and ∂τ/∂(q, q̇) equal to dual-number derivatives of the generated τ.
+pub fn power_balance<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+    u: &[f64],
+) -> Result<(), String> {
+    use nalgebra::DVector;
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
+    let tau = M::generalized_forces(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
+    let qdd = M::forward_dynamics_from_inputs(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
+    // d/dt along the motion: q(ε) = q + q̇ ε, q̇(ε) = q̇ + q̈ ε
+    let q = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.q[i], s.qd[i]));
+    let qd = SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(s.qd[i], qdd[i]));
+    let power = (M::kinetic_energy(&pd, &q, &qd) + M::potential_energy(&pd, &q)).eps;
+    let mut dissipation_gradient = SVector::<f64, N>::zeros();
+    for k in 0..N {
+        let qd = SVector::<Dual64, N>::from_fn(|i, _| {
+            Dual64::new(s.qd[i], if i == k { 1.0 } else { 0.0 })
+        });
+        dissipation_gradient[k] = M::dissipation(&pd, &s.q.map(Dual64::from), &qd).eps;
+    }
+    let applied = tau + dissipation_gradient;
+    let supplied = s.qd.dot(&applied) - s.qd.dot(&dissipation_gradient);
+    let size = 1.0
+        + M::kinetic_energy(&p, &s.q, &s.qd).abs()
+        + (s.qd.abs().dot(&applied.abs()))
+        + s.qd.abs().dot(&(M::mass_matrix(&p, &s.q) * qdd).abs());
+    close(
+        "d/dt(T + V) vs q̇ᵀ(B u + Q) − q̇ᵀ ∂D/∂q̇",
+        &power,
+        &supplied,
+        1e-9,
+        Scale::Of(size),
+    )?;
+    let d = M::dissipation(&p, &s.q, &s.qd);
+    let damping = M::damping_matrix(&p, &s.q);
+    close(
+        "D = ½ q̇ᵀ R q̇",
+        &d,
+        &(0.5 * s.qd.dot(&(damping * s.qd))),
+        1e-10,
+        Scale::Largest,
+    )?;
+    close(
+        "q̇ᵀ ∂D/∂q̇ = 2D",
+        &s.qd.dot(&dissipation_gradient),
+        &(2.0 * d),
+        1e-10,
+        Scale::Largest,
+    )?;
+    close(
+        "R symmetric",
+        &damping,
+        &damping.transpose(),
+        1e-12,
+        Scale::Largest,
+    )?;
+    let dynamic = nalgebra::DMatrix::from_iterator(N, N, damping.iter().copied());
+    let smallest = dynamic.symmetric_eigenvalues().min();
+    if smallest < -1e-9 * scale(&damping) || d < -1e-12 * (1.0 + d.abs()) {
+        return Err(format!(
+            "D = {d:e} with R's smallest eigenvalue {smallest:e}: D must be positive semidefinite"
+        ));
+    }
+    // affine in u: τ(u) = τ(0) + B u
+    let input = M::input_matrix(&p, &s.q);
+    let zero = vec![0.0; u.len()];
+    let at_rest = M::generalized_forces(&p, &s.q, &s.qd, &zero).map_err(|e| e.to_string())?;
+    let slope = &input * DVector::from_column_slice(u);
+    let slope = SVector::<f64, N>::from_iterator(slope.iter().copied());
+    close(
+        "τ(u) = τ(0) + B u",
+        &tau,
+        &(at_rest + slope),
+        1e-10,
+        Scale::Largest,
+    )?;
+    // ∂τ/∂(q, q̇) by dual numbers through the generated τ; a column where num-dual's tanh
+    // (sinh/cosh) overflows is taken by central differences at a looser tolerance
+    let ud: Vec<Dual64> = u.iter().map(|&x| Dual64::from(x)).collect();
+    let (dq, dqd) =
+        M::generalized_forces_derivatives(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
+    let size = scale(&dq).max(scale(&dqd));
+    for k in 0..N {
+        for (what, ours, by_q) in [("∂τ/∂q", &dq, true), ("∂τ/∂q̇", &dqd, false)] {
+            let seed = |x: &SVector<f64, N>, on: bool| {
+                SVector::<Dual64, N>::from_fn(|i, _| {
+                    Dual64::new(x[i], if on && i == k { 1.0 } else { 0.0 })
+                })
+            };
+            let (q, qd) = (seed(&s.q, by_q), seed(&s.qd, !by_q));
+            let dual = M::generalized_forces(&pd, &q, &qd, &ud)
+                .map_err(|e| e.to_string())?
+                .map(|x| x.eps);
+            let column = ours.column(k).into_owned();
+            if dual.iter().all(|x| x.is_finite()) {
+                close(
+                    &format!("{what} column {k} vs dual numbers"),
+                    &column,
+                    &dual,
+                    1e-10,
+                    Scale::Of(size),
+                )?;
+                continue;
+            }
+            let h = 1e-6;
+            let shifted = |sign: f64| {
+                let (mut q, mut qd) = (s.q, s.qd);
+                if by_q {
+                    q[k] += sign * h
+                } else {
+                    qd[k] += sign * h
+                }
+                M::generalized_forces(&p, &q, &qd, u).map_err(|e| e.to_string())
+            };
+            let reference = (shifted(1.0)? - shifted(-1.0)?) / (2.0 * h);
+            close(
+                &format!("{what} column {k} vs central differences"),
+                &column,
+                &reference,
+                1e-5,
+                Scale::Of(size),
+            )?;
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

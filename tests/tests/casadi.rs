@@ -32,6 +32,20 @@ struct Sample {
     dID_dq: Vec<Vec<f64>>,
     /// Row i is ∂ID_i/∂q̇.
     dID_dqd: Vec<Vec<f64>>,
+    /// The inputs of this sample.
+    u: Vec<f64>,
+    /// B(q), N rows of m.
+    B: Vec<Vec<f64>>,
+    /// τ(q, q̇, u) = B u + Q − ∂D/∂q̇.
+    tau: Vec<f64>,
+    /// Row i is ∂τ_i/∂q.
+    dtau_dq: Vec<Vec<f64>>,
+    /// Row i is ∂τ_i/∂q̇.
+    dtau_dqd: Vec<Vec<f64>>,
+    /// D(q, q̇).
+    D: f64,
+    /// R(q) = ∂²D/∂q̇².
+    R: Vec<Vec<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -39,6 +53,7 @@ struct Fixture {
     model: String,
     coordinates: Vec<String>,
     parameters: Vec<String>,
+    inputs: Vec<String>,
     samples: Vec<Sample>,
 }
 
@@ -79,6 +94,8 @@ fn generated_code_matches_casadi() {
         assert_eq!(fixture.coordinates, coords, "{}: coordinates", model.id());
         let params: Vec<&str> = model.parameters().iter().map(|p| p.name).collect();
         assert_eq!(fixture.parameters, params, "{}: parameters", model.id());
+        let inputs: Vec<&str> = model.inputs().iter().map(|i| i.name).collect();
+        assert_eq!(fixture.inputs, inputs, "{}: inputs", model.id());
         assert!(!fixture.samples.is_empty(), "{}: no samples", model.id());
         for (k, s) in fixture.samples.iter().enumerate() {
             let values: Vec<f64> = params.iter().map(|p| s.params[*p]).collect();
@@ -88,8 +105,47 @@ fn generated_code_matches_casadi() {
             let (id, by_q, by_qd) = model
                 .inverse_dynamics_derivatives(&values, &s.q, &s.qd, &s.qdd)
                 .expect("sample inside the domain");
+            let forces = model
+                .evaluate_forces(&values, &s.q, &s.qd, &s.u)
+                .expect("sample inside the domain");
             let flat = |m: &[Vec<f64>]| m.concat();
             let results = [
+                close(
+                    "B",
+                    &forces.input_matrix,
+                    &flat(&s.B),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close(
+                    "tau",
+                    forces.generalized_forces.as_slice(),
+                    &s.tau,
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close(
+                    "dtau_dq",
+                    &forces.by_coordinates,
+                    &flat(&s.dtau_dq),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close(
+                    "dtau_dqd",
+                    &forces.by_velocities,
+                    &flat(&s.dtau_dqd),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
+                close("D", &forces.dissipation, &s.D, TOLERANCE, Scale::Reference),
+                close(
+                    "R",
+                    &forces.damping_matrix,
+                    &flat(&s.R),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
                 close(
                     "M",
                     &e.mass_matrix,

@@ -85,10 +85,21 @@ macro_rules! structure_tests {
                 #[test]
                 fn linearization((u, v) in unit_samples($n, Model::PARAMETERS.len())) {
                     let (s, tau) = state::<Model, $n>(&u, &v);
-                    let inputs = Model::input_matrix().ncols();
+                    let inputs = Model::INPUTS.len();
                     let input = nalgebra::DVector::from_iterator(inputs, tau.iter().copied().take(inputs));
                     let result = checks::linearization_is_derivative::<Model, $n>(&s, &input);
                     prop_assert!(result.is_ok(), "{}", result.unwrap_err());
+                }
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig { cases: 32, failure_persistence: None, ..ProptestConfig::default() })]
+
+                #[test]
+                fn power_balance((u, v) in unit_samples($n, Model::PARAMETERS.len()), inputs in proptest::collection::vec(-10.0..=10.0f64, Model::INPUTS.len())) {
+                    let (s, _) = state::<Model, $n>(&u, &v);
+                    let result = checks::power_balance::<Model, $n>(&s, &inputs);
+                    prop_assert!(result.is_ok(), "u = {:?}: {}\nstate: {:?}", inputs, result.unwrap_err(), s);
                 }
             }
 

@@ -76,6 +76,68 @@ pub struct Definition {
     pub expr: Expr,
 }
 
+/// A named input u_k of the model, entering through [`Force`]s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InputDecl {
+    /// Name.
+    pub name: Name,
+    /// Unit.
+    pub unit: String,
+    /// What it is.
+    pub doc: String,
+    /// Lower bound, if any.
+    pub min: Option<f64>,
+    /// Upper bound, if any.
+    pub max: Option<f64>,
+}
+
+/// Where a force acts, and so how virtual work turns it into generalized forces.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ForceKind {
+    /// A force vector at a point p(q): Q = (∂p/∂q)ᵀ F.
+    AtPoint {
+        /// The point, a 3-vector without velocities.
+        point: Expr,
+        /// The force, a 3-vector.
+        force: Expr,
+    },
+    /// A torque on a body of angular velocity ω (linear in q̇): Q = (∂ω/∂q̇)ᵀ τ.
+    Torque {
+        /// The body's angular velocity.
+        angular_velocity: Expr,
+        /// The torque, a 3-vector.
+        torque: Expr,
+    },
+    /// A generalized force on one coordinate.
+    OnCoordinate {
+        /// The coordinate's index.
+        coordinate: usize,
+        /// The force, a scalar.
+        force: Expr,
+    },
+}
+
+/// An applied force of `[forces]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Force {
+    /// Its key in `[forces]`.
+    pub name: Name,
+    /// What it is.
+    pub doc: String,
+    /// Where and how it acts.
+    pub kind: ForceKind,
+}
+
+impl Force {
+    /// The expression of the force or torque itself.
+    pub fn value(&self) -> &Expr {
+        match &self.kind {
+            ForceKind::AtPoint { force, .. } | ForceKind::OnCoordinate { force, .. } => force,
+            ForceKind::Torque { torque, .. } => torque,
+        }
+    }
+}
+
 /// A parsed and validated model file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelFile {
@@ -103,9 +165,34 @@ pub struct ModelFile {
     pub kinetic: Expr,
     /// Potential energy V.
     pub potential: Expr,
+    /// Named inputs, in order (empty when the model uses `actuated = true` or has none).
+    pub inputs: Vec<InputDecl>,
+    /// The Rayleigh dissipation function D, if any.
+    pub dissipation: Option<Expr>,
+    /// Applied forces, in order.
+    pub forces: Vec<Force>,
 }
 
 impl ModelFile {
+    /// Whether the inputs are the `actuated = true` shorthand: one unit force per actuated
+    /// coordinate, named after it.
+    pub fn shorthand_inputs(&self) -> bool {
+        self.inputs.is_empty()
+    }
+
+    /// The names of the inputs, in order: the declared ones, or the actuated coordinates.
+    pub fn input_names(&self) -> Vec<&str> {
+        if self.shorthand_inputs() {
+            self.coordinates
+                .iter()
+                .filter(|c| c.actuated)
+                .map(|c| c.name.text.as_str())
+                .collect()
+        } else {
+            self.inputs.iter().map(|i| i.name.text.as_str()).collect()
+        }
+    }
+
     /// A diagnostic at `span` of this file.
     pub fn error(&self, span: Span, message: impl Into<String>) -> Diagnostic {
         Diagnostic::at(&self.path, &self.text, span, message)
@@ -124,6 +211,38 @@ struct RawFile {
     #[serde(default, rename = "let")]
     definitions: IndexMap<Spanned<String>, Spanned<String>>,
     energy: Spanned<RawEnergy>,
+    #[serde(default)]
+    inputs: IndexMap<Spanned<String>, Spanned<RawInput>>,
+    dissipation: Option<Spanned<RawDissipation>>,
+    #[serde(default)]
+    forces: IndexMap<Spanned<String>, Spanned<RawForce>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInput {
+    unit: Spanned<String>,
+    doc: Spanned<String>,
+    min: Option<Spanned<toml::Value>>,
+    max: Option<Spanned<toml::Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+struct RawDissipation {
+    D: Spanned<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawForce {
+    at: Option<Spanned<String>>,
+    angular_velocity: Option<Spanned<String>>,
+    on: Option<Spanned<String>>,
+    force: Option<Spanned<String>>,
+    torque: Option<Spanned<String>>,
+    doc: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -207,6 +326,9 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         definitions: Vec::new(),
         kinetic: placeholder(),
         potential: placeholder(),
+        inputs: Vec::new(),
+        dissipation: None,
+        forces: Vec::new(),
     };
     if raw.coordinates.get_ref().is_empty() {
         let why = "a model needs at least one coordinate".to_owned();
@@ -219,6 +341,19 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
     for (key, value) in &raw.parameters {
         file.parameters
             .push(reader.parameter(key, value.get_ref())?);
+    }
+    for (key, value) in &raw.inputs {
+        file.inputs.push(reader.input(key, value.get_ref())?);
+    }
+    if !file.inputs.is_empty()
+        && let Some(c) = file.coordinates.iter().find(|c| c.actuated)
+    {
+        let why = format!(
+            "ambiguous actuation: `{}` is `actuated = true` while the model declares [inputs]; \
+             drive it through a force of an input instead (`on = \"{}\"` in [forces])",
+            c.name.text, c.name.text
+        );
+        return Err(reader.err(c.name.span, why));
     }
     for (key, value) in &raw.derived {
         let name = reader.define(key, true)?;
@@ -240,6 +375,13 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
     let energy = raw.energy.get_ref();
     file.kinetic = parse_string_expr(path, text, &energy.T)?;
     file.potential = parse_string_expr(path, text, &energy.V)?;
+    if let Some(d) = &raw.dissipation {
+        file.dissipation = Some(parse_string_expr(path, text, &d.get_ref().D)?);
+    }
+    for (key, value) in &raw.forces {
+        let force = reader.force(key, value, &file.coordinates)?;
+        file.forces.push(force);
+    }
     Ok(file)
 }
 
@@ -338,6 +480,99 @@ impl Reader<'_> {
             actuated: c.actuated,
             domain,
         })
+    }
+
+    fn input(&mut self, key: &Spanned<String>, i: &RawInput) -> Result<InputDecl, Diagnostic> {
+        let name = self.define(key, true)?;
+        let bound = |b: &Option<Spanned<toml::Value>>, which: &str| match b {
+            None => Ok(None),
+            Some(v) => match v.get_ref() {
+                toml::Value::Integer(i) => Ok(Some(*i as f64)),
+                toml::Value::Float(f) if f.is_finite() => Ok(Some(*f)),
+                _ => Err(self.err(
+                    spanned_range(v),
+                    format!(
+                        "the {which} of input `{}` must be a finite number",
+                        name.text
+                    ),
+                )),
+            },
+        };
+        let (min, max) = (bound(&i.min, "min")?, bound(&i.max, "max")?);
+        if let (Some(lo), Some(hi), Some(at)) = (min, max, &i.max)
+            && lo >= hi
+        {
+            let why = format!("input `{}` has min {lo} not below its max {hi}", name.text);
+            return Err(self.err(spanned_range(at), why));
+        }
+        Ok(InputDecl {
+            name,
+            unit: self.visible(&i.unit)?,
+            doc: self.visible(&i.doc)?,
+            min,
+            max,
+        })
+    }
+
+    /// One `[forces.<name>]` table: exactly one of `at` + `force`, `angular_velocity` +
+    /// `torque` or `on` + `force`.
+    fn force(
+        &mut self,
+        key: &Spanned<String>,
+        raw: &Spanned<RawForce>,
+        coordinates: &[Coordinate],
+    ) -> Result<Force, Diagnostic> {
+        let span = key_span(self.text, key);
+        if let Some(why) = names::check_name(key.get_ref()) {
+            return Err(self.err(span, why));
+        }
+        let name = Name {
+            text: key.get_ref().clone(),
+            span,
+        };
+        let f = raw.get_ref();
+        let whole = spanned_range(raw);
+        let expr = |s: &Spanned<String>| parse_string_expr(self.path, self.text, s);
+        let doc = match &f.doc {
+            Some(d) => self.visible(d)?,
+            None => String::new(),
+        };
+        let kind = match (&f.at, &f.angular_velocity, &f.on, &f.force, &f.torque) {
+            (Some(at), None, None, Some(force), None) => ForceKind::AtPoint {
+                point: expr(at)?,
+                force: expr(force)?,
+            },
+            (None, Some(w), None, None, Some(torque)) => ForceKind::Torque {
+                angular_velocity: expr(w)?,
+                torque: expr(torque)?,
+            },
+            (None, None, Some(on), Some(force), None) => {
+                let Some(coordinate) = coordinates
+                    .iter()
+                    .position(|c| &c.name.text == on.get_ref())
+                else {
+                    let why = format!(
+                        "`{}` is not a coordinate; `on` names the coordinate the force acts on",
+                        on.get_ref()
+                    );
+                    return Err(self.err(spanned_range(on), why));
+                };
+                ForceKind::OnCoordinate {
+                    coordinate,
+                    force: expr(force)?,
+                }
+            }
+            _ => {
+                let why = format!(
+                    "force `{}` needs exactly one of: `at` and `force` (a force at a point), \
+                     `angular_velocity` and `torque` (a torque on a body), or `on` and `force` \
+                     (a generalized force on a coordinate)",
+                    name.text
+                );
+                return Err(self.err(whole, why));
+            }
+        };
+        Ok(Force { name, doc, kind })
     }
 
     fn parameter(

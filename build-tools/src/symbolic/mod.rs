@@ -39,6 +39,8 @@ pub enum SymKind {
     Acceleration(usize),
     /// Model parameter (a field of `Params`).
     Parameter(usize),
+    /// Input `u[i]`, an argument of the generalized forces.
+    Input(usize),
     /// The constant π.
     Pi,
     /// A bound variable local to one computation (e.g. an integration variable).
@@ -65,6 +67,45 @@ pub enum Atom {
     Cos(Poly),
     /// `u^(1/n)`; for `n = 1` only ever raised to negative powers (a reciprocal).
     Root(Poly, u32),
+    /// `f(u)` for a scalar function of [`Elementary`]; for odd functions `u` has a positive
+    /// leading coefficient.
+    Apply(Elementary, Poly),
+}
+
+/// The scalar functions friction and drag laws need, beyond sin, cos and roots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Elementary {
+    /// `tanh(u)`, odd; d tanh u = (1 − tanh² u) du.
+    Tanh,
+    /// `exp(u)`; d exp u = exp u du.
+    Exp,
+    /// `|u|`, even; d|u| = sign(u) du.
+    Abs,
+    /// `sign(u)`, odd, only as the derivative of `|u|`; its own derivative is zero (it is
+    /// constant wherever it is differentiable).
+    Sign,
+}
+
+impl Elementary {
+    /// Its name in expressions and in diagnostics.
+    pub fn name(self) -> &'static str {
+        match self {
+            Elementary::Tanh => "tanh",
+            Elementary::Exp => "exp",
+            Elementary::Abs => "abs",
+            Elementary::Sign => "sign",
+        }
+    }
+
+    /// Its value in `f64`; `sign` as Rust's `signum` (±1 at zero, a subgradient of `|u|`).
+    pub fn eval(self, x: f64) -> f64 {
+        match self {
+            Elementary::Tanh => x.tanh(),
+            Elementary::Exp => x.exp(),
+            Elementary::Abs => x.abs(),
+            Elementary::Sign => x.signum(),
+        }
+    }
 }
 
 /// Why an operation cannot be done symbolically.
@@ -257,7 +298,9 @@ impl Algebra {
         }
         let depth = match &atom {
             Atom::Sym(_) => 1,
-            Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) => 1 + self.poly_depth(u),
+            Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) | Atom::Apply(_, u) => {
+                1 + self.poly_depth(u)
+            }
         };
         if depth > MAX_NESTING {
             return Err(AlgebraError::NestedTooDeep);
@@ -429,6 +472,31 @@ impl Algebra {
         Ok(Poly::atom(cos))
     }
 
+    /// `f(u)` in normal form: odd functions take the sign out of their argument, `|u|` drops
+    /// it, and a constant argument of `abs` or `sign` is evaluated exactly.
+    pub(crate) fn apply(&mut self, f: Elementary, u: &Poly) -> Result<Poly, AlgebraError> {
+        if let Some(c) = u.as_constant() {
+            match f {
+                Elementary::Abs => return Ok(Poly::constant(c.abs())),
+                Elementary::Sign => return Ok(Poly::constant(c.signum())),
+                Elementary::Tanh if c.is_zero() => return Ok(Poly::zero()),
+                Elementary::Exp if c.is_zero() => return Ok(Poly::constant(Coef::one())),
+                _ => {}
+            }
+        }
+        let (negative, arg) = match f {
+            Elementary::Exp => (false, u.clone()),
+            _ => canonical_sign(u),
+        };
+        let atom = Poly::atom(self.intern(Atom::Apply(f, arg))?);
+        let odd = matches!(f, Elementary::Tanh | Elementary::Sign);
+        Ok(if negative && odd {
+            atom.scale(&-Coef::one())
+        } else {
+            atom
+        })
+    }
+
     fn sin_cos_atoms(&mut self, arg: Poly) -> Result<(AtomId, AtomId), AlgebraError> {
         let sin = self.intern(Atom::Sin(arg.clone()))?;
         let cos = self.intern(Atom::Cos(arg))?;
@@ -480,11 +548,12 @@ impl Algebra {
         m.factors().iter().any(|&(a, e)| match self.atom(a) {
             Atom::Sin(_) => e >= 2,
             Atom::Root(_, n) => e >= *n as i32,
+            Atom::Apply(Elementary::Abs, _) => e >= 2,
             _ => false,
         })
     }
 
-    /// Rewrites `sin^k` (k ≥ 2) and `root(u, n)^k` (k ≥ n) in one monomial.
+    /// Rewrites `sin^k` (k ≥ 2), `root(u, n)^k` (k ≥ n) and `|u|^k` (k ≥ 2) in one monomial.
     fn reduce(&mut self, m: Monomial) -> Result<Poly, AlgebraError> {
         let mut kept = Vec::new();
         let mut extra = Poly::constant(Coef::one());
@@ -509,6 +578,14 @@ impl Algebra {
                     extra = self.mul(&extra, &f)?;
                     if e % n != 0 {
                         kept.push((a, e % n));
+                    }
+                }
+                Atom::Apply(Elementary::Abs, u) if e >= 2 => {
+                    // |u|² = u² everywhere
+                    let f = self.powi(&u, 2 * (e / 2) as i64)?;
+                    extra = self.mul(&extra, &f)?;
+                    if e % 2 == 1 {
+                        kept.push((a, 1));
                     }
                 }
                 _ => kept.push((a, e)),
@@ -577,6 +654,24 @@ impl Algebra {
                     self.mul(&own, &du)?
                 }
             }
+            Atom::Apply(f, u) => {
+                let du = self.diff(&u, s)?;
+                if du.is_zero() {
+                    Poly::zero()
+                } else {
+                    let outer = match f {
+                        Elementary::Tanh => {
+                            let t = Poly::atom(a);
+                            let square = self.mul(&t, &t)?;
+                            self.sub(&Poly::constant(Coef::one()), &square)?
+                        }
+                        Elementary::Exp => Poly::atom(a),
+                        Elementary::Abs => self.apply(Elementary::Sign, &u)?,
+                        Elementary::Sign => Poly::zero(),
+                    };
+                    self.mul(&outer, &du)?
+                }
+            }
         };
         self.atom_derivatives.insert((a, s), d.clone());
         Ok(d)
@@ -594,7 +689,9 @@ impl Algebra {
     fn atom_depends_on(&self, a: AtomId, syms: &dyn Fn(SymId) -> bool) -> bool {
         match self.atom(a) {
             Atom::Sym(id) => syms(*id),
-            Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) => self.depends_on(u, syms),
+            Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) | Atom::Apply(_, u) => {
+                self.depends_on(u, syms)
+            }
         }
     }
 
@@ -648,6 +745,7 @@ impl Algebra {
             Atom::Cos(u) => format!("cos({})", self.display(u)),
             Atom::Root(u, 1) => format!("({})", self.display(u)),
             Atom::Root(u, n) => format!("({})^(1/{n})", self.display(u)),
+            Atom::Apply(f, u) => format!("{}({})", f.name(), self.display(u)),
         }
     }
 }
@@ -693,6 +791,7 @@ impl<'a> Evaluator<'a> {
             Atom::Root(u, 1) => self.poly(u),
             Atom::Root(u, 2) => self.poly(u).sqrt(),
             Atom::Root(u, n) => self.poly(u).powf(1.0 / f64::from(*n)),
+            Atom::Apply(f, u) => f.eval(self.poly(u)),
         };
         self.atoms.insert(a, v);
         v

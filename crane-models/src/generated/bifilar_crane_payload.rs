@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 ///
@@ -192,6 +192,36 @@ impl LagrangianModel<7> for BifilarCranePayload {
             unit: "m/s^2",
             doc: "acceleration due to gravity (not given in the paper)",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "x",
+            unit: "N",
+            doc: "generalized force on `x` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "y",
+            unit: "N",
+            doc: "generalized force on `y` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "z",
+            unit: "N",
+            doc: "generalized force on `z` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "alpha",
+            unit: "N m",
+            doc: "generalized force on `alpha` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 7]; 7] = [
@@ -1835,5 +1865,76 @@ impl LagrangianModel<7> for BifilarCranePayload {
                             - cos_psi * (cos_phi * phi_dot * t78 - cos_theta * t172))
                         - sin_psi * t175) - t33 * t160) + t14 * t97 * t152);
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 7>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(7, 4);
+        input[(3, 0)] = lit::<Real>(1.0);
+        input[(4, 1)] = lit::<Real>(1.0);
+        input[(5, 2)] = lit::<Real>(1.0);
+        input[(6, 3)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 7>,
+        _qd: &SVector<Real, 7>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 7>, ModelError> {
+        if u.len() != 4 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 4,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 7>::zeros();
+            forces[3] = u[0];
+            forces[4] = u[1];
+            forces[5] = u[2];
+            forces[6] = u[3];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 7>,
+        _qd: &SVector<Real, 7>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 7, 7>, SMatrix<Real, 7, 7>), ModelError> {
+        if u.len() != 4 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 4,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 7, 7>::zeros();
+            let dforces_dqd = SMatrix::<Real, 7, 7>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 7>,
+        _qd: &SVector<Real, 7>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 7>,
+    ) -> SMatrix<Real, 7, 7> {
+        let damping = SMatrix::<Real, 7, 7>::zeros();
+        damping
     }
 }

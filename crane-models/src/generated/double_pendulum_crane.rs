@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -139,6 +139,29 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             unit: "m/s^2",
             doc: "gravitational acceleration (Section 4 data)",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "z",
+            unit: "N",
+            doc: "generalized force on `z` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "l1",
+            unit: "N",
+            doc: "generalized force on `l1` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "theta1",
+            unit: "N m",
+            doc: "generalized force on `theta1` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 4]; 4] = [
@@ -632,5 +655,74 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         dtau_dqd[(3, 1)] = t21 * t22;
         dtau_dqd[(3, 2)] = -t22 * (l1 * t20 - l1_dot * t10);
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(4, 3);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0);
+        input[(2, 2)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 4>, ModelError> {
+        if u.len() != 3 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 3,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 4>::zeros();
+            forces[0] = u[0];
+            forces[1] = u[1];
+            forces[2] = u[2];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>), ModelError> {
+        if u.len() != 3 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 3,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+            let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let damping = SMatrix::<Real, 4, 4>::zeros();
+        damping
     }
 }

@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -213,6 +213,36 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             unit: "m/s^2",
             doc: "acceleration due to gravity (value used in the paper's simulations)",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "alpha",
+            unit: "N m",
+            doc: "generalized force on `alpha` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "beta",
+            unit: "N m",
+            doc: "generalized force on `beta` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "gamma",
+            unit: "N m",
+            doc: "generalized force on `gamma` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "d",
+            unit: "N",
+            doc: "generalized force on `d` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 6]; 6] = [
@@ -1760,5 +1790,76 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         dtau_dqd[(5, 4)] = -t188;
         dtau_dqd[(5, 5)] = d_dot * t185;
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 6>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(6, 4);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0);
+        input[(2, 2)] = lit::<Real>(1.0);
+        input[(3, 3)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 6>,
+        _qd: &SVector<Real, 6>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 6>, ModelError> {
+        if u.len() != 4 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 4,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 6>::zeros();
+            forces[0] = u[0];
+            forces[1] = u[1];
+            forces[2] = u[2];
+            forces[3] = u[3];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 6>,
+        _qd: &SVector<Real, 6>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>), ModelError> {
+        if u.len() != 4 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 4,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 6, 6>::zeros();
+            let dforces_dqd = SMatrix::<Real, 6, 6>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 6>,
+        _qd: &SVector<Real, 6>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 6>,
+    ) -> SMatrix<Real, 6, 6> {
+        let damping = SMatrix::<Real, 6, 6>::zeros();
+        damping
     }
 }

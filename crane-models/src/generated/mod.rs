@@ -16,6 +16,9 @@ pub mod knuckle_boom_crane;
 pub mod overhead_crane_3d;
 
 #[rustfmt::skip]
+pub mod overhead_crane_winch;
+
+#[rustfmt::skip]
 pub mod pendulum_moving_attachment;
 
 #[rustfmt::skip]
@@ -38,6 +41,7 @@ pub static MODELS: &[&dyn Model] = &[
     &Erased::<double_pendulum_crane::DoublePendulumCrane, 4>::NEW,
     &Erased::<knuckle_boom_crane::KnuckleBoomCrane, 6>::NEW,
     &Erased::<overhead_crane_3d::OverheadCrane3d, 4>::NEW,
+    &Erased::<overhead_crane_winch::OverheadCraneWinch, 5>::NEW,
     &Erased::<pendulum_moving_attachment::PendulumMovingAttachment, 2>::NEW,
     &Erased::<pendulum_varying_rope::PendulumVaryingRope, 3>::NEW,
     &Erased::<simple_pendulum::SimplePendulum, 1>::NEW,
@@ -61,6 +65,9 @@ pub fn visit<V: ModelVisitor>(id: &str, visitor: V) -> Option<V::Output> {
         }
         "overhead_crane_3d" => {
             Some(visitor.visit::<overhead_crane_3d::OverheadCrane3d, 4>())
+        }
+        "overhead_crane_winch" => {
+            Some(visitor.visit::<overhead_crane_winch::OverheadCraneWinch, 5>())
         }
         "pendulum_moving_attachment" => {
             Some(
@@ -97,6 +104,7 @@ macro_rules! for_each_model {
         $callback!(double_pendulum_crane, DoublePendulumCrane, 4);
         $callback!(knuckle_boom_crane, KnuckleBoomCrane, 6);
         $callback!(overhead_crane_3d, OverheadCrane3d, 4);
+        $callback!(overhead_crane_winch, OverheadCraneWinch, 5);
         $callback!(pendulum_moving_attachment, PendulumMovingAttachment, 2);
         $callback!(pendulum_varying_rope, PendulumVaryingRope, 3);
         $callback!(simple_pendulum, SimplePendulum, 1);

@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,6 +131,22 @@ impl LagrangianModel<4> for OverheadCrane3d {
             unit: "m/s^2",
             doc: "acceleration due to gravity (Table 1)",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "x",
+            unit: "N",
+            doc: "generalized force on `x` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "y",
+            unit: "N",
+            doc: "generalized force on `y` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 4]; 4] = [
@@ -524,5 +540,72 @@ impl LagrangianModel<4> for OverheadCrane3d {
         dtau_dqd[(2, 3)] = -t15;
         dtau_dqd[(3, 2)] = t15;
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(4, 2);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 4>, ModelError> {
+        if u.len() != 2 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 2,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 4>::zeros();
+            forces[0] = u[0];
+            forces[1] = u[1];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>), ModelError> {
+        if u.len() != 2 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 2,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+            let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+        _qd: &SVector<Real, 4>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 4>,
+    ) -> SMatrix<Real, 4, 4> {
+        let damping = SMatrix::<Real, 4, 4>::zeros();
+        damping
     }
 }

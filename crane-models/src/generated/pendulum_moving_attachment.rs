@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +89,15 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             unit: "m/s^2",
             doc: "acceleration due to gravity",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "x0",
+            unit: "N",
+            doc: "generalized force on `x0` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, true], [true, true]];
@@ -310,5 +319,70 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let mut dtau_dqd = SMatrix::<Real, 2, 2>::zeros();
         dtau_dqd[(0, 1)] = theta_dot * sin_theta * t0 * lit::<Real>(2.0);
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(2, 1);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 2>, ModelError> {
+        if u.len() != 1 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 1,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 2>::zeros();
+            forces[0] = u[0];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>), ModelError> {
+        if u.len() != 1 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 1,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
+            let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let damping = SMatrix::<Real, 2, 2>::zeros();
+        damping
     }
 }

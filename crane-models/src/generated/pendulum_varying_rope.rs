@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,6 +94,22 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             unit: "m/s^2",
             doc: "acceleration due to gravity",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "x0",
+            unit: "N",
+            doc: "generalized force on `x0` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "L",
+            unit: "N",
+            doc: "generalized force on `L` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 3]; 3] = [
@@ -386,5 +402,72 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         dtau_dqd[(2, 1)] = t5;
         dtau_dqd[(2, 2)] = L_dot * lit::<Real>(2.0) * t4;
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 3>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(3, 2);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 3>,
+        _qd: &SVector<Real, 3>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 3>, ModelError> {
+        if u.len() != 2 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 2,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 3>::zeros();
+            forces[0] = u[0];
+            forces[1] = u[1];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 3>,
+        _qd: &SVector<Real, 3>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>), ModelError> {
+        if u.len() != 2 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 2,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 3, 3>::zeros();
+            let dforces_dqd = SMatrix::<Real, 3, 3>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 3>,
+        _qd: &SVector<Real, 3>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 3>,
+    ) -> SMatrix<Real, 3, 3> {
+        let damping = SMatrix::<Real, 3, 3>::zeros();
+        damping
     }
 }

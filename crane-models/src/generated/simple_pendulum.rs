@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,6 +70,7 @@ impl LagrangianModel<1> for SimplePendulum {
             default: 9.81,
         },
     ];
+    const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 1]; 1] = [[true]];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
@@ -236,5 +237,68 @@ impl LagrangianModel<1> for SimplePendulum {
         dtau_dq[(0, 0)] = m * L * g * cos_theta;
         let dtau_dqd = SMatrix::<Real, 1, 1>::zeros();
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+    ) -> DMatrix<Real> {
+        let input = DMatrix::<Real>::zeros(1, 0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 1>, ModelError> {
+        if u.len() != 0 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 0,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let forces = SVector::<Real, 1>::zeros();
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>), ModelError> {
+        if u.len() != 0 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 0,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 1, 1>::zeros();
+            let dforces_dqd = SMatrix::<Real, 1, 1>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 1>,
+    ) -> SMatrix<Real, 1, 1> {
+        let damping = SMatrix::<Real, 1, 1>::zeros();
+        damping
     }
 }

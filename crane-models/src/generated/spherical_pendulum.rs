@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,6 +83,7 @@ impl LagrangianModel<2> for SphericalPendulum {
             default: 9.81,
         },
     ];
+    const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, false], [false, true]];
     fn params_from_values<Real: RealField + Copy>(
         values: &[Real],
@@ -344,5 +345,68 @@ impl LagrangianModel<2> for SphericalPendulum {
         dtau_dqd[(0, 1)] = -t6;
         dtau_dqd[(1, 0)] = t6;
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+    ) -> DMatrix<Real> {
+        let input = DMatrix::<Real>::zeros(2, 0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 2>, ModelError> {
+        if u.len() != 0 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 0,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let forces = SVector::<Real, 2>::zeros();
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>), ModelError> {
+        if u.len() != 0 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 0,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
+            let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+        _qd: &SVector<Real, 2>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 2>,
+    ) -> SMatrix<Real, 2, 2> {
+        let damping = SMatrix::<Real, 2, 2>::zeros();
+        damping
     }
 }

@@ -10,9 +10,9 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, Interval, LagrangianModel, ParameterInfo,
+    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
 };
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -128,6 +128,29 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             unit: "m/s^2",
             doc: "acceleration due to gravity",
             default: 9.81,
+        },
+    ];
+    const INPUTS: &'static [InputInfo] = &[
+        InputInfo {
+            name: "x0",
+            unit: "N",
+            doc: "generalized force on `x0` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "y0",
+            unit: "N",
+            doc: "generalized force on `y0` (`actuated = true`)",
+            min: None,
+            max: None,
+        },
+        InputInfo {
+            name: "z0",
+            unit: "N",
+            doc: "generalized force on `z0` (`actuated = true`)",
+            min: None,
+            max: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 5]; 5] = [
@@ -567,5 +590,74 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         dtau_dqd[(3, 4)] = -t23;
         dtau_dqd[(4, 3)] = t23;
         (dtau_dq, dtau_dqd)
+    }
+
+    fn input_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 5>,
+    ) -> DMatrix<Real> {
+        let mut input = DMatrix::<Real>::zeros(5, 3);
+        input[(0, 0)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0);
+        input[(2, 2)] = lit::<Real>(1.0);
+        input
+    }
+
+    fn generalized_forces<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 5>,
+        _qd: &SVector<Real, 5>,
+        u: &[Real],
+    ) -> Result<SVector<Real, 5>, ModelError> {
+        if u.len() != 3 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 3,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let mut forces = SVector::<Real, 5>::zeros();
+            forces[0] = u[0];
+            forces[1] = u[1];
+            forces[2] = u[2];
+            forces
+        })
+    }
+
+    fn generalized_forces_derivatives<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 5>,
+        _qd: &SVector<Real, 5>,
+        u: &[Real],
+    ) -> Result<(SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>), ModelError> {
+        if u.len() != 3 {
+            return Err(ModelError::WrongLength {
+                what: "u",
+                expected: 3,
+                found: u.len(),
+            });
+        }
+        Ok({
+            let dforces_dq = SMatrix::<Real, 5, 5>::zeros();
+            let dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
+            (dforces_dq, dforces_dqd)
+        })
+    }
+
+    fn dissipation<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 5>,
+        _qd: &SVector<Real, 5>,
+    ) -> Real {
+        lit::<Real>(0.0)
+    }
+
+    fn damping_matrix<Real: RealField + Copy>(
+        _params: &Params<Real>,
+        _q: &SVector<Real, 5>,
+    ) -> SMatrix<Real, 5, 5> {
+        let damping = SMatrix::<Real, 5, 5>::zeros();
+        damping
     }
 }

@@ -54,13 +54,14 @@ enum Command {
     Eval(EvalArgs),
     /// Print A, B and the controllability rank of a linearisation as JSON
     #[command(
-        long_about = "Print A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u), x = [q; q̇], u the forces \
-            on the actuated coordinates, with the controllability rank and the point used, as \
-            one JSON object. Without --qd the point is an equilibrium (q̇ = 0): by default q is \
-            at rest (0, or inside the coordinate's domain) and u holds the actuated \
-            coordinates against gravity, and a point that is not an equilibrium is refused. \
-            With --qd the linearisation is about that state, moving or not, and q̈ there is \
-            printed as `acceleration`."
+        long_about = "Print A = ∂f/∂x and B = ∂f/∂u of ẋ = f(x, u), x = [q; q̇], u the model's \
+            inputs (M q̈ = B(q) u + Q(q, q̇) − ∂D/∂q̇ − C q̇ − G), with the controllability rank \
+            and the point used, as one JSON object. Without --qd the point is an equilibrium \
+            (q̇ = 0): by default q is at rest (0, or inside the coordinate's domain) and u is \
+            the least-squares solution of B(q) u = G(q) − Q(q, 0) (B need not be square); a \
+            point no inputs can hold is refused, naming the coordinates left unbalanced. With \
+            --qd the linearisation is about that state, moving or not, and q̈ there is printed \
+            as `acceleration`."
     )]
     Linearize(LinearizeArgs),
     /// Run a scenario file: trajectory as CSV, summary as JSON, plots as SVG
@@ -122,6 +123,15 @@ struct EvalArgs {
         value_parser = parse_values,
     )]
     qd: Option<Values>,
+    /// Inputs u, in `crane show` order (`V1,V2,...`) or by name (`NAME=V,...`, the rest 0)
+    /// [default: all 0]
+    #[arg(
+        long = "u",
+        value_name = "V1,... | NAME=V,...",
+        allow_hyphen_values = true,
+        value_parser = parse_inputs,
+    )]
+    u: Option<InputValues>,
     #[command(flatten)]
     params: ParamArgs,
 }
@@ -147,14 +157,15 @@ struct LinearizeArgs {
         value_parser = parse_values,
     )]
     qd: Option<Values>,
-    /// Forces u on the actuated coordinates, in order [default: those holding q against gravity]
+    /// Inputs u, in `crane show` order (`V1,V2,...`) or by name (`NAME=V,...`, the rest 0)
+    /// [default: the least-squares inputs holding q against gravity and the applied forces]
     #[arg(
         long = "u",
-        value_name = "V1,...",
+        value_name = "V1,... | NAME=V,...",
         allow_hyphen_values = true,
-        value_parser = parse_values,
+        value_parser = parse_inputs,
     )]
-    u: Option<Values>,
+    u: Option<InputValues>,
     #[command(flatten)]
     params: ParamArgs,
 }
@@ -171,6 +182,65 @@ struct ParamArgs {
 /// (a `Vec` would make it repeatable).
 #[derive(Clone)]
 struct Values(Vec<f64>);
+
+/// `--u`: inputs by position or by name, checked against the model once it is known.
+#[derive(Clone)]
+enum InputValues {
+    Positional(Vec<f64>),
+    Named(Vec<(String, f64)>),
+}
+
+impl InputValues {
+    /// One value per input of `model`, in order.
+    fn resolve(&self, model: &dyn Model) -> Result<Vec<f64>, String> {
+        let inputs = model.inputs();
+        let names: Vec<&str> = inputs.iter().map(|i| i.name).collect();
+        match self {
+            InputValues::Positional(values) if values.len() == inputs.len() => Ok(values.clone()),
+            InputValues::Positional(values) => Err(format!(
+                "--u has {} values; `{}` has {} inputs ({})",
+                values.len(),
+                model.id(),
+                inputs.len(),
+                names.join(", ")
+            )),
+            InputValues::Named(pairs) => {
+                let mut u = vec![0.0; inputs.len()];
+                let mut given = vec![false; inputs.len()];
+                for (name, value) in pairs {
+                    let Some(k) = names.iter().position(|n| n == name) else {
+                        return Err(format!(
+                            "`{name}` is not an input of `{}`; its inputs are: {}",
+                            model.id(),
+                            names.join(", ")
+                        ));
+                    };
+                    if given[k] {
+                        return Err(format!("input `{name}` is given twice"));
+                    }
+                    given[k] = true;
+                    u[k] = *value;
+                }
+                Ok(u)
+            }
+        }
+    }
+}
+
+fn parse_inputs(text: &str) -> Result<InputValues, String> {
+    if !text.contains('=') {
+        return parse_values(text).map(|v| InputValues::Positional(v.0));
+    }
+    text.split(',')
+        .map(|pair| {
+            let (name, value) = pair
+                .split_once('=')
+                .ok_or_else(|| format!("`{pair}`: give every input as NAME=VALUE, or none"))?;
+            Ok((name.trim().to_owned(), parse_number(value)?))
+        })
+        .collect::<Result<_, String>>()
+        .map(InputValues::Named)
+}
 
 /// One `--param NAME=VALUE`, checked against the model once the model is known.
 #[derive(Clone)]
@@ -288,7 +358,17 @@ fn eval(a: &EvalArgs) -> Result<(), String> {
         a.qd.as_ref()
             .map_or_else(|| vec![0.0; q.len()], |v| v.0.clone());
     let e = model.evaluate(&params, q, &qd).map_err(|e| e.to_string())?;
+    let u = match &a.u {
+        Some(u) => u.resolve(model)?,
+        None => vec![0.0; model.inputs().len()],
+    };
+    let input = model.input_matrix(&params, q).map_err(|e| e.to_string())?;
+    let tau = model
+        .generalized_forces(&params, q, &qd, &u)
+        .map_err(|e| e.to_string())?;
     require_finite(&[
+        ("B", input.as_slice()),
+        ("tau", &tau),
         ("M", e.mass_matrix.as_slice()),
         ("C", e.coriolis_matrix.as_slice()),
         ("G", e.gravity_vector.as_slice()),
@@ -308,8 +388,16 @@ fn eval(a: &EvalArgs) -> Result<(), String> {
         "Mdot": matrix_json(&e.mass_matrix_dot),
         "T": e.kinetic_energy,
         "V": e.potential_energy,
+        "inputs": input_names(model),
+        "u": u,
+        "B": matrix_json(&input),
+        "tau": tau,
     });
     print_json(&out)
+}
+
+fn input_names(model: &dyn Model) -> Vec<&'static str> {
+    model.inputs().iter().map(|i| i.name).collect()
 }
 
 fn linearize(a: &LinearizeArgs) -> Result<(), String> {
@@ -335,14 +423,14 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         ("G", at_rest.gravity_vector.as_slice()),
     ])?;
     let g = at_rest.gravity_vector;
-    let input = model.input_matrix();
-    let u = a.u.as_ref().map_or_else(
-        || (input.transpose() * &g).iter().copied().collect(),
-        |v| v.0.clone(),
-    );
+    let input = model.input_matrix(&params, &q).map_err(|e| e.to_string())?;
     let qd =
         a.qd.as_ref()
             .map_or_else(|| vec![0.0; q.len()], |v| v.0.clone());
+    let u = match &a.u {
+        Some(u) => u.resolve(model)?,
+        None => equilibrium_inputs(model, &params, &q, &qd, &input, &g)?,
+    };
     let lin = model
         .linearize(&params, &q, &qd, &u)
         .map_err(|e| e.to_string())?;
@@ -358,12 +446,7 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
             lin.acceleration.as_slice()
         ));
     }
-    let inputs: Vec<&str> = model
-        .coordinates()
-        .iter()
-        .filter(|c| c.actuated)
-        .map(|c| c.name)
-        .collect();
+    let inputs = input_names(model);
     let point = json!({ "q": &q, "qd": &qd, "u": &u });
     // the point is an equilibrium exactly when no --qd was given: it was checked above
     let label = if a.qd.is_none() {
@@ -385,6 +468,61 @@ fn linearize(a: &LinearizeArgs) -> Result<(), String> {
         "state_dimension": 2 * q.len(),
     });
     print_json(&out)
+}
+
+/// The inputs that best hold (q, q̇) still, B u = G + C q̇ − τ(q, q̇, 0), by least squares
+/// (B need not be square); an error naming the coordinates they cannot hold.
+fn equilibrium_inputs(
+    model: &dyn Model,
+    params: &[f64],
+    q: &[f64],
+    qd: &[f64],
+    input: &DMatrix<f64>,
+    gravity: &DVector<f64>,
+) -> Result<Vec<f64>, String> {
+    let m = input.ncols();
+    let unforced = model
+        .generalized_forces(params, q, qd, &vec![0.0; m])
+        .map_err(|e| e.to_string())?;
+    let moving = model.evaluate(params, q, qd).map_err(|e| e.to_string())?;
+    let needed = gravity + &moving.coriolis_matrix * DVector::from_column_slice(qd)
+        - DVector::from_column_slice(&unforced);
+    if m == 0 {
+        return Ok(Vec::new());
+    }
+    let svd = input.clone().svd(true, true);
+    let u = svd
+        .solve(
+            &needed,
+            1e-12 * svd.singular_values.max().max(f64::MIN_POSITIVE),
+        )
+        .map_err(|e| e.to_owned())?;
+    let residual = input * &u - &needed;
+    let tolerance = 1e-9 * (1.0 + needed.amax());
+    let unheld: Vec<&str> = (0..q.len())
+        .filter(|&i| residual[i].abs() > tolerance)
+        .map(|i| model.coordinates()[i].name)
+        .collect();
+    if qd.iter().all(|v| *v == 0.0) && !unheld.is_empty() {
+        return Err(format!(
+            "(q, u) is not an equilibrium: no inputs hold q, the best (least-squares) ones \
+             leave a force of {:?} on {}; choose q with the unactuated coordinates at rest, or \
+             give --u",
+            unheld
+                .iter()
+                .map(|name| {
+                    let i = model
+                        .coordinates()
+                        .iter()
+                        .position(|c| c.name == *name)
+                        .unwrap_or(0);
+                    residual[i]
+                })
+                .collect::<Vec<_>>(),
+            unheld.join(", ")
+        ));
+    }
+    Ok(u.iter().copied().collect())
 }
 
 /// Where a coordinate rests by default: 0 when the domain allows it, else inside the domain.
