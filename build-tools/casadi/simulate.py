@@ -2,11 +2,14 @@
 """Independent CasADi simulation of the scenario files (docs/scenarios.md).
 
 Every scenarios/<name>.toml is read with a reader of its own, its model is
-derived by crosscheck.py (M, C, G from T and V), its control law is taken from
-the Python laws in build-tools/casadi/controllers/*.py (each module a `LAWS`
-dict, called with the `ctx` of class Context below), and the closed loop
+derived by crosscheck.py (M, C, G from T and V; the inputs, B(q) and the
+generalized force tau(q, q', u) = B(q) u + Q(q, q') - dD/dq' from [inputs],
+[forces] and [dissipation]), its control law is taken from the Python laws in
+build-tools/casadi/controllers/*.py (each module a `LAWS` dict, called with the
+`ctx` of class Context below), and the closed loop
 
-    M(q) q'' + C(q, q') q' + G(q) = B u + tau_disturbance
+    M(q) q'' + C(q, q') q' + G(q) = tau_plant(q, q', u) + tau_disturbance,
+    tau_plant(q, q', u) = tau(q, q', u[:m]) + sum_k e_(a_k) u[m + k]
 
 is integrated with CasADi's CVODES (Adams, without Jacobians; BDF where that
 fails). The trajectory on the output grid is written as the JSON fixture
@@ -19,6 +22,19 @@ solution that the fixed-step Rust result is compared to. CVODES is restarted at
 every discontinuity (controller samples, disturbance window edges) so that no
 step straddles one; a continuous law (sample_time = 0) is part of the ODE.
 
+The plant's inputs u are the model's m inputs in model order (for a model with
+`actuated = true` flags, one per flagged coordinate, named after it), then one
+unit generalized force per coordinate a_k of the scenario's top-level
+`actuated = [...]`, in its order, named after that coordinate: `actuated` adds
+actuators to the model's inputs, it does not replace them. A coordinate that is
+not the model's, that is listed twice, or that a model input already drives
+alone with unit gain (its column of B is the constant e_i) is an error. The
+names of the plant's inputs are what `u.<name>` in a claim and the keys of
+controller.saturation refer to; a claim's signal is a coordinate `x`, a velocity
+`x_dot`, an input `u.<name>` or the plant's generalized force `tau.x` on a
+coordinate (tau_plant at the output sample, without disturbances). The model's
+own applied forces and dissipation act in every run, open loop (u = 0) too.
+
 Where docs/scenarios.md leaves a choice, the reading here is: a sampled law is
 sampled at k sample_time < duration, and u on the grid is the hold's value
 (right-continuous: a sample instant on the grid shows the new input; the end
@@ -27,7 +43,7 @@ coordinate with a std > 0, in model order; a claim without `compare` is
 "within"; domains are checked on the output samples only, `<=` and `>=`
 bounds belonging to the domain; "stop" keeps the samples before the first one
 outside and records that one in `stopped`. The fixture holds the samples kept,
-`u` the input applied at each (after saturation).
+`u` the plant's inputs applied at each, in plant order (after saturation).
 
 Usage (paths are relative to the working directory; without any, every
 scenarios/*.toml of the repository is used):
@@ -383,7 +399,7 @@ class Controller:
     sample_time: float
     gains: dict
     believed: dict
-    saturation: dict  # actuated coordinate -> limit
+    saturation: dict  # index of a plant input -> limit
     path: tuple = ("controller", "law")  # where errors of the law itself are reported
 
 
@@ -437,15 +453,50 @@ class Scenario:
 
 @dataclass
 class LoadedModel:
+    """A model as one scenario's plant: the model's inputs, then the scenario's extra actuators."""
+
     model: crosscheck.Model
     terms: tuple  # M, C, G as SX in model.q, model.qd, model.p
     bounds: list  # (lower, upper, lower inclusive, upper inclusive) per coordinate
     domain_texts: list
-    actuated: list  # indices of the actuated coordinates
+    acts_on: list  # per model input: the coordinate its constant unit column e_i of B drives, else None
+    actuators: list = field(default_factory=list)  # coordinates of the scenario's extra unit actuators
 
     @property
     def coordinates(self):
         return self.model.coordinates
+
+    @property
+    def input_names(self):
+        """The plant's inputs: the model's, then the extra actuators named after their coordinates."""
+        return list(self.model.inputs) + [self.coordinates[i] for i in self.actuators]
+
+    @property
+    def acts_on_plant(self):
+        """Per plant input: the coordinate it drives alone with unit gain, else None."""
+        return list(self.acts_on) + list(self.actuators)
+
+    def extra_columns(self):
+        """The extra actuators' columns of the plant's B: columns of the identity."""
+        columns = np.zeros((len(self.coordinates), len(self.actuators)))
+        for column, row in enumerate(self.actuators):
+            columns[row, column] = 1.0
+        return columns
+
+    def forces(self, u):
+        """tau_plant(q, qd, u) as SX in model.q, model.qd, model.p: the model's tau under its own
+        inputs u[:m], plus the unit force u[m + k] on each extra actuator's coordinate."""
+        model = self.model
+        m = len(model.inputs)
+        tau = ca.substitute(model.tau, model.u, u[:m]) if m else model.tau
+        if self.actuators:
+            tau = tau + ca.mtimes(ca.DM(self.extra_columns()), u[m:])
+        return ca.densify(tau)
+
+    def input_map(self):
+        """The plant's B(q) (N x plant inputs) as SX in model.q and model.p."""
+        B = ca.densify(ca.jacobian(self.model.tau, self.model.u))
+        return ca.horzcat(ca.SX.zeros(len(self.coordinates), 0), B, ca.SX(ca.DM(self.extra_columns())))
 
 
 def load_model_for(model_id, models_dir, cache):
@@ -462,9 +513,28 @@ def load_model_for(model_id, models_dir, cache):
             inclusive = domain_inclusive(text, name, file.where("coordinates", name, "domain")) if text else (
                 False, False)
             bounds.append((lower, upper, *inclusive))
-        actuated = [i for i, entry in enumerate(file.coordinates.values()) if entry.get("actuated", False)]
-        cache[model_id] = LoadedModel(model, (M, C, G), bounds, texts, actuated)
+        cache[model_id] = LoadedModel(model, (M, C, G), bounds, texts, unit_columns(model))
     return cache[model_id]
+
+
+def unit_columns(model):
+    """Per input of the model: i if its column of B is the constant unit vector e_i, else None.
+
+    Such an input is a force on coordinate i alone, what an extra actuator on i would
+    duplicate and what a law written for forces on coordinates can drive."""
+    B = ca.densify(ca.jacobian(model.tau, model.u))
+    variables = ca.vertcat(model.q, model.qd, model.p)
+    result = []
+    for j in range(len(model.inputs)):
+        column = B[:, j]
+        if ca.depends_on(column, variables):
+            result.append(None)
+            continue
+        values = np.array(ca.evalf(column)).ravel()
+        ones = np.nonzero(values == 1.0)[0]
+        unit = len(ones) == 1 and np.count_nonzero(values) == 1
+        result.append(int(ones[0]) if unit else None)
+    return result
 
 
 def domain_inclusive(text, coordinate, where):
@@ -530,17 +600,27 @@ def read_scenario(path, registry, models_dir=MODELS_DIR, model_cache=None):
     model = loaded.model
     coordinates = model.coordinates
     if "actuated" in data:
-        # the plant's actuators for this scenario, where a paper adds one the model leaves free
+        # actuators the plant has beyond the model's inputs, where a paper adds one the model leaves free
         names = data["actuated"]
         if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
             raise r.error(("actuated",), "actuated must be an array of coordinate names", value=True)
-        for name in names:
+        actuators = []
+        for number, name in enumerate(names):
+            at = ("actuated", number)
             if name not in coordinates:
-                raise r.error(("actuated",), f"`{name}` is not a coordinate of model {model_id}", value=True)
-        if len(set(names)) != len(names):
-            raise r.error(("actuated",), "a coordinate is listed twice", value=True)
-        loaded = dataclasses.replace(loaded, actuated=[coordinates.index(n) for n in names])
-    actuated_names = [coordinates[i] for i in loaded.actuated]
+                raise r.error(at, f"`{name}` in actuated is not a coordinate of model {model_id} "
+                              f"({', '.join(coordinates)})", value=True)
+            index = coordinates.index(name)
+            if index in actuators:
+                raise r.error(at, f"`{name}` is listed twice in actuated", value=True)
+            driven = [input_ for input_, i in zip(model.inputs, loaded.acts_on) if i == index]
+            if driven:
+                raise r.error(at, f"`{name}` in actuated is already driven alone, with unit gain, by the input "
+                              f"`{driven[0]}` of model {model_id}; actuated adds actuators to the model's inputs",
+                              value=True)
+            actuators.append(index)
+        loaded = dataclasses.replace(loaded, actuators=actuators)
+    input_names = loaded.input_names
 
     source = r.table(("source",), data["source"], SOURCE_KEYS, required=SOURCE_KEYS)
     for key, value in source.items():
@@ -578,7 +658,7 @@ def read_scenario(path, registry, models_dir=MODELS_DIR, model_cache=None):
 
     controller = None
     if "controller" in data:
-        controller = read_controller(r, data["controller"], registry, model, plant, actuated_names)
+        controller = read_controller(r, data["controller"], registry, model, plant, input_names)
 
     disturbances = []
     if "disturbance" in data:
@@ -650,14 +730,14 @@ def read_scenario(path, registry, models_dir=MODELS_DIR, model_cache=None):
         if not isinstance(entries, list):
             raise r.error(("claims",), "claims must be an array of tables ([[claims]])", value=True)
         for number, entry in enumerate(entries):
-            claims.append(read_claim(r, ("claims", number), entry, model, actuated_names, duration))
+            claims.append(read_claim(r, ("claims", number), entry, model, input_names, duration))
 
     return Scenario(path, display, r, title, loaded, plant, initial_q, initial_qd, target, controller,
                     disturbances, noise_std, noise_seed, duration, integrator, rtol, atol, step, output_step,
                     on_exit, claims)
 
 
-def read_controller(r, table, registry, model, plant, actuated_names):
+def read_controller(r, table, registry, model, plant, input_names):
     c = ("controller",)
     r.table(c, table, CONTROLLER_KEYS, required=("law",))
     name = r.string(c + ("law",), table["law"])
@@ -684,14 +764,14 @@ def read_controller(r, table, registry, model, plant, actuated_names):
                                 f"a parameter of model {model.model_id}"))
     saturation = {}
     if "saturation" in table:
-        given = r.names(c + ("saturation",), table["saturation"], actuated_names,
-                        f"an actuated coordinate of model {model.model_id}",
+        given = r.names(c + ("saturation",), table["saturation"], input_names,
+                        f"an input of this plant of model {model.model_id}",
                         check=lambda p, v: r.number(p, v, above=0.0))
-        saturation = {actuated_names.index(name): value for name, value in given.items()}
+        saturation = {input_names.index(name): value for name, value in given.items()}
     return Controller(law, sample_time, gains, believed, saturation)
 
 
-def read_claim(r, at, entry, model, actuated_names, duration):
+def read_claim(r, at, entry, model, input_names, duration):
     r.table(at, entry, CLAIM_KEYS)
     for key in ("text", "where", "metric", "signal", "paper", "tolerance", "why", "verdict"):
         if key not in entry:
@@ -705,10 +785,11 @@ def read_claim(r, at, entry, model, actuated_names, duration):
             raise r.error(at + (key,), f"`{key}` is only for the metric(s) "
                           f"{', '.join(m for m, keys in METRIC_KEYS.items() if key in keys)}")
     signal = r.string(at + ("signal",), entry["signal"])
-    if signal_of(signal, model.coordinates, actuated_names) is None:
+    if signal_of(signal, model.coordinates, input_names) is None:
         raise r.error(at + ("signal",),
-                      f"signal `{signal}` is not a coordinate, a velocity (`<coordinate>_dot`) or an input "
-                      f"(`u.<actuated coordinate>`) of model {model.model_id}", value=True)
+                      f"signal `{signal}` is not a coordinate, a velocity (`<coordinate>_dot`), an input "
+                      f"(`u.<input>`: {', '.join(input_names) or 'this plant has none'}) or a generalized "
+                      f"force (`tau.<coordinate>`) of model {model.model_id}", value=True)
     return Claim(
         text=r.string(at + ("text",), entry["text"], nonempty=True),
         where=r.string(at + ("where",), entry["where"], nonempty=True),
@@ -729,14 +810,17 @@ def divides(step, value):
     return round(ratio) >= 1 and abs(ratio - round(ratio)) <= 1e-9 * ratio
 
 
-def signal_of(signal, coordinates, actuated_names):
-    """("q" | "qd" | "u", index) of a claim's signal, or None."""
+def signal_of(signal, coordinates, input_names):
+    """("q" | "qd" | "u" | "tau", index) of a claim's signal, or None; "u" indexes the plant's
+    inputs, "tau" the coordinates."""
     if signal in coordinates:
         return "q", coordinates.index(signal)
     if signal.endswith("_dot") and signal[:-4] in coordinates:
         return "qd", coordinates.index(signal[:-4])
-    if signal.startswith("u.") and signal[2:] in actuated_names:
-        return "u", actuated_names.index(signal[2:])
+    if signal.startswith("u.") and signal[2:] in input_names:
+        return "u", input_names.index(signal[2:])
+    if signal.startswith("tau.") and signal[4:] in coordinates:
+        return "tau", coordinates.index(signal[4:])
     return None
 
 
@@ -856,9 +940,14 @@ class Context:
     by coordinate (every coordinate, 0 if left out); gains: exactly the law's gains;
     params: the parameters the law believes (the plant's, overridden by
     controller.believed); M, C, G, T, V: SX of the model with params substituted;
-    actuated: the actuated coordinates in model order; linearization(q_eq) and
-    equilibrium_input(q_eq) for designs at an equilibrium (q_eq: coordinate ->
-    value, missing = 0)."""
+    inputs: the names of the plant's inputs, in plant order, the order of the list
+    a law returns; B: the plant's input map B(q) (N x len(inputs), SX in q);
+    forces(u): the plant's generalized force tau_plant(q, qd, u) (SX in q, qd);
+    actuated: for a law that computes forces on coordinates, the coordinate each
+    plant input drives alone with unit gain, in input order (a ValueError if one
+    does not); linearization(q_eq) and equilibrium_input(q_eq) for designs at an
+    equilibrium (q_eq: coordinate -> value, missing = 0). All of B, forces and the
+    designs use the believed parameters."""
 
     def __init__(self, loaded, params, target, gains, t):
         model = loaded.model
@@ -870,9 +959,31 @@ class Context:
         values = [self.params[name] for name in model.parameters]
         M, C, G = loaded.terms
         self.M, self.C, self.G, self.T, self.V = (substitute(e, model.p, values) for e in (M, C, G, model.T, model.V))
-        self.actuated = [model.coordinates[i] for i in loaded.actuated]
-        self._selection = selection(len(model.coordinates), loaded.actuated)
+        self.inputs = loaded.input_names
+        self.B = ca.densify(substitute(loaded.input_map(), model.p, values))
+        self._u = ca.SX.sym("u", len(self.inputs))
+        self._tau = substitute(loaded.forces(self._u), model.p, values)
+        self._acts_on = loaded.acts_on_plant
         self._linear = None
+
+    @property
+    def actuated(self):
+        names = []
+        for name, index in zip(self.inputs, self._acts_on):
+            if index is None:
+                raise ValueError(
+                    f"the input `{name}` of model {self.model.model_id} is not a unit generalized force on one "
+                    "coordinate (its column of B is not a constant e_i), and this law drives coordinates")
+            names.append(self.model.coordinates[index])
+        return names
+
+    def forces(self, u):
+        """tau_plant(q, qd, u) for u a list or column of len(inputs) entries."""
+        u = ca.vertcat(ca.SX(0, 1), *u) if isinstance(u, (list, tuple)) else ca.SX(u)
+        if u.shape != self._u.shape:
+            raise ValueError(f"forces(u) takes {len(self.inputs)} input(s) ({', '.join(self.inputs)}), "
+                             f"not an array of shape {u.shape}")
+        return ca.substitute(self._tau, self._u, u)
 
     def coordinate(self, name):
         return self.q[self._index(name)]
@@ -895,24 +1006,27 @@ class Context:
         return point
 
     def equilibrium_input(self, q_eq):
-        """The input holding q = q_eq at rest against gravity, in the least-squares sense."""
+        """The input holding q = q_eq at rest, in the least-squares sense: B(q_eq) u = G(q_eq) -
+        tau_plant(q_eq, 0, 0), the model's own forces at rest included."""
         point = self._point(q_eq)
-        gravity = ca.Function("G", [self.q], [self.G])(point).full().ravel()
-        if self._selection.shape[1] == 0:
+        m = len(self.inputs)
+        if m == 0:
             return np.zeros(0)
-        return np.linalg.lstsq(self._selection, gravity, rcond=None)[0]
+        unforced = ca.substitute(self._tau, self._u, ca.DM.zeros(m))
+        rest = ca.Function("rest", [self.q, self.qd], [self.B, self.G - unforced])
+        B, rhs = rest(point, np.zeros(len(point)))
+        return np.linalg.lstsq(np.array(B.full()), np.array(rhs.full()).ravel(), rcond=None)[0]
 
     def linearization(self, q_eq):
-        """(A, B) of x' = f(x, u), x = [q; qd], at q = q_eq, qd = 0 and the equilibrium input."""
+        """(A, B) of x' = f(x, u), x = [q; qd], at q = q_eq, qd = 0 and the equilibrium input;
+        f is the plant's, so B's columns are M^-1 times the plant's B(q_eq)."""
         point = self._point(q_eq)
         u0 = self.equilibrium_input(q_eq)
         if self._linear is None:
-            n, m = self._selection.shape
-            u = ca.SX.sym("u", m)
             x = ca.vertcat(self.q, self.qd)
-            qdd = ca.solve(self.M, ca.mtimes(ca.DM(self._selection), u) - ca.mtimes(self.C, self.qd) - self.G)
+            qdd = ca.solve(self.M, self._tau - ca.mtimes(self.C, self.qd) - self.G)
             f = ca.vertcat(self.qd, qdd)
-            self._linear = ca.Function("linearization", [x, u], [ca.jacobian(f, x), ca.jacobian(f, u)])
+            self._linear = ca.Function("linearization", [x, self._u], [ca.jacobian(f, x), ca.jacobian(f, self._u)])
         A, B = self._linear(np.concatenate([point, np.zeros(len(point))]), u0)
         n = len(point)
         return np.array(A.full()).reshape(2 * n, 2 * n), np.array(B.full()).reshape(2 * n, len(u0))
@@ -924,23 +1038,27 @@ def substitute(expression, symbols, values):
     return ca.substitute(expression, symbols, ca.DM(values))
 
 
-def selection(n, actuated):
-    """B of tau = B u: the actuated coordinates' columns of the identity."""
-    matrix = np.zeros((n, len(actuated)))
-    for column, row in enumerate(actuated):
-        matrix[row, column] = 1.0
-    return matrix
+def plant_force_function(scenario):
+    """(q, qd, u) -> tau_plant with the plant's parameters, without disturbances."""
+    loaded = scenario.model
+    model = loaded.model
+    u = ca.SX.sym("u", len(loaded.input_names))
+    values = [scenario.plant_params[name] for name in model.parameters]
+    tau = substitute(loaded.forces(u), model.p, values)
+    return ca.Function("tau_plant", [model.q, model.qd, u], [tau])
 
 
 def build_law(scenario):
-    """(t, u, u_function): the saturated input u as SX in t, model.q and model.qd, and it as a Function.
+    """(t, u, u_function): the saturated plant input u as SX in t, model.q and model.qd, and it as
+    a Function.
 
-    Open loop (no [controller]) is u = 0. The law sees the parameters it believes;
-    the plant keeps its own, so a mismatch reaches the loop only through the law."""
+    Open loop (no [controller]) is u = 0, which leaves the model's own forces acting. The law
+    sees the parameters it believes; the plant keeps its own, so a mismatch reaches the loop
+    only through the law."""
     loaded, controller, r = scenario.model, scenario.controller, scenario.reader
     model = loaded.model
     t = ca.SX.sym("t")
-    m = len(loaded.actuated)
+    m = len(loaded.input_names)
     if controller is None:
         u = ca.SX.zeros(m, 1)
     else:
@@ -961,8 +1079,8 @@ def build_law(scenario):
         elif isinstance(result, np.ndarray) and (result.ndim == 1 or 1 in result.shape or result.size == 0):
             result = list(result.ravel())
         if not isinstance(result, (list, tuple)) or len(result) != m:
-            raise failure(f"{origin} must return a list of {m} expression(s), one per actuated coordinate "
-                          f"({', '.join(ctx.actuated)}), not {type(result).__name__}"
+            raise failure(f"{origin} must return a list of {m} expression(s), one per input of the plant "
+                          f"({', '.join(ctx.inputs) or 'it has none'}), not {type(result).__name__}"
                           + (f" of length {len(result)}" if isinstance(result, (list, tuple)) else ""))
         entries = []
         for number, entry in enumerate(result):
@@ -1119,7 +1237,7 @@ class Simulator:
         self.atol = scenario.atol if atol is None else atol
         loaded = scenario.model
         model = loaded.model
-        n, m = len(model.coordinates), len(loaded.actuated)
+        n, m = len(model.coordinates), len(loaded.input_names)
         self.n, self.m = n, m
         controller = scenario.controller
         self.sampled = controller is not None and controller.sample_time > 0
@@ -1136,7 +1254,7 @@ class Simulator:
         else:
             u = ca.substitute(u_expr, t, t_start + s)
             p = ca.vertcat(t_start, tau_d)
-        force = ca.mtimes(ca.DM(selection(n, loaded.actuated)), u) + tau_d
+        force = substitute(loaded.forces(u), model.p, values) + tau_d
         qdd = ca.solve(M, force - ca.mtimes(C, model.qd) - G)
         self.dae = {"x": ca.vertcat(model.q, model.qd), "t": s, "p": p, "ode": ca.vertcat(model.qd, qdd)}
         self.cache = {}
@@ -1348,13 +1466,15 @@ def write(stem, text, out_dir):
 def claim_value(scenario, trajectory, claim):
     """Our value of a claim's metric, on the output grid with the end point included."""
     loaded = scenario.model
-    actuated = [loaded.coordinates[i] for i in loaded.actuated]
-    kind, index = signal_of(claim.signal, loaded.coordinates, actuated)
-    rows = {"q": trajectory.q, "qd": trajectory.qd, "u": trajectory.u}[kind]
+    kind, index = signal_of(claim.signal, loaded.coordinates, loaded.input_names)
     t = np.array(trajectory.t)
-    s = np.array([row[index] for row in rows])
-    if len(s) == 0:
+    if len(t) == 0:
         return math.nan
+    if kind == "tau":
+        s = plant_forces_along(scenario, trajectory)[index]
+    else:
+        rows = {"q": trajectory.q, "qd": trajectory.qd, "u": trajectory.u}[kind]
+        s = np.array([row[index] for row in rows])
     after = t >= (claim.after or 0.0) - MERGE_FRACTION * scenario.output_step
     match claim.metric:
         case "final":
@@ -1376,6 +1496,14 @@ def claim_value(scenario, trajectory, claim):
                 return float(t[0])
             return math.inf if out[-1] == len(s) - 1 else float(t[out[-1] + 1])
     raise AssertionError(claim.metric)
+
+
+def plant_forces_along(scenario, trajectory):
+    """tau_plant at every output sample, from its q, qd and the input applied there (N x samples)."""
+    count, n = len(trajectory.t), len(scenario.model.coordinates)
+    u = np.array(trajectory.u, dtype=float).reshape(count, len(scenario.model.input_names))
+    tau = plant_force_function(scenario).map(count)(np.array(trajectory.q).T, np.array(trajectory.qd).T, u.T)
+    return np.array(tau.full()).reshape(n, count)
 
 
 def claim_holds(claim, ours):

@@ -22,12 +22,13 @@ sys.path.insert(0, str(HERE))
 import casadi as ca  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy.special  # noqa: E402
+from scipy.integrate import cumulative_simpson  # noqa: E402
 import simulate  # noqa: E402
 
 MODELS = sorted(simulate.MODELS_DIR.glob("*.toml"))
 
-# The laws the tests run, as a controller module of their own: the real modules
-# are written elsewhere and may not exist yet.
+# The laws most tests run, as a controller module of their own, so that those tests do not
+# depend on the papers' laws; class Vrabel below runs a real one.
 TEST_LAWS = '''
 import casadi as ca
 
@@ -53,11 +54,17 @@ def clock(ctx):
     return [ctx.t]
 
 
+def ramp(ctx):
+    """u_k = c (k + 1) on plant input k, whatever the plant's inputs are."""
+    return [ctx.gains["c"] * (k + 1) for k in range(len(ctx.inputs))]
+
+
 LAWS = {
     "test_pd": {"gains": ("k_p", "k_d"), "law": pd},
     "test_echo": {"gains": ("eps",), "law": echo},
     "test_believed": {"gains": (), "law": believed_mass},
     "test_clock": {"gains": (), "law": clock},
+    "test_ramp": {"gains": ("c",), "law": ramp},
 }
 '''
 
@@ -202,8 +209,13 @@ class SimplePendulum(Case):
 
 
 class Energy(Case):
-    def test_open_loop_conserves_energy_in_every_model(self):
+    def test_open_loop_energy_balance_in_every_model(self):
+        # Open loop is u = 0, but the model's own forces still act (friction, drag, the double
+        # pendulum's hoist of eq. (1)): E(t) - E(0) is their work, 0 for a conservative model.
+        # The work is integrated from the output samples, fine enough for Simpson's rule to stay
+        # below the integration error.
         rtol = 1e-9
+        forced = set()
         self.assertTrue(MODELS)
         for path in MODELS:
             with self.subTest(model=path.stem):
@@ -226,19 +238,24 @@ class Energy(Case):
                     [initial]
                     q = {{ {initial_q} }}
                     qd = {{ {initial_qd} }}
-                    """ + simulation_table(2.0, 0.01, rtol, rtol * 1e-2))
+                    """ + simulation_table(2.0, 0.001, rtol, rtol * 1e-2))
                 # Unactuated booms fall in open loop (the knuckle boom's jib leaves its domain
                 # within a second); what was integrated up to the stop still has to conserve energy.
-                self.assertGreaterEqual(len(run.t), 50)
+                self.assertGreaterEqual(len(run.t), 500)
                 model = loaded.model
                 energy = ca.Function("E", [model.q, model.qd, model.p], [model.T, model.V])
                 p = [scenario.plant_params[name] for name in model.parameters]
                 terms = np.array([[float(v) for v in energy(a, b, p)] for a, b in zip(run.q, run.qd)])
-                total = terms.sum(axis=1)
+                power = np.sum(np.array(run.qd).T * simulate.plant_forces_along(scenario, run), axis=0)
+                work = cumulative_simpson(power, x=np.array(run.t), initial=0.0)
+                if np.max(np.abs(work)) > 0:
+                    forced.add(path.stem)
+                total = terms.sum(axis=1) - work
                 # Local errors of relative size rtol in the state, over a couple of hundred steps,
                 # against the largest energy term (T and V exchange and V has an arbitrary zero).
                 scale = np.max(np.abs(terms))
                 self.assertLess(np.max(np.abs(total - total[0])), 100 * rtol * scale)
+        self.assertLessEqual({"double_pendulum_crane", "overhead_crane_winch"}, forced)
 
 
 class Errors(Case):
@@ -426,6 +443,232 @@ class Laws(Case):
                                    [0.0, -1.0 * 9.81 * math.cos(0.3)], atol=1e-12)
         with self.assertRaises(ValueError):
             ctx.linearization({"l": 1.0})
+
+
+def claim_table(signal, metric="final", paper=0.0, tolerance=1.0):
+    return textwrap.dedent(f"""\
+        [[claims]]
+        text = "t"
+        where = "w"
+        metric = "{metric}"
+        signal = "{signal}"
+        paper = {paper!r}
+        tolerance = {tolerance!r}
+        why = "y"
+        verdict = "agrees"
+        """)
+
+
+def eq_1_hoist_force(params, theta1, theta2, u2):
+    """F_l1 of Vrabel's eq. (1), with Gamma and Theta_l1 factored by hand from the printed bracket."""
+    M, m_h, m_p, I_h, I_p, l2, g = (params[k] for k in ("M", "m_h", "m_p", "I_h", "I_p", "l2", "g"))
+    c1 = math.cos(theta1)
+    gamma = g * I_h * (2 * I_p * (m_h + m_p) * (M + m_h + m_p) * c1
+                       + 2 * l2 ** 2 * m_h * m_p * (m_h + m_p) * c1
+                       + 2 * M * l2 ** 2 * m_h * m_p * c1
+                       + M * l2 ** 2 * m_p ** 2 * (c1 + math.cos(theta1 - 2 * theta2)))
+    theta_l1 = I_h * (2 * I_p * (M + m_h + m_p) + 2 * l2 ** 2 * m_h * m_p + 2 * M * l2 ** 2 * m_p
+                      + l2 ** 2 * m_p ** 2 * (1 - math.cos(2 * theta2)))
+    return (u2 - gamma) / theta_l1, theta_l1
+
+
+class PlantInputs(Case):
+    """The plant's inputs: the model's own, then a unit force per coordinate of `actuated`."""
+
+    CRANE = 'title = "t"\nmodel = "double_pendulum_crane"\n'
+    CART = 'title = "t"\nmodel = "pendulum_moving_attachment"\n'
+    SIM = simulation_table(1.0, 0.1)
+
+    def context(self, scenario):
+        return simulate.Context(scenario.model, scenario.plant_params, scenario.target, {}, ca.SX.sym("t"))
+
+    def test_model_inputs_come_first_then_the_extra_actuators(self):
+        scenario = self.read(self.CRANE + 'actuated = ["theta2"]\n' + self.SIM)
+        self.assertEqual(scenario.model.input_names, ["F_z", "u2", "F_theta1", "theta2"])
+        ctx = self.context(scenario)
+        self.assertEqual(ctx.inputs, ["F_z", "u2", "F_theta1", "theta2"])
+        q = [0.3, 1.2, 0.1, -0.2]
+        B = np.array(ca.Function("B", [ctx.q], [ctx.B])(q).full())
+        _, theta_l1 = eq_1_hoist_force(scenario.plant_params, q[2], q[3], 0.0)
+        expected = np.zeros((4, 4))
+        expected[0, 0], expected[1, 1], expected[2, 2], expected[3, 3] = 1.0, 1.0 / theta_l1, 1.0, 1.0
+        np.testing.assert_allclose(B, expected, rtol=1e-14, atol=0)
+        # u2 scales the hoist force by 1/Theta_l1(theta2): no force on one coordinate with unit gain
+        with self.assertRaises(ValueError) as caught:
+            ctx.actuated
+        self.assertIn("`u2`", str(caught.exception))
+        knuckle = self.read('title = "t"\nmodel = "knuckle_boom_crane"\n[initial]\nq = { d = 2.0 }\n' + self.SIM)
+        self.assertEqual(self.context(knuckle).actuated, ["alpha", "beta", "gamma", "d"])
+        self.assertEqual(knuckle.model.input_names, ["u1", "u2", "u3", "u4"])
+
+    def test_an_extra_actuator_is_a_unit_force_on_its_coordinate(self):
+        # x0 is the shorthand's input; a torque 2c on theta added as an actuator moves the cart and
+        # the pendulum as the same torque given as a disturbance does.
+        c = 0.5
+        law = f'[controller]\nlaw = "test_ramp"\ngains = {{ c = {c!r} }}\n'
+        sim = simulation_table(2.0, 0.05, 1e-10, 1e-12)
+        scenario, actuated = self.run_text(self.CART + 'actuated = ["theta"]\n' + law + sim)
+        self.assertEqual(scenario.model.input_names, ["x0", "theta"])
+        self.assertEqual(actuated.u, [[c, 2 * c]] * len(actuated.t))
+        pulse = f'[[disturbance]]\ncoordinate = "theta"\nstart = 0.0\nend = 10.0\nvalue = {2 * c!r}\n'
+        _, disturbed = self.run_text(self.CART + law + pulse + sim)
+        self.assertEqual(disturbed.u, [[c]] * len(disturbed.t))
+        self.assertGreater(abs(actuated.q[-1][1]), 1e-3)
+        np.testing.assert_allclose(actuated.q, disturbed.q, rtol=1e-8, atol=1e-10)
+        np.testing.assert_allclose(actuated.qd, disturbed.qd, rtol=1e-8, atol=1e-10)
+
+    def test_errors_of_actuated(self):
+        self.assertError(self.CRANE + 'actuated = ["theta2", "theta2"]\n' + self.SIM, 3, 23,
+                         "`theta2` is listed twice in actuated")
+        self.assertError(self.CRANE + 'actuated = ["theta2", "z"]\n' + self.SIM, 3, 23,
+                         "`z` in actuated is already driven alone, with unit gain, by the input `F_z`")
+        self.assertError(self.CART + 'actuated = ["x0"]\n' + self.SIM, 3, 13,
+                         "`x0` in actuated is already driven alone, with unit gain, by the input `x0`")
+        self.assertError(self.CRANE + 'actuated = ["phi"]\n' + self.SIM, 3, 13,
+                         "`phi` in actuated is not a coordinate of model double_pendulum_crane")
+        self.assertError(self.CRANE + 'actuated = "theta2"\n' + self.SIM, 3, 12,
+                         "actuated must be an array of coordinate names")
+
+    def test_saturation_and_signals_name_the_plant_inputs(self):
+        law = '[controller]\nlaw = "test_ramp"\ngains = { c = 1.0 }\n'
+        scenario = self.read(self.CRANE + 'actuated = ["theta2"]\n' + law + 'saturation = { u2 = 1.5, theta2 = 2.5 }\n'
+                             + self.SIM)
+        self.assertEqual(scenario.controller.saturation, {1: 1.5, 3: 2.5})
+        self.assertError(self.CRANE + law + 'saturation = { l1 = 1.0 }\n' + self.SIM, 6, 16,
+                         "`l1` in controller.saturation is not an input of this plant")
+        self.assertError(self.CRANE + self.SIM + claim_table("u.l1"), 13, 10,
+                         "signal `u.l1` is not a coordinate", "F_z, u2, F_theta1", "`tau.<coordinate>`")
+        self.assertError(self.CRANE + self.SIM + claim_table("tau.u2"), 13, 10, "signal `tau.u2` is not")
+        for signal in ("u.u2", "tau.l1", "u.F_z"):
+            self.assertEqual(self.read(self.CRANE + self.SIM + claim_table(signal)).claims[0].signal, signal)
+
+    def test_the_law_returns_one_entry_per_plant_input(self):
+        path = self.scenario_file(self.CRANE + 'actuated = ["theta2"]\n[controller]\nlaw = "test_clock"\n' + self.SIM)
+        with self.assertRaises(simulate.ScenarioError) as caught:
+            simulate.build_law(simulate.read_scenario(path, self.registry))
+        message = str(caught.exception)
+        self.assertTrue(message.startswith(f"{simulate.show(path)}:5:7: "), message)
+        self.assertIn("must return a list of 4 expression(s), one per input of the plant (F_z, u2, F_theta1, theta2)",
+                      message)
+
+
+class GeneralizedForceSignal(Case):
+    def test_tau_is_the_plant_force_at_each_sample(self):
+        scenario, run = self.run_text("""\
+            title = "pd"
+            model = "pendulum_moving_attachment"
+            [initial]
+            q = { theta = 0.2 }
+            [target]
+            q = { x0 = 1.0 }
+            [controller]
+            law = "test_pd"
+            gains = { k_p = 40.0, k_d = 30.0 }
+            [[disturbance]]
+            coordinate = "theta"
+            start = 0.0
+            end = 10.0
+            value = 3.0
+            """ + simulation_table(2.0, 0.05, 1e-9, 1e-11) + claim_table("tau.x0") + claim_table("tau.theta", "max_abs")
+                                     + claim_table("tau.x0", "min"))
+        tau = simulate.plant_forces_along(scenario, run)
+        self.assertEqual(tau.shape, (2, len(run.t)))
+        # x0 is the shorthand's input, tau = u on it; theta is unforced, the disturbance not counted
+        self.assertEqual(list(tau[0]), [u[0] for u in run.u])
+        self.assertEqual(list(tau[1]), [0.0] * len(run.t))
+        final, largest, smallest = (simulate.claim_value(scenario, run, claim) for claim in scenario.claims)
+        self.assertEqual(final, run.u[-1][0])
+        self.assertEqual(largest, 0.0)
+        self.assertEqual(smallest, min(u[0] for u in run.u))
+        self.assertLess(smallest, 0.0)
+
+    def test_tau_of_a_model_without_inputs(self):
+        scenario, run = self.run_text('title = "t"\nmodel = "simple_pendulum"\n[initial]\nq = { theta = 0.5 }\n'
+                                      + simulation_table(0.5, 0.1) + claim_table("tau.theta", "max_abs"))
+        self.assertEqual(run.u, [[]] * 6)
+        self.assertEqual(simulate.claim_value(scenario, run, scenario.claims[0]), 0.0)
+
+    def test_the_double_pendulum_hoist_force_is_eq_1(self):
+        c = 0.01
+        scenario, run = self.run_text(f"""\
+            title = "hoist"
+            model = "double_pendulum_crane"
+            actuated = ["theta2"]
+            [initial]
+            q = {{ l1 = 1.0, theta1 = 0.1, theta2 = -0.2 }}
+            [controller]
+            law = "test_ramp"
+            gains = {{ c = {c!r} }}
+            """ + simulation_table(0.5, 0.05, 1e-9, 1e-11) + claim_table("tau.l1"))
+        self.assertEqual(run.u[0], [c, 2 * c, 3 * c, 4 * c])
+        tau = simulate.plant_forces_along(scenario, run)
+        self.assertNotEqual(run.q[-1][2:], [0.1, -0.2])
+        for k in (0, 5, len(run.t) - 1):
+            with self.subTest(sample=k):
+                _, _, theta1, theta2 = run.q[k]
+                expected, _ = eq_1_hoist_force(scenario.plant_params, theta1, theta2, run.u[k][1])
+                self.assertAlmostEqual(tau[1, k], expected, delta=1e-13 * abs(expected))
+                self.assertEqual([tau[0, k], tau[2, k], tau[3, k]], [c, 3 * c, 4 * c])
+        self.assertEqual(simulate.claim_value(scenario, run, scenario.claims[0]), tau[1, -1])
+        # u2 enters with the gain 1/Theta_l1; a u2 far from the run's shows it
+        forces = simulate.plant_force_function(scenario)
+        q, qd, u = [0.3, 0.8, -0.4, 0.25], [0.1, -0.2, 0.3, -0.4], [1.0, 40.0, 2.0, 3.0]
+        expected, _ = eq_1_hoist_force(scenario.plant_params, q[2], q[3], u[1])
+        value = np.array(forces(q, qd, u).full()).ravel()
+        np.testing.assert_allclose(value, [1.0, expected, 2.0, 3.0], rtol=1e-14)
+        # at x = 0 with u2 = 0 the hoist holds hook and payload (Remark 4.1)
+        rest = np.array(forces([0.0] * 4, [0.0] * 4, [0.0] * 4).full()).ravel()
+        p = scenario.plant_params
+        self.assertAlmostEqual(rest[1], -p["g"] * (p["m_h"] + p["m_p"]), places=12)
+
+    def test_double_pendulum_design_point(self):
+        # G(0) = tau_plant(0, 0, 0): the input holding x = 0 is u = 0, and the linearization's input
+        # columns are M^-1 times the plant's B, u2 with the gain 1/Theta_l1(0).
+        scenario = self.read('title = "t"\nmodel = "double_pendulum_crane"\n' + simulation_table(1.0, 0.1))
+        ctx = simulate.Context(scenario.model, scenario.plant_params, scenario.target, {}, ca.SX.sym("t"))
+        np.testing.assert_allclose(ctx.equilibrium_input({}), [0.0, 0.0, 0.0], atol=1e-12)
+        _, B = ctx.linearization({})
+        M = np.array(ca.Function("M", [ctx.q], [ctx.M])([0.0] * 4).full())
+        _, theta_l1 = eq_1_hoist_force(scenario.plant_params, 0.0, 0.0, 0.0)
+        input_map = np.zeros((4, 3))
+        input_map[0, 0], input_map[1, 1], input_map[2, 2] = 1.0, 1.0 / theta_l1, 1.0
+        np.testing.assert_allclose(B, np.vstack([np.zeros((4, 3)), np.linalg.solve(M, input_map)]), rtol=1e-12,
+                                   atol=1e-15)
+
+
+class Vrabel(unittest.TestCase):
+    """controllers/vrabel.py on scenarios/double_pendulum_crane_vrabel_fig6.toml: u = -K^ x as is."""
+
+    PATH = simulate.SCENARIOS_DIR / "double_pendulum_crane_vrabel_fig6.toml"
+
+    def setUp(self):
+        self.registry = simulate.Registry()
+        self.assertNotIn("vrabel.py", " ".join(self.registry.problems))
+
+    def test_section5_drives_the_plant_inputs_with_minus_k_x(self):
+        scenario = simulate.read_scenario(self.PATH, self.registry)
+        self.assertEqual(scenario.model.input_names, ["F_z", "u2", "F_theta1", "theta2"])
+        _, _, law = simulate.build_law(scenario)
+        gains = scenario.controller.gains
+        q, qd = [0.1, 0.2, 0.03, -0.04], [0.5, -0.6, 0.07, 0.08]
+        x = q + qd
+        expected = [-sum(gains[f"Khat{i}{j}"] * x[j - 1] for j in range(1, 9)) for i in range(1, 5)]
+        np.testing.assert_allclose(np.array(law(0.0, q, qd).full()).ravel(), expected, rtol=1e-14)
+
+    def test_section5_refuses_a_plant_without_theta2(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = Path(folder) / "no_theta2.toml"
+            # without its claims, which name the input u.theta2 the plant would not have
+            text = self.PATH.read_text(encoding="utf-8").split("[[claims]]")[0]
+            self.assertIn('actuated = ["theta2"]', text)
+            path.write_text(text.replace('actuated = ["theta2"]', ""), encoding="utf-8")
+            scenario = simulate.read_scenario(path, self.registry)
+            self.assertEqual(scenario.model.input_names, ["F_z", "u2", "F_theta1"])
+            with self.assertRaises(simulate.ScenarioError) as caught:
+                simulate.build_law(scenario)
+        message = str(caught.exception)
+        self.assertIn("vrabel_section5: written for the inputs F_z, u2, F_theta1, theta2", message)
+        self.assertIn('`actuated = ["theta2"]`', message)
 
 
 class Fixtures(Case):

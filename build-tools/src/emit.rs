@@ -49,7 +49,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     let struct_doc = format!(" {} (`{path}`).", markdown_text(title));
     let params = params_struct(model);
     let (coordinates, parameters) = (coordinate_infos(model), parameter_infos(model));
-    let inputs = input_infos(model);
+    let inputs = input_infos(model, &unit_columns(programs, n, model.input_names().len()));
     let param_names: Vec<Ident> = names.base_parameters().collect();
     let param_indices = (0..param_names.len()).map(index);
     let param_count = index(param_names.len());
@@ -173,30 +173,65 @@ fn coordinate_infos(model: &ModelFile) -> Vec<TokenStream> {
         .collect()
 }
 
-fn input_infos(model: &ModelFile) -> Vec<TokenStream> {
-    let info = |name: &str, unit: &str, doc: &str, min: Option<f64>, max: Option<f64>| {
+/// For each input, the coordinate it drives alone with unit gain (its column of B is the
+/// constant e_i), read off the input matrix's program.
+fn unit_columns(programs: &Programs, n: usize, m: usize) -> Vec<Option<usize>> {
+    let Some(program) = programs.get("input_matrix") else {
+        return vec![None; m];
+    };
+    (0..m)
+        .map(|j| {
+            let column: Vec<_> = program
+                .outputs
+                .iter()
+                .filter(|o| o.col == j && o.value.is_some())
+                .collect();
+            match column.as_slice() {
+                [one] if one.row < n => match one.value.map(|v| program.node(v)) {
+                    Some(Node::Num(c)) if c.value() == 1.0 => Some(one.row),
+                    _ => None,
+                },
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+fn input_infos(model: &ModelFile, acts_on: &[Option<usize>]) -> Vec<TokenStream> {
+    let info = |k: usize, name: &str, unit: &str, doc: &str, min: Option<f64>, max: Option<f64>| {
         let (min, max) = (option_float(min), option_float(max));
-        quote! { InputInfo { name: #name, unit: #unit, doc: #doc, min: #min, max: #max }, }
+        let acts_on = match acts_on[k] {
+            Some(i) => {
+                let i = index(i);
+                quote! { Some(#i) }
+            }
+            None => quote! { None },
+        };
+        quote! {
+            InputInfo { name: #name, unit: #unit, doc: #doc, min: #min, max: #max, acts_on: #acts_on },
+        }
     };
     if !model.shorthand_inputs() {
         return model
             .inputs
             .iter()
-            .map(|i| info(&i.name.text, &i.unit, &i.doc, i.min, i.max))
+            .enumerate()
+            .map(|(k, i)| info(k, &i.name.text, &i.unit, &i.doc, i.min, i.max))
             .collect();
     }
     model
         .coordinates
         .iter()
         .filter(|c| c.actuated)
-        .map(|c| {
+        .enumerate()
+        .map(|(k, c)| {
             let doc = format!("generalized force on `{}` (`actuated = true`)", c.name.text);
             let unit = match c.unit.as_str() {
                 "m" => "N".to_owned(),
                 "rad" => "N m".to_owned(),
                 other => format!("generalized force of {other}"),
             };
-            info(&c.name.text, &unit, &doc, None, None)
+            info(k, &c.name.text, &unit, &doc, None, None)
         })
         .collect()
 }

@@ -161,6 +161,7 @@ pub const MEMBERS: &[&str] = &[
     "found",
     "min",
     "max",
+    "acts_on",
     "abs",
     "tanh",
     "exp",

@@ -88,6 +88,9 @@ pub struct InputInfo {
     pub min: Option<f64>,
     /// Upper bound, if the model gives one.
     pub max: Option<f64>,
+    /// The coordinate this input drives alone with unit gain (its column of B is the
+    /// constant e_i), if it does: what a law written for forces on coordinates needs.
+    pub acts_on: Option<usize>,
 }
 
 /// Why a state or an evaluation was refused.

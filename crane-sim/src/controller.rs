@@ -1,10 +1,10 @@
-//! The control-law interface: in, the time and the measured state; out, the forces on the
-//! actuated coordinates. Laws live in [`crate::laws`], one module per paper, and are found by
+//! The control-law interface: in, the time and the measured state; out, the plant's inputs
+//! (the model's, then any extra actuators). Laws live in [`crate::laws`], one module per paper, and are found by
 //! name through [`crate::laws::find`].
 
 use crane_models::Model;
 
-/// A control law: the inputs u (one per actuated coordinate, in model order) from the time and
+/// A control law: the plant's inputs u (the model's inputs, then any extra actuators) from the time and
 /// the measured q and q̇. The target, the gains and the parameters the law believes are fixed
 /// when it is built.
 pub trait Controller {
@@ -28,8 +28,9 @@ pub struct Design<'a> {
     pub target: &'a [f64],
     /// The gains, in the order the law declares them.
     pub gains: &'a [f64],
-    /// The coordinates the inputs act on, in input order.
-    pub inputs: &'a [usize],
+    /// Actuators the plant has beyond the model's inputs (unit forces on these coordinates),
+    /// whose inputs come after the model's.
+    pub actuators: &'a [usize],
     /// The law's declaration, for looking gains up by name.
     pub law: &'static Law,
 }
@@ -59,18 +60,21 @@ impl Design<'_> {
         }
     }
 
-    /// Refuses a plant whose inputs are not the model's actuated coordinates: the law was
-    /// written for those.
+    /// Refuses a plant with actuators beyond the model's inputs: the law was written for
+    /// those alone.
     pub fn require_model_inputs(&self) -> Result<(), String> {
-        let actuated: Vec<usize> = (0..self.model.coordinates().len())
-            .filter(|&i| self.model.coordinates()[i].actuated)
-            .collect();
-        if self.inputs == actuated.as_slice() {
+        if self.actuators.is_empty() {
             Ok(())
         } else {
             Err(format!(
-                "the law drives the model's actuated coordinates ({}), not these inputs",
-                names(self.model, &actuated)
+                "the law drives the model's inputs ({}), not also actuators on {}",
+                self.model
+                    .inputs()
+                    .iter()
+                    .map(|i| i.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                names(self.model, self.actuators)
             ))
         }
     }

@@ -2,7 +2,7 @@
 //! claims and a summary (final state, peak swing, settling times, peak inputs, energies).
 
 use crate::scenario::{Claim, Compare, Metric, Scenario, Signal};
-use crate::simulate::Trajectory;
+use crate::simulate::{Trajectory, plant_input_names};
 use serde_json::{Map, Value, json};
 
 /// The samples of one signal.
@@ -11,8 +11,10 @@ pub fn signal(trajectory: &Trajectory, signal: Signal) -> Vec<f64> {
         Signal::Coordinate(_) => &trajectory.q,
         Signal::Velocity(_) => &trajectory.qd,
         Signal::Input(_) => &trajectory.u,
+        Signal::Force(_) => &trajectory.forces,
     };
-    let (Signal::Coordinate(i) | Signal::Velocity(i) | Signal::Input(i)) = signal;
+    let (Signal::Coordinate(i) | Signal::Velocity(i) | Signal::Input(i) | Signal::Force(i)) =
+        signal;
     rows.iter().map(|row| row[i]).collect()
 }
 
@@ -58,7 +60,7 @@ pub fn evaluate(t: &[f64], values: &[f64], metric: Metric, reference: f64) -> Op
 pub fn claim_value(scenario: &Scenario, trajectory: &Trajectory, claim: &Claim) -> Option<f64> {
     let reference = match claim.signal {
         Signal::Coordinate(i) => scenario.target[i],
-        Signal::Velocity(_) | Signal::Input(_) => 0.0,
+        Signal::Velocity(_) | Signal::Input(_) | Signal::Force(_) => 0.0,
     };
     evaluate(
         &trajectory.t,
@@ -107,14 +109,11 @@ pub fn summary(scenario: &Scenario, trajectory: &Trajectory) -> Value {
             }),
         );
     }
-    let actuated: Vec<&str> = scenario
-        .setup
-        .inputs
-        .iter()
-        .map(|&i| model.coordinates()[i].name)
-        .collect();
     let mut inputs = Map::new();
-    for (i, name) in actuated.iter().enumerate() {
+    for (i, name) in plant_input_names(model, &scenario.setup.actuators)
+        .iter()
+        .enumerate()
+    {
         let values = signal(trajectory, Signal::Input(i));
         inputs.insert(
             format!("u.{name}"),

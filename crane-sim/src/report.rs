@@ -3,7 +3,7 @@
 //! coordinates, inputs against time) as SVG.
 
 use crate::scenario::Scenario;
-use crate::simulate::Trajectory;
+use crate::simulate::{Trajectory, plant_actuated, plant_input_names};
 use plotters::prelude::*;
 use serde_json::Value;
 use std::fmt::Write as _;
@@ -17,11 +17,9 @@ pub fn csv(scenario: &Scenario, trajectory: &Trajectory) -> String {
     header.extend(coordinates.iter().map(|c| c.name.to_owned()));
     header.extend(coordinates.iter().map(|c| format!("{}_dot", c.name)));
     header.extend(
-        scenario
-            .setup
-            .inputs
+        plant_input_names(scenario.model, &scenario.setup.actuators)
             .iter()
-            .map(|&i| format!("u.{}", coordinates[i].name)),
+            .map(|name| format!("u.{name}")),
     );
     let mut out = header.join(",");
     out.push('\n');
@@ -52,10 +50,15 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
         rows.iter().map(|r| r[i] * scale).collect()
     };
     let mut out = Vec::new();
+    let driven = plant_actuated(scenario.model, &scenario.setup.actuators);
     // coordinates grouped by unit, actuated first, angles shown in degrees as the papers do
     for actuated in [true, false] {
         let mut units: Vec<&str> = Vec::new();
-        for c in coordinates.iter().filter(|c| c.actuated == actuated) {
+        for (_, c) in coordinates
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| driven[*i] == actuated)
+        {
             if !units.contains(&c.unit) {
                 units.push(c.unit);
             }
@@ -69,7 +72,7 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
             let series = coordinates
                 .iter()
                 .enumerate()
-                .filter(|(_, c)| c.actuated == actuated && c.unit == unit)
+                .filter(|(i, c)| driven[*i] == actuated && c.unit == unit)
                 .map(|(i, c)| (c.name.to_owned(), column(&trajectory.q, i, scale)))
                 .collect();
             let title = if actuated {
@@ -84,18 +87,12 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
             });
         }
     }
-    let inputs: Vec<(String, Vec<f64>)> = scenario
-        .setup
-        .inputs
-        .iter()
-        .enumerate()
-        .map(|(k, &i)| {
-            (
-                format!("u.{}", coordinates[i].name),
-                column(&trajectory.u, k, 1.0),
-            )
-        })
-        .collect();
+    let inputs: Vec<(String, Vec<f64>)> =
+        plant_input_names(scenario.model, &scenario.setup.actuators)
+            .iter()
+            .enumerate()
+            .map(|(k, name)| (format!("u.{name}"), column(&trajectory.u, k, 1.0)))
+            .collect();
     if !inputs.is_empty() {
         out.push(Panel {
             title: "inputs".to_owned(),

@@ -7,7 +7,7 @@
 use crate::controller::Law;
 use crate::integrate::Tolerances;
 use crate::laws;
-use crate::simulate::{Disturbance, Integrator, Noise, OnDomainExit, Setup};
+use crate::simulate::{Disturbance, Integrator, Noise, OnDomainExit, Setup, plant_input_names};
 use crane_models::Model;
 use crane_models::generated::MODELS;
 use indexmap::IndexMap;
@@ -117,8 +117,10 @@ pub enum Signal {
     Coordinate(usize),
     /// Velocity i.
     Velocity(usize),
-    /// Input i (the i-th actuated coordinate's force).
+    /// Plant input i: the model's inputs, then the extra actuators.
     Input(usize),
+    /// The plant's generalized force on coordinate i (without disturbances).
+    Force(usize),
 }
 
 /// How a claim's value is compared with ours.
@@ -411,29 +413,29 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
         })?;
     let coordinates: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
     let parameters: Vec<&str> = model.parameters().iter().map(|p| p.name).collect();
-    // the plant's actuators: the model's, unless the scenario gives the plant others (a paper
-    // that adds a torque on a coordinate the model leaves free)
-    let inputs: Vec<usize> = match &raw.actuated {
-        None => (0..coordinates.len())
-            .filter(|&i| model.coordinates()[i].actuated)
-            .collect(),
-        Some(list) => {
-            let mut inputs = Vec::new();
-            for key in list.get_ref() {
-                let i = r.index_of(
-                    key,
-                    &coordinates,
-                    &format!("a coordinate of `{model_name}`"),
-                )?;
-                if inputs.contains(&i) {
-                    return Err(r.err(key.span(), format!("`{}` is listed twice", key.get_ref())));
-                }
-                inputs.push(i);
-            }
-            inputs
+    // the plant's inputs: the model's, then any actuator the scenario adds (a paper that puts a
+    // torque on a coordinate the model leaves free)
+    let mut actuators: Vec<usize> = Vec::new();
+    for key in raw.actuated.iter().flat_map(|list| list.get_ref()) {
+        let i = r.index_of(
+            key,
+            &coordinates,
+            &format!("a coordinate of `{model_name}`"),
+        )?;
+        if actuators.contains(&i) {
+            return Err(r.err(key.span(), format!("`{}` is listed twice", key.get_ref())));
         }
-    };
-    let actuated: Vec<&str> = inputs.iter().map(|&i| coordinates[i]).collect();
+        if let Some(input) = model.inputs().iter().find(|u| u.acts_on == Some(i)) {
+            let why = format!(
+                "`{}` is already driven by the model's input `{}`; an extra actuator on it would make its actuation ambiguous",
+                key.get_ref(),
+                input.name
+            );
+            return Err(r.err(key.span(), why));
+        }
+        actuators.push(i);
+    }
+    let actuated = plant_input_names(model, &actuators);
     let coordinate_of = format!("a coordinate of `{model_name}`");
     let parameter_of = format!("a parameter of `{model_name}`");
     let n = coordinates.len();
@@ -451,6 +453,24 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
                 info.name, q0[i], info.domain.text
             );
             return Err(r.err(key.span(), why));
+        }
+    }
+    // an extra actuator whose force the model's inputs can already produce at the start
+    // would make the plant's inputs ambiguous
+    if let (Some(list), Ok(input)) = (&raw.actuated, model.input_matrix(&params, &q0)) {
+        let mut columns: Vec<Vec<f64>> = input
+            .column_iter()
+            .map(|c| c.iter().copied().collect())
+            .collect();
+        for (key, &i) in list.get_ref().iter().zip(&actuators) {
+            columns.push((0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect());
+            if dependent_last(&columns) {
+                let why = format!(
+                    "`{}` is already driven by the model's inputs at the start (its unit force is a combination of their columns of B); an extra actuator on it would make its actuation ambiguous",
+                    key.get_ref()
+                );
+                return Err(r.err(key.span(), why));
+            }
         }
     }
     let target = r.values(&raw.target.q, &coordinates, &coordinate_of, vec![0.0; n])?;
@@ -560,7 +580,7 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
             let gains = read_gains(&r, law, c.gains.as_ref(), spanned.span())?;
             let believed = r.values(&c.believed, &parameters, &parameter_of, params.clone())?;
             for (key, value) in &c.saturation {
-                let actuated_of = format!("an actuated coordinate of this plant of `{model_name}`");
+                let actuated_of = format!("an input of this plant of `{model_name}`");
                 let i = r.index_of(key, &actuated, &actuated_of)?;
                 saturation[i] = Some(r.positive(value, "a saturation limit")?);
             }
@@ -594,7 +614,7 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
             };
             // a law that cannot be built for this plant (another input set, a target it cannot
             // hold, a design with no solution) is the file's mistake: say so where the law is named
-            if let Err(why) = laws::build(&spec, model, &target, &inputs) {
+            if let Err(why) = laws::build(&spec, model, &target, &actuators) {
                 return Err(r.err(c.law.span(), format!("law `{}`: {why}", law.name)));
             }
             Some(spec)
@@ -675,7 +695,7 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
             integrator,
             output_step,
             sample_time,
-            inputs,
+            actuators,
             saturation,
             disturbances,
             noise,
@@ -683,6 +703,29 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
         },
         claims,
     })
+}
+
+/// Whether the last of `columns` is a linear combination of the others, by Gram–Schmidt with
+/// a tolerance relative to its norm.
+fn dependent_last(columns: &[Vec<f64>]) -> bool {
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for (k, column) in columns.iter().enumerate() {
+        let mut v = column.clone();
+        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for e in &basis {
+            let p: f64 = v.iter().zip(e).map(|(a, b)| a * b).sum();
+            v.iter_mut().zip(e).for_each(|(a, b)| *a -= p * b);
+        }
+        let rest = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if rest <= 1e-9 * norm || !rest.is_finite() {
+            if k + 1 == columns.len() {
+                return true;
+            }
+            continue;
+        }
+        basis.push(v.iter().map(|x| x / rest).collect());
+    }
+    false
 }
 
 /// "; did you mean `x`?" for the closest name within three edits, else where to look: a list
@@ -767,7 +810,7 @@ fn read_claim(
             Some(i) => Signal::Input(i),
             None => {
                 let why = format!(
-                    "`{input}` is not an actuated coordinate; the inputs are: {}",
+                    "`{input}` is not an input of this plant; the inputs are: {}",
                     actuated
                         .iter()
                         .map(|a| format!("u.{a}"))
@@ -777,6 +820,11 @@ fn read_claim(
                 return Err(r.err(c.signal.span(), why));
             }
         }
+    } else if let Some(i) = signal_name
+        .strip_prefix("tau.")
+        .and_then(|base| coordinates.iter().position(|n| *n == base))
+    {
+        Signal::Force(i)
     } else if let Some(i) = coordinates.iter().position(|n| *n == signal_name) {
         Signal::Coordinate(i)
     } else if let Some(i) = signal_name
@@ -786,7 +834,7 @@ fn read_claim(
         Signal::Velocity(i)
     } else {
         let why = format!(
-            "`{signal_name}` is not a signal; expected a coordinate ({}), its velocity (`<name>_dot`) or an input (`u.<actuated coordinate>`)",
+            "`{signal_name}` is not a signal; expected a coordinate ({}), its velocity (`<name>_dot`), an input (`u.<input>`) or the generalized force on a coordinate (`tau.<coordinate>`)",
             coordinates.join(", ")
         );
         return Err(r.err(c.signal.span(), why));
@@ -863,7 +911,7 @@ impl Scenario {
     /// The scenario's law, built for its model, target and plant inputs; u = 0 without one.
     pub fn law(&self) -> Result<Box<dyn crate::controller::Controller>, String> {
         match &self.controller {
-            Some(spec) => laws::build(spec, self.model, &self.target, &self.setup.inputs)
+            Some(spec) => laws::build(spec, self.model, &self.target, &self.setup.actuators)
                 .map_err(|why| format!("law `{}`: {why}", spec.law.name)),
             None => Ok(Box::new(laws::OpenLoop)),
         }

@@ -11,7 +11,7 @@ use crate::integrate::{
     DormandPrince, IntegrationError, State, Statistics, Step, Tolerances, rk4_step,
 };
 use crane_models::runtime::{Interval, ModelVisitor};
-use crane_models::{LagrangianModel, ModelError};
+use crane_models::{LagrangianModel, Model, ModelError};
 use nalgebra::SVector;
 use std::fmt;
 
@@ -76,10 +76,11 @@ pub struct Setup {
     pub output_step: f64,
     /// `Some(T)`: the law is sampled every T s and held; `None`: evaluated continuously.
     pub sample_time: Option<f64>,
-    /// The coordinates the inputs act on, in input order: τ = B u with B selecting them. The
-    /// model's actuated coordinates unless a scenario gives the plant other actuators.
-    pub inputs: Vec<usize>,
-    /// Per input: |u| is clipped to this.
+    /// Actuators the plant has beyond the model's inputs: a unit generalized force on each of
+    /// these coordinates (a paper that adds a torque the model leaves free). The plant's inputs
+    /// are the model's, then these, and τ = τ_model(q, q̇, u_model) + Σ e_i u_i.
+    pub actuators: Vec<usize>,
+    /// Per plant input: |u| is clipped to this.
     pub saturation: Vec<Option<f64>>,
     /// Generalized-force disturbances.
     pub disturbances: Vec<Disturbance>,
@@ -168,6 +169,10 @@ pub struct Trajectory {
     pub qd: Vec<Vec<f64>>,
     /// u applied at each sample (after saturation).
     pub u: Vec<Vec<f64>>,
+    /// The plant's generalized forces at each sample, without disturbances: τ(q, q̇, u) of
+    /// the model under its inputs, plus the extra actuators (NaN where it cannot be
+    /// evaluated).
+    pub forces: Vec<Vec<f64>>,
     /// T + V of the plant at each sample.
     pub energy: Vec<f64>,
     /// T of the plant at each sample.
@@ -267,6 +272,7 @@ pub fn simulate_model<M: LagrangianModel<N>, const N: usize>(
         q: Vec::new(),
         qd: Vec::new(),
         u: Vec::new(),
+        forces: Vec::new(),
         energy: Vec::new(),
         kinetic: Vec::new(),
         lyapunov: None,
@@ -284,6 +290,47 @@ pub fn simulate_model<M: LagrangianModel<N>, const N: usize>(
         Err(why) => trajectory.ending = Err(SimulationError::Setup(why)),
     }
     trajectory
+}
+
+/// The plant's generalized forces without disturbances: the model's τ(q, q̇, u) under its own
+/// inputs (B(q) u, applied forces, dissipation) plus a unit force per extra actuator.
+pub fn plant_forces<M: LagrangianModel<N>, const N: usize>(
+    params: &M::Params<f64>,
+    x: &State<N>,
+    model_inputs: &[f64],
+    actuators: &[usize],
+    actuator_inputs: &[f64],
+) -> Result<SVector<f64, N>, ModelError> {
+    let mut tau = M::generalized_forces(params, &x.q, &x.qd, model_inputs)?;
+    for (&i, &value) in actuators.iter().zip(actuator_inputs) {
+        tau[i] += value;
+    }
+    Ok(tau)
+}
+
+/// The names of the plant's inputs: the model's, then the coordinates of the extra actuators.
+pub fn plant_input_names(model: &dyn Model, actuators: &[usize]) -> Vec<&'static str> {
+    model
+        .inputs()
+        .iter()
+        .map(|i| i.name)
+        .chain(actuators.iter().map(|&i| model.coordinates()[i].name))
+        .collect()
+}
+
+/// Which coordinates the plant drives alone: those of the model's inputs that act on one
+/// coordinate with unit gain, and the extra actuators.
+pub fn plant_actuated(model: &dyn Model, actuators: &[usize]) -> Vec<bool> {
+    let mut actuated = vec![false; model.coordinates().len()];
+    for i in model
+        .inputs()
+        .iter()
+        .filter_map(|i| i.acts_on)
+        .chain(actuators.iter().copied())
+    {
+        actuated[i] = true;
+    }
+    actuated
 }
 
 struct Loop<'a, M: LagrangianModel<N>, const N: usize> {
@@ -315,21 +362,26 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                 ));
             }
         }
-        let actuated = setup.inputs.clone();
+        let actuated = setup.actuators.clone();
         let mut seen = [false; N];
+        for input in M::INPUTS {
+            if let Some(i) = input.acts_on {
+                seen[i] = true;
+            }
+        }
         for &i in &actuated {
             if i >= N || std::mem::replace(&mut seen[i], true) {
                 return Err(format!(
-                    "inputs {actuated:?} must name distinct coordinates of `{}`",
+                    "actuators {actuated:?} must name distinct coordinates of `{}` that no model input drives alone",
                     M::ID
                 ));
             }
         }
-        if setup.saturation.len() != actuated.len() {
+        let inputs = M::INPUTS.len() + actuated.len();
+        if setup.saturation.len() != inputs {
             return Err(format!(
-                "saturation has {} entries, {} inputs",
+                "saturation has {} entries, {inputs} inputs",
                 setup.saturation.len(),
-                actuated.len()
             ));
         }
         let positive = |x: f64| x.is_finite() && x > 0.0;
@@ -403,7 +455,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         trajectory: &mut Trajectory,
     ) -> Result<(), SimulationError> {
         let setup = self.setup;
-        let m = self.actuated.len();
+        let m = M::INPUTS.len() + self.actuated.len();
         let mut x = State::new(
             SVector::from_column_slice(&setup.q0),
             SVector::from_column_slice(&setup.qd0),
@@ -488,6 +540,9 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
             }
             let kinetic = M::kinetic_energy(&self.params, &x.q, &x.qd);
             let energy = kinetic + M::potential_energy(&self.params, &x.q);
+            let m = M::INPUTS.len();
+            let forces = plant_forces::<M, N>(&self.params, &x, &u[..m], &self.actuated, &u[m..])
+                .map_or_else(|_| vec![f64::NAN; N], |tau| tau.as_slice().to_vec());
             if let Some(v) = controller.lyapunov(x.q.as_slice(), x.qd.as_slice()) {
                 trajectory.lyapunov.get_or_insert_with(Vec::new).push(v);
             }
@@ -495,6 +550,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
             trajectory.q.push(x.q.as_slice().to_vec());
             trajectory.qd.push(x.qd.as_slice().to_vec());
             trajectory.u.push(u);
+            trajectory.forces.push(forces);
             trajectory.energy.push(energy);
             trajectory.kinetic.push(kinetic);
         }
@@ -517,13 +573,8 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let actuated = self.actuated.clone();
         let saturation = self.setup.saturation.clone();
         let mut u = held.to_vec();
-        let unforced = vec![0.0; M::INPUTS.len()];
+        let model_inputs = M::INPUTS.len();
         let mut f = |t: f64, x: &State<N>| -> Result<State<N>, Stop> {
-            // the model's own forces (friction, drag, dissipation) act with its inputs at
-            // rest; the plant's actuators come on top as forces on their coordinates
-            let mut tau = M::generalized_forces(&params, &x.q, &x.qd, &unforced)
-                .map_err(|error| Stop::Dynamics(t, error))?
-                + disturbance;
             if continuous {
                 controller.inputs(t, x.q.as_slice(), x.qd.as_slice(), &mut u);
                 for (value, limit) in u.iter_mut().zip(&saturation) {
@@ -532,9 +583,15 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                     }
                 }
             }
-            for (&i, &value) in actuated.iter().zip(&u) {
-                tau[i] += value;
-            }
+            let tau = plant_forces::<M, N>(
+                &params,
+                x,
+                &u[..model_inputs],
+                &actuated,
+                &u[model_inputs..],
+            )
+            .map_err(|error| Stop::Dynamics(t, error))?
+                + disturbance;
             let qdd = M::forward_dynamics(&params, &x.q, &x.qd, &tau)
                 .map_err(|error| Stop::Dynamics(t, error))?;
             Ok(State::new(x.qd, qdd))

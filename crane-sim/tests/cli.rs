@@ -537,10 +537,33 @@ fn eval_takes_inputs_by_name_and_prints_the_input_map() {
     assert_eq!(numbers(&v["B"][2]), [0.0, 0.0, -1.0 / r_d]);
     let tau = numbers(&v["tau"]);
     assert!((tau[2] + 2.0 / r_d).abs() < 1e-12, "{tau:?}");
-    assert!(tau.iter().enumerate().all(|(i, t)| i == 2 || t.abs() < 1e-12), "{tau:?}");
-    let out = crane(&["eval", "overhead_crane_winch", "--q", "0,0,2,0,0", "--u", "F_z=1"]);
-    assert!(out.fails().contains("its inputs are: F_x, F_y, tau_w"), "{}", out.stderr);
-    let out = crane(&["eval", "overhead_crane_winch", "--q", "0,0,2,0,0", "--u", "1,2"]);
+    assert!(
+        tau.iter()
+            .enumerate()
+            .all(|(i, t)| i == 2 || t.abs() < 1e-12),
+        "{tau:?}"
+    );
+    let out = crane(&[
+        "eval",
+        "overhead_crane_winch",
+        "--q",
+        "0,0,2,0,0",
+        "--u",
+        "F_z=1",
+    ]);
+    assert!(
+        out.fails().contains("its inputs are: F_x, F_y, tau_w"),
+        "{}",
+        out.stderr
+    );
+    let out = crane(&[
+        "eval",
+        "overhead_crane_winch",
+        "--q",
+        "0,0,2,0,0",
+        "--u",
+        "1,2",
+    ]);
     assert!(out.fails().contains("--u has 2 values"), "{}", out.stderr);
 }
 
@@ -564,7 +587,10 @@ fn linearize_solves_the_equilibrium_input_by_least_squares() {
     assert!(u[0].abs() < 1e-12 && u[1].abs() < 1e-12, "{u:?}");
     let windy = crane(&["linearize", "overhead_crane_winch", "--q", "0,0,2,0,0"]);
     let message = windy.fails();
-    assert!(message.contains("is not an equilibrium") && message.contains("alpha"), "{message}");
+    assert!(
+        message.contains("is not an equilibrium") && message.contains("alpha"),
+        "{message}"
+    );
 }
 
 #[test]

@@ -19,9 +19,7 @@ fn setup(
     duration: f64,
     integrator: Integrator,
 ) -> Setup {
-    let inputs: Vec<usize> = (0..model.coordinates().len())
-        .filter(|&i| model.coordinates()[i].actuated)
-        .collect();
+    let inputs = model.inputs().len();
     Setup {
         params: model.parameters().iter().map(|p| p.default).collect(),
         q0,
@@ -30,8 +28,8 @@ fn setup(
         integrator,
         output_step: 0.01,
         sample_time: None,
-        saturation: vec![None; inputs.len()],
-        inputs,
+        saturation: vec![None; inputs],
+        actuators: Vec::new(),
         disturbances: Vec::new(),
         noise: None,
         on_domain_exit: OnDomainExit::Stop,
@@ -87,8 +85,10 @@ fn moving_start(model: &dyn Model) -> (Vec<f64>, Vec<f64>) {
     (q0, qd0)
 }
 
-/// Whether the model's own forces vanish with its inputs at rest (no friction, drag or
-/// dissipation), at its moving start: then T + V is conserved in open loop.
+/// Whether the model's own forces vanish with its inputs at rest (no friction, drag,
+/// dissipation or input-free terms of an input map such as eq. (1) of the double pendulum),
+/// at its moving start: then T + V is conserved in open loop. The other models' conservative
+/// dynamics is checked by the structure tests' energy balance, which applies τ directly.
 fn conservative(model: &dyn Model) -> bool {
     let (q0, qd0) = moving_start(model);
     let params: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
@@ -154,15 +154,32 @@ fn open_loop_energy_is_conserved_by_every_model_within_the_integrators_tolerance
     }
 }
 
+/// Whether the model has a Rayleigh dissipation function.
+fn dissipative(model: &dyn Model) -> bool {
+    let (q0, qd0) = moving_start(model);
+    let params: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
+    let u = vec![0.0; model.inputs().len()];
+    let forces = model
+        .evaluate_forces(&params, &q0, &qd0, &u)
+        .expect("the start is inside the domain");
+    forces.damping_matrix.amax() > 0.0
+}
+
 /// With the wind at rest, friction, damping and drag only take energy out: in open loop
 /// T + V never rises (beyond the integrator's tolerance) and falls by a clear amount,
-/// for every model whose own forces do not vanish.
+/// for every model with dissipation.
 #[test]
 fn open_loop_energy_only_falls_under_the_models_own_dissipation() {
     let mut checked = 0;
-    for &model in MODELS.iter().filter(|m| !conservative(**m)) {
+    for &model in MODELS.iter().filter(|m| dissipative(**m)) {
         let (q0, qd0) = moving_start(model);
-        let mut s = setup(model, q0, qd0.iter().map(|v| 20.0 * v).collect(), 5.0, dopri(1e-10));
+        let mut s = setup(
+            model,
+            q0,
+            qd0.iter().map(|v| 20.0 * v).collect(),
+            5.0,
+            dopri(1e-10),
+        );
         // a wind would do work on the load; without it every force dissipates
         for (value, p) in s.params.iter_mut().zip(model.parameters()) {
             if p.name.starts_with("w_") {
@@ -171,7 +188,12 @@ fn open_loop_energy_only_falls_under_the_models_own_dissipation() {
         }
         s.on_domain_exit = OnDomainExit::Report;
         let trajectory = run(model, &s, &mut OpenLoop);
-        assert!(trajectory.ending.is_ok(), "{}: {:?}", model.id(), trajectory.ending);
+        assert!(
+            trajectory.ending.is_ok(),
+            "{}: {:?}",
+            model.id(),
+            trajectory.ending
+        );
         let energy = &trajectory.energy;
         let scale = energy[0].abs() + trajectory.kinetic[0] + 1.0;
         for pair in energy.windows(2) {
@@ -192,7 +214,10 @@ fn open_loop_energy_only_falls_under_the_models_own_dissipation() {
         );
         checked += 1;
     }
-    assert!(checked > 0, "no model dissipates: the test would check nothing");
+    assert!(
+        checked > 0,
+        "no model dissipates: the test would check nothing"
+    );
 }
 
 #[test]

@@ -7,6 +7,8 @@ mod common;
 
 use crane_models::LagrangianModel;
 use crane_models::generated::double_pendulum_crane::DoublePendulumCrane;
+use crane_sim::integrate::State;
+use crane_sim::simulate::plant_forces;
 use nalgebra::{DMatrix, SVector};
 
 fn closed_loop_eigenvalues(scenario_name: &str) -> Vec<f64> {
@@ -16,17 +18,22 @@ fn closed_loop_eigenvalues(scenario_name: &str) -> Vec<f64> {
         .expect("the scenario");
     let mut controller = common::law(&scenario);
     let params = DoublePendulumCrane::params_from_values(&scenario.setup.params).unwrap();
-    let inputs = scenario.setup.inputs.clone();
+    let actuators = scenario.setup.actuators.clone();
+    let m = DoublePendulumCrane::INPUTS.len();
     // the generic forward dynamics: the target l1 = 0 is on the domain's edge, and the
     // differences step across it
     let mut field = |x: &[f64; 8]| -> [f64; 8] {
         let (q, qd) = (&x[..4], &x[4..]);
-        let mut u = vec![0.0; inputs.len()];
+        let mut u = vec![0.0; m + actuators.len()];
         controller.inputs(0.0, q, qd, &mut u);
-        let mut tau = SVector::<f64, 4>::zeros();
-        for (&i, value) in inputs.iter().zip(&u) {
-            tau[i] += value;
-        }
+        // the plant's forces: eq. (1) is the model's, F_θ2 of section 5 an extra actuator
+        let state = State::new(
+            SVector::from_column_slice(q),
+            SVector::from_column_slice(qd),
+        );
+        let tau =
+            plant_forces::<DoublePendulumCrane, 4>(&params, &state, &u[..m], &actuators, &u[m..])
+                .expect("inside the domain");
         let qdd = DoublePendulumCrane::forward_dynamics(
             &params,
             &SVector::from_column_slice(q),

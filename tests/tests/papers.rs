@@ -571,55 +571,48 @@ fn double_pendulum_equations_of_motion_are_the_printed_l_equations() {
     }
 }
 
-/// The paper's G_x(0, 0), G_u(0, 0): the derived linearisation with the raw hoisting force,
-/// composed with the paper's input substitution F_l1(x, u2) of eq. (1).
+/// The paper's G_x(0, 0), G_u(0, 0): the derived linearisation of the model, whose input u2
+/// enters through the hoist force of eq. (1) in the model file. That force is first checked
+/// against the hand transcription of eq. (1) at random states and inputs, and at rest against
+/// Remark 4.1's limit −g(m_h + m_p).
 fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
     let (p, printed) = vrabel_params();
+    let mut random = Uniform(0x5eed_0001);
+    for [q, qd, _] in states::<DoublePendulumCrane, 4>(21) {
+        let u = [0.0, 200.0 * (random.next() - 0.5), 0.0];
+        let tau = DoublePendulumCrane::generalized_forces(&p, &q, &qd, &u).unwrap();
+        let x: [f64; 8] = std::array::from_fn(|i| if i < 4 { q[i] } else { qd[i - 4] });
+        close(
+            "F_l1 of the model vs eq. (1)",
+            &tau[1],
+            &vrabel::f_l1_eq1(&printed, &x, u[1]),
+            1e-12,
+            Scale::Largest,
+        )
+        .check();
+    }
     let q = SVector::<f64, 4>::zeros();
-    let x0 = [0.0; 8];
-    let hoist = vrabel::f_l1_eq1(&printed, &x0, 0.0);
+    let at_rest = DoublePendulumCrane::generalized_forces(&p, &q, &q, &[0.0; 3]).unwrap();
     close(
         "F_l1 at rest, Remark 4.1",
-        &hoist,
+        &at_rest[1],
         &vrabel::f_l1_limit_remark41(&printed)[1],
         1e-10,
         Scale::Of(1e2),
     )
     .check();
-    let raw = DoublePendulumCrane::linearize(
-        &p,
-        &q,
-        &SVector::zeros(),
-        &DVector::from_vec(vec![0.0, hoist, 0.0]),
-    )
-    .unwrap();
-    // absolute: at the floor
+    let lin =
+        DoublePendulumCrane::linearize(&p, &q, &SVector::zeros(), &DVector::zeros(3)).unwrap();
+    // G(0, 0) = 0, absolute: at the floor
     close(
         "x = 0 is an equilibrium: q̈",
-        &raw.acceleration,
-        &DVector::<f64>::zeros(raw.acceleration.len()),
+        &lin.acceleration,
+        &DVector::<f64>::zeros(lin.acceleration.len()),
         1e-12,
         Scale::Of(0.0),
     )
     .check();
-    // ∂F_l1/∂x and ∂F_l1/∂u2 of the printed eq. (1), by central differences
-    let h = 1e-6;
-    let d_hoist_dx = DVector::from_fn(8, |k, _| {
-        let (mut plus, mut minus) = (x0, x0);
-        plus[k] += h;
-        minus[k] -= h;
-        (vrabel::f_l1_eq1(&printed, &plus, 0.0) - vrabel::f_l1_eq1(&printed, &minus, 0.0))
-            / (2.0 * h)
-    });
-    let d_hoist_du2 =
-        (vrabel::f_l1_eq1(&printed, &x0, h) - vrabel::f_l1_eq1(&printed, &x0, -h)) / (2.0 * h);
-    let hoist_column = raw.b.column(1).into_owned();
-    let a = &raw.a + &hoist_column * d_hoist_dx.transpose();
-    let mut columns = vec![
-        raw.b.column(0).into_owned(),
-        hoist_column * d_hoist_du2,
-        raw.b.column(2).into_owned(),
-    ];
+    let mut columns: Vec<DVector<f64>> = lin.b.column_iter().map(|c| c.into_owned()).collect();
     if section5 {
         // Section 5 also drives θ2: its column is [0; M⁻¹ e4]
         let m = DoublePendulumCrane::mass_matrix(&p, &q);
@@ -632,7 +625,7 @@ fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
             std::iter::repeat_n(0.0, 4).chain(response.iter().copied()),
         ));
     }
-    (a, DMatrix::from_columns(&columns))
+    (lin.a, DMatrix::from_columns(&columns))
 }
 
 fn dmatrix<const R: usize, const C: usize>(a: [[f64; C]; R]) -> DMatrix<f64> {

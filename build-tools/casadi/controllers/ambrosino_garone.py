@@ -1,10 +1,11 @@
 """Ambrosino, Garone: Modelling and control of a knuckle boom crane (Int. J. Control, 2021).
 
-Model: knuckle_boom_crane, q = [alpha, beta, gamma, d, theta1, theta2], actuated alpha (slew
-torque u1), beta (boom luff torque u2), gamma (jib luff torque u3, gamma absolute from the
-horizontal) and d (rope force u4, positive lengthening). These are the paper's q of (4), in
-the same order, with the same signs and units (the model's V is (3) plus a constant, so its
-G is the paper's (14)); no mapping is needed.
+Model: knuckle_boom_crane, q = [alpha, beta, gamma, d, theta1, theta2], with the inputs
+u1..u4 of its [inputs], each a generalized force on one coordinate alone with unit gain:
+u1 the slew torque on alpha, u2 the boom luff torque on beta, u3 the jib luff torque on gamma
+(gamma absolute from the horizontal) and u4 the rope force on d (positive lengthening). These
+are the paper's q and zeta of (4), in the same order, with the same signs and units (the
+model's V is (3) plus a constant, so its G is the paper's (14)); no mapping is needed.
 
 ambrosino_garone_energy: the PD law with gravity compensation (22)-(25), with the errors
 e_i = q_i,d - q_i of (20):
@@ -29,8 +30,9 @@ has V' = -(k_dalpha alpha'^2 + k_dbeta beta'^2 + k_dgamma gamma'^2 + k_dd d'^2) 
 `lyapunov` gives it (with the law's parameters) so that simulations can check it.
 
 ambrosino_garone_lqr: the LQR of the comparison analysis (section 5, Figs. 23-25), designed on
-the linearisation at the target (q = q_d, q' = 0, the input holding q_d against gravity), with
-x = [q; q'] in the model's (= the paper's) order:
+the linearisation of the plant (its input map B(q), ctx.linearization) at the target (q = q_d,
+q' = 0, the input holding q_d against gravity), with x = [q; q'] in the model's (= the paper's)
+order and u = (u1, u2, u3, u4):
 
     Q = diag(q_alpha, q_beta, q_gamma, q_d, q_theta1, q_theta2,
              q_alpha_dot, q_beta_dot, q_gamma_dot, q_d_dot, q_theta1_dot, q_theta2_dot)
@@ -46,6 +48,8 @@ import casadi as ca
 import numpy as np
 import scipy.linalg
 
+INPUTS = ("u1", "u2", "u3", "u4")
+# the coordinates INPUTS drive, in the same order
 ACTUATED = ("alpha", "beta", "gamma", "d")
 COORDINATES = ("alpha", "beta", "gamma", "d", "theta1", "theta2")
 
@@ -57,10 +61,13 @@ LQR_GAINS = tuple(f"q_{c}" for c in COORDINATES) + tuple(f"q_{c}_dot" for c in C
 
 
 def _check_model(ctx, law):
-    if tuple(ctx.model.coordinates) != COORDINATES or tuple(ctx.actuated) != ACTUATED:
+    # the inputs first: ctx.actuated refuses a plant with an input that is not a force on one coordinate
+    if (tuple(ctx.model.coordinates) != COORDINATES or tuple(ctx.inputs) != INPUTS
+            or tuple(ctx.actuated) != ACTUATED):
         raise ValueError(
-            f"{law}: written for knuckle_boom_crane (q = {', '.join(COORDINATES)}, actuated "
-            f"{', '.join(ACTUATED)}), not {ctx.model.model_id}")
+            f"{law}: written for knuckle_boom_crane (q = {', '.join(COORDINATES)}, inputs "
+            f"{', '.join(INPUTS)} on {', '.join(ACTUATED)}), not the inputs {', '.join(ctx.inputs) or 'none'} "
+            f"of {ctx.model.model_id}")
 
 
 def _errors(ctx):
@@ -115,7 +122,7 @@ def lqr(ctx):
     x = ca.vertcat(ctx.q, ctx.qd)
     x_d = ca.DM([ctx.target[c] for c in COORDINATES] + [0.0] * len(COORDINATES))
     u = ca.DM(u_eq) - ca.mtimes(ca.DM(K), x - x_d)
-    return [u[i] for i in range(len(ACTUATED))]
+    return [u[i] for i in range(len(INPUTS))]
 
 
 LAWS = {

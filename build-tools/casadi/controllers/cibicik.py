@@ -2,7 +2,8 @@
 
 Model: bifilar_crane_payload, q = [phi, psi, theta, x, y, z, alpha]; theta is the paper's skew
 angle vartheta. The order, signs and units are the paper's q = [q_u; q_a] of (41)-(42), so the
-law needs no mapping; the actuated inputs are the generalized forces on x, y, z (N) and alpha (N m).
+law needs no mapping; the model's inputs tau_1..tau_4 are the generalized forces on x, y, z (N)
+and alpha (N m), each alone with unit gain, and the law gives them in that order (ctx.actuated).
 
 One law, the energy (passivity) based PD controller with gravity compensation, eq. (59):
 

@@ -95,7 +95,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             name: "x",
             unit: "m",
             doc: "cart CoG position x (input tau_1)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -108,7 +108,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             name: "y",
             unit: "m",
             doc: "cart CoG position y (input tau_2)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -121,7 +121,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             name: "z",
             unit: "m",
             doc: "cart CoG position z, vertical and up (input tau_3)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -134,7 +134,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             name: "alpha",
             unit: "rad",
             doc: "cart rotation about the z axis (input tau_4)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -196,32 +196,36 @@ impl LagrangianModel<7> for BifilarCranePayload {
     ];
     const INPUTS: &'static [InputInfo] = &[
         InputInfo {
-            name: "x",
+            name: "tau_1",
             unit: "N",
-            doc: "generalized force on `x` (`actuated = true`)",
+            doc: "force on the cart along x",
             min: None,
             max: None,
+            acts_on: Some(3),
         },
         InputInfo {
-            name: "y",
+            name: "tau_2",
             unit: "N",
-            doc: "generalized force on `y` (`actuated = true`)",
+            doc: "force on the cart along y",
             min: None,
             max: None,
+            acts_on: Some(4),
         },
         InputInfo {
-            name: "z",
+            name: "tau_3",
             unit: "N",
-            doc: "generalized force on `z` (`actuated = true`)",
+            doc: "force on the cart along z",
             min: None,
             max: None,
+            acts_on: Some(5),
         },
         InputInfo {
-            name: "alpha",
+            name: "tau_4",
             unit: "N m",
-            doc: "generalized force on `alpha` (`actuated = true`)",
+            doc: "torque on the cart about z",
             min: None,
             max: None,
+            acts_on: Some(6),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 7]; 7] = [
@@ -1893,11 +1897,15 @@ impl LagrangianModel<7> for BifilarCranePayload {
             });
         }
         Ok({
+            let tau_1 = u[0];
+            let tau_2 = u[1];
+            let tau_3 = u[2];
+            let tau_4 = u[3];
             let mut forces = SVector::<Real, 7>::zeros();
-            forces[3] = u[0];
-            forces[4] = u[1];
-            forces[5] = u[2];
-            forces[6] = u[3];
+            forces[3] = tau_1;
+            forces[4] = tau_2;
+            forces[5] = tau_3;
+            forces[6] = tau_4;
             forces
         })
     }

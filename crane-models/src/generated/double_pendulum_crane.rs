@@ -48,7 +48,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             name: "z",
             unit: "m",
             doc: "trolley position z (q1)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -61,7 +61,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             name: "l1",
             unit: "m",
             doc: "hoisting rope length, trolley to hook centre of mass (q2)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: Some(0.0),
                 upper: None,
@@ -74,7 +74,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             name: "theta1",
             unit: "rad",
             doc: "hook angle from the negative y axis (q3), torque F_theta1",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
@@ -143,25 +143,28 @@ impl LagrangianModel<4> for DoublePendulumCrane {
     ];
     const INPUTS: &'static [InputInfo] = &[
         InputInfo {
-            name: "z",
-            unit: "N",
-            doc: "generalized force on `z` (`actuated = true`)",
+            name: "F_z",
+            unit: "kN",
+            doc: "u1 = F_z, the force on the trolley (Section 4)",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
         InputInfo {
-            name: "l1",
-            unit: "N",
-            doc: "generalized force on `l1` (`actuated = true`)",
+            name: "u2",
+            unit: "kN x Theta_l1",
+            doc: "u2 of eq. (1): the hoist force is F_l1 = -(Gamma_l1 - u2)/Theta_l1",
             min: None,
             max: None,
+            acts_on: None,
         },
         InputInfo {
-            name: "theta1",
-            unit: "N m",
-            doc: "generalized force on `theta1` (`actuated = true`)",
+            name: "F_theta1",
+            unit: "kN m",
+            doc: "u3 = F_theta1, the torque on the hook angle (Section 4)",
             min: None,
             max: None,
+            acts_on: Some(2),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 4]; 4] = [
@@ -658,19 +661,32 @@ impl LagrangianModel<4> for DoublePendulumCrane {
     }
 
     fn input_matrix<Real: RealField + Copy>(
-        _params: &Params<Real>,
-        _q: &SVector<Real, 4>,
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
     ) -> DMatrix<Real> {
+        let theta2 = q[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let t0 = theta2 * lit::<Real>(2.0);
+        let cos_t0 = t0.cos();
+        let t1 = M + m_h;
         let mut input = DMatrix::<Real>::zeros(4, 3);
         input[(0, 0)] = lit::<Real>(1.0);
-        input[(1, 1)] = lit::<Real>(1.0);
+        input[(1, 1)] = lit::<Real>(1.0)
+            / ((m_p
+                * (l2 * l2 * (m_p * (lit::<Real>(1.0) - cos_t0) + lit::<Real>(2.0) * t1)
+                    + lit::<Real>(2.0) * I_p) + lit::<Real>(2.0) * t1 * I_p) * I_h);
         input[(2, 2)] = lit::<Real>(1.0);
         input
     }
 
     fn generalized_forces<Real: RealField + Copy>(
-        _params: &Params<Real>,
-        _q: &SVector<Real, 4>,
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
         u: &[Real],
     ) -> Result<SVector<Real, 4>, ModelError> {
@@ -682,17 +698,47 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             });
         }
         Ok({
+            let theta1 = q[2];
+            let theta2 = q[3];
+            let M = params.M;
+            let m_h = params.m_h;
+            let m_p = params.m_p;
+            let I_h = params.I_h;
+            let I_p = params.I_p;
+            let l2 = params.l2;
+            let g = params.g;
+            let F_z = u[0];
+            let u2 = u[1];
+            let F_theta1 = u[2];
+            let t0 = lit::<Real>(2.0) * I_p;
+            let t1 = l2 * l2;
+            let t2 = m_h + M;
+            let cos_theta1 = theta1.cos();
+            let t3 = theta1 - lit::<Real>(2.0) * theta2;
+            let cos_t3 = t3.cos();
+            let t4 = lit::<Real>(2.0) * theta2;
+            let cos_t4 = t4.cos();
             let mut forces = SVector::<Real, 4>::zeros();
-            forces[0] = u[0];
-            forces[1] = u[1];
-            forces[2] = u[2];
+            forces[0] = F_z;
+            forces[1] = -(((m_p
+                * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
+                    + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2) * cos_theta1
+                + M * t1 * m_p * m_p * cos_t3) * g * I_h - u2)
+                * (lit::<Real>(1.0)
+                    / (I_h
+                        * (m_p
+                            * (t0
+                                + l2 * l2
+                                    * (m_p * (lit::<Real>(1.0) - cos_t4)
+                                        + lit::<Real>(2.0) * t2)) + t0 * t2)));
+            forces[2] = F_theta1;
             forces
         })
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
-        _params: &Params<Real>,
-        _q: &SVector<Real, 4>,
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
         u: &[Real],
     ) -> Result<(SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>), ModelError> {
@@ -704,7 +750,42 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             });
         }
         Ok({
-            let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+            let theta1 = q[2];
+            let theta2 = q[3];
+            let M = params.M;
+            let m_h = params.m_h;
+            let m_p = params.m_p;
+            let I_h = params.I_h;
+            let I_p = params.I_p;
+            let l2 = params.l2;
+            let g = params.g;
+            let u2 = u[1];
+            let t0 = lit::<Real>(2.0) * I_p;
+            let t1 = l2 * l2;
+            let t2 = m_h + M;
+            let t3 = m_p
+                * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
+                    + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2;
+            let (sin_theta1, cos_theta1) = theta1.sin_cos();
+            let t4 = theta1 - lit::<Real>(2.0) * theta2;
+            let (sin_t4, cos_t4) = t4.sin_cos();
+            let t5 = t1 * m_p * m_p;
+            let t6 = M * t5;
+            let t7 = lit::<Real>(2.0) * theta2;
+            let (sin_t7, cos_t7) = t7.sin_cos();
+            let t8 = lit::<Real>(1.0)
+                / (I_h
+                    * (m_p
+                        * (t0
+                            + l2 * l2
+                                * (m_p * (lit::<Real>(1.0) - cos_t7)
+                                    + lit::<Real>(2.0) * t2)) + t0 * t2));
+            let t9 = I_h * t8;
+            let mut dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+            dforces_dq[(1, 2)] = (t3 * sin_theta1 + sin_t4 * t6) * g * t9;
+            dforces_dq[(1, 3)] = lit::<Real>(2.0) * t5 * t9
+                * (g * (t9 * (t3 * cos_theta1 + t6 * cos_t4) * sin_t7 - M * sin_t4)
+                    - t8 * sin_t7 * u2);
             let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
             (dforces_dq, dforces_dqd)
         })

@@ -60,7 +60,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             name: "alpha",
             unit: "rad",
             doc: "slew angle of the tower about the vertical axis (input u1)",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: None,
                 upper: None,
@@ -73,7 +73,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             name: "beta",
             unit: "rad",
             doc: "luff angle of the boom from the horizontal (input u2), Assumption 3",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
@@ -86,7 +86,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             name: "gamma",
             unit: "rad",
             doc: "luff angle of the jib from the horizontal, absolute (input u3), Assumption 3",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: Some(-1.5707963267948966),
                 upper: Some(1.5707963267948966),
@@ -99,7 +99,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             name: "d",
             unit: "m",
             doc: "rope length from the jib tip to the payload (input u4), Assumption 2",
-            actuated: true,
+            actuated: false,
             domain: Interval {
                 lower: Some(0.0),
                 upper: None,
@@ -217,32 +217,36 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
     ];
     const INPUTS: &'static [InputInfo] = &[
         InputInfo {
-            name: "alpha",
+            name: "u1",
             unit: "N m",
-            doc: "generalized force on `alpha` (`actuated = true`)",
+            doc: "slewing torque on alpha",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
         InputInfo {
-            name: "beta",
+            name: "u2",
             unit: "N m",
-            doc: "generalized force on `beta` (`actuated = true`)",
+            doc: "boom luffing torque on beta",
             min: None,
             max: None,
+            acts_on: Some(1),
         },
         InputInfo {
-            name: "gamma",
+            name: "u3",
             unit: "N m",
-            doc: "generalized force on `gamma` (`actuated = true`)",
+            doc: "jib luffing torque on gamma",
             min: None,
             max: None,
+            acts_on: Some(2),
         },
         InputInfo {
-            name: "d",
+            name: "u4",
             unit: "N",
-            doc: "generalized force on `d` (`actuated = true`)",
+            doc: "hoisting force on the rope length d",
             min: None,
             max: None,
+            acts_on: Some(3),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 6]; 6] = [
@@ -1818,11 +1822,15 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             });
         }
         Ok({
+            let u1 = u[0];
+            let u2 = u[1];
+            let u3 = u[2];
+            let u4 = u[3];
             let mut forces = SVector::<Real, 6>::zeros();
-            forces[0] = u[0];
-            forces[1] = u[1];
-            forces[2] = u[2];
-            forces[3] = u[3];
+            forces[0] = u1;
+            forces[1] = u2;
+            forces[2] = u3;
+            forces[3] = u4;
             forces
         })
     }

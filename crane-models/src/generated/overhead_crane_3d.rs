@@ -140,6 +140,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
             doc: "generalized force on `x` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
         InputInfo {
             name: "y",
@@ -147,6 +148,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
             doc: "generalized force on `y` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(1),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 4]; 4] = [

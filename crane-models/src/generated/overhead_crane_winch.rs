@@ -233,6 +233,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             doc: "trolley drive force",
             min: Some(-200.0),
             max: Some(200.0),
+            acts_on: Some(0),
         },
         InputInfo {
             name: "F_y",
@@ -240,6 +241,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             doc: "bridge drive force",
             min: Some(-300.0),
             max: Some(300.0),
+            acts_on: Some(1),
         },
         InputInfo {
             name: "tau_w",
@@ -247,6 +249,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             doc: "winch motor torque; positive hoists (shortens the rope)",
             min: Some(-10.0),
             max: Some(10.0),
+            acts_on: None,
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 5]; 5] = [

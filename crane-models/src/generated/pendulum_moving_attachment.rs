@@ -98,6 +98,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
             doc: "generalized force on `x0` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, true], [true, true]];

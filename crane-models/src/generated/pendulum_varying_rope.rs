@@ -103,6 +103,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             doc: "generalized force on `x0` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
         InputInfo {
             name: "L",
@@ -110,6 +111,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             doc: "generalized force on `L` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(1),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 3]; 3] = [

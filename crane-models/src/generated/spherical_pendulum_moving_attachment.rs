@@ -137,6 +137,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             doc: "generalized force on `x0` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(0),
         },
         InputInfo {
             name: "y0",
@@ -144,6 +145,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             doc: "generalized force on `y0` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(1),
         },
         InputInfo {
             name: "z0",
@@ -151,6 +153,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             doc: "generalized force on `z0` (`actuated = true`)",
             min: None,
             max: None,
+            acts_on: Some(2),
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 5]; 5] = [

@@ -30,20 +30,20 @@ pub fn find(name: &str) -> Option<&'static Law> {
     all().find(|law| law.name == name)
 }
 
-/// The law of `spec` built for `model`, `target` and the plant's inputs (the coordinates they
-/// act on).
+/// The law of `spec` built for `model`, `target` and the plant's extra actuators (beyond the
+/// model's inputs).
 pub fn build(
     spec: &ControllerSpec,
     model: &'static dyn Model,
     target: &[f64],
-    inputs: &[usize],
+    actuators: &[usize],
 ) -> Result<Box<dyn Controller>, String> {
     let design = Design {
         model,
         params: &spec.believed,
         target,
         gains: &spec.gains,
-        inputs,
+        actuators,
         law: spec.law,
     };
     (spec.law.build)(&design)

@@ -1,12 +1,10 @@
 //! Vrabel, Feedback stabilization of double pendulum (2018), sections 4 and 5: the state
-//! feedback u = −K x of `place` for `double_pendulum_crane`, in the paper's 10³-kg units, with
-//! the hoist force of eq. (1). Section 5 adds a torque F_θ2 on θ2, which the model leaves free:
-//! its scenarios give the plant that actuator (`actuated = [...]`).
+//! feedback u = −K x of `place` for `double_pendulum_crane`, in the paper's 10³-kg units. The
+//! model's inputs are the paper's u1 = F_z, u2 and u3 = F_θ1, with the hoist force of eq. (1)
+//! in the model file. Section 5 adds a torque F_θ2 = u4 on θ2, which the model leaves free:
+//! its scenarios give the plant that actuator (`actuated = ["theta2"]`).
 
 use crate::controller::{Controller, Design, Law, LyapunovClaim};
-use crane_models::LagrangianModel;
-use crane_models::generated::double_pendulum_crane::DoublePendulumCrane;
-use crane_models::generated::double_pendulum_crane::Params;
 
 /// The paper's laws.
 pub const LAWS: &[Law] = &[
@@ -17,8 +15,8 @@ pub const LAWS: &[Law] = &[
             "K11", "K12", "K13", "K14", "K15", "K16", "K17", "K18", "K21", "K22", "K23", "K24",
             "K25", "K26", "K27", "K28", "K31", "K32", "K33", "K34", "K35", "K36", "K37", "K38",
         ],
-        source: "Vrabel: Feedback stabilization of double pendulum (2018), eq. (1), section 4 (K of place)",
-        doc: "(u1, u2, u3) = −K (q − q*, q̇); F_z = u1, F_l1 = (u2 − Γ(θ1, θ2)) / Θ_l1(θ2) by eq. (1), F_θ1 = u3",
+        source: "Vrabel: Feedback stabilization of double pendulum (2018), section 4 (K of place); eq. (1) is in the model",
+        doc: "(u1, u2, u3) = −K (q − q*, q̇); the model turns u2 into F_l1 by eq. (1)",
         lyapunov: LyapunovClaim::None,
         build: section4,
     },
@@ -31,7 +29,7 @@ pub const LAWS: &[Law] = &[
             "Khat31", "Khat32", "Khat33", "Khat34", "Khat35", "Khat36", "Khat37", "Khat38",
             "Khat41", "Khat42", "Khat43", "Khat44", "Khat45", "Khat46", "Khat47", "Khat48",
         ],
-        source: "Vrabel: Feedback stabilization of double pendulum (2018), eq. (1), section 5 (K-hat of place)",
+        source: "Vrabel: Feedback stabilization of double pendulum (2018), section 5 (K-hat of place); eq. (1) is in the model",
         doc: "(u1, ..., u4) = −K̂ (q − q*, q̇); as section 4 plus F_θ2 = u4, a torque on θ2 the plant must have",
         lyapunov: LyapunovClaim::None,
         build: section5,
@@ -40,7 +38,6 @@ pub const LAWS: &[Law] = &[
 
 /// u = −K x with three rows (section 4: F_z, u2, F_θ1) or four (section 5: and F_θ2).
 struct StateFeedback {
-    params: Params<f64>,
     target: [f64; 4],
     gain: Vec<[f64; 8]>,
 }
@@ -51,57 +48,25 @@ fn section4(design: &Design) -> Result<Box<dyn Controller>, String> {
 }
 
 fn section5(design: &Design) -> Result<Box<dyn Controller>, String> {
-    // z, l1, θ1, θ2 in the model's order, so u_i is the force on coordinate i
-    if design.inputs != [0, 1, 2, 3] {
-        return Err(format!(
-            "the law drives z, l1, theta1 and theta2 (F_theta2 of section 5), not {}: give the \
-             scenario `actuated = [\"z\", \"l1\", \"theta1\", \"theta2\"]`",
-            crate::controller::names(design.model, design.inputs)
-        ));
+    // the model's F_z, u2, F_θ1, then F_θ2 on θ2 (coordinate 3)
+    if design.actuators != [3] {
+        return Err(
+            "the law drives the model's inputs and F_theta2 of section 5: give the scenario \
+             `actuated = [\"theta2\"]`"
+                .to_owned(),
+        );
     }
     feedback(design, "Khat", 4)
 }
 
 fn feedback(design: &Design, symbol: &str, rows: usize) -> Result<Box<dyn Controller>, String> {
-    let params = DoublePendulumCrane::params_from_values(design.params)
-        .ok_or("wrong number of parameters")?;
     let gain = (0..rows)
         .map(|i| std::array::from_fn(|j| design.gain(&format!("{symbol}{}{}", i + 1, j + 1))))
         .collect();
     Ok(Box::new(StateFeedback {
-        params,
         target: std::array::from_fn(|i| design.target[i]),
         gain,
     }))
-}
-
-impl StateFeedback {
-    /// Γ(θ1, θ2) and Θ_l1(θ2) of eq. (1): the gravity terms and the coefficient of F_l1 in
-    /// 2 det M times the l1 row, at l1 = 0 (factored from the printed equation).
-    fn hoist_terms(&self, theta1: f64, theta2: f64) -> (f64, f64) {
-        let Params {
-            M,
-            m_h,
-            m_p,
-            I_h,
-            I_p,
-            l2,
-            g,
-        } = self.params;
-        let l2s = l2 * l2;
-        let gamma = g
-            * I_h
-            * (2.0 * I_p * (m_h + m_p) * (M + m_h + m_p) * theta1.cos()
-                + 2.0 * l2s * m_h * m_p * (m_h + m_p) * theta1.cos()
-                + 2.0 * M * l2s * m_h * m_p * theta1.cos()
-                + M * l2s * m_p * m_p * (theta1.cos() + (theta1 - 2.0 * theta2).cos()));
-        let theta_l1 = I_h
-            * (2.0 * I_p * (M + m_h + m_p)
-                + 2.0 * l2s * m_h * m_p
-                + 2.0 * M * l2s * m_p
-                + l2s * m_p * m_p * (1.0 - (2.0 * theta2).cos()));
-        (gamma, theta_l1)
-    }
 }
 
 impl Controller for StateFeedback {
@@ -116,8 +81,5 @@ impl Controller for StateFeedback {
         for (slot, row) in u.iter_mut().zip(&self.gain) {
             *slot = -row.iter().zip(&x).map(|(k, x)| k * x).sum::<f64>();
         }
-        // u2 is not a force: eq. (1) turns it into the hoist force
-        let (gamma, theta_l1) = self.hoist_terms(q[2], q[3]);
-        u[1] = (u[1] - gamma) / theta_l1;
     }
 }

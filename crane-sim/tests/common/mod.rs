@@ -77,15 +77,18 @@ pub fn lyapunov_rate(
     qd: &[f64],
 ) -> f64 {
     let model = scenario.model;
-    let inputs = &scenario.setup.inputs;
-    let mut u = vec![0.0; inputs.len()];
+    let actuators = &scenario.setup.actuators;
+    let m = model.inputs().len();
+    let mut u = vec![0.0; m + actuators.len()];
     controller.inputs(0.0, q, qd, &mut u);
-    let mut tau = nalgebra::DVector::zeros(q.len());
-    for (&i, value) in inputs.iter().zip(&u) {
+    let mut tau = model
+        .generalized_forces(&scenario.setup.params, q, qd, &u[..m])
+        .unwrap_or_else(|e| panic!("{}: {e}", scenario.path));
+    for (&i, value) in actuators.iter().zip(&u[m..]) {
         tau[i] += value;
     }
     let qdd = model
-        .forward_dynamics(&scenario.setup.params, q, qd, tau.as_slice())
+        .forward_dynamics(&scenario.setup.params, q, qd, &tau)
         .unwrap_or_else(|e| panic!("{}: {e}", scenario.path));
     let epsilon = 1e-6;
     let at = |s: f64| {
