@@ -512,7 +512,6 @@ pub(crate) fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
 /// not a real number at any of them, with the default parameters.
 fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnostic> {
     let alg = &d.algebra;
-    let n = d.coordinates();
     let domains: Vec<&Domain> = model.coordinates.iter().map(|c| &c.domain).collect();
     let mut real_potential = false;
     let mut first_bad_mass: Option<(Vec<f64>, &'static str)> = None;
@@ -526,24 +525,12 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
         if first_bad_mass.is_some() {
             continue;
         }
-        let mass: Vec<Vec<f64>> = (0..n)
-            .map(|i| {
-                (0..n)
-                    .map(|j| evaluator.poly(&d.mass_matrix[i][j]))
-                    .collect()
-            })
-            .collect();
+        let mass = values(&mut evaluator, &d.mass_matrix);
         if let Some(why) = not_positive_definite(&mass) {
             first_bad_mass = Some((q, why));
             continue;
         }
-        let damping: Vec<Vec<f64>> = (0..n)
-            .map(|i| {
-                (0..n)
-                    .map(|j| evaluator.poly(&d.damping_matrix[i][j]))
-                    .collect()
-            })
-            .collect();
+        let damping = values(&mut evaluator, &d.damping_matrix);
         if model.dissipation.is_some() && not_positive_semidefinite(&damping) {
             return Err(model.error(
                 model.dissipation.as_ref().map_or(model.kinetic.span, |e| e.span),
@@ -553,13 +540,7 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
                 ),
             ));
         }
-        let input: Vec<Vec<f64>> = (0..n)
-            .map(|i| {
-                (0..d.inputs)
-                    .map(|j| evaluator.poly(&d.input_matrix[i][j]))
-                    .collect()
-            })
-            .collect();
+        let input = values(&mut evaluator, &d.input_matrix);
         if let Some(j) = dependent_column(&input) {
             let names = model.input_names();
             let span = model
@@ -601,6 +582,14 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
         ));
     }
     Ok(())
+}
+
+/// The entries of a matrix of polynomials at the evaluator's point.
+fn values(evaluator: &mut Evaluator, matrix: &Matrix) -> Vec<Vec<f64>> {
+    matrix
+        .iter()
+        .map(|row| row.iter().map(|p| evaluator.poly(p)).collect())
+        .collect()
 }
 
 fn shown(model: &ModelFile, q: &[f64]) -> String {

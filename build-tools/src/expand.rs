@@ -350,6 +350,27 @@ impl Expander<'_> {
         None
     }
 
+    /// Q_i = F · ∂v/∂s_i for each symbol s_i of `by`: the generalized force of F acting
+    /// through v (a point by the coordinates, or an angular velocity by the velocities).
+    fn virtual_work(
+        &mut self,
+        f: &[Poly; 3],
+        v: &[Poly; 3],
+        by: &[SymId],
+    ) -> Result<Vec<Poly>, AlgebraError> {
+        let mut q = Vec::with_capacity(by.len());
+        for &s in by {
+            let mut acc = Poly::zero();
+            for (fk, vk) in f.iter().zip(v) {
+                let d = self.alg.diff(vk, s)?;
+                let term = self.alg.mul(fk, &d)?;
+                acc = self.alg.add(&acc, &term)?;
+            }
+            q.push(acc);
+        }
+        Ok(q)
+    }
+
     /// The generalized force of one `[forces]` entry, by virtual work.
     fn generalized_force(&mut self, force: &Force) -> Res<Vec<Poly>> {
         let n = self.coordinates.len();
@@ -381,22 +402,10 @@ impl Expander<'_> {
                 }
                 let p = self.eval_vector(point, "at")?;
                 // Q_i = F · ∂p/∂q_i
-                for (i, qi) in q.iter_mut().enumerate() {
-                    for k in 0..3 {
-                        let d = self
-                            .alg
-                            .diff(&p[k], self.coordinates[i].0)
-                            .map_err(|e| self.alg_err(point.span, e))?;
-                        let term = self
-                            .alg
-                            .mul(&f[k], &d)
-                            .map_err(|e| self.alg_err(value.span, e))?;
-                        *qi = self
-                            .alg
-                            .add(qi, &term)
-                            .map_err(|e| self.alg_err(value.span, e))?;
-                    }
-                }
+                let by: Vec<SymId> = self.coordinates.iter().map(|c| c.0).collect();
+                q = self
+                    .virtual_work(&f, &p, &by)
+                    .map_err(|e| self.alg_err(value.span, e))?;
             }
             ForceKind::Torque {
                 angular_velocity, ..
@@ -422,22 +431,10 @@ impl Expander<'_> {
                     }
                 }
                 // Q_i = τ · ∂ω/∂q̇_i
-                for (i, qi) in q.iter_mut().enumerate() {
-                    for k in 0..3 {
-                        let d = self
-                            .alg
-                            .diff(&w[k], self.velocities[i].0)
-                            .map_err(|e| self.alg_err(angular_velocity.span, e))?;
-                        let term = self
-                            .alg
-                            .mul(&t[k], &d)
-                            .map_err(|e| self.alg_err(value.span, e))?;
-                        *qi = self
-                            .alg
-                            .add(qi, &term)
-                            .map_err(|e| self.alg_err(value.span, e))?;
-                    }
-                }
+                let by: Vec<SymId> = self.velocities.iter().map(|v| v.0).collect();
+                q = self
+                    .virtual_work(&t, &w, &by)
+                    .map_err(|e| self.alg_err(value.span, e))?;
             }
         }
         Ok(q)

@@ -2,8 +2,9 @@
 //! the integrators' orders on a model, domain exits, sampling instants, disturbances and the
 //! noise sequence.
 
+use crane_models::Model;
 use crane_models::generated::MODELS;
-use crane_models::{Model, runtime::Interval};
+use crane_models::runtime::{ForceEvaluation, Interval};
 use crane_sim::controller::Controller;
 use crane_sim::integrate::Tolerances;
 use crane_sim::laws::OpenLoop;
@@ -90,14 +91,21 @@ fn moving_start(model: &dyn Model) -> (Vec<f64>, Vec<f64>) {
 /// at its moving start: then T + V is conserved in open loop. The other models' conservative
 /// dynamics is checked by the structure tests' energy balance, which applies τ directly.
 fn conservative(model: &dyn Model) -> bool {
+    forces_at_start(model)
+        .generalized_forces
+        .iter()
+        .all(|t| *t == 0.0)
+}
+
+/// The model's own forces at its moving start, with the default parameters and the inputs
+/// at rest.
+fn forces_at_start(model: &dyn Model) -> ForceEvaluation {
     let (q0, qd0) = moving_start(model);
     let params: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
     let u = vec![0.0; model.inputs().len()];
     model
-        .generalized_forces(&params, &q0, &qd0, &u)
+        .evaluate_forces(&params, &q0, &qd0, &u)
         .expect("the start is inside the domain")
-        .iter()
-        .all(|t| *t == 0.0)
 }
 
 #[test]
@@ -156,13 +164,7 @@ fn open_loop_energy_is_conserved_by_every_model_within_the_integrators_tolerance
 
 /// Whether the model has a Rayleigh dissipation function.
 fn dissipative(model: &dyn Model) -> bool {
-    let (q0, qd0) = moving_start(model);
-    let params: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
-    let u = vec![0.0; model.inputs().len()];
-    let forces = model
-        .evaluate_forces(&params, &q0, &qd0, &u)
-        .expect("the start is inside the domain");
-    forces.damping_matrix.amax() > 0.0
+    forces_at_start(model).damping_matrix.amax() > 0.0
 }
 
 /// With the wind at rest, friction, damping and drag only take energy out: in open loop

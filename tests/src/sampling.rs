@@ -36,3 +36,16 @@ pub fn parameter_at(info: &ParameterInfo, u: f64) -> f64 {
         info.default * factor
     }
 }
+
+/// Deterministic uniform numbers in [0, 1) (xorshift), so failures reproduce.
+pub struct Uniform(pub u64);
+
+impl Uniform {
+    /// The next number.
+    pub fn draw(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

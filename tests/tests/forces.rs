@@ -7,6 +7,7 @@
 use crane_models::LagrangianModel;
 use crane_models::generated::overhead_crane_winch::{OverheadCraneWinch, Params};
 use crane_tests::checks::{Check, Scale, close};
+use crane_tests::sampling::Uniform;
 use nalgebra::{SVector, Vector3};
 
 /// The payload position of the model file: trolley at (x, y, 0), rope of length l at the
@@ -64,13 +65,8 @@ fn virtual_work(
 #[test]
 fn winch_crane_forces_are_their_virtual_work() {
     let p = OverheadCraneWinch::default_params();
-    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut random = Uniform(0x9e37_79b9_7f4a_7c15);
+    let mut next = move || random.draw();
     for _ in 0..50 {
         let q = SVector::<f64, 5>::new(
             4.0 * next() - 2.0,

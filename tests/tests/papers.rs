@@ -22,21 +22,9 @@ use crane_tests::printed::{
     bifilar_crane_payload as cibicik, double_pendulum_crane as vrabel,
     knuckle_boom_crane as ambrosino, overhead_crane_3d as laus, working_note as note,
 };
-use crane_tests::sampling::{coordinate_at, rate_at};
+use crane_tests::sampling::{Uniform, coordinate_at, rate_at};
 use nalgebra::{DMatrix, DVector};
 use nalgebra::{SMatrix, SVector};
-
-/// Deterministic uniform numbers in [0, 1) (xorshift), so failures reproduce.
-struct Uniform(u64);
-
-impl Uniform {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 const SAMPLES: usize = 200;
 
@@ -45,9 +33,9 @@ fn states<M: LagrangianModel<N>, const N: usize>(seed: u64) -> Vec<[SVector<f64,
     let mut u = Uniform(seed);
     (0..SAMPLES)
         .map(|_| {
-            let q = SVector::from_fn(|i, _| coordinate_at(&M::COORDINATES[i], u.next()));
-            let qd = SVector::from_fn(|_, _| rate_at(u.next()));
-            let qdd = SVector::from_fn(|_, _| rate_at(u.next()));
+            let q = SVector::from_fn(|i, _| coordinate_at(&M::COORDINATES[i], u.draw()));
+            let qd = SVector::from_fn(|_, _| rate_at(u.draw()));
+            let qdd = SVector::from_fn(|_, _| rate_at(u.draw()));
             [q, qd, qdd]
         })
         .collect()
@@ -579,7 +567,7 @@ fn vrabel_linearization(section5: bool) -> (DMatrix<f64>, DMatrix<f64>) {
     let (p, printed) = vrabel_params();
     let mut random = Uniform(0x5eed_0001);
     for [q, qd, _] in states::<DoublePendulumCrane, 4>(21) {
-        let u = [0.0, 200.0 * (random.next() - 0.5), 0.0];
+        let u = [0.0, 200.0 * (random.draw() - 0.5), 0.0];
         let tau = DoublePendulumCrane::generalized_forces(&p, &q, &qd, &u).unwrap();
         let x: [f64; 8] = std::array::from_fn(|i| if i < 4 { q[i] } else { qd[i - 4] });
         close(
