@@ -349,15 +349,16 @@ pub trait LagrangianModel<const N: usize> {
         tau: &SVector<Real, N>,
     ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError> {
         let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
-        // one factorisation serves q̈ and the matrix right-hand sides of its derivatives
-        let factor = nalgebra::Cholesky::new(m);
+        // one factorisation, using M's structure, serves q̈ and the matrix right-hand sides
+        // of its derivatives
+        let factor = StructuredCholesky::new(&m, &Self::CHOLESKY_PATTERN);
         let solve = |rhs: &SVector<Real, N>| factor.as_ref().map(|l| l.solve(rhs));
         let acceleration = accelerations(&m, &coriolis, &g, tau, solve)?;
         let cholesky = factor.ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
         let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
-        let by_coordinates = -cholesky.solve(&by_q);
-        let by_velocities = -cholesky.solve(&by_qd);
-        let by_forces = cholesky.inverse();
+        let by_coordinates = -cholesky.solve_matrix(&by_q);
+        let by_velocities = -cholesky.solve_matrix(&by_qd);
+        let by_forces = cholesky.solve_matrix(&SMatrix::<Real, N, N>::identity());
         for (quantity, value) in [
             ("∂q̈/∂q", &by_coordinates),
             ("∂q̈/∂q̇", &by_velocities),
@@ -469,50 +470,88 @@ pub fn solve_positive_definite<Real: RealField + Copy, const N: usize>(
     b: &SVector<Real, N>,
     pattern: &[[bool; N]; N],
 ) -> Option<SVector<Real, N>> {
-    // U = Lᵀ, so the sums over k below run down contiguous columns; the reciprocal of each
-    // diagonal entry, so each row costs one division. Entries outside the pattern stay
-    // exactly zero, so the sums need no test of their own.
-    let mut u = SMatrix::<Real, N, N>::zeros();
-    let mut inverse_diagonal = SVector::<Real, N>::zeros();
-    for j in 0..N {
-        let mut pivot = m[(j, j)];
-        for k in 0..j {
-            pivot -= u[(k, j)] * u[(k, j)];
-        }
-        // NaN compares false, so it is refused with every pivot that is not positive
-        if pivot.partial_cmp(&Real::zero()) != Some(std::cmp::Ordering::Greater) {
-            return None;
-        }
-        let inverse = Real::one() / pivot.sqrt();
-        inverse_diagonal[j] = inverse;
-        for i in j + 1..N {
-            if !pattern[i][j] {
-                continue;
-            }
-            let mut s = m[(i, j)];
+    StructuredCholesky::new(m, pattern).map(|factor| factor.solve(b))
+}
+
+/// The Cholesky factor L (M = L Lᵀ) of a symmetric positive definite M with a known
+/// structure, computed once and applied to any number of right-hand sides.
+#[derive(Clone, Copy, Debug)]
+pub struct StructuredCholesky<Real: RealField + Copy, const N: usize> {
+    /// U = Lᵀ, so the sums over k run down contiguous columns.
+    u: SMatrix<Real, N, N>,
+    /// The reciprocal of each diagonal entry, so each row costs one division.
+    inverse_diagonal: SVector<Real, N>,
+}
+
+impl<Real: RealField + Copy, const N: usize> StructuredCholesky<Real, N> {
+    /// Factors `m`, computing only the entries `pattern` allows; `None` when a pivot is not
+    /// positive (or NaN).
+    #[inline(always)]
+    pub fn new(m: &SMatrix<Real, N, N>, pattern: &[[bool; N]; N]) -> Option<Self> {
+        // entries outside the pattern stay exactly zero, so the sums need no test of their own
+        let mut u = SMatrix::<Real, N, N>::zeros();
+        let mut inverse_diagonal = SVector::<Real, N>::zeros();
+        for j in 0..N {
+            let mut pivot = m[(j, j)];
             for k in 0..j {
-                s -= u[(k, i)] * u[(k, j)];
+                pivot -= u[(k, j)] * u[(k, j)];
             }
-            u[(j, i)] = s * inverse;
+            // NaN compares false, so it is refused with every pivot that is not positive
+            if pivot.partial_cmp(&Real::zero()) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+            let inverse = Real::one() / pivot.sqrt();
+            inverse_diagonal[j] = inverse;
+            for i in j + 1..N {
+                if !pattern[i][j] {
+                    continue;
+                }
+                let mut s = m[(i, j)];
+                for k in 0..j {
+                    s -= u[(k, i)] * u[(k, j)];
+                }
+                u[(j, i)] = s * inverse;
+            }
         }
+        Some(StructuredCholesky {
+            u,
+            inverse_diagonal,
+        })
     }
-    // L y = b, then Lᵀ x = y
-    let mut x = *b;
-    for i in 0..N {
-        for k in 0..i {
-            let t = u[(k, i)] * x[k];
-            x[i] -= t;
+
+    /// x with M x = b.
+    #[inline(always)]
+    pub fn solve(&self, b: &SVector<Real, N>) -> SVector<Real, N> {
+        let (u, inverse_diagonal) = (&self.u, &self.inverse_diagonal);
+        // L y = b, then Lᵀ x = y
+        let mut x = *b;
+        for i in 0..N {
+            for k in 0..i {
+                let t = u[(k, i)] * x[k];
+                x[i] -= t;
+            }
+            x[i] *= inverse_diagonal[i];
         }
-        x[i] *= inverse_diagonal[i];
-    }
-    for i in (0..N).rev() {
-        for k in i + 1..N {
-            let t = u[(i, k)] * x[k];
-            x[i] -= t;
+        for i in (0..N).rev() {
+            for k in i + 1..N {
+                let t = u[(i, k)] * x[k];
+                x[i] -= t;
+            }
+            x[i] *= inverse_diagonal[i];
         }
-        x[i] *= inverse_diagonal[i];
+        x
     }
-    Some(x)
+
+    /// X with M X = B, column by column.
+    #[inline(always)]
+    pub fn solve_matrix<const C: usize>(&self, b: &SMatrix<Real, N, C>) -> SMatrix<Real, N, C> {
+        let mut x = *b;
+        for mut column in x.column_iter_mut() {
+            let solved = self.solve(&column.clone_owned());
+            column.copy_from(&solved);
+        }
+        x
+    }
 }
 
 /// Whether every entry is finite (neither infinite nor NaN).

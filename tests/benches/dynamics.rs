@@ -8,16 +8,28 @@
 //!     general Cholesky, which is how forward dynamics was computed before;
 //! - ∂q̈/∂(q, q̇) from the generated derivatives of the inverse dynamics
 //!   (`forward_dynamics_derivatives`) against forward-mode dual numbers through
-//!   `forward_dynamics` (2N evaluations, the generic way to get the same Jacobians).
+//!   `forward_dynamics` (2N evaluations, the generic way to get the same Jacobians), and
+//!   against CasADi's generated C for q̈ and its Jacobian (`build-tools/casadi/dynamics_c.py`:
+//!   its own derivation of the same model file, `solve` and `jacobian` on SX with CSE,
+//!   compiled with gcc -O3), checked to agree before it is timed.
 //!
 //! Each pair is timed in alternating rounds over the same varying states, medians per call.
+//! `-- --write` puts the table into the "Forward dynamics and derivatives" section of
+//! `docs/performance.md`.
 
+use build_tools::generate::model_files;
 use crane_models::LagrangianModel;
+use crane_tests::bench::{
+    CasadiFunction, alternate as alternate_rounds, load_casadi, replace_section,
+};
 use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
 use nalgebra::SVector;
 use num_dual::Dual64;
+use serde_json::Value;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::Mutex;
 
 const STATES: usize = 128;
 const ROUNDS: usize = 201;
@@ -53,23 +65,89 @@ fn states<M: LagrangianModel<N>, const N: usize>() -> States<N> {
 }
 
 /// Median nanoseconds per call of `ours` and `theirs`, in alternating rounds.
-fn alternate(mut ours: impl FnMut(), mut theirs: impl FnMut()) -> (f64, f64) {
-    let (mut a, mut b): (Vec<Duration>, Vec<Duration>) = (Vec::new(), Vec::new());
-    for _ in 0..ROUNDS {
-        let start = Instant::now();
-        ours();
-        a.push(start.elapsed());
-        let start = Instant::now();
-        theirs();
-        b.push(start.elapsed());
-    }
-    a.sort();
-    b.sort();
-    let per_call = |d: Duration| d.as_nanos() as f64 / STATES as f64;
-    (per_call(a[ROUNDS / 2]), per_call(b[ROUNDS / 2]))
+fn alternate(ours: impl FnMut(), theirs: impl FnMut()) -> (f64, f64) {
+    alternate_rounds(ROUNDS, STATES, ours, theirs)
 }
 
-fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
+/// The table's rows, in model order.
+static ROWS: Mutex<String> = Mutex::new(String::new());
+
+/// CasADi's q̈ and ∂q̈/∂(q, q̇) at every state, as ours lays them out, and the largest
+/// relative difference from ours.
+fn casadi_agreement<M: LagrangianModel<N>, const N: usize>(
+    f: &CasadiFunction,
+    p: &M::Params<f64>,
+    s: &States<N>,
+) -> Result<f64, String> {
+    let params = M::params_values(p);
+    let (mut iw, mut w) = f.work();
+    let mut worst = 0.0f64;
+    for k in 0..STATES {
+        let mut qdd = vec![0.0; N];
+        let mut jacobian = vec![0.0; 2 * N * N];
+        f.call(
+            &[
+                s.q[k].as_slice(),
+                s.qd[k].as_slice(),
+                s.tau[k].as_slice(),
+                &params,
+            ],
+            &mut [&mut qdd, &mut jacobian],
+            &mut iw,
+            &mut w,
+        )?;
+        let ours = M::forward_dynamics_derivatives(p, &s.q[k], &s.qd[k], &s.tau[k])
+            .map_err(|e| e.to_string())?;
+        // both column-major: ∂q̈/∂q, then ∂q̈/∂q̇
+        let mine: Vec<f64> = ours
+            .acceleration
+            .iter()
+            .chain(ours.by_coordinates.iter())
+            .chain(ours.by_velocities.iter())
+            .copied()
+            .collect();
+        let theirs: Vec<f64> = qdd.iter().chain(&jacobian).copied().collect();
+        let scale = theirs.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+        for (a, b) in mine.iter().zip(&theirs) {
+            worst = worst.max((a - b).abs() / scale);
+        }
+    }
+    Ok(worst)
+}
+
+/// CasADi's q̈ and Jacobian at every state, timed in rounds alternating with ours.
+fn time_casadi<M: LagrangianModel<N>, const N: usize>(
+    f: &CasadiFunction,
+    p: &M::Params<f64>,
+    s: &States<N>,
+) -> (f64, f64) {
+    let params = M::params_values(p);
+    let (mut iw, mut w) = f.work();
+    let mut qdd = vec![0.0; N];
+    let mut jacobian = vec![0.0; 2 * N * N];
+    let ours = || {
+        for k in 0..STATES {
+            black_box(M::forward_dynamics_derivatives(p, &s.q[k], &s.qd[k], &s.tau[k]).ok());
+        }
+    };
+    let theirs = || {
+        for k in 0..STATES {
+            let inputs = [
+                s.q[k].as_slice(),
+                s.qd[k].as_slice(),
+                s.tau[k].as_slice(),
+                &params,
+            ];
+            black_box(
+                f.call(&inputs, &mut [&mut qdd, &mut jacobian], &mut iw, &mut w)
+                    .ok(),
+            );
+        }
+    };
+    alternate(ours, theirs)
+}
+
+fn row<M: LagrangianModel<N>, const N: usize>(id: &str, casadi: Option<&Path>) {
     let p = M::params_from_values(
         &M::PARAMETERS
             .iter()
@@ -130,12 +208,42 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
         }
     };
     let (d, d_dual) = alternate(analytic, dual);
-    println!(
-        "| {id} | {force:.1} | {full:.1} | {:.2} | {fd:.1} | {fd_general:.1} | {:.2} | {d:.1} | {d_dual:.1} | {:.2} |",
+    let loaded = casadi.map(|dir| {
+        load_casadi(
+            &dir.join(format!("fdj_{id}.c")),
+            &dir.join(format!("fdj_{id}.so")),
+            &format!("fdj_{id}"),
+        )
+    });
+    let versus_casadi = match loaded {
+        Some(Ok(f)) => match casadi_agreement::<M, N>(&f, &p, &s) {
+            // the two solve M differently (Cholesky against CasADi's symbolic QR), so they
+            // differ by rounding amplified by M's conditioning (about 6e3 for the bifilar
+            // payload's 10 t on a 1 t cart) and by the Jacobian's own size; beyond 1e-8
+            // they are not the same Jacobian
+            Ok(agreement) if agreement <= 1e-8 => {
+                let (ours, theirs) = time_casadi::<M, N>(&f, &p, &s);
+                format!(
+                    "{ours:.1} | {theirs:.1} | {:.3} | {agreement:.0e}",
+                    ours / theirs
+                )
+            }
+            Ok(agreement) => format!("– | – | – | differs by {agreement:.1e}, not timed"),
+            Err(why) => format!("– | – | – | {why}"),
+        },
+        Some(Err(why)) => format!("– | – | – | {why}"),
+        None => "– | – | – | CasADi not run".to_owned(),
+    };
+    let line = format!(
+        "| {id} | {force:.1} | {full:.1} | {:.2} | {fd:.1} | {fd_general:.1} | {:.2} | {d:.1} | {d_dual:.1} | {:.2} | {versus_casadi} |",
         force / full,
         fd / fd_general,
         d / d_dual
     );
+    println!("{line}");
+    let mut rows = ROWS.lock().expect("rows");
+    rows.push_str(&line);
+    rows.push('\n');
 }
 
 /// Forward dynamics as it was computed before the C q̇ path and the structured solve: the
@@ -157,20 +265,80 @@ fn general_forward_dynamics<M: LagrangianModel<N>, const N: usize>(
     finite(qdd.as_slice()).then_some(qdd)
 }
 
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the workspace")
+        .to_path_buf()
+}
+
+/// Generates CasADi's C for every model into `dir`; `None` (with the reason printed) when
+/// Python with CasADi is not there.
+fn generate_casadi(dir: &Path) -> Option<Value> {
+    let models = model_files(&root().join("models")).ok()?;
+    let output = Command::new("python3")
+        .arg(root().join("build-tools/casadi/dynamics_c.py"))
+        .arg("--out")
+        .arg(dir)
+        .args(&models)
+        .output();
+    match output {
+        Ok(out) if out.status.success() => serde_json::from_slice(&out.stdout).ok(),
+        Ok(out) => {
+            eprintln!(
+                "CasADi side skipped: {}",
+                String::from_utf8_lossy(&out.stderr).trim()
+            );
+            None
+        }
+        Err(e) => {
+            eprintln!("CasADi side skipped: python3: {e}");
+            None
+        }
+    }
+}
+
+const HEADING: &str = "## Forward dynamics and derivatives";
+
+const HEADER: &str = "| model | (M, C q̇, G) (ns) | (M, C, G), C·q̇ (ns) | ratio | forward_dynamics (ns) | general Cholesky (ns) | ratio | ∂q̈/∂(q, q̇) generated (ns) | by dual numbers (ns) | ratio | generated, against CasADi (ns) | CasADi's generated C (ns) | ratio | agreement |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+
 macro_rules! bench_row {
     ($module:ident, $model:ident, $n:literal) => {
-        row::<crane_models::generated::$module::$model, $n>(stringify!($module));
+        let dir = root().join("target/bench-dynamics");
+        let casadi = CASADI.lock().expect("casadi").then_some(dir.as_path());
+        row::<crane_models::generated::$module::$model, $n>(stringify!($module), casadi);
     };
 }
+
+/// Whether CasADi's C was generated for this run.
+static CASADI: Mutex<bool> = Mutex::new(false);
 
 fn main() {
     // `cargo test --benches` runs this with `--test`-like arguments; measure only on `cargo bench`
     if !std::env::args().any(|a| a == "--bench") {
         return;
     }
-    println!(
-        "| model | (M, C q̇, G) (ns) | (M, C, G), C·q̇ (ns) | ratio | forward_dynamics (ns) | general Cholesky (ns) | ratio | ∂q̈/∂(q, q̇) generated (ns) | by dual numbers (ns) | ratio |"
-    );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let dir = root().join("target/bench-dynamics");
+    std::fs::create_dir_all(&dir).expect("target/bench-dynamics");
+    *CASADI.lock().expect("casadi") = generate_casadi(&dir).is_some();
+    println!("{HEADER}");
     crane_models::for_each_model!(bench_row);
+    if std::env::args().any(|a| a == "--write") {
+        let section = format!(
+            "{HEADING}\n\nProduced by `cargo bench -p crane-tests --bench dynamics -- --write` (one run). \
+             Nanoseconds per call, medians of {ROUNDS} alternating rounds over {STATES} varying states \
+             with the same τ. The first three pairs compare the generated code with itself built the \
+             general way (the full C and nalgebra's Cholesky; dual numbers through forward dynamics). \
+             The last compares ∂q̈/∂(q, q̇) with CasADi's generated C for q̈ and its Jacobian \
+             (`build-tools/casadi/dynamics_c.py`: its own derivation of the model file, `solve` and \
+             `jacobian` on SX with CSE, gcc -O3), after checking at every state that the two agree \
+             (agreement: largest difference relative to the largest entry).\n\n{HEADER}\n{}",
+            ROWS.lock().expect("rows")
+        );
+        let path = root().join("docs/performance.md");
+        let previous = std::fs::read_to_string(&path).unwrap_or_default();
+        std::fs::write(&path, replace_section(&previous, HEADING, &section))
+            .expect("write docs/performance.md");
+        println!("wrote docs/performance.md");
+    }
 }

@@ -5,6 +5,7 @@
 //! Every comparison of computed values with reference values goes through
 //! [`checks::close`]: relative to a stated scale, with an absolute floor of 1.
 
+pub mod bench;
 pub mod checks;
 pub mod sampling;
 
