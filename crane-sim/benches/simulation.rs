@@ -10,6 +10,7 @@
 use crane_models::LagrangianModel;
 use crane_sim::integrate::{State, rk4_step};
 use crane_sim::scenario::{Scenario, read_scenario};
+use crane_tests::bench::replace_section;
 use nalgebra::SVector;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -185,10 +186,8 @@ fn main() {
     if write {
         let path = root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).expect("docs/performance.md");
-        let kept = previous
-            .find(SECTION_HEADING)
-            .map_or(previous.as_str(), |at| &previous[..at]);
-        std::fs::write(&path, format!("{}\n\n{report}", kept.trim_end()))
+        let heading = SECTION_HEADING.trim();
+        std::fs::write(&path, replace_section(&previous, heading, &report))
             .expect("write docs/performance.md");
         println!("wrote docs/performance.md");
     }
