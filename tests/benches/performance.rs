@@ -15,6 +15,7 @@
 use build_tools::generate::model_files;
 use build_tools::generate_model;
 use crane_models::LagrangianModel;
+use crane_tests::bench::{CasadiFunction, compile_and_load, load_casadi};
 use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
 use nalgebra::SVector;
 use serde_json::Value;
@@ -131,60 +132,13 @@ where
     (M::ID.to_owned(), e)
 }
 
-/// CasADi's generated `mcg_<id>`, compiled with gcc -O3 and loaded.
-struct CasadiFunction {
-    _library: libloading::Library,
-    eval: unsafe extern "C" fn(*const *const f64, *const *mut f64, *mut i64, *mut f64, i32) -> i32,
-    sizes: [i64; 4],
-}
-
-/// Runs `compiler` (which writes the shared library `so`) and loads the result.
-fn compile_and_load(mut compiler: Command, so: &Path) -> Result<libloading::Library, String> {
-    let name = compiler.get_program().to_string_lossy().into_owned();
-    let status = compiler.status().map_err(|e| format!("{name}: {e}"))?;
-    if !status.success() {
-        return Err(format!("{name} failed to build {}", so.display()));
-    }
-    // SAFETY: loading runs no initialisers beyond those of the generated code built above.
-    unsafe { libloading::Library::new(so) }.map_err(|e| e.to_string())
-}
-
-fn load_casadi(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
-    let so = dir.join(format!("{id}.so"));
-    let mut gcc = Command::new("gcc");
-    gcc.args(["-O3", "-shared", "-fPIC", "-o"])
-        .arg(&so)
-        .arg(dir.join(format!("{id}.c")));
-    let library = compile_and_load(gcc, &so)?;
-    // SAFETY: the library is CasADi's generated C, used through the signatures CasADi
-    // documents for it.
-    unsafe {
-        let eval =
-            *library
-                .get::<unsafe extern "C" fn(
-                    *const *const f64,
-                    *const *mut f64,
-                    *mut i64,
-                    *mut f64,
-                    i32,
-                ) -> i32>(format!("mcg_{id}").as_bytes())
-                .map_err(|e| e.to_string())?;
-        let work = *library
-            .get::<unsafe extern "C" fn(*mut i64, *mut i64, *mut i64, *mut i64) -> i32>(
-                format!("mcg_{id}_work").as_bytes(),
-            )
-            .map_err(|e| e.to_string())?;
-        let mut sizes = [0i64; 4];
-        let [a, r, i, w] = &mut sizes;
-        if work(a, r, i, w) != 0 {
-            return Err("mcg_work failed".to_owned());
-        }
-        Ok(CasadiFunction {
-            _library: library,
-            eval,
-            sizes,
-        })
-    }
+/// CasADi's generated `mcg_<id>` in `dir`, compiled with gcc -O3 and loaded.
+fn load_mcg(dir: &Path, id: &str) -> Result<CasadiFunction, String> {
+    load_casadi(
+        &dir.join(format!("{id}.c")),
+        &dir.join(format!("{id}.so")),
+        &format!("mcg_{id}"),
+    )
 }
 
 /// CasADi's M, C, G (column-major, dense) at each state, and the median times per call of
@@ -487,7 +441,7 @@ fn main() {
             None => sympy_complete = false,
         }
         let (ours_ns, casadi_ns, agreement) =
-            side_by_side(&id, e, py.map(|_| load_casadi(&out, &id)), time_casadi);
+            side_by_side(&id, e, py.map(|_| load_mcg(&out, &id)), time_casadi);
         let sx = symplex_models.get(&id);
         let sx_num = |key: &str| sx.and_then(|v| v.get(key)).and_then(Value::as_f64);
         let sx_raw = sx_num("derive_seconds_raw");
@@ -604,10 +558,15 @@ sin/cos of each angle once;\nagreement = largest relative difference between the
     report.push_str(&compile_times());
     println!("{report}");
     if write {
-        // the simulation benchmark (crane-sim) owns the section from its heading on
+        // the Pinocchio, dynamics and simulation benchmarks own the sections from the first
+        // of their headings on
         let path = root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).unwrap_or_default();
-        if let Some(at) = previous.find(SIMULATION_HEADING) {
+        if let Some(at) = [PINOCCHIO_HEADING, DYNAMICS_HEADING, SIMULATION_HEADING]
+            .iter()
+            .filter_map(|heading| previous.find(heading))
+            .min()
+        {
             report.push('\n');
             report.push_str(&previous[at..]);
         }
@@ -618,6 +577,12 @@ sin/cos of each angle once;\nagreement = largest relative difference between the
 
 /// Where `cargo bench -p crane-sim --bench simulation -- --write` writes its section.
 const SIMULATION_HEADING: &str = "\n## Simulation\n";
+
+/// Where `cargo bench -p crane-tests --bench pinocchio -- --write` writes its section.
+const PINOCCHIO_HEADING: &str = "\n## Pinocchio\n";
+
+/// Where `cargo bench -p crane-tests --bench dynamics -- --write` writes its section.
+const DYNAMICS_HEADING: &str = "\n## Forward dynamics and derivatives\n";
 
 /// Our time per call, theirs and the largest difference between the two, for another
 /// implementation of the model's M + C + G when it was built and loaded; ours alone otherwise.
