@@ -340,8 +340,8 @@ pub trait LagrangianModel<const N: usize> {
     }
 
     /// q̈ and its derivatives at any state: ∂q̈/∂q = −M⁻¹ ∂ID/∂q and ∂q̈/∂q̇ = −M⁻¹ ∂ID/∂q̇,
-    /// both at the acceleration q̈ itself, and ∂q̈/∂τ = M⁻¹; from the generated derivatives of
-    /// the inverse dynamics and one Cholesky factorisation of M.
+    /// both at the acceleration q̈ itself, and ∂q̈/∂τ = M⁻¹ as M's factor; from the generated
+    /// derivatives of the inverse dynamics and one Cholesky factorisation of M.
     fn forward_dynamics_derivatives<Real: RealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
@@ -358,12 +358,8 @@ pub trait LagrangianModel<const N: usize> {
         let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
         let by_coordinates = -cholesky.solve_matrix(&by_q);
         let by_velocities = -cholesky.solve_matrix(&by_qd);
-        let by_forces = cholesky.solve_matrix(&SMatrix::<Real, N, N>::identity());
-        for (quantity, value) in [
-            ("∂q̈/∂q", &by_coordinates),
-            ("∂q̈/∂q̇", &by_velocities),
-            ("M⁻¹", &by_forces),
-        ] {
+        for (quantity, value) in [("∂q̈/∂q", &by_coordinates), ("∂q̈/∂q̇", &by_velocities)]
+        {
             if !all_finite(value) {
                 return Err(ModelError::NotFinite { quantity });
             }
@@ -372,7 +368,7 @@ pub trait LagrangianModel<const N: usize> {
             acceleration,
             by_coordinates,
             by_velocities,
-            by_forces,
+            mass_factor: cholesky,
         })
     }
 
@@ -475,7 +471,7 @@ pub fn solve_positive_definite<Real: RealField + Copy, const N: usize>(
 
 /// The Cholesky factor L (M = L Lᵀ) of a symmetric positive definite M with a known
 /// structure, computed once and applied to any number of right-hand sides.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StructuredCholesky<Real: RealField + Copy, const N: usize> {
     /// U = Lᵀ, so the sums over k run down contiguous columns.
     u: SMatrix<Real, N, N>,
@@ -570,8 +566,21 @@ pub struct ForwardDynamicsDerivatives<Real: RealField + Copy, const N: usize> {
     pub by_coordinates: SMatrix<Real, N, N>,
     /// ∂q̈/∂q̇.
     pub by_velocities: SMatrix<Real, N, N>,
-    /// ∂q̈/∂τ = M⁻¹.
-    pub by_forces: SMatrix<Real, N, N>,
+    /// M's factor: ∂q̈/∂τ = M⁻¹ is applied with it ([`Self::response`]) rather than formed,
+    /// since most uses need it on fewer than N columns.
+    pub mass_factor: StructuredCholesky<Real, N>,
+}
+
+impl<Real: RealField + Copy, const N: usize> ForwardDynamicsDerivatives<Real, N> {
+    /// (∂q̈/∂τ) X = M⁻¹ X.
+    pub fn response<const C: usize>(&self, x: &SMatrix<Real, N, C>) -> SMatrix<Real, N, C> {
+        self.mass_factor.solve_matrix(x)
+    }
+
+    /// ∂q̈/∂τ = M⁻¹, formed.
+    pub fn by_forces(&self) -> SMatrix<Real, N, N> {
+        self.response(&SMatrix::<Real, N, N>::identity())
+    }
 }
 
 /// τ(q, q̇, u) at one state with its derivatives.
@@ -591,8 +600,8 @@ impl<const N: usize> ForwardDynamicsDerivatives<f64, N> {
     /// A = ∂f/∂x (2N × 2N) and B = ∂f/∂u (2N × m) of ẋ = f(x, u) = [q̇; q̈], x = [q; q̇],
     /// with q̈ also moved by τ(q, q̇, u) through its derivatives `forces`.
     pub fn state_space(&self, forces: &ForceDerivatives<N>) -> (DMatrix<f64>, DMatrix<f64>) {
-        let by_coordinates = self.by_coordinates + self.by_forces * forces.by_coordinates;
-        let by_velocities = self.by_velocities + self.by_forces * forces.by_velocities;
+        let by_coordinates = self.by_coordinates + self.response(&forces.by_coordinates);
+        let by_velocities = self.by_velocities + self.response(&forces.by_velocities);
         let mut a = DMatrix::zeros(2 * N, 2 * N);
         for i in 0..N {
             a[(i, N + i)] = 1.0;
@@ -603,8 +612,12 @@ impl<const N: usize> ForwardDynamicsDerivatives<f64, N> {
         }
         let input = &forces.by_inputs;
         let mut b = DMatrix::zeros(2 * N, input.ncols());
-        let response = DMatrix::from_iterator(N, N, self.by_forces.iter().copied()) * input;
-        b.view_mut((N, 0), (N, input.ncols())).copy_from(&response);
+        for (j, column) in input.column_iter().enumerate() {
+            let response = self
+                .mass_factor
+                .solve(&SVector::from_iterator(column.iter().copied()));
+            b.view_mut((N, j), (N, 1)).copy_from(&response);
+        }
         (a, b)
     }
 }
@@ -978,6 +991,13 @@ mod tests {
         // a full pattern gives the same answer
         let full = [[true; 5]; 5];
         assert!((solve_positive_definite(&m, &b, &full).unwrap() - general).amax() < 1e-14);
+        // one factor solves a matrix right-hand side column by column: M⁻¹ M = I
+        let factor = StructuredCholesky::new(&m, &pattern).unwrap();
+        let identity = factor.solve_matrix(&m);
+        assert!(
+            (identity - SMatrix::<f64, 5, 5>::identity()).amax() < 1e-13,
+            "{identity}"
+        );
     }
 
     #[test]

@@ -659,7 +659,8 @@ fn compile_times() -> String {
     };
     let fmt = |v: Option<f64>| v.map_or("–".to_owned(), |s| format!("{s:.1} s"));
     format!(
-        "\nCompile time of `crane-models` (all nine generated models, dependencies already built): debug {}, release {}.\n",
+        "\nCompile time of `crane-models` (all {} generated models, dependencies already built): debug {}, release {}.\n",
+        crane_models::generated::MODELS.len(),
         fmt(build(false)),
         fmt(build(true))
     )
