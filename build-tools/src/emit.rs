@@ -286,8 +286,8 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         [one] => one.clone(),
         many => quote! { (#(#many),*) },
     };
-    let body = Printer::new(names, program).function_body(function.outputs, n);
     let takes_inputs = function.arguments.contains(&Argument::Inputs);
+    let body = Printer::new(names, program).function_body(function.outputs, n, takes_inputs);
     let (returns, body) = if takes_inputs {
         let m = index(names.inputs.len());
         (
@@ -296,7 +296,7 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
                 if u.len() != #m {
                     return Err(ModelError::WrongLength { what: "u", expected: #m, found: u.len() });
                 }
-                Ok({ #body })
+                #body
             },
         )
     } else {
@@ -620,8 +620,8 @@ impl<'a> Printer<'a> {
         }
     }
 
-    /// The whole body of a function returning `outputs`.
-    fn function_body(mut self, outputs: &[Quantity], n: usize) -> TokenStream {
+    /// The whole body of a function returning `outputs`, in `Ok(...)` when `fallible`.
+    fn function_body(mut self, outputs: &[Quantity], n: usize, fallible: bool) -> TokenStream {
         self.bind_all();
         let mut values = Vec::new();
         for (k, &quantity) in outputs.iter().enumerate() {
@@ -634,7 +634,11 @@ impl<'a> Printer<'a> {
             [one] => one.clone(),
             many => quote! { (#(#many),*) },
         };
-        quote! { #(#statements)* #value }
+        if fallible {
+            quote! { #(#statements)* Ok(#value) }
+        } else {
+            quote! { #(#statements)* #value }
+        }
     }
 
     fn bind(&mut self, id: NodeId, name: Ident, value: TokenStream) {

@@ -1896,18 +1896,16 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 found: u.len(),
             });
         }
-        Ok({
-            let tau_1 = u[0];
-            let tau_2 = u[1];
-            let tau_3 = u[2];
-            let tau_4 = u[3];
-            let mut forces = SVector::<Real, 7>::zeros();
-            forces[3] = tau_1;
-            forces[4] = tau_2;
-            forces[5] = tau_3;
-            forces[6] = tau_4;
-            forces
-        })
+        let tau_1 = u[0];
+        let tau_2 = u[1];
+        let tau_3 = u[2];
+        let tau_4 = u[3];
+        let mut forces = SVector::<Real, 7>::zeros();
+        forces[3] = tau_1;
+        forces[4] = tau_2;
+        forces[5] = tau_3;
+        forces[6] = tau_4;
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -1923,11 +1921,9 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 7, 7>::zeros();
-            let dforces_dqd = SMatrix::<Real, 7, 7>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 7, 7>::zeros();
+        let dforces_dqd = SMatrix::<Real, 7, 7>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

@@ -697,43 +697,41 @@ impl LagrangianModel<4> for DoublePendulumCrane {
                 found: u.len(),
             });
         }
-        Ok({
-            let theta1 = q[2];
-            let theta2 = q[3];
-            let M = params.M;
-            let m_h = params.m_h;
-            let m_p = params.m_p;
-            let I_h = params.I_h;
-            let I_p = params.I_p;
-            let l2 = params.l2;
-            let g = params.g;
-            let F_z = u[0];
-            let u2 = u[1];
-            let F_theta1 = u[2];
-            let t0 = lit::<Real>(2.0) * I_p;
-            let t1 = l2 * l2;
-            let t2 = m_h + M;
-            let cos_theta1 = theta1.cos();
-            let t3 = theta1 - lit::<Real>(2.0) * theta2;
-            let cos_t3 = t3.cos();
-            let t4 = lit::<Real>(2.0) * theta2;
-            let cos_t4 = t4.cos();
-            let mut forces = SVector::<Real, 4>::zeros();
-            forces[0] = F_z;
-            forces[1] = -(((m_p
-                * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
-                    + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2) * cos_theta1
-                + M * t1 * m_p * m_p * cos_t3) * g * I_h - u2)
-                * (lit::<Real>(1.0)
-                    / (I_h
-                        * (m_p
-                            * (t0
-                                + l2 * l2
-                                    * (m_p * (lit::<Real>(1.0) - cos_t4)
-                                        + lit::<Real>(2.0) * t2)) + t0 * t2)));
-            forces[2] = F_theta1;
-            forces
-        })
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let F_z = u[0];
+        let u2 = u[1];
+        let F_theta1 = u[2];
+        let t0 = lit::<Real>(2.0) * I_p;
+        let t1 = l2 * l2;
+        let t2 = m_h + M;
+        let cos_theta1 = theta1.cos();
+        let t3 = theta1 - lit::<Real>(2.0) * theta2;
+        let cos_t3 = t3.cos();
+        let t4 = lit::<Real>(2.0) * theta2;
+        let cos_t4 = t4.cos();
+        let mut forces = SVector::<Real, 4>::zeros();
+        forces[0] = F_z;
+        forces[1] = -(((m_p
+            * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
+                + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2) * cos_theta1
+            + M * t1 * m_p * m_p * cos_t3) * g * I_h - u2)
+            * (lit::<Real>(1.0)
+                / (I_h
+                    * (m_p
+                        * (t0
+                            + l2 * l2
+                                * (m_p * (lit::<Real>(1.0) - cos_t4)
+                                    + lit::<Real>(2.0) * t2)) + t0 * t2)));
+        forces[2] = F_theta1;
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -749,46 +747,44 @@ impl LagrangianModel<4> for DoublePendulumCrane {
                 found: u.len(),
             });
         }
-        Ok({
-            let theta1 = q[2];
-            let theta2 = q[3];
-            let M = params.M;
-            let m_h = params.m_h;
-            let m_p = params.m_p;
-            let I_h = params.I_h;
-            let I_p = params.I_p;
-            let l2 = params.l2;
-            let g = params.g;
-            let u2 = u[1];
-            let t0 = lit::<Real>(2.0) * I_p;
-            let t1 = l2 * l2;
-            let t2 = m_h + M;
-            let t3 = m_p
-                * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
-                    + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2;
-            let (sin_theta1, cos_theta1) = theta1.sin_cos();
-            let t4 = theta1 - lit::<Real>(2.0) * theta2;
-            let (sin_t4, cos_t4) = t4.sin_cos();
-            let t5 = t1 * m_p * m_p;
-            let t6 = M * t5;
-            let t7 = lit::<Real>(2.0) * theta2;
-            let (sin_t7, cos_t7) = t7.sin_cos();
-            let t8 = lit::<Real>(1.0)
-                / (I_h
-                    * (m_p
-                        * (t0
-                            + l2 * l2
-                                * (m_p * (lit::<Real>(1.0) - cos_t7)
-                                    + lit::<Real>(2.0) * t2)) + t0 * t2));
-            let t9 = I_h * t8;
-            let mut dforces_dq = SMatrix::<Real, 4, 4>::zeros();
-            dforces_dq[(1, 2)] = (t3 * sin_theta1 + sin_t4 * t6) * g * t9;
-            dforces_dq[(1, 3)] = lit::<Real>(2.0) * t5 * t9
-                * (g * (t9 * (t3 * cos_theta1 + t6 * cos_t4) * sin_t7 - M * sin_t4)
-                    - t8 * sin_t7 * u2);
-            let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let u2 = u[1];
+        let t0 = lit::<Real>(2.0) * I_p;
+        let t1 = l2 * l2;
+        let t2 = m_h + M;
+        let t3 = m_p
+            * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
+                + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2;
+        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let t4 = theta1 - lit::<Real>(2.0) * theta2;
+        let (sin_t4, cos_t4) = t4.sin_cos();
+        let t5 = t1 * m_p * m_p;
+        let t6 = M * t5;
+        let t7 = lit::<Real>(2.0) * theta2;
+        let (sin_t7, cos_t7) = t7.sin_cos();
+        let t8 = lit::<Real>(1.0)
+            / (I_h
+                * (m_p
+                    * (t0
+                        + l2 * l2
+                            * (m_p * (lit::<Real>(1.0) - cos_t7)
+                                + lit::<Real>(2.0) * t2)) + t0 * t2));
+        let t9 = I_h * t8;
+        let mut dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+        dforces_dq[(1, 2)] = (t3 * sin_theta1 + sin_t4 * t6) * g * t9;
+        dforces_dq[(1, 3)] = lit::<Real>(2.0) * t5 * t9
+            * (g * (t9 * (t3 * cos_theta1 + t6 * cos_t4) * sin_t7 - M * sin_t4)
+                - t8 * sin_t7 * u2);
+        let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

@@ -1821,18 +1821,16 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                 found: u.len(),
             });
         }
-        Ok({
-            let u1 = u[0];
-            let u2 = u[1];
-            let u3 = u[2];
-            let u4 = u[3];
-            let mut forces = SVector::<Real, 6>::zeros();
-            forces[0] = u1;
-            forces[1] = u2;
-            forces[2] = u3;
-            forces[3] = u4;
-            forces
-        })
+        let u1 = u[0];
+        let u2 = u[1];
+        let u3 = u[2];
+        let u4 = u[3];
+        let mut forces = SVector::<Real, 6>::zeros();
+        forces[0] = u1;
+        forces[1] = u2;
+        forces[2] = u3;
+        forces[3] = u4;
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -1848,11 +1846,9 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 6, 6>::zeros();
-            let dforces_dqd = SMatrix::<Real, 6, 6>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 6, 6>::zeros();
+        let dforces_dqd = SMatrix::<Real, 6, 6>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

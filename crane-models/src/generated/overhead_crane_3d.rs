@@ -567,12 +567,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
                 found: u.len(),
             });
         }
-        Ok({
-            let mut forces = SVector::<Real, 4>::zeros();
-            forces[0] = u[0];
-            forces[1] = u[1];
-            forces
-        })
+        let mut forces = SVector::<Real, 4>::zeros();
+        forces[0] = u[0];
+        forces[1] = u[1];
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -588,11 +586,9 @@ impl LagrangianModel<4> for OverheadCrane3d {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
-            let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+        let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

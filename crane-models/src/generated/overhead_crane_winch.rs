@@ -811,61 +811,57 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 found: u.len(),
             });
         }
-        Ok({
-            let l = q[2];
-            let alpha = q[3];
-            let beta = q[4];
-            let x_dot = qd[0];
-            let y_dot = qd[1];
-            let l_dot = qd[2];
-            let alpha_dot = qd[3];
-            let beta_dot = qd[4];
-            let r_d = params.r_d;
-            let b_x = params.b_x;
-            let b_y = params.b_y;
-            let F_cx = params.F_cx;
-            let F_cy = params.F_cy;
-            let v_s = params.v_s;
-            let b_l = params.b_l;
-            let c_s = params.c_s;
-            let k_d = params.k_d;
-            let w_x = params.w_x;
-            let w_y = params.w_y;
-            let F_x = u[0];
-            let F_y = u[1];
-            let tau_w = u[2];
-            let (sin_alpha, cos_alpha) = alpha.sin_cos();
-            let (sin_beta, cos_beta) = beta.sin_cos();
-            let t0 = alpha_dot * cos_beta;
-            let t1 = beta_dot * sin_beta;
-            let t2 = (cos_alpha * t0 - sin_alpha * t1) * l;
-            let t3 = cos_beta * l_dot;
-            let t4 = sin_alpha * t3;
-            let t5 = t2 + x_dot + t4 - w_x;
-            let t6 = t5 * t5.abs();
-            let t7 = lit::<Real>(1.0) / v_s;
-            let t8 = cos_beta * l;
-            let t9 = beta_dot * t8 + y_dot + sin_beta * l_dot - w_y;
-            let t10 = t9.abs();
-            let t11 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).abs();
-            let t12 = cos_alpha * cos_alpha * t11 - t10;
-            let t13 = t0 * t11;
-            let t14 = sin_alpha * t6 + t3 * t12
-                - l * (t1 * t12 + cos_alpha * sin_alpha * t13);
-            let t15 = y_dot - w_y;
-            let mut forces = SVector::<Real, 5>::zeros();
-            forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * t7).tanh() - F_x);
-            forces[1] = -(k_d * t9 * t10 + y_dot * b_y + F_cy * (t7 * y_dot).tanh()
-                - F_y);
-            forces[2] = -(k_d * (cos_beta * t14 + t10 * (l_dot + sin_beta * t15))
-                + l_dot * b_l + (lit::<Real>(1.0) / r_d) * tau_w);
-            forces[3] = -(k_d * t8 * (cos_alpha * (t6 - t11 * (t2 + t4)) + l * t13)
-                + alpha_dot * c_s);
-            forces[4] = k_d * l
-                * (sin_beta * t14 - t10 * (cos_beta * t15 + beta_dot * l))
-                - beta_dot * c_s;
-            forces
-        })
+        let l = q[2];
+        let alpha = q[3];
+        let beta = q[4];
+        let x_dot = qd[0];
+        let y_dot = qd[1];
+        let l_dot = qd[2];
+        let alpha_dot = qd[3];
+        let beta_dot = qd[4];
+        let r_d = params.r_d;
+        let b_x = params.b_x;
+        let b_y = params.b_y;
+        let F_cx = params.F_cx;
+        let F_cy = params.F_cy;
+        let v_s = params.v_s;
+        let b_l = params.b_l;
+        let c_s = params.c_s;
+        let k_d = params.k_d;
+        let w_x = params.w_x;
+        let w_y = params.w_y;
+        let F_x = u[0];
+        let F_y = u[1];
+        let tau_w = u[2];
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let t0 = alpha_dot * cos_beta;
+        let t1 = beta_dot * sin_beta;
+        let t2 = (cos_alpha * t0 - sin_alpha * t1) * l;
+        let t3 = cos_beta * l_dot;
+        let t4 = sin_alpha * t3;
+        let t5 = t2 + x_dot + t4 - w_x;
+        let t6 = t5 * t5.abs();
+        let t7 = lit::<Real>(1.0) / v_s;
+        let t8 = cos_beta * l;
+        let t9 = beta_dot * t8 + y_dot + sin_beta * l_dot - w_y;
+        let t10 = t9.abs();
+        let t11 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).abs();
+        let t12 = cos_alpha * cos_alpha * t11 - t10;
+        let t13 = t0 * t11;
+        let t14 = sin_alpha * t6 + t3 * t12
+            - l * (t1 * t12 + cos_alpha * sin_alpha * t13);
+        let t15 = y_dot - w_y;
+        let mut forces = SVector::<Real, 5>::zeros();
+        forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * t7).tanh() - F_x);
+        forces[1] = -(k_d * t9 * t10 + y_dot * b_y + F_cy * (t7 * y_dot).tanh() - F_y);
+        forces[2] = -(k_d * (cos_beta * t14 + t10 * (l_dot + sin_beta * t15))
+            + l_dot * b_l + (lit::<Real>(1.0) / r_d) * tau_w);
+        forces[3] = -(k_d * t8 * (cos_alpha * (t6 - t11 * (t2 + t4)) + l * t13)
+            + alpha_dot * c_s);
+        forces[4] = k_d * l * (sin_beta * t14 - t10 * (cos_beta * t15 + beta_dot * l))
+            - beta_dot * c_s;
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -881,337 +877,329 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 found: u.len(),
             });
         }
-        Ok({
-            let l = q[2];
-            let alpha = q[3];
-            let beta = q[4];
-            let x_dot = qd[0];
-            let y_dot = qd[1];
-            let l_dot = qd[2];
-            let alpha_dot = qd[3];
-            let beta_dot = qd[4];
-            let b_x = params.b_x;
-            let b_y = params.b_y;
-            let F_cx = params.F_cx;
-            let F_cy = params.F_cy;
-            let v_s = params.v_s;
-            let b_l = params.b_l;
-            let c_s = params.c_s;
-            let k_d = params.k_d;
-            let w_x = params.w_x;
-            let w_y = params.w_y;
-            let (sin_beta, cos_beta) = beta.sin_cos();
-            let (sin_alpha, cos_alpha) = alpha.sin_cos();
-            let t0 = sin_alpha * sin_alpha;
-            let t1 = beta_dot * l;
-            let t2 = cos_beta * t1;
-            let t3 = sin_beta * l_dot;
-            let t4 = lit::<Real>(1.0) - t0;
-            let t5 = cos_beta * alpha_dot;
-            let t6 = l * t5;
-            let t7 = beta_dot * sin_beta;
-            let t8 = lit::<Real>(2.0) * t7;
-            let t9 = cos_beta * l_dot;
-            let t10 = x_dot - w_x;
-            let t11 = sin_alpha * t1 - sin_beta * t10;
-            let t12 = beta_dot * sin_alpha;
-            let t13 = t5 * cos_alpha;
-            let t14 = sin_alpha * t7;
-            let t15 = t13 - t14;
-            let t16 = t10 + sin_alpha * t9;
-            let t17 = l * t15 + t16;
-            let t18 = t17.signum();
-            let t19 = t17.abs();
-            let t20 = sin_alpha * t5;
-            let t21 = t7 * cos_alpha;
-            let t22 = t9 * cos_alpha;
-            let t23 = l * (t20 + t21) - t22;
-            let t24 = lit::<Real>(1.0) - lit::<Real>(2.0) * cos_alpha * cos_alpha;
-            let t25 = sin_alpha * t10;
-            let t26 = l_dot * lit::<Real>(2.0);
-            let t27 = sin_beta * t26;
-            let t28 = l * (t5 * lit::<Real>(2.0) * cos_alpha - t14);
-            let t29 = lit::<Real>(2.0) * t9;
-            let t30 = t10 + sin_alpha * t29;
-            let t31 = t28 + t30;
-            let t32 = l * alpha_dot;
-            let t33 = cos_alpha * t32;
-            let t34 = sin_beta * t5;
-            let t35 = sin_alpha * sin_beta;
-            let t36 = alpha_dot * cos_alpha;
-            let t37 = y_dot - w_y;
-            let t38 = t2 + t3 + t37;
-            let t39 = t38.signum();
-            let t40 = t38 * t39;
-            let t41 = t38.abs();
-            let t42 = t40 + t41;
-            let t43 = cos_beta * k_d;
-            let t44 = t2 + t37;
-            let t45 = cos_beta * cos_beta;
-            let t46 = t3 + t37;
-            let t47 = l * t7;
-            let t48 = t47 - t9;
-            let t49 = t23.signum();
-            let t50 = t6 * t49;
-            let t51 = t23.abs();
-            let t52 = t19 - t51;
-            let t53 = l * (t21 + lit::<Real>(2.0) * t20);
-            let t54 = t18 * (t16 + t28) - t49 * (t53 - t22);
-            let t55 = t41 - t51;
-            let t56 = cos_alpha * t49;
-            let t57 = t48 * t56;
-            let t58 = t40 - t57;
-            let t59 = t55 + t58;
-            let t60 = t10 * t18;
-            let t61 = t52 + t60;
-            let t62 = sin_alpha * t18;
-            let t63 = t56 + t62;
-            let t64 = t32 * t63;
-            let t65 = sin_alpha * t49;
-            let t66 = cos_alpha * t18;
-            let t67 = t65 - t66;
-            let t68 = t64 + l_dot * t67;
-            let t69 = t18 * t32;
-            let t70 = cos_alpha * t29;
-            let t71 = lit::<Real>(2.0) * t52;
-            let t72 = cos_beta * t67;
-            let t73 = sin_beta * t67;
-            let t74 = sin_alpha
-                * (alpha_dot
-                    * (t49 * (l * (t20 + t8 * cos_alpha) - t70)
-                        - t18 * (t30 + l * (t13 - sin_alpha * t8)) - t71)
-                    + beta_dot * (t1 * t72 + t26 * t73));
-            let t75 = t5 * t18;
-            let t76 = t75 - t8 * t49;
-            let t77 = t5 * t49 + t7 * t18;
-            let t78 = t60 + t71;
-            let t79 = cos_alpha * (sin_alpha * t1 * t18 - sin_beta * t78);
-            let t80 = t0 - lit::<Real>(1.0);
-            let t81 = t49 * t80;
-            let t82 = t16 * t18;
-            let t83 = cos_alpha * (t71 + t82);
-            let t84 = t10 * t19;
-            let t85 = cos_alpha * t84;
-            let t86 = sin_beta * sin_beta;
-            let t87 = lit::<Real>(2.0) * t86 - lit::<Real>(1.0);
-            let t88 = sin_alpha * alpha_dot;
-            let t89 = cos_beta * cos_alpha;
-            let t90 = l_dot * t87;
-            let t91 = cos_beta * lit::<Real>(2.0) * t52;
-            let t92 = cos_beta * sin_alpha;
-            let t93 = cos_beta * t10;
-            let t94 = t49 * (l * (t87 * t88 - t7 * t89) - cos_alpha * t90) + t91
-                - t18 * (l * (t36 * t87 + t7 * t92) + sin_alpha * t90 - t93);
-            let t95 = t64 + t26 * t67;
-            let t96 = t34 * t95;
-            let t97 = cos_alpha * t78;
-            let t98 = t1 * t39;
-            let t99 = t47 * t56;
-            let t100 = lit::<Real>(2.0) * t41;
-            let t101 = lit::<Real>(2.0) * t51;
-            let t102 = t100 - t101;
-            let t103 = cos_beta * (t99 - t39 * (t27 + t37) - t102) + t56 * t90;
-            let t104 = t9 * t56;
-            let t105 = t82 + t104 + lit::<Real>(2.0) * t19 - t101;
-            let t106 = t39 * t46;
-            let t107 = sin_alpha * sin_alpha * t105 - t102 - t104 - t106;
-            let t108 = t37 * t41;
-            let t109 = sin_alpha * sin_alpha * t52 - t55;
-            let t110 = t97 + t6 * t18;
-            let t111 = sin_alpha * t51;
-            let t112 = sin_alpha * t50;
-            let t113 = t101 + t112;
-            let t114 = t0 * t49;
-            let t115 = t9 * t114;
-            let t116 = l * k_d;
-            let t117 = cos_beta * t116;
-            let t118 = l_dot * t63;
-            let t119 = t32 * t67;
-            let t120 = l_dot * t39;
-            let t121 = t66 + sin_beta * t73 - t65;
-            let t122 = t86 - lit::<Real>(1.0);
-            let t123 = l_dot * t122;
-            let t124 = t18 * (sin_alpha * t48 - t10);
-            let t125 = t39 * t44;
-            let t126 = t26 * t122;
-            let t127 = t17 * t18;
-            let t128 = t19 + t127;
-            let t129 = lit::<Real>(1.0) / v_s;
-            let t130 = -sin_alpha * t43 * t128;
-            let t131 = t116 * t128;
-            let t132 = -t89 * t131;
-            let t133 = t35 * t131;
-            let t134 = -sin_beta * k_d * t42;
-            let t135 = -t42 * t117;
-            let t136 = sin_alpha * (t50 - sin_alpha * (t23 * t49 - t52 - t127)) - t59;
-            let t137 = -cos_alpha * t45 * t116
-                * (sin_alpha * (t61 + cos_alpha * (t9 * t49 + l * (t75 - t7 * t49)))
-                    - t0 * (l * t77 - t9 * t18));
-            let t138 = cos_beta * (t119 - t118);
-            let t139 = sin_alpha * t63;
-            let t140 = t117
-                * (sin_beta
-                    * (sin_alpha * (t50 - sin_alpha * (t138 - t61)) - t55 - t104 - t125)
-                    - t86 * (t120 + t1 * (sin_alpha * t139 - t56)));
-            let t141 = l * t116;
-            let t142 = cos_alpha * t43 * (t35 * (t61 - t138) - t1 * t86 * t139) * l * l;
-            let mut dforces_dq = SMatrix::<Real, 5, 5>::zeros();
-            dforces_dq[(0, 2)] = ((cos_beta
-                * (beta_dot * t0 * (t2 + t3)
-                    - alpha_dot
-                        * (t4 * t6 - (sin_alpha * (l * t8 - t9) - t10) * cos_alpha))
-                - t11 * t12) * t18 - t15 * t19) * k_d;
-            dforces_dq[(0, 3)] = k_d
-                * (t19 * t23
-                    - t18
-                        * (l
-                            * (beta_dot * cos_alpha * t11
-                                - cos_beta
-                                    * (alpha_dot
-                                        * (l * (cos_alpha * t20 - t7 * t24) + t9 * t24 + t25)
-                                        + cos_alpha * t12 * (t2 + t27))) + t9 * cos_alpha * t16));
-            dforces_dq[(0, 4)] = k_d
-                * (t18
+        let l = q[2];
+        let alpha = q[3];
+        let beta = q[4];
+        let x_dot = qd[0];
+        let y_dot = qd[1];
+        let l_dot = qd[2];
+        let alpha_dot = qd[3];
+        let beta_dot = qd[4];
+        let b_x = params.b_x;
+        let b_y = params.b_y;
+        let F_cx = params.F_cx;
+        let F_cy = params.F_cy;
+        let v_s = params.v_s;
+        let b_l = params.b_l;
+        let c_s = params.c_s;
+        let k_d = params.k_d;
+        let w_x = params.w_x;
+        let w_y = params.w_y;
+        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let t0 = sin_alpha * sin_alpha;
+        let t1 = beta_dot * l;
+        let t2 = cos_beta * t1;
+        let t3 = sin_beta * l_dot;
+        let t4 = lit::<Real>(1.0) - t0;
+        let t5 = cos_beta * alpha_dot;
+        let t6 = l * t5;
+        let t7 = beta_dot * sin_beta;
+        let t8 = lit::<Real>(2.0) * t7;
+        let t9 = cos_beta * l_dot;
+        let t10 = x_dot - w_x;
+        let t11 = sin_alpha * t1 - sin_beta * t10;
+        let t12 = beta_dot * sin_alpha;
+        let t13 = t5 * cos_alpha;
+        let t14 = sin_alpha * t7;
+        let t15 = t13 - t14;
+        let t16 = t10 + sin_alpha * t9;
+        let t17 = l * t15 + t16;
+        let t18 = t17.signum();
+        let t19 = t17.abs();
+        let t20 = sin_alpha * t5;
+        let t21 = t7 * cos_alpha;
+        let t22 = t9 * cos_alpha;
+        let t23 = l * (t20 + t21) - t22;
+        let t24 = lit::<Real>(1.0) - lit::<Real>(2.0) * cos_alpha * cos_alpha;
+        let t25 = sin_alpha * t10;
+        let t26 = l_dot * lit::<Real>(2.0);
+        let t27 = sin_beta * t26;
+        let t28 = l * (t5 * lit::<Real>(2.0) * cos_alpha - t14);
+        let t29 = lit::<Real>(2.0) * t9;
+        let t30 = t10 + sin_alpha * t29;
+        let t31 = t28 + t30;
+        let t32 = l * alpha_dot;
+        let t33 = cos_alpha * t32;
+        let t34 = sin_beta * t5;
+        let t35 = sin_alpha * sin_beta;
+        let t36 = alpha_dot * cos_alpha;
+        let t37 = y_dot - w_y;
+        let t38 = t2 + t3 + t37;
+        let t39 = t38.signum();
+        let t40 = t38 * t39;
+        let t41 = t38.abs();
+        let t42 = t40 + t41;
+        let t43 = cos_beta * k_d;
+        let t44 = t2 + t37;
+        let t45 = cos_beta * cos_beta;
+        let t46 = t3 + t37;
+        let t47 = l * t7;
+        let t48 = t47 - t9;
+        let t49 = t23.signum();
+        let t50 = t6 * t49;
+        let t51 = t23.abs();
+        let t52 = t19 - t51;
+        let t53 = l * (t21 + lit::<Real>(2.0) * t20);
+        let t54 = t18 * (t16 + t28) - t49 * (t53 - t22);
+        let t55 = t41 - t51;
+        let t56 = cos_alpha * t49;
+        let t57 = t48 * t56;
+        let t58 = t40 - t57;
+        let t59 = t55 + t58;
+        let t60 = t10 * t18;
+        let t61 = t52 + t60;
+        let t62 = sin_alpha * t18;
+        let t63 = t56 + t62;
+        let t64 = t32 * t63;
+        let t65 = sin_alpha * t49;
+        let t66 = cos_alpha * t18;
+        let t67 = t65 - t66;
+        let t68 = t64 + l_dot * t67;
+        let t69 = t18 * t32;
+        let t70 = cos_alpha * t29;
+        let t71 = lit::<Real>(2.0) * t52;
+        let t72 = cos_beta * t67;
+        let t73 = sin_beta * t67;
+        let t74 = sin_alpha
+            * (alpha_dot
+                * (t49 * (l * (t20 + t8 * cos_alpha) - t70)
+                    - t18 * (t30 + l * (t13 - sin_alpha * t8)) - t71)
+                + beta_dot * (t1 * t72 + t26 * t73));
+        let t75 = t5 * t18;
+        let t76 = t75 - t8 * t49;
+        let t77 = t5 * t49 + t7 * t18;
+        let t78 = t60 + t71;
+        let t79 = cos_alpha * (sin_alpha * t1 * t18 - sin_beta * t78);
+        let t80 = t0 - lit::<Real>(1.0);
+        let t81 = t49 * t80;
+        let t82 = t16 * t18;
+        let t83 = cos_alpha * (t71 + t82);
+        let t84 = t10 * t19;
+        let t85 = cos_alpha * t84;
+        let t86 = sin_beta * sin_beta;
+        let t87 = lit::<Real>(2.0) * t86 - lit::<Real>(1.0);
+        let t88 = sin_alpha * alpha_dot;
+        let t89 = cos_beta * cos_alpha;
+        let t90 = l_dot * t87;
+        let t91 = cos_beta * lit::<Real>(2.0) * t52;
+        let t92 = cos_beta * sin_alpha;
+        let t93 = cos_beta * t10;
+        let t94 = t49 * (l * (t87 * t88 - t7 * t89) - cos_alpha * t90) + t91
+            - t18 * (l * (t36 * t87 + t7 * t92) + sin_alpha * t90 - t93);
+        let t95 = t64 + t26 * t67;
+        let t96 = t34 * t95;
+        let t97 = cos_alpha * t78;
+        let t98 = t1 * t39;
+        let t99 = t47 * t56;
+        let t100 = lit::<Real>(2.0) * t41;
+        let t101 = lit::<Real>(2.0) * t51;
+        let t102 = t100 - t101;
+        let t103 = cos_beta * (t99 - t39 * (t27 + t37) - t102) + t56 * t90;
+        let t104 = t9 * t56;
+        let t105 = t82 + t104 + lit::<Real>(2.0) * t19 - t101;
+        let t106 = t39 * t46;
+        let t107 = sin_alpha * sin_alpha * t105 - t102 - t104 - t106;
+        let t108 = t37 * t41;
+        let t109 = sin_alpha * sin_alpha * t52 - t55;
+        let t110 = t97 + t6 * t18;
+        let t111 = sin_alpha * t51;
+        let t112 = sin_alpha * t50;
+        let t113 = t101 + t112;
+        let t114 = t0 * t49;
+        let t115 = t9 * t114;
+        let t116 = l * k_d;
+        let t117 = cos_beta * t116;
+        let t118 = l_dot * t63;
+        let t119 = t32 * t67;
+        let t120 = l_dot * t39;
+        let t121 = t66 + sin_beta * t73 - t65;
+        let t122 = t86 - lit::<Real>(1.0);
+        let t123 = l_dot * t122;
+        let t124 = t18 * (sin_alpha * t48 - t10);
+        let t125 = t39 * t44;
+        let t126 = t26 * t122;
+        let t127 = t17 * t18;
+        let t128 = t19 + t127;
+        let t129 = lit::<Real>(1.0) / v_s;
+        let t130 = -sin_alpha * t43 * t128;
+        let t131 = t116 * t128;
+        let t132 = -t89 * t131;
+        let t133 = t35 * t131;
+        let t134 = -sin_beta * k_d * t42;
+        let t135 = -t42 * t117;
+        let t136 = sin_alpha * (t50 - sin_alpha * (t23 * t49 - t52 - t127)) - t59;
+        let t137 = -cos_alpha * t45 * t116
+            * (sin_alpha * (t61 + cos_alpha * (t9 * t49 + l * (t75 - t7 * t49)))
+                - t0 * (l * t77 - t9 * t18));
+        let t138 = cos_beta * (t119 - t118);
+        let t139 = sin_alpha * t63;
+        let t140 = t117
+            * (sin_beta
+                * (sin_alpha * (t50 - sin_alpha * (t138 - t61)) - t55 - t104 - t125)
+                - t86 * (t120 + t1 * (sin_alpha * t139 - t56)));
+        let t141 = l * t116;
+        let t142 = cos_alpha * t43 * (t35 * (t61 - t138) - t1 * t86 * t139) * l * l;
+        let mut dforces_dq = SMatrix::<Real, 5, 5>::zeros();
+        dforces_dq[(0, 2)] = ((cos_beta
+            * (beta_dot * t0 * (t2 + t3)
+                - alpha_dot * (t4 * t6 - (sin_alpha * (l * t8 - t9) - t10) * cos_alpha))
+            - t11 * t12) * t18 - t15 * t19) * k_d;
+        dforces_dq[(0, 3)] = k_d
+            * (t19 * t23
+                - t18
                     * (l
-                        * (sin_alpha
-                            * (beta_dot * (cos_beta * t31 - t33 - sin_alpha * l_dot)
-                                - (sin_alpha * t32 - cos_alpha * t26) * t34)
-                            + sin_beta * alpha_dot * (t6 + t10 * cos_alpha))
-                        + l_dot * t16 * t35)
-                    + t19 * (l_dot * t35 + l * (sin_beta * t36 + cos_beta * t12)));
-            dforces_dq[(1, 2)] = -beta_dot * t42 * t43;
-            dforces_dq[(1, 4)] = k_d
-                * (t39
-                    * (t1
-                        * (sin_beta * t44
-                            + l_dot * (lit::<Real>(1.0) - lit::<Real>(2.0) * t45))
-                        - t9 * t46) + t41 * t48);
-            dforces_dq[(2, 2)] = t43
-                * (t7
-                    * (sin_alpha * (lit::<Real>(2.0) * t50 - sin_alpha * (-t52 - t54))
-                        - t59)
-                    - t20
-                        * (cos_alpha * t61
-                            - cos_beta * (sin_alpha * t68 - t69 - l_dot * t49)));
-            dforces_dq[(2, 3)] = t43
-                * (t6 * (t57 - t52)
-                    - sin_alpha
-                        * (l
-                            * (cos_beta
-                                * (t74 + l_dot * t76
-                                    - l
-                                        * (alpha_dot * t77 + cos_beta * t49 * beta_dot * beta_dot))
-                                + beta_dot * (t79 - t1 * t81)) + t9 * (t83 - t9 * t81))
-                    - t85);
-            dforces_dq[(2, 4)] = k_d
-                * (cos_beta
-                    * (l
-                        * (sin_alpha
-                            * (sin_alpha * (beta_dot * t94 - t96)
-                                + alpha_dot
-                                    * (t1 * t49 + sin_beta * (t97 + l * t76 + t29 * t49)))
-                            + beta_dot * (t86 * t98 + t103)) + t3 * t107 - t108)
-                    + t1 * (t106 - t109) + t35 * t84);
-            dforces_dq[(3, 2)] = -t43
-                * (cos_alpha
-                    * (l
-                        * (sin_alpha * (t7 * (-t54 - t71) - alpha_dot * t45 * t68)
-                            + t5 * t110) + t16 * t19 - t9 * t111) + t6 * t113);
-            dforces_dq[(3, 3)] = -(cos_alpha
+                        * (beta_dot * cos_alpha * t11
+                            - cos_beta
+                                * (alpha_dot
+                                    * (l * (cos_alpha * t20 - t7 * t24) + t9 * t24 + t25)
+                                    + cos_alpha * t12 * (t2 + t27))) + t9 * cos_alpha * t16));
+        dforces_dq[(0, 4)] = k_d
+            * (t18
                 * (l
-                    * (cos_beta * (t74 - alpha_dot * t18 * t48)
-                        + beta_dot * (t79 - t1 * t114)) + t9 * (t83 - t115)) + t9 * t51
-                - l * (t7 * (t112 - t52) - l_dot * t45 * t49 * t88) - t19 * (t9 + t25))
-                * t117;
-            dforces_dq[(3, 4)] = t116
-                * (cos_alpha
-                    * (cos_beta
-                        * (sin_alpha
-                            * (t3 * t105
+                    * (sin_alpha
+                        * (beta_dot * (cos_beta * t31 - t33 - sin_alpha * l_dot)
+                            - (sin_alpha * t32 - cos_alpha * t26) * t34)
+                        + sin_beta * alpha_dot * (t6 + t10 * cos_alpha))
+                    + l_dot * t16 * t35)
+                + t19 * (l_dot * t35 + l * (sin_beta * t36 + cos_beta * t12)));
+        dforces_dq[(1, 2)] = -beta_dot * t42 * t43;
+        dforces_dq[(1, 4)] = k_d
+            * (t39
+                * (t1
+                    * (sin_beta * t44
+                        + l_dot * (lit::<Real>(1.0) - lit::<Real>(2.0) * t45))
+                    - t9 * t46) + t41 * t48);
+        dforces_dq[(2, 2)] = t43
+            * (t7
+                * (sin_alpha * (lit::<Real>(2.0) * t50 - sin_alpha * (-t52 - t54)) - t59)
+                - t20
+                    * (cos_alpha * t61
+                        - cos_beta * (sin_alpha * t68 - t69 - l_dot * t49)));
+        dforces_dq[(2, 3)] = t43
+            * (t6 * (t57 - t52)
+                - sin_alpha
+                    * (l
+                        * (cos_beta
+                            * (t74 + l_dot * t76
                                 - l
-                                    * (t96
-                                        + beta_dot
-                                            * (cos_beta * (t49 * (t53 - t70) - t71 - t18 * t31) + t118
-                                                - t119))) + sin_beta * t32 * t110) + t1 * t111 - t11 * t19)
-                    + sin_beta * t6 * t113);
-            dforces_dq[(4, 2)] = k_d
-                * (sin_beta
-                    * (t9 * t109 + sin_alpha * t84
-                        - l
-                            * (beta_dot
-                                * (sin_beta * (-t58 - lit::<Real>(2.0) * t55) + t120)
+                                    * (alpha_dot * t77 + cos_beta * t49 * beta_dot * beta_dot))
+                            + beta_dot * (t79 - t1 * t81)) + t9 * (t83 - t9 * t81))
+                - t85);
+        dforces_dq[(2, 4)] = k_d
+            * (cos_beta
+                * (l
+                    * (sin_alpha
+                        * (sin_alpha * (beta_dot * t94 - t96)
+                            + alpha_dot
+                                * (t1 * t49 + sin_beta * (t97 + l * t76 + t29 * t49)))
+                        + beta_dot * (t86 * t98 + t103)) + t3 * t107 - t108)
+                + t1 * (t106 - t109) + t35 * t84);
+        dforces_dq[(3, 2)] = -t43
+            * (cos_alpha
+                * (l
+                    * (sin_alpha * (t7 * (-t54 - t71) - alpha_dot * t45 * t68)
+                        + t5 * t110) + t16 * t19 - t9 * t111) + t6 * t113);
+        dforces_dq[(3, 3)] = -(cos_alpha
+            * (l
+                * (cos_beta * (t74 - alpha_dot * t18 * t48)
+                    + beta_dot * (t79 - t1 * t114)) + t9 * (t83 - t115)) + t9 * t51
+            - l * (t7 * (t112 - t52) - l_dot * t45 * t49 * t88) - t19 * (t9 + t25))
+            * t117;
+        dforces_dq[(3, 4)] = t116
+            * (cos_alpha
+                * (cos_beta
+                    * (sin_alpha
+                        * (t3 * t105
+                            - l
+                                * (t96
+                                    + beta_dot
+                                        * (cos_beta * (t49 * (t53 - t70) - t71 - t18 * t31) + t118
+                                            - t119))) + sin_beta * t32 * t110) + t1 * t111 - t11 * t19)
+                + sin_beta * t6 * t113);
+        dforces_dq[(4, 2)] = k_d
+            * (sin_beta
+                * (t9 * t109 + sin_alpha * t84
+                    - l
+                        * (beta_dot * (sin_beta * (-t58 - lit::<Real>(2.0) * t55) + t120)
+                            - sin_alpha
+                                * (alpha_dot
+                                    * (sin_alpha
+                                        * (l
+                                            * (alpha_dot * (sin_beta * sin_beta * t63 - t56 - t62)
+                                                + t8 * t72) + l_dot * t121)
+                                        - cos_beta * (l * t8 * t49 - t97) - t18 * t32 * t122
+                                        - t49 * t123) + sin_alpha * t7 * (t57 + t124 - t71))))
+                - t1 * (t100 + t125) - cos_beta * t37 * t41);
+        dforces_dq[(4, 3)] = sin_beta * t116
+            * (t85
+                + sin_alpha
+                    * (l
+                        * (alpha_dot
+                            * (l * (alpha_dot * t49 * t122 - cos_beta * t7 * t18)
                                 - sin_alpha
-                                    * (alpha_dot
-                                        * (sin_alpha
-                                            * (l
-                                                * (alpha_dot * (sin_beta * sin_beta * t63 - t56 - t62)
-                                                    + t8 * t72) + l_dot * t121)
-                                            - cos_beta * (l * t8 * t49 - t97) - t18 * t32 * t122
-                                            - t49 * t123) + sin_alpha * t7 * (t57 + t124 - t71))))
-                    - t1 * (t100 + t125) - cos_beta * t37 * t41);
-            dforces_dq[(4, 3)] = sin_beta * t116
-                * (t85
-                    + sin_alpha
-                        * (l
-                            * (alpha_dot
-                                * (l * (alpha_dot * t49 * t122 - cos_beta * t7 * t18)
-                                    - sin_alpha
-                                        * (t91
-                                            + t49 * (l * (t88 * t122 - t8 * t89) - cos_alpha * t126)
-                                            - t18
-                                                * (l * (t36 * t122 + t8 * t92) + sin_alpha * t126 - t93))
-                                    - t18 * t123)
-                                + t7
-                                    * (cos_alpha * (t18 * (sin_alpha * (t47 - t29) - t10) - t71)
-                                        - t49 * (t4 * t29 - t4 * t47)))
-                            + l_dot
-                                * (t78 * t89 - l_dot * (t49 * t122 - sin_alpha * t121)))
-                    - t32 * (cos_beta * (t99 - t52) + t56 * t123));
-            dforces_dq[(4, 4)] = -t116
-                * (sin_beta
-                    * (l_dot * (t120 + sin_beta * t107) - t108
-                        - l
-                            * (beta_dot
-                                * (sin_alpha * (t32 * t49 * t87 - sin_alpha * t94) - t103
-                                    - t98 * t122)
-                                - alpha_dot * t35
-                                    * (t97 - cos_beta * (sin_alpha * t95 - t69 - t26 * t49))))
-                    + l_dot * (t125 - t109)
-                    - sin_alpha * (t19 * (t33 + t93) - cos_alpha * t32 * t51));
-            let mut dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
-            dforces_dqd[(0, 0)] = -(k_d * t128
-                + t129 * (lit::<Real>(1.0) - (x_dot * t129).tanh().powi(2)) * F_cx
-                + b_x);
-            dforces_dqd[(0, 2)] = t130;
-            dforces_dqd[(0, 3)] = t132;
-            dforces_dqd[(0, 4)] = t133;
-            dforces_dqd[(1, 1)] = -(k_d * t42
-                + t129 * (lit::<Real>(1.0) - (y_dot * t129).tanh().powi(2)) * F_cy
-                + b_y);
-            dforces_dqd[(1, 2)] = t134;
-            dforces_dqd[(1, 4)] = t135;
-            dforces_dqd[(2, 0)] = t130;
-            dforces_dqd[(2, 1)] = t134;
-            dforces_dqd[(2, 2)] = -(k_d
-                * (t41 + t106 + cos_beta * (t98 + cos_beta * t136)) + b_l);
-            dforces_dqd[(2, 3)] = t137;
-            dforces_dqd[(2, 4)] = t140;
-            dforces_dqd[(3, 0)] = t132;
-            dforces_dqd[(3, 2)] = t137;
-            dforces_dqd[(3, 3)] = -(t45
-                * (t51 + t112
-                    - cos_alpha
-                        * (t115 + cos_alpha * (t112 + t124 - t52)
-                            + l * (t5 * t18 * t80 - t7 * t114))) * t141 + c_s);
-            dforces_dqd[(3, 4)] = t142;
-            dforces_dqd[(4, 0)] = t133;
-            dforces_dqd[(4, 1)] = t135;
-            dforces_dqd[(4, 2)] = t140;
-            dforces_dqd[(4, 3)] = t142;
-            dforces_dqd[(4, 4)] = -(c_s
-                + t141 * (t41 + t125 + sin_beta * (t120 + sin_beta * t136)));
-            (dforces_dq, dforces_dqd)
-        })
+                                    * (t91
+                                        + t49 * (l * (t88 * t122 - t8 * t89) - cos_alpha * t126)
+                                        - t18
+                                            * (l * (t36 * t122 + t8 * t92) + sin_alpha * t126 - t93))
+                                - t18 * t123)
+                            + t7
+                                * (cos_alpha * (t18 * (sin_alpha * (t47 - t29) - t10) - t71)
+                                    - t49 * (t4 * t29 - t4 * t47)))
+                        + l_dot * (t78 * t89 - l_dot * (t49 * t122 - sin_alpha * t121)))
+                - t32 * (cos_beta * (t99 - t52) + t56 * t123));
+        dforces_dq[(4, 4)] = -t116
+            * (sin_beta
+                * (l_dot * (t120 + sin_beta * t107) - t108
+                    - l
+                        * (beta_dot
+                            * (sin_alpha * (t32 * t49 * t87 - sin_alpha * t94) - t103
+                                - t98 * t122)
+                            - alpha_dot * t35
+                                * (t97 - cos_beta * (sin_alpha * t95 - t69 - t26 * t49))))
+                + l_dot * (t125 - t109)
+                - sin_alpha * (t19 * (t33 + t93) - cos_alpha * t32 * t51));
+        let mut dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
+        dforces_dqd[(0, 0)] = -(k_d * t128
+            + t129 * (lit::<Real>(1.0) - (x_dot * t129).tanh().powi(2)) * F_cx + b_x);
+        dforces_dqd[(0, 2)] = t130;
+        dforces_dqd[(0, 3)] = t132;
+        dforces_dqd[(0, 4)] = t133;
+        dforces_dqd[(1, 1)] = -(k_d * t42
+            + t129 * (lit::<Real>(1.0) - (y_dot * t129).tanh().powi(2)) * F_cy + b_y);
+        dforces_dqd[(1, 2)] = t134;
+        dforces_dqd[(1, 4)] = t135;
+        dforces_dqd[(2, 0)] = t130;
+        dforces_dqd[(2, 1)] = t134;
+        dforces_dqd[(2, 2)] = -(k_d * (t41 + t106 + cos_beta * (t98 + cos_beta * t136))
+            + b_l);
+        dforces_dqd[(2, 3)] = t137;
+        dforces_dqd[(2, 4)] = t140;
+        dforces_dqd[(3, 0)] = t132;
+        dforces_dqd[(3, 2)] = t137;
+        dforces_dqd[(3, 3)] = -(t45
+            * (t51 + t112
+                - cos_alpha
+                    * (t115 + cos_alpha * (t112 + t124 - t52)
+                        + l * (t5 * t18 * t80 - t7 * t114))) * t141 + c_s);
+        dforces_dqd[(3, 4)] = t142;
+        dforces_dqd[(4, 0)] = t133;
+        dforces_dqd[(4, 1)] = t135;
+        dforces_dqd[(4, 2)] = t140;
+        dforces_dqd[(4, 3)] = t142;
+        dforces_dqd[(4, 4)] = -(c_s
+            + t141 * (t41 + t125 + sin_beta * (t120 + sin_beta * t136)));
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

@@ -344,11 +344,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        Ok({
-            let mut forces = SVector::<Real, 2>::zeros();
-            forces[0] = u[0];
-            forces
-        })
+        let mut forces = SVector::<Real, 2>::zeros();
+        forces[0] = u[0];
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -364,11 +362,9 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
-            let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
+        let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

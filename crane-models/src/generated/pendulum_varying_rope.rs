@@ -429,12 +429,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
                 found: u.len(),
             });
         }
-        Ok({
-            let mut forces = SVector::<Real, 3>::zeros();
-            forces[0] = u[0];
-            forces[1] = u[1];
-            forces
-        })
+        let mut forces = SVector::<Real, 3>::zeros();
+        forces[0] = u[0];
+        forces[1] = u[1];
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -450,11 +448,9 @@ impl LagrangianModel<3> for PendulumVaryingRope {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 3, 3>::zeros();
-            let dforces_dqd = SMatrix::<Real, 3, 3>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 3, 3>::zeros();
+        let dforces_dqd = SMatrix::<Real, 3, 3>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

@@ -260,10 +260,8 @@ impl LagrangianModel<1> for SimplePendulum {
                 found: u.len(),
             });
         }
-        Ok({
-            let forces = SVector::<Real, 1>::zeros();
-            forces
-        })
+        let forces = SVector::<Real, 1>::zeros();
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -279,11 +277,9 @@ impl LagrangianModel<1> for SimplePendulum {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 1, 1>::zeros();
-            let dforces_dqd = SMatrix::<Real, 1, 1>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 1, 1>::zeros();
+        let dforces_dqd = SMatrix::<Real, 1, 1>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

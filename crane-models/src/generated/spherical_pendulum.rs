@@ -368,10 +368,8 @@ impl LagrangianModel<2> for SphericalPendulum {
                 found: u.len(),
             });
         }
-        Ok({
-            let forces = SVector::<Real, 2>::zeros();
-            forces
-        })
+        let forces = SVector::<Real, 2>::zeros();
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -387,11 +385,9 @@ impl LagrangianModel<2> for SphericalPendulum {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
-            let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
+        let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(

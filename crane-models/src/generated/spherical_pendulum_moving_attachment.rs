@@ -619,13 +619,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        Ok({
-            let mut forces = SVector::<Real, 5>::zeros();
-            forces[0] = u[0];
-            forces[1] = u[1];
-            forces[2] = u[2];
-            forces
-        })
+        let mut forces = SVector::<Real, 5>::zeros();
+        forces[0] = u[0];
+        forces[1] = u[1];
+        forces[2] = u[2];
+        Ok(forces)
     }
 
     fn generalized_forces_derivatives<Real: RealField + Copy>(
@@ -641,11 +639,9 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        Ok({
-            let dforces_dq = SMatrix::<Real, 5, 5>::zeros();
-            let dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
-            (dforces_dq, dforces_dqd)
-        })
+        let dforces_dq = SMatrix::<Real, 5, 5>::zeros();
+        let dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
+        Ok((dforces_dq, dforces_dqd))
     }
 
     fn dissipation<Real: RealField + Copy>(
