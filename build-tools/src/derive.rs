@@ -334,12 +334,8 @@ impl AppliedForces<'_> {
                 input_matrix[i][j] = alg.diff(&total[i], u).map_err(failed(span))?;
             }
             if input_matrix.iter().all(|row| row[j].is_zero()) {
-                let at = model
-                    .inputs
-                    .get(j)
-                    .map_or(model.kinetic.span, |i| i.name.span);
                 return Err(model.error(
-                    at,
+                    input_span(model, j),
                     format!(
                         "input `{}` is used nowhere: no force of [forces] depends on it",
                         model.input_names()[j]
@@ -543,12 +539,8 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
         let input = values(&mut evaluator, &d.input_matrix);
         if let Some(j) = dependent_column(&input) {
             let names = model.input_names();
-            let span = model
-                .inputs
-                .get(j)
-                .map_or(model.kinetic.span, |i| i.name.span);
             return Err(model.error(
-                span,
+                input_span(model, j),
                 format!(
                     "ambiguous actuation: the input map's column of `{}` is a combination of the columns of {} at q = ({}), so the inputs cannot be told apart by their effect",
                     names[j],
@@ -590,6 +582,14 @@ fn values(evaluator: &mut Evaluator, matrix: &Matrix) -> Vec<Vec<f64>> {
         .iter()
         .map(|row| row.iter().map(|p| evaluator.poly(p)).collect())
         .collect()
+}
+
+/// Where input `j` is declared; T for the `actuated = true` shorthand, which declares none.
+fn input_span(model: &ModelFile, j: usize) -> crate::diagnostic::Span {
+    model
+        .inputs
+        .get(j)
+        .map_or(model.kinetic.span, |i| i.name.span)
 }
 
 fn shown(model: &ModelFile, q: &[f64]) -> String {

@@ -481,15 +481,16 @@ fn equilibrium_inputs(
     gravity: &DVector<f64>,
 ) -> Result<Vec<f64>, String> {
     let m = input.ncols();
+    // without inputs there is nothing to solve; the caller's q̈ check says whether q holds
+    if m == 0 {
+        return Ok(Vec::new());
+    }
     let unforced = model
         .generalized_forces(params, q, qd, &vec![0.0; m])
         .map_err(|e| e.to_string())?;
     let moving = model.evaluate(params, q, qd).map_err(|e| e.to_string())?;
     let needed = gravity + &moving.coriolis_matrix * DVector::from_column_slice(qd)
         - DVector::from_column_slice(&unforced);
-    if m == 0 {
-        return Ok(Vec::new());
-    }
     let svd = input.clone().svd(true, true);
     let u = svd
         .solve(
@@ -499,27 +500,20 @@ fn equilibrium_inputs(
         .map_err(|e| e.to_owned())?;
     let residual = input * &u - &needed;
     let tolerance = 1e-9 * (1.0 + needed.amax());
-    let unheld: Vec<&str> = (0..q.len())
+    let unheld: Vec<usize> = (0..q.len())
         .filter(|&i| residual[i].abs() > tolerance)
-        .map(|i| model.coordinates()[i].name)
         .collect();
     if qd.iter().all(|v| *v == 0.0) && !unheld.is_empty() {
+        let forces: Vec<f64> = unheld.iter().map(|&i| residual[i]).collect();
+        let names: Vec<&str> = unheld
+            .iter()
+            .map(|&i| model.coordinates()[i].name)
+            .collect();
         return Err(format!(
             "(q, u) is not an equilibrium: no inputs hold q, the best (least-squares) ones \
-             leave a force of {:?} on {}; choose q with the unactuated coordinates at rest, or \
-             give --u",
-            unheld
-                .iter()
-                .map(|name| {
-                    let i = model
-                        .coordinates()
-                        .iter()
-                        .position(|c| c.name == *name)
-                        .unwrap_or(0);
-                    residual[i]
-                })
-                .collect::<Vec<_>>(),
-            unheld.join(", ")
+             leave a force of {forces:?} on {}; choose q with the unactuated coordinates at rest, \
+             or give --u",
+            names.join(", ")
         ));
     }
     Ok(u.iter().copied().collect())
