@@ -68,7 +68,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         pub struct #type_name;
 
         impl LagrangianModel<#size> for #type_name {
-            type Params<Real: RealField + Copy> = Params<Real>;
+            type Params<Real: SimdRealField + Copy> = Params<Real>;
 
             const ID: &'static str = #id;
             const NAME: &'static str = #name;
@@ -79,14 +79,14 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
             const INPUTS: &'static [InputInfo] = &[#(#inputs)*];
             const CHOLESKY_PATTERN: [[bool; #size]; #size] = #pattern;
 
-            fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+            fn params_from_values<Real: SimdRealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
                 if values.len() != #param_count {
                     return None;
                 }
                 Some(Params { #(#param_names: values[#param_indices],)* #marker })
             }
 
-            fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+            fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
                 vec![#(params.#param_names),*]
             }
 
@@ -94,12 +94,13 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         }
     };
     let lit = mentions(&items, "lit").then(|| quote! { lit, });
+    let zeros = mentions(&items, "zeros").then(|| quote! { zeros, });
     quote! {
         #(#![doc = #module_doc])*
         #![allow(non_snake_case, clippy::all)]
 
-        use ::crane_models::runtime::{#lit CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo};
-        use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+        use ::crane_models::runtime::{#lit CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo, #zeros};
+        use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
         #items
     }
@@ -303,7 +304,7 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         (returns, body)
     };
     quote! {
-        fn #name<Real: RealField + Copy>(#params: &Params<Real>, #(#arguments),*) -> #returns {
+        fn #name<Real: SimdRealField + Copy>(#params: &Params<Real>, #(#arguments),*) -> #returns {
             #body
         }
     }
@@ -746,12 +747,12 @@ impl<'a> Printer<'a> {
         match (sin, cos) {
             (Some(s), Some(c)) => {
                 self.statements
-                    .push(quote! { let (#sin_name, #cos_name) = #arg.sin_cos(); });
+                    .push(quote! { let (#sin_name, #cos_name) = #arg.simd_sin_cos(); });
                 self.bound.insert(s, sin_name);
                 self.bound.insert(c, cos_name);
             }
-            (Some(s), None) => self.bind(s, sin_name, quote! { #arg.sin() }),
-            (None, Some(c)) => self.bind(c, cos_name, quote! { #arg.cos() }),
+            (Some(s), None) => self.bind(s, sin_name, quote! { #arg.simd_sin() }),
+            (None, Some(c)) => self.bind(c, cos_name, quote! { #arg.simd_cos() }),
             (None, None) => {}
         }
     }
@@ -795,12 +796,12 @@ impl<'a> Printer<'a> {
         };
         let size = index(n);
         let zeros = match shape {
-            Shape::Vector => quote! { SVector::<Real, #size>::zeros() },
+            Shape::Vector => quote! { zeros::<Real, #size, 1>() },
             Shape::InputColumns => {
                 let m = index(self.names.inputs.len());
                 quote! { DMatrix::<Real>::zeros(#size, #m) }
             }
-            _ => quote! { SMatrix::<Real, #size, #size>::zeros() },
+            _ => quote! { zeros::<Real, #size, #size>() },
         };
         let mut statements = vec![quote! { #binding = #zeros; }];
         statements.extend(sets);
@@ -835,30 +836,30 @@ impl<'a> Printer<'a> {
             }
             Node::Sin(x) => {
                 let x = self.operand(*x);
-                quote! { #x.sin() }
+                quote! { #x.simd_sin() }
             }
             Node::Cos(x) => {
                 let x = self.operand(*x);
-                quote! { #x.cos() }
+                quote! { #x.simd_cos() }
             }
             Node::Sqrt(x) => {
                 let x = self.operand(*x);
-                quote! { #x.sqrt() }
+                quote! { #x.simd_sqrt() }
             }
             Node::Root(x, n) => {
                 let x = self.operand(*x);
                 let e = float(1.0 / f64::from(*n));
-                quote! { #x.powf(lit::<Real>(#e)) }
+                quote! { #x.simd_powf(lit::<Real>(#e)) }
             }
             Node::Apply(f, x) => {
                 let x = self.operand(*x);
                 let method = format_ident!(
                     "{}",
                     match f {
-                        Elementary::Tanh => "tanh",
-                        Elementary::Exp => "exp",
-                        Elementary::Abs => "abs",
-                        Elementary::Sign => "signum",
+                        Elementary::Tanh => "simd_tanh",
+                        Elementary::Exp => "simd_exp",
+                        Elementary::Abs => "simd_abs",
+                        Elementary::Sign => "simd_signum",
                     }
                 );
                 quote! { #x.#method() }
@@ -876,7 +877,7 @@ impl<'a> Printer<'a> {
                     let x = self.operand(*x);
                     // exponents are bounded by MAX_POWER, far inside i32
                     let k = Literal::i32_unsuffixed(*k as i32);
-                    quote! { #x.powi(#k) }
+                    quote! { #x.simd_powi(#k) }
                 }
             }
             Node::Mul(factors) => {

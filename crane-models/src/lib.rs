@@ -11,6 +11,7 @@
 // and in crates that expand `crane_derive::model!`.
 extern crate self as crane_models;
 
+pub mod batch;
 #[rustfmt::skip] // generated files are formatted by the generator, byte for byte
 pub mod generated;
 pub mod runtime;

@@ -1,14 +1,22 @@
 //! The runtime every generated model plugs into: one trait, its metadata types, forward
 //! dynamics, and an object-safe `f64` view for registries and command-line tools.
 
-use nalgebra::{DMatrix, DVector, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, DVector, RealField, SMatrix, SVector, SimdRealField};
 use std::fmt;
 use std::marker::PhantomData;
 
 /// An `f64` constant as the scalar type (exact for `f64`, the real part for duals).
 #[inline(always)]
-pub fn lit<Real: RealField>(value: f64) -> Real {
+pub fn lit<Real: SimdRealField>(value: f64) -> Real {
     nalgebra::convert(value)
+}
+
+/// A matrix of zeros, built as an array: nalgebra's `zeros()` fills through an iterator,
+/// which the compiler reduces to plain stores for `f64` but not for SIMD lanes, where it
+/// costs a stack round trip per entry.
+#[inline(always)]
+pub fn zeros<Real: SimdRealField + Copy, const R: usize, const C: usize>() -> SMatrix<Real, R, C> {
+    SMatrix::from_data(nalgebra::ArrayStorage([[Real::zero(); R]; C]))
 }
 
 /// The interval a coordinate must stay in.
@@ -164,10 +172,11 @@ impl std::error::Error for ModelError {}
 /// A Lagrangian model with `N` generalized coordinates:
 /// `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ`, with C in Christoffel form (Ṁ − 2C skew-symmetric).
 ///
-/// Every function is generic over the scalar, so `f32`, `f64` and dual numbers work.
+/// Every function is generic over the scalar, so `f32`, `f64`, dual numbers and SIMD lanes
+/// ([`crate::batch`]) work; forward dynamics and what needs a comparison, over `RealField`.
 pub trait LagrangianModel<const N: usize> {
     /// The parameter struct, generic over the scalar.
-    type Params<Real: RealField + Copy>: Clone + fmt::Debug;
+    type Params<Real: SimdRealField + Copy>: Clone + fmt::Debug;
 
     /// Model id: the model file's stem.
     const ID: &'static str;
@@ -188,28 +197,30 @@ pub trait LagrangianModel<const N: usize> {
     const CHOLESKY_PATTERN: [[bool; N]; N];
 
     /// Parameters from values in [`Self::PARAMETERS`] order; `None` on a length mismatch.
-    fn params_from_values<Real: RealField + Copy>(values: &[Real]) -> Option<Self::Params<Real>>;
+    fn params_from_values<Real: SimdRealField + Copy>(
+        values: &[Real],
+    ) -> Option<Self::Params<Real>>;
     /// Parameter values in [`Self::PARAMETERS`] order.
-    fn params_values<Real: RealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
+    fn params_values<Real: SimdRealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
 
     /// Mass matrix M(q), symmetric positive definite inside the domain.
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
     /// Coriolis/centrifugal matrix C(q, q̇) from Christoffel symbols of the first kind.
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
     /// Gravity vector G(q) = ∂V/∂q.
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> SVector<Real, N>;
     /// Ṁ(q, q̇) = Σ_k ∂M/∂q_k q̇_k.
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
@@ -217,36 +228,36 @@ pub trait LagrangianModel<const N: usize> {
     /// (M, C, G) in one pass that shares every sin, cos and subexpression: what
     /// simulation needs per step.
     #[allow(clippy::type_complexity)]
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>, SVector<Real, N>);
     /// (M, C q̇, G) in one pass: what forward dynamics needs, without forming C.
     #[allow(clippy::type_complexity)]
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> (SMatrix<Real, N, N>, SVector<Real, N>, SVector<Real, N>);
     /// ∂G/∂q = ∂²V/∂q² (symmetric), for linearisation.
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
     /// Kinetic energy T(q, q̇).
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> Real;
     /// Potential energy V(q).
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> Real;
     /// Inverse dynamics τ = ID(q, q̇, q̈) = M(q) q̈ + C(q, q̇) q̇ + G(q).
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
@@ -254,7 +265,7 @@ pub trait LagrangianModel<const N: usize> {
     ) -> SVector<Real, N>;
     /// (∂ID/∂q, ∂ID/∂q̇) at any state, in one pass; row i is the derivative of τ_i.
     #[allow(clippy::type_complexity)]
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
@@ -262,13 +273,13 @@ pub trait LagrangianModel<const N: usize> {
     ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>);
 
     /// B(q) = ∂τ/∂u (N × number of inputs): how the inputs enter the generalized forces.
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> DMatrix<Real>;
     /// τ(q, q̇, u) = B(q) u + Q(q, q̇) − ∂D/∂q̇: every generalized force but C q̇ and G (the
     /// inputs, the applied forces and dissipation); an error when u has not one value per input.
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
@@ -276,20 +287,20 @@ pub trait LagrangianModel<const N: usize> {
     ) -> Result<SVector<Real, N>, ModelError>;
     /// (∂τ/∂q, ∂τ/∂q̇) of [`Self::generalized_forces`] in one pass.
     #[allow(clippy::type_complexity)]
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
         u: &[Real],
     ) -> Result<(SMatrix<Real, N, N>, SMatrix<Real, N, N>), ModelError>;
     /// The Rayleigh dissipation function D(q, q̇) (zero for a model without one).
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
     ) -> Real;
     /// R(q) = ∂²D/∂q̇², symmetric positive semidefinite: D = ½ q̇ᵀ R q̇.
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
@@ -469,13 +480,14 @@ pub fn solve_positive_definite<Real: RealField + Copy, const N: usize>(
     StructuredCholesky::new(m, pattern).map(|factor| factor.solve(b))
 }
 
-/// The Cholesky factor L (M = L Lᵀ) of a symmetric positive definite M with a known
-/// structure, computed once and applied to any number of right-hand sides.
+/// The Cholesky factorisation M = L D Lᵀ of a symmetric positive definite M with a known
+/// structure, computed once and applied to any number of right-hand sides. Generic over
+/// SIMD lanes too: [`Self::factor`] factors one M per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StructuredCholesky<Real: RealField + Copy, const N: usize> {
-    /// U = Lᵀ, so the sums over k run down contiguous columns.
+pub struct StructuredCholesky<Real: SimdRealField + Copy, const N: usize> {
+    /// U = Lᵀ above its unit diagonal, so the sums over k run down contiguous columns.
     u: SMatrix<Real, N, N>,
-    /// The reciprocal of each diagonal entry, so each row costs one division.
+    /// 1 / d_j for the diagonal D, so each pivot costs one division.
     inverse_diagonal: SVector<Real, N>,
 }
 
@@ -484,19 +496,39 @@ impl<Real: RealField + Copy, const N: usize> StructuredCholesky<Real, N> {
     /// positive (or NaN).
     #[inline(always)]
     pub fn new(m: &SMatrix<Real, N, N>, pattern: &[[bool; N]; N]) -> Option<Self> {
-        // entries outside the pattern stay exactly zero, so the sums need no test of their own
-        let mut u = SMatrix::<Real, N, N>::zeros();
-        let mut inverse_diagonal = SVector::<Real, N>::zeros();
+        let (factor, positive) = Self::factor(m, pattern);
+        positive.then_some(factor)
+    }
+}
+
+impl<Real: SimdRealField + Copy, const N: usize> StructuredCholesky<Real, N> {
+    /// Factors `m` in every lane, computing only the entries `pattern` allows, with a mask of
+    /// the lanes whose pivots were all positive (NaN is not). A failed lane goes on with
+    /// pivot 1, so the other lanes are unaffected and nothing traps; its factor means nothing.
+    ///
+    /// The factor is square-root free, M = L D Lᵀ with L unit lower triangular: the pivots
+    /// form a chain in which each waits for the one before, and a square root on that chain
+    /// costs as much again as the division.
+    #[inline(always)]
+    pub fn factor(m: &SMatrix<Real, N, N>, pattern: &[[bool; N]; N]) -> (Self, Real::SimdBool) {
+        // entries outside the pattern stay exactly zero and are never summed over
+        let mut u = zeros::<Real, N, N>();
+        let mut inverse_diagonal = zeros::<Real, N, 1>();
+        let zero = Real::zero();
+        let one = Real::one();
+        let mut positive = one.simd_gt(zero);
+        let mut pivots = zeros::<Real, N, 1>();
         for j in 0..N {
             let mut pivot = m[(j, j)];
             for k in 0..j {
-                pivot -= u[(k, j)] * u[(k, j)];
+                pivot -= u[(k, j)] * u[(k, j)] * pivots[k];
             }
             // NaN compares false, so it is refused with every pivot that is not positive
-            if pivot.partial_cmp(&Real::zero()) != Some(std::cmp::Ordering::Greater) {
-                return None;
-            }
-            let inverse = Real::one() / pivot.sqrt();
+            let this = pivot.simd_gt(zero);
+            positive = positive & this;
+            let pivot = pivot.select(this, one);
+            pivots[j] = pivot;
+            let inverse = one / pivot;
             inverse_diagonal[j] = inverse;
             for i in j + 1..N {
                 if !pattern[i][j] {
@@ -504,28 +536,33 @@ impl<Real: RealField + Copy, const N: usize> StructuredCholesky<Real, N> {
                 }
                 let mut s = m[(i, j)];
                 for k in 0..j {
-                    s -= u[(k, i)] * u[(k, j)];
+                    s -= u[(k, i)] * u[(k, j)] * pivots[k];
                 }
                 u[(j, i)] = s * inverse;
             }
         }
-        Some(StructuredCholesky {
-            u,
-            inverse_diagonal,
-        })
+        (
+            StructuredCholesky {
+                u,
+                inverse_diagonal,
+            },
+            positive,
+        )
     }
 
     /// x with M x = b.
     #[inline(always)]
     pub fn solve(&self, b: &SVector<Real, N>) -> SVector<Real, N> {
         let (u, inverse_diagonal) = (&self.u, &self.inverse_diagonal);
-        // L y = b, then Lᵀ x = y
+        // L y = b, D z = y, then Lᵀ x = z
         let mut x = *b;
         for i in 0..N {
             for k in 0..i {
                 let t = u[(k, i)] * x[k];
                 x[i] -= t;
             }
+        }
+        for i in 0..N {
             x[i] *= inverse_diagonal[i];
         }
         for i in (0..N).rev() {
@@ -533,7 +570,6 @@ impl<Real: RealField + Copy, const N: usize> StructuredCholesky<Real, N> {
                 let t = u[(i, k)] * x[k];
                 x[i] -= t;
             }
-            x[i] *= inverse_diagonal[i];
         }
         x
     }
@@ -1010,5 +1046,37 @@ mod tests {
         assert!(solve_positive_definite(&singular, &b, &full).is_none());
         let nan = SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0);
         assert!(solve_positive_definite(&nan, &b, &full).is_none());
+    }
+
+    /// Lanes factor independently: an indefinite or NaN lane is flagged alone, and every
+    /// positive definite lane solves as if it were factored by itself.
+    #[test]
+    fn each_lane_is_factored_on_its_own() {
+        use crate::batch::Lanes;
+        use nalgebra::{SimdBool, SimdValue};
+        let full = [[true; 2]; 2];
+        let matrices = [
+            SMatrix::<f64, 2, 2>::new(4.0, 1.0, 1.0, 3.0),
+            SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 1.0),
+            SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0),
+            SMatrix::<f64, 2, 2>::new(2.0, -0.5, -0.5, 9.0),
+        ];
+        let m = SMatrix::<Lanes, 2, 2>::from_fn(|i, j| {
+            Lanes::from(std::array::from_fn(|lane| matrices[lane][(i, j)]))
+        });
+        let b = SVector::<Lanes, 2>::new(Lanes::splat(1.0), Lanes::splat(-2.0));
+        let (factor, positive) = StructuredCholesky::factor(&m, &full);
+        assert_eq!(positive.bitmask(), 0b1001);
+        let x = factor.solve(&b);
+        for lane in [0, 3] {
+            let alone =
+                solve_positive_definite(&matrices[lane], &SVector::from([1.0, -2.0]), &full)
+                    .unwrap();
+            let ours = x.map(|v| v.extract(lane));
+            assert!(
+                (ours - alone).amax() < 1e-15,
+                "lane {lane}: {ours} vs {alone}"
+            );
+        }
     }
 }

@@ -1057,12 +1057,14 @@ mod interpret {
                         let a = m.args.iter().nth(k).ok_or("a missing argument")?;
                         self.eval(a)?.scalar()
                     };
+                    // the generated code calls the SIMD-capable names, `simd_sin` for `sin`
                     let method = m.method.to_string();
+                    let method = method.strip_prefix("simd_").unwrap_or(&method);
                     if method == "sin_cos" {
                         let (sin, cos) = x.sin_cos();
                         return Ok(Value::Tuple(vec![sin, cos]));
                     }
-                    Scalar(match method.as_str() {
+                    Scalar(match method {
                         "sin" => x.sin(),
                         "cos" => x.cos(),
                         "sqrt" => x.sqrt(),

@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 ///
@@ -46,7 +47,7 @@ pub struct Params<Real> {
 pub struct BifilarCranePayload;
 
 impl LagrangianModel<7> for BifilarCranePayload {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "bifilar_crane_payload";
     const NAME: &'static str = "BifilarCranePayload";
     const TITLE: &'static str = "Bifilar crane payload (sway and skew) on a translating and rotating cart";
@@ -237,7 +238,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         [true, true, true, true, true, true, true],
         [true, true, true, true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 8 {
@@ -255,14 +256,14 @@ impl LagrangianModel<7> for BifilarCranePayload {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.h0, params.b, params.c, params.m1, params.m2, params.l_p, params.l_c,
             params.g
         ]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
     ) -> SMatrix<Real, 7, 7> {
@@ -277,14 +278,14 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_c = params.l_c;
         let t0 = h0 * h0 * lit::<Real>(12.0);
         let t1 = l_p * l_p;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t2 = sin_theta * sin_theta;
         let t3 = m1 * lit::<Real>(0.08333333333333333);
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t4 = t1 * t3;
         let t5 = sin_theta * cos_theta;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t6 = sin_psi * sin_phi;
         let t7 = h0 * m1;
         let t8 = sin_phi * cos_psi;
@@ -294,7 +295,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t12 = t7 * t11;
         let t13 = cos_phi * sin_psi;
         let t14 = m1 + m2;
-        let mut mass = SMatrix::<Real, 7, 7>::zeros();
+        let mut mass = zeros::<Real, 7, 7>();
         mass[(0, 0)] = (t0 + t1 * t2) * t3;
         mass[(0, 1)] = -cos_phi * t4 * t5;
         mass[(1, 0)] = mass[(0, 1)];
@@ -343,7 +344,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -359,13 +360,13 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let h0 = params.h0;
         let m1 = params.m1;
         let l_p = params.l_p;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = l_p * l_p;
         let t1 = m1 * lit::<Real>(0.08333333333333333);
         let t2 = t0 * t1;
         let t3 = sin_theta * t2;
         let t4 = cos_theta * t3;
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t5 = theta_dot * cos_phi;
         let t6 = sin_theta * sin_theta;
         let t7 = t2 * t6;
@@ -376,7 +377,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t12 = t1 * t11;
         let t13 = sin_phi * sin_phi;
         let t14 = h0 * h0 * lit::<Real>(12.0);
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t15 = sin_phi * sin_psi;
         let t16 = cos_theta * sin_theta;
         let t17 = t1
@@ -413,7 +414,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
                     - cos_theta * (cos_psi * t36 + cos_theta * t15 * lit::<Real>(2.0)))
                 - t16);
         let t40 = alpha_dot * t39;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t41 = cos_phi * sin_psi;
         let t42 = sin_phi * sin_alpha + cos_alpha * t41;
         let t43 = m1 * h0;
@@ -434,7 +435,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t58 = sin_theta * sin_psi + cos_theta * t20;
         let t59 = t33 * t58;
         let t60 = t3 * t58;
-        let mut coriolis = SMatrix::<Real, 7, 7>::zeros();
+        let mut coriolis = zeros::<Real, 7, 7>();
         coriolis[(0, 0)] = theta_dot * t4;
         coriolis[(0, 1)] = t5 * t7 + t18;
         coriolis[(0, 2)] = t19 - t23;
@@ -463,7 +464,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
     ) -> SVector<Real, 7> {
@@ -476,12 +477,12 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m1 = params.m1;
         let m2 = params.m2;
         let g = params.g;
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = b * cos_theta;
         let t1 = cos_psi * lit::<Real>(2.0) * t0 + c * sin_psi * sin_psi;
         let t2 = b * b;
-        let a = (h0 * h0 + t2).sqrt();
+        let a = (h0 * h0 + t2).simd_sqrt();
         let t3 = lit::<Real>(1.0) / a;
         let cbeta = b * t3;
         let t4 = cos_psi * cbeta;
@@ -489,17 +490,17 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t5 = sin_psi * sbeta;
         let t6 = lit::<Real>(2.0) * a;
         let t7 = t2 - a * a;
-        let t8 = (c * (t1 - (t4 + t5) * t6) - t7).sqrt();
-        let t9 = (c * (t1 - t6 * (t4 - t5)) - t7).sqrt();
+        let t8 = (c * (t1 - (t4 + t5) * t6) - t7).simd_sqrt();
+        let t9 = (c * (t1 - t6 * (t4 - t5)) - t7).simd_sqrt();
         let t10 = t8 + t9;
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t11 = lit::<Real>(0.5) * m1 * g;
         let t12 = lit::<Real>(1.0) / t8;
         let t13 = lit::<Real>(1.0) / t9;
         let t14 = t12 + t13;
         let t15 = cos_psi * c;
         let t16 = t11 * cos_phi;
-        let mut gravity = SVector::<Real, 7>::zeros();
+        let mut gravity = zeros::<Real, 7, 1>();
         gravity[0] = cos_psi * t10 * sin_phi * t11;
         gravity[1] = (t15
             * (sin_psi * (t0 * t14 - t14 * t15 - a * cbeta * t14)
@@ -509,7 +510,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -527,19 +528,19 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_p = params.l_p;
         let t0 = m1 * lit::<Real>(0.16666666666666666);
         let t1 = l_p * l_p;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t2 = sin_theta * cos_theta;
         let t3 = t1 * t2;
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t4 = theta_dot * cos_phi;
         let t5 = phi_dot * sin_phi;
         let t6 = m1 * lit::<Real>(0.08333333333333333);
         let t7 = t1 * t6;
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t8 = phi_dot * sin_psi - alpha_dot;
         let t9 = sin_phi * psi_dot;
         let t10 = cos_phi * t8 + cos_psi * t9;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t11 = phi_dot - sin_psi * alpha_dot;
         let t12 = sin_phi * t11;
         let t13 = m1 * h0;
@@ -561,7 +562,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t29 = sin_phi * t8 - t26;
         let t30 = cos_phi * t11;
         let t31 = lit::<Real>(2.0) - t28;
-        let mut mass_dot = SMatrix::<Real, 7, 7>::zeros();
+        let mut mass_dot = zeros::<Real, 7, 7>();
         mass_dot[(0, 0)] = theta_dot * t0 * t3;
         mass_dot[(0, 1)] = ((lit::<Real>(1.0) - cos_theta * cos_theta * lit::<Real>(2.0))
             * t4 + t2 * t5) * t7;
@@ -618,7 +619,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -642,16 +643,16 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t0 = h0 * h0;
         let t1 = t0 * lit::<Real>(12.0);
         let t2 = l_p * l_p;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t3 = sin_theta * sin_theta;
         let t4 = t2 * t3;
         let t5 = m1 * lit::<Real>(0.08333333333333333);
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t6 = t2 * t5;
         let t7 = cos_phi * t6;
         let t8 = sin_theta * cos_theta;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t9 = sin_psi * sin_phi;
         let t10 = cos_phi * sin_alpha - cos_alpha * t9;
         let t11 = h0 * m1;
@@ -715,7 +716,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t68 = sin_theta * t16;
         let t69 = cos_psi * t56 * b + c * sin_psi * sin_psi;
         let t70 = b * b;
-        let a = (t0 + t70).sqrt();
+        let a = (t0 + t70).simd_sqrt();
         let t71 = lit::<Real>(1.0) / a;
         let cbeta = b * t71;
         let t72 = cos_psi * cbeta;
@@ -723,8 +724,8 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t73 = sin_psi * sbeta;
         let t74 = lit::<Real>(2.0) * a;
         let t75 = t70 - a * a;
-        let t76 = (c * (t69 - (t72 + t73) * t74) - t75).sqrt();
-        let t77 = (c * (t69 - t74 * (t72 - t73)) - t75).sqrt();
+        let t76 = (c * (t69 - (t72 + t73) * t74) - t75).simd_sqrt();
+        let t77 = (c * (t69 - t74 * (t72 - t73)) - t75).simd_sqrt();
         let t78 = t76 + t77;
         let t79 = lit::<Real>(0.5) * m1 * g;
         let t80 = lit::<Real>(1.0) / t76;
@@ -733,7 +734,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t83 = b * t82;
         let t84 = cos_psi * c;
         let t85 = cos_phi * t79;
-        let mut mass = SMatrix::<Real, 7, 7>::zeros();
+        let mut mass = zeros::<Real, 7, 7>();
         mass[(0, 0)] = (t1 + t4) * t5;
         mass[(0, 1)] = -t7 * t8;
         mass[(1, 0)] = mass[(0, 1)];
@@ -770,7 +771,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             * (m1
                 * (l_p * l_p * (t3 + cos_psi * (cos_psi * t29 + t9 * t30))
                     + t1 * (lit::<Real>(1.0) - t18 * t31)) + m2 * l_c * l_c);
-        let mut coriolis = SMatrix::<Real, 7, 7>::zeros();
+        let mut coriolis = zeros::<Real, 7, 7>();
         coriolis[(0, 0)] = t8 * t32;
         coriolis[(0, 1)] = t3 * t33 + t39;
         coriolis[(0, 2)] = t42 - t45;
@@ -796,7 +797,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             - t33 * t68;
         coriolis[(6, 2)] = -(t58 + t40 * t67 + t41 * t68);
         coriolis[(6, 6)] = t24 * t65 + t46 * t54 - t32 * t57;
-        let mut gravity = SVector::<Real, 7>::zeros();
+        let mut gravity = zeros::<Real, 7, 1>();
         gravity[0] = t15 * t78 * t79;
         gravity[1] = (t84
             * (sin_psi * (cos_theta * t83 - t82 * t84 - a * cbeta * t82)
@@ -806,7 +807,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -830,16 +831,16 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t0 = h0 * h0;
         let t1 = t0 * lit::<Real>(12.0);
         let t2 = l_p * l_p;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t3 = sin_theta * sin_theta;
         let t4 = t2 * t3;
         let t5 = m1 * lit::<Real>(0.08333333333333333);
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t6 = t2 * t5;
         let t7 = sin_theta * cos_theta;
         let t8 = t6 * t7;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t9 = sin_psi * sin_phi;
         let t10 = cos_phi * sin_alpha - cos_alpha * t9;
         let t11 = h0 * m1;
@@ -899,7 +900,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t64 = t30 * t62;
         let t65 = cos_psi * t52 * b + c * sin_psi * sin_psi;
         let t66 = b * b;
-        let a = (t0 + t66).sqrt();
+        let a = (t0 + t66).simd_sqrt();
         let t67 = lit::<Real>(1.0) / a;
         let cbeta = b * t67;
         let t68 = cos_psi * cbeta;
@@ -907,8 +908,8 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t69 = sin_psi * sbeta;
         let t70 = lit::<Real>(2.0) * a;
         let t71 = t66 - a * a;
-        let t72 = (c * (t65 - (t68 + t69) * t70) - t71).sqrt();
-        let t73 = (c * (t65 - t70 * (t68 - t69)) - t71).sqrt();
+        let t72 = (c * (t65 - (t68 + t69) * t70) - t71).simd_sqrt();
+        let t73 = (c * (t65 - t70 * (t68 - t69)) - t71).simd_sqrt();
         let t74 = t72 + t73;
         let t75 = lit::<Real>(0.5) * m1 * g;
         let t76 = lit::<Real>(1.0) / t72;
@@ -917,7 +918,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t79 = b * t78;
         let t80 = cos_psi * c;
         let t81 = cos_phi * t75;
-        let mut mass = SMatrix::<Real, 7, 7>::zeros();
+        let mut mass = zeros::<Real, 7, 7>();
         mass[(0, 0)] = (t1 + t4) * t5;
         mass[(0, 1)] = -cos_phi * t8;
         mass[(1, 0)] = mass[(0, 1)];
@@ -954,7 +955,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             * (m1
                 * (l_p * l_p * (t3 + cos_psi * (cos_psi * t27 + t9 * t28))
                     + t1 * (lit::<Real>(1.0) - t17 * t29)) + m2 * l_c * l_c);
-        let mut coriolis_force = SVector::<Real, 7>::zeros();
+        let mut coriolis_force = zeros::<Real, 7, 1>();
         coriolis_force[0] = t7 * t32 + sin_phi * t33 * t35 + lit::<Real>(2.0) * t31 * t36
             - t39 * t41 - t42 * t43 - alpha_dot * t45;
         coriolis_force[1] = sin_phi * t46 + t30 * t39 * t44 + cos_phi * t31 * t47
@@ -971,7 +972,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             - cos_psi * t30 * t33 * (t37 * t38 + t4 * t17) - cos_theta * t15 * t32
             - t33 * t34 * (t1 * t9 - t16 * (sin_theta * t9 + cos_theta * cos_psi))
             - t15 * lit::<Real>(2.0) * t34 * t43 - t31 * t40 * t53;
-        let mut gravity = SVector::<Real, 7>::zeros();
+        let mut gravity = zeros::<Real, 7, 1>();
         gravity[0] = t14 * t74 * t75;
         gravity[1] = (t80
             * (sin_psi * (cos_theta * t79 - t78 * t80 - a * cbeta * t78)
@@ -981,7 +982,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
     ) -> SMatrix<Real, 7, 7> {
@@ -993,13 +994,13 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let c = params.c;
         let m1 = params.m1;
         let g = params.g;
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = b * cos_theta;
         let t1 = cos_psi * t0;
         let t2 = lit::<Real>(2.0) * t1 + c * sin_psi * sin_psi;
         let t3 = b * b;
-        let a = (h0 * h0 + t3).sqrt();
+        let a = (h0 * h0 + t3).simd_sqrt();
         let t4 = lit::<Real>(1.0) / a;
         let cbeta = b * t4;
         let t5 = cos_psi * cbeta;
@@ -1007,10 +1008,10 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t6 = sin_psi * sbeta;
         let t7 = lit::<Real>(2.0) * a;
         let t8 = t3 - a * a;
-        let t9 = (c * (t2 - (t5 + t6) * t7) - t8).sqrt();
-        let t10 = (c * (t2 - t7 * (t5 - t6)) - t8).sqrt();
+        let t9 = (c * (t2 - (t5 + t6) * t7) - t8).simd_sqrt();
+        let t10 = (c * (t2 - t7 * (t5 - t6)) - t8).simd_sqrt();
         let t11 = t9 + t10;
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t12 = lit::<Real>(0.5) * m1 * g;
         let t13 = cos_phi * t12;
         let t14 = lit::<Real>(1.0) / t9;
@@ -1032,7 +1033,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t30 = t26 - t27;
         let t31 = sbeta * sbeta;
         let t32 = b * t28;
-        let mut stiffness = SMatrix::<Real, 7, 7>::zeros();
+        let mut stiffness = zeros::<Real, 7, 7>();
         stiffness[(0, 0)] = cos_psi * t11 * t13;
         stiffness[(0, 1)] = -(t18 * (sin_psi * (t17 - t16 * t18 - t20) + t21 * t23)
             + sin_psi * t11) * t24;
@@ -1069,7 +1070,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -1090,15 +1091,15 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m2 = params.m2;
         let l_p = params.l_p;
         let l_c = params.l_c;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
         let t0 = cos_phi * psi_dot;
         let t1 = lit::<Real>(2.0) * sin_phi;
         let t2 = cos_phi * cos_phi;
         let t3 = lit::<Real>(2.0) * sin_psi;
         let t4 = cos_phi * lit::<Real>(2.0);
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t5 = cos_phi * sin_psi;
         let t6 = h0 * lit::<Real>(12.0);
         let t7 = cos_alpha * x_dot + sin_alpha * y_dot;
@@ -1140,7 +1141,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
             * lit::<Real>(0.041666666666666664)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
     ) -> Real {
@@ -1154,11 +1155,11 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m1 = params.m1;
         let m2 = params.m2;
         let g = params.g;
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let cos_theta = theta.cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let cos_theta = theta.simd_cos();
         let t0 = lit::<Real>(2.0) * cos_psi * b * cos_theta + c * sin_psi * sin_psi;
         let t1 = b * b;
-        let a = (h0 * h0 + t1).sqrt();
+        let a = (h0 * h0 + t1).simd_sqrt();
         let t2 = lit::<Real>(1.0) / a;
         let cbeta = b * t2;
         let t3 = cos_psi * cbeta;
@@ -1166,15 +1167,15 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t4 = sin_psi * sbeta;
         let t5 = lit::<Real>(2.0) * a;
         let t6 = t1 - a * a;
-        let cos_phi = phi.cos();
+        let cos_phi = phi.simd_cos();
         ((lit::<Real>(2.0) * z
             - cos_psi
-                * ((c * (t0 - (t3 + t4) * t5) - t6).sqrt()
-                    + (c * (t0 - t5 * (t3 - t4)) - t6).sqrt()) * cos_phi) * m1
+                * ((c * (t0 - (t3 + t4) * t5) - t6).simd_sqrt()
+                    + (c * (t0 - t5 * (t3 - t4)) - t6).simd_sqrt()) * cos_phi) * m1
             + lit::<Real>(2.0) * z * m2) * g * lit::<Real>(0.5)
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -1203,20 +1204,20 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let l_p = params.l_p;
         let l_c = params.l_c;
         let g = params.g;
-        let (sin_phi, cos_phi) = phi.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t0 = psi_dot * lit::<Real>(2.0);
         let t1 = sin_phi * t0;
         let t2 = cos_psi * alpha_dot;
         let t3 = cos_phi * t2;
         let t4 = h0 * h0;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t5 = sin_theta * sin_theta;
         let t6 = lit::<Real>(2.0) * theta_dot;
         let t7 = cos_psi * cos_theta;
         let t8 = lit::<Real>(2.0) * b * t7 + c * sin_psi * sin_psi;
         let t9 = b * b;
-        let a = (t4 + t9).sqrt();
+        let a = (t4 + t9).simd_sqrt();
         let t10 = lit::<Real>(1.0) / a;
         let cbeta = b * t10;
         let t11 = cos_psi * cbeta;
@@ -1224,8 +1225,8 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t12 = sin_psi * sbeta;
         let t13 = lit::<Real>(2.0) * a;
         let t14 = t9 - a * a;
-        let t15 = (c * (t8 - (t11 + t12) * t13) - t14).sqrt();
-        let t16 = (c * (t8 - t13 * (t11 - t12)) - t14).sqrt();
+        let t15 = (c * (t8 - (t11 + t12) * t13) - t14).simd_sqrt();
+        let t16 = (c * (t8 - t13 * (t11 - t12)) - t14).simd_sqrt();
         let t17 = t15 + t16;
         let t18 = lit::<Real>(6.0) * g;
         let t19 = h0 * lit::<Real>(12.0);
@@ -1235,7 +1236,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t23 = t4 * lit::<Real>(12.0) - t5 * t20;
         let t24 = psi_dot * cos_phi;
         let t25 = lit::<Real>(2.0) * sin_psi;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t26 = sin_alpha * y_ddot;
         let t27 = cos_alpha * x_ddot;
         let t28 = alpha_dot * sin_psi;
@@ -1274,7 +1275,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t57 = psi_dot * sin_theta;
         let t58 = alpha_dot * lit::<Real>(2.0);
         let t59 = cos_phi * sin_psi;
-        let mut tau = SVector::<Real, 7>::zeros();
+        let mut tau = zeros::<Real, 7, 1>();
         tau[0] = (sin_phi
             * (cos_psi
                 * (alpha_dot
@@ -1370,7 +1371,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
@@ -1397,17 +1398,17 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let m1 = params.m1;
         let l_p = params.l_p;
         let g = params.g;
-        let (sin_phi, cos_phi) = phi.sin_cos();
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = psi_dot * lit::<Real>(2.0);
         let t1 = sin_theta * t0;
-        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
         let t2 = alpha_dot * alpha_dot;
         let t3 = psi_dot * psi_dot;
         let t4 = cos_psi * cos_psi;
         let t5 = t3 - t2 * t4;
         let t6 = l_p * sin_theta * l_p;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t7 = sin_alpha * x_ddot - y_ddot * cos_alpha;
         let t8 = h0 * lit::<Real>(12.0);
         let t9 = sin_phi * t0;
@@ -1423,7 +1424,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t19 = cos_theta * b;
         let t20 = t18 * t19 + c * sin_psi * sin_psi;
         let t21 = b * b;
-        let a = (t13 + t21).sqrt();
+        let a = (t13 + t21).simd_sqrt();
         let t22 = lit::<Real>(1.0) / a;
         let cbeta = b * t22;
         let t23 = cos_psi * cbeta;
@@ -1431,8 +1432,8 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t24 = sin_psi * sbeta;
         let t25 = lit::<Real>(2.0) * a;
         let t26 = t21 - a * a;
-        let t27 = (c * (t20 - (t23 + t24) * t25) - t26).sqrt();
-        let t28 = (c * (t20 - t25 * (t23 - t24)) - t26).sqrt();
+        let t27 = (c * (t20 - (t23 + t24) * t25) - t26).simd_sqrt();
+        let t28 = (c * (t20 - t25 * (t23 - t24)) - t26).simd_sqrt();
         let t29 = t27 + t28;
         let t30 = lit::<Real>(6.0) * g;
         let t31 = t8 * z_ddot;
@@ -1610,7 +1611,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let t194 = lit::<Real>(2.0) * t84;
         let t195 = cos_psi * t39;
         let t196 = sin_phi * t181 - t195;
-        let mut dtau_dq = SMatrix::<Real, 7, 7>::zeros();
+        let mut dtau_dq = zeros::<Real, 7, 7>();
         dtau_dq[(0, 0)] = -((sin_phi
             * (theta_dot * t1 - cos_theta * (cos_psi * sin_psi * t2 + psi_ddot))
             - sin_theta * t5) * t6 + (t5 * h0 - sin_phi * t7) * t8
@@ -1813,7 +1814,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         dtau_dq[(6, 6)] = t84
             * (sin_alpha * (y_ddot * t134 + sin_phi * x_ddot)
                 + cos_alpha * (x_ddot * t134 - sin_phi * y_ddot));
-        let mut dtau_dqd = SMatrix::<Real, 7, 7>::zeros();
+        let mut dtau_dqd = zeros::<Real, 7, 7>();
         dtau_dqd[(0, 0)] = t182 * t183;
         dtau_dqd[(0, 1)] = t182
             * (sin_phi * (t40 + alpha_dot * (t6 * t184 + t14 * t74)) + t37 * t71
@@ -1871,7 +1872,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 7>,
     ) -> DMatrix<Real> {
@@ -1883,7 +1884,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 7>,
         _qd: &SVector<Real, 7>,
@@ -1900,7 +1901,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         let tau_2 = u[1];
         let tau_3 = u[2];
         let tau_4 = u[3];
-        let mut forces = SVector::<Real, 7>::zeros();
+        let mut forces = zeros::<Real, 7, 1>();
         forces[3] = tau_1;
         forces[4] = tau_2;
         forces[5] = tau_3;
@@ -1908,7 +1909,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 7>,
         _qd: &SVector<Real, 7>,
@@ -1921,12 +1922,12 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 7, 7>::zeros();
-        let dforces_dqd = SMatrix::<Real, 7, 7>::zeros();
+        let dforces_dq = zeros::<Real, 7, 7>();
+        let dforces_dqd = zeros::<Real, 7, 7>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 7>,
         _qd: &SVector<Real, 7>,
@@ -1934,11 +1935,11 @@ impl LagrangianModel<7> for BifilarCranePayload {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 7>,
     ) -> SMatrix<Real, 7, 7> {
-        let damping = SMatrix::<Real, 7, 7>::zeros();
+        let damping = zeros::<Real, 7, 7>();
         damping
     }
 }

@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,7 +39,7 @@ pub struct Params<Real> {
 pub struct DoublePendulumCrane;
 
 impl LagrangianModel<4> for DoublePendulumCrane {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "double_pendulum_crane";
     const NAME: &'static str = "DoublePendulumCrane";
     const TITLE: &'static str = "Double-pendulum overhead crane with varying hoisting rope length";
@@ -173,7 +174,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         [true, true, true, true],
         [true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 7 {
@@ -190,13 +191,13 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.M, params.m_h, params.m_p, params.I_h, params.I_p, params.l2, params.g
         ]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
@@ -210,11 +211,11 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let I_p = params.I_p;
         let l2 = params.l2;
         let t0 = m_h + m_p;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t1 = t0 * l1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t2 = m_p * l2;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = M + m_h + m_p;
         mass[(0, 1)] = t0 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
@@ -232,7 +233,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -246,18 +247,18 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = m_h + m_p;
         let t1 = t0 * theta1_dot;
         let t2 = t0 * l1_dot;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t3 = m_p * l2;
         let t4 = theta2_dot * t3;
         let t5 = t1 * l1;
         let t6 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
         let t7 = l1 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
         let t8 = theta1_dot * t3;
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = zeros::<Real, 4, 4>();
         coriolis[(0, 1)] = cos_theta1 * t1;
         coriolis[(0, 2)] = cos_theta1 * t2 - t1 * l1 * sin_theta1;
         coriolis[(0, 3)] = -sin_theta2 * t4;
@@ -271,7 +272,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SVector<Real, 4> {
@@ -282,17 +283,17 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = (m_h + m_p) * g;
-        let sin_theta2 = theta2.sin();
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let sin_theta2 = theta2.simd_sin();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[1] = -cos_theta1 * t0;
         gravity[2] = t0 * l1 * sin_theta1;
         gravity[3] = m_p * g * l2 * sin_theta2;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -306,15 +307,15 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = m_h + m_p;
         let t1 = t0 * theta1_dot;
         let t2 = t0 * l1_dot;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t3 = m_p * l2;
         let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
         let t5 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let mut mass_dot = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass_dot = zeros::<Real, 4, 4>();
         mass_dot[(0, 1)] = cos_theta1 * t1;
         mass_dot[(1, 0)] = mass_dot[(0, 1)];
         mass_dot[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
@@ -330,7 +331,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -349,9 +350,9 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l2 = params.l2;
         let g = params.g;
         let t0 = m_h + m_p;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t1 = t0 * l1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t2 = m_p * l2;
         let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
         let t4 = t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
@@ -360,7 +361,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t7 = t2 * sin_theta2;
         let t8 = t1 * theta1_dot;
         let t9 = t2 * l1 * t3;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = M + m_h + m_p;
         mass[(0, 1)] = t0 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
@@ -375,7 +376,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         mass[(2, 3)] = l1 * t4;
         mass[(3, 2)] = mass[(2, 3)];
         mass[(3, 3)] = m_p * l2 * l2 + I_p;
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = zeros::<Real, 4, 4>();
         coriolis[(0, 1)] = theta1_dot * t5;
         coriolis[(0, 2)] = t5 * l1_dot - theta1_dot * t6;
         coriolis[(0, 3)] = -theta2_dot * t7;
@@ -386,14 +387,14 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         coriolis[(2, 3)] = theta2_dot * t9;
         coriolis[(3, 1)] = t4 * theta1_dot;
         coriolis[(3, 2)] = t4 * l1_dot - theta1_dot * t9;
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[1] = -t5 * g;
         gravity[2] = t6 * g;
         gravity[3] = t7 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -412,9 +413,9 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l2 = params.l2;
         let g = params.g;
         let t0 = m_h + m_p;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t1 = t0 * l1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t2 = m_p * l2;
         let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
         let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
@@ -424,7 +425,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t8 = theta2_dot * t2 * theta2_dot;
         let t9 = l1 * t3;
         let t10 = t2 * theta1_dot;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = M + m_h + m_p;
         mass[(0, 1)] = t0 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
@@ -439,20 +440,20 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         mass[(2, 3)] = l1 * t2 * t4;
         mass[(3, 2)] = mass[(2, 3)];
         mass[(3, 3)] = m_p * l2 * l2 + I_p;
-        let mut coriolis_force = SVector::<Real, 4>::zeros();
+        let mut coriolis_force = zeros::<Real, 4, 1>();
         coriolis_force[0] = theta1_dot * t5 * t6 - sin_theta1 * theta1_dot * t7
             - sin_theta2 * t8;
         coriolis_force[1] = -(theta1_dot * t7 + t4 * t8);
         coriolis_force[2] = t5 * t7 + t8 * t9;
         coriolis_force[3] = t4 * t5 * t10 - theta1_dot * t9 * t10;
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[1] = -t6 * g;
         gravity[2] = sin_theta1 * t1 * g;
         gravity[3] = t2 * sin_theta2 * g;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
@@ -463,10 +464,10 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = (m_h + m_p) * g;
-        let cos_theta2 = theta2.cos();
-        let mut stiffness = SMatrix::<Real, 4, 4>::zeros();
+        let cos_theta2 = theta2.simd_cos();
+        let mut stiffness = zeros::<Real, 4, 4>();
         stiffness[(1, 2)] = sin_theta1 * t0;
         stiffness[(2, 1)] = stiffness[(1, 2)];
         stiffness[(2, 2)] = t0 * l1 * cos_theta1;
@@ -474,7 +475,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -492,9 +493,9 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let I_h = params.I_h;
         let I_p = params.I_p;
         let l2 = params.l2;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = l1 * theta1_dot;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t1 = l1_dot * l1_dot;
         let t2 = theta1_dot * theta1_dot;
         let t3 = z_dot
@@ -508,7 +509,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             + t2 * I_h + theta2_dot * theta2_dot * I_p) * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> Real {
@@ -519,12 +520,12 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let cos_theta1 = theta1.cos();
-        let cos_theta2 = theta2.cos();
+        let cos_theta1 = theta1.simd_cos();
+        let cos_theta2 = theta2.simd_cos();
         -((m_h + m_p) * cos_theta1 * l1 + m_p * l2 * cos_theta2) * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -547,9 +548,9 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let I_p = params.I_p;
         let l2 = params.l2;
         let g = params.g;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t0 = theta1_dot * theta1_dot;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t1 = lit::<Real>(2.0) * theta1_dot * l1_dot;
         let t2 = (t0 * sin_theta1 - cos_theta1 * theta1_ddot) * l1 - cos_theta1 * t1;
         let t3 = sin_theta1 * l1_ddot + z_ddot;
@@ -560,7 +561,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t8 = l1_ddot - t0 * l1;
         let t9 = t1 + theta1_ddot * l1;
         let t10 = sin_theta1 * g + cos_theta1 * z_ddot;
-        let mut tau = SVector::<Real, 4>::zeros();
+        let mut tau = zeros::<Real, 4, 1>();
         tau[0] = -(((theta2_dot * theta2_dot * sin_theta2 - cos_theta2 * theta2_ddot)
             * l2 + t2 - t3) * m_p + t4 * m_h - z_ddot * M);
         tau[1] = -(m_p
@@ -578,7 +579,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -598,14 +599,14 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = m_h + m_p;
         let t1 = theta1_dot * t0;
         let t2 = sin_theta1 * t1;
         let t3 = t0 * cos_theta1;
         let t4 = theta1_dot * cos_theta1;
         let t5 = lit::<Real>(2.0) * l1_dot;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t6 = m_p * l2;
         let t7 = theta1_dot * theta1_dot;
         let t8 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
@@ -624,7 +625,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t21 = theta1_dot * t10;
         let t22 = lit::<Real>(2.0) * t6;
         let t23 = t1 * t14;
-        let mut dtau_dq = SMatrix::<Real, 4, 4>::zeros();
+        let mut dtau_dq = zeros::<Real, 4, 4>();
         dtau_dq[(0, 1)] = -(theta1_dot * t2 - theta1_ddot * t3);
         dtau_dq[(0, 2)] = -((t1 * t4 + sin_theta1 * t0 * theta1_ddot) * l1 + t2 * t5
             - t3 * l1_ddot);
@@ -646,7 +647,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
                 + cos_theta2
                     * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t7)
                         + theta1_dot * sin_theta1 * t5 - cos_theta1 * l1_ddot));
-        let mut dtau_dqd = SMatrix::<Real, 4, 4>::zeros();
+        let mut dtau_dqd = zeros::<Real, 4, 4>();
         dtau_dqd[(0, 1)] = t1 * cos_theta1 * lit::<Real>(2.0);
         dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (t2 * l1 - t3 * l1_dot);
         dtau_dqd[(0, 3)] = -theta2_dot * sin_theta2 * t22;
@@ -660,7 +661,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> DMatrix<Real> {
@@ -672,7 +673,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let I_p = params.I_p;
         let l2 = params.l2;
         let t0 = theta2 * lit::<Real>(2.0);
-        let cos_t0 = t0.cos();
+        let cos_t0 = t0.simd_cos();
         let t1 = M + m_h;
         let mut input = DMatrix::<Real>::zeros(4, 3);
         input[(0, 0)] = lit::<Real>(1.0);
@@ -684,7 +685,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -712,12 +713,12 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t0 = lit::<Real>(2.0) * I_p;
         let t1 = l2 * l2;
         let t2 = m_h + M;
-        let cos_theta1 = theta1.cos();
+        let cos_theta1 = theta1.simd_cos();
         let t3 = theta1 - lit::<Real>(2.0) * theta2;
-        let cos_t3 = t3.cos();
+        let cos_t3 = t3.simd_cos();
         let t4 = lit::<Real>(2.0) * theta2;
-        let cos_t4 = t4.cos();
-        let mut forces = SVector::<Real, 4>::zeros();
+        let cos_t4 = t4.simd_cos();
+        let mut forces = zeros::<Real, 4, 1>();
         forces[0] = F_z;
         forces[1] = -(((m_p
             * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
@@ -734,7 +735,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -763,13 +764,13 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let t3 = m_p
             * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
                 + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t4 = theta1 - lit::<Real>(2.0) * theta2;
-        let (sin_t4, cos_t4) = t4.sin_cos();
+        let (sin_t4, cos_t4) = t4.simd_sin_cos();
         let t5 = t1 * m_p * m_p;
         let t6 = M * t5;
         let t7 = lit::<Real>(2.0) * theta2;
-        let (sin_t7, cos_t7) = t7.sin_cos();
+        let (sin_t7, cos_t7) = t7.simd_sin_cos();
         let t8 = lit::<Real>(1.0)
             / (I_h
                 * (m_p
@@ -778,16 +779,16 @@ impl LagrangianModel<4> for DoublePendulumCrane {
                             * (m_p * (lit::<Real>(1.0) - cos_t7)
                                 + lit::<Real>(2.0) * t2)) + t0 * t2));
         let t9 = I_h * t8;
-        let mut dforces_dq = SMatrix::<Real, 4, 4>::zeros();
+        let mut dforces_dq = zeros::<Real, 4, 4>();
         dforces_dq[(1, 2)] = (t3 * sin_theta1 + sin_t4 * t6) * g * t9;
         dforces_dq[(1, 3)] = lit::<Real>(2.0) * t5 * t9
             * (g * (t9 * (t3 * cos_theta1 + t6 * cos_t4) * sin_t7 - M * sin_t4)
                 - t8 * sin_t7 * u2);
-        let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+        let dforces_dqd = zeros::<Real, 4, 4>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -795,11 +796,11 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
-        let damping = SMatrix::<Real, 4, 4>::zeros();
+        let damping = zeros::<Real, 4, 4>();
         damping
     }
 }

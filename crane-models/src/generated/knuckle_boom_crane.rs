@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,7 +51,7 @@ pub struct Params<Real> {
 pub struct KnuckleBoomCrane;
 
 impl LagrangianModel<6> for KnuckleBoomCrane {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "knuckle_boom_crane";
     const NAME: &'static str = "KnuckleBoomCrane";
     const TITLE: &'static str = "Knuckle boom crane (slew, boom luff, jib luff, hoist, 2-angle payload swing)";
@@ -257,7 +258,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         [true, true, true, true, true, true],
         [true, true, true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 13 {
@@ -280,7 +281,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.m_B, params.m_J, params.m, params.l_B, params.l_J, params.I_tot,
             params.I_B, params.I_J, params.I_Bz, params.I_Jz, params.m_T, params.h_T,
@@ -288,7 +289,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         ]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
     ) -> SMatrix<Real, 6, 6> {
@@ -307,12 +308,12 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let I_J = params.I_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t0 = cos_theta2 * cos_theta2;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t1 = l_B * cos_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t2 = l_J * cos_gamma;
         let t3 = t1 + t2;
         let t4 = l_J * l_J;
@@ -324,7 +325,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t10 = sin_beta * sin_gamma + cos_beta * cos_gamma;
         let t11 = cos_theta1 * sin_theta2;
         let t12 = d * d;
-        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        let mut mass = zeros::<Real, 6, 6>();
         mass[(0, 0)] = ((d
             * (d * (lit::<Real>(1.0) - cos_theta1 * cos_theta1 * t0)
                 + t3 * sin_theta2 * lit::<Real>(2.0)) + t1 * (t1 + t2 * lit::<Real>(2.0))
@@ -369,7 +370,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -392,13 +393,13 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = cos_theta1 * cos_theta1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t1 = cos_theta2 * cos_theta2;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t2 = l_B * cos_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t3 = l_J * cos_gamma;
         let t4 = t2 + t3;
         let t5 = sin_theta2 * t4;
@@ -466,7 +467,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t64 = t24 * sin_theta2 * t8;
         let t65 = t9 * alpha_dot;
         let t66 = theta1_dot * t64;
-        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
+        let mut coriolis = zeros::<Real, 6, 6>();
         coriolis[(0, 0)] = t6 * t7 + theta1_dot * t10 + theta2_dot * t13 - beta_dot * t17
             - gamma_dot * t18;
         coriolis[(0, 1)] = t2 * beta_dot * t19 - t20;
@@ -508,7 +509,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
     ) -> SVector<Real, 6> {
@@ -524,14 +525,14 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let g = params.g;
         let t0 = lit::<Real>(2.0) * m;
-        let cos_beta = beta.cos();
+        let cos_beta = beta.simd_cos();
         let t1 = g * lit::<Real>(0.5);
-        let cos_gamma = gamma.cos();
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let cos_gamma = gamma.simd_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t2 = m * g;
         let t3 = cos_theta1 * t2;
-        let mut gravity = SVector::<Real, 6>::zeros();
+        let mut gravity = zeros::<Real, 6, 1>();
         gravity[1] = (m_B + m_J * lit::<Real>(2.0) + t0) * l_B * cos_beta * t1;
         gravity[2] = t1 * (m_J + t0) * l_J * cos_gamma;
         gravity[3] = -cos_theta2 * t3;
@@ -540,7 +541,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -562,16 +563,16 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = beta_dot * sin_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t1 = gamma_dot * sin_gamma;
         let t2 = l_J * t1;
         let t3 = l_B * t0 + t2;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t4 = sin_theta2 * d_dot;
         let t5 = l_J * cos_gamma;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t6 = l_B * cos_beta;
         let t7 = t5 + t6;
         let t8 = cos_theta2 * cos_theta1;
@@ -598,7 +599,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t29 = sin_gamma * (gamma_dot * cos_theta1 - theta2_dot);
         let t30 = gamma_dot - t24;
         let t31 = d * t21;
-        let mut mass_dot = SMatrix::<Real, 6, 6>::zeros();
+        let mut mass_dot = zeros::<Real, 6, 6>();
         mass_dot[(0, 0)] = -((l_B * (cos_beta * (t3 - t4) + t0 * t5) + t5 * (t2 - t4)
             - d
                 * (d_dot
@@ -663,7 +664,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -690,14 +691,14 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
         let g = params.g;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = cos_theta1 * cos_theta1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t1 = cos_theta2 * cos_theta2;
         let t2 = d * (lit::<Real>(1.0) - t0 * t1);
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t3 = l_B * cos_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t4 = l_J * cos_gamma;
         let t5 = t3 + t4;
         let t6 = l_J * l_J;
@@ -783,7 +784,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t84 = t41 * alpha_dot;
         let t85 = t52 * t83;
         let t86 = cos_theta1 * g;
-        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        let mut mass = zeros::<Real, 6, 6>();
         mass[(0, 0)] = ((d * (t2 + t5 * sin_theta2 * lit::<Real>(2.0))
             + t3 * (t3 + t4 * lit::<Real>(2.0)) + t6 * cos_gamma * cos_gamma) * t7
             + cos_beta * (l_B * (t5 * lit::<Real>(4.0) * m_J + t8) + t9)
@@ -820,7 +821,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         mass[(3, 3)] = m;
         mass[(4, 4)] = t38 * t39;
         mass[(5, 5)] = m * t38;
-        let mut coriolis = SMatrix::<Real, 6, 6>::zeros();
+        let mut coriolis = zeros::<Real, 6, 6>();
         coriolis[(0, 0)] = d_dot * t40 + theta1_dot * t42 + theta2_dot * t43
             - beta_dot * t46 - gamma_dot * t47;
         coriolis[(0, 1)] = t11 * t29 * beta_dot - t48;
@@ -861,7 +862,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         coriolis[(5, 3)] = t82 - t81;
         coriolis[(5, 4)] = t85 - t84;
         coriolis[(5, 5)] = t10 * d_dot;
-        let mut gravity = SVector::<Real, 6>::zeros();
+        let mut gravity = zeros::<Real, 6, 1>();
         gravity[1] = t3 * lit::<Real>(0.5) * (m_B + t23 + lit::<Real>(2.0) * m_J) * g;
         gravity[2] = cos_gamma * t24 * g * (m_J + t23);
         gravity[3] = -t16 * t86;
@@ -870,7 +871,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -897,14 +898,14 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
         let g = params.g;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t0 = cos_theta1 * cos_theta1;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t1 = cos_theta2 * cos_theta2;
         let t2 = d * (lit::<Real>(1.0) - t0 * t1);
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t3 = l_B * cos_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t4 = l_J * cos_gamma;
         let t5 = t3 + t4;
         let t6 = sin_theta2 * lit::<Real>(2.0);
@@ -978,7 +979,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t73 = t29 * t60;
         let t74 = t11 * t64;
         let t75 = lit::<Real>(0.5) * g;
-        let mut mass = SMatrix::<Real, 6, 6>::zeros();
+        let mut mass = zeros::<Real, 6, 6>();
         mass[(0, 0)] = ((d * (t2 + t5 * t6) + t3 * (t3 + t4 * lit::<Real>(2.0))
             + t7 * cos_gamma * cos_gamma) * t8
             + cos_beta * (l_B * (t5 * lit::<Real>(4.0) * m_J + t9) + t10)
@@ -1015,7 +1016,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         mass[(3, 3)] = m;
         mass[(4, 4)] = t30;
         mass[(5, 5)] = m * t29;
-        let mut coriolis_force = SVector::<Real, 6>::zeros();
+        let mut coriolis_force = zeros::<Real, 6, 1>();
         coriolis_force[0] = m * t31 * d_dot * t32 + t30 * t33 * t34
             + t35 * theta2_dot * t36 + cos_beta * t39 + cos_gamma * t42 + t16 * t43 * t44
             - beta_dot * t45 * t48 - gamma_dot * t45 * t49 - t19 * t50 * t51
@@ -1039,7 +1040,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             - t11 * d_dot * t34 - t33 * t71
             - t11 * t38 * (sin_beta * t25 + cos_theta2 * cos_beta)
             - t11 * t41 * (sin_gamma * t25 + cos_theta2 * cos_gamma);
-        let mut gravity = SVector::<Real, 6>::zeros();
+        let mut gravity = zeros::<Real, 6, 1>();
         gravity[1] = t3 * (m_B + t21 + lit::<Real>(2.0) * m_J) * t75;
         gravity[2] = t4 * t75 * (m_J + t21);
         gravity[3] = -cos_theta1 * t16 * g;
@@ -1048,7 +1049,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
     ) -> SMatrix<Real, 6, 6> {
@@ -1064,16 +1065,16 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let l_J = params.l_J;
         let g = params.g;
         let t0 = lit::<Real>(2.0) * m;
-        let sin_beta = beta.sin();
+        let sin_beta = beta.simd_sin();
         let t1 = g * lit::<Real>(0.5);
-        let sin_gamma = gamma.sin();
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let sin_gamma = gamma.simd_sin();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t2 = m * g;
         let t3 = sin_theta1 * t2;
         let t4 = t2 * cos_theta1;
         let t5 = cos_theta2 * t4 * d;
-        let mut stiffness = SMatrix::<Real, 6, 6>::zeros();
+        let mut stiffness = zeros::<Real, 6, 6>();
         stiffness[(1, 1)] = -(m_B + m_J * lit::<Real>(2.0) + t0) * l_B * sin_beta * t1;
         stiffness[(2, 2)] = -t1 * (m_J + t0) * l_J * sin_gamma;
         stiffness[(3, 4)] = cos_theta2 * t3;
@@ -1087,7 +1088,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -1113,13 +1114,13 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let I_J = params.I_J;
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = l_B * cos_beta;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t1 = l_J * cos_gamma;
         let t2 = t0 + t1;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t3 = lit::<Real>(2.0) * sin_theta1;
         let t4 = cos_theta2 * cos_theta1;
         let t5 = l_B * beta_dot;
@@ -1169,7 +1170,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             * lit::<Real>(0.125)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
     ) -> Real {
@@ -1186,17 +1187,17 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let m_T = params.m_T;
         let h_T = params.h_T;
         let g = params.g;
-        let cos_theta1 = theta1.cos();
-        let cos_theta2 = theta2.cos();
-        let sin_beta = beta.sin();
+        let cos_theta1 = theta1.simd_cos();
+        let cos_theta2 = theta2.simd_cos();
+        let sin_beta = beta.simd_sin();
         let t0 = l_B * sin_beta;
-        let sin_gamma = gamma.sin();
+        let sin_gamma = gamma.simd_sin();
         let t1 = l_J * sin_gamma;
         -((d * cos_theta1 * cos_theta2 - t0 - t1) * lit::<Real>(2.0) * m + m_T * h_T
             - (t1 + t0 * lit::<Real>(2.0)) * m_J - t0 * m_B) * g * lit::<Real>(0.5)
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -1230,16 +1231,16 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let I_Bz = params.I_Bz;
         let I_Jz = params.I_Jz;
         let g = params.g;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = beta_dot * sin_beta;
         let t1 = l_B * t0;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t2 = gamma_dot * sin_gamma;
         let t3 = l_J * t2;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t4 = t1 + t3 - sin_theta2 * d_dot;
         let t5 = alpha_dot * lit::<Real>(2.0);
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t6 = cos_theta1 * cos_theta2;
         let t7 = theta1_dot * t6;
         let t8 = sin_theta2 * theta2_dot;
@@ -1300,7 +1301,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t56 = cos_theta2 * d;
         let t57 = sin_theta1 * (t5 * (t1 + t3) - t32) + t44 * t56;
         let t58 = alpha_dot * sin_theta1;
-        let mut tau = SVector::<Real, 6>::zeros();
+        let mut tau = zeros::<Real, 6, 1>();
         tau[0] = -((l_B
             * (cos_beta
                 * (t4 * t5 - (t7 - sin_theta1 * t8) * t9
@@ -1369,7 +1370,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
@@ -1405,10 +1406,10 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t2 = theta2_dot * theta2_dot;
         let t3 = t1 + t2;
         let t4 = t0 - t3;
-        let (sin_theta1, cos_theta1) = theta1.sin_cos();
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
         let t5 = alpha_dot * lit::<Real>(2.0);
         let t6 = theta2_dot * t5 + cos_theta1 * theta1_ddot;
-        let (sin_theta2, cos_theta2) = theta2.sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
         let t7 = theta1_dot * lit::<Real>(2.0);
         let t8 = theta2_dot * t7;
         let t9 = sin_theta1 * theta2_ddot;
@@ -1417,7 +1418,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t12 = t10 - t11;
         let t13 = t12 * sin_theta2;
         let t14 = l_B * lit::<Real>(2.0);
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t15 = alpha_ddot * cos_beta;
         let t16 = theta2_dot * sin_theta1;
         let t17 = alpha_dot - t16;
@@ -1428,7 +1429,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t22 = sin_theta1 * cos_theta2;
         let t23 = d_ddot * t22;
         let t24 = t20 * t21 + t23;
-        let (sin_gamma, cos_gamma) = gamma.sin_cos();
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
         let t25 = alpha_dot * sin_gamma;
         let t26 = sin_theta2 * d;
         let t27 = t14 * cos_beta;
@@ -1597,7 +1598,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let t186 = t125 * t185;
         let t187 = alpha_dot * cos_theta1;
         let t188 = cos_theta2 * t31 * t64 * d * d;
-        let mut dtau_dq = SMatrix::<Real, 6, 6>::zeros();
+        let mut dtau_dq = zeros::<Real, 6, 6>();
         dtau_dq[(0, 1)] = -(l_B
             * (((((t4 * sin_theta1 + t6) * cos_theta2 - t13) * d + t14 * t15 + t24
                 - lit::<Real>(2.0) * (gamma_dot * t25 - alpha_ddot * cos_gamma) * l_J)
@@ -1733,7 +1734,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             * (cos_theta2 * (t158 + cos_theta1 * (t148 * (t7 * sin_theta2 - t62) - t149))
                 + sin_theta2 * (l_B * (t54 + cos_beta * t132) + l_J * t109)
                 + d * (t105 * t144 - t1));
-        let mut dtau_dqd = SMatrix::<Real, 6, 6>::zeros();
+        let mut dtau_dqd = zeros::<Real, 6, 6>();
         dtau_dqd[(0, 0)] = -lit::<Real>(0.5)
             * (t106
                 * (l_B * (cos_beta * (t151 - t75) + t28 * t43) + t28 * (t150 - t75)
@@ -1796,7 +1797,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 6>,
     ) -> DMatrix<Real> {
@@ -1808,7 +1809,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 6>,
         _qd: &SVector<Real, 6>,
@@ -1825,7 +1826,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         let u2 = u[1];
         let u3 = u[2];
         let u4 = u[3];
-        let mut forces = SVector::<Real, 6>::zeros();
+        let mut forces = zeros::<Real, 6, 1>();
         forces[0] = u1;
         forces[1] = u2;
         forces[2] = u3;
@@ -1833,7 +1834,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 6>,
         _qd: &SVector<Real, 6>,
@@ -1846,12 +1847,12 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 6, 6>::zeros();
-        let dforces_dqd = SMatrix::<Real, 6, 6>::zeros();
+        let dforces_dq = zeros::<Real, 6, 6>();
+        let dforces_dqd = zeros::<Real, 6, 6>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 6>,
         _qd: &SVector<Real, 6>,
@@ -1859,11 +1860,11 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 6>,
     ) -> SMatrix<Real, 6, 6> {
-        let damping = SMatrix::<Real, 6, 6>::zeros();
+        let damping = zeros::<Real, 6, 6>();
         damping
     }
 }

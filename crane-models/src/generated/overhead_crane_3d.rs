@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,7 +37,7 @@ pub struct Params<Real> {
 pub struct OverheadCrane3d;
 
 impl LagrangianModel<4> for OverheadCrane3d {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "overhead_crane_3d";
     const NAME: &'static str = "OverheadCrane3d";
     const TITLE: &'static str = "3D overhead crane (trolley, bridge, spherical payload pendulum)";
@@ -157,7 +158,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         [true, false, true, true],
         [true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 6 {
@@ -173,11 +174,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.R, params.m_t, params.m_b, params.m_p, params.I_p, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
@@ -188,11 +189,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = m_p * R;
         let t1 = R * R;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = cos_beta * cos_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
@@ -206,7 +207,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -218,15 +219,15 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let R = params.R;
         let m_p = params.m_p;
         let t0 = R * m_p;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t1 = t0 * cos_beta * sin_alpha;
         let t2 = sin_beta * beta_dot;
         let t3 = t0 * cos_alpha;
         let t4 = alpha_dot * sin_beta;
         let t5 = R * R * m_p * cos_beta;
         let t6 = t4 * t5;
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = zeros::<Real, 4, 4>();
         coriolis[(0, 2)] = -(alpha_dot * t1 + t2 * t3);
         coriolis[(0, 3)] = -(t3 * t4 + t1 * beta_dot);
         coriolis[(1, 3)] = -t0 * t2;
@@ -236,7 +237,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SVector<Real, 4> {
@@ -245,16 +246,16 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let R = params.R;
         let m_p = params.m_p;
         let g = params.g;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = g * R * m_p;
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[2] = cos_beta * sin_alpha * t0;
         gravity[3] = t0 * sin_beta * cos_alpha;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -265,12 +266,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta_dot = qd[3];
         let R = params.R;
         let m_p = params.m_p;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = cos_beta * sin_alpha;
         let t1 = beta_dot * sin_beta;
         let t2 = R * m_p;
-        let mut mass_dot = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass_dot = zeros::<Real, 4, 4>();
         mass_dot[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * t2;
         mass_dot[(2, 0)] = mass_dot[(0, 2)];
         mass_dot[(0, 3)] = -t2 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
@@ -281,7 +282,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -296,8 +297,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * R;
         let t1 = cos_beta * t0;
         let t2 = t0 * sin_beta;
@@ -306,7 +307,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t5 = cos_alpha * t2;
         let t6 = t3 * cos_beta * sin_beta;
         let t7 = alpha_dot * t6;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = cos_alpha * t1;
         mass[(2, 0)] = mass[(0, 2)];
@@ -317,20 +318,20 @@ impl LagrangianModel<4> for OverheadCrane3d {
         mass[(3, 1)] = mass[(1, 3)];
         mass[(2, 2)] = cos_beta * cos_beta * t3 + I_p;
         mass[(3, 3)] = t3 + I_p;
-        let mut coriolis = SMatrix::<Real, 4, 4>::zeros();
+        let mut coriolis = zeros::<Real, 4, 4>();
         coriolis[(0, 2)] = -(alpha_dot * t4 + beta_dot * t5);
         coriolis[(0, 3)] = -(alpha_dot * t5 + t4 * beta_dot);
         coriolis[(1, 3)] = -t2 * beta_dot;
         coriolis[(2, 2)] = -beta_dot * t6;
         coriolis[(2, 3)] = -t7;
         coriolis[(3, 2)] = t7;
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[2] = t4 * g;
         gravity[3] = t5 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -345,8 +346,8 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = m_p * R;
         let t1 = t0 * sin_beta;
         let t2 = m_p * R * R;
@@ -354,7 +355,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t4 = beta_dot * lit::<Real>(2.0);
         let t5 = beta_dot * beta_dot;
         let t6 = t2 * cos_beta * sin_beta;
-        let mut mass = SMatrix::<Real, 4, 4>::zeros();
+        let mut mass = zeros::<Real, 4, 4>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = cos_beta * cos_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
@@ -365,19 +366,19 @@ impl LagrangianModel<4> for OverheadCrane3d {
         mass[(3, 1)] = mass[(1, 3)];
         mass[(2, 2)] = cos_beta * cos_beta * t2 + I_p;
         mass[(3, 3)] = t2 + I_p;
-        let mut coriolis_force = SVector::<Real, 4>::zeros();
+        let mut coriolis_force = zeros::<Real, 4, 1>();
         coriolis_force[0] = -t0
             * (alpha_dot * (alpha_dot * t3 + cos_alpha * sin_beta * t4) + t3 * t5);
         coriolis_force[1] = -t1 * t5;
         coriolis_force[2] = -alpha_dot * t4 * t6;
         coriolis_force[3] = t6 * alpha_dot * alpha_dot;
-        let mut gravity = SVector::<Real, 4>::zeros();
+        let mut gravity = zeros::<Real, 4, 1>();
         gravity[2] = t0 * t3 * g;
         gravity[3] = cos_alpha * t1 * g;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
@@ -386,11 +387,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let R = params.R;
         let m_p = params.m_p;
         let g = params.g;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = g * R * m_p;
         let t1 = cos_beta * cos_alpha * t0;
-        let mut stiffness = SMatrix::<Real, 4, 4>::zeros();
+        let mut stiffness = zeros::<Real, 4, 4>();
         stiffness[(2, 2)] = t1;
         stiffness[(2, 3)] = -t0 * sin_beta * sin_alpha;
         stiffness[(3, 2)] = stiffness[(2, 3)];
@@ -398,7 +399,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -414,9 +415,9 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = x_dot * lit::<Real>(2.0);
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t1 = cos_beta * alpha_dot;
         let t2 = x_dot * x_dot;
         ((R
@@ -429,7 +430,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
             * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
     ) -> Real {
@@ -438,12 +439,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let R = params.R;
         let m_p = params.m_p;
         let g = params.g;
-        let cos_beta = beta.cos();
-        let cos_alpha = alpha.cos();
+        let cos_beta = beta.simd_cos();
+        let cos_alpha = alpha.simd_cos();
         (lit::<Real>(1.0) - cos_beta * cos_alpha) * R * m_p * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -465,11 +466,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let g = params.g;
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t2 = lit::<Real>(2.0) * alpha_dot * beta_dot;
         let t3 = cos_beta * R;
-        let mut tau = SVector::<Real, 4>::zeros();
+        let mut tau = zeros::<Real, 4, 1>();
         tau[0] = -(((((t0 + t1) * sin_alpha - cos_alpha * alpha_ddot) * cos_beta
             + (cos_alpha * t2 + sin_alpha * beta_ddot) * sin_beta) * R - x_ddot) * m_p
             - x_ddot * m_t);
@@ -484,7 +485,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
@@ -502,9 +503,9 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let m_p = params.m_p;
         let g = params.g;
         let t0 = beta_dot * lit::<Real>(2.0);
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t1 = alpha_dot * sin_alpha;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t2 = alpha_dot * alpha_dot;
         let t3 = beta_dot * beta_dot;
         let t4 = t2 + t3;
@@ -519,7 +520,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t13 = lit::<Real>(2.0) * t5;
         let t14 = t9 * m_p * R * R;
         let t15 = lit::<Real>(2.0) * alpha_dot * t14;
-        let mut dtau_dq = SMatrix::<Real, 4, 4>::zeros();
+        let mut dtau_dq = zeros::<Real, 4, 4>();
         dtau_dq[(0, 2)] = ((t0 * t1 - cos_alpha * beta_ddot) * sin_beta
             - (cos_alpha * t4 + sin_alpha * alpha_ddot) * cos_beta) * t5;
         dtau_dq[(0, 3)] = -t5
@@ -534,7 +535,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         dtau_dq[(3, 2)] = -t11 * t12;
         dtau_dq[(3, 3)] = -t5
             * (t2 * R + sin_beta * y_ddot - cos_beta * (t7 + t2 * cos_beta * t10 - t8));
-        let mut dtau_dqd = SMatrix::<Real, 4, 4>::zeros();
+        let mut dtau_dqd = zeros::<Real, 4, 4>();
         dtau_dqd[(0, 2)] = -(t1 * cos_beta + beta_dot * cos_alpha * sin_beta) * t13;
         dtau_dqd[(0, 3)] = -t13 * (sin_beta * t6 + beta_dot * sin_alpha * cos_beta);
         dtau_dqd[(1, 3)] = -t0 * t12;
@@ -544,7 +545,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
     ) -> DMatrix<Real> {
@@ -554,7 +555,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -567,13 +568,13 @@ impl LagrangianModel<4> for OverheadCrane3d {
                 found: u.len(),
             });
         }
-        let mut forces = SVector::<Real, 4>::zeros();
+        let mut forces = zeros::<Real, 4, 1>();
         forces[0] = u[0];
         forces[1] = u[1];
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -586,12 +587,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 4, 4>::zeros();
-        let dforces_dqd = SMatrix::<Real, 4, 4>::zeros();
+        let dforces_dq = zeros::<Real, 4, 4>();
+        let dforces_dqd = zeros::<Real, 4, 4>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
@@ -599,11 +600,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 4>,
     ) -> SMatrix<Real, 4, 4> {
-        let damping = SMatrix::<Real, 4, 4>::zeros();
+        let damping = zeros::<Real, 4, 4>();
         damping
     }
 }

@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,7 +57,7 @@ pub struct Params<Real> {
 pub struct OverheadCraneWinch;
 
 impl LagrangianModel<5> for OverheadCraneWinch {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "overhead_crane_winch";
     const NAME: &'static str = "OverheadCraneWinch";
     const TITLE: &'static str = "3D overhead crane with hoist winch, friction and payload drag";
@@ -259,7 +260,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         [true, false, true, true, true],
         [true, true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 16 {
@@ -285,7 +286,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.m_t, params.m_b, params.m_p, params.J_w, params.r_d, params.g, params
             .b_x, params.b_y, params.F_cx, params.F_cy, params.v_s, params.b_l, params
@@ -293,7 +294,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         ]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
@@ -305,11 +306,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let m_p = params.m_p;
         let J_w = params.J_w;
         let r_d = params.r_d;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
         let t1 = l * l;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
@@ -322,13 +323,13 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = t0 * l;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).powi(2);
+        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
         mass[(3, 3)] = m_p * t1 * cos_beta * cos_beta;
         mass[(4, 4)] = m_p * t1;
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -340,8 +341,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
         let m_p = params.m_p;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
         let t1 = cos_alpha * t0;
         let t2 = sin_beta * beta_dot;
@@ -354,7 +355,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t9 = beta_dot * t4;
         let t10 = t0 * l * l;
         let t11 = alpha_dot * sin_beta * t10;
-        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        let mut coriolis = zeros::<Real, 5, 5>();
         coriolis[(0, 2)] = alpha_dot * t1 - t2 * t3;
         coriolis[(0, 3)] = t1 * l_dot - t5 * t6 - cos_alpha * t2 * t4;
         coriolis[(0, 4)] = -(sin_beta * t3 * l_dot + cos_alpha * sin_beta * t5
@@ -372,7 +373,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SVector<Real, 5> {
@@ -381,18 +382,18 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let beta = q[4];
         let m_p = params.m_p;
         let g = params.g;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * g;
         let t1 = cos_beta * t0;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = -cos_alpha * t1;
         gravity[3] = t1 * l * sin_alpha;
         gravity[4] = cos_alpha * t0 * l * sin_beta;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -404,15 +405,15 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
         let m_p = params.m_p;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = alpha_dot * cos_beta;
         let t1 = beta_dot * sin_beta;
         let t2 = cos_beta * beta_dot;
         let t3 = t1 * l;
         let t4 = cos_beta * l_dot;
         let t5 = lit::<Real>(2.0) * m_p * l;
-        let mut mass_dot = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass_dot = zeros::<Real, 5, 5>();
         mass_dot[(0, 2)] = (cos_alpha * t0 - sin_alpha * t1) * m_p;
         mass_dot[(2, 0)] = mass_dot[(0, 2)];
         mass_dot[(0, 3)] = -m_p
@@ -431,7 +432,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -448,8 +449,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let J_w = params.J_w;
         let r_d = params.r_d;
         let g = params.g;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
         let t1 = m_p * l;
         let t2 = cos_beta * t1;
@@ -465,7 +466,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t12 = t1 * beta_dot;
         let t13 = t0 * sin_beta * t4;
         let t14 = alpha_dot * t13;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
@@ -478,10 +479,10 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = t2;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).powi(2);
+        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
         mass[(3, 3)] = m_p * t4 * t5;
         mass[(4, 4)] = m_p * t4;
-        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        let mut coriolis = zeros::<Real, 5, 5>();
         coriolis[(0, 2)] = alpha_dot * t6 - beta_dot * t7;
         coriolis[(0, 3)] = t6 * l_dot - alpha_dot * t8 - beta_dot * t9;
         coriolis[(0, 4)] = -(t7 * l_dot + alpha_dot * t9 + beta_dot * t8);
@@ -495,14 +496,14 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         coriolis[(4, 2)] = t12;
         coriolis[(4, 3)] = t14;
         coriolis[(4, 4)] = t1 * l_dot;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = -t6 * g;
         gravity[3] = t8 * g;
         gravity[4] = t9 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -519,8 +520,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let J_w = params.J_w;
         let r_d = params.r_d;
         let g = params.g;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
         let t1 = m_p * l;
         let t2 = sin_alpha * sin_beta;
@@ -537,7 +538,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t13 = t4 * t7;
         let t14 = t0 * t3;
         let t15 = cos_alpha * g;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = m_t + m_p;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
@@ -550,24 +551,24 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = cos_beta * t1;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).powi(2);
+        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
         mass[(3, 3)] = m_p * t3 * t4;
         mass[(4, 4)] = m_p * t3;
-        let mut coriolis_force = SVector::<Real, 5>::zeros();
+        let mut coriolis_force = zeros::<Real, 5, 1>();
         coriolis_force[0] = t0 * cos_alpha * alpha_dot * t5 - m_p * t2 * t6
             - alpha_dot * t7 * t8 - cos_alpha * t9 * t11 - t8 * t12;
         coriolis_force[1] = t0 * t6 - sin_beta * t12;
         coriolis_force[2] = -(t12 + alpha_dot * t13);
         coriolis_force[3] = t5 * t13 - beta_dot * t11 * t14;
         coriolis_force[4] = t5 * t9 + alpha_dot * t10 * t14;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = -t0 * t15;
         gravity[3] = t1 * t8 * g;
         gravity[4] = t1 * sin_beta * t15;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
@@ -576,13 +577,13 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let beta = q[4];
         let m_p = params.m_p;
         let g = params.g;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * g;
         let t1 = cos_beta * t0;
         let t2 = t0 * sin_beta;
         let t3 = t1 * cos_alpha * l;
-        let mut stiffness = SMatrix::<Real, 5, 5>::zeros();
+        let mut stiffness = zeros::<Real, 5, 5>();
         stiffness[(2, 3)] = sin_alpha * t1;
         stiffness[(3, 2)] = stiffness[(2, 3)];
         stiffness[(2, 4)] = cos_alpha * t2;
@@ -594,7 +595,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -612,9 +613,9 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let m_p = params.m_p;
         let J_w = params.J_w;
         let r_d = params.r_d;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = lit::<Real>(2.0) * y_dot;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t1 = lit::<Real>(2.0) * x_dot;
         let t2 = sin_alpha * t1;
         let t3 = cos_beta * alpha_dot;
@@ -624,10 +625,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 + t3 * (l * t3 + t1 * cos_alpha))
             + l_dot * (l_dot + cos_beta * t2 + t0 * sin_beta) + t4 + y_dot * y_dot) * m_p
             + y_dot * y_dot * (m_t + m_b) + t4 * m_t
-            + l_dot * l_dot * J_w * (lit::<Real>(1.0) / r_d).powi(2)) * lit::<Real>(0.5)
+            + l_dot * l_dot * J_w * (lit::<Real>(1.0) / r_d).simd_powi(2))
+            * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> Real {
@@ -636,12 +638,12 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let beta = q[4];
         let m_p = params.m_p;
         let g = params.g;
-        let cos_beta = beta.cos();
-        let cos_alpha = alpha.cos();
+        let cos_beta = beta.simd_cos();
+        let cos_alpha = alpha.simd_cos();
         -l * m_p * g * cos_beta * cos_alpha
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -666,14 +668,14 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let g = params.g;
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t2 = beta_dot * lit::<Real>(2.0);
         let t3 = alpha_dot * cos_alpha;
         let t4 = cos_beta * l_dot;
         let t5 = cos_beta * l;
         let t6 = t0 * t5 + cos_alpha * g - sin_alpha * x_ddot;
-        let mut tau = SVector::<Real, 5>::zeros();
+        let mut tau = zeros::<Real, 5, 1>();
         tau[0] = -(((((t0 + t1) * sin_alpha - cos_alpha * alpha_ddot) * cos_beta
             + (t2 * t3 + sin_alpha * beta_ddot) * sin_beta) * l
             - lit::<Real>(2.0) * (cos_beta * t3 - beta_dot * sin_alpha * sin_beta)
@@ -682,7 +684,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             * (l * (t1 * sin_beta - cos_beta * beta_ddot) - t2 * t4 - sin_beta * l_ddot
                 - y_ddot) - y_ddot * (m_t + m_b));
         tau[2] = -(m_p * (cos_beta * t6 + t1 * l - l_ddot - sin_beta * y_ddot)
-            - l_ddot * J_w * (lit::<Real>(1.0) / r_d).powi(2));
+            - l_ddot * J_w * (lit::<Real>(1.0) / r_d).simd_powi(2));
         tau[3] = m_p * t5
             * (alpha_dot * lit::<Real>(2.0) * t4 + sin_alpha * g + cos_alpha * x_ddot
                 - l * (alpha_dot * t2 * sin_beta - alpha_ddot * cos_beta));
@@ -691,7 +693,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -713,9 +715,9 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
         let t2 = t0 + t1;
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t3 = t2 * sin_alpha - cos_alpha * alpha_ddot;
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t4 = alpha_dot * lit::<Real>(2.0);
         let t5 = beta_dot * t4;
         let t6 = cos_alpha * t5 + sin_alpha * beta_ddot;
@@ -744,7 +746,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t29 = alpha_dot * t15 * t28;
         let t30 = beta_dot * t28;
         let t31 = sin_beta * t8 * t25 * l * l;
-        let mut dtau_dq = SMatrix::<Real, 5, 5>::zeros();
+        let mut dtau_dq = zeros::<Real, 5, 5>();
         dtau_dq[(0, 2)] = -(t3 * cos_beta + t6 * sin_beta) * m_p;
         dtau_dq[(0, 3)] = m_p
             * ((sin_beta * (sin_alpha * t5 - cos_alpha * beta_ddot)
@@ -769,7 +771,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         dtau_dq[(4, 2)] = m_p * (t22 + t23 + beta_ddot * t18 + beta_dot * t11);
         dtau_dq[(4, 3)] = -sin_beta * t16 * t24;
         dtau_dq[(4, 4)] = t24 * (cos_beta * t21 - t0 * l - sin_beta * y_ddot);
-        let mut dtau_dqd = SMatrix::<Real, 5, 5>::zeros();
+        let mut dtau_dqd = zeros::<Real, 5, 5>();
         dtau_dqd[(0, 2)] = (cos_alpha * t8 - sin_alpha * t9) * t25;
         dtau_dqd[(0, 3)] = -t25 * (l * t10 - t7 * l_dot);
         dtau_dqd[(0, 4)] = -t25 * (l * t13 + l_dot * t14);
@@ -786,7 +788,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         _q: &SVector<Real, 5>,
     ) -> DMatrix<Real> {
@@ -798,7 +800,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -833,28 +835,29 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let F_x = u[0];
         let F_y = u[1];
         let tau_w = u[2];
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        let (sin_beta, cos_beta) = beta.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = alpha_dot * cos_beta;
         let t1 = beta_dot * sin_beta;
         let t2 = (cos_alpha * t0 - sin_alpha * t1) * l;
         let t3 = cos_beta * l_dot;
         let t4 = sin_alpha * t3;
         let t5 = t2 + x_dot + t4 - w_x;
-        let t6 = t5 * t5.abs();
+        let t6 = t5 * t5.simd_abs();
         let t7 = lit::<Real>(1.0) / v_s;
         let t8 = cos_beta * l;
         let t9 = beta_dot * t8 + y_dot + sin_beta * l_dot - w_y;
-        let t10 = t9.abs();
-        let t11 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).abs();
+        let t10 = t9.simd_abs();
+        let t11 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).simd_abs();
         let t12 = cos_alpha * cos_alpha * t11 - t10;
         let t13 = t0 * t11;
         let t14 = sin_alpha * t6 + t3 * t12
             - l * (t1 * t12 + cos_alpha * sin_alpha * t13);
         let t15 = y_dot - w_y;
-        let mut forces = SVector::<Real, 5>::zeros();
-        forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * t7).tanh() - F_x);
-        forces[1] = -(k_d * t9 * t10 + y_dot * b_y + F_cy * (t7 * y_dot).tanh() - F_y);
+        let mut forces = zeros::<Real, 5, 1>();
+        forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * t7).simd_tanh() - F_x);
+        forces[1] = -(k_d * t9 * t10 + y_dot * b_y + F_cy * (t7 * y_dot).simd_tanh()
+            - F_y);
         forces[2] = -(k_d * (cos_beta * t14 + t10 * (l_dot + sin_beta * t15))
             + l_dot * b_l + (lit::<Real>(1.0) / r_d) * tau_w);
         forces[3] = -(k_d * t8 * (cos_alpha * (t6 - t11 * (t2 + t4)) + l * t13)
@@ -864,7 +867,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -895,8 +898,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let k_d = params.k_d;
         let w_x = params.w_x;
         let w_y = params.w_y;
-        let (sin_beta, cos_beta) = beta.sin_cos();
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = sin_alpha * sin_alpha;
         let t1 = beta_dot * l;
         let t2 = cos_beta * t1;
@@ -915,8 +918,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t15 = t13 - t14;
         let t16 = t10 + sin_alpha * t9;
         let t17 = l * t15 + t16;
-        let t18 = t17.signum();
-        let t19 = t17.abs();
+        let t18 = t17.simd_signum();
+        let t19 = t17.simd_abs();
         let t20 = sin_alpha * t5;
         let t21 = t7 * cos_alpha;
         let t22 = t9 * cos_alpha;
@@ -936,9 +939,9 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t36 = alpha_dot * cos_alpha;
         let t37 = y_dot - w_y;
         let t38 = t2 + t3 + t37;
-        let t39 = t38.signum();
+        let t39 = t38.simd_signum();
         let t40 = t38 * t39;
-        let t41 = t38.abs();
+        let t41 = t38.simd_abs();
         let t42 = t40 + t41;
         let t43 = cos_beta * k_d;
         let t44 = t2 + t37;
@@ -946,9 +949,9 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t46 = t3 + t37;
         let t47 = l * t7;
         let t48 = t47 - t9;
-        let t49 = t23.signum();
+        let t49 = t23.simd_signum();
         let t50 = t6 * t49;
-        let t51 = t23.abs();
+        let t51 = t23.simd_abs();
         let t52 = t19 - t51;
         let t53 = l * (t21 + lit::<Real>(2.0) * t20);
         let t54 = t18 * (t16 + t28) - t49 * (t53 - t22);
@@ -1050,7 +1053,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 - t86 * (t120 + t1 * (sin_alpha * t139 - t56)));
         let t141 = l * t116;
         let t142 = cos_alpha * t43 * (t35 * (t61 - t138) - t1 * t86 * t139) * l * l;
-        let mut dforces_dq = SMatrix::<Real, 5, 5>::zeros();
+        let mut dforces_dq = zeros::<Real, 5, 5>();
         dforces_dq[(0, 2)] = ((cos_beta
             * (beta_dot * t0 * (t2 + t3)
                 - alpha_dot * (t4 * t6 - (sin_alpha * (l * t8 - t9) - t10) * cos_alpha))
@@ -1169,14 +1172,16 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                                 * (t97 - cos_beta * (sin_alpha * t95 - t69 - t26 * t49))))
                 + l_dot * (t125 - t109)
                 - sin_alpha * (t19 * (t33 + t93) - cos_alpha * t32 * t51));
-        let mut dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
+        let mut dforces_dqd = zeros::<Real, 5, 5>();
         dforces_dqd[(0, 0)] = -(k_d * t128
-            + t129 * (lit::<Real>(1.0) - (x_dot * t129).tanh().powi(2)) * F_cx + b_x);
+            + t129 * (lit::<Real>(1.0) - (x_dot * t129).simd_tanh().simd_powi(2)) * F_cx
+            + b_x);
         dforces_dqd[(0, 2)] = t130;
         dforces_dqd[(0, 3)] = t132;
         dforces_dqd[(0, 4)] = t133;
         dforces_dqd[(1, 1)] = -(k_d * t42
-            + t129 * (lit::<Real>(1.0) - (y_dot * t129).tanh().powi(2)) * F_cy + b_y);
+            + t129 * (lit::<Real>(1.0) - (y_dot * t129).simd_tanh().simd_powi(2)) * F_cy
+            + b_y);
         dforces_dqd[(1, 2)] = t134;
         dforces_dqd[(1, 4)] = t135;
         dforces_dqd[(2, 0)] = t130;
@@ -1202,7 +1207,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         _q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -1220,7 +1225,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             + y_dot * y_dot * b_y + l_dot * l_dot * b_l) * lit::<Real>(0.5)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         _q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
@@ -1228,7 +1233,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let b_y = params.b_y;
         let b_l = params.b_l;
         let c_s = params.c_s;
-        let mut damping = SMatrix::<Real, 5, 5>::zeros();
+        let mut damping = zeros::<Real, 5, 5>();
         damping[(0, 0)] = b_x;
         damping[(1, 1)] = b_y;
         damping[(2, 2)] = b_l;

@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,7 +33,7 @@ pub struct Params<Real> {
 pub struct PendulumMovingAttachment;
 
 impl LagrangianModel<2> for PendulumMovingAttachment {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "pendulum_moving_attachment";
     const NAME: &'static str = "PendulumMovingAttachment";
     const TITLE: &'static str = "Pendulum with moving attachment point (cart of mass m0)";
@@ -102,7 +103,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, true], [true, true]];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 4 {
@@ -116,11 +117,11 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.L, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
@@ -128,8 +129,8 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m0 = params.m0;
         let m = params.m;
         let L = params.L;
-        let cos_theta = theta.cos();
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let cos_theta = theta.simd_cos();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -m * L * cos_theta;
         mass[(1, 0)] = mass[(0, 1)];
@@ -137,7 +138,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -146,13 +147,13 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let theta_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let sin_theta = theta.sin();
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut coriolis = zeros::<Real, 2, 2>();
         coriolis[(0, 1)] = theta_dot * m * L * sin_theta;
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SVector<Real, 2> {
@@ -160,13 +161,13 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let sin_theta = theta.sin();
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[1] = m * L * g * sin_theta;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -175,14 +176,14 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let theta_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let sin_theta = theta.sin();
-        let mut mass_dot = SMatrix::<Real, 2, 2>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut mass_dot = zeros::<Real, 2, 2>();
         mass_dot[(0, 1)] = theta_dot * m * L * sin_theta;
         mass_dot[(1, 0)] = mass_dot[(0, 1)];
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -193,22 +194,22 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = t0 * sin_theta;
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -cos_theta * t0;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(1, 1)] = m * L * L;
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let mut coriolis = zeros::<Real, 2, 2>();
         coriolis[(0, 1)] = theta_dot * t1;
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[1] = t1 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -219,22 +220,22 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = t0 * sin_theta;
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -cos_theta * t0;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(1, 1)] = m * L * L;
-        let mut coriolis_force = SVector::<Real, 2>::zeros();
+        let mut coriolis_force = zeros::<Real, 2, 1>();
         coriolis_force[0] = theta_dot * theta_dot * t1;
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[1] = t1 * g;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
@@ -242,13 +243,13 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_theta = theta.cos();
-        let mut stiffness = SMatrix::<Real, 2, 2>::zeros();
+        let cos_theta = theta.simd_cos();
+        let mut stiffness = zeros::<Real, 2, 2>();
         stiffness[(1, 1)] = m * L * g * cos_theta;
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -259,12 +260,12 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m0 = params.m0;
         let m = params.m;
         let L = params.L;
-        let cos_theta = theta.cos();
+        let cos_theta = theta.simd_cos();
         (x0_dot * (x0_dot * (m0 + m) - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
             + m * theta_dot * theta_dot * L * L) * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> Real {
@@ -272,11 +273,11 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_theta = theta.cos();
+        let cos_theta = theta.simd_cos();
         (lit::<Real>(1.0) - cos_theta) * m * L * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -290,15 +291,15 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        let mut tau = SVector::<Real, 2>::zeros();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let mut tau = zeros::<Real, 2, 1>();
         tau[0] = ((theta_dot * theta_dot * sin_theta - cos_theta * theta_ddot) * L
             + x0_ddot) * m + x0_ddot * m0;
         tau[1] = L * m * (theta_ddot * L + sin_theta * g - cos_theta * x0_ddot);
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -311,18 +312,18 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
-        let mut dtau_dq = SMatrix::<Real, 2, 2>::zeros();
+        let mut dtau_dq = zeros::<Real, 2, 2>();
         dtau_dq[(0, 1)] = (theta_dot * theta_dot * cos_theta + sin_theta * theta_ddot)
             * t0;
         dtau_dq[(1, 1)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
-        let mut dtau_dqd = SMatrix::<Real, 2, 2>::zeros();
+        let mut dtau_dqd = zeros::<Real, 2, 2>();
         dtau_dqd[(0, 1)] = theta_dot * sin_theta * t0 * lit::<Real>(2.0);
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
     ) -> DMatrix<Real> {
@@ -331,7 +332,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -344,12 +345,12 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        let mut forces = SVector::<Real, 2>::zeros();
+        let mut forces = zeros::<Real, 2, 1>();
         forces[0] = u[0];
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -362,12 +363,12 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
-        let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+        let dforces_dq = zeros::<Real, 2, 2>();
+        let dforces_dqd = zeros::<Real, 2, 2>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -375,11 +376,11 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
-        let damping = SMatrix::<Real, 2, 2>::zeros();
+        let damping = zeros::<Real, 2, 2>();
         damping
     }
 }

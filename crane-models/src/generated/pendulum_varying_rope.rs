@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +31,7 @@ pub struct Params<Real> {
 pub struct PendulumVaryingRope;
 
 impl LagrangianModel<3> for PendulumVaryingRope {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "pendulum_varying_rope";
     const NAME: &'static str = "PendulumVaryingRope";
     const TITLE: &'static str = "Pendulum with moving attachment point and varying rope length";
@@ -119,7 +120,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         [true, true, true],
         [true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 3 {
@@ -132,11 +133,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
     ) -> SMatrix<Real, 3, 3> {
@@ -144,8 +145,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let m0 = params.m0;
         let m = params.m;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let mut mass = zeros::<Real, 3, 3>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
@@ -156,7 +157,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -166,11 +167,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let L_dot = qd[1];
         let theta_dot = qd[2];
         let m = params.m;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * theta_dot;
         let t1 = m * L_dot;
         let t2 = t0 * L;
-        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
+        let mut coriolis = zeros::<Real, 3, 3>();
         coriolis[(0, 1)] = -cos_theta * t0;
         coriolis[(0, 2)] = t0 * L * sin_theta - cos_theta * t1;
         coriolis[(1, 2)] = -t2;
@@ -179,7 +180,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
     ) -> SVector<Real, 3> {
@@ -187,15 +188,15 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let m = params.m;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * g;
-        let mut gravity = SVector::<Real, 3>::zeros();
+        let mut gravity = zeros::<Real, 3, 1>();
         gravity[1] = -cos_theta * t0;
         gravity[2] = t0 * L * sin_theta;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -205,8 +206,8 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let L_dot = qd[1];
         let theta_dot = qd[2];
         let m = params.m;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        let mut mass_dot = SMatrix::<Real, 3, 3>::zeros();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let mut mass_dot = zeros::<Real, 3, 3>();
         mass_dot[(0, 1)] = -theta_dot * m * cos_theta;
         mass_dot[(1, 0)] = mass_dot[(0, 1)];
         mass_dot[(0, 2)] = m * (theta_dot * L * sin_theta - cos_theta * L_dot);
@@ -215,7 +216,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -227,12 +228,12 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m0 = params.m0;
         let m = params.m;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = m * cos_theta;
         let t2 = sin_theta * t0;
         let t3 = t0 * theta_dot;
-        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        let mut mass = zeros::<Real, 3, 3>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
@@ -240,19 +241,19 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         mass[(2, 0)] = mass[(0, 2)];
         mass[(1, 1)] = m;
         mass[(2, 2)] = m * L * L;
-        let mut coriolis = SMatrix::<Real, 3, 3>::zeros();
+        let mut coriolis = zeros::<Real, 3, 3>();
         coriolis[(0, 1)] = -theta_dot * t1;
         coriolis[(0, 2)] = theta_dot * t2 - t1 * L_dot;
         coriolis[(1, 2)] = -t3;
         coriolis[(2, 1)] = t3;
         coriolis[(2, 2)] = t0 * L_dot;
-        let mut gravity = SVector::<Real, 3>::zeros();
+        let mut gravity = zeros::<Real, 3, 1>();
         gravity[1] = -t1 * g;
         gravity[2] = t2 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -264,12 +265,12 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m0 = params.m0;
         let m = params.m;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = m * theta_dot;
         let t2 = L * t1;
         let t3 = L_dot * lit::<Real>(2.0);
-        let mut mass = SMatrix::<Real, 3, 3>::zeros();
+        let mut mass = zeros::<Real, 3, 3>();
         mass[(0, 0)] = m0 + m;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
@@ -277,17 +278,17 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         mass[(2, 0)] = mass[(0, 2)];
         mass[(1, 1)] = m;
         mass[(2, 2)] = m * L * L;
-        let mut coriolis_force = SVector::<Real, 3>::zeros();
+        let mut coriolis_force = zeros::<Real, 3, 1>();
         coriolis_force[0] = sin_theta * theta_dot * t2 - cos_theta * t1 * t3;
         coriolis_force[1] = -theta_dot * t2;
         coriolis_force[2] = t2 * t3;
-        let mut gravity = SVector::<Real, 3>::zeros();
+        let mut gravity = zeros::<Real, 3, 1>();
         gravity[1] = -m * cos_theta * g;
         gravity[2] = sin_theta * t0 * g;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
     ) -> SMatrix<Real, 3, 3> {
@@ -295,16 +296,16 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let m = params.m;
         let g = params.g;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * g;
-        let mut stiffness = SMatrix::<Real, 3, 3>::zeros();
+        let mut stiffness = zeros::<Real, 3, 3>();
         stiffness[(1, 2)] = sin_theta * t0;
         stiffness[(2, 1)] = stiffness[(1, 2)];
         stiffness[(2, 2)] = t0 * L * cos_theta;
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -316,7 +317,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta_dot = qd[2];
         let m0 = params.m0;
         let m = params.m;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         -((x0_dot
             * (L * theta_dot * cos_theta * lit::<Real>(2.0)
                 + lit::<Real>(2.0) * L_dot * sin_theta - x0_dot)
@@ -324,7 +325,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
     ) -> Real {
@@ -332,11 +333,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let m = params.m;
         let g = params.g;
-        let cos_theta = theta.cos();
+        let cos_theta = theta.simd_cos();
         -L * m * g * cos_theta
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -353,9 +354,9 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m = params.m;
         let g = params.g;
         let t0 = theta_dot * theta_dot;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t1 = theta_dot * L_dot;
-        let mut tau = SVector::<Real, 3>::zeros();
+        let mut tau = zeros::<Real, 3, 1>();
         tau[0] = ((t0 * sin_theta - cos_theta * theta_ddot) * L + x0_ddot
             - cos_theta * lit::<Real>(2.0) * t1 - sin_theta * L_ddot) * m + x0_ddot * m0;
         tau[1] = -m * (t0 * L + cos_theta * g + sin_theta * x0_ddot - L_ddot);
@@ -365,7 +366,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
@@ -381,13 +382,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let m = params.m;
         let g = params.g;
         let t0 = theta_dot * theta_dot;
-        let (sin_theta, cos_theta) = theta.sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t1 = theta_dot * lit::<Real>(2.0);
         let t2 = sin_theta * g;
         let t3 = cos_theta * x0_ddot;
         let t4 = m * L;
         let t5 = t1 * t4;
-        let mut dtau_dq = SMatrix::<Real, 3, 3>::zeros();
+        let mut dtau_dq = zeros::<Real, 3, 3>();
         dtau_dq[(0, 1)] = (t0 * sin_theta - cos_theta * theta_ddot) * m;
         dtau_dq[(0, 2)] = m
             * ((t0 * cos_theta + sin_theta * theta_ddot) * L + sin_theta * L_dot * t1
@@ -396,7 +397,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         dtau_dq[(1, 2)] = m * (t2 - t3);
         dtau_dq[(2, 1)] = m * (t2 + theta_ddot * L * lit::<Real>(2.0) + L_dot * t1 - t3);
         dtau_dq[(2, 2)] = (cos_theta * g + sin_theta * x0_ddot) * t4;
-        let mut dtau_dqd = SMatrix::<Real, 3, 3>::zeros();
+        let mut dtau_dqd = zeros::<Real, 3, 3>();
         dtau_dqd[(0, 1)] = -cos_theta * m * t1;
         dtau_dqd[(0, 2)] = m * lit::<Real>(2.0)
             * (theta_dot * sin_theta * L - cos_theta * L_dot);
@@ -406,7 +407,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 3>,
     ) -> DMatrix<Real> {
@@ -416,7 +417,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 3>,
         _qd: &SVector<Real, 3>,
@@ -429,13 +430,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
                 found: u.len(),
             });
         }
-        let mut forces = SVector::<Real, 3>::zeros();
+        let mut forces = zeros::<Real, 3, 1>();
         forces[0] = u[0];
         forces[1] = u[1];
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 3>,
         _qd: &SVector<Real, 3>,
@@ -448,12 +449,12 @@ impl LagrangianModel<3> for PendulumVaryingRope {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 3, 3>::zeros();
-        let dforces_dqd = SMatrix::<Real, 3, 3>::zeros();
+        let dforces_dq = zeros::<Real, 3, 3>();
+        let dforces_dqd = zeros::<Real, 3, 3>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 3>,
         _qd: &SVector<Real, 3>,
@@ -461,11 +462,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 3>,
     ) -> SMatrix<Real, 3, 3> {
-        let damping = SMatrix::<Real, 3, 3>::zeros();
+        let damping = zeros::<Real, 3, 3>();
         damping
     }
 }

@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +31,7 @@ pub struct Params<Real> {
 pub struct SimplePendulum;
 
 impl LagrangianModel<1> for SimplePendulum {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "simple_pendulum";
     const NAME: &'static str = "SimplePendulum";
     const TITLE: &'static str = "Simple pendulum";
@@ -72,7 +73,7 @@ impl LagrangianModel<1> for SimplePendulum {
     ];
     const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 1]; 1] = [[true]];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 3 {
@@ -85,31 +86,31 @@ impl LagrangianModel<1> for SimplePendulum {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m, params.L, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         _q: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
         let m = params.m;
         let L = params.L;
-        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        let mut mass = zeros::<Real, 1, 1>();
         mass[(0, 0)] = m * L * L;
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let coriolis = SMatrix::<Real, 1, 1>::zeros();
+        let coriolis = zeros::<Real, 1, 1>();
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
     ) -> SVector<Real, 1> {
@@ -117,22 +118,22 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let sin_theta = theta.sin();
-        let mut gravity = SVector::<Real, 1>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let mass_dot = SMatrix::<Real, 1, 1>::zeros();
+        let mass_dot = zeros::<Real, 1, 1>();
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -141,16 +142,16 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let sin_theta = theta.sin();
-        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut mass = zeros::<Real, 1, 1>();
         mass[(0, 0)] = m * L * L;
-        let coriolis = SMatrix::<Real, 1, 1>::zeros();
-        let mut gravity = SVector::<Real, 1>::zeros();
+        let coriolis = zeros::<Real, 1, 1>();
+        let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -159,16 +160,16 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let sin_theta = theta.sin();
-        let mut mass = SMatrix::<Real, 1, 1>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut mass = zeros::<Real, 1, 1>();
         mass[(0, 0)] = m * L * L;
-        let coriolis_force = SVector::<Real, 1>::zeros();
-        let mut gravity = SVector::<Real, 1>::zeros();
+        let coriolis_force = zeros::<Real, 1, 1>();
+        let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
@@ -176,13 +177,13 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_theta = theta.cos();
-        let mut stiffness = SMatrix::<Real, 1, 1>::zeros();
+        let cos_theta = theta.simd_cos();
+        let mut stiffness = zeros::<Real, 1, 1>();
         stiffness[(0, 0)] = m * L * g * cos_theta;
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         _q: &SVector<Real, 1>,
         qd: &SVector<Real, 1>,
@@ -193,7 +194,7 @@ impl LagrangianModel<1> for SimplePendulum {
         theta_dot * theta_dot * m * L * L * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
     ) -> Real {
@@ -201,11 +202,11 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_theta = theta.cos();
+        let cos_theta = theta.simd_cos();
         (lit::<Real>(1.0) - cos_theta) * m * L * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -216,13 +217,13 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let sin_theta = theta.sin();
-        let mut tau = SVector::<Real, 1>::zeros();
+        let sin_theta = theta.simd_sin();
+        let mut tau = zeros::<Real, 1, 1>();
         tau[0] = L * (L * theta_ddot + g * sin_theta) * m;
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -232,14 +233,14 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_theta = theta.cos();
-        let mut dtau_dq = SMatrix::<Real, 1, 1>::zeros();
+        let cos_theta = theta.simd_cos();
+        let mut dtau_dq = zeros::<Real, 1, 1>();
         dtau_dq[(0, 0)] = m * L * g * cos_theta;
-        let dtau_dqd = SMatrix::<Real, 1, 1>::zeros();
+        let dtau_dqd = zeros::<Real, 1, 1>();
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
     ) -> DMatrix<Real> {
@@ -247,7 +248,7 @@ impl LagrangianModel<1> for SimplePendulum {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -260,11 +261,11 @@ impl LagrangianModel<1> for SimplePendulum {
                 found: u.len(),
             });
         }
-        let forces = SVector::<Real, 1>::zeros();
+        let forces = zeros::<Real, 1, 1>();
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -277,12 +278,12 @@ impl LagrangianModel<1> for SimplePendulum {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 1, 1>::zeros();
-        let dforces_dqd = SMatrix::<Real, 1, 1>::zeros();
+        let dforces_dq = zeros::<Real, 1, 1>();
+        let dforces_dqd = zeros::<Real, 1, 1>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
@@ -290,11 +291,11 @@ impl LagrangianModel<1> for SimplePendulum {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let damping = SMatrix::<Real, 1, 1>::zeros();
+        let damping = zeros::<Real, 1, 1>();
         damping
     }
 }

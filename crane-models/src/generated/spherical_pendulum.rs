@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +31,7 @@ pub struct Params<Real> {
 pub struct SphericalPendulum;
 
 impl LagrangianModel<2> for SphericalPendulum {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "spherical_pendulum";
     const NAME: &'static str = "SphericalPendulum";
     const TITLE: &'static str = "Spherical pendulum with Euler angles";
@@ -85,7 +86,7 @@ impl LagrangianModel<2> for SphericalPendulum {
     ];
     const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, false], [false, true]];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 3 {
@@ -98,11 +99,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m, params.L, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
@@ -110,14 +111,14 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let t0 = L * L;
-        let cos_phi_y = phi_y.cos();
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let cos_phi_y = phi_y.simd_cos();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = m * t0 * cos_phi_y * cos_phi_y;
         mass[(1, 1)] = m * t0;
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -127,17 +128,17 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = m * L * L * sin_phi_y * cos_phi_y;
         let t1 = t0 * phi_x_dot;
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let mut coriolis = zeros::<Real, 2, 2>();
         coriolis[(0, 0)] = -phi_y_dot * t0;
         coriolis[(0, 1)] = -t1;
         coriolis[(1, 0)] = t1;
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SVector<Real, 2> {
@@ -146,16 +147,16 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = g * m * L;
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[0] = sin_phi_x * cos_phi_y * t0;
         gravity[1] = t0 * cos_phi_x * sin_phi_y;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -164,14 +165,14 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let mut mass_dot = SMatrix::<Real, 2, 2>::zeros();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let mut mass_dot = zeros::<Real, 2, 2>();
         mass_dot[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
             * lit::<Real>(2.0);
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -183,26 +184,26 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = m * L * L;
         let t1 = t0 * cos_phi_y * sin_phi_y;
         let t2 = t1 * phi_x_dot;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t3 = g * m * L;
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
         mass[(1, 1)] = t0;
-        let mut coriolis = SMatrix::<Real, 2, 2>::zeros();
+        let mut coriolis = zeros::<Real, 2, 2>();
         coriolis[(0, 0)] = -phi_y_dot * t1;
         coriolis[(0, 1)] = -t2;
         coriolis[(1, 0)] = t2;
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[0] = cos_phi_y * sin_phi_x * t3;
         gravity[1] = sin_phi_y * t3 * cos_phi_x;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -214,24 +215,24 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = m * L * L;
         let t1 = cos_phi_y * phi_x_dot * t0 * sin_phi_y;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t2 = g * m * L;
-        let mut mass = SMatrix::<Real, 2, 2>::zeros();
+        let mut mass = zeros::<Real, 2, 2>();
         mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
         mass[(1, 1)] = t0;
-        let mut coriolis_force = SVector::<Real, 2>::zeros();
+        let mut coriolis_force = zeros::<Real, 2, 1>();
         coriolis_force[0] = -phi_y_dot * lit::<Real>(2.0) * t1;
         coriolis_force[1] = phi_x_dot * t1;
-        let mut gravity = SVector::<Real, 2>::zeros();
+        let mut gravity = zeros::<Real, 2, 1>();
         gravity[0] = cos_phi_y * sin_phi_x * t2;
         gravity[1] = sin_phi_y * t2 * cos_phi_x;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
@@ -240,11 +241,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = g * m * L;
         let t1 = cos_phi_x * cos_phi_y * t0;
-        let mut stiffness = SMatrix::<Real, 2, 2>::zeros();
+        let mut stiffness = zeros::<Real, 2, 2>();
         stiffness[(0, 0)] = t1;
         stiffness[(0, 1)] = -t0 * sin_phi_x * sin_phi_y;
         stiffness[(1, 0)] = stiffness[(0, 1)];
@@ -252,7 +253,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -262,12 +263,12 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y_dot = qd[1];
         let m = params.m;
         let L = params.L;
-        let cos_phi_y = phi_y.cos();
+        let cos_phi_y = phi_y.simd_cos();
         (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot) * m * L
             * L * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
     ) -> Real {
@@ -276,12 +277,12 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_phi_x = phi_x.cos();
-        let cos_phi_y = phi_y.cos();
+        let cos_phi_x = phi_x.simd_cos();
+        let cos_phi_y = phi_y.simd_cos();
         (lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * m * L * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -296,10 +297,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t0 = L * m;
-        let mut tau = SVector::<Real, 2>::zeros();
+        let mut tau = zeros::<Real, 2, 1>();
         tau[0] = -cos_phi_y
             * ((phi_x_dot * phi_y_dot * sin_phi_y * lit::<Real>(2.0)
                 - cos_phi_y * phi_x_ddot) * L - g * sin_phi_x) * t0;
@@ -309,7 +310,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
@@ -323,9 +324,9 @@ impl LagrangianModel<2> for SphericalPendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = m * L;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t1 = g * cos_phi_x;
         let t2 = (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
             * phi_x_dot;
@@ -333,21 +334,21 @@ impl LagrangianModel<2> for SphericalPendulum {
         let t4 = g * sin_phi_y;
         let t5 = m * lit::<Real>(2.0) * t3 * L * L;
         let t6 = phi_x_dot * t5;
-        let mut dtau_dq = SMatrix::<Real, 2, 2>::zeros();
+        let mut dtau_dq = zeros::<Real, 2, 2>();
         dtau_dq[(0, 0)] = cos_phi_y * t0 * t1;
         dtau_dq[(0, 1)] = t0
             * (L * lit::<Real>(2.0) * (phi_y_dot * t2 - phi_x_ddot * t3)
                 - sin_phi_x * t4);
         dtau_dq[(1, 0)] = -t0 * sin_phi_x * t4;
         dtau_dq[(1, 1)] = -t0 * (L * phi_x_dot * t2 - cos_phi_y * t1);
-        let mut dtau_dqd = SMatrix::<Real, 2, 2>::zeros();
+        let mut dtau_dqd = zeros::<Real, 2, 2>();
         dtau_dqd[(0, 0)] = -phi_y_dot * t5;
         dtau_dqd[(0, 1)] = -t6;
         dtau_dqd[(1, 0)] = t6;
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
     ) -> DMatrix<Real> {
@@ -355,7 +356,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -368,11 +369,11 @@ impl LagrangianModel<2> for SphericalPendulum {
                 found: u.len(),
             });
         }
-        let forces = SVector::<Real, 2>::zeros();
+        let forces = zeros::<Real, 2, 1>();
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -385,12 +386,12 @@ impl LagrangianModel<2> for SphericalPendulum {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 2, 2>::zeros();
-        let dforces_dqd = SMatrix::<Real, 2, 2>::zeros();
+        let dforces_dq = zeros::<Real, 2, 2>();
+        let dforces_dqd = zeros::<Real, 2, 2>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
@@ -398,11 +399,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
-        let damping = SMatrix::<Real, 2, 2>::zeros();
+        let damping = zeros::<Real, 2, 2>();
         damping
     }
 }

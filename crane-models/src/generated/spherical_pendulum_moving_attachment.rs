@@ -11,8 +11,9 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
+    zeros,
 };
-use nalgebra::{DMatrix, RealField, SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,7 +33,7 @@ pub struct Params<Real> {
 pub struct SphericalPendulumMovingAttachment;
 
 impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
-    type Params<Real: RealField + Copy> = Params<Real>;
+    type Params<Real: SimdRealField + Copy> = Params<Real>;
     const ID: &'static str = "spherical_pendulum_moving_attachment";
     const NAME: &'static str = "SphericalPendulumMovingAttachment";
     const TITLE: &'static str = "Spherical pendulum with moving attachment point (body of mass m0)";
@@ -163,7 +164,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         [false, true, true, true, true],
         [true, true, true, true, true],
     ];
-    fn params_from_values<Real: RealField + Copy>(
+    fn params_from_values<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 4 {
@@ -177,11 +178,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         })
     }
 
-    fn params_values<Real: RealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.L, params.g]
     }
 
-    fn mass_matrix<Real: RealField + Copy>(
+    fn mass_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
@@ -191,13 +192,13 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let t0 = m0 + m;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = m * L;
         let t2 = cos_phi_y * t1;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t3 = t1 * sin_phi_y;
         let t4 = L * L;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = t0;
         mass[(0, 4)] = -t2;
         mass[(4, 0)] = mass[(0, 4)];
@@ -216,7 +217,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         mass
     }
 
-    fn coriolis_matrix<Real: RealField + Copy>(
+    fn coriolis_matrix<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -227,18 +228,18 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y_dot = qd[4];
         let m = params.m;
         let L = params.L;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = m * L;
         let t1 = sin_phi_y * t0;
         let t2 = t0 * cos_phi_y;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t3 = sin_phi_x * phi_x_dot;
         let t4 = phi_y_dot * cos_phi_x;
         let t5 = phi_x_dot * cos_phi_x;
         let t6 = phi_y_dot * sin_phi_x;
         let t7 = sin_phi_y * m * cos_phi_y * L * L;
         let t8 = phi_x_dot * t7;
-        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        let mut coriolis = zeros::<Real, 5, 5>();
         coriolis[(0, 4)] = phi_y_dot * t1;
         coriolis[(1, 3)] = -(t2 * t3 + t1 * t4);
         coriolis[(1, 4)] = -(t1 * t5 + t2 * t6);
@@ -250,7 +251,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         coriolis
     }
 
-    fn gravity_vector<Real: RealField + Copy>(
+    fn gravity_vector<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SVector<Real, 5> {
@@ -260,17 +261,17 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = L * m * g;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = (m0 + m) * g;
         gravity[3] = sin_phi_x * cos_phi_y * t0;
         gravity[4] = t0 * cos_phi_x * sin_phi_y;
         gravity
     }
 
-    fn mass_matrix_dot<Real: RealField + Copy>(
+    fn mass_matrix_dot<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -282,13 +283,13 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let t0 = m * L;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = phi_y_dot * sin_phi_y;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t2 = phi_x_dot * cos_phi_y;
         let t3 = sin_phi_y * phi_x_dot;
         let t4 = phi_y_dot * cos_phi_y;
-        let mut mass_dot = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass_dot = zeros::<Real, 5, 5>();
         mass_dot[(0, 4)] = t0 * t1;
         mass_dot[(4, 0)] = mass_dot[(0, 4)];
         mass_dot[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
@@ -303,7 +304,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         mass_dot
     }
 
-    fn mass_coriolis_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -317,10 +318,10 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let t0 = m0 + m;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = m * L;
         let t2 = cos_phi_y * t1;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t3 = t2 * cos_phi_x;
         let t4 = t1 * sin_phi_y;
         let t5 = sin_phi_x * t4;
@@ -329,7 +330,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t8 = m * L * L;
         let t9 = t8 * cos_phi_y * sin_phi_y;
         let t10 = phi_x_dot * t9;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = t0;
         mass[(0, 4)] = -t2;
         mass[(4, 0)] = mass[(0, 4)];
@@ -345,7 +346,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         mass[(4, 2)] = mass[(2, 4)];
         mass[(3, 3)] = cos_phi_y * cos_phi_y * t8;
         mass[(4, 4)] = t8;
-        let mut coriolis = SMatrix::<Real, 5, 5>::zeros();
+        let mut coriolis = zeros::<Real, 5, 5>();
         coriolis[(0, 4)] = t4 * phi_y_dot;
         coriolis[(1, 3)] = -(t6 * phi_x_dot + t7 * phi_y_dot);
         coriolis[(1, 4)] = -(t7 * phi_x_dot + t6 * phi_y_dot);
@@ -354,14 +355,14 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         coriolis[(3, 3)] = -phi_y_dot * t9;
         coriolis[(3, 4)] = -t10;
         coriolis[(4, 3)] = t10;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = t0 * g;
         gravity[3] = t6 * g;
         gravity[4] = t7 * g;
         (mass, coriolis, gravity)
     }
 
-    fn mass_coriolis_force_gravity<Real: RealField + Copy>(
+    fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -375,9 +376,9 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let t0 = m0 + m;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = m * L;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t2 = t1 * cos_phi_x;
         let t3 = t1 * sin_phi_x;
         let t4 = m * L * L;
@@ -389,7 +390,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t10 = t9 * t5 * lit::<Real>(2.0);
         let t11 = cos_phi_y * t6;
         let t12 = t4 * t7;
-        let mut mass = SMatrix::<Real, 5, 5>::zeros();
+        let mut mass = zeros::<Real, 5, 5>();
         mass[(0, 0)] = t0;
         mass[(0, 4)] = -cos_phi_y * t1;
         mass[(4, 0)] = mass[(0, 4)];
@@ -405,20 +406,20 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         mass[(4, 2)] = mass[(2, 4)];
         mass[(3, 3)] = cos_phi_y * cos_phi_y * t4;
         mass[(4, 4)] = t4;
-        let mut coriolis_force = SVector::<Real, 5>::zeros();
+        let mut coriolis_force = zeros::<Real, 5, 1>();
         coriolis_force[0] = sin_phi_y * t6;
         coriolis_force[1] = -(t3 * t8 + cos_phi_x * t10 + sin_phi_x * t11);
         coriolis_force[2] = t2 * t8 + cos_phi_x * t11 - sin_phi_x * t10;
         coriolis_force[3] = -sin_phi_y * phi_y_dot * lit::<Real>(2.0) * t12;
         coriolis_force[4] = t9 * t12;
-        let mut gravity = SVector::<Real, 5>::zeros();
+        let mut gravity = zeros::<Real, 5, 1>();
         gravity[2] = t0 * g;
         gravity[3] = cos_phi_y * t3 * g;
         gravity[4] = t2 * sin_phi_y * g;
         (mass, coriolis_force, gravity)
     }
 
-    fn gravity_jacobian<Real: RealField + Copy>(
+    fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
@@ -427,11 +428,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = g * m * L;
         let t1 = cos_phi_x * cos_phi_y * t0;
-        let mut stiffness = SMatrix::<Real, 5, 5>::zeros();
+        let mut stiffness = zeros::<Real, 5, 5>();
         stiffness[(3, 3)] = t1;
         stiffness[(3, 4)] = -t0 * sin_phi_x * sin_phi_y;
         stiffness[(4, 3)] = stiffness[(3, 4)];
@@ -439,7 +440,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         stiffness
     }
 
-    fn kinetic_energy<Real: RealField + Copy>(
+    fn kinetic_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -454,8 +455,8 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m0 = params.m0;
         let m = params.m;
         let L = params.L;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = cos_phi_y * phi_x_dot;
         let t1 = z0_dot * z0_dot;
         let t2 = x0_dot * x0_dot + y0_dot * y0_dot;
@@ -469,7 +470,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             - (t1 + t2) * m0) * lit::<Real>(0.5)
     }
 
-    fn potential_energy<Real: RealField + Copy>(
+    fn potential_energy<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
     ) -> Real {
@@ -480,12 +481,12 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let m = params.m;
         let L = params.L;
         let g = params.g;
-        let cos_phi_x = phi_x.cos();
-        let cos_phi_y = phi_y.cos();
+        let cos_phi_x = phi_x.simd_cos();
+        let cos_phi_y = phi_y.simd_cos();
         (((lit::<Real>(1.0) - cos_phi_x * cos_phi_y) * L + z0) * m + z0 * m0) * g
     }
 
-    fn inverse_dynamics<Real: RealField + Copy>(
+    fn inverse_dynamics<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -505,15 +506,15 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let t0 = phi_y_dot * phi_y_dot;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = phi_x_dot * phi_x_dot;
         let t2 = cos_phi_y * (t0 + t1) + sin_phi_y * phi_y_ddot;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t3 = phi_y_dot * sin_phi_y * phi_x_dot * lit::<Real>(2.0)
             - cos_phi_y * phi_x_ddot;
         let t4 = g + z0_ddot;
         let t5 = cos_phi_y * L;
-        let mut tau = SVector::<Real, 5>::zeros();
+        let mut tau = zeros::<Real, 5, 1>();
         tau[0] = ((t0 * sin_phi_y - cos_phi_y * phi_y_ddot) * L + x0_ddot) * m
             + x0_ddot * m0;
         tau[1] = -(m * (L * (t2 * sin_phi_x + t3 * cos_phi_x) - y0_ddot) - m0 * y0_ddot);
@@ -525,7 +526,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         tau
     }
 
-    fn inverse_dynamics_derivatives<Real: RealField + Copy>(
+    fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
@@ -544,12 +545,12 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let L = params.L;
         let g = params.g;
         let t0 = phi_y_dot * phi_y_dot;
-        let (sin_phi_y, cos_phi_y) = phi_y.sin_cos();
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = sin_phi_y * phi_y_ddot;
         let t2 = m * L;
         let t3 = phi_y_dot * sin_phi_y;
         let t4 = phi_x_dot * lit::<Real>(2.0) * t3 - cos_phi_y * phi_x_ddot;
-        let (sin_phi_x, cos_phi_x) = phi_x.sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let t5 = phi_x_dot * phi_x_dot;
         let t6 = t0 + t5;
         let t7 = t1 + cos_phi_y * t6;
@@ -569,7 +570,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let t21 = phi_y_dot * cos_phi_y;
         let t22 = t8 * m * L * L;
         let t23 = t20 * t22;
-        let mut dtau_dq = SMatrix::<Real, 5, 5>::zeros();
+        let mut dtau_dq = zeros::<Real, 5, 5>();
         dtau_dq[(0, 4)] = (t0 * cos_phi_y + t1) * t2;
         dtau_dq[(1, 3)] = t2 * (t4 * sin_phi_x - t7 * cos_phi_x);
         dtau_dq[(1, 4)] = -t2 * (cos_phi_x * t10 - sin_phi_x * t11);
@@ -583,7 +584,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         dtau_dq[(4, 3)] = -sin_phi_y * t2 * (t15 + t17);
         dtau_dq[(4, 4)] = -t2
             * (L * t5 - cos_phi_y * (t13 + t5 * t16 - t14) - sin_phi_y * x0_ddot);
-        let mut dtau_dqd = SMatrix::<Real, 5, 5>::zeros();
+        let mut dtau_dqd = zeros::<Real, 5, 5>();
         dtau_dqd[(0, 4)] = t3 * t18;
         dtau_dqd[(1, 3)] = -t18 * (sin_phi_x * t19 + t3 * cos_phi_x);
         dtau_dqd[(1, 4)] = -t18 * (cos_phi_x * t20 + sin_phi_x * t21);
@@ -595,7 +596,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         (dtau_dq, dtau_dqd)
     }
 
-    fn input_matrix<Real: RealField + Copy>(
+    fn input_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 5>,
     ) -> DMatrix<Real> {
@@ -606,7 +607,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         input
     }
 
-    fn generalized_forces<Real: RealField + Copy>(
+    fn generalized_forces<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 5>,
         _qd: &SVector<Real, 5>,
@@ -619,14 +620,14 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        let mut forces = SVector::<Real, 5>::zeros();
+        let mut forces = zeros::<Real, 5, 1>();
         forces[0] = u[0];
         forces[1] = u[1];
         forces[2] = u[2];
         Ok(forces)
     }
 
-    fn generalized_forces_derivatives<Real: RealField + Copy>(
+    fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 5>,
         _qd: &SVector<Real, 5>,
@@ -639,12 +640,12 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
                 found: u.len(),
             });
         }
-        let dforces_dq = SMatrix::<Real, 5, 5>::zeros();
-        let dforces_dqd = SMatrix::<Real, 5, 5>::zeros();
+        let dforces_dq = zeros::<Real, 5, 5>();
+        let dforces_dqd = zeros::<Real, 5, 5>();
         Ok((dforces_dq, dforces_dqd))
     }
 
-    fn dissipation<Real: RealField + Copy>(
+    fn dissipation<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 5>,
         _qd: &SVector<Real, 5>,
@@ -652,11 +653,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         lit::<Real>(0.0)
     }
 
-    fn damping_matrix<Real: RealField + Copy>(
+    fn damping_matrix<Real: SimdRealField + Copy>(
         _params: &Params<Real>,
         _q: &SVector<Real, 5>,
     ) -> SMatrix<Real, 5, 5> {
-        let damping = SMatrix::<Real, 5, 5>::zeros();
+        let damping = zeros::<Real, 5, 5>();
         damping
     }
 }

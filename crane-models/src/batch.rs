@@ -1,0 +1,210 @@
+//! Several states per call over SIMD lanes: the generated functions evaluated with
+//! [`Lanes`] (four `f64` per value), one state in each lane, for optimal control and
+//! sampling, where many independent states share one parameter set.
+//!
+//! Each lane is checked on its own: a lane whose M is not positive definite, or whose
+//! result is not finite, is evaluated again alone by the scalar
+//! [`LagrangianModel::forward_dynamics`], so it gets exactly the error (or value) a single
+//! call gives, and the other lanes of its batch are unaffected.
+
+use crate::runtime::{LagrangianModel, ModelError, StructuredCholesky, zeros};
+use nalgebra::{SMatrix, SVector, SimdBool, SimdPartialOrd, SimdValue};
+
+/// Four `f64` lanes: one state per lane.
+pub type Lanes = simba::simd::WideF64x4;
+
+/// The number of states one [`Lanes`] value holds.
+pub const LANES: usize = 4;
+
+/// M(q), C(q, q̇) and G(q) at one state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Terms<const N: usize> {
+    /// M(q).
+    pub mass_matrix: SMatrix<f64, N, N>,
+    /// C(q, q̇), Christoffel form.
+    pub coriolis_matrix: SMatrix<f64, N, N>,
+    /// G(q).
+    pub gravity_vector: SVector<f64, N>,
+}
+
+impl<const N: usize> Default for Terms<N> {
+    fn default() -> Self {
+        Terms {
+            mass_matrix: SMatrix::zeros(),
+            coriolis_matrix: SMatrix::zeros(),
+            gravity_vector: SVector::zeros(),
+        }
+    }
+}
+
+/// A model with one parameter set, ready to evaluate states [`LANES`] at a time.
+pub struct Batch<M: LagrangianModel<N>, const N: usize> {
+    /// The parameters in every lane, built once.
+    lanes: M::Params<Lanes>,
+    /// The same parameters, for a lane evaluated again alone.
+    scalar: M::Params<f64>,
+}
+
+impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
+    /// The model with `params` in every lane.
+    pub fn new(params: &M::Params<f64>) -> Self {
+        let values: Vec<Lanes> = M::params_values(params)
+            .into_iter()
+            .map(Lanes::splat)
+            .collect();
+        Batch {
+            lanes: M::params_from_values(&values)
+                .expect("params_values gives one value per parameter"),
+            scalar: params.clone(),
+        }
+    }
+
+    /// The parameters as lanes, for calling the generated functions directly.
+    pub fn lane_params(&self) -> &M::Params<Lanes> {
+        &self.lanes
+    }
+
+    /// (M, C, G) at each state: `out[i]` for `(q[i], qd[i])`.
+    pub fn mass_coriolis_gravity(
+        &self,
+        q: &[SVector<f64, N>],
+        qd: &[SVector<f64, N>],
+        out: &mut [Terms<N>],
+    ) -> Result<(), ModelError> {
+        same_length("qd", q.len(), qd.len())?;
+        same_length("out", q.len(), out.len())?;
+        for (start, lanes) in chunks(q.len()) {
+            let (m, c, g) = M::mass_coriolis_gravity(
+                &self.lanes,
+                &pack(&q[start..start + lanes]),
+                &pack(&qd[start..start + lanes]),
+            );
+            let (m, c, g) = (unpack(&m), unpack(&c), unpack(&g));
+            for (lane, terms) in out[start..start + lanes].iter_mut().enumerate() {
+                *terms = Terms {
+                    mass_matrix: m[lane],
+                    coriolis_matrix: c[lane],
+                    gravity_vector: g[lane],
+                };
+            }
+        }
+        Ok(())
+    }
+
+    /// q̈ = M⁻¹(τ − C q̇ − G) at each state: `out[i]` for `(q[i], qd[i], tau[i])`, each
+    /// exactly what [`LagrangianModel::forward_dynamics`] returns for it. The `Err` of the
+    /// call itself is for slices of different lengths.
+    pub fn forward_dynamics(
+        &self,
+        q: &[SVector<f64, N>],
+        qd: &[SVector<f64, N>],
+        tau: &[SVector<f64, N>],
+        out: &mut [Result<SVector<f64, N>, ModelError>],
+    ) -> Result<(), ModelError> {
+        same_length("qd", q.len(), qd.len())?;
+        same_length("tau", q.len(), tau.len())?;
+        same_length("out", q.len(), out.len())?;
+        for (start, lanes) in chunks(q.len()) {
+            let range = start..start + lanes;
+            let (qdd, valid) = self.forward_dynamics_lanes(
+                &pack(&q[range.clone()]),
+                &pack(&qd[range.clone()]),
+                &pack(&tau[range.clone()]),
+            );
+            let qdd = unpack(&qdd);
+            for (lane, result) in out[range].iter_mut().enumerate() {
+                let i = start + lane;
+                *result = if valid[lane] {
+                    Ok(qdd[lane])
+                } else {
+                    M::forward_dynamics(&self.scalar, &q[i], &qd[i], &tau[i])
+                };
+            }
+        }
+        Ok(())
+    }
+
+    /// q̈ in every lane, with whether each lane is valid: M positive definite, and M, C q̇,
+    /// G, τ and q̈ finite. An invalid lane's q̈ means nothing.
+    pub fn forward_dynamics_lanes(
+        &self,
+        q: &SVector<Lanes, N>,
+        qd: &SVector<Lanes, N>,
+        tau: &SVector<Lanes, N>,
+    ) -> (SVector<Lanes, N>, [bool; LANES]) {
+        let (m, coriolis, g) = M::mass_coriolis_force_gravity(&self.lanes, q, qd);
+        let (factor, positive) = StructuredCholesky::factor(&m, &M::CHOLESKY_PATTERN);
+        let qdd = factor.solve(&(tau - coriolis - g));
+        // x · 0 is 0 for finite x and NaN for infinite or NaN x, so one sum finds every
+        // lane with a value that is not finite anywhere in its inputs or its result
+        let zero = Lanes::splat(0.0);
+        let mut poison = zero;
+        for part in [
+            m.as_slice(),
+            coriolis.as_slice(),
+            g.as_slice(),
+            tau.as_slice(),
+            qdd.as_slice(),
+        ] {
+            for &x in part {
+                poison += x * zero;
+            }
+        }
+        let valid = (positive & poison.simd_eq(zero)).bitmask();
+        (qdd, std::array::from_fn(|lane| valid & (1 << lane) != 0))
+    }
+}
+
+/// Chunks of at most [`LANES`] states covering `0..len`: `(start, lanes)`.
+fn chunks(len: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..len)
+        .step_by(LANES)
+        .map(move |start| (start, LANES.min(len - start)))
+}
+
+fn same_length(what: &'static str, expected: usize, found: usize) -> Result<(), ModelError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(ModelError::WrongLength {
+            what,
+            expected,
+            found,
+        })
+    }
+}
+
+/// One to [`LANES`] matrices as lanes; a short chunk repeats its first matrix in the lanes
+/// it does not fill, so those lanes compute something finite that is never read. Written
+/// as loops over entries: nalgebra's element-wise constructors go through iterators, which
+/// the compiler does not flatten for lanes.
+fn pack<const R: usize, const C: usize>(items: &[SMatrix<f64, R, C>]) -> SMatrix<Lanes, R, C> {
+    let lanes: [&SMatrix<f64, R, C>; LANES] =
+        std::array::from_fn(|lane| items.get(lane).unwrap_or(&items[0]));
+    let mut packed = zeros::<Lanes, R, C>();
+    for j in 0..C {
+        for i in 0..R {
+            packed[(i, j)] = Lanes::from([
+                lanes[0][(i, j)],
+                lanes[1][(i, j)],
+                lanes[2][(i, j)],
+                lanes[3][(i, j)],
+            ]);
+        }
+    }
+    packed
+}
+
+/// Every lane of a matrix of lanes, lane `k` at `k`.
+fn unpack<const R: usize, const C: usize>(x: &SMatrix<Lanes, R, C>) -> [SMatrix<f64, R, C>; LANES] {
+    let mut lanes = [zeros::<f64, R, C>(); LANES];
+    for j in 0..C {
+        for i in 0..R {
+            let values: [f64; LANES] = x[(i, j)].into();
+            for (lane, value) in lanes.iter_mut().zip(values) {
+                lane[(i, j)] = value;
+            }
+        }
+    }
+    lanes
+}
