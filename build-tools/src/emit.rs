@@ -685,7 +685,7 @@ impl<'a> Printer<'a> {
                     let name = self.names.parameter(k);
                     quote! { params.#name }
                 }
-                Input::Pi => quote! { Real::pi() },
+                Input::Pi => quote! { Real::simd_pi() },
                 Input::Control(k) => {
                     let k = index(k);
                     quote! { u[#k] }

@@ -176,6 +176,7 @@ pub const MEMBERS: &[&str] = &[
     "simd_powi",
     "simd_powf",
     "pi",
+    "simd_pi",
     "name",
     "unit",
     "doc",

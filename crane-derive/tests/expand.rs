@@ -41,6 +41,40 @@ crane_derive::model!(token_pendulum {
     V = "-m*g*L*cos(theta)"
 });
 
+// π stays a symbol through the derivation, so the generated code names it; a torsion spring
+// about a rest angle of π/4 puts it into G
+crane_derive::model!(
+    pi_spring,
+    r#"
+[model]
+name = "PiSpring"
+title = "Pendulum on a torsion spring"
+source = "inline"
+[coordinates]
+theta = { unit = "rad", domain = "abs(theta) < pi", doc = "swing" }
+[parameters]
+m = { value = 2, unit = "kg", doc = "mass" }
+k = { value = 3, unit = "N m/rad", doc = "spring rate" }
+[energy]
+T = "m/2*dot(theta)^2"
+V = "k/2*(theta - pi/4)^2"
+"#
+);
+
+#[test]
+fn pi_in_the_energies_works_on_every_scalar() {
+    use crane_models::batch::Lanes;
+    use nalgebra::SimdValue;
+    use pi_spring::PiSpring;
+    let p = PiSpring::default_params();
+    let g = PiSpring::gravity_vector(&p, &SVector::from([0.1]));
+    let by_hand = 3.0 * (0.1 - std::f64::consts::FRAC_PI_4);
+    assert!((g[0] - by_hand).abs() < 1e-15, "{} vs {by_hand}", g[0]);
+    let lanes = PiSpring::params_from_values(&[Lanes::splat(2.0), Lanes::splat(3.0)]).unwrap();
+    let g = PiSpring::gravity_vector(&lanes, &SVector::from([Lanes::splat(0.1)]));
+    assert!((g[0].extract(3) - by_hand).abs() < 1e-15);
+}
+
 #[test]
 fn file_form_builds_a_model() {
     use cart_pendulum::CartPendulum;
