@@ -8,7 +8,7 @@
 //! from the model file enters as a string literal or an escaped doc line, so a model file
 //! cannot inject code.
 
-use crate::functions::{Argument, Function, Quantity, Shape};
+use crate::functions::{Argument, Function, Kind, Quantity, Shape};
 use crate::names;
 use crate::parse::ModelFile;
 use crate::simplify::{Input, Node, NodeId, Program, Programs};
@@ -95,12 +95,14 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     };
     let lit = mentions(&items, "lit").then(|| quote! { lit, });
     let zeros = mentions(&items, "zeros").then(|| quote! { zeros, });
+    let forward = mentions(&items, "ForwardDynamicsDerivatives")
+        .then(|| quote! { ForwardDynamicsDerivatives, });
     quote! {
         #(#![doc = #module_doc])*
         #![allow(non_snake_case, clippy::all)]
 
-        use ::crane_models::runtime::{#lit CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo, #zeros};
-        use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+        use ::crane_models::runtime::{#lit CoordinateInfo, #forward InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo, #zeros};
+        use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
         #items
     }
@@ -277,7 +279,19 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         }
         // always read: its length is checked
         Argument::Inputs => quote! { u: &[Real] },
+        Argument::Forces => quote! { tau: &SVector<Real, #size> },
     });
+    if function.kind == Kind::ForwardDynamicsDerivatives {
+        let body =
+            Printer::new(names, program).forward_dynamics_derivatives_body(function.outputs, n);
+        return quote! {
+            fn #name<Real: RealField + SimdRealField + Copy>(
+                #params: &Params<Real>, #(#arguments),*
+            ) -> Result<ForwardDynamicsDerivatives<Real, #size>, ModelError> {
+                #body
+            }
+        };
+    }
     let types: Vec<TokenStream> = function
         .outputs
         .iter()
@@ -621,6 +635,38 @@ impl<'a> Printer<'a> {
         }
     }
 
+    /// The body of forward dynamics with its derivatives: everything that does not read q̈
+    /// and (M, C q̇, G) from it, the runtime's solve for q̈ and M's factor, then what reads
+    /// q̈ (∂ID/∂q, ∂ID/∂q̇ at that q̈), reusing every name bound before the solve.
+    fn forward_dynamics_derivatives_body(mut self, outputs: &[Quantity], n: usize) -> TokenStream {
+        let reads = self.program.reads_accelerations();
+        self.bind_where(|id| !reads[id.0 as usize]);
+        let mut values = Vec::new();
+        for (k, &quantity) in outputs.iter().enumerate().take(3) {
+            let (statements, value) = self.output(k, quantity, n);
+            self.statements.extend(statements);
+            values.push(value);
+        }
+        let [mass, coriolis_force, gravity] = [&values[0], &values[1], &values[2]];
+        self.statements.push(quote! {
+            let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+                &#mass, &#coriolis_force, &#gravity, tau, &Self::CHOLESKY_PATTERN,
+            )?;
+        });
+        self.bind_where(|id| reads[id.0 as usize]);
+        for (k, &quantity) in outputs.iter().enumerate().skip(3) {
+            let (statements, value) = self.output(k, quantity, n);
+            self.statements.extend(statements);
+            values.push(value);
+        }
+        let statements = &self.statements;
+        let [by_q, by_qd] = [&values[3], &values[4]];
+        quote! {
+            #(#statements)*
+            ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(qdd, mass_factor, &#by_q, &#by_qd)
+        }
+    }
+
     /// The whole body of a function returning `outputs`, in `Ok(...)` when `fallible`.
     fn function_body(mut self, outputs: &[Quantity], n: usize, fallible: bool) -> TokenStream {
         self.bind_all();
@@ -656,8 +702,17 @@ impl<'a> Printer<'a> {
     /// Binds the arguments that are read, each sin/cos pair once, every derived parameter
     /// and every subexpression used twice or more.
     fn bind_all(&mut self) {
+        self.bind_where(|_| true);
+    }
+
+    /// [`Self::bind_all`] for the live nodes `include` keeps.
+    fn bind_where(&mut self, include: impl Fn(NodeId) -> bool) {
         let program = self.program;
-        let live = program.live_nodes();
+        let live: Vec<NodeId> = program
+            .live_nodes()
+            .into_iter()
+            .filter(|&id| include(id))
+            .collect();
         let uses = program.use_counts();
         let mut inputs: Vec<(Input, NodeId)> = live
             .iter()

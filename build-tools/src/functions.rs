@@ -14,6 +14,20 @@ pub enum Argument {
     Accelerations,
     /// `u`, the inputs (a slice whose length is checked).
     Inputs,
+    /// `tau`, the generalized forces.
+    Forces,
+}
+
+/// How a generated function gets from its arguments to its outputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Straight-line code from the arguments to the outputs.
+    Evaluation,
+    /// Forward dynamics with its derivatives in one pass: the first three outputs are M,
+    /// C q̇ and G; q̈ is solved from them and τ by the runtime, and the remaining outputs
+    /// (∂ID/∂q, ∂ID/∂q̇) are computed at that q̈, sharing every sin, cos and subexpression
+    /// with the first three.
+    ForwardDynamicsDerivatives,
 }
 
 /// The shape of a derived quantity.
@@ -176,9 +190,13 @@ pub struct Function {
     pub arguments: &'static [Argument],
     /// What it returns: one quantity, or a tuple of several computed in one pass.
     pub outputs: &'static [Quantity],
+    /// How its body is built.
+    pub kind: Kind,
 }
 
-use Argument::{Accelerations as Qdd, Coordinates as Q, Inputs as U, Velocities as Qd};
+use Argument::{
+    Accelerations as Qdd, Coordinates as Q, Forces as Tau, Inputs as U, Velocities as Qd,
+};
 
 /// Every generated function, in the order the generated file defines them.
 pub const FUNCTIONS: &[Function] = &[
@@ -236,6 +254,18 @@ pub const FUNCTIONS: &[Function] = &[
     ),
     function("dissipation", &[Q, Qd], &[Quantity::Dissipation]),
     function("damping_matrix", &[Q], &[Quantity::DampingMatrix]),
+    Function {
+        name: "forward_dynamics_derivatives",
+        arguments: &[Q, Qd, Tau],
+        outputs: &[
+            Quantity::MassMatrix,
+            Quantity::CoriolisForce,
+            Quantity::GravityVector,
+            Quantity::InverseDynamicsByCoordinates,
+            Quantity::InverseDynamicsByVelocities,
+        ],
+        kind: Kind::ForwardDynamicsDerivatives,
+    },
 ];
 
 const fn function(
@@ -247,5 +277,6 @@ const fn function(
         name,
         arguments,
         outputs,
+        kind: Kind::Evaluation,
     }
 }

@@ -99,6 +99,8 @@ pub const GENERATED: &[&str] = &[
     "DMatrix",
     "InputInfo",
     "ModelError",
+    "ForwardDynamicsDerivatives",
+    "mass_factor",
     "Params",
     "Real",
     // arguments
@@ -139,6 +141,9 @@ pub const MEMBERS: &[&str] = &[
     "PARAMETERS",
     "CHOLESKY_PATTERN",
     "params_from_values",
+    "forward_dynamics_derivatives",
+    "solve_accelerations",
+    "from_inverse_dynamics_derivatives",
     "params_values",
     "mass_matrix",
     "coriolis_matrix",

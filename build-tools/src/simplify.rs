@@ -303,6 +303,17 @@ impl Program {
             .collect()
     }
 
+    /// For each node, whether it reads an acceleration, directly or through its children
+    /// (which come before it: programs are in dependency order).
+    pub(crate) fn reads_accelerations(&self) -> Vec<bool> {
+        let mut reads = vec![false; self.nodes.len()];
+        for (i, node) in self.nodes.iter().enumerate() {
+            reads[i] = matches!(node, Node::Input(Input::Acceleration(_)))
+                || children(node).iter().any(|c| reads[c.0 as usize]);
+        }
+        reads
+    }
+
     /// Number of times each node is used by another live node or an output.
     pub(crate) fn use_counts(&self) -> Vec<u32> {
         let mut counts = vec![0u32; self.nodes.len()];

@@ -351,37 +351,15 @@ pub trait LagrangianModel<const N: usize> {
     }
 
     /// q̈ and its derivatives at any state: ∂q̈/∂q = −M⁻¹ ∂ID/∂q and ∂q̈/∂q̇ = −M⁻¹ ∂ID/∂q̇,
-    /// both at the acceleration q̈ itself, and ∂q̈/∂τ = M⁻¹ as M's factor; from the generated
-    /// derivatives of the inverse dynamics and one Cholesky factorisation of M.
+    /// both at the acceleration q̈ itself, and ∂q̈/∂τ = M⁻¹ as M's factor. Generated as one
+    /// pass: (M, C q̇, G), the solve for q̈ ([`solve_accelerations`]), then the derivatives of
+    /// the inverse dynamics at that q̈, sharing every sin, cos and subexpression.
     fn forward_dynamics_derivatives<Real: RealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
         tau: &SVector<Real, N>,
-    ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError> {
-        let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
-        // one factorisation, using M's structure, serves q̈ and the matrix right-hand sides
-        // of its derivatives
-        let factor = StructuredCholesky::new(&m, &Self::CHOLESKY_PATTERN);
-        let solve = |rhs: &SVector<Real, N>| factor.as_ref().map(|l| l.solve(rhs));
-        let acceleration = accelerations(&m, &coriolis, &g, tau, solve)?;
-        let cholesky = factor.ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
-        let (by_q, by_qd) = Self::inverse_dynamics_derivatives(params, q, qd, &acceleration);
-        let by_coordinates = -cholesky.solve_matrix(&by_q);
-        let by_velocities = -cholesky.solve_matrix(&by_qd);
-        for (quantity, value) in [("∂q̈/∂q", &by_coordinates), ("∂q̈/∂q̇", &by_velocities)]
-        {
-            if !all_finite(value) {
-                return Err(ModelError::NotFinite { quantity });
-            }
-        }
-        Ok(ForwardDynamicsDerivatives {
-            acceleration,
-            by_coordinates,
-            by_velocities,
-            mass_factor: cholesky,
-        })
-    }
+    ) -> Result<ForwardDynamicsDerivatives<Real, N>, ModelError>;
 
     /// The generalized forces at (q, q̇, u) with their derivatives by q, q̇ and u.
     fn generalized_forces_with_derivatives(
@@ -465,6 +443,25 @@ fn accelerations<Real: RealField + Copy, const N: usize>(
     } else {
         Err(ModelError::NotFinite { quantity: "q̈" })
     }
+}
+
+/// q̈ = M⁻¹(τ − C q̇ − G) with M's factor, for generated forward dynamics that goes on to
+/// its derivatives: the errors of [`LagrangianModel::forward_dynamics`].
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub fn solve_accelerations<Real: RealField + Copy, const N: usize>(
+    m: &SMatrix<Real, N, N>,
+    coriolis: &SVector<Real, N>,
+    g: &SVector<Real, N>,
+    tau: &SVector<Real, N>,
+    pattern: &[[bool; N]; N],
+) -> Result<(SVector<Real, N>, StructuredCholesky<Real, N>), ModelError> {
+    // one factorisation serves q̈ and the matrix right-hand sides of its derivatives
+    let factor = StructuredCholesky::new(m, pattern);
+    let solve = |rhs: &SVector<Real, N>| factor.as_ref().map(|l| l.solve(rhs));
+    let acceleration = accelerations(m, coriolis, g, tau, solve)?;
+    let factor = factor.ok_or(ModelError::MassMatrixNotPositiveDefinite)?;
+    Ok((acceleration, factor))
 }
 
 /// x with M x = b for a symmetric positive definite M, by a Cholesky factorisation that
@@ -574,13 +571,33 @@ impl<Real: SimdRealField + Copy, const N: usize> StructuredCholesky<Real, N> {
         x
     }
 
-    /// X with M X = B, column by column.
+    /// X with M X = B, column by column. A column of zeros stays zero without a solve:
+    /// the derivatives of the inverse dynamics by a cyclic coordinate (a trolley's position)
+    /// or by its velocity are such columns, often half of them.
     #[inline(always)]
     pub fn solve_matrix<const C: usize>(&self, b: &SMatrix<Real, N, C>) -> SMatrix<Real, N, C> {
+        let (u, inverse_diagonal) = (&self.u, &self.inverse_diagonal);
         let mut x = *b;
-        for mut column in x.column_iter_mut() {
-            let solved = self.solve(&column.clone_owned());
-            column.copy_from(&solved);
+        let zero = Real::zero();
+        for c in 0..C {
+            if (0..N).all(|i| x[(i, c)] == zero) {
+                continue;
+            }
+            for i in 0..N {
+                for k in 0..i {
+                    let t = u[(k, i)] * x[(k, c)];
+                    x[(i, c)] -= t;
+                }
+            }
+            for i in 0..N {
+                x[(i, c)] *= inverse_diagonal[i];
+            }
+            for i in (0..N).rev() {
+                for k in i + 1..N {
+                    let t = u[(i, k)] * x[(k, c)];
+                    x[(i, c)] -= t;
+                }
+            }
         }
         x
     }
@@ -608,6 +625,30 @@ pub struct ForwardDynamicsDerivatives<Real: RealField + Copy, const N: usize> {
 }
 
 impl<Real: RealField + Copy, const N: usize> ForwardDynamicsDerivatives<Real, N> {
+    /// From q̈, M's factor and the derivatives of the inverse dynamics at that q̈:
+    /// ∂q̈/∂q = −M⁻¹ ∂ID/∂q, ∂q̈/∂q̇ = −M⁻¹ ∂ID/∂q̇; an error naming the one that is not finite.
+    pub fn from_inverse_dynamics_derivatives(
+        acceleration: SVector<Real, N>,
+        mass_factor: StructuredCholesky<Real, N>,
+        by_q: &SMatrix<Real, N, N>,
+        by_qd: &SMatrix<Real, N, N>,
+    ) -> Result<Self, ModelError> {
+        let by_coordinates = -mass_factor.solve_matrix(by_q);
+        let by_velocities = -mass_factor.solve_matrix(by_qd);
+        for (quantity, value) in [("∂q̈/∂q", &by_coordinates), ("∂q̈/∂q̇", &by_velocities)]
+        {
+            if !all_finite(value) {
+                return Err(ModelError::NotFinite { quantity });
+            }
+        }
+        Ok(ForwardDynamicsDerivatives {
+            acceleration,
+            by_coordinates,
+            by_velocities,
+            mass_factor,
+        })
+    }
+
     /// (∂q̈/∂τ) X = M⁻¹ X.
     pub fn response<const C: usize>(&self, x: &SMatrix<Real, N, C>) -> SMatrix<Real, N, C> {
         self.mass_factor.solve_matrix(x)

@@ -544,6 +544,54 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
     )
 }
 
+/// The one-pass forward dynamics with derivatives against the functions it fuses, each
+/// generated on its own: with τ = ID(q, q̇, q̈) from the generated inverse dynamics, it
+/// returns that q̈, and ∂q̈/∂q, ∂q̈/∂q̇ are −M⁻¹ ∂ID/∂q, −M⁻¹ ∂ID/∂q̇ from the separate
+/// derivatives and nalgebra's general Cholesky. Tolerances allow for M's conditioning.
+pub fn fused_forward_dynamics_derivatives<M: LagrangianModel<N>, const N: usize>(
+    s: &State<N>,
+) -> Result<(), String> {
+    let p = params::<M, N, f64>(&s.params, |v| v);
+    let tau = M::inverse_dynamics(&p, &s.q, &s.qd, &s.qdd);
+    let fused = M::forward_dynamics_derivatives(&p, &s.q, &s.qd, &tau)
+        .map_err(|e| format!("forward_dynamics_derivatives: {e}"))?;
+    let m = M::mass_matrix(&p, &s.q);
+    let inverse = nalgebra::Cholesky::new(m)
+        .ok_or("M is not positive definite")?
+        .inverse();
+    let conditioning = m.amax() * inverse.amax();
+    let tol = 1e-14 * conditioning.max(1.0);
+    close(
+        "q̈ of the one pass",
+        &fused.acceleration,
+        &s.qdd,
+        tol,
+        Scale::Largest,
+    )?;
+    let (by_q, by_qd) = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
+    close(
+        "∂q̈/∂q of the one pass",
+        &fused.by_coordinates,
+        &(-inverse * by_q),
+        tol,
+        Scale::Largest,
+    )?;
+    close(
+        "∂q̈/∂q̇ of the one pass",
+        &fused.by_velocities,
+        &(-inverse * by_qd),
+        tol,
+        Scale::Largest,
+    )?;
+    close(
+        "∂q̈/∂τ of the one pass",
+        &fused.by_forces(),
+        &inverse,
+        tol,
+        Scale::Largest,
+    )
+}
+
 /// The Cholesky pattern the generator derived covers the factor: wherever it says zero,
 /// a general factorisation of M finds zero too.
 pub fn cholesky_pattern_covers_the_factor<M: LagrangianModel<N>, const N: usize>(

@@ -47,7 +47,7 @@ macro_rules! structure_tests {
                 #[test]
                 fn structure((u, v) in unit_samples($n, Model::PARAMETERS.len())) {
                     let (s, _) = state::<Model, $n>(&u, &v);
-                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 10] = [
+                    let checks: [(&str, fn(&State<$n>) -> Result<(), String>); 11] = [
                         ("M symmetric positive definite", checks::mass_matrix_spd::<Model, $n>),
                         ("Ṁ − 2C skew-symmetric", checks::skew_symmetry::<Model, $n>),
                         ("Ṁ = dM/dt", checks::mass_matrix_dot_is_derivative::<Model, $n>),
@@ -58,6 +58,7 @@ macro_rules! structure_tests {
                         ("one-pass (M, C, G)", checks::one_pass_equals_separate::<Model, $n>),
                         ("∂ID/∂(q, q̇)", checks::inverse_dynamics_derivatives_are_derivatives::<Model, $n>),
                         ("Cholesky pattern", checks::cholesky_pattern_covers_the_factor::<Model, $n>),
+                        ("one-pass ∂q̈", checks::fused_forward_dynamics_derivatives::<Model, $n>),
                     ];
                     for (name, check) in checks {
                         let result = check(&s);

@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 ///
@@ -1941,5 +1941,638 @@ impl LagrangianModel<7> for BifilarCranePayload {
     ) -> SMatrix<Real, 7, 7> {
         let damping = zeros::<Real, 7, 7>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 7>,
+        qd: &SVector<Real, 7>,
+        tau: &SVector<Real, 7>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 7>, ModelError> {
+        let phi = q[0];
+        let psi = q[1];
+        let theta = q[2];
+        let alpha = q[6];
+        let phi_dot = qd[0];
+        let psi_dot = qd[1];
+        let theta_dot = qd[2];
+        let alpha_dot = qd[6];
+        let h0 = params.h0;
+        let b = params.b;
+        let c = params.c;
+        let m1 = params.m1;
+        let m2 = params.m2;
+        let l_p = params.l_p;
+        let l_c = params.l_c;
+        let g = params.g;
+        let t0 = h0 * h0;
+        let t1 = t0 * lit::<Real>(12.0);
+        let t2 = l_p * l_p;
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let t3 = sin_theta * sin_theta;
+        let t4 = t2 * t3;
+        let t5 = t1 + t4;
+        let t6 = m1 * lit::<Real>(0.08333333333333333);
+        let t7 = sin_theta * cos_theta;
+        let t8 = t2 * t7;
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
+        let t9 = t6 * cos_phi;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let t10 = sin_psi * sin_phi;
+        let t11 = h0 * m1;
+        let t12 = sin_phi * cos_psi;
+        let t13 = sin_theta * sin_psi;
+        let t14 = t13 + cos_theta * t12;
+        let t15 = l_p * l_p * sin_theta;
+        let t16 = cos_phi * cos_phi;
+        let t17 = t2 * t6;
+        let t18 = cos_phi * cos_psi;
+        let t19 = t11 * t18;
+        let t20 = cos_phi * sin_psi;
+        let t21 = cos_theta * sin_psi - sin_theta * t12;
+        let t22 = t15 * t21 + t1 * t12;
+        let t23 = m1 + m2;
+        let t24 = sin_alpha * t20 - cos_alpha * sin_phi;
+        let t25 = sin_alpha * sin_phi + cos_alpha * t20;
+        let t26 = t16 - lit::<Real>(2.0);
+        let t27 = sin_theta * t26;
+        let t28 = cos_psi * cos_psi;
+        let t29 = t1 - t4;
+        let t30 = sin_phi * psi_dot;
+        let t31 = lit::<Real>(2.0) * theta_dot;
+        let t32 = cos_phi * psi_dot;
+        let t33 = t0 * psi_dot;
+        let t34 = t8 * alpha_dot;
+        let t35 = t20 * t34;
+        let t36 = lit::<Real>(2.0) * psi_dot;
+        let t37 = sin_phi * t36;
+        let t38 = t18 * alpha_dot;
+        let t39 = t37 - t38;
+        let t40 = t1 * t39;
+        let t41 = t39 - t31;
+        let t42 = l_p * l_p * t3;
+        let t43 = t30 - theta_dot;
+        let t44 = sin_psi * lit::<Real>(2.0);
+        let t45 = t30 - t38;
+        let t46 = lit::<Real>(2.0) * phi_dot;
+        let t47 = alpha_dot * alpha_dot;
+        let t48 = sin_psi * t47;
+        let t49 = cos_theta * phi_dot;
+        let t50 = sin_theta * cos_phi;
+        let t51 = t49 + t36 * t50;
+        let t52 = phi_dot * t44 - alpha_dot;
+        let t53 = sin_phi * phi_dot;
+        let t54 = cos_phi * theta_dot;
+        let t55 = sin_theta * t53 - cos_theta * t54;
+        let t56 = cos_psi * lit::<Real>(2.0);
+        let t57 = cos_psi * alpha_dot;
+        let t58 = cos_theta * theta_dot;
+        let t59 = cos_psi * t48;
+        let t60 = sin_psi * alpha_dot;
+        let t61 = phi_dot - t60;
+        let t62 = cos_phi * t61;
+        let t63 = t31 * t62;
+        let t64 = psi_dot * t50;
+        let t65 = t49 + t64;
+        let t66 = sin_theta * phi_dot;
+        let t67 = t66 - cos_theta * t32;
+        let t68 = sin_phi * lit::<Real>(2.0);
+        let t69 = sin_theta * lit::<Real>(2.0);
+        let t70 = psi_dot * psi_dot;
+        let t71 = t16 * t70;
+        let t72 = t12 * alpha_dot;
+        let t73 = sin_psi * phi_dot;
+        let t74 = lit::<Real>(2.0) * alpha_dot;
+        let t75 = t12 * t36;
+        let t76 = cos_phi * (t73 - t74) + t75;
+        let t77 = phi_dot - sin_psi * t74;
+        let t78 = sin_phi * t77;
+        let t79 = t18 * t36;
+        let t80 = t20 * t70;
+        let t81 = t18 * phi_dot;
+        let t82 = sin_phi * t31;
+        let t83 = psi_dot - t82;
+        let t84 = psi_dot * (t46 * t50 - cos_theta * t83);
+        let t85 = phi_dot * phi_dot;
+        let t86 = cos_theta * t85;
+        let t87 = lit::<Real>(2.0) - t16;
+        let t88 = cos_theta * cos_phi;
+        let t89 = sin_theta * (psi_dot * t87 - t82) + phi_dot * t88;
+        let t90 = t37 - theta_dot * t87;
+        let t91 = sin_psi * t89 - cos_psi * (t50 * t53 - cos_theta * t90);
+        let t92 = sin_theta * t31;
+        let t93 = t73 - alpha_dot;
+        let t94 = cos_theta * t31;
+        let t95 = sin_theta * (t30 - t31);
+        let t96 = cos_theta * sin_phi;
+        let t97 = sin_phi * t61;
+        let t98 = sin_phi * sin_phi;
+        let t99 = phi_dot * t98 - t16 * t60;
+        let t100 = t20 * t30;
+        let t101 = cos_theta * b;
+        let t102 = t56 * t101 + c * sin_psi * sin_psi;
+        let t103 = b * b;
+        let a = (t0 + t103).simd_sqrt();
+        let t104 = lit::<Real>(1.0) / a;
+        let cbeta = b * t104;
+        let t105 = cos_psi * cbeta;
+        let sbeta = h0 * t104;
+        let t106 = sin_psi * sbeta;
+        let t107 = lit::<Real>(2.0) * a;
+        let t108 = t103 - a * a;
+        let t109 = (c * (t102 - (t105 + t106) * t107) - t108).simd_sqrt();
+        let t110 = (c * (t102 - t107 * (t105 - t106)) - t108).simd_sqrt();
+        let t111 = t109 + t110;
+        let t112 = lit::<Real>(0.5) * m1 * g;
+        let t113 = lit::<Real>(1.0) / t109;
+        let t114 = lit::<Real>(1.0) / t110;
+        let t115 = t113 + t114;
+        let t116 = t101 * t115;
+        let t117 = cos_psi * c;
+        let t118 = a * cbeta;
+        let t119 = t115 * t118;
+        let t120 = t116 - t115 * t117 - t119;
+        let t121 = t113 - t114;
+        let t122 = a * sbeta;
+        let t123 = t121 * t122;
+        let t124 = c * b;
+        let t125 = t28 * t124;
+        let t126 = t115 * t125;
+        let t127 = sin_theta * t36;
+        let t128 = t70 - t28 * t47;
+        let t129 = h0 * lit::<Real>(12.0);
+        let t130 = g * lit::<Real>(6.0);
+        let t131 = t29 * t32;
+        let t132 = h0 * lit::<Real>(6.0);
+        let t133 = lit::<Real>(2.0) * t28;
+        let t134 = t133 - lit::<Real>(1.0);
+        let t135 = t130 * (t109 + t110 + t117 * t120);
+        let t136 = t1 * t45 - t42 * (t45 - theta_dot);
+        let t137 = psi_dot * t34;
+        let t138 = g * lit::<Real>(3.0);
+        let t139 = t117 * t123;
+        let t140 = t31 * phi_dot;
+        let t141 = t41 * t60 + t140;
+        let t142 = t36 * t54;
+        let t143 = cos_theta * lit::<Real>(2.0);
+        let t144 = sin_theta * sin_phi;
+        let t145 = t126 * t130 * t144;
+        let t146 = phi_dot * t92;
+        let t147 = cos_psi * phi_dot * t74;
+        let t148 = cos_phi * lit::<Real>(2.0);
+        let t149 = lit::<Real>(1.0) - t3;
+        let t150 = alpha_dot * lit::<Real>(4.0);
+        let t151 = phi_dot * t36;
+        let t152 = lit::<Real>(1.0) - t133;
+        let t153 = alpha_dot * t152;
+        let t154 = t16 * lit::<Real>(2.0);
+        let t155 = lit::<Real>(1.0) - t154;
+        let t156 = t154 - lit::<Real>(1.0);
+        let t157 = lit::<Real>(1.0) - t98;
+        let t158 = h0 * t129;
+        let t159 = t157 * t158 + t4 * t98;
+        let t160 = cos_psi * t56;
+        let t161 = lit::<Real>(1.0) + t98;
+        let t162 = sin_psi * lit::<Real>(4.0);
+        let t163 = t113 * t113 * t113;
+        let t164 = t114 * t114 * t114;
+        let t165 = t163 + t164;
+        let t166 = cbeta * t165;
+        let t167 = t163 - t164;
+        let t168 = sbeta * sbeta;
+        let t169 = cos_theta * cos_theta;
+        let t170 = b * t165;
+        let t171 = cos_psi * t115;
+        let t172 = t32 + t72;
+        let t173 = t44 * t115;
+        let t174 = t117
+            * (sin_psi * (t101 * t165 - t117 * t165 - a * t166) + cos_psi * t122 * t167);
+        let t175 = t2 * cos_theta;
+        let t176 = sin_psi * t67;
+        let t177 = sin_theta * alpha_dot;
+        let t178 = sin_phi * alpha_dot;
+        let t179 = lit::<Real>(1.0) - t3 * lit::<Real>(2.0);
+        let t180 = phi_dot * t179;
+        let t181 = t7 * lit::<Real>(4.0);
+        let t182 = t47 + t70 + t85;
+        let t183 = t12 * phi_dot + t20 * psi_dot;
+        let t184 = t70 + t85;
+        let t185 = phi_dot + t60;
+        let t186 = sin_psi * t43;
+        let t187 = psi_dot * lit::<Real>(4.0);
+        let t188 = phi_dot * t77;
+        let t189 = sin_phi * theta_dot;
+        let t190 = psi_dot - t189;
+        let t191 = t12 * psi_dot;
+        let t192 = psi_dot * t83 + t31 * t38 - t188;
+        let t193 = m1 * lit::<Real>(0.16666666666666666);
+        let t194 = t8 * theta_dot;
+        let t195 = t49 + t64 - t21 * alpha_dot;
+        let t196 = t2 * t193;
+        let t197 = t195 * t196;
+        let t198 = sin_theta * t197;
+        let t199 = cos_theta
+            * (t176
+                + cos_psi * (sin_phi * t65 - alpha_dot * (cos_psi * t27 + t10 * t143))
+                - t177);
+        let t200 = t191 + cos_phi * t93;
+        let t201 = t11 * lit::<Real>(2.0);
+        let t202 = t18 * psi_dot;
+        let t203 = sin_phi * t93 - t202;
+        let mut mass = zeros::<Real, 7, 7>();
+        mass[(0, 0)] = t5 * t6;
+        mass[(0, 1)] = -t8 * t9;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 3)] = -(cos_phi * sin_alpha - cos_alpha * t10) * t11;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = t11 * (sin_alpha * t10 + cos_phi * cos_alpha);
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = t11 * t12;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(0, 6)] = -t6 * (t14 * t15 + t1 * sin_psi);
+        mass[(6, 0)] = mass[(0, 6)];
+        mass[(1, 1)] = t6 * (l_p * l_p * (lit::<Real>(1.0) - t3 * t16) + t1 * t16);
+        mass[(1, 2)] = -sin_phi * t17;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -cos_alpha * t19;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_alpha * t19;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = t11 * t20;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(1, 6)] = t9 * t22;
+        mass[(6, 1)] = mass[(1, 6)];
+        mass[(2, 2)] = t17;
+        mass[(2, 6)] = t17 * t18;
+        mass[(6, 2)] = mass[(2, 6)];
+        mass[(3, 3)] = t23;
+        mass[(3, 6)] = t11 * t24;
+        mass[(6, 3)] = mass[(3, 6)];
+        mass[(4, 4)] = t23;
+        mass[(4, 6)] = -t11 * t25;
+        mass[(6, 4)] = mass[(4, 6)];
+        mass[(5, 5)] = t23;
+        mass[(6, 6)] = lit::<Real>(0.08333333333333333)
+            * (m1
+                * (l_p * l_p
+                    * (t3
+                        + cos_psi
+                            * (cos_psi * (lit::<Real>(1.0) + sin_theta * t27)
+                                + t7 * t10 * lit::<Real>(2.0)))
+                    + t1 * (lit::<Real>(1.0) - t16 * t28)) + m2 * l_c * l_c);
+        let mut coriolis_force = zeros::<Real, 7, 1>();
+        coriolis_force[0] = t6
+            * ((t29 * t30 + t4 * t31) * t32 + t8 * t31 * phi_dot
+                - alpha_dot
+                    * (cos_psi
+                        * (lit::<Real>(24.0) * t33 + t35 - sin_phi * (t40 - t41 * t42))
+                        - t8 * t43 * t44));
+        coriolis_force[1] = -t6
+            * (t1 * cos_phi * (t45 * t46 + t18 * t48)
+                - l_p * l_p
+                    * (sin_theta
+                        * (phi_dot * (sin_phi * t51 + t31 * t50)
+                            - alpha_dot
+                                * (sin_phi
+                                    * (cos_theta * t52
+                                        - cos_psi
+                                            * (lit::<Real>(2.0) * t55
+                                                - alpha_dot * (sin_theta * t10 + cos_theta * t56)))
+                                    + t13 * (cos_phi * t31 + t57)) - t16 * t36 * t58) + t59
+                        - t63));
+        coriolis_force[2] = -t17
+            * (sin_theta
+                * (phi_dot * t51
+                    - alpha_dot
+                        * (t44 * t65
+                            - cos_psi
+                                * (t67 * t68
+                                    - alpha_dot * (t10 * t69 - cos_theta * cos_psi * t26))
+                            - cos_theta * alpha_dot) - cos_theta * t71)
+                + t60 * (cos_phi * t36 + t72));
+        coriolis_force[3] = t11
+            * (phi_dot * (cos_alpha * t76 + sin_alpha * t78)
+                + alpha_dot * (t25 * alpha_dot + sin_alpha * t79) + cos_alpha * t80);
+        coriolis_force[4] = t11
+            * (phi_dot * (sin_alpha * t76 - cos_alpha * t78) + sin_alpha * t80
+                - alpha_dot * (cos_alpha * t79 - t24 * alpha_dot));
+        coriolis_force[5] = t11 * (phi_dot * (t81 - t10 * t36) + t18 * t70);
+        coriolis_force[6] = -t6
+            * (l_p * l_p
+                * (sin_theta
+                    * (cos_psi * (cos_phi * (t84 + t86) - t74 * t91 - t53 * t92)
+                        + t93 * t94 - psi_dot * (t20 * t95 - t74 * t96))
+                    + t56 * (theta_dot * t97 + psi_dot * t60))
+                + t1 * (psi_dot * (t56 * t99 + t100) - cos_phi * t28 * t53 * t74));
+        let mut gravity = zeros::<Real, 7, 1>();
+        gravity[0] = t12 * t111 * t112;
+        gravity[1] = cos_phi * t112
+            * (t117 * (sin_psi * t120 + cos_psi * t123) + sin_psi * t111);
+        gravity[2] = t50 * t112 * t126;
+        gravity[5] = t23 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let phi_ddot = qdd[0];
+        let psi_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let x_ddot = qdd[3];
+        let y_ddot = qdd[4];
+        let z_ddot = qdd[5];
+        let alpha_ddot = qdd[6];
+        let t204 = sin_alpha * x_ddot - cos_alpha * y_ddot;
+        let t205 = t129 * z_ddot;
+        let t206 = t8 * alpha_ddot;
+        let t207 = t205 - t206;
+        let t208 = sin_alpha * y_ddot + cos_alpha * x_ddot;
+        let t209 = t208 * t132;
+        let t210 = cos_psi * alpha_ddot;
+        let t211 = sin_psi * alpha_ddot - phi_ddot;
+        let t212 = cos_phi * psi_ddot;
+        let t213 = t12 * alpha_ddot + t212;
+        let t214 = psi_ddot + t147;
+        let t215 = sin_theta * t214;
+        let t216 = cos_theta * phi_ddot;
+        let t217 = sin_theta * alpha_ddot;
+        let t218 = alpha_dot * t94 + t217;
+        let t219 = cos_phi * theta_ddot;
+        let t220 = phi_dot * t74 + cos_psi * psi_ddot - sin_psi * t182;
+        let t221 = cos_psi * t151 + sin_psi * phi_ddot - alpha_ddot;
+        let t222 = sin_phi * t220 + cos_phi * t221;
+        let t223 = alpha_dot * (t75 + cos_phi * t52) + sin_phi * t211 - cos_phi * t85;
+        let t224 = t36 * t53 - t212;
+        let t225 = sin_phi * phi_ddot;
+        let t226 = sin_psi * t224 - cos_psi * (cos_phi * t182 + t225);
+        let t227 = t74 * t183 - t18 * alpha_ddot;
+        let t228 = sin_phi * t221 - cos_phi * t220;
+        let t229 = alpha_dot * (sin_phi * t52 - t79) - cos_phi * t211 - sin_phi * t85;
+        let t230 = sin_phi * psi_ddot;
+        let t231 = t36 * t185 - t210;
+        let t232 = phi_ddot - t44 * alpha_ddot;
+        let t233 = t53 * t74 - cos_phi * alpha_ddot;
+        let t234 = t57 * t187 - t232;
+        let mut dtau_dq = zeros::<Real, 7, 7>();
+        dtau_dq[(0, 0)] = -t6
+            * (t15
+                * (sin_phi * (theta_dot * t127 - cos_theta * (t59 + psi_ddot))
+                    - sin_theta * t128) + (h0 * t128 - sin_phi * t204) * t129
+                - cos_phi
+                    * (cos_psi
+                        * (t74 * (t40 - t42 * (t39 - theta_dot)) + t111 * t130 + t207)
+                        + lit::<Real>(2.0)
+                            * (psi_dot * (t131 + t8 * t60) + sin_psi * t208 * t132)));
+        dtau_dq[(0, 1)] = t6
+            * (alpha_dot
+                * (sin_psi * lit::<Real>(24.0) * t33
+                    - l_p * t7 * l_p * (cos_phi * alpha_dot * t134 + cos_psi * t31))
+                - sin_phi
+                    * (sin_psi * (t207 + t135 + t74 * t136)
+                        - t56 * (t209 + t137 - t138 * t139)) - t5 * t210);
+        dtau_dq[(0, 2)] = -t6
+            * (l_p * l_p
+                * (t141 - t213
+                    - (sin_theta * (t142 - sin_phi * (t41 * t57 + cos_phi * t70) - t211)
+                        + cos_theta * (t141 - t213)) * t143) + t145);
+        dtau_dq[(0, 6)] = -t11
+            * (sin_alpha * (t10 * x_ddot + cos_phi * y_ddot)
+                - cos_alpha * (t10 * y_ddot - cos_phi * x_ddot));
+        dtau_dq[(1, 0)] = t6
+            * (sin_phi
+                * (l_p * l_p
+                    * (t140 - sin_theta * (t146 - (t215 + t36 * t58) * t148 - t216))
+                    - sin_psi
+                        * (t205 + t206 + t135
+                            + t74
+                                * (l_p * l_p * (theta_dot * t149 + t3 * t38) - t1 * t38))
+                    - lit::<Real>(6.0)
+                        * (cos_psi
+                            * (h0 * lit::<Real>(2.0)
+                                * (h0 * cos_phi * phi_dot * t150 - t208) + g * t139)
+                            + t0 * cos_phi * psi_ddot * lit::<Real>(4.0)))
+                + l_p * l_p
+                    * (sin_theta
+                        * (cos_phi
+                            * (lit::<Real>(2.0) * t50 * (t151 - t210)
+                                - cos_theta
+                                    * (alpha_dot * (lit::<Real>(2.0) * (t73 + t18 * t31) - t153)
+                                        - t85)) + cos_psi * t218 - sin_theta * t151) - t219)
+                + t1 * (t151 * t155 + t210 * t156));
+        dtau_dq[(1, 1)] = -t6
+            * (alpha_dot
+                * (t46 * (sin_psi * t159 + t8 * t12)
+                    - alpha_dot
+                        * (t1 * (lit::<Real>(1.0) - t98 - t157 * t160)
+                            - l_p * l_p
+                                * (lit::<Real>(1.0) - t133
+                                    - sin_theta
+                                        * (sin_theta * (lit::<Real>(1.0) + t98 - t160 * t161)
+                                            + cos_theta * t12 * t162))))
+                - cos_phi
+                    * (t130
+                        * (cos_psi * t111
+                            - c
+                                * (cos_psi
+                                    * (c
+                                        * (t113 + t114
+                                            + sin_psi
+                                                * (sin_psi
+                                                    * (c
+                                                        * (c * (sin_psi * sin_psi * t165 - t163 - t164)
+                                                            + lit::<Real>(2.0)
+                                                                * (cos_psi * t101 * t165
+                                                                    - a * (cos_psi * t166 + t106 * t167)))
+                                                        + a
+                                                            * (lit::<Real>(2.0) * t101 * t166
+                                                                - a * (cbeta * t166 - t165 * t168)) - b * t169 * t170
+                                                        - t115 * lit::<Real>(4.0))
+                                                    - lit::<Real>(2.0) * t122
+                                                        * (cos_psi * (t101 * t167 - t118 * t167) - c * t167))
+                                            - a * t168 * a * t165)
+                                        - lit::<Real>(3.0)
+                                            * (t101 * t171 - a * (cbeta * t171 + t106 * t121)))
+                                    + lit::<Real>(2.0) * (t116 - t119)))
+                        + sin_psi
+                            * (t2 * t144 * t218
+                                - t129 * (h0 * sin_phi * alpha_ddot - t208))
+                        + cos_psi * (t205 + l_p * t218 * l_p * cos_theta)));
+        dtau_dq[(1, 2)] = t6
+            * (l_p * l_p
+                * (t143
+                    * (cos_phi
+                        * (sin_theta
+                            * (t46 * (theta_dot + t45) - t213 - t60 * (t31 - t38))
+                            - cos_theta * (t31 * t172 - t211)) + t85 * t96
+                        - alpha_dot
+                            * (alpha_dot * (t14 * t56 - t96)
+                                + t46 * (cos_theta * t10 - sin_theta * cos_psi)))
+                    + sin_phi
+                        * (alpha_dot
+                            * (lit::<Real>(2.0) * (t73 + t18 * theta_dot) - t153) - t85)
+                    + cos_phi * (t142 - t211))
+                - sin_theta * t18 * t124 * t130 * (t173 - t174));
+        dtau_dq[(1, 6)] = t19 * t204;
+        dtau_dq[(2, 0)] = t6
+            * (l_p * l_p
+                * (sin_phi * (t67 * t127 - t210) - t212
+                    - alpha_dot
+                        * (cos_psi
+                            * (cos_phi
+                                * (t60 + t69 * (t66 - t14 * alpha_dot - t36 * t88))
+                                + t7 * t36) - t10 * t36 * t149)) - t145);
+        dtau_dq[(2, 1)] = t6
+            * (t56
+                * (sin_theta
+                    * (cos_phi * (t124 * t138 * (t174 - t173) + t20 * t47 * t175)
+                        + alpha_dot * t77 * t175)
+                    - t2 * alpha_dot
+                        * (t32 * t169
+                            - t12 * alpha_dot
+                                * (lit::<Real>(1.0) - lit::<Real>(2.0) * t169)))
+                + t2 * ((alpha_dot + t69 * (t176 - t177)) * t178 - t20 * alpha_ddot));
+        dtau_dq[(2, 2)] = -t6
+            * (l_p * l_p
+                * (phi_dot * (t180 + t32 * t181)
+                    - alpha_dot
+                        * (t44 * (t180 + t7 * cos_phi * t36)
+                            - cos_psi
+                                * (t68 * (t7 * t46 - t32 * t179)
+                                    - alpha_dot
+                                        * (cos_psi
+                                            * (lit::<Real>(2.0) * t179 - cos_phi * cos_phi * t179)
+                                            + t10 * t181)) - alpha_dot * t179) - t71 * t179)
+                - cos_phi * t125 * t130 * (cos_theta * t115 + t3 * t117 * t170));
+        dtau_dq[(3, 0)] = t11 * (cos_alpha * t222 - sin_alpha * t223);
+        dtau_dq[(3, 1)] = -t11 * (cos_alpha * t226 + sin_alpha * t227);
+        dtau_dq[(3, 6)] = -t11 * (sin_alpha * t228 + cos_alpha * t229);
+        dtau_dq[(4, 0)] = t11 * (sin_alpha * t222 + cos_alpha * t223);
+        dtau_dq[(4, 1)] = -t11 * (sin_alpha * t226 - cos_alpha * t227);
+        dtau_dq[(4, 6)] = t11 * (cos_alpha * t228 - sin_alpha * t229);
+        dtau_dq[(5, 0)] = -t11
+            * (cos_psi * (sin_phi * t184 - cos_phi * phi_ddot)
+                + sin_psi * (cos_phi * t151 + t230));
+        dtau_dq[(5, 1)] = -t11 * (sin_psi * (t225 + cos_phi * t184) + cos_psi * t224);
+        dtau_dq[(6, 0)] = -t6
+            * (cos_psi
+                * (t1 * (psi_ddot + t147 + t148 * (sin_phi * t231 - cos_phi * t214))
+                    - l_p * l_p
+                        * (sin_theta
+                            * (t215
+                                + cos_phi
+                                    * (t69
+                                        * (phi_dot * (theta_dot + t37 - t18 * t74) + t74 * t186
+                                            - t213)
+                                        - cos_theta
+                                            * ((t54 - t57) * t187 + t12 * theta_dot * t150 + t232))
+                                - cos_theta * (sin_phi * (t70 - t188) - theta_dot * t36))
+                            - t63 - sin_phi * theta_ddot)) + t148 * (t209 + t137)
+                - sin_psi
+                    * (psi_dot
+                        * (psi_dot * (t155 * t158 + t4 * t156) + t4 * sin_phi * t31)
+                        - sin_phi * (t204 * t129 + t8 * psi_ddot)));
+        dtau_dq[(6, 1)] = t6
+            * (l_p * l_p
+                * (sin_theta
+                    * (sin_psi
+                        * (cos_phi * (t84 + t86 + psi_ddot * t144)
+                            - sin_phi * (t146 - t216))
+                        - cos_psi
+                            * (cos_theta
+                                * (t140 - t212 - t150 * (t81 - sin_psi * t90)
+                                    - t12 * alpha_ddot * lit::<Real>(4.0))
+                                - sin_theta
+                                    * (cos_phi
+                                        * (psi_dot * (t30 - t31 - t38 * lit::<Real>(4.0))
+                                            + t44 * t233) + t57 * t190 * lit::<Real>(8.0)
+                                        + alpha_ddot * t162 - phi_ddot))
+                        - lit::<Real>(2.0) * (alpha_dot * t89 + t96 * alpha_ddot))
+                    + t74 * (psi_dot * t152 + sin_phi * theta_dot * t134)
+                    + sin_psi * (t31 * t53 - t219 - t56 * alpha_ddot))
+                + t129
+                    * (h0
+                        * (sin_psi * t151
+                            - cos_phi
+                                * (psi_dot * (t191 + t148 * (t73 + t153))
+                                    + sin_psi * (t230 + t56 * t233)) - cos_psi * phi_ddot)
+                        + t18 * t204));
+        dtau_dq[(6, 2)] = -t17
+            * (cos_psi
+                * (t143
+                    * (cos_phi
+                        * (sin_theta * (cos_phi * t231 + sin_phi * t214)
+                            - cos_theta * t192)
+                        - sin_phi * (cos_theta * t234 + t77 * t92)
+                        - lit::<Real>(2.0)
+                            * (t74 * (t13 * psi_dot - cos_psi * t58) - sin_theta * t210))
+                    + cos_phi * t192 + sin_phi * t234
+                    - theta_dot * t57 * lit::<Real>(4.0))
+                + t143
+                    * (sin_psi
+                        * (phi_dot * t94 + sin_theta * phi_ddot
+                            - cos_phi * (psi_dot * t95 + cos_theta * psi_ddot))
+                        + cos_theta * t43 * t74 - t217) + t20 * psi_ddot - t31 * t93
+                - t36 * t178);
+        dtau_dq[(6, 6)] = t11
+            * (sin_alpha * (t20 * y_ddot + sin_phi * x_ddot)
+                + cos_alpha * (t20 * x_ddot - sin_phi * y_ddot));
+        let mut dtau_dqd = zeros::<Real, 7, 7>();
+        dtau_dqd[(0, 0)] = t193 * t194;
+        dtau_dqd[(0, 1)] = t193
+            * (sin_phi * (t131 + t22 * alpha_dot) + t4 * t54 - t1 * t57);
+        dtau_dqd[(0, 2)] = t198;
+        dtau_dqd[(0, 6)] = -t193
+            * (cos_psi * (t35 + t1 * psi_dot - sin_phi * t136) - t8 * t186);
+        dtau_dqd[(1, 0)] = t193
+            * (l_p * l_p * (sin_theta * (theta_dot * t50 + sin_phi * t195) - t54)
+                - t1 * (sin_phi * t32 - t57 * t157));
+        dtau_dqd[(1, 1)] = -cos_phi * t193 * (t29 * t53 + t8 * t54);
+        dtau_dqd[(1, 2)] = -t88 * t197;
+        dtau_dqd[(1, 6)] = t193
+            * (cos_psi
+                * (phi_dot * t159
+                    - alpha_dot
+                        * (sin_psi
+                            * (t1 * t157
+                                - l_p * l_p
+                                    * (lit::<Real>(1.0) - sin_theta * sin_theta * t161))
+                            + t8 * t12 * lit::<Real>(2.0)) - t8 * sin_phi * t54)
+                - t175 * (sin_psi * t55 - alpha_dot * t144));
+        dtau_dqd[(2, 0)] = -t198;
+        dtau_dqd[(2, 1)] = -cos_phi * t196 * (phi_dot - cos_theta * t195);
+        dtau_dqd[(2, 6)] = t196 * (t199 - t12 * t61);
+        dtau_dqd[(3, 0)] = (cos_alpha * t200 + sin_alpha * t97) * t201;
+        dtau_dqd[(3, 1)] = t201 * (cos_alpha * t183 + sin_alpha * t38);
+        dtau_dqd[(3, 6)] = -t201 * (sin_alpha * t203 + cos_alpha * t62);
+        dtau_dqd[(4, 0)] = t201 * (sin_alpha * t200 - cos_alpha * t97);
+        dtau_dqd[(4, 1)] = t201 * (sin_alpha * t183 - cos_alpha * t38);
+        dtau_dqd[(4, 6)] = -t201 * (sin_alpha * t62 - cos_alpha * t203);
+        dtau_dqd[(5, 0)] = t201 * (t81 - t10 * psi_dot);
+        dtau_dqd[(5, 1)] = -t201 * (t10 * phi_dot - t202);
+        dtau_dqd[(6, 0)] = -t193
+            * (cos_psi
+                * (l_p * l_p * (t189 + sin_theta * (cos_phi * t195 - theta_dot * t144))
+                    + t1 * sin_phi * t45) + sin_psi * t194);
+        dtau_dqd[(6, 1)] = -t193
+            * (l_p * l_p
+                * (sin_theta
+                    * (alpha_dot * t96
+                        + cos_psi
+                            * (cos_phi * (t50 * t185 - cos_theta * t190) - t14 * t74)
+                        - sin_theta * t20 * t43) + cos_psi * t60)
+                + t1 * (t100 + cos_psi * t99));
+        dtau_dqd[(6, 2)] = -t196 * (t199 + sin_psi * t172);
+        dtau_dqd[(6, 6)] = t193
+            * (l_p * l_p * (cos_psi * (sin_theta * t91 - sin_psi * t190) - t7 * t43)
+                + t1 * t18 * t183);
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

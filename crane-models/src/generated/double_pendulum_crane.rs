@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -802,5 +802,130 @@ impl LagrangianModel<4> for DoublePendulumCrane {
     ) -> SMatrix<Real, 4, 4> {
         let damping = zeros::<Real, 4, 4>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        tau: &SVector<Real, 4>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 4>, ModelError> {
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l1_dot = qd[1];
+        let theta1_dot = qd[2];
+        let theta2_dot = qd[3];
+        let M = params.M;
+        let m_h = params.m_h;
+        let m_p = params.m_p;
+        let I_h = params.I_h;
+        let I_p = params.I_p;
+        let l2 = params.l2;
+        let g = params.g;
+        let t0 = m_h + m_p;
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+        let t1 = t0 * l1;
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let t2 = m_p * l2;
+        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t5 = l1 * t2;
+        let t6 = l1_dot * lit::<Real>(2.0);
+        let t7 = t0 * theta1_dot;
+        let t8 = cos_theta1 * t7;
+        let t9 = l1 * t7;
+        let t10 = sin_theta1 * theta1_dot;
+        let t11 = t2 * theta2_dot;
+        let t12 = t4 * theta2_dot;
+        let t13 = t3 * theta2_dot;
+        let t14 = t4 * theta1_dot;
+        let t15 = t3 * theta1_dot;
+        let t16 = t0 * cos_theta1;
+        let t17 = theta1_dot * theta1_dot;
+        let t18 = cos_theta1 * g;
+        let t19 = lit::<Real>(2.0) * t11;
+        let t20 = lit::<Real>(2.0) * t9;
+        let t21 = t2 * lit::<Real>(2.0);
+        let mut mass = zeros::<Real, 4, 4>();
+        mass[(0, 0)] = M + m_h + m_p;
+        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t2 * t3;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = l1 * t1 + I_h;
+        mass[(2, 3)] = t4 * t5;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        let mut coriolis_force = zeros::<Real, 4, 1>();
+        coriolis_force[0] = t6 * t8 - t9 * t10 - sin_theta2 * theta2_dot * t11;
+        coriolis_force[1] = -(theta1_dot * t9 + t11 * t12);
+        coriolis_force[2] = t6 * t9 + l1 * t11 * t13;
+        coriolis_force[3] = t2 * t6 * t14 - t5 * theta1_dot * t15;
+        let mut gravity = zeros::<Real, 4, 1>();
+        gravity[1] = -g * t16;
+        gravity[2] = sin_theta1 * t1 * g;
+        gravity[3] = t2 * sin_theta2 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let z_ddot = qdd[0];
+        let l1_ddot = qdd[1];
+        let theta1_ddot = qdd[2];
+        let theta2_ddot = qdd[3];
+        let t22 = theta2_dot * t13 + t4 * theta2_ddot;
+        let t23 = l2 * t22;
+        let t24 = sin_theta1 * g + cos_theta1 * z_ddot;
+        let t25 = l1 * lit::<Real>(2.0) * theta1_ddot + t6 * theta1_dot;
+        let t26 = theta2_dot * t12 - t3 * theta2_ddot;
+        let t27 = sin_theta1 * z_ddot;
+        let mut dtau_dq = zeros::<Real, 4, 4>();
+        dtau_dq[(0, 1)] = -(t7 * t10 - t16 * theta1_ddot);
+        dtau_dq[(0, 2)] = -(l1 * (theta1_dot * t8 + t0 * sin_theta1 * theta1_ddot)
+            + sin_theta1 * t6 * t7 - t16 * l1_ddot);
+        dtau_dq[(0, 3)] = -t2
+            * (cos_theta2 * theta2_dot * theta2_dot + sin_theta2 * theta2_ddot);
+        dtau_dq[(1, 1)] = -t0 * t17;
+        dtau_dq[(1, 2)] = m_p * (t23 + t24) + m_h * t24;
+        dtau_dq[(1, 3)] = -t2 * t22;
+        dtau_dq[(2, 1)] = m_p * (t23 + t24 + t25) + m_h * (t24 + t25);
+        dtau_dq[(2, 2)] = l1 * (m_p * (t18 + l2 * t26 - t27) + m_h * (t18 - t27));
+        dtau_dq[(2, 3)] = -t5 * t26;
+        dtau_dq[(3, 1)] = -t2 * (theta1_dot * t15 - t4 * theta1_ddot);
+        dtau_dq[(3, 2)] = -t2
+            * (l1 * (theta1_dot * t14 + t3 * theta1_ddot) + t6 * t15 - t4 * l1_ddot);
+        dtau_dq[(3, 3)] = t2
+            * (sin_theta2
+                * (l1 * (sin_theta1 * t17 - cos_theta1 * theta1_ddot) - z_ddot
+                    - cos_theta1 * t6 * theta1_dot - sin_theta1 * l1_ddot)
+                + cos_theta2
+                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t17) + t6 * t10
+                        - cos_theta1 * l1_ddot));
+        let mut dtau_dqd = zeros::<Real, 4, 4>();
+        dtau_dqd[(0, 1)] = lit::<Real>(2.0) * t8;
+        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (sin_theta1 * t9 - l1_dot * t16);
+        dtau_dqd[(0, 3)] = -sin_theta2 * t19;
+        dtau_dqd[(1, 2)] = -t20;
+        dtau_dqd[(1, 3)] = -t4 * t19;
+        dtau_dqd[(2, 1)] = t20;
+        dtau_dqd[(2, 2)] = t1 * t6;
+        dtau_dqd[(2, 3)] = l1 * t3 * t19;
+        dtau_dqd[(3, 1)] = t14 * t21;
+        dtau_dqd[(3, 2)] = -t21 * (l1 * t15 - t4 * l1_dot);
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1866,5 +1866,573 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
     ) -> SMatrix<Real, 6, 6> {
         let damping = zeros::<Real, 6, 6>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+        qd: &SVector<Real, 6>,
+        tau: &SVector<Real, 6>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 6>, ModelError> {
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let alpha_dot = qd[0];
+        let beta_dot = qd[1];
+        let gamma_dot = qd[2];
+        let d_dot = qd[3];
+        let theta1_dot = qd[4];
+        let theta2_dot = qd[5];
+        let m_B = params.m_B;
+        let m_J = params.m_J;
+        let m = params.m;
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let I_tot = params.I_tot;
+        let I_B = params.I_B;
+        let I_J = params.I_J;
+        let I_Bz = params.I_Bz;
+        let I_Jz = params.I_Jz;
+        let g = params.g;
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+        let t0 = cos_theta1 * cos_theta1;
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let t1 = cos_theta2 * cos_theta2;
+        let t2 = lit::<Real>(1.0) - t0 * t1;
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t3 = l_B * cos_beta;
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+        let t4 = l_J * cos_gamma;
+        let t5 = t3 + t4;
+        let t6 = t5 * sin_theta2;
+        let t7 = lit::<Real>(2.0) * t4;
+        let t8 = t3 + t7;
+        let t9 = l_J * l_J;
+        let t10 = cos_gamma * cos_gamma;
+        let t11 = lit::<Real>(4.0) * m;
+        let t12 = lit::<Real>(4.0) * m_J;
+        let t13 = t3 * m_B;
+        let t14 = lit::<Real>(4.0) * I_Bz;
+        let t15 = cos_beta * t14;
+        let t16 = lit::<Real>(4.0) * I_Jz;
+        let t17 = d * cos_theta2;
+        let t18 = m * t17;
+        let t19 = sin_theta1 * t18;
+        let t20 = l_B * sin_beta;
+        let t21 = l_J * sin_gamma;
+        let t22 = cos_theta2 * sin_theta1;
+        let t23 = d * sin_theta2;
+        let t24 = t5 + t23;
+        let t25 = d + t6;
+        let t26 = d * m;
+        let t27 = sin_beta * sin_gamma + cos_beta * cos_gamma;
+        let t28 = lit::<Real>(2.0) * m;
+        let t29 = l_B * l_J;
+        let t30 = lit::<Real>(0.5) * t29;
+        let t31 = cos_theta1 * cos_theta2;
+        let t32 = l_B * m;
+        let t33 = cos_theta1 * sin_theta2;
+        let t34 = cos_theta2 * sin_beta - cos_beta * t33;
+        let t35 = l_B * t26;
+        let t36 = l_J * m;
+        let t37 = cos_theta2 * sin_gamma - cos_gamma * t33;
+        let t38 = l_J * t26;
+        let t39 = d * d;
+        let t40 = sin_beta * beta_dot;
+        let t41 = t21 * gamma_dot;
+        let t42 = l_B * t40 + t41;
+        let t43 = sin_theta2 * d_dot;
+        let t44 = t42 - t43;
+        let t45 = l_B * (cos_beta * t44 + t4 * t40);
+        let t46 = t4 * (t41 - t43);
+        let t47 = t5 * theta1_dot;
+        let t48 = t31 * t47;
+        let t49 = sin_theta2 * sin_theta1;
+        let t50 = t5 * theta2_dot;
+        let t51 = lit::<Real>(2.0) * alpha_dot;
+        let t52 = cos_theta1 * t17;
+        let t53 = t24 * theta1_dot;
+        let t54 = beta_dot * beta_dot;
+        let t55 = t3 * t54;
+        let t56 = gamma_dot * gamma_dot;
+        let t57 = t4 * t56;
+        let t58 = t5 + t0 * t23;
+        let t59 = theta2_dot * t58;
+        let t60 = cos_theta2 * d_dot;
+        let t61 = t17 * theta2_dot;
+        let t62 = t43 + t61;
+        let t63 = cos_theta1 * theta1_dot;
+        let t64 = sin_theta1 * d_dot;
+        let t65 = sin_theta2 * t42;
+        let t66 = t65 - d_dot;
+        let t67 = lit::<Real>(2.0) * t3;
+        let t68 = t4 + t67;
+        let t69 = lit::<Real>(2.0) * m_J;
+        let t70 = t68 * t69;
+        let t71 = t13 + t70;
+        let t72 = t40 * (t15 + l_B * t71);
+        let t73 = m_J * t68;
+        let t74 = cos_gamma * t16;
+        let t75 = sin_gamma * gamma_dot;
+        let t76 = (l_J * t73 + t74) * t75;
+        let t77 = lit::<Real>(2.0) * theta2_dot;
+        let t78 = alpha_dot - sin_theta1 * t77;
+        let t79 = lit::<Real>(2.0) * theta1_dot;
+        let t80 = sin_theta2 * t78 + t31 * t79;
+        let t81 = t5 * alpha_dot;
+        let t82 = lit::<Real>(2.0) * d_dot;
+        let t83 = t22 * t82;
+        let t84 = t23 * theta2_dot;
+        let t85 = cos_theta2 * t82;
+        let t86 = alpha_dot * (d * t80 + t81 + t83) + theta2_dot * (t84 - t85);
+        let t87 = t21 * t56;
+        let t88 = t31 * theta1_dot;
+        let t89 = theta2_dot * theta2_dot;
+        let t90 = t22 * theta1_dot + t33 * theta2_dot;
+        let t91 = t82 * t90;
+        let t92 = d * (theta1_dot * (t88 - t49 * t77) + t31 * t89) + t91;
+        let t93 = cos_gamma * sin_beta - cos_beta * sin_gamma;
+        let t94 = alpha_dot * alpha_dot;
+        let t95 = sin_beta * t94;
+        let t96 = t20 * t54;
+        let t97 = sin_gamma * t94;
+        let t98 = lit::<Real>(2.0) * l_B;
+        let t99 = t2 * alpha_dot;
+        let t100 = sin_theta2 * t31 * theta1_dot;
+        let t101 = sin_theta1 * theta2_dot;
+        let t102 = t99 + lit::<Real>(2.0) * (t100 - t101);
+        let t103 = t6 * alpha_dot;
+        let t104 = theta1_dot * theta1_dot;
+        let t105 = t87 + t96;
+        let t106 = t17 * t104 - cos_theta1 * t105;
+        let t107 = t55 + t57;
+        let t108 = sin_theta1 * alpha_dot;
+        let t109 = t17 * (t108 - t77);
+        let t110 = alpha_dot * t58;
+        let t111 = lit::<Real>(0.5) * g;
+        let t112 = m_J + t28;
+        let t113 = t89 + t104;
+        let t114 = t54 - t113;
+        let t115 = theta2_dot * t79;
+        let t116 = alpha_dot - t101;
+        let t117 = t88 + sin_theta2 * t116;
+        let t118 = sin_gamma * alpha_dot;
+        let t119 = sin_theta1 * t17;
+        let t120 = lit::<Real>(1.0) - lit::<Real>(2.0) * cos_beta * cos_beta;
+        let t121 = alpha_dot * t120;
+        let t122 = t56 - t113;
+        let t123 = lit::<Real>(1.0) - lit::<Real>(2.0) * t10;
+        let t124 = alpha_dot * t123;
+        let t125 = lit::<Real>(4.0) * alpha_dot;
+        let t126 = t5 + lit::<Real>(2.0) * t23;
+        let t127 = t33 * alpha_dot + cos_theta2 * theta1_dot;
+        let t128 = t31 * alpha_dot;
+        let t129 = sin_theta2 * theta1_dot;
+        let t130 = t128 - t129;
+        let t131 = t50 * t51;
+        let t132 = t40 * t51;
+        let t133 = t51 * t75;
+        let t134 = t88 - t49 * theta2_dot;
+        let t135 = t22 * d_dot;
+        let t136 = sin_theta1 * theta1_dot;
+        let t137 = cos_theta1 * d_dot;
+        let t138 = theta1_dot * t52;
+        let t139 = cos_theta1 * t51;
+        let t140 = d_dot * t139;
+        let t141 = cos_theta2 * lit::<Real>(2.0);
+        let t142 = lit::<Real>(2.0) * t104;
+        let t143 = sin_theta1 * t50;
+        let t144 = l_B * alpha_dot * t121;
+        let t145 = t56 + t94;
+        let t146 = lit::<Real>(2.0) * g;
+        let t147 = alpha_dot * alpha_dot * t112;
+        let t148 = cos_gamma * t112;
+        let t149 = sin_gamma * t112;
+        let t150 = sin_beta * alpha_dot;
+        let t151 = cos_beta * t134 + t31 * t150;
+        let t152 = t108 - theta2_dot;
+        let t153 = sin_beta * t152 + cos_beta * t136;
+        let t154 = cos_beta * theta2_dot;
+        let t155 = sin_theta2 * t153 - t31 * t154;
+        let t156 = t54 + t94;
+        let t157 = cos_gamma * t134 + t31 * t118;
+        let t158 = sin_gamma * t152 + cos_gamma * t136;
+        let t159 = cos_gamma * theta2_dot;
+        let t160 = sin_theta2 * t158 - t31 * t159;
+        let t161 = sin_theta1 * t51;
+        let t162 = beta_dot * (t161 - cos_theta1 * beta_dot);
+        let t163 = gamma_dot * (t161 - cos_theta1 * gamma_dot);
+        let t164 = d * t51;
+        let t165 = d * t139;
+        let t166 = sin_theta1 * beta_dot;
+        let t167 = sin_theta1 * gamma_dot;
+        let t168 = t43 - t42;
+        let t169 = t1 * lit::<Real>(2.0);
+        let t170 = lit::<Real>(1.0) - t169;
+        let t171 = t11 * t24;
+        let t172 = t13 + t70 + t171;
+        let t173 = lit::<Real>(4.0) * t19;
+        let t174 = t5 * d_dot;
+        let t175 = t29 * (m_J * t93 + t28 * t93);
+        let t176 = l_B * t28;
+        let t177 = l_J * t28;
+        let t178 = t17 * t28;
+        let t179 = t127 * t178;
+        let t180 = d * t28;
+        let t181 = t152 * t180;
+        let t182 = cos_theta1 * alpha_dot;
+        let t183 = cos_theta2 * t28 * t39 * t130;
+        let mut mass = zeros::<Real, 6, 6>();
+        mass[(0, 0)] = ((d * (d * t2 + lit::<Real>(2.0) * t6) + t3 * t8 + t9 * t10) * t11
+            + cos_beta * (l_B * (t5 * t12 + t13) + t15)
+            + cos_gamma * cos_gamma * (t9 * m_J + t16) + lit::<Real>(4.0) * I_tot)
+            * lit::<Real>(0.25);
+        mass[(0, 1)] = t19 * t20;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = t19 * t21;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = t5 * m * t22;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = cos_theta1 * t18 * t24;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(0, 5)] = -sin_theta1 * t25 * t26;
+        mass[(5, 0)] = mass[(0, 5)];
+        mass[(1, 1)] = lit::<Real>(0.25)
+            * (l_B * l_B * (t11 + t12 + m_B) + lit::<Real>(4.0) * I_B);
+        mass[(1, 2)] = (m_J * t27 + t27 * t28) * t30;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 3)] = -(sin_theta2 * sin_beta + cos_beta * t31) * t32;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = t3 * t19;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(1, 5)] = -t34 * t35;
+        mass[(5, 1)] = mass[(1, 5)];
+        mass[(2, 2)] = lit::<Real>(0.25)
+            * (l_J * l_J * (t11 + m_J) + lit::<Real>(4.0) * I_J);
+        mass[(2, 3)] = -(sin_theta2 * sin_gamma + cos_gamma * t31) * t36;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = t4 * t19;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(2, 5)] = -t37 * t38;
+        mass[(5, 2)] = mass[(2, 5)];
+        mass[(3, 3)] = m;
+        mass[(4, 4)] = t1 * m * t39;
+        mass[(5, 5)] = m * t39;
+        let mut coriolis_force = zeros::<Real, 6, 1>();
+        coriolis_force[0] = -lit::<Real>(0.5)
+            * (t28
+                * (lit::<Real>(2.0)
+                    * (alpha_dot * (t45 + t46) - d_dot * (t48 - t49 * t50))
+                    - d
+                        * (cos_theta2
+                            * (sin_theta1
+                                * (theta1_dot * (t51 * t52 - t53) + t55 + t57
+                                    - theta2_dot * t50)
+                                + lit::<Real>(2.0)
+                                    * (alpha_dot * (t59 - t0 * t60) + t62 * t63))
+                            - lit::<Real>(2.0)
+                                * (theta2_dot * (t25 * t63 + t64) + alpha_dot * t66)))
+                + alpha_dot * (t72 + t76));
+        coriolis_force[1] = lit::<Real>(0.25)
+            * (l_B
+                * (t11 * (sin_beta * (t57 + t86) - cos_beta * (t87 - t92))
+                    + t69
+                        * (l_J * (gamma_dot * gamma_dot * t93 + cos_gamma * t95)
+                            + t67 * t95) + t3 * m_B * t95) + cos_beta * t14 * t95);
+        coriolis_force[2] = lit::<Real>(0.25)
+            * (l_J
+                * (t11 * (sin_gamma * (t55 + t86) - cos_gamma * (t96 - t92))
+                    + m_J
+                        * ((cos_beta * t97 - beta_dot * beta_dot * t93) * t98
+                            + t4 * t97)) + cos_gamma * t16 * t97);
+        coriolis_force[3] = -m
+            * (alpha_dot * (d * t102 + t103 + lit::<Real>(2.0) * t22 * t42)
+                + cos_theta2 * t106 + sin_theta2 * t107 + d * t89);
+        coriolis_force[4] = -t18
+            * (cos_theta1 * alpha_dot * (t109 + lit::<Real>(2.0) * t44)
+                + t79 * (t84 - t60) + sin_theta1 * t105);
+        coriolis_force[5] = t26
+            * (sin_theta2 * t106 + theta2_dot * t82
+                - alpha_dot
+                    * (cos_theta2 * (t110 + t52 * t79)
+                        - lit::<Real>(2.0) * sin_theta1 * t66) - cos_theta2 * t107);
+        let mut gravity = zeros::<Real, 6, 1>();
+        gravity[1] = t3 * (m_B + t28 + t69) * t111;
+        gravity[2] = t4 * t111 * t112;
+        gravity[3] = -m * t31 * g;
+        gravity[4] = t19 * g;
+        gravity[5] = t26 * t33 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let alpha_ddot = qdd[0];
+        let beta_ddot = qdd[1];
+        let gamma_ddot = qdd[2];
+        let d_ddot = qdd[3];
+        let theta1_ddot = qdd[4];
+        let theta2_ddot = qdd[5];
+        let t184 = theta2_dot * t51 + cos_theta1 * theta1_ddot;
+        let t185 = sin_theta1 * theta2_ddot;
+        let t186 = cos_theta1 * t115 + t185;
+        let t187 = lit::<Real>(2.0) * alpha_ddot;
+        let t188 = t186 - t187;
+        let t189 = sin_theta2 * t188;
+        let t190 = t22 * d_ddot;
+        let t191 = t82 * t117 + t190;
+        let t192 = sin_beta * alpha_ddot;
+        let t193 = sin_gamma * alpha_ddot;
+        let t194 = sin_beta * beta_ddot;
+        let t195 = sin_gamma * gamma_ddot;
+        let t196 = sin_theta2 * theta1_ddot;
+        let t197 = t31 * alpha_ddot;
+        let t198 = t5 * theta1_ddot;
+        let t199 = l_B * (t194 + cos_beta * t114) + l_J * (t195 + cos_gamma * t122);
+        let t200 = t5 * d_ddot;
+        let t201 = cos_theta1 * alpha_ddot;
+        let t202 = theta1_ddot + theta2_dot * t139;
+        let t203 = t185 - t187;
+        let t204 = l_J * (t195 + cos_gamma * t56);
+        let t205 = sin_theta1 * alpha_ddot;
+        let t206 = t205 - theta2_ddot;
+        let t207 = alpha_dot * t80 + cos_theta2 * t206 + sin_theta2 * t89;
+        let t208 = sin_theta2 * d_ddot - (d * t207 - cos_theta2 * theta2_dot * t82);
+        let t209 = sin_theta2 * t115 - cos_theta2 * theta1_ddot;
+        let t210 = cos_theta2 * t113 + sin_theta2 * theta2_ddot;
+        let t211 = sin_theta1 * t209 - cos_theta1 * t210;
+        let t212 = d * t211 - (t91 - t31 * d_ddot);
+        let t213 = sin_gamma * t56 - cos_gamma * gamma_ddot;
+        let t214 = g - l_J * t213;
+        let t215 = t195 + cos_gamma * t145;
+        let t216 = sin_theta1 * t210 + cos_theta1 * t209;
+        let t217 = t51 * t90 - t197;
+        let t218 = sin_theta2 * t206 - alpha_dot * (cos_theta2 * t78 - t33 * t79)
+            - cos_theta2 * t89;
+        let t219 = cos_theta1 * (sin_theta2 * t113 - cos_theta2 * theta2_ddot)
+            + sin_theta1 * (t196 + cos_theta2 * t115);
+        let t220 = l_B * (t194 + cos_beta * t54);
+        let t221 = l_B * (sin_beta * t54 - cos_beta * beta_ddot);
+        let t222 = t205 - cos_theta1 * beta_ddot;
+        let t223 = t205 - cos_theta1 * gamma_ddot;
+        let t224 = t221 - t214;
+        let t225 = t5 * alpha_ddot;
+        let t226 = t42 * t51 - t225;
+        let t227 = cos_theta1 * t226;
+        let t228 = t224 + lit::<Real>(2.0) * t52 * t94;
+        let t229 = cos_theta1 * t228;
+        let t230 = sin_theta1 * t226 + t17 * t142;
+        let t231 = sin_theta2 * (t229 - t230)
+            + cos_theta2 * (t204 + t220 + alpha_dot * (t81 + lit::<Real>(4.0) * t138));
+        let t232 = sin_theta1 * t228;
+        let mut dtau_dq = zeros::<Real, 6, 6>();
+        dtau_dq[(0, 1)] = -lit::<Real>(0.5)
+            * (l_B
+                * (t28
+                    * (sin_beta
+                        * (d * (cos_theta2 * (sin_theta1 * t114 + t184) - t189)
+                            + t3 * t187 + t191
+                            - lit::<Real>(2.0) * l_J
+                                * (gamma_dot * t118 - cos_gamma * alpha_ddot))
+                        + beta_dot * t51 * (cos_beta * (t4 + t23 + t67) - l_B)
+                        - cos_beta * beta_ddot * t119) + t71 * t192
+                    - alpha_dot
+                        * (beta_dot
+                            * (l_B * (m_B * t120 + t12 * t120) - cos_beta * t4 * t69)
+                            + sin_beta * t21 * gamma_dot * t69))
+                - t14 * (beta_dot * t121 - cos_beta * t192));
+        dtau_dq[(0, 2)] = -lit::<Real>(0.5)
+            * (l_J
+                * (t28
+                    * (sin_gamma
+                        * (t191 + d * (cos_theta2 * (t184 + sin_theta1 * t122) - t189)
+                            + t4 * t187
+                            - t98 * (alpha_dot * t40 - cos_beta * alpha_ddot))
+                        + gamma_dot * t51 * (cos_gamma * (t3 + t7 + t23) - l_J)
+                        - cos_gamma * t119 * gamma_ddot)
+                    - m_J
+                        * (alpha_dot
+                            * (sin_gamma * t40 * t98
+                                - gamma_dot * (cos_gamma * t67 - l_J * t123)) - t68 * t193))
+                - t16 * (gamma_dot * t124 - cos_gamma * t193));
+        dtau_dq[(0, 3)] = m
+            * (cos_theta2
+                * (sin_theta1
+                    * (theta1_dot * (t52 * t125 - theta1_dot * t126)
+                        + l_B * (cos_beta * (t54 - t89) + t194)
+                        + l_J * (cos_gamma * (t56 - t89) + t195))
+                    + cos_theta1
+                        * (d * lit::<Real>(2.0) * (t77 * t127 + t196 - t197) + t198
+                            - t82 * t130) + t131)
+                - sin_theta2
+                    * (l_B * (cos_beta * t188 + t132) + l_J * (cos_gamma * t188 + t133))
+                - lit::<Real>(2.0) * (d * (t186 - alpha_ddot) - d_dot * t116));
+        dtau_dq[(0, 4)] = m
+            * (d
+                * (cos_theta2
+                    * (cos_theta1
+                        * (d * (t125 * t134 + t22 * t187 - sin_theta2 * t104)
+                            + t125 * t135 + t199)
+                        - sin_theta1 * (t24 * theta1_ddot + t62 * t79)
+                        - t17 * theta1_dot * t51) + t77 * (t25 * t136 - t137)
+                    - cos_theta1 * t25 * theta2_ddot) + t31 * t200
+                - t82 * (t22 * t47 + t33 * t50));
+        dtau_dq[(0, 5)] = -m
+            * (d
+                * (sin_theta2
+                    * (t131 + sin_theta1 * (t199 + t125 * t138)
+                        + cos_theta1 * (t198 + (d * (t115 - t201) - t140) * t141))
+                    + d * (cos_theta1 * t202 - sin_theta1 * t104) + t63 * t82
+                    - cos_theta2
+                        * (cos_theta1 * lit::<Real>(2.0)
+                            * (theta1_dot * (t85 - t50) + t17 * t202)
+                            - l_B * (t132 + cos_beta * t203)
+                            - l_J * (t133 + cos_gamma * t203) - t119 * t142))
+                + t49 * t200 - t82 * (cos_theta2 * (t81 - t143) - t33 * t47));
+        dtau_dq[(1, 1)] = lit::<Real>(0.25)
+            * (l_B
+                * (t11
+                    * (cos_beta * (alpha_dot * (t83 + alpha_dot * t68) + t204 - t208)
+                        + sin_beta * (t212 - t214) - l_B * t94)
+                    - t69
+                        * (lit::<Real>(2.0) * (t144 + sin_beta * g)
+                            - l_J * (cos_beta * t215 + sin_beta * t213))
+                    - m_B * (t144 + sin_beta * t146)) - t14 * t94 * t120);
+        dtau_dq[(1, 2)] = -t30
+            * (sin_beta * (sin_gamma * (t147 + t56 * t112) - gamma_ddot * t148)
+                + cos_beta * (gamma_dot * gamma_dot * t148 + gamma_ddot * t149));
+        dtau_dq[(1, 3)] = t32 * (sin_beta * t207 - cos_beta * t211);
+        dtau_dq[(1, 4)] = -t32
+            * (d * (cos_beta * t216 + sin_beta * t217) - t82 * t151 - cos_beta * t190);
+        dtau_dq[(1, 5)] = -t32
+            * (d * (sin_beta * t218 + cos_beta * t219) + t82 * t155 + t34 * d_ddot);
+        dtau_dq[(2, 1)] = -t30
+            * (sin_beta * (sin_gamma * (t147 + t54 * t112) + beta_ddot * t148)
+                + cos_beta * (beta_dot * beta_dot * t148 - beta_ddot * t149));
+        dtau_dq[(2, 2)] = lit::<Real>(0.25)
+            * (l_J
+                * (t11
+                    * (cos_gamma * (alpha_dot * (t83 + t8 * alpha_dot) + t220 - t208)
+                        + sin_gamma * (t212 + t221 - g) - l_J * t94)
+                    + m_J
+                        * (t98
+                            * (cos_beta * (cos_gamma * t156 - sin_gamma * beta_ddot)
+                                + sin_beta * (cos_gamma * beta_ddot + sin_gamma * t54))
+                            - l_J * alpha_dot * t124 - sin_gamma * t146))
+                - t16 * t94 * t123);
+        dtau_dq[(2, 3)] = t36 * (sin_gamma * t207 - cos_gamma * t211);
+        dtau_dq[(2, 4)] = -t36
+            * (d * (cos_gamma * t216 + sin_gamma * t217) - t82 * t157
+                - cos_gamma * t190);
+        dtau_dq[(2, 5)] = -t36
+            * (d * (sin_gamma * t218 + cos_gamma * t219) + t82 * t160 + t37 * d_ddot);
+        dtau_dq[(3, 1)] = -t32
+            * (cos_beta * (cos_theta2 * t162 + sin_theta2 * beta_ddot)
+                - sin_beta * (sin_theta2 * t156 - cos_theta2 * t222));
+        dtau_dq[(3, 2)] = -t36
+            * (cos_gamma * (cos_theta2 * t163 + sin_theta2 * gamma_ddot)
+                - sin_gamma * (sin_theta2 * t145 - cos_theta2 * t223));
+        dtau_dq[(3, 3)] = -m * (t89 + alpha_dot * t102 + t1 * t104);
+        dtau_dq[(3, 4)] = m
+            * (cos_theta2 * (sin_theta1 * ((t129 - t128) * t164 - t224) - t227)
+                + theta2_dot * t165);
+        dtau_dq[(3, 5)] = m * (theta1_dot * t165 - t231);
+        dtau_dq[(4, 1)] = -l_B * t18
+            * (cos_beta * beta_dot * (t139 + t166)
+                + sin_beta * (t201 + sin_theta1 * beta_ddot));
+        dtau_dq[(4, 2)] = -l_J * t18
+            * (cos_gamma * gamma_dot * (t139 + t167)
+                + sin_gamma * (t201 + sin_theta1 * gamma_ddot));
+        dtau_dq[(4, 3)] = cos_theta2 * m
+            * (cos_theta1 * (alpha_ddot * t126 - t51 * (t109 - t168)) - sin_theta1 * t224
+                - lit::<Real>(2.0) * (d * t209 - theta1_dot * t60));
+        dtau_dq[(4, 4)] = t18
+            * (t17 * t94 - t229 - sin_theta1 * (t51 * (t61 + t168) + t24 * alpha_ddot));
+        dtau_dq[(4, 5)] = t26
+            * (d * (t115 * t170 + cos_theta1 * alpha_ddot * (t169 - lit::<Real>(1.0)))
+                - sin_theta2
+                    * (cos_theta1 * (t225 + t51 * (t17 * t77 - t42))
+                        + t141 * (d * theta1_ddot + theta1_dot * t82) - t232)
+                - d_dot * t139 * t170);
+        dtau_dq[(5, 1)] = t35
+            * (sin_beta * (sin_theta2 * t222 + cos_theta2 * t156)
+                + cos_beta * (sin_theta2 * t162 - cos_theta2 * beta_ddot));
+        dtau_dq[(5, 2)] = t38
+            * (sin_gamma * (sin_theta2 * t223 + cos_theta2 * t145)
+                + cos_gamma * (sin_theta2 * t163 - cos_theta2 * gamma_ddot));
+        dtau_dq[(5, 3)] = -m * (t231 + lit::<Real>(2.0) * (d * t206 + d_dot * t152));
+        dtau_dq[(5, 4)] = t26
+            * (sin_theta2 * (t227 + t232) + d * (t1 * t51 * t136 - t201) - t140);
+        dtau_dq[(5, 5)] = t26
+            * (cos_theta2
+                * (t230 + cos_theta1 * (t164 * (sin_theta2 * t79 - t128) - t224))
+                + sin_theta2 * (l_B * (t194 + cos_beta * t156) + l_J * t215)
+                + d * (t0 * t94 - t104));
+        let mut dtau_dqd = zeros::<Real, 6, 6>();
+        dtau_dqd[(0, 0)] = -lit::<Real>(0.5)
+            * (t72 + t76
+                + t11
+                    * (t45 + t46
+                        - d
+                            * (d_dot + cos_theta2 * (t59 + t31 * (d * t136 - t137))
+                                - t65)));
+        dtau_dqd[(0, 1)] = -lit::<Real>(0.5)
+            * (t150 * (t15 + l_B * t172) - t3 * beta_dot * t173);
+        dtau_dqd[(0, 2)] = -lit::<Real>(0.5)
+            * (t118 * (t74 + l_J * (t73 + t171)) - t4 * gamma_dot * t173);
+        dtau_dqd[(0, 3)] = t28
+            * (t48 + sin_theta2 * (t81 + t138 - t143) + d * (t99 - t101));
+        dtau_dqd[(0, 4)] = t28
+            * (d
+                * (cos_theta1
+                    * (cos_theta2 * (t43 + alpha_dot * t119)
+                        - sin_theta2 * t24 * theta2_dot) - t22 * t53) + t31 * t174);
+        dtau_dqd[(0, 5)] = t28
+            * (d * (cos_theta2 * (t110 - t143) - t64 - t33 * t53) - t49 * t174);
+        dtau_dqd[(1, 0)] = sin_beta * lit::<Real>(0.5)
+            * (l_B * (alpha_dot * t172 + t11 * (t135 + d * t134))
+                + cos_beta * I_Bz * t125);
+        dtau_dqd[(1, 2)] = gamma_dot * t175;
+        dtau_dqd[(1, 3)] = (cos_theta2 * t153 + t33 * t154) * t176;
+        dtau_dqd[(1, 4)] = t176 * (d * t151 + cos_beta * t135);
+        dtau_dqd[(1, 5)] = -t176 * (d * t155 + t34 * d_dot);
+        dtau_dqd[(2, 0)] = sin_gamma * lit::<Real>(0.5)
+            * (l_J * (t11 * (t81 + t135 + d * t117) + alpha_dot * t73)
+                + cos_gamma * I_Jz * t125);
+        dtau_dqd[(2, 1)] = -beta_dot * t175;
+        dtau_dqd[(2, 3)] = (cos_theta2 * t158 + t33 * t159) * t177;
+        dtau_dqd[(2, 4)] = t177 * (d * t157 + cos_gamma * t135);
+        dtau_dqd[(2, 5)] = -t177 * (d * t160 + t37 * d_dot);
+        dtau_dqd[(3, 0)] = -t28 * (t103 + t22 * t42 + d * (t99 + t100 - t101));
+        dtau_dqd[(3, 1)] = -t176
+            * (t22 * t150 - beta_dot * (sin_beta * t31 - cos_beta * sin_theta2));
+        dtau_dqd[(3, 2)] = -t177
+            * (t22 * t118 - gamma_dot * (sin_gamma * t31 - cos_gamma * sin_theta2));
+        dtau_dqd[(3, 4)] = -t179;
+        dtau_dqd[(3, 5)] = t181;
+        dtau_dqd[(4, 0)] = -t28 * t52 * (t17 * t152 - t168);
+        dtau_dqd[(4, 1)] = -t17 * sin_beta * t176 * (t166 + t182);
+        dtau_dqd[(4, 2)] = -t17 * sin_gamma * t177 * (t167 + t182);
+        dtau_dqd[(4, 3)] = t179;
+        dtau_dqd[(4, 4)] = t178 * (t60 - t84);
+        dtau_dqd[(4, 5)] = t183;
+        dtau_dqd[(5, 0)] = -t180 * (cos_theta2 * (t110 + t138) - sin_theta1 * t66);
+        dtau_dqd[(5, 1)] = d * t176
+            * (t49 * t150 - beta_dot * (sin_beta * t33 + cos_theta2 * cos_beta));
+        dtau_dqd[(5, 2)] = d * t177
+            * (t49 * t118 - gamma_dot * (sin_gamma * t33 + cos_theta2 * cos_gamma));
+        dtau_dqd[(5, 3)] = -t181;
+        dtau_dqd[(5, 4)] = -t183;
+        dtau_dqd[(5, 5)] = d_dot * t180;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -606,5 +606,105 @@ impl LagrangianModel<4> for OverheadCrane3d {
     ) -> SMatrix<Real, 4, 4> {
         let damping = zeros::<Real, 4, 4>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+        qd: &SVector<Real, 4>,
+        tau: &SVector<Real, 4>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 4>, ModelError> {
+        let alpha = q[2];
+        let beta = q[3];
+        let alpha_dot = qd[2];
+        let beta_dot = qd[3];
+        let R = params.R;
+        let m_t = params.m_t;
+        let m_b = params.m_b;
+        let m_p = params.m_p;
+        let I_p = params.I_p;
+        let g = params.g;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t0 = m_p * R;
+        let t1 = cos_beta * t0;
+        let t2 = t0 * sin_beta;
+        let t3 = cos_beta * cos_beta;
+        let t4 = m_p * R * R;
+        let t5 = cos_beta * sin_alpha;
+        let t6 = alpha_dot * t5;
+        let t7 = beta_dot * lit::<Real>(2.0);
+        let t8 = cos_alpha * sin_beta;
+        let t9 = beta_dot * beta_dot;
+        let t10 = cos_beta * sin_beta;
+        let t11 = t4 * t10;
+        let t12 = alpha_dot * t7;
+        let t13 = alpha_dot * alpha_dot;
+        let t14 = t9 + t13;
+        let t15 = cos_alpha * g;
+        let t16 = R * lit::<Real>(2.0);
+        let t17 = t0 * lit::<Real>(2.0);
+        let t18 = alpha_dot * lit::<Real>(2.0) * t11;
+        let mut mass = zeros::<Real, 4, 4>();
+        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 2)] = cos_alpha * t1;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = -sin_alpha * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 3)] = t1;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(2, 2)] = t3 * t4 + I_p;
+        mass[(3, 3)] = t4 + I_p;
+        let mut coriolis_force = zeros::<Real, 4, 1>();
+        coriolis_force[0] = -t0 * (alpha_dot * (t6 + t7 * t8) + t5 * t9);
+        coriolis_force[1] = -t2 * t9;
+        coriolis_force[2] = -t11 * t12;
+        coriolis_force[3] = t11 * t13;
+        let mut gravity = zeros::<Real, 4, 1>();
+        gravity[2] = t0 * t5 * g;
+        gravity[3] = cos_alpha * t2 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let x_ddot = qdd[0];
+        let y_ddot = qdd[1];
+        let alpha_ddot = qdd[2];
+        let beta_ddot = qdd[3];
+        let t19 = sin_alpha * x_ddot;
+        let t20 = sin_alpha * g + cos_alpha * x_ddot;
+        let mut dtau_dq = zeros::<Real, 4, 4>();
+        dtau_dq[(0, 2)] = t0
+            * (sin_beta * (sin_alpha * t12 - cos_alpha * beta_ddot)
+                - cos_beta * (cos_alpha * t14 + sin_alpha * alpha_ddot));
+        dtau_dq[(0, 3)] = -t0
+            * (cos_beta * (cos_alpha * t12 + sin_alpha * beta_ddot)
+                - sin_beta * (sin_alpha * t14 - cos_alpha * alpha_ddot));
+        dtau_dq[(1, 3)] = -t0 * (cos_beta * t9 + sin_beta * beta_ddot);
+        dtau_dq[(2, 2)] = t1 * (t15 - t19);
+        dtau_dq[(2, 3)] = t0
+            * ((alpha_dot * beta_dot * (lit::<Real>(1.0) - t3 * lit::<Real>(2.0))
+                - t10 * alpha_ddot) * t16 - sin_beta * t20);
+        dtau_dq[(3, 2)] = -t2 * t20;
+        dtau_dq[(3, 3)] = -t0
+            * (R * t13 + sin_beta * y_ddot
+                - cos_beta * (t15 + cos_beta * t13 * t16 - t19));
+        let mut dtau_dqd = zeros::<Real, 4, 4>();
+        dtau_dqd[(0, 2)] = -(t6 + beta_dot * t8) * t17;
+        dtau_dqd[(0, 3)] = -t17 * (alpha_dot * t8 + t5 * beta_dot);
+        dtau_dqd[(1, 3)] = -t2 * t7;
+        dtau_dqd[(2, 2)] = -t7 * t11;
+        dtau_dqd[(2, 3)] = -t18;
+        dtau_dqd[(3, 2)] = t18;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

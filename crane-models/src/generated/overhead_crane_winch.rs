@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1240,5 +1240,153 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         damping[(3, 3)] = c_s;
         damping[(4, 4)] = c_s;
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+        tau: &SVector<Real, 5>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 5>, ModelError> {
+        let l = q[2];
+        let alpha = q[3];
+        let beta = q[4];
+        let l_dot = qd[2];
+        let alpha_dot = qd[3];
+        let beta_dot = qd[4];
+        let m_t = params.m_t;
+        let m_b = params.m_b;
+        let m_p = params.m_p;
+        let J_w = params.J_w;
+        let r_d = params.r_d;
+        let g = params.g;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t0 = m_p * cos_beta;
+        let t1 = m_p * l;
+        let t2 = cos_beta * t1;
+        let t3 = sin_alpha * sin_beta;
+        let t4 = l * l;
+        let t5 = cos_beta * cos_beta;
+        let t6 = sin_alpha * cos_beta;
+        let t7 = alpha_dot * t6;
+        let t8 = sin_beta * beta_dot;
+        let t9 = beta_dot * beta_dot;
+        let t10 = cos_beta * cos_alpha;
+        let t11 = alpha_dot * t10 - sin_alpha * t8;
+        let t12 = lit::<Real>(2.0) * l_dot;
+        let t13 = l * t8;
+        let t14 = alpha_dot * alpha_dot;
+        let t15 = t9 + t5 * t14;
+        let t16 = alpha_dot * lit::<Real>(2.0);
+        let t17 = cos_beta * l_dot;
+        let t18 = t2 * (t17 - t13);
+        let t19 = cos_beta * t14;
+        let t20 = beta_dot * t12;
+        let t21 = cos_alpha * sin_beta;
+        let t22 = t9 + t14;
+        let t23 = beta_dot * t16;
+        let t24 = t7 + cos_alpha * t8;
+        let t25 = alpha_dot * t21 + t6 * beta_dot;
+        let t26 = l * lit::<Real>(2.0);
+        let t27 = cos_alpha * g;
+        let t28 = m_p * lit::<Real>(2.0);
+        let t29 = lit::<Real>(2.0) * beta_dot;
+        let t30 = t1 * t5 * t16;
+        let t31 = t1 * t29;
+        let t32 = t0 * sin_beta * t4 * t16;
+        let mut mass = zeros::<Real, 5, 5>();
+        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 2)] = sin_alpha * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(0, 3)] = cos_alpha * t2;
+        mass[(3, 0)] = mass[(0, 3)];
+        mass[(0, 4)] = -t1 * t3;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 2)] = m_p * sin_beta;
+        mass[(2, 1)] = mass[(1, 2)];
+        mass[(1, 4)] = t2;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
+        mass[(3, 3)] = m_p * t4 * t5;
+        mass[(4, 4)] = m_p * t4;
+        let mut coriolis_force = zeros::<Real, 5, 1>();
+        coriolis_force[0] = -m_p
+            * (l * (alpha_dot * (t7 + cos_alpha * lit::<Real>(2.0) * t8) + t6 * t9)
+                - t11 * t12);
+        coriolis_force[1] = -m_p * beta_dot * (t13 - cos_beta * t12);
+        coriolis_force[2] = -t1 * t15;
+        coriolis_force[3] = t16 * t18;
+        coriolis_force[4] = t1 * (l * sin_beta * t19 + t20);
+        let mut gravity = zeros::<Real, 5, 1>();
+        gravity[2] = -t0 * cos_alpha * g;
+        gravity[3] = sin_alpha * t2 * g;
+        gravity[4] = t1 * g * t21;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let x_ddot = qdd[0];
+        let y_ddot = qdd[1];
+        let l_ddot = qdd[2];
+        let alpha_ddot = qdd[3];
+        let beta_ddot = qdd[4];
+        let t33 = sin_alpha * t22 - cos_alpha * alpha_ddot;
+        let t34 = cos_alpha * t23 + sin_alpha * beta_ddot;
+        let t35 = sin_alpha * g + cos_alpha * x_ddot;
+        let t36 = sin_alpha * x_ddot;
+        let t37 = t19 * t26 + t27 - t36;
+        let t38 = sin_beta * t37;
+        let t39 = cos_beta * y_ddot;
+        let mut dtau_dq = zeros::<Real, 5, 5>();
+        dtau_dq[(0, 2)] = -m_p * (cos_beta * t33 + sin_beta * t34);
+        dtau_dq[(0, 3)] = m_p
+            * (l
+                * (sin_beta * (sin_alpha * t23 - cos_alpha * beta_ddot)
+                    - cos_beta * (cos_alpha * t22 + sin_alpha * alpha_ddot))
+                + t10 * l_ddot - t12 * t24);
+        dtau_dq[(0, 4)] = -m_p
+            * (l * (cos_beta * t34 - sin_beta * t33) + t12 * t25 + t3 * l_ddot);
+        dtau_dq[(1, 2)] = -m_p * (sin_beta * t9 - cos_beta * beta_ddot);
+        dtau_dq[(1, 4)] = -m_p
+            * (l * (cos_beta * t9 + sin_beta * beta_ddot) + t8 * t12
+                - cos_beta * l_ddot);
+        dtau_dq[(2, 2)] = -m_p * t15;
+        dtau_dq[(2, 3)] = t0 * t35;
+        dtau_dq[(2, 4)] = m_p * (t38 + t39);
+        dtau_dq[(3, 2)] = -t0
+            * (t26 * (t8 * t16 - cos_beta * alpha_ddot) - t35 - cos_beta * l_dot * t16);
+        dtau_dq[(3, 3)] = t2 * (t27 - t36);
+        dtau_dq[(3, 4)] = -t1
+            * (sin_beta
+                * (t35 + cos_beta * lit::<Real>(2.0) * (l * alpha_ddot + l_dot * t16))
+                - l * t23 * (lit::<Real>(1.0) - t5 * lit::<Real>(2.0)));
+        dtau_dq[(4, 2)] = m_p * (t20 + t38 + t39 + beta_ddot * t26);
+        dtau_dq[(4, 3)] = -t1 * sin_beta * t35;
+        dtau_dq[(4, 4)] = t1 * (cos_beta * t37 - l * t14 - sin_beta * y_ddot);
+        let mut dtau_dqd = zeros::<Real, 5, 5>();
+        dtau_dqd[(0, 2)] = t11 * t28;
+        dtau_dqd[(0, 3)] = -t28 * (l * t24 - t10 * l_dot);
+        dtau_dqd[(0, 4)] = -t28 * (l * t25 + t3 * l_dot);
+        dtau_dqd[(1, 2)] = t0 * t29;
+        dtau_dqd[(1, 4)] = -t28 * (t13 - t17);
+        dtau_dqd[(2, 3)] = -t30;
+        dtau_dqd[(2, 4)] = -t31;
+        dtau_dqd[(3, 2)] = t30;
+        dtau_dqd[(3, 3)] = lit::<Real>(2.0) * t18;
+        dtau_dqd[(3, 4)] = -t32;
+        dtau_dqd[(4, 2)] = t31;
+        dtau_dqd[(4, 3)] = t32;
+        dtau_dqd[(4, 4)] = t1 * t12;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

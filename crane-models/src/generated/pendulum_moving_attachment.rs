@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -382,5 +382,52 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
     ) -> SMatrix<Real, 2, 2> {
         let damping = zeros::<Real, 2, 2>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        tau: &SVector<Real, 2>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 2>, ModelError> {
+        let theta = q[1];
+        let theta_dot = qd[1];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let t0 = m * L;
+        let t1 = theta_dot * theta_dot;
+        let t2 = t0 * sin_theta;
+        let mut mass = zeros::<Real, 2, 2>();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -cos_theta * t0;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(1, 1)] = m * L * L;
+        let mut coriolis_force = zeros::<Real, 2, 1>();
+        coriolis_force[0] = t1 * t2;
+        let mut gravity = zeros::<Real, 2, 1>();
+        gravity[1] = t2 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let x0_ddot = qdd[0];
+        let theta_ddot = qdd[1];
+        let mut dtau_dq = zeros::<Real, 2, 2>();
+        dtau_dq[(0, 1)] = t0 * (cos_theta * t1 + sin_theta * theta_ddot);
+        dtau_dq[(1, 1)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
+        let mut dtau_dqd = zeros::<Real, 2, 2>();
+        dtau_dqd[(0, 1)] = theta_dot * t2 * lit::<Real>(2.0);
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

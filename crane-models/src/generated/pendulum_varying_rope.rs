@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -468,5 +468,77 @@ impl LagrangianModel<3> for PendulumVaryingRope {
     ) -> SMatrix<Real, 3, 3> {
         let damping = zeros::<Real, 3, 3>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 3>,
+        qd: &SVector<Real, 3>,
+        tau: &SVector<Real, 3>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 3>, ModelError> {
+        let L = q[1];
+        let theta = q[2];
+        let L_dot = qd[1];
+        let theta_dot = qd[2];
+        let m0 = params.m0;
+        let m = params.m;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let t0 = m * L;
+        let t1 = sin_theta * L * theta_dot;
+        let t2 = L_dot * lit::<Real>(2.0);
+        let t3 = theta_dot * theta_dot;
+        let t4 = theta_dot * lit::<Real>(2.0);
+        let t5 = L_dot * t4;
+        let t6 = m * cos_theta;
+        let t7 = sin_theta * g;
+        let t8 = t0 * t4;
+        let mut mass = zeros::<Real, 3, 3>();
+        mass[(0, 0)] = m0 + m;
+        mass[(0, 1)] = -m * sin_theta;
+        mass[(1, 0)] = mass[(0, 1)];
+        mass[(0, 2)] = -cos_theta * t0;
+        mass[(2, 0)] = mass[(0, 2)];
+        mass[(1, 1)] = m;
+        mass[(2, 2)] = m * L * L;
+        let mut coriolis_force = zeros::<Real, 3, 1>();
+        coriolis_force[0] = m * theta_dot * (t1 - cos_theta * t2);
+        coriolis_force[1] = -t0 * t3;
+        coriolis_force[2] = t0 * t5;
+        let mut gravity = zeros::<Real, 3, 1>();
+        gravity[1] = -g * t6;
+        gravity[2] = sin_theta * t0 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let x0_ddot = qdd[0];
+        let L_ddot = qdd[1];
+        let theta_ddot = qdd[2];
+        let t9 = cos_theta * x0_ddot;
+        let mut dtau_dq = zeros::<Real, 3, 3>();
+        dtau_dq[(0, 1)] = m * (sin_theta * t3 - cos_theta * theta_ddot);
+        dtau_dq[(0, 2)] = m
+            * (L * (cos_theta * t3 + sin_theta * theta_ddot) + sin_theta * t5
+                - cos_theta * L_ddot);
+        dtau_dq[(1, 1)] = -m * t3;
+        dtau_dq[(1, 2)] = m * (t7 - t9);
+        dtau_dq[(2, 1)] = m * (t5 + t7 + L * lit::<Real>(2.0) * theta_ddot - t9);
+        dtau_dq[(2, 2)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
+        let mut dtau_dqd = zeros::<Real, 3, 3>();
+        dtau_dqd[(0, 1)] = -t4 * t6;
+        dtau_dqd[(0, 2)] = m * lit::<Real>(2.0) * (t1 - cos_theta * L_dot);
+        dtau_dqd[(1, 2)] = -t8;
+        dtau_dqd[(2, 1)] = t8;
+        dtau_dqd[(2, 2)] = t0 * t2;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

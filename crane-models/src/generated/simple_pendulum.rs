@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -297,5 +297,40 @@ impl LagrangianModel<1> for SimplePendulum {
     ) -> SMatrix<Real, 1, 1> {
         let damping = zeros::<Real, 1, 1>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+        _qd: &SVector<Real, 1>,
+        tau: &SVector<Real, 1>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 1>, ModelError> {
+        let theta = q[0];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let t0 = g * m * L;
+        let mut mass = zeros::<Real, 1, 1>();
+        mass[(0, 0)] = m * L * L;
+        let coriolis_force = zeros::<Real, 1, 1>();
+        let mut gravity = zeros::<Real, 1, 1>();
+        gravity[0] = sin_theta * t0;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let mut dtau_dq = zeros::<Real, 1, 1>();
+        dtau_dq[(0, 0)] = t0 * cos_theta;
+        let dtau_dqd = zeros::<Real, 1, 1>();
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -405,5 +405,66 @@ impl LagrangianModel<2> for SphericalPendulum {
     ) -> SMatrix<Real, 2, 2> {
         let damping = zeros::<Real, 2, 2>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+        qd: &SVector<Real, 2>,
+        tau: &SVector<Real, 2>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 2>, ModelError> {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let phi_x_dot = qd[0];
+        let phi_y_dot = qd[1];
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let t0 = cos_phi_y * cos_phi_y;
+        let t1 = m * L * L;
+        let t2 = cos_phi_y * sin_phi_y;
+        let t3 = t1 * t2;
+        let t4 = lit::<Real>(2.0) * t3;
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let t5 = m * L;
+        let t6 = g * t5;
+        let t7 = cos_phi_y * cos_phi_x;
+        let t8 = phi_x_dot * (lit::<Real>(1.0) - t0 * lit::<Real>(2.0));
+        let t9 = sin_phi_y * sin_phi_x;
+        let t10 = phi_x_dot * t4;
+        let mut mass = zeros::<Real, 2, 2>();
+        mass[(0, 0)] = t0 * t1;
+        mass[(1, 1)] = t1;
+        let mut coriolis_force = zeros::<Real, 2, 1>();
+        coriolis_force[0] = -phi_x_dot * phi_y_dot * t4;
+        coriolis_force[1] = t3 * phi_x_dot * phi_x_dot;
+        let mut gravity = zeros::<Real, 2, 1>();
+        gravity[0] = cos_phi_y * sin_phi_x * t6;
+        gravity[1] = sin_phi_y * t6 * cos_phi_x;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let phi_x_ddot = qdd[0];
+        let mut dtau_dq = zeros::<Real, 2, 2>();
+        dtau_dq[(0, 0)] = t6 * t7;
+        dtau_dq[(0, 1)] = t5
+            * (L * lit::<Real>(2.0) * (phi_y_dot * t8 - t2 * phi_x_ddot) - g * t9);
+        dtau_dq[(1, 0)] = -t6 * t9;
+        dtau_dq[(1, 1)] = -t5 * (L * phi_x_dot * t8 - g * t7);
+        let mut dtau_dqd = zeros::<Real, 2, 2>();
+        dtau_dqd[(0, 0)] = -phi_y_dot * t4;
+        dtau_dqd[(0, 1)] = -t10;
+        dtau_dqd[(1, 0)] = t10;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }

@@ -10,10 +10,10 @@
 #![allow(non_snake_case, clippy::all)]
 
 use ::crane_models::runtime::{
-    lit, CoordinateInfo, InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo,
-    zeros,
+    lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
+    LagrangianModel, ModelError, ParameterInfo, zeros,
 };
-use nalgebra::{DMatrix, SMatrix, SVector, SimdRealField};
+use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
 /// Parameters, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -659,5 +659,120 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
     ) -> SMatrix<Real, 5, 5> {
         let damping = zeros::<Real, 5, 5>();
         damping
+    }
+
+    fn forward_dynamics_derivatives<Real: RealField + SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+        qd: &SVector<Real, 5>,
+        tau: &SVector<Real, 5>,
+    ) -> Result<ForwardDynamicsDerivatives<Real, 5>, ModelError> {
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let phi_x_dot = qd[3];
+        let phi_y_dot = qd[4];
+        let m0 = params.m0;
+        let m = params.m;
+        let L = params.L;
+        let g = params.g;
+        let t0 = m0 + m;
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let t1 = m * L;
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let t2 = cos_phi_y * cos_phi_x;
+        let t3 = t1 * sin_phi_y;
+        let t4 = cos_phi_y * sin_phi_x;
+        let t5 = cos_phi_y * cos_phi_y;
+        let t6 = m * L * L;
+        let t7 = phi_y_dot * phi_y_dot;
+        let t8 = t4 * phi_x_dot;
+        let t9 = sin_phi_y * phi_y_dot;
+        let t10 = lit::<Real>(2.0) * t9;
+        let t11 = t2 * phi_x_dot;
+        let t12 = cos_phi_y * lit::<Real>(2.0);
+        let t13 = t6 * t12;
+        let t14 = phi_x_dot * phi_x_dot;
+        let t15 = t7 + t14;
+        let t16 = phi_y_dot * phi_x_dot;
+        let t17 = L * t12;
+        let t18 = t1 * lit::<Real>(2.0);
+        let t19 = sin_phi_y * phi_x_dot;
+        let t20 = t13 * t19;
+        let mut mass = zeros::<Real, 5, 5>();
+        mass[(0, 0)] = t0;
+        mass[(0, 4)] = -cos_phi_y * t1;
+        mass[(4, 0)] = mass[(0, 4)];
+        mass[(1, 1)] = t0;
+        mass[(1, 3)] = t1 * t2;
+        mass[(3, 1)] = mass[(1, 3)];
+        mass[(1, 4)] = -sin_phi_x * t3;
+        mass[(4, 1)] = mass[(1, 4)];
+        mass[(2, 2)] = t0;
+        mass[(2, 3)] = t1 * t4;
+        mass[(3, 2)] = mass[(2, 3)];
+        mass[(2, 4)] = cos_phi_x * t3;
+        mass[(4, 2)] = mass[(2, 4)];
+        mass[(3, 3)] = t5 * t6;
+        mass[(4, 4)] = t6;
+        let mut coriolis_force = zeros::<Real, 5, 1>();
+        coriolis_force[0] = t3 * t7;
+        coriolis_force[1] = -t1 * (phi_x_dot * (t8 + cos_phi_x * t10) + t4 * t7);
+        coriolis_force[2] = t1 * (phi_x_dot * (t11 - sin_phi_x * t10) + t2 * t7);
+        coriolis_force[3] = -phi_x_dot * t9 * t13;
+        coriolis_force[4] = cos_phi_y * sin_phi_y * t6 * t14;
+        let mut gravity = zeros::<Real, 5, 1>();
+        gravity[2] = t0 * g;
+        gravity[3] = t1 * t4 * g;
+        gravity[4] = cos_phi_x * t3 * g;
+        let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
+            &mass,
+            &coriolis_force,
+            &gravity,
+            tau,
+            &Self::CHOLESKY_PATTERN,
+        )?;
+        let x0_ddot = qdd[0];
+        let y0_ddot = qdd[1];
+        let z0_ddot = qdd[2];
+        let phi_x_ddot = qdd[3];
+        let phi_y_ddot = qdd[4];
+        let t21 = sin_phi_y * phi_y_ddot;
+        let t22 = phi_x_dot * t10 - cos_phi_y * phi_x_ddot;
+        let t23 = t21 + cos_phi_y * t15;
+        let t24 = t12 * t16 + sin_phi_y * phi_x_ddot;
+        let t25 = sin_phi_y * t15 - cos_phi_y * phi_y_ddot;
+        let t26 = g + z0_ddot;
+        let t27 = cos_phi_x * t26;
+        let t28 = sin_phi_x * y0_ddot;
+        let t29 = sin_phi_x * t26;
+        let t30 = cos_phi_x * y0_ddot;
+        let mut dtau_dq = zeros::<Real, 5, 5>();
+        dtau_dq[(0, 4)] = t1 * (cos_phi_y * t7 + t21);
+        dtau_dq[(1, 3)] = t1 * (sin_phi_x * t22 - cos_phi_x * t23);
+        dtau_dq[(1, 4)] = -t1 * (cos_phi_x * t24 - sin_phi_x * t25);
+        dtau_dq[(2, 3)] = -t1 * (sin_phi_x * t23 + cos_phi_x * t22);
+        dtau_dq[(2, 4)] = -t1 * (cos_phi_x * t25 + sin_phi_x * t24);
+        dtau_dq[(3, 3)] = cos_phi_y * t1 * (t27 - t28);
+        dtau_dq[(3, 4)] = t1
+            * (L * lit::<Real>(2.0) * t16 * (lit::<Real>(1.0) - t5 * lit::<Real>(2.0))
+                - sin_phi_y * (t29 + phi_x_ddot * t17 + t30));
+        dtau_dq[(4, 3)] = -t3 * (t29 + t30);
+        dtau_dq[(4, 4)] = -t1
+            * (L * t14 - cos_phi_y * (t27 + t14 * t17 - t28) - sin_phi_y * x0_ddot);
+        let mut dtau_dqd = zeros::<Real, 5, 5>();
+        dtau_dqd[(0, 4)] = t9 * t18;
+        dtau_dqd[(1, 3)] = -t18 * (t8 + cos_phi_x * t9);
+        dtau_dqd[(1, 4)] = -t18 * (cos_phi_x * t19 + t4 * phi_y_dot);
+        dtau_dqd[(2, 3)] = t18 * (t11 - sin_phi_x * t9);
+        dtau_dqd[(2, 4)] = -t18 * (sin_phi_x * t19 - t2 * phi_y_dot);
+        dtau_dqd[(3, 3)] = -t9 * t13;
+        dtau_dqd[(3, 4)] = -t20;
+        dtau_dqd[(4, 3)] = t20;
+        ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
+            qdd,
+            mass_factor,
+            &dtau_dq,
+            &dtau_dqd,
+        )
     }
 }
