@@ -7,7 +7,9 @@
 //! [`LagrangianModel::forward_dynamics`], so it gets exactly the error (or value) a single
 //! call gives, and the other lanes of its batch are unaffected.
 
-use crate::runtime::{LagrangianModel, ModelError, StructuredCholesky, zeros};
+use crate::runtime::{
+    ForwardDynamicsDerivatives, LagrangianModel, ModelError, StructuredCholesky, zeros,
+};
 use nalgebra::{SMatrix, SVector, SimdBool, SimdPartialOrd, SimdValue};
 
 /// Four `f64` lanes: one state per lane.
@@ -132,26 +134,115 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         qd: &SVector<Lanes, N>,
         tau: &SVector<Lanes, N>,
     ) -> (SVector<Lanes, N>, [bool; LANES]) {
+        let solved = self.solve_lanes(q, qd, tau);
+        (solved.acceleration, solved.valid())
+    }
+
+    /// q̈ with ∂q̈/∂q, ∂q̈/∂q̇ and M's factor at each state: `out[i]` for
+    /// `(q[i], qd[i], tau[i])`, what [`LagrangianModel::forward_dynamics_derivatives`]
+    /// returns for it (to rounding: the lanes take the derivatives of the inverse dynamics
+    /// from their own generated function, not from the one pass). The `Err` of the call
+    /// itself is for slices of different lengths.
+    pub fn forward_dynamics_derivatives(
+        &self,
+        q: &[SVector<f64, N>],
+        qd: &[SVector<f64, N>],
+        tau: &[SVector<f64, N>],
+        out: &mut [Result<ForwardDynamicsDerivatives<f64, N>, ModelError>],
+    ) -> Result<(), ModelError> {
+        same_length("qd", q.len(), qd.len())?;
+        same_length("tau", q.len(), tau.len())?;
+        same_length("out", q.len(), out.len())?;
+        for (start, lanes) in chunks(q.len()) {
+            let range = start..start + lanes;
+            let (q_lanes, qd_lanes) = (pack(&q[range.clone()]), pack(&qd[range.clone()]));
+            let mut solved = self.solve_lanes(&q_lanes, &qd_lanes, &pack(&tau[range.clone()]));
+            let (by_q, by_qd) = M::inverse_dynamics_derivatives(
+                &self.lanes,
+                &q_lanes,
+                &qd_lanes,
+                &solved.acceleration,
+            );
+            let by_q = solved.factor.solve_matrix(&by_q);
+            let by_qd = solved.factor.solve_matrix(&by_qd);
+            solved.poison_with(&[by_q.as_slice(), by_qd.as_slice()]);
+            let valid = solved.valid();
+            let acceleration = unpack(&solved.acceleration);
+            let (by_q, by_qd) = (unpack(&by_q), unpack(&by_qd));
+            let u = unpack(&solved.factor.u);
+            let inverse_diagonal = unpack(&solved.factor.inverse_diagonal);
+            for (lane, result) in out[range].iter_mut().enumerate() {
+                let i = start + lane;
+                *result = if valid[lane] {
+                    Ok(ForwardDynamicsDerivatives {
+                        acceleration: acceleration[lane],
+                        by_coordinates: -by_q[lane],
+                        by_velocities: -by_qd[lane],
+                        mass_factor: StructuredCholesky {
+                            u: u[lane],
+                            inverse_diagonal: inverse_diagonal[lane],
+                        },
+                    })
+                } else {
+                    M::forward_dynamics_derivatives(&self.scalar, &q[i], &qd[i], &tau[i])
+                };
+            }
+        }
+        Ok(())
+    }
+
+    /// (M, C q̇, G), M's factor and q̈ in every lane, with what marks the invalid lanes.
+    fn solve_lanes(
+        &self,
+        q: &SVector<Lanes, N>,
+        qd: &SVector<Lanes, N>,
+        tau: &SVector<Lanes, N>,
+    ) -> Solved<N> {
         let (m, coriolis, g) = M::mass_coriolis_force_gravity(&self.lanes, q, qd);
         let (factor, positive) = StructuredCholesky::factor(&m, &M::CHOLESKY_PATTERN);
-        let qdd = factor.solve(&(tau - coriolis - g));
-        // x · 0 is 0 for finite x and NaN for infinite or NaN x, so one sum finds every
-        // lane with a value that is not finite anywhere in its inputs or its result
-        let zero = Lanes::splat(0.0);
-        let mut poison = zero;
-        for part in [
+        let acceleration = factor.solve(&(tau - coriolis - g));
+        let mut solved = Solved {
+            factor,
+            acceleration,
+            positive,
+            poison: Lanes::splat(0.0),
+        };
+        solved.poison_with(&[
             m.as_slice(),
             coriolis.as_slice(),
             g.as_slice(),
             tau.as_slice(),
-            qdd.as_slice(),
-        ] {
-            for &x in part {
-                poison += x * zero;
+            acceleration.as_slice(),
+        ]);
+        solved
+    }
+}
+
+/// One chunk's solve for q̈, lane by lane.
+struct Solved<const N: usize> {
+    factor: StructuredCholesky<Lanes, N>,
+    acceleration: SVector<Lanes, N>,
+    /// The lanes whose pivots were all positive.
+    positive: <Lanes as SimdValue>::SimdBool,
+    /// 0 in the lanes where every value seen so far is finite, NaN in the others.
+    poison: Lanes,
+}
+
+impl<const N: usize> Solved<N> {
+    /// Takes `parts` into [`Self::poison`]: x · 0 is 0 for finite x and NaN for infinite or
+    /// NaN x, so one sum finds every lane with a value that is not finite.
+    fn poison_with(&mut self, parts: &[&[Lanes]]) {
+        let zero = Lanes::splat(0.0);
+        for part in parts {
+            for &x in *part {
+                self.poison += x * zero;
             }
         }
-        let valid = (positive & poison.simd_eq(zero)).bitmask();
-        (qdd, std::array::from_fn(|lane| valid & (1 << lane) != 0))
+    }
+
+    fn valid(&self) -> [bool; LANES] {
+        let valid = (self.positive & self.poison.simd_eq(Lanes::splat(0.0))).bitmask();
+        std::array::from_fn(|lane| valid & (1 << lane) != 0)
     }
 }
 

@@ -483,9 +483,9 @@ pub fn solve_positive_definite<Real: RealField + Copy, const N: usize>(
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StructuredCholesky<Real: SimdRealField + Copy, const N: usize> {
     /// U = Lᵀ above its unit diagonal, so the sums over k run down contiguous columns.
-    u: SMatrix<Real, N, N>,
+    pub(crate) u: SMatrix<Real, N, N>,
     /// 1 / d_j for the diagonal D, so each pivot costs one division.
-    inverse_diagonal: SVector<Real, N>,
+    pub(crate) inverse_diagonal: SVector<Real, N>,
 }
 
 impl<Real: RealField + Copy, const N: usize> StructuredCholesky<Real, N> {

@@ -7,6 +7,8 @@
 //!   lanes and the results out of them;
 //! - [`Batch::forward_dynamics`] (packing, a Cholesky factor per lane, the per-lane checks)
 //!   against four scalar `forward_dynamics` calls;
+//! - [`Batch::forward_dynamics_derivatives`] against four scalar
+//!   `forward_dynamics_derivatives` calls;
 //! - scalar `forward_dynamics` in `f32` against `f64`.
 //!
 //! Each pair is timed in alternating rounds over the same varying states, medians per state.
@@ -101,6 +103,20 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
     };
     let (forward_lanes, forward_scalar) = alternate(ROUNDS, STATES, batch_forward, scalar_forward);
 
+    let mut derivatives = vec![Err(crane_models::ModelError::MassMatrixNotPositiveDefinite); STATES];
+    let batch_derivatives = || {
+        batch
+            .forward_dynamics_derivatives(&q, &qd, &tau, black_box(&mut derivatives))
+            .expect("equal lengths");
+    };
+    let scalar_derivatives = || {
+        for k in 0..STATES {
+            black_box(M::forward_dynamics_derivatives(&p, &q[k], &qd[k], &tau[k]).ok());
+        }
+    };
+    let (derivatives_lanes, derivatives_scalar) =
+        alternate(ROUNDS, STATES, batch_derivatives, scalar_derivatives);
+
     let single = || {
         for k in 0..STATES {
             black_box(M::forward_dynamics(&p32, &q32[k], &qd32[k], &tau32[k]).ok());
@@ -109,7 +125,7 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
     let (forward32, forward64) = alternate(ROUNDS, STATES, single, scalar_forward);
 
     let line = format!(
-        "| {id} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} | {forward32:.1} | {forward64:.1} | {:.2} |",
+        "| {id} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} | {forward32:.1} | {forward64:.1} | {:.2} |",
         4.0 * lanes,
         4.0 * scalar,
         lanes / scalar,
@@ -118,6 +134,9 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
         4.0 * forward_lanes,
         4.0 * forward_scalar,
         forward_lanes / forward_scalar,
+        4.0 * derivatives_lanes,
+        4.0 * derivatives_scalar,
+        derivatives_lanes / derivatives_scalar,
         forward32 / forward64,
     );
     println!("{line}");
@@ -126,7 +145,7 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
     rows.push('\n');
 }
 
-const HEADER: &str = "| model | (M, C, G), 4 states in lanes (ns) | 4 scalar calls (ns) | ratio | through `Batch`, packing included (ns) | ratio | `Batch::forward_dynamics`, 4 states (ns) | 4 scalar calls (ns) | ratio | forward_dynamics f32 (ns) | f64 (ns) | ratio |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+const HEADER: &str = "| model | (M, C, G), 4 states in lanes (ns) | 4 scalar calls (ns) | ratio | through `Batch`, packing included (ns) | ratio | `Batch::forward_dynamics`, 4 states (ns) | 4 scalar calls (ns) | ratio | `Batch::forward_dynamics_derivatives`, 4 states (ns) | 4 scalar calls (ns) | ratio | forward_dynamics f32 (ns) | f64 (ns) | ratio |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
 
 macro_rules! bench_row {
     ($module:ident, $model:ident, $n:literal) => {

@@ -95,6 +95,74 @@ fn batch_equals_single_calls<M: LagrangianModel<N>, const N: usize>() {
     }
 }
 
+/// Derivatives over lanes against single calls. The lanes take ∂ID from its own generated
+/// function and the single call from the one pass, so they agree to rounding, amplified by
+/// M's conditioning in the solves.
+fn batch_derivatives_equal_single_calls<M: LagrangianModel<N>, const N: usize>() {
+    let (values, mut q, qd, tau) = sample::<M, N>(0x5eed_0005 + N as u64, 7);
+    let params = M::params_from_values(&values).unwrap();
+    q[5] = SVector::repeat(f64::NAN);
+    let mut out = vec![Err(ModelError::MassMatrixNotPositiveDefinite); q.len()];
+    Batch::<M, N>::new(&params)
+        .forward_dynamics_derivatives(&q, &qd, &tau, &mut out)
+        .unwrap();
+    for (i, result) in out.iter().enumerate() {
+        let single = M::forward_dynamics_derivatives(&params, &q[i], &qd[i], &tau[i]);
+        let (ours, reference) = match (result, &single) {
+            (Ok(ours), Ok(reference)) => (ours, reference),
+            _ => {
+                assert_eq!(
+                    result.as_ref().err(),
+                    single.as_ref().err(),
+                    "{} state {i}",
+                    M::ID
+                );
+                assert!(
+                    i == 5,
+                    "{} state {i} failed: {:?}",
+                    M::ID,
+                    result.as_ref().err()
+                );
+                continue;
+            }
+        };
+        let what = |name: &str| format!("{} state {i}: {name}", M::ID);
+        close(
+            &what("q̈"),
+            &ours.acceleration,
+            &reference.acceleration,
+            1e-11,
+            Scale::Largest,
+        )
+        .unwrap();
+        close(
+            &what("∂q̈/∂q"),
+            &ours.by_coordinates,
+            &reference.by_coordinates,
+            1e-9,
+            Scale::Largest,
+        )
+        .unwrap();
+        close(
+            &what("∂q̈/∂q̇"),
+            &ours.by_velocities,
+            &reference.by_velocities,
+            1e-9,
+            Scale::Largest,
+        )
+        .unwrap();
+        close(
+            &what("∂q̈/∂τ"),
+            &ours.by_forces(),
+            &reference.by_forces(),
+            1e-11,
+            Scale::Largest,
+        )
+        .unwrap();
+    }
+    assert!(out[5].is_err(), "{} state 5 should fail", M::ID);
+}
+
 /// Bad lanes among good ones: each gets the error a single call gives, by name, and the
 /// good lanes of the same chunk are untouched.
 fn failing_lanes_fail_alone<M: LagrangianModel<N>, const N: usize>() {
@@ -191,6 +259,11 @@ macro_rules! scalar_tests {
             #[test]
             fn batch_equals_single_calls() {
                 super::batch_equals_single_calls::<Model, $n>();
+            }
+
+            #[test]
+            fn batch_derivatives_equal_single_calls() {
+                super::batch_derivatives_equal_single_calls::<Model, $n>();
             }
 
             #[test]
