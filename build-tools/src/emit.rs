@@ -37,7 +37,7 @@ pub fn header(source_path: &str) -> String {
 pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStream {
     let n = model.coordinates.len();
     let size = index(n);
-    let names = Names::new(model);
+    let names = Names::new(model, &programs.parameters);
     let type_name = format_ident!("{}", model.name);
     let (id, name, title, source) = (&model.id, &model.name, &model.title, &model.source);
     let path = markdown_text(&model.path);
@@ -47,7 +47,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         markdown_text(source)
     ));
     let struct_doc = format!(" {} (`{path}`).", markdown_text(title));
-    let params = params_struct(model);
+    let params = params_struct(model, &names, &programs.parameters);
     let (coordinates, parameters) = (coordinate_infos(model), parameter_infos(model));
     let inputs = input_infos(model, &unit_columns(programs, n, model.input_names().len()));
     let param_names: Vec<Ident> = names.base_parameters().collect();
@@ -83,7 +83,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
                 if values.len() != #param_count {
                     return None;
                 }
-                Some(Params { #(#param_names: values[#param_indices],)* #marker })
+                Some(Params::new(ParameterValues { #(#param_names: values[#param_indices],)* #marker }))
             }
 
             fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -108,9 +108,12 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     }
 }
 
-/// `Params<Real>`: one public field per base parameter. Derived parameters are not
-/// fields: each function computes the ones it reads from these, so none can go stale.
-fn params_struct(model: &ModelFile) -> TokenStream {
+/// `ParameterValues<Real>`, one public field per base parameter, and `Params<Real>`, what
+/// the functions take: the values (read through `Deref`, never written) and the outputs of
+/// the parameters' program as private fields, computed by `Params::new` from the values.
+/// Nothing can change a value without building `Params` again, so no computed field can go
+/// stale.
+fn params_struct(model: &ModelFile, names: &Names, parameters: &Program) -> TokenStream {
     let fields = model.parameters.iter().map(|p| {
         let name = format_ident!("{}", p.name.text);
         let doc = format!(
@@ -126,10 +129,17 @@ fn params_struct(model: &ModelFile) -> TokenStream {
             pub _real: ::core::marker::PhantomData<Real>,
         }
     });
-    let mut doc = vec![" Parameters, with the source's values as defaults.".to_owned()];
+    let mut doc = vec![
+        " The parameters as the functions take them: their values, read through `Deref`".to_owned(),
+        " (`params.m`) and never written, and what the functions compute from them alone,"
+            .to_owned(),
+        " computed once by [`Params::new`]. Changing a value means building `Params` again,"
+            .to_owned(),
+        " so nothing computed from the values can go stale.".to_owned(),
+    ];
     if !model.derived.is_empty() {
         doc.push(String::new());
-        doc.push(" Derived parameters, computed from these wherever they are used:".to_owned());
+        doc.push(" Derived parameters, computed with the rest:".to_owned());
         doc.push(String::new());
         for d in &model.derived {
             let formula = model
@@ -143,12 +153,41 @@ fn params_struct(model: &ModelFile) -> TokenStream {
             ));
         }
     }
+    let hoisted = names.hoisted.iter().map(|h| format_ident!("{}", h));
+    let body = Printer::new(names, parameters).parameters_body();
     quote! {
+        #[doc = " Parameter values, with the source's values as defaults."]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct ParameterValues<Real> {
+            #(#fields)*
+            #marker
+        }
+
         #(#[doc = #doc])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct Params<Real> {
-            #(#fields)*
-            #marker
+            values: ParameterValues<Real>,
+            #(#hoisted: Real,)*
+        }
+
+        impl<Real: SimdRealField + Copy> Params<Real> {
+            #[doc = " The parameters from their values, with everything computed from them alone."]
+            pub fn new(values: ParameterValues<Real>) -> Self {
+                #body
+            }
+
+            #[doc = " The values."]
+            pub fn values(&self) -> &ParameterValues<Real> {
+                &self.values
+            }
+        }
+
+        impl<Real> ::core::ops::Deref for Params<Real> {
+            type Target = ParameterValues<Real>;
+
+            fn deref(&self) -> &ParameterValues<Real> {
+                &self.values
+            }
         }
     }
 }
@@ -540,7 +579,7 @@ fn used_inputs(program: &Program) -> UsedInputs {
             Node::Input(Input::Coordinate(_)) => used.coordinates = true,
             Node::Input(Input::Velocity(_)) => used.velocities = true,
             Node::Input(Input::Acceleration(_)) => used.accelerations = true,
-            Node::Input(Input::Parameter(_)) => used.parameters = true,
+            Node::Input(Input::Parameter(_) | Input::Hoisted(_)) => used.parameters = true,
             _ => {}
         }
     }
@@ -555,11 +594,29 @@ struct Names {
     base_parameters: usize,
     /// Input names; `None` for the `actuated = true` shorthand, read as `u[k]`.
     inputs: Vec<Option<String>>,
+    /// The fields of `Params` that hold the parameters' program's outputs: a derived
+    /// parameter's own name, else `p0`, `p1`, ... (reserved, see [`crate::names`]).
+    hoisted: Vec<String>,
 }
 
 impl Names {
-    fn new(model: &ModelFile) -> Self {
+    fn new(model: &ModelFile, parameters: &Program) -> Self {
+        let derived_names: Vec<&str> = model.derived.iter().map(|d| d.name.text.as_str()).collect();
+        let base = model.parameters.len();
+        let mut products = 0;
+        let hoisted = parameters
+            .outputs
+            .iter()
+            .map(|o| match o.value.map(|v| parameters.node(v)) {
+                Some(Node::Derived(k, _)) => derived_names[*k - base].to_owned(),
+                _ => {
+                    products += 1;
+                    format!("p{}", products - 1)
+                }
+            })
+            .collect();
         Names {
+            hoisted,
             coordinates: model
                 .coordinates
                 .iter()
@@ -610,6 +667,7 @@ impl Names {
             Input::Acceleration(i) => format_ident!("{}_ddot", self.coordinates[i]),
             Input::Parameter(i) => self.parameter(i),
             Input::Pi => format_ident!("pi"),
+            Input::Hoisted(k) => format_ident!("{}", self.hoisted[k]),
         }
     }
 }
@@ -622,6 +680,9 @@ struct Printer<'a> {
     bound: HashMap<NodeId, Ident>,
     statements: Vec<TokenStream>,
     temporaries: usize,
+    /// Where the base parameters are read from: `params` in the functions, `values` in
+    /// `Params::new`.
+    source: Ident,
 }
 
 impl<'a> Printer<'a> {
@@ -632,6 +693,29 @@ impl<'a> Printer<'a> {
             bound: HashMap::new(),
             statements: Vec::new(),
             temporaries: 0,
+            source: format_ident!("params"),
+        }
+    }
+
+    /// The body of `Params::new`: the parameters' program, its outputs as the fields.
+    fn parameters_body(mut self) -> TokenStream {
+        self.source = format_ident!("values");
+        self.bind_all();
+        let fields = self.program.outputs.iter().map(|o| {
+            let field = format_ident!("{}", self.names.hoisted[o.row]);
+            match o.value {
+                Some(v) if self.bound.get(&v) == Some(&field) => quote! { #field },
+                Some(v) => {
+                    let value = self.expr(v);
+                    quote! { #field: #value }
+                }
+                None => quote! { #field: lit::<Real>(0.0) },
+            }
+        });
+        let statements = &self.statements;
+        quote! {
+            #(#statements)*
+            Params { values, #(#fields),* }
         }
     }
 
@@ -738,6 +822,11 @@ impl<'a> Printer<'a> {
                 }
                 Input::Parameter(k) => {
                     let name = self.names.parameter(k);
+                    let source = &self.source;
+                    quote! { #source.#name }
+                }
+                Input::Hoisted(k) => {
+                    let name = format_ident!("{}", self.names.hoisted[k]);
                     quote! { params.#name }
                 }
                 Input::Pi => quote! { Real::simd_pi() },

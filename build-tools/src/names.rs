@@ -101,6 +101,7 @@ pub const GENERATED: &[&str] = &[
     "ModelError",
     "ForwardDynamicsDerivatives",
     "mass_factor",
+    "ParameterValues",
     "Params",
     "Real",
     // arguments
@@ -141,6 +142,11 @@ pub const MEMBERS: &[&str] = &[
     "PARAMETERS",
     "CHOLESKY_PATTERN",
     "params_from_values",
+    "new",
+    "Deref",
+    "Target",
+    "deref",
+    "ops",
     "forward_dynamics_derivatives",
     "solve_accelerations",
     "from_inverse_dynamics_derivatives",
@@ -211,7 +217,8 @@ pub(crate) fn is_keyword(name: &str) -> bool {
 }
 
 /// Whether `name` belongs to the generated code: listed above, or of a form the emitter
-/// makes up (`sin_x`, `cos_x`, `x_dot`, `x_ddot`, temporaries `t0`, `t1`, ...).
+/// makes up (`sin_x`, `cos_x`, `x_dot`, `x_ddot`, temporaries `t0`, `t1`, ..., fields
+/// `p0`, `p1`, ...).
 pub fn is_reserved(name: &str) -> bool {
     GENERATED.contains(&name)
         || RUST_PRELUDE.contains(&name)
@@ -271,9 +278,12 @@ pub(crate) fn check_name(name: &str) -> Option<String> {
     None
 }
 
-/// Temporaries in generated code are `t` followed by digits.
+/// Temporaries in generated code are `t` followed by digits, and the fields of `Params`
+/// computed from the parameters alone `p` followed by digits.
 pub(crate) fn is_temporary(name: &str) -> bool {
-    name.len() > 1 && name.starts_with('t') && name[1..].chars().all(|c| c.is_ascii_digit())
+    name.len() > 1
+        && (name.starts_with('t') || name.starts_with('p'))
+        && name[1..].chars().all(|c| c.is_ascii_digit())
 }
 
 /// Why a model type name is refused (must be UpperCamelCase), or `None`.

@@ -3,9 +3,10 @@
 //! In: a [`Derived`] model. Out: [`Programs`], one [`Program`] per row of
 //! [`FUNCTIONS`]: a hash-consed DAG of arithmetic nodes (each distinct subexpression, sin,
 //! cos and reciprocal is one node) and a list of outputs pointing into it; or an error
-//! when a constant has no finite `f64` value or the work budget runs out. Derived
-//! parameters become nodes computed from the base parameters in every function that
-//! reads them, so no stored value can go stale.
+//! when a constant has no finite `f64` value or the work budget runs out. What depends on
+//! the parameters alone (derived parameters and every product or sum of parameters a
+//! function uses) is hoisted into one more program, run once per parameter set when the
+//! parameters are built; the functions read its results.
 //!
 //! Each polynomial is factored before it becomes nodes: its rational content and the
 //! common monomial of all its terms are pulled out, then the atom that occurs in most
@@ -114,9 +115,12 @@ fn scientific(c: &Coef) -> String {
     format!("{mantissa:.1}e{exponent}")
 }
 
-/// One program per generated function, in [`FUNCTIONS`] order.
+/// One program per generated function, in [`FUNCTIONS`] order, and the program of what
+/// they use of the parameters alone.
 pub struct Programs {
     programs: Vec<Program>,
+    /// Output k (row k of output 0) is [`Input::Hoisted`]`(k)`; it reads only parameters.
+    pub(crate) parameters: Program,
     work: u64,
 }
 
@@ -140,14 +144,114 @@ impl Programs {
 /// Builds the program of every generated function of `derived`.
 pub fn simplify(derived: &Derived) -> Result<Programs, LoweringError> {
     let mut budget = derived.algebra.budget().clone();
-    let programs = FUNCTIONS
+    let programs: Vec<Program> = FUNCTIONS
         .iter()
         .map(|function| function_program(derived, function, &mut budget))
         .collect::<Result<_, _>>()?;
+    let (programs, parameters) = hoist_parameters(programs);
     Ok(Programs {
         programs,
+        parameters,
         work: budget.work(),
     })
+}
+
+/// Moves what every program computes from the parameters alone into one shared program:
+/// each largest such subexpression (one that something depending on the state uses, or
+/// an output) becomes an [`Input::Hoisted`] of the programs, and an output of the shared
+/// program, once however many functions use it. A lone parameter, number or π is not
+/// worth a field and stays.
+fn hoist_parameters(programs: Vec<Program>) -> (Vec<Program>, Program) {
+    let mut shared = Program::default();
+    let mut index_of: HashMap<NodeId, usize> = HashMap::new();
+    let programs = programs
+        .into_iter()
+        .map(|program| {
+            let constant = program.parameters_only();
+            let live = program.live_nodes();
+            let mut hoisted = vec![false; program.nodes.len()];
+            let trivial = |id: NodeId| match program.node(id) {
+                Node::Num(_) | Node::Input(_) => true,
+                Node::Neg(x) => matches!(program.node(*x), Node::Num(_) | Node::Input(_)),
+                _ => false,
+            };
+            for &id in &live {
+                if constant[id.0 as usize] {
+                    continue;
+                }
+                for child in children(program.node(id)) {
+                    hoisted[child.0 as usize] = constant[child.0 as usize] && !trivial(child);
+                }
+            }
+            for o in &program.outputs {
+                if let Some(v) = o.value {
+                    hoisted[v.0 as usize] |= constant[v.0 as usize] && !trivial(v);
+                }
+            }
+            let mut copied = HashMap::new();
+            let mut nodes: Vec<Node> = program.nodes.iter().cloned().collect();
+            for id in live {
+                if !hoisted[id.0 as usize] {
+                    continue;
+                }
+                let at = copy_into(&program, id, &mut shared, &mut copied);
+                let next = index_of.len();
+                let k = *index_of.entry(at).or_insert(next);
+                if k == next {
+                    shared.outputs.push(Output {
+                        output: 0,
+                        row: k,
+                        col: 0,
+                        value: Some(at),
+                    });
+                }
+                nodes[id.0 as usize] = Node::Input(Input::Hoisted(k));
+            }
+            rebuild(&nodes, &program.outputs)
+        })
+        .collect();
+    (programs, shared)
+}
+
+/// Node `id` of `from` and everything it reads, interned into `to`; `copied` remembers
+/// what was copied before.
+fn copy_into(
+    from: &Program,
+    id: NodeId,
+    to: &mut Program,
+    copied: &mut HashMap<NodeId, NodeId>,
+) -> NodeId {
+    if let Some(&at) = copied.get(&id) {
+        return at;
+    }
+    let mut node = from.node(id).clone();
+    let mut remap = |x: NodeId| copy_into(from, x, to, copied);
+    node = match node {
+        Node::Num(_) | Node::Input(_) => node,
+        Node::Derived(k, a) => Node::Derived(k, remap(a)),
+        Node::Sin(a) => Node::Sin(remap(a)),
+        Node::Cos(a) => Node::Cos(remap(a)),
+        Node::Sqrt(a) => Node::Sqrt(remap(a)),
+        Node::Root(a, n) => Node::Root(remap(a), n),
+        Node::Apply(f, a) => Node::Apply(f, remap(a)),
+        Node::Recip(a) => Node::Recip(remap(a)),
+        Node::Pow(a, k) => Node::Pow(remap(a), k),
+        Node::Neg(a) => Node::Neg(remap(a)),
+        Node::Mul(f) => {
+            let mut f: Vec<NodeId> = f.into_iter().map(&mut remap).collect();
+            f.sort();
+            Node::Mul(f)
+        }
+        Node::Sum(t) => {
+            let mut t: Vec<(bool, NodeId)> = t.into_iter().map(|(m, x)| (m, remap(x))).collect();
+            t.sort_by_key(|&(m, id)| (m, id));
+            Node::Sum(t)
+        }
+    };
+    let (i, _) = to.nodes.insert_full(node);
+    let at = NodeId(i as u32);
+    copied.insert(id, at);
+    at
 }
 
 /// The program of one function. C comes two ways, from its expanded entries or from the
@@ -225,6 +329,9 @@ pub enum Input {
     Control(usize),
     /// π
     Pi,
+    /// Output k of the parameters' program (`Programs::parameters`), computed once when
+    /// the parameters are built.
+    Hoisted(usize),
 }
 
 /// One arithmetic operation.
@@ -301,6 +408,22 @@ impl Program {
             .map(NodeId)
             .filter(|id| live[id.0 as usize])
             .collect()
+    }
+
+    /// For each node, whether it reads nothing but parameters and constants: no coordinate,
+    /// velocity, acceleration or input, directly or through its children.
+    pub(crate) fn parameters_only(&self) -> Vec<bool> {
+        let mut only = vec![false; self.nodes.len()];
+        for (i, node) in self.nodes.iter().enumerate() {
+            only[i] = match node {
+                Node::Num(_) => true,
+                Node::Input(input) => {
+                    matches!(input, Input::Parameter(_) | Input::Pi | Input::Hoisted(_))
+                }
+                other => children(other).iter().all(|c| only[c.0 as usize]),
+            };
+        }
+        only
     }
 
     /// For each node, whether it reads an acceleration, directly or through its children

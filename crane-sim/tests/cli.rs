@@ -299,8 +299,10 @@ fn eval_names_every_quantity_that_overflows() {
         "--param",
         "R=1e200",
     ]);
+    // m_p R² is computed once per parameter set and overflows; Ṁ at q̇ = 0 is that times
+    // zero, NaN, so Ṁ is named with M and C
     assert!(
-        out.fails().contains("M and C are not finite"),
+        out.fails().contains("M, C and Mdot are not finite"),
         "{}",
         out.stderr
     );

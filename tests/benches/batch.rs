@@ -103,7 +103,8 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
     };
     let (forward_lanes, forward_scalar) = alternate(ROUNDS, STATES, batch_forward, scalar_forward);
 
-    let mut derivatives = vec![Err(crane_models::ModelError::MassMatrixNotPositiveDefinite); STATES];
+    let mut derivatives =
+        vec![Err(crane_models::ModelError::MassMatrixNotPositiveDefinite); STATES];
     let batch_derivatives = || {
         batch
             .forward_dynamics_derivatives(&q, &qd, &tau, black_box(&mut derivatives))

@@ -209,7 +209,7 @@ fn overhead_crane_eq_37_p_is_right_and_w_is_not() {
 #[test]
 fn simple_pendulum_matches_eqs_4_5_10() {
     let p = SimplePendulum::default_params();
-    let simple_pendulum::Params { m, L, g } = p;
+    let simple_pendulum::ParameterValues { m, L, g } = *p.values();
     for s @ [q, qd, qdd] in states::<SimplePendulum, 1>(10) {
         let row = equations_of_motion::<SimplePendulum, 1>(&p, &s);
         close(
@@ -252,7 +252,7 @@ fn simple_pendulum_matches_eqs_4_5_10() {
 #[test]
 fn moving_attachment_theta_row_is_eq_18() {
     let p = PendulumMovingAttachment::default_params();
-    let pendulum_moving_attachment::Params { m0, m, L, g } = p;
+    let pendulum_moving_attachment::ParameterValues { m0, m, L, g } = *p.values();
     for s @ [q, qd, qdd] in states::<PendulumMovingAttachment, 2>(11) {
         let row = equations_of_motion::<PendulumMovingAttachment, 2>(&p, &s);
         close(
@@ -308,7 +308,7 @@ fn varying_rope_state([q, qd, qdd]: &[SVector<f64, 3>; 3]) -> note::VaryingRope 
 #[test]
 fn varying_rope_theta_row_is_eq_57_and_the_notes_u_adds_a_rope_force() {
     let p = PendulumVaryingRope::default_params();
-    let pendulum_varying_rope::Params { m0, m, g } = p;
+    let pendulum_varying_rope::ParameterValues { m0, m, g } = *p.values();
     for s in states::<PendulumVaryingRope, 3>(12) {
         let row = equations_of_motion::<PendulumVaryingRope, 3>(&p, &s);
         let ns = varying_rope_state(&s);
@@ -374,7 +374,7 @@ fn spherical_state([q, qd, qdd]: &[SVector<f64, 2>; 3]) -> note::Spherical {
 #[test]
 fn spherical_pendulum_matches_eqs_66_67_73_to_76() {
     let p = SphericalPendulum::default_params();
-    let spherical_pendulum::Params { m, L, g } = p;
+    let spherical_pendulum::ParameterValues { m, L, g } = *p.values();
     for s in states::<SphericalPendulum, 2>(13) {
         let row = equations_of_motion::<SphericalPendulum, 2>(&p, &s);
         let ns = spherical_state(&s);
@@ -452,7 +452,7 @@ fn spherical_pendulum_matches_eqs_66_67_73_to_76() {
 #[test]
 fn spherical_moving_attachment_phi_rows_are_eqs_109_to_115() {
     let p = SphericalPendulumMovingAttachment::default_params();
-    let spherical_moving::Params { m0, m, L, g } = p;
+    let spherical_moving::ParameterValues { m0, m, L, g } = *p.values();
     for s @ [q, qd, qdd] in states::<SphericalPendulumMovingAttachment, 5>(14) {
         let row = equations_of_motion::<SphericalPendulumMovingAttachment, 5>(&p, &s);
         let ns = note::SphericalMovingAttachment {

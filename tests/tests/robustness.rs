@@ -868,6 +868,8 @@ mod interpret {
         Scalar(f64),
         Entries(BTreeMap<(usize, usize), f64>),
         Tuple(Vec<f64>),
+        /// `Params { values, a: .., .. }`, the fields after `values`.
+        Fields(HashMap<String, f64>),
     }
 
     impl Value {
@@ -883,6 +885,7 @@ mod interpret {
                 Value::Scalar(v) => *v,
                 Value::Entries(e) => e.get(&(r, c)).copied().unwrap_or(0.0),
                 Value::Tuple(t) => t.get(r).copied().unwrap_or(f64::NAN),
+                Value::Fields(_) => f64::NAN,
             }
         }
     }
@@ -891,29 +894,48 @@ mod interpret {
         q: &'a [f64],
         qd: &'a [f64],
         locals: HashMap<String, Value>,
+        /// The fields `Params::new` computes, by name.
+        hoisted: HashMap<String, f64>,
     }
 
     /// `function` of the generated impl at (q, q̇), the skeleton's parameters at their
-    /// defaults.
+    /// defaults, with what `Params::new` computes from them.
     pub fn call(file: &syn::File, function: &str, q: &[f64], qd: &[f64]) -> Result<Value, String> {
-        let body = file
-            .items
-            .iter()
-            .filter_map(|item| match item {
-                Item::Impl(i) => Some(i),
-                _ => None,
-            })
-            .flat_map(|i| &i.items)
-            .find_map(|item| match item {
-                ImplItem::Fn(f) if f.sig.ident == function => Some(&f.block),
-                _ => None,
-            })
-            .ok_or_else(|| format!("the source has no `fn {function}`"))?;
+        let find = |name: &str| {
+            file.items
+                .iter()
+                .filter_map(|item| match item {
+                    Item::Impl(i) => Some(i),
+                    _ => None,
+                })
+                .flat_map(|i| &i.items)
+                .find_map(|item| match item {
+                    ImplItem::Fn(f) if f.sig.ident == name => Some(&f.block),
+                    _ => None,
+                })
+                .ok_or_else(|| format!("the source has no `fn {name}`"))
+        };
+        let mut parameters = Frame {
+            q,
+            qd,
+            locals: HashMap::new(),
+            hoisted: HashMap::new(),
+        };
+        let hoisted = match run(&mut parameters, find("new")?)? {
+            Value::Fields(fields) => fields,
+            _ => return Err("`Params::new` does not end in `Params { .. }`".into()),
+        };
         let mut frame = Frame {
             q,
             qd,
             locals: HashMap::new(),
+            hoisted,
         };
+        run(&mut frame, find(function)?)
+    }
+
+    /// The statements of `body`, then its tail expression.
+    fn run(frame: &mut Frame, body: &syn::Block) -> Result<Value, String> {
         for stmt in &body.stmts {
             match stmt {
                 Stmt::Local(local) => {
@@ -956,7 +978,7 @@ mod interpret {
                 other => return Err(unsupported("statement", other)),
             }
         }
-        Err(format!("`fn {function}` has no result"))
+        Err("a function without a result".into())
     }
 
     fn unsupported(what: &str, node: &dyn quote::ToTokens) -> String {
@@ -1016,8 +1038,12 @@ mod interpret {
                         return Err(unsupported("field", e));
                     };
                     match (base.as_str(), field.to_string().as_str()) {
-                        ("params", "m") => Scalar(M_VALUE),
-                        ("params", "k") => Scalar(K_VALUE),
+                        ("params" | "values", "m") => Scalar(M_VALUE),
+                        ("params" | "values", "k") => Scalar(K_VALUE),
+                        ("params", name) => match self.hoisted.get(name) {
+                            Some(&v) => Scalar(v),
+                            None => return Err(unsupported("field", e)),
+                        },
                         _ => return Err(unsupported("field", e)),
                     }
                 }
@@ -1084,6 +1110,18 @@ mod interpret {
                         Some("zeros") if c.args.is_empty() => Value::Entries(BTreeMap::new()),
                         _ => return Err(unsupported("call", e)),
                     }
+                }
+                Expr::Struct(s) => {
+                    let mut fields = HashMap::new();
+                    for f in &s.fields {
+                        let Member::Named(name) = &f.member else {
+                            return Err(unsupported("field", e));
+                        };
+                        if name != "values" {
+                            fields.insert(name.to_string(), self.eval(&f.expr)?.scalar()?);
+                        }
+                    }
+                    Value::Fields(fields)
                 }
                 other => return Err(unsupported("expression", other)),
             })

@@ -15,9 +15,9 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// trolley mass, M = 0.2 \[x 10^3 kg\] (Section 4 data) (unit: 10^3 kg).
     pub M: Real,
     /// hook mass, m_h = 0.1 \[x 10^3 kg\] (Section 4 data) (unit: 10^3 kg).
@@ -32,6 +32,83 @@ pub struct Params<Real> {
     pub l2: Real,
     /// gravitational acceleration (Section 4 data) (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+    p4: Real,
+    p5: Real,
+    p6: Real,
+    p7: Real,
+    p8: Real,
+    p9: Real,
+    p10: Real,
+    p11: Real,
+    p12: Real,
+    p13: Real,
+    p14: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let M = values.M;
+        let m_h = values.m_h;
+        let m_p = values.m_p;
+        let I_p = values.I_p;
+        let l2 = values.l2;
+        let g = values.g;
+        let t0 = M + m_h + m_p;
+        let t1 = m_h + m_p;
+        let t2 = m_p * l2;
+        let t3 = l2 * l2;
+        let t4 = m_p * t3;
+        let t5 = M + m_h;
+        let t6 = I_p * lit::<Real>(2.0);
+        let t7 = m_p * m_p;
+        let t8 = t3 * t7;
+        Params {
+            values,
+            p0: t0,
+            p1: t1,
+            p2: t2,
+            p3: t4 + I_p,
+            p4: t1 * g,
+            p5: t2 * lit::<Real>(2.0),
+            p6: lit::<Real>(2.0) * t5,
+            p7: t6,
+            p8: I_p * lit::<Real>(2.0) * t5,
+            p9: t3,
+            p10: m_p
+                * (m_h * lit::<Real>(2.0) * (t6 + l2 * t0 * l2) + M * (t4 + t6)
+                    + m_p * t6) + m_h * t5 * t6,
+            p11: t7,
+            p12: t5 * t6,
+            p13: t8,
+            p14: M * t8,
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Double-pendulum overhead crane with varying hoisting rope length (`models/double_pendulum_crane.toml`).
@@ -180,15 +257,17 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         if values.len() != 7 {
             return None;
         }
-        Some(Params {
-            M: values[0],
-            m_h: values[1],
-            m_p: values[2],
-            I_h: values[3],
-            I_p: values[4],
-            l2: values[5],
-            g: values[6],
-        })
+        Some(
+            Params::new(ParameterValues {
+                M: values[0],
+                m_h: values[1],
+                m_p: values[2],
+                I_h: values[3],
+                I_p: values[4],
+                l2: values[5],
+                g: values[6],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -204,32 +283,29 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
-        let M = params.M;
-        let m_h = params.m_h;
-        let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
-        let l2 = params.l2;
-        let t0 = m_h + m_p;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t1 = t0 * l1;
+        let t0 = p1 * l1;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t2 = m_p * l2;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = M + m_h + m_p;
-        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = p1 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(0, 2)] = cos_theta1 * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(0, 3)] = cos_theta2 * p2;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
+        mass[(1, 1)] = p1;
+        mass[(1, 3)] = p2 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = l1 * t1 + I_h;
-        mass[(2, 3)] = l1 * t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        mass[(2, 2)] = l1 * t0 + I_h;
+        mass[(2, 3)] = l1 * p2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        mass[(3, 3)] = p3;
         mass
     }
 
@@ -244,31 +320,28 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_dot = qd[1];
         let theta1_dot = qd[2];
         let theta2_dot = qd[3];
-        let m_h = params.m_h;
-        let m_p = params.m_p;
-        let l2 = params.l2;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t0 = m_h + m_p;
-        let t1 = t0 * theta1_dot;
-        let t2 = t0 * l1_dot;
+        let t0 = p1 * theta1_dot;
+        let t1 = p1 * l1_dot;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t3 = m_p * l2;
-        let t4 = theta2_dot * t3;
-        let t5 = t1 * l1;
-        let t6 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t7 = l1 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
-        let t8 = theta1_dot * t3;
+        let t2 = theta2_dot * p2;
+        let t3 = t0 * l1;
+        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t5 = l1 * (sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2);
+        let t6 = theta1_dot * p2;
         let mut coriolis = zeros::<Real, 4, 4>();
-        coriolis[(0, 1)] = cos_theta1 * t1;
-        coriolis[(0, 2)] = cos_theta1 * t2 - t1 * l1 * sin_theta1;
-        coriolis[(0, 3)] = -sin_theta2 * t4;
-        coriolis[(1, 2)] = -t5;
-        coriolis[(1, 3)] = -t4 * t6;
-        coriolis[(2, 1)] = t5;
-        coriolis[(2, 2)] = t2 * l1;
-        coriolis[(2, 3)] = t4 * t7;
-        coriolis[(3, 1)] = t6 * t8;
-        coriolis[(3, 2)] = l1_dot * t3 * t6 - t7 * t8;
+        coriolis[(0, 1)] = cos_theta1 * t0;
+        coriolis[(0, 2)] = cos_theta1 * t1 - t0 * l1 * sin_theta1;
+        coriolis[(0, 3)] = -sin_theta2 * t2;
+        coriolis[(1, 2)] = -t3;
+        coriolis[(1, 3)] = -t2 * t4;
+        coriolis[(2, 1)] = t3;
+        coriolis[(2, 2)] = t1 * l1;
+        coriolis[(2, 3)] = t2 * t5;
+        coriolis[(3, 1)] = t4 * t6;
+        coriolis[(3, 2)] = l1_dot * p2 * t4 - t5 * t6;
         coriolis
     }
 
@@ -279,16 +352,15 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
+        let p4 = params.p4;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t0 = (m_h + m_p) * g;
         let sin_theta2 = theta2.simd_sin();
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[1] = -cos_theta1 * t0;
-        gravity[2] = t0 * l1 * sin_theta1;
+        gravity[1] = -cos_theta1 * p4;
+        gravity[2] = p4 * l1 * sin_theta1;
         gravity[3] = m_p * g * l2 * sin_theta2;
         gravity
     }
@@ -304,29 +376,26 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_dot = qd[1];
         let theta1_dot = qd[2];
         let theta2_dot = qd[3];
-        let m_h = params.m_h;
-        let m_p = params.m_p;
-        let l2 = params.l2;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t0 = m_h + m_p;
-        let t1 = t0 * theta1_dot;
-        let t2 = t0 * l1_dot;
+        let t0 = p1 * theta1_dot;
+        let t1 = p1 * l1_dot;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t3 = m_p * l2;
-        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t5 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t2 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
         let mut mass_dot = zeros::<Real, 4, 4>();
-        mass_dot[(0, 1)] = cos_theta1 * t1;
+        mass_dot[(0, 1)] = cos_theta1 * t0;
         mass_dot[(1, 0)] = mass_dot[(0, 1)];
-        mass_dot[(0, 2)] = -(t1 * sin_theta1 * l1 - cos_theta1 * t2);
+        mass_dot[(0, 2)] = -(t0 * sin_theta1 * l1 - cos_theta1 * t1);
         mass_dot[(2, 0)] = mass_dot[(0, 2)];
-        mass_dot[(0, 3)] = -theta2_dot * sin_theta2 * t3;
+        mass_dot[(0, 3)] = -theta2_dot * sin_theta2 * p2;
         mass_dot[(3, 0)] = mass_dot[(0, 3)];
-        mass_dot[(1, 3)] = t3 * (theta1_dot * t4 - theta2_dot * t4);
+        mass_dot[(1, 3)] = p2 * (theta1_dot * t2 - theta2_dot * t2);
         mass_dot[(3, 1)] = mass_dot[(1, 3)];
-        mass_dot[(2, 2)] = l1 * t2 * lit::<Real>(2.0);
-        mass_dot[(2, 3)] = -t3
-            * (l1 * (theta1_dot * t5 - theta2_dot * t5) - l1_dot * t4);
+        mass_dot[(2, 2)] = l1 * t1 * lit::<Real>(2.0);
+        mass_dot[(2, 3)] = -p2
+            * (l1 * (theta1_dot * t3 - theta2_dot * t3) - l1_dot * t2);
         mass_dot[(3, 2)] = mass_dot[(2, 3)];
         mass_dot
     }
@@ -342,55 +411,52 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_dot = qd[1];
         let theta1_dot = qd[2];
         let theta2_dot = qd[3];
-        let M = params.M;
-        let m_h = params.m_h;
-        let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
-        let l2 = params.l2;
         let g = params.g;
-        let t0 = m_h + m_p;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t1 = t0 * l1;
+        let t0 = p1 * l1;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t2 = m_p * l2;
-        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let t4 = t2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
-        let t5 = t0 * cos_theta1;
-        let t6 = sin_theta1 * t1;
-        let t7 = t2 * sin_theta2;
-        let t8 = t1 * theta1_dot;
-        let t9 = t2 * l1 * t3;
+        let t1 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t2 = p2 * (sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2);
+        let t3 = p1 * cos_theta1;
+        let t4 = sin_theta1 * t0;
+        let t5 = p2 * sin_theta2;
+        let t6 = t0 * theta1_dot;
+        let t7 = p2 * l1 * t1;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = M + m_h + m_p;
-        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = p1 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(0, 2)] = cos_theta1 * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(0, 3)] = cos_theta2 * p2;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t2 * t3;
+        mass[(1, 1)] = p1;
+        mass[(1, 3)] = p2 * t1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = l1 * t1 + I_h;
-        mass[(2, 3)] = l1 * t4;
+        mass[(2, 2)] = l1 * t0 + I_h;
+        mass[(2, 3)] = l1 * t2;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        mass[(3, 3)] = p3;
         let mut coriolis = zeros::<Real, 4, 4>();
-        coriolis[(0, 1)] = theta1_dot * t5;
-        coriolis[(0, 2)] = t5 * l1_dot - theta1_dot * t6;
-        coriolis[(0, 3)] = -theta2_dot * t7;
-        coriolis[(1, 2)] = -t8;
-        coriolis[(1, 3)] = -t4 * theta2_dot;
-        coriolis[(2, 1)] = t8;
-        coriolis[(2, 2)] = t1 * l1_dot;
-        coriolis[(2, 3)] = theta2_dot * t9;
-        coriolis[(3, 1)] = t4 * theta1_dot;
-        coriolis[(3, 2)] = t4 * l1_dot - theta1_dot * t9;
+        coriolis[(0, 1)] = theta1_dot * t3;
+        coriolis[(0, 2)] = t3 * l1_dot - theta1_dot * t4;
+        coriolis[(0, 3)] = -theta2_dot * t5;
+        coriolis[(1, 2)] = -t6;
+        coriolis[(1, 3)] = -t2 * theta2_dot;
+        coriolis[(2, 1)] = t6;
+        coriolis[(2, 2)] = t0 * l1_dot;
+        coriolis[(2, 3)] = theta2_dot * t7;
+        coriolis[(3, 1)] = t2 * theta1_dot;
+        coriolis[(3, 2)] = t2 * l1_dot - theta1_dot * t7;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[1] = -t5 * g;
-        gravity[2] = t6 * g;
-        gravity[3] = t7 * g;
+        gravity[1] = -t3 * g;
+        gravity[2] = t4 * g;
+        gravity[3] = t5 * g;
         (mass, coriolis, gravity)
     }
 
@@ -405,51 +471,48 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_dot = qd[1];
         let theta1_dot = qd[2];
         let theta2_dot = qd[3];
-        let M = params.M;
-        let m_h = params.m_h;
-        let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
-        let l2 = params.l2;
         let g = params.g;
-        let t0 = m_h + m_p;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t1 = t0 * l1;
+        let t0 = p1 * l1;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t2 = m_p * l2;
-        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t5 = l1_dot * lit::<Real>(2.0);
-        let t6 = t0 * cos_theta1;
-        let t7 = t1 * theta1_dot;
-        let t8 = theta2_dot * t2 * theta2_dot;
-        let t9 = l1 * t3;
-        let t10 = t2 * theta1_dot;
+        let t1 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t2 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t3 = l1_dot * lit::<Real>(2.0);
+        let t4 = p1 * cos_theta1;
+        let t5 = t0 * theta1_dot;
+        let t6 = theta2_dot * p2 * theta2_dot;
+        let t7 = l1 * t1;
+        let t8 = p2 * theta1_dot;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = M + m_h + m_p;
-        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = p1 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(0, 2)] = cos_theta1 * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(0, 3)] = cos_theta2 * p2;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t2 * t3;
+        mass[(1, 1)] = p1;
+        mass[(1, 3)] = p2 * t1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = l1 * t1 + I_h;
-        mass[(2, 3)] = l1 * t2 * t4;
+        mass[(2, 2)] = l1 * t0 + I_h;
+        mass[(2, 3)] = l1 * p2 * t2;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        mass[(3, 3)] = p3;
         let mut coriolis_force = zeros::<Real, 4, 1>();
-        coriolis_force[0] = theta1_dot * t5 * t6 - sin_theta1 * theta1_dot * t7
-            - sin_theta2 * t8;
-        coriolis_force[1] = -(theta1_dot * t7 + t4 * t8);
-        coriolis_force[2] = t5 * t7 + t8 * t9;
-        coriolis_force[3] = t4 * t5 * t10 - theta1_dot * t9 * t10;
+        coriolis_force[0] = theta1_dot * t3 * t4 - sin_theta1 * theta1_dot * t5
+            - sin_theta2 * t6;
+        coriolis_force[1] = -(theta1_dot * t5 + t2 * t6);
+        coriolis_force[2] = t3 * t5 + t6 * t7;
+        coriolis_force[3] = t2 * t3 * t8 - theta1_dot * t7 * t8;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[1] = -t6 * g;
-        gravity[2] = sin_theta1 * t1 * g;
-        gravity[3] = t2 * sin_theta2 * g;
+        gravity[1] = -t4 * g;
+        gravity[2] = sin_theta1 * t0 * g;
+        gravity[3] = p2 * sin_theta2 * g;
         (mass, coriolis_force, gravity)
     }
 
@@ -460,17 +523,16 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
+        let p4 = params.p4;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t0 = (m_h + m_p) * g;
         let cos_theta2 = theta2.simd_cos();
         let mut stiffness = zeros::<Real, 4, 4>();
-        stiffness[(1, 2)] = sin_theta1 * t0;
+        stiffness[(1, 2)] = sin_theta1 * p4;
         stiffness[(2, 1)] = stiffness[(1, 2)];
-        stiffness[(2, 2)] = t0 * l1 * cos_theta1;
+        stiffness[(2, 2)] = p4 * l1 * cos_theta1;
         stiffness[(3, 3)] = m_p * g * l2 * cos_theta2;
         stiffness
     }
@@ -516,13 +578,13 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
+        let p1 = params.p1;
         let cos_theta1 = theta1.simd_cos();
         let cos_theta2 = theta2.simd_cos();
-        -((m_h + m_p) * cos_theta1 * l1 + m_p * l2 * cos_theta2) * g
+        -(p1 * cos_theta1 * l1 + m_p * l2 * cos_theta2) * g
     }
 
     fn inverse_dynamics<Real: SimdRealField + Copy>(
@@ -599,65 +661,65 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let m_p = params.m_p;
         let l2 = params.l2;
         let g = params.g;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p5 = params.p5;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t0 = m_h + m_p;
-        let t1 = theta1_dot * t0;
-        let t2 = sin_theta1 * t1;
-        let t3 = t0 * cos_theta1;
-        let t4 = theta1_dot * cos_theta1;
-        let t5 = lit::<Real>(2.0) * l1_dot;
+        let t0 = theta1_dot * p1;
+        let t1 = sin_theta1 * t0;
+        let t2 = p1 * cos_theta1;
+        let t3 = theta1_dot * cos_theta1;
+        let t4 = lit::<Real>(2.0) * l1_dot;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t6 = m_p * l2;
-        let t7 = theta1_dot * theta1_dot;
-        let t8 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let t9 = theta2_dot * t8;
-        let t10 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t11 = theta2_dot * t9 + theta2_ddot * t10;
-        let t12 = l2 * t11;
-        let t13 = sin_theta1 * g + cos_theta1 * z_ddot;
-        let t14 = l1 * lit::<Real>(2.0);
-        let t15 = theta1_ddot * t14 + theta1_dot * t5;
-        let t16 = theta2_dot * t10;
-        let t17 = theta2_dot * t16 - theta2_ddot * t8;
-        let t18 = cos_theta1 * g;
-        let t19 = sin_theta1 * z_ddot;
-        let t20 = theta1_dot * t8;
-        let t21 = theta1_dot * t10;
-        let t22 = lit::<Real>(2.0) * t6;
-        let t23 = t1 * t14;
+        let t5 = theta1_dot * theta1_dot;
+        let t6 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t7 = theta2_dot * t6;
+        let t8 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t9 = theta2_dot * t7 + theta2_ddot * t8;
+        let t10 = l2 * t9;
+        let t11 = sin_theta1 * g + cos_theta1 * z_ddot;
+        let t12 = l1 * lit::<Real>(2.0);
+        let t13 = theta1_ddot * t12 + theta1_dot * t4;
+        let t14 = theta2_dot * t8;
+        let t15 = theta2_dot * t14 - theta2_ddot * t6;
+        let t16 = cos_theta1 * g;
+        let t17 = sin_theta1 * z_ddot;
+        let t18 = theta1_dot * t6;
+        let t19 = theta1_dot * t8;
+        let t20 = t0 * t12;
         let mut dtau_dq = zeros::<Real, 4, 4>();
-        dtau_dq[(0, 1)] = -(theta1_dot * t2 - theta1_ddot * t3);
-        dtau_dq[(0, 2)] = -((t1 * t4 + sin_theta1 * t0 * theta1_ddot) * l1 + t2 * t5
-            - t3 * l1_ddot);
+        dtau_dq[(0, 1)] = -(theta1_dot * t1 - theta1_ddot * t2);
+        dtau_dq[(0, 2)] = -((t0 * t3 + sin_theta1 * p1 * theta1_ddot) * l1 + t1 * t4
+            - t2 * l1_ddot);
         dtau_dq[(0, 3)] = -(theta2_dot * theta2_dot * cos_theta2
-            + sin_theta2 * theta2_ddot) * t6;
-        dtau_dq[(1, 1)] = -t0 * t7;
-        dtau_dq[(1, 2)] = m_p * (t12 + t13) + m_h * t13;
-        dtau_dq[(1, 3)] = -t6 * t11;
-        dtau_dq[(2, 1)] = m_p * (t12 + t13 + t15) + m_h * (t13 + t15);
-        dtau_dq[(2, 2)] = l1 * (m_p * (l2 * t17 + t18 - t19) + m_h * (t18 - t19));
-        dtau_dq[(2, 3)] = -l1 * t6 * t17;
-        dtau_dq[(3, 1)] = -t6 * (theta1_dot * t20 - theta1_ddot * t10);
-        dtau_dq[(3, 2)] = -t6
-            * (l1 * (theta1_dot * t21 + theta1_ddot * t8) + t5 * t20 - l1_ddot * t10);
-        dtau_dq[(3, 3)] = t6
+            + sin_theta2 * theta2_ddot) * p2;
+        dtau_dq[(1, 1)] = -p1 * t5;
+        dtau_dq[(1, 2)] = m_p * (t10 + t11) + t11 * m_h;
+        dtau_dq[(1, 3)] = -p2 * t9;
+        dtau_dq[(2, 1)] = m_p * (t10 + t11 + t13) + m_h * (t11 + t13);
+        dtau_dq[(2, 2)] = l1 * (m_p * (l2 * t15 + t16 - t17) + m_h * (t16 - t17));
+        dtau_dq[(2, 3)] = -l1 * p2 * t15;
+        dtau_dq[(3, 1)] = -p2 * (theta1_dot * t18 - theta1_ddot * t8);
+        dtau_dq[(3, 2)] = -p2
+            * (l1 * (theta1_dot * t19 + theta1_ddot * t6) + t4 * t18 - l1_ddot * t8);
+        dtau_dq[(3, 3)] = p2
             * (sin_theta2
-                * (l1 * (sin_theta1 * t7 - theta1_ddot * cos_theta1) - z_ddot - t4 * t5
+                * (l1 * (sin_theta1 * t5 - theta1_ddot * cos_theta1) - z_ddot - t3 * t4
                     - sin_theta1 * l1_ddot)
                 + cos_theta2
-                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t7)
-                        + theta1_dot * sin_theta1 * t5 - cos_theta1 * l1_ddot));
+                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t5)
+                        + theta1_dot * sin_theta1 * t4 - cos_theta1 * l1_ddot));
         let mut dtau_dqd = zeros::<Real, 4, 4>();
-        dtau_dqd[(0, 1)] = t1 * cos_theta1 * lit::<Real>(2.0);
-        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (t2 * l1 - t3 * l1_dot);
-        dtau_dqd[(0, 3)] = -theta2_dot * sin_theta2 * t22;
-        dtau_dqd[(1, 2)] = -t23;
-        dtau_dqd[(1, 3)] = -t16 * t22;
-        dtau_dqd[(2, 1)] = t23;
-        dtau_dqd[(2, 2)] = t0 * l1 * t5;
-        dtau_dqd[(2, 3)] = l1 * t9 * t22;
-        dtau_dqd[(3, 1)] = t21 * t22;
-        dtau_dqd[(3, 2)] = -t22 * (l1 * t20 - l1_dot * t10);
+        dtau_dqd[(0, 1)] = t0 * cos_theta1 * lit::<Real>(2.0);
+        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (t1 * l1 - t2 * l1_dot);
+        dtau_dqd[(0, 3)] = -theta2_dot * sin_theta2 * p5;
+        dtau_dqd[(1, 2)] = -t20;
+        dtau_dqd[(1, 3)] = -t14 * p5;
+        dtau_dqd[(2, 1)] = t20;
+        dtau_dqd[(2, 2)] = p1 * l1 * t4;
+        dtau_dqd[(2, 3)] = l1 * t7 * p5;
+        dtau_dqd[(3, 1)] = t19 * p5;
+        dtau_dqd[(3, 2)] = -p5 * (l1 * t18 - l1_dot * t8);
         (dtau_dq, dtau_dqd)
     }
 
@@ -666,21 +728,19 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         q: &SVector<Real, 4>,
     ) -> DMatrix<Real> {
         let theta2 = q[3];
-        let M = params.M;
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
         let l2 = params.l2;
+        let p6 = params.p6;
+        let p7 = params.p7;
+        let p8 = params.p8;
         let t0 = theta2 * lit::<Real>(2.0);
         let cos_t0 = t0.simd_cos();
-        let t1 = M + m_h;
         let mut input = DMatrix::<Real>::zeros(4, 3);
         input[(0, 0)] = lit::<Real>(1.0);
         input[(1, 1)] = lit::<Real>(1.0)
-            / ((m_p
-                * (l2 * l2 * (m_p * (lit::<Real>(1.0) - cos_t0) + lit::<Real>(2.0) * t1)
-                    + lit::<Real>(2.0) * I_p) + lit::<Real>(2.0) * t1 * I_p) * I_h);
+            / ((m_p * (l2 * l2 * (m_p * (lit::<Real>(1.0) - cos_t0) + p6) + p7) + p8)
+                * I_h);
         input[(2, 2)] = lit::<Real>(1.0);
         input
     }
@@ -701,36 +761,31 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let theta1 = q[2];
         let theta2 = q[3];
         let M = params.M;
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
         let l2 = params.l2;
         let g = params.g;
         let F_z = u[0];
         let u2 = u[1];
         let F_theta1 = u[2];
-        let t0 = lit::<Real>(2.0) * I_p;
-        let t1 = l2 * l2;
-        let t2 = m_h + M;
+        let p6 = params.p6;
+        let p7 = params.p7;
+        let p9 = params.p9;
+        let p10 = params.p10;
+        let p11 = params.p11;
+        let p12 = params.p12;
         let cos_theta1 = theta1.simd_cos();
-        let t3 = theta1 - lit::<Real>(2.0) * theta2;
-        let cos_t3 = t3.simd_cos();
-        let t4 = lit::<Real>(2.0) * theta2;
-        let cos_t4 = t4.simd_cos();
+        let t0 = theta1 - lit::<Real>(2.0) * theta2;
+        let cos_t0 = t0.simd_cos();
+        let t1 = lit::<Real>(2.0) * theta2;
+        let cos_t1 = t1.simd_cos();
         let mut forces = zeros::<Real, 4, 1>();
         forces[0] = F_z;
-        forces[1] = -(((m_p
-            * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
-                + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2) * cos_theta1
-            + M * t1 * m_p * m_p * cos_t3) * g * I_h - u2)
+        forces[1] = -((p10 * cos_theta1 + M * p9 * p11 * cos_t0) * g * I_h - u2)
             * (lit::<Real>(1.0)
                 / (I_h
-                    * (m_p
-                        * (t0
-                            + l2 * l2
-                                * (m_p * (lit::<Real>(1.0) - cos_t4)
-                                    + lit::<Real>(2.0) * t2)) + t0 * t2)));
+                    * (m_p * (p7 + l2 * l2 * (m_p * (lit::<Real>(1.0) - cos_t1) + p6))
+                        + p12)));
         forces[2] = F_theta1;
         Ok(forces)
     }
@@ -751,39 +806,32 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let theta1 = q[2];
         let theta2 = q[3];
         let M = params.M;
-        let m_h = params.m_h;
         let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
         let l2 = params.l2;
         let g = params.g;
         let u2 = u[1];
-        let t0 = lit::<Real>(2.0) * I_p;
-        let t1 = l2 * l2;
-        let t2 = m_h + M;
-        let t3 = m_p
-            * (m_h * lit::<Real>(2.0) * (l2 * l2 * (m_p + m_h + M) + t0)
-                + M * (t0 + m_p * t1) + m_p * t0) + m_h * t0 * t2;
+        let p6 = params.p6;
+        let p7 = params.p7;
+        let p10 = params.p10;
+        let p12 = params.p12;
+        let p13 = params.p13;
+        let p14 = params.p14;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t4 = theta1 - lit::<Real>(2.0) * theta2;
-        let (sin_t4, cos_t4) = t4.simd_sin_cos();
-        let t5 = t1 * m_p * m_p;
-        let t6 = M * t5;
-        let t7 = lit::<Real>(2.0) * theta2;
-        let (sin_t7, cos_t7) = t7.simd_sin_cos();
-        let t8 = lit::<Real>(1.0)
+        let t0 = theta1 - lit::<Real>(2.0) * theta2;
+        let (sin_t0, cos_t0) = t0.simd_sin_cos();
+        let t1 = lit::<Real>(2.0) * theta2;
+        let (sin_t1, cos_t1) = t1.simd_sin_cos();
+        let t2 = lit::<Real>(1.0)
             / (I_h
-                * (m_p
-                    * (t0
-                        + l2 * l2
-                            * (m_p * (lit::<Real>(1.0) - cos_t7)
-                                + lit::<Real>(2.0) * t2)) + t0 * t2));
-        let t9 = I_h * t8;
+                * (m_p * (p7 + l2 * l2 * (m_p * (lit::<Real>(1.0) - cos_t1) + p6))
+                    + p12));
+        let t3 = I_h * t2;
         let mut dforces_dq = zeros::<Real, 4, 4>();
-        dforces_dq[(1, 2)] = (t3 * sin_theta1 + sin_t4 * t6) * g * t9;
-        dforces_dq[(1, 3)] = lit::<Real>(2.0) * t5 * t9
-            * (g * (t9 * (t3 * cos_theta1 + t6 * cos_t4) * sin_t7 - M * sin_t4)
-                - t8 * sin_t7 * u2);
+        dforces_dq[(1, 2)] = (p10 * sin_theta1 + sin_t0 * p14) * g * t3;
+        dforces_dq[(1, 3)] = lit::<Real>(2.0) * t3 * p13
+            * (g * (t3 * (p10 * cos_theta1 + p14 * cos_t0) * sin_t1 - sin_t0 * M)
+                - t2 * sin_t1 * u2);
         let dforces_dqd = zeros::<Real, 4, 4>();
         Ok((dforces_dq, dforces_dqd))
     }
@@ -816,61 +864,61 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_dot = qd[1];
         let theta1_dot = qd[2];
         let theta2_dot = qd[3];
-        let M = params.M;
         let m_h = params.m_h;
         let m_p = params.m_p;
         let I_h = params.I_h;
-        let I_p = params.I_p;
         let l2 = params.l2;
         let g = params.g;
-        let t0 = m_h + m_p;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
+        let p5 = params.p5;
         let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
-        let t1 = t0 * l1;
+        let t0 = p1 * l1;
         let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
-        let t2 = m_p * l2;
-        let t3 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
-        let t4 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
-        let t5 = l1 * t2;
-        let t6 = l1_dot * lit::<Real>(2.0);
-        let t7 = t0 * theta1_dot;
-        let t8 = cos_theta1 * t7;
-        let t9 = l1 * t7;
-        let t10 = sin_theta1 * theta1_dot;
-        let t11 = t2 * theta2_dot;
-        let t12 = t4 * theta2_dot;
-        let t13 = t3 * theta2_dot;
-        let t14 = t4 * theta1_dot;
-        let t15 = t3 * theta1_dot;
-        let t16 = t0 * cos_theta1;
-        let t17 = theta1_dot * theta1_dot;
-        let t18 = cos_theta1 * g;
-        let t19 = lit::<Real>(2.0) * t11;
-        let t20 = lit::<Real>(2.0) * t9;
-        let t21 = t2 * lit::<Real>(2.0);
+        let t1 = sin_theta1 * cos_theta2 - cos_theta1 * sin_theta2;
+        let t2 = sin_theta1 * sin_theta2 + cos_theta1 * cos_theta2;
+        let t3 = l1 * p2;
+        let t4 = l1_dot * lit::<Real>(2.0);
+        let t5 = p1 * theta1_dot;
+        let t6 = cos_theta1 * t5;
+        let t7 = l1 * t5;
+        let t8 = sin_theta1 * theta1_dot;
+        let t9 = p2 * theta2_dot;
+        let t10 = t2 * theta2_dot;
+        let t11 = t1 * theta2_dot;
+        let t12 = t2 * theta1_dot;
+        let t13 = t1 * theta1_dot;
+        let t14 = p1 * cos_theta1;
+        let t15 = theta1_dot * theta1_dot;
+        let t16 = cos_theta1 * g;
+        let t17 = lit::<Real>(2.0) * t9;
+        let t18 = lit::<Real>(2.0) * t7;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = M + m_h + m_p;
-        mass[(0, 1)] = t0 * sin_theta1;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = p1 * sin_theta1;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(0, 2)] = cos_theta1 * t1;
+        mass[(0, 2)] = cos_theta1 * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = cos_theta2 * t2;
+        mass[(0, 3)] = cos_theta2 * p2;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t2 * t3;
+        mass[(1, 1)] = p1;
+        mass[(1, 3)] = p2 * t1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = l1 * t1 + I_h;
-        mass[(2, 3)] = t4 * t5;
+        mass[(2, 2)] = l1 * t0 + I_h;
+        mass[(2, 3)] = t2 * t3;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(3, 3)] = m_p * l2 * l2 + I_p;
+        mass[(3, 3)] = p3;
         let mut coriolis_force = zeros::<Real, 4, 1>();
-        coriolis_force[0] = t6 * t8 - t9 * t10 - sin_theta2 * theta2_dot * t11;
-        coriolis_force[1] = -(theta1_dot * t9 + t11 * t12);
-        coriolis_force[2] = t6 * t9 + l1 * t11 * t13;
-        coriolis_force[3] = t2 * t6 * t14 - t5 * theta1_dot * t15;
+        coriolis_force[0] = t4 * t6 - t7 * t8 - sin_theta2 * theta2_dot * t9;
+        coriolis_force[1] = -(theta1_dot * t7 + t9 * t10);
+        coriolis_force[2] = t4 * t7 + l1 * t9 * t11;
+        coriolis_force[3] = p2 * t4 * t12 - t3 * theta1_dot * t13;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[1] = -g * t16;
-        gravity[2] = sin_theta1 * t1 * g;
-        gravity[3] = t2 * sin_theta2 * g;
+        gravity[1] = -g * t14;
+        gravity[2] = sin_theta1 * t0 * g;
+        gravity[3] = p2 * sin_theta2 * g;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -882,45 +930,45 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         let l1_ddot = qdd[1];
         let theta1_ddot = qdd[2];
         let theta2_ddot = qdd[3];
-        let t22 = theta2_dot * t13 + t4 * theta2_ddot;
-        let t23 = l2 * t22;
-        let t24 = sin_theta1 * g + cos_theta1 * z_ddot;
-        let t25 = l1 * lit::<Real>(2.0) * theta1_ddot + t6 * theta1_dot;
-        let t26 = theta2_dot * t12 - t3 * theta2_ddot;
-        let t27 = sin_theta1 * z_ddot;
+        let t19 = theta2_dot * t11 + t2 * theta2_ddot;
+        let t20 = l2 * t19;
+        let t21 = sin_theta1 * g + cos_theta1 * z_ddot;
+        let t22 = l1 * lit::<Real>(2.0) * theta1_ddot + t4 * theta1_dot;
+        let t23 = theta2_dot * t10 - t1 * theta2_ddot;
+        let t24 = sin_theta1 * z_ddot;
         let mut dtau_dq = zeros::<Real, 4, 4>();
-        dtau_dq[(0, 1)] = -(t7 * t10 - t16 * theta1_ddot);
-        dtau_dq[(0, 2)] = -(l1 * (theta1_dot * t8 + t0 * sin_theta1 * theta1_ddot)
-            + sin_theta1 * t6 * t7 - t16 * l1_ddot);
-        dtau_dq[(0, 3)] = -t2
+        dtau_dq[(0, 1)] = -(t5 * t8 - t14 * theta1_ddot);
+        dtau_dq[(0, 2)] = -(l1 * (theta1_dot * t6 + p1 * sin_theta1 * theta1_ddot)
+            + sin_theta1 * t4 * t5 - t14 * l1_ddot);
+        dtau_dq[(0, 3)] = -p2
             * (cos_theta2 * theta2_dot * theta2_dot + sin_theta2 * theta2_ddot);
-        dtau_dq[(1, 1)] = -t0 * t17;
-        dtau_dq[(1, 2)] = m_p * (t23 + t24) + m_h * t24;
-        dtau_dq[(1, 3)] = -t2 * t22;
-        dtau_dq[(2, 1)] = m_p * (t23 + t24 + t25) + m_h * (t24 + t25);
-        dtau_dq[(2, 2)] = l1 * (m_p * (t18 + l2 * t26 - t27) + m_h * (t18 - t27));
-        dtau_dq[(2, 3)] = -t5 * t26;
-        dtau_dq[(3, 1)] = -t2 * (theta1_dot * t15 - t4 * theta1_ddot);
-        dtau_dq[(3, 2)] = -t2
-            * (l1 * (theta1_dot * t14 + t3 * theta1_ddot) + t6 * t15 - t4 * l1_ddot);
-        dtau_dq[(3, 3)] = t2
+        dtau_dq[(1, 1)] = -p1 * t15;
+        dtau_dq[(1, 2)] = m_p * (t20 + t21) + t21 * m_h;
+        dtau_dq[(1, 3)] = -p2 * t19;
+        dtau_dq[(2, 1)] = m_p * (t20 + t21 + t22) + m_h * (t21 + t22);
+        dtau_dq[(2, 2)] = l1 * (m_p * (t16 + l2 * t23 - t24) + m_h * (t16 - t24));
+        dtau_dq[(2, 3)] = -t3 * t23;
+        dtau_dq[(3, 1)] = -p2 * (theta1_dot * t13 - t2 * theta1_ddot);
+        dtau_dq[(3, 2)] = -p2
+            * (l1 * (theta1_dot * t12 + t1 * theta1_ddot) + t4 * t13 - t2 * l1_ddot);
+        dtau_dq[(3, 3)] = p2
             * (sin_theta2
-                * (l1 * (sin_theta1 * t17 - cos_theta1 * theta1_ddot) - z_ddot
-                    - cos_theta1 * t6 * theta1_dot - sin_theta1 * l1_ddot)
+                * (l1 * (sin_theta1 * t15 - cos_theta1 * theta1_ddot) - z_ddot
+                    - cos_theta1 * t4 * theta1_dot - sin_theta1 * l1_ddot)
                 + cos_theta2
-                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t17) + t6 * t10
+                    * (g + l1 * (sin_theta1 * theta1_ddot + cos_theta1 * t15) + t4 * t8
                         - cos_theta1 * l1_ddot));
         let mut dtau_dqd = zeros::<Real, 4, 4>();
-        dtau_dqd[(0, 1)] = lit::<Real>(2.0) * t8;
-        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (sin_theta1 * t9 - l1_dot * t16);
-        dtau_dqd[(0, 3)] = -sin_theta2 * t19;
-        dtau_dqd[(1, 2)] = -t20;
-        dtau_dqd[(1, 3)] = -t4 * t19;
-        dtau_dqd[(2, 1)] = t20;
-        dtau_dqd[(2, 2)] = t1 * t6;
-        dtau_dqd[(2, 3)] = l1 * t3 * t19;
-        dtau_dqd[(3, 1)] = t14 * t21;
-        dtau_dqd[(3, 2)] = -t21 * (l1 * t15 - t4 * l1_dot);
+        dtau_dqd[(0, 1)] = lit::<Real>(2.0) * t6;
+        dtau_dqd[(0, 2)] = -lit::<Real>(2.0) * (sin_theta1 * t7 - l1_dot * t14);
+        dtau_dqd[(0, 3)] = -sin_theta2 * t17;
+        dtau_dqd[(1, 2)] = -t18;
+        dtau_dqd[(1, 3)] = -t2 * t17;
+        dtau_dqd[(2, 1)] = t18;
+        dtau_dqd[(2, 2)] = t0 * t4;
+        dtau_dqd[(2, 3)] = l1 * t1 * t17;
+        dtau_dqd[(3, 1)] = t12 * p5;
+        dtau_dqd[(3, 2)] = -p5 * (l1 * t13 - t2 * l1_dot);
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,
             mass_factor,

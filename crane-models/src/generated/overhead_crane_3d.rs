@@ -15,9 +15,9 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// cable length (Table 1) (unit: m).
     pub R: Real,
     /// trolley mass (Table 1) (unit: kg).
@@ -30,6 +30,65 @@ pub struct Params<Real> {
     pub I_p: Real,
     /// acceleration due to gravity (Table 1) (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+    p4: Real,
+    p5: Real,
+    p6: Real,
+    p7: Real,
+    p8: Real,
+    p9: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let R = values.R;
+        let m_t = values.m_t;
+        let m_b = values.m_b;
+        let m_p = values.m_p;
+        let I_p = values.I_p;
+        let g = values.g;
+        let t0 = m_p * R;
+        let t1 = R * R;
+        let t2 = m_p * t1;
+        Params {
+            values,
+            p0: m_t + m_p,
+            p1: t0,
+            p2: m_t + m_p + m_b,
+            p3: t1,
+            p4: I_p + t2,
+            p5: t0 * g,
+            p6: t2,
+            p7: m_t + m_b,
+            p8: R * lit::<Real>(2.0),
+            p9: t0 * lit::<Real>(2.0),
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// 3D overhead crane (trolley, bridge, spherical payload pendulum) (`models/overhead_crane_3d.toml`).
@@ -164,14 +223,16 @@ impl LagrangianModel<4> for OverheadCrane3d {
         if values.len() != 6 {
             return None;
         }
-        Some(Params {
-            R: values[0],
-            m_t: values[1],
-            m_b: values[2],
-            m_p: values[3],
-            I_p: values[4],
-            g: values[5],
-        })
+        Some(
+            Params::new(ParameterValues {
+                R: values[0],
+                m_t: values[1],
+                m_b: values[2],
+                m_p: values[3],
+                I_p: values[4],
+                g: values[5],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -184,26 +245,26 @@ impl LagrangianModel<4> for OverheadCrane3d {
     ) -> SMatrix<Real, 4, 4> {
         let alpha = q[2];
         let beta = q[3];
-        let R = params.R;
-        let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
+        let p4 = params.p4;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t0 = m_p * R;
-        let t1 = R * R;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = m_t + m_p;
-        mass[(0, 2)] = cos_beta * cos_alpha * t0;
+        mass[(0, 0)] = p0;
+        mass[(0, 2)] = cos_beta * cos_alpha * p1;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = -t0 * sin_beta * sin_alpha;
+        mass[(0, 3)] = -p1 * sin_beta * sin_alpha;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = m_t + m_p + m_b;
-        mass[(1, 3)] = cos_beta * t0;
+        mass[(1, 1)] = p2;
+        mass[(1, 3)] = cos_beta * p1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = m_p * t1 * cos_beta * cos_beta + I_p;
-        mass[(3, 3)] = I_p + m_p * t1;
+        mass[(2, 2)] = m_p * p3 * cos_beta * cos_beta + I_p;
+        mass[(3, 3)] = p4;
         mass
     }
 
@@ -216,24 +277,24 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta = q[3];
         let alpha_dot = qd[2];
         let beta_dot = qd[3];
-        let R = params.R;
         let m_p = params.m_p;
-        let t0 = R * m_p;
+        let p1 = params.p1;
+        let p3 = params.p3;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t1 = t0 * cos_beta * sin_alpha;
-        let t2 = sin_beta * beta_dot;
-        let t3 = t0 * cos_alpha;
-        let t4 = alpha_dot * sin_beta;
-        let t5 = R * R * m_p * cos_beta;
-        let t6 = t4 * t5;
+        let t0 = p1 * cos_beta * sin_alpha;
+        let t1 = sin_beta * beta_dot;
+        let t2 = p1 * cos_alpha;
+        let t3 = alpha_dot * sin_beta;
+        let t4 = p3 * cos_beta * m_p;
+        let t5 = t3 * t4;
         let mut coriolis = zeros::<Real, 4, 4>();
-        coriolis[(0, 2)] = -(alpha_dot * t1 + t2 * t3);
-        coriolis[(0, 3)] = -(t3 * t4 + t1 * beta_dot);
-        coriolis[(1, 3)] = -t0 * t2;
-        coriolis[(2, 2)] = -t2 * t5;
-        coriolis[(2, 3)] = -t6;
-        coriolis[(3, 2)] = t6;
+        coriolis[(0, 2)] = -(alpha_dot * t0 + t1 * t2);
+        coriolis[(0, 3)] = -(t2 * t3 + t0 * beta_dot);
+        coriolis[(1, 3)] = -p1 * t1;
+        coriolis[(2, 2)] = -t1 * t4;
+        coriolis[(2, 3)] = -t5;
+        coriolis[(3, 2)] = t5;
         coriolis
     }
 
@@ -243,15 +304,12 @@ impl LagrangianModel<4> for OverheadCrane3d {
     ) -> SVector<Real, 4> {
         let alpha = q[2];
         let beta = q[3];
-        let R = params.R;
-        let m_p = params.m_p;
-        let g = params.g;
+        let p5 = params.p5;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t0 = g * R * m_p;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[2] = cos_beta * sin_alpha * t0;
-        gravity[3] = t0 * sin_beta * cos_alpha;
+        gravity[2] = cos_beta * sin_alpha * p5;
+        gravity[3] = p5 * sin_beta * cos_alpha;
         gravity
     }
 
@@ -264,21 +322,21 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta = q[3];
         let alpha_dot = qd[2];
         let beta_dot = qd[3];
-        let R = params.R;
         let m_p = params.m_p;
+        let p1 = params.p1;
+        let p3 = params.p3;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = cos_beta * sin_alpha;
         let t1 = beta_dot * sin_beta;
-        let t2 = R * m_p;
         let mut mass_dot = zeros::<Real, 4, 4>();
-        mass_dot[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * t2;
+        mass_dot[(0, 2)] = -(alpha_dot * t0 + cos_alpha * t1) * p1;
         mass_dot[(2, 0)] = mass_dot[(0, 2)];
-        mass_dot[(0, 3)] = -t2 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
+        mass_dot[(0, 3)] = -p1 * (alpha_dot * cos_alpha * sin_beta + t0 * beta_dot);
         mass_dot[(3, 0)] = mass_dot[(0, 3)];
-        mass_dot[(1, 3)] = -t1 * t2;
+        mass_dot[(1, 3)] = -t1 * p1;
         mass_dot[(3, 1)] = mass_dot[(1, 3)];
-        mass_dot[(2, 2)] = -cos_beta * t1 * m_p * R * R * lit::<Real>(2.0);
+        mass_dot[(2, 2)] = -cos_beta * t1 * m_p * p3 * lit::<Real>(2.0);
         mass_dot
     }
 
@@ -291,43 +349,42 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta = q[3];
         let alpha_dot = qd[2];
         let beta_dot = qd[3];
-        let R = params.R;
-        let m_t = params.m_t;
-        let m_b = params.m_b;
-        let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p4 = params.p4;
+        let p6 = params.p6;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
-        let t0 = m_p * R;
-        let t1 = cos_beta * t0;
-        let t2 = t0 * sin_beta;
-        let t3 = m_p * R * R;
-        let t4 = t1 * sin_alpha;
-        let t5 = cos_alpha * t2;
-        let t6 = t3 * cos_beta * sin_beta;
-        let t7 = alpha_dot * t6;
+        let t0 = cos_beta * p1;
+        let t1 = p1 * sin_beta;
+        let t2 = t0 * sin_alpha;
+        let t3 = cos_alpha * t1;
+        let t4 = p6 * cos_beta * sin_beta;
+        let t5 = alpha_dot * t4;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = m_t + m_p;
-        mass[(0, 2)] = cos_alpha * t1;
+        mass[(0, 0)] = p0;
+        mass[(0, 2)] = cos_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = -sin_alpha * t2;
+        mass[(0, 3)] = -sin_alpha * t1;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = m_t + m_p + m_b;
-        mass[(1, 3)] = t1;
+        mass[(1, 1)] = p2;
+        mass[(1, 3)] = t0;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = cos_beta * cos_beta * t3 + I_p;
-        mass[(3, 3)] = t3 + I_p;
+        mass[(2, 2)] = cos_beta * cos_beta * p6 + I_p;
+        mass[(3, 3)] = p4;
         let mut coriolis = zeros::<Real, 4, 4>();
-        coriolis[(0, 2)] = -(alpha_dot * t4 + beta_dot * t5);
-        coriolis[(0, 3)] = -(alpha_dot * t5 + t4 * beta_dot);
-        coriolis[(1, 3)] = -t2 * beta_dot;
-        coriolis[(2, 2)] = -beta_dot * t6;
-        coriolis[(2, 3)] = -t7;
-        coriolis[(3, 2)] = t7;
+        coriolis[(0, 2)] = -(alpha_dot * t2 + beta_dot * t3);
+        coriolis[(0, 3)] = -(alpha_dot * t3 + t2 * beta_dot);
+        coriolis[(1, 3)] = -t1 * beta_dot;
+        coriolis[(2, 2)] = -beta_dot * t4;
+        coriolis[(2, 3)] = -t5;
+        coriolis[(3, 2)] = t5;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[2] = t4 * g;
-        gravity[3] = t5 * g;
+        gravity[2] = t2 * g;
+        gravity[3] = t3 * g;
         (mass, coriolis, gravity)
     }
 
@@ -340,41 +397,40 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta = q[3];
         let alpha_dot = qd[2];
         let beta_dot = qd[3];
-        let R = params.R;
-        let m_t = params.m_t;
-        let m_b = params.m_b;
-        let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p4 = params.p4;
+        let p6 = params.p6;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t0 = m_p * R;
-        let t1 = t0 * sin_beta;
-        let t2 = m_p * R * R;
-        let t3 = cos_beta * sin_alpha;
-        let t4 = beta_dot * lit::<Real>(2.0);
-        let t5 = beta_dot * beta_dot;
-        let t6 = t2 * cos_beta * sin_beta;
+        let t0 = p1 * sin_beta;
+        let t1 = cos_beta * sin_alpha;
+        let t2 = beta_dot * lit::<Real>(2.0);
+        let t3 = beta_dot * beta_dot;
+        let t4 = p6 * cos_beta * sin_beta;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = m_t + m_p;
-        mass[(0, 2)] = cos_beta * cos_alpha * t0;
+        mass[(0, 0)] = p0;
+        mass[(0, 2)] = cos_beta * cos_alpha * p1;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = -sin_alpha * t1;
+        mass[(0, 3)] = -sin_alpha * t0;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = m_t + m_p + m_b;
-        mass[(1, 3)] = cos_beta * t0;
+        mass[(1, 1)] = p2;
+        mass[(1, 3)] = cos_beta * p1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = cos_beta * cos_beta * t2 + I_p;
-        mass[(3, 3)] = t2 + I_p;
+        mass[(2, 2)] = cos_beta * cos_beta * p6 + I_p;
+        mass[(3, 3)] = p4;
         let mut coriolis_force = zeros::<Real, 4, 1>();
-        coriolis_force[0] = -t0
-            * (alpha_dot * (alpha_dot * t3 + cos_alpha * sin_beta * t4) + t3 * t5);
-        coriolis_force[1] = -t1 * t5;
-        coriolis_force[2] = -alpha_dot * t4 * t6;
-        coriolis_force[3] = t6 * alpha_dot * alpha_dot;
+        coriolis_force[0] = -p1
+            * (alpha_dot * (alpha_dot * t1 + cos_alpha * sin_beta * t2) + t1 * t3);
+        coriolis_force[1] = -t0 * t3;
+        coriolis_force[2] = -alpha_dot * t2 * t4;
+        coriolis_force[3] = t4 * alpha_dot * alpha_dot;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[2] = t0 * t3 * g;
-        gravity[3] = cos_alpha * t1 * g;
+        gravity[2] = p1 * t1 * g;
+        gravity[3] = cos_alpha * t0 * g;
         (mass, coriolis_force, gravity)
     }
 
@@ -384,18 +440,15 @@ impl LagrangianModel<4> for OverheadCrane3d {
     ) -> SMatrix<Real, 4, 4> {
         let alpha = q[2];
         let beta = q[3];
-        let R = params.R;
-        let m_p = params.m_p;
-        let g = params.g;
+        let p5 = params.p5;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t0 = g * R * m_p;
-        let t1 = cos_beta * cos_alpha * t0;
+        let t0 = cos_beta * cos_alpha * p5;
         let mut stiffness = zeros::<Real, 4, 4>();
-        stiffness[(2, 2)] = t1;
-        stiffness[(2, 3)] = -t0 * sin_beta * sin_alpha;
+        stiffness[(2, 2)] = t0;
+        stiffness[(2, 3)] = -p5 * sin_beta * sin_alpha;
         stiffness[(3, 2)] = stiffness[(2, 3)];
-        stiffness[(3, 3)] = t1;
+        stiffness[(3, 3)] = t0;
         stiffness
     }
 
@@ -412,20 +465,19 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta_dot = qd[3];
         let R = params.R;
         let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
-        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
-        let t0 = x_dot * lit::<Real>(2.0);
+        let p7 = params.p7;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
-        let t1 = cos_beta * alpha_dot;
+        let t0 = cos_beta * alpha_dot;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let t1 = x_dot * lit::<Real>(2.0);
         let t2 = x_dot * x_dot;
         ((R
-            * (t1 * (cos_alpha * t0 + R * t1)
+            * (t0 * (cos_alpha * t1 + R * t0)
                 - beta_dot
-                    * (t0 * sin_beta * sin_alpha - lit::<Real>(2.0) * cos_beta * y_dot
-                        - R * beta_dot)) + t2 + y_dot * y_dot) * m_p
-            + y_dot * y_dot * (m_t + m_b)
+                    * (t1 * sin_beta * sin_alpha - cos_beta * lit::<Real>(2.0) * y_dot
+                        - R * beta_dot)) + t2 + y_dot * y_dot) * m_p + y_dot * y_dot * p7
             + (alpha_dot * alpha_dot + beta_dot * beta_dot) * I_p + t2 * m_t)
             * lit::<Real>(0.5)
     }
@@ -460,10 +512,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let beta_ddot = qdd[3];
         let R = params.R;
         let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
+        let p7 = params.p7;
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
@@ -475,7 +527,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
             + (cos_alpha * t2 + sin_alpha * beta_ddot) * sin_beta) * R - x_ddot) * m_p
             - x_ddot * m_t);
         tau[1] = -(m_p * (R * (t1 * sin_beta - cos_beta * beta_ddot) - y_ddot)
-            - y_ddot * (m_t + m_b));
+            - y_ddot * p7);
         tau[2] = -(m_p
             * (R * (t2 * sin_beta - alpha_ddot * cos_beta) - sin_alpha * g
                 - cos_alpha * x_ddot) * t3 - alpha_ddot * I_p);
@@ -500,8 +552,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let alpha_ddot = qdd[2];
         let beta_ddot = qdd[3];
         let R = params.R;
-        let m_p = params.m_p;
         let g = params.g;
+        let p1 = params.p1;
+        let p6 = params.p6;
+        let p8 = params.p8;
+        let p9 = params.p9;
         let t0 = beta_dot * lit::<Real>(2.0);
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t1 = alpha_dot * sin_alpha;
@@ -509,39 +564,36 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let t2 = alpha_dot * alpha_dot;
         let t3 = beta_dot * beta_dot;
         let t4 = t2 + t3;
-        let t5 = R * m_p;
-        let t6 = alpha_dot * cos_alpha;
-        let t7 = cos_alpha * g;
-        let t8 = sin_alpha * x_ddot;
-        let t9 = sin_beta * cos_beta;
-        let t10 = lit::<Real>(2.0) * R;
-        let t11 = sin_alpha * g + cos_alpha * x_ddot;
-        let t12 = sin_beta * t5;
-        let t13 = lit::<Real>(2.0) * t5;
-        let t14 = t9 * m_p * R * R;
-        let t15 = lit::<Real>(2.0) * alpha_dot * t14;
+        let t5 = alpha_dot * cos_alpha;
+        let t6 = cos_alpha * g;
+        let t7 = sin_alpha * x_ddot;
+        let t8 = sin_beta * cos_beta;
+        let t9 = sin_alpha * g + cos_alpha * x_ddot;
+        let t10 = sin_beta * p1;
+        let t11 = t8 * p6;
+        let t12 = lit::<Real>(2.0) * alpha_dot * t11;
         let mut dtau_dq = zeros::<Real, 4, 4>();
         dtau_dq[(0, 2)] = ((t0 * t1 - cos_alpha * beta_ddot) * sin_beta
-            - (cos_alpha * t4 + sin_alpha * alpha_ddot) * cos_beta) * t5;
-        dtau_dq[(0, 3)] = -t5
-            * (cos_beta * (t0 * t6 + sin_alpha * beta_ddot)
+            - (cos_alpha * t4 + sin_alpha * alpha_ddot) * cos_beta) * p1;
+        dtau_dq[(0, 3)] = -p1
+            * (cos_beta * (t0 * t5 + sin_alpha * beta_ddot)
                 - sin_beta * (sin_alpha * t4 - cos_alpha * alpha_ddot));
-        dtau_dq[(1, 3)] = -t5 * (t3 * cos_beta + beta_ddot * sin_beta);
-        dtau_dq[(2, 2)] = cos_beta * t5 * (t7 - t8);
-        dtau_dq[(2, 3)] = t5
+        dtau_dq[(1, 3)] = -p1 * (t3 * cos_beta + beta_ddot * sin_beta);
+        dtau_dq[(2, 2)] = cos_beta * p1 * (t6 - t7);
+        dtau_dq[(2, 3)] = p1
             * ((beta_dot * alpha_dot
                 * (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_beta * cos_beta)
-                - alpha_ddot * t9) * t10 - sin_beta * t11);
-        dtau_dq[(3, 2)] = -t11 * t12;
-        dtau_dq[(3, 3)] = -t5
-            * (t2 * R + sin_beta * y_ddot - cos_beta * (t7 + t2 * cos_beta * t10 - t8));
+                - alpha_ddot * t8) * p8 - sin_beta * t9);
+        dtau_dq[(3, 2)] = -t9 * t10;
+        dtau_dq[(3, 3)] = -p1
+            * (t2 * R + sin_beta * y_ddot - cos_beta * (t6 + t2 * cos_beta * p8 - t7));
         let mut dtau_dqd = zeros::<Real, 4, 4>();
-        dtau_dqd[(0, 2)] = -(t1 * cos_beta + beta_dot * cos_alpha * sin_beta) * t13;
-        dtau_dqd[(0, 3)] = -t13 * (sin_beta * t6 + beta_dot * sin_alpha * cos_beta);
-        dtau_dqd[(1, 3)] = -t0 * t12;
-        dtau_dqd[(2, 2)] = -t0 * t14;
-        dtau_dqd[(2, 3)] = -t15;
-        dtau_dqd[(3, 2)] = t15;
+        dtau_dqd[(0, 2)] = -(t1 * cos_beta + beta_dot * cos_alpha * sin_beta) * p9;
+        dtau_dqd[(0, 3)] = -p9 * (sin_beta * t5 + beta_dot * sin_alpha * cos_beta);
+        dtau_dqd[(1, 3)] = -t0 * t10;
+        dtau_dqd[(2, 2)] = -t0 * t11;
+        dtau_dqd[(2, 3)] = -t12;
+        dtau_dqd[(3, 2)] = t12;
         (dtau_dq, dtau_dqd)
     }
 
@@ -619,51 +671,51 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let alpha_dot = qd[2];
         let beta_dot = qd[3];
         let R = params.R;
-        let m_t = params.m_t;
-        let m_b = params.m_b;
-        let m_p = params.m_p;
         let I_p = params.I_p;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p4 = params.p4;
+        let p6 = params.p6;
+        let p8 = params.p8;
+        let p9 = params.p9;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
-        let t0 = m_p * R;
-        let t1 = cos_beta * t0;
-        let t2 = t0 * sin_beta;
-        let t3 = cos_beta * cos_beta;
-        let t4 = m_p * R * R;
-        let t5 = cos_beta * sin_alpha;
-        let t6 = alpha_dot * t5;
-        let t7 = beta_dot * lit::<Real>(2.0);
-        let t8 = cos_alpha * sin_beta;
-        let t9 = beta_dot * beta_dot;
-        let t10 = cos_beta * sin_beta;
-        let t11 = t4 * t10;
-        let t12 = alpha_dot * t7;
-        let t13 = alpha_dot * alpha_dot;
-        let t14 = t9 + t13;
-        let t15 = cos_alpha * g;
-        let t16 = R * lit::<Real>(2.0);
-        let t17 = t0 * lit::<Real>(2.0);
-        let t18 = alpha_dot * lit::<Real>(2.0) * t11;
+        let t0 = cos_beta * p1;
+        let t1 = p1 * sin_beta;
+        let t2 = cos_beta * cos_beta;
+        let t3 = cos_beta * sin_alpha;
+        let t4 = alpha_dot * t3;
+        let t5 = beta_dot * lit::<Real>(2.0);
+        let t6 = cos_alpha * sin_beta;
+        let t7 = beta_dot * beta_dot;
+        let t8 = cos_beta * sin_beta;
+        let t9 = p6 * t8;
+        let t10 = alpha_dot * t5;
+        let t11 = alpha_dot * alpha_dot;
+        let t12 = t7 + t11;
+        let t13 = cos_alpha * g;
+        let t14 = alpha_dot * lit::<Real>(2.0) * t9;
         let mut mass = zeros::<Real, 4, 4>();
-        mass[(0, 0)] = m_t + m_p;
-        mass[(0, 2)] = cos_alpha * t1;
+        mass[(0, 0)] = p0;
+        mass[(0, 2)] = cos_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
-        mass[(0, 3)] = -sin_alpha * t2;
+        mass[(0, 3)] = -sin_alpha * t1;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(1, 1)] = m_t + m_p + m_b;
-        mass[(1, 3)] = t1;
+        mass[(1, 1)] = p2;
+        mass[(1, 3)] = t0;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(2, 2)] = t3 * t4 + I_p;
-        mass[(3, 3)] = t4 + I_p;
+        mass[(2, 2)] = t2 * p6 + I_p;
+        mass[(3, 3)] = p4;
         let mut coriolis_force = zeros::<Real, 4, 1>();
-        coriolis_force[0] = -t0 * (alpha_dot * (t6 + t7 * t8) + t5 * t9);
-        coriolis_force[1] = -t2 * t9;
-        coriolis_force[2] = -t11 * t12;
-        coriolis_force[3] = t11 * t13;
+        coriolis_force[0] = -p1 * (alpha_dot * (t4 + t5 * t6) + t3 * t7);
+        coriolis_force[1] = -t1 * t7;
+        coriolis_force[2] = -t9 * t10;
+        coriolis_force[3] = t9 * t11;
         let mut gravity = zeros::<Real, 4, 1>();
-        gravity[2] = t0 * t5 * g;
-        gravity[3] = cos_alpha * t2 * g;
+        gravity[2] = p1 * t3 * g;
+        gravity[3] = cos_alpha * t1 * g;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -675,31 +727,31 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let y_ddot = qdd[1];
         let alpha_ddot = qdd[2];
         let beta_ddot = qdd[3];
-        let t19 = sin_alpha * x_ddot;
-        let t20 = sin_alpha * g + cos_alpha * x_ddot;
+        let t15 = sin_alpha * x_ddot;
+        let t16 = sin_alpha * g + cos_alpha * x_ddot;
         let mut dtau_dq = zeros::<Real, 4, 4>();
-        dtau_dq[(0, 2)] = t0
-            * (sin_beta * (sin_alpha * t12 - cos_alpha * beta_ddot)
-                - cos_beta * (cos_alpha * t14 + sin_alpha * alpha_ddot));
-        dtau_dq[(0, 3)] = -t0
-            * (cos_beta * (cos_alpha * t12 + sin_alpha * beta_ddot)
-                - sin_beta * (sin_alpha * t14 - cos_alpha * alpha_ddot));
-        dtau_dq[(1, 3)] = -t0 * (cos_beta * t9 + sin_beta * beta_ddot);
-        dtau_dq[(2, 2)] = t1 * (t15 - t19);
-        dtau_dq[(2, 3)] = t0
-            * ((alpha_dot * beta_dot * (lit::<Real>(1.0) - t3 * lit::<Real>(2.0))
-                - t10 * alpha_ddot) * t16 - sin_beta * t20);
-        dtau_dq[(3, 2)] = -t2 * t20;
-        dtau_dq[(3, 3)] = -t0
-            * (R * t13 + sin_beta * y_ddot
-                - cos_beta * (t15 + cos_beta * t13 * t16 - t19));
+        dtau_dq[(0, 2)] = p1
+            * (sin_beta * (sin_alpha * t10 - cos_alpha * beta_ddot)
+                - cos_beta * (cos_alpha * t12 + sin_alpha * alpha_ddot));
+        dtau_dq[(0, 3)] = -p1
+            * (cos_beta * (cos_alpha * t10 + sin_alpha * beta_ddot)
+                - sin_beta * (sin_alpha * t12 - cos_alpha * alpha_ddot));
+        dtau_dq[(1, 3)] = -p1 * (cos_beta * t7 + sin_beta * beta_ddot);
+        dtau_dq[(2, 2)] = t0 * (t13 - t15);
+        dtau_dq[(2, 3)] = p1
+            * ((alpha_dot * beta_dot * (lit::<Real>(1.0) - t2 * lit::<Real>(2.0))
+                - t8 * alpha_ddot) * p8 - sin_beta * t16);
+        dtau_dq[(3, 2)] = -t1 * t16;
+        dtau_dq[(3, 3)] = -p1
+            * (t11 * R + sin_beta * y_ddot
+                - cos_beta * (t13 + cos_beta * t11 * p8 - t15));
         let mut dtau_dqd = zeros::<Real, 4, 4>();
-        dtau_dqd[(0, 2)] = -(t6 + beta_dot * t8) * t17;
-        dtau_dqd[(0, 3)] = -t17 * (alpha_dot * t8 + t5 * beta_dot);
-        dtau_dqd[(1, 3)] = -t2 * t7;
-        dtau_dqd[(2, 2)] = -t7 * t11;
-        dtau_dqd[(2, 3)] = -t18;
-        dtau_dqd[(3, 2)] = t18;
+        dtau_dqd[(0, 2)] = -(t4 + beta_dot * t6) * p9;
+        dtau_dqd[(0, 3)] = -p9 * (alpha_dot * t6 + t3 * beta_dot);
+        dtau_dqd[(1, 3)] = -t1 * t5;
+        dtau_dqd[(2, 2)] = -t5 * t9;
+        dtau_dqd[(2, 3)] = -t14;
+        dtau_dqd[(3, 2)] = t14;
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,
             mass_factor,

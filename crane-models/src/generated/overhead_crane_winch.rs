@@ -15,9 +15,9 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// trolley mass (unit: kg).
     pub m_t: Real,
     /// bridge mass (unit: kg).
@@ -50,6 +50,65 @@ pub struct Params<Real> {
     pub w_x: Real,
     /// wind velocity along y_w (unit: m/s).
     pub w_y: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+    p4: Real,
+    p5: Real,
+    p6: Real,
+    p7: Real,
+    p8: Real,
+    p9: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m_t = values.m_t;
+        let m_b = values.m_b;
+        let m_p = values.m_p;
+        let J_w = values.J_w;
+        let r_d = values.r_d;
+        let g = values.g;
+        let v_s = values.v_s;
+        let t0 = lit::<Real>(1.0) / r_d;
+        let t1 = t0 * t0;
+        Params {
+            values,
+            p0: m_t + m_p,
+            p1: m_t + m_p + m_b,
+            p2: m_p + J_w * t1,
+            p3: m_p * g,
+            p4: m_t + m_b,
+            p5: t1,
+            p6: m_p * lit::<Real>(2.0),
+            p7: -t0,
+            p8: lit::<Real>(1.0) / v_s,
+            p9: t0,
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// 3D overhead crane with hoist winch, friction and payload drag (`models/overhead_crane_winch.toml`).
@@ -266,24 +325,26 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         if values.len() != 16 {
             return None;
         }
-        Some(Params {
-            m_t: values[0],
-            m_b: values[1],
-            m_p: values[2],
-            J_w: values[3],
-            r_d: values[4],
-            g: values[5],
-            b_x: values[6],
-            b_y: values[7],
-            F_cx: values[8],
-            F_cy: values[9],
-            v_s: values[10],
-            b_l: values[11],
-            c_s: values[12],
-            k_d: values[13],
-            w_x: values[14],
-            w_y: values[15],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m_t: values[0],
+                m_b: values[1],
+                m_p: values[2],
+                J_w: values[3],
+                r_d: values[4],
+                g: values[5],
+                b_x: values[6],
+                b_y: values[7],
+                F_cx: values[8],
+                F_cy: values[9],
+                v_s: values[10],
+                b_l: values[11],
+                c_s: values[12],
+                k_d: values[13],
+                w_x: values[14],
+                w_y: values[15],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -301,29 +362,28 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
-        let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
-        let J_w = params.J_w;
-        let r_d = params.r_d;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
         let t1 = l * l;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 0)] = p0;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
         mass[(0, 3)] = t0 * l * cos_alpha;
         mass[(3, 0)] = mass[(0, 3)];
-        mass[(0, 4)] = -m_p * sin_alpha * l * sin_beta;
+        mass[(0, 4)] = -sin_alpha * m_p * l * sin_beta;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 1)] = p1;
         mass[(1, 2)] = m_p * sin_beta;
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = t0 * l;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
+        mass[(2, 2)] = p2;
         mass[(3, 3)] = m_p * t1 * cos_beta * cos_beta;
         mass[(4, 4)] = m_p * t1;
         mass
@@ -380,16 +440,14 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
-        let m_p = params.m_p;
-        let g = params.g;
+        let p3 = params.p3;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
-        let t0 = m_p * g;
-        let t1 = cos_beta * t0;
+        let t0 = cos_beta * p3;
         let mut gravity = zeros::<Real, 5, 1>();
-        gravity[2] = -cos_alpha * t1;
-        gravity[3] = t1 * l * sin_alpha;
-        gravity[4] = cos_alpha * t0 * l * sin_beta;
+        gravity[2] = -cos_alpha * t0;
+        gravity[3] = t0 * l * sin_alpha;
+        gravity[4] = cos_alpha * p3 * l * sin_beta;
         gravity
     }
 
@@ -443,12 +501,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l_dot = qd[2];
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
-        let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
-        let J_w = params.J_w;
-        let r_d = params.r_d;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
@@ -458,7 +515,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t4 = l * l;
         let t5 = cos_beta * cos_beta;
         let t6 = t0 * cos_alpha;
-        let t7 = sin_beta * m_p * sin_alpha;
+        let t7 = sin_beta * sin_alpha * m_p;
         let t8 = sin_alpha * t2;
         let t9 = cos_alpha * t3;
         let t10 = t1 * t5;
@@ -467,19 +524,19 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t13 = t0 * sin_beta * t4;
         let t14 = alpha_dot * t13;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 0)] = p0;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
         mass[(0, 3)] = cos_alpha * t2;
         mass[(3, 0)] = mass[(0, 3)];
         mass[(0, 4)] = -sin_alpha * t3;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 1)] = p1;
         mass[(1, 2)] = m_p * sin_beta;
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = t2;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
+        mass[(2, 2)] = p2;
         mass[(3, 3)] = m_p * t4 * t5;
         mass[(4, 4)] = m_p * t4;
         let mut coriolis = zeros::<Real, 5, 5>();
@@ -514,12 +571,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l_dot = qd[2];
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
-        let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
-        let J_w = params.J_w;
-        let r_d = params.r_d;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
@@ -539,19 +595,19 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t14 = t0 * t3;
         let t15 = cos_alpha * g;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 0)] = p0;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
         mass[(0, 3)] = cos_beta * cos_alpha * t1;
         mass[(3, 0)] = mass[(0, 3)];
         mass[(0, 4)] = -t1 * t2;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 1)] = p1;
         mass[(1, 2)] = m_p * sin_beta;
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = cos_beta * t1;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
+        mass[(2, 2)] = p2;
         mass[(3, 3)] = m_p * t3 * t4;
         mass[(4, 4)] = m_p * t3;
         let mut coriolis_force = zeros::<Real, 5, 1>();
@@ -575,23 +631,21 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
-        let m_p = params.m_p;
-        let g = params.g;
+        let p3 = params.p3;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
-        let t0 = m_p * g;
-        let t1 = cos_beta * t0;
-        let t2 = t0 * sin_beta;
-        let t3 = t1 * cos_alpha * l;
+        let t0 = cos_beta * p3;
+        let t1 = p3 * sin_beta;
+        let t2 = t0 * cos_alpha * l;
         let mut stiffness = zeros::<Real, 5, 5>();
-        stiffness[(2, 3)] = sin_alpha * t1;
+        stiffness[(2, 3)] = sin_alpha * t0;
         stiffness[(3, 2)] = stiffness[(2, 3)];
-        stiffness[(2, 4)] = cos_alpha * t2;
+        stiffness[(2, 4)] = cos_alpha * t1;
         stiffness[(4, 2)] = stiffness[(2, 4)];
-        stiffness[(3, 3)] = t3;
-        stiffness[(3, 4)] = -sin_alpha * t2 * l;
+        stiffness[(3, 3)] = t2;
+        stiffness[(3, 4)] = -sin_alpha * t1 * l;
         stiffness[(4, 3)] = stiffness[(3, 4)];
-        stiffness[(4, 4)] = t3;
+        stiffness[(4, 4)] = t2;
         stiffness
     }
 
@@ -609,10 +663,10 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
         let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
         let J_w = params.J_w;
-        let r_d = params.r_d;
+        let p4 = params.p4;
+        let p5 = params.p5;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = lit::<Real>(2.0) * y_dot;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
@@ -624,8 +678,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             * (beta_dot * (l * beta_dot + cos_beta * t0 - sin_beta * t2)
                 + t3 * (l * t3 + t1 * cos_alpha))
             + l_dot * (l_dot + cos_beta * t2 + t0 * sin_beta) + t4 + y_dot * y_dot) * m_p
-            + y_dot * y_dot * (m_t + m_b) + t4 * m_t
-            + l_dot * l_dot * J_w * (lit::<Real>(1.0) / r_d).simd_powi(2))
+            + y_dot * y_dot * p4 + t4 * m_t + l_dot * l_dot * J_w * p5)
             * lit::<Real>(0.5)
     }
 
@@ -661,11 +714,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let alpha_ddot = qdd[3];
         let beta_ddot = qdd[4];
         let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
         let J_w = params.J_w;
-        let r_d = params.r_d;
         let g = params.g;
+        let p4 = params.p4;
+        let p5 = params.p5;
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
@@ -682,9 +735,9 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 * l_dot - sin_alpha * cos_beta * l_ddot - x_ddot) * m_p - x_ddot * m_t);
         tau[1] = -(m_p
             * (l * (t1 * sin_beta - cos_beta * beta_ddot) - t2 * t4 - sin_beta * l_ddot
-                - y_ddot) - y_ddot * (m_t + m_b));
+                - y_ddot) - y_ddot * p4);
         tau[2] = -(m_p * (cos_beta * t6 + t1 * l - l_ddot - sin_beta * y_ddot)
-            - l_ddot * J_w * (lit::<Real>(1.0) / r_d).simd_powi(2));
+            - l_ddot * J_w * p5);
         tau[3] = m_p * t5
             * (alpha_dot * lit::<Real>(2.0) * t4 + sin_alpha * g + cos_alpha * x_ddot
                 - l * (alpha_dot * t2 * sin_beta - alpha_ddot * cos_beta));
@@ -712,6 +765,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let beta_ddot = qdd[4];
         let m_p = params.m_p;
         let g = params.g;
+        let p6 = params.p6;
         let t0 = alpha_dot * alpha_dot;
         let t1 = beta_dot * beta_dot;
         let t2 = t0 + t1;
@@ -739,13 +793,12 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t22 = sin_beta * t21;
         let t23 = cos_beta * y_ddot;
         let t24 = m_p * l;
-        let t25 = lit::<Real>(2.0) * m_p;
-        let t26 = l * t9;
-        let t27 = cos_beta * l_dot;
-        let t28 = l * t25;
-        let t29 = alpha_dot * t15 * t28;
-        let t30 = beta_dot * t28;
-        let t31 = sin_beta * t8 * t25 * l * l;
+        let t25 = l * t9;
+        let t26 = cos_beta * l_dot;
+        let t27 = l * p6;
+        let t28 = alpha_dot * t15 * t27;
+        let t29 = beta_dot * t27;
+        let t30 = sin_beta * t8 * p6 * l * l;
         let mut dtau_dq = zeros::<Real, 5, 5>();
         dtau_dq[(0, 2)] = -(t3 * cos_beta + t6 * sin_beta) * m_p;
         dtau_dq[(0, 3)] = m_p
@@ -772,19 +825,19 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         dtau_dq[(4, 3)] = -sin_beta * t16 * t24;
         dtau_dq[(4, 4)] = t24 * (cos_beta * t21 - t0 * l - sin_beta * y_ddot);
         let mut dtau_dqd = zeros::<Real, 5, 5>();
-        dtau_dqd[(0, 2)] = (cos_alpha * t8 - sin_alpha * t9) * t25;
-        dtau_dqd[(0, 3)] = -t25 * (l * t10 - t7 * l_dot);
-        dtau_dqd[(0, 4)] = -t25 * (l * t13 + l_dot * t14);
-        dtau_dqd[(1, 2)] = t12 * t25;
-        dtau_dqd[(1, 4)] = -t25 * (t26 - t27);
-        dtau_dqd[(2, 3)] = -t29;
-        dtau_dqd[(2, 4)] = -t30;
-        dtau_dqd[(3, 2)] = t29;
-        dtau_dqd[(3, 3)] = cos_beta * t28 * (t27 - t26);
-        dtau_dqd[(3, 4)] = -t31;
-        dtau_dqd[(4, 2)] = t30;
-        dtau_dqd[(4, 3)] = t31;
-        dtau_dqd[(4, 4)] = l_dot * t28;
+        dtau_dqd[(0, 2)] = (cos_alpha * t8 - sin_alpha * t9) * p6;
+        dtau_dqd[(0, 3)] = -p6 * (l * t10 - t7 * l_dot);
+        dtau_dqd[(0, 4)] = -p6 * (l * t13 + l_dot * t14);
+        dtau_dqd[(1, 2)] = t12 * p6;
+        dtau_dqd[(1, 4)] = -p6 * (t25 - t26);
+        dtau_dqd[(2, 3)] = -t28;
+        dtau_dqd[(2, 4)] = -t29;
+        dtau_dqd[(3, 2)] = t28;
+        dtau_dqd[(3, 3)] = cos_beta * t27 * (t26 - t25);
+        dtau_dqd[(3, 4)] = -t30;
+        dtau_dqd[(4, 2)] = t29;
+        dtau_dqd[(4, 3)] = t30;
+        dtau_dqd[(4, 4)] = l_dot * t27;
         (dtau_dq, dtau_dqd)
     }
 
@@ -792,11 +845,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         params: &Params<Real>,
         _q: &SVector<Real, 5>,
     ) -> DMatrix<Real> {
-        let r_d = params.r_d;
+        let p7 = params.p7;
         let mut input = DMatrix::<Real>::zeros(5, 3);
         input[(0, 0)] = lit::<Real>(1.0);
         input[(1, 1)] = lit::<Real>(1.0);
-        input[(2, 2)] = -(lit::<Real>(1.0) / r_d);
+        input[(2, 2)] = p7;
         input
     }
 
@@ -821,12 +874,10 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l_dot = qd[2];
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
-        let r_d = params.r_d;
         let b_x = params.b_x;
         let b_y = params.b_y;
         let F_cx = params.F_cx;
         let F_cy = params.F_cy;
-        let v_s = params.v_s;
         let b_l = params.b_l;
         let c_s = params.c_s;
         let k_d = params.k_d;
@@ -835,6 +886,8 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let F_x = u[0];
         let F_y = u[1];
         let tau_w = u[2];
+        let p8 = params.p8;
+        let p9 = params.p9;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = alpha_dot * cos_beta;
@@ -844,25 +897,24 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t4 = sin_alpha * t3;
         let t5 = t2 + x_dot + t4 - w_x;
         let t6 = t5 * t5.simd_abs();
-        let t7 = lit::<Real>(1.0) / v_s;
-        let t8 = cos_beta * l;
-        let t9 = beta_dot * t8 + y_dot + sin_beta * l_dot - w_y;
-        let t10 = t9.simd_abs();
-        let t11 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).simd_abs();
-        let t12 = cos_alpha * cos_alpha * t11 - t10;
-        let t13 = t0 * t11;
-        let t14 = sin_alpha * t6 + t3 * t12
-            - l * (t1 * t12 + cos_alpha * sin_alpha * t13);
-        let t15 = y_dot - w_y;
+        let t7 = cos_beta * l;
+        let t8 = beta_dot * t7 + y_dot + sin_beta * l_dot - w_y;
+        let t9 = t8.simd_abs();
+        let t10 = (l * (t0 * sin_alpha + cos_alpha * t1) - cos_alpha * t3).simd_abs();
+        let t11 = cos_alpha * cos_alpha * t10 - t9;
+        let t12 = t0 * t10;
+        let t13 = sin_alpha * t6 + t3 * t11
+            - l * (t1 * t11 + cos_alpha * sin_alpha * t12);
+        let t14 = y_dot - w_y;
         let mut forces = zeros::<Real, 5, 1>();
-        forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * t7).simd_tanh() - F_x);
-        forces[1] = -(k_d * t9 * t10 + y_dot * b_y + F_cy * (t7 * y_dot).simd_tanh()
+        forces[0] = -(k_d * t6 + x_dot * b_x + F_cx * (x_dot * p8).simd_tanh() - F_x);
+        forces[1] = -(k_d * t8 * t9 + y_dot * b_y + F_cy * (p8 * y_dot).simd_tanh()
             - F_y);
-        forces[2] = -(k_d * (cos_beta * t14 + t10 * (l_dot + sin_beta * t15))
-            + l_dot * b_l + (lit::<Real>(1.0) / r_d) * tau_w);
-        forces[3] = -(k_d * t8 * (cos_alpha * (t6 - t11 * (t2 + t4)) + l * t13)
+        forces[2] = -(k_d * (cos_beta * t13 + t9 * (l_dot + sin_beta * t14))
+            + l_dot * b_l + p9 * tau_w);
+        forces[3] = -(k_d * t7 * (cos_alpha * (t6 - t10 * (t2 + t4)) + l * t12)
             + alpha_dot * c_s);
-        forces[4] = k_d * l * (sin_beta * t14 - t10 * (cos_beta * t15 + beta_dot * l))
+        forces[4] = k_d * l * (sin_beta * t13 - t9 * (cos_beta * t14 + beta_dot * l))
             - beta_dot * c_s;
         Ok(forces)
     }
@@ -892,12 +944,12 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let b_y = params.b_y;
         let F_cx = params.F_cx;
         let F_cy = params.F_cy;
-        let v_s = params.v_s;
         let b_l = params.b_l;
         let c_s = params.c_s;
         let k_d = params.k_d;
         let w_x = params.w_x;
         let w_y = params.w_y;
+        let p8 = params.p8;
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let t0 = sin_alpha * sin_alpha;
@@ -1034,25 +1086,24 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t126 = t26 * t122;
         let t127 = t17 * t18;
         let t128 = t19 + t127;
-        let t129 = lit::<Real>(1.0) / v_s;
-        let t130 = -sin_alpha * t43 * t128;
-        let t131 = t116 * t128;
-        let t132 = -t89 * t131;
-        let t133 = t35 * t131;
-        let t134 = -sin_beta * k_d * t42;
-        let t135 = -t42 * t117;
-        let t136 = sin_alpha * (t50 - sin_alpha * (t23 * t49 - t52 - t127)) - t59;
-        let t137 = -cos_alpha * t45 * t116
+        let t129 = -sin_alpha * t43 * t128;
+        let t130 = t116 * t128;
+        let t131 = -t89 * t130;
+        let t132 = t35 * t130;
+        let t133 = -sin_beta * k_d * t42;
+        let t134 = -t42 * t117;
+        let t135 = sin_alpha * (t50 - sin_alpha * (t23 * t49 - t52 - t127)) - t59;
+        let t136 = -cos_alpha * t45 * t116
             * (sin_alpha * (t61 + cos_alpha * (t9 * t49 + l * (t75 - t7 * t49)))
                 - t0 * (l * t77 - t9 * t18));
-        let t138 = cos_beta * (t119 - t118);
-        let t139 = sin_alpha * t63;
-        let t140 = t117
+        let t137 = cos_beta * (t119 - t118);
+        let t138 = sin_alpha * t63;
+        let t139 = t117
             * (sin_beta
-                * (sin_alpha * (t50 - sin_alpha * (t138 - t61)) - t55 - t104 - t125)
-                - t86 * (t120 + t1 * (sin_alpha * t139 - t56)));
-        let t141 = l * t116;
-        let t142 = cos_alpha * t43 * (t35 * (t61 - t138) - t1 * t86 * t139) * l * l;
+                * (sin_alpha * (t50 - sin_alpha * (t137 - t61)) - t55 - t104 - t125)
+                - t86 * (t120 + t1 * (sin_alpha * t138 - t56)));
+        let t140 = l * t116;
+        let t141 = cos_alpha * t43 * (t35 * (t61 - t137) - t1 * t86 * t138) * l * l;
         let mut dforces_dq = zeros::<Real, 5, 5>();
         dforces_dq[(0, 2)] = ((cos_beta
             * (beta_dot * t0 * (t2 + t3)
@@ -1174,36 +1225,36 @@ impl LagrangianModel<5> for OverheadCraneWinch {
                 - sin_alpha * (t19 * (t33 + t93) - cos_alpha * t32 * t51));
         let mut dforces_dqd = zeros::<Real, 5, 5>();
         dforces_dqd[(0, 0)] = -(k_d * t128
-            + t129 * (lit::<Real>(1.0) - (x_dot * t129).simd_tanh().simd_powi(2)) * F_cx
+            + p8 * (lit::<Real>(1.0) - (x_dot * p8).simd_tanh().simd_powi(2)) * F_cx
             + b_x);
-        dforces_dqd[(0, 2)] = t130;
-        dforces_dqd[(0, 3)] = t132;
-        dforces_dqd[(0, 4)] = t133;
+        dforces_dqd[(0, 2)] = t129;
+        dforces_dqd[(0, 3)] = t131;
+        dforces_dqd[(0, 4)] = t132;
         dforces_dqd[(1, 1)] = -(k_d * t42
-            + t129 * (lit::<Real>(1.0) - (y_dot * t129).simd_tanh().simd_powi(2)) * F_cy
+            + p8 * (lit::<Real>(1.0) - (y_dot * p8).simd_tanh().simd_powi(2)) * F_cy
             + b_y);
-        dforces_dqd[(1, 2)] = t134;
-        dforces_dqd[(1, 4)] = t135;
-        dforces_dqd[(2, 0)] = t130;
-        dforces_dqd[(2, 1)] = t134;
-        dforces_dqd[(2, 2)] = -(k_d * (t41 + t106 + cos_beta * (t98 + cos_beta * t136))
+        dforces_dqd[(1, 2)] = t133;
+        dforces_dqd[(1, 4)] = t134;
+        dforces_dqd[(2, 0)] = t129;
+        dforces_dqd[(2, 1)] = t133;
+        dforces_dqd[(2, 2)] = -(k_d * (t41 + t106 + cos_beta * (t98 + cos_beta * t135))
             + b_l);
-        dforces_dqd[(2, 3)] = t137;
-        dforces_dqd[(2, 4)] = t140;
-        dforces_dqd[(3, 0)] = t132;
-        dforces_dqd[(3, 2)] = t137;
+        dforces_dqd[(2, 3)] = t136;
+        dforces_dqd[(2, 4)] = t139;
+        dforces_dqd[(3, 0)] = t131;
+        dforces_dqd[(3, 2)] = t136;
         dforces_dqd[(3, 3)] = -(t45
             * (t51 + t112
                 - cos_alpha
                     * (t115 + cos_alpha * (t112 + t124 - t52)
-                        + l * (t5 * t18 * t80 - t7 * t114))) * t141 + c_s);
-        dforces_dqd[(3, 4)] = t142;
-        dforces_dqd[(4, 0)] = t133;
-        dforces_dqd[(4, 1)] = t135;
-        dforces_dqd[(4, 2)] = t140;
-        dforces_dqd[(4, 3)] = t142;
+                        + l * (t5 * t18 * t80 - t7 * t114))) * t140 + c_s);
+        dforces_dqd[(3, 4)] = t141;
+        dforces_dqd[(4, 0)] = t132;
+        dforces_dqd[(4, 1)] = t134;
+        dforces_dqd[(4, 2)] = t139;
+        dforces_dqd[(4, 3)] = t141;
         dforces_dqd[(4, 4)] = -(c_s
-            + t141 * (t41 + t125 + sin_beta * (t120 + sin_beta * t136)));
+            + t140 * (t41 + t125 + sin_beta * (t120 + sin_beta * t135)));
         Ok((dforces_dq, dforces_dqd))
     }
 
@@ -1254,12 +1305,12 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l_dot = qd[2];
         let alpha_dot = qd[3];
         let beta_dot = qd[4];
-        let m_t = params.m_t;
-        let m_b = params.m_b;
         let m_p = params.m_p;
-        let J_w = params.J_w;
-        let r_d = params.r_d;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p6 = params.p6;
         let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
         let (sin_beta, cos_beta) = beta.simd_sin_cos();
         let t0 = m_p * cos_beta;
@@ -1290,25 +1341,24 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let t25 = alpha_dot * t21 + t6 * beta_dot;
         let t26 = l * lit::<Real>(2.0);
         let t27 = cos_alpha * g;
-        let t28 = m_p * lit::<Real>(2.0);
-        let t29 = lit::<Real>(2.0) * beta_dot;
-        let t30 = t1 * t5 * t16;
-        let t31 = t1 * t29;
-        let t32 = t0 * sin_beta * t4 * t16;
+        let t28 = lit::<Real>(2.0) * beta_dot;
+        let t29 = t1 * t5 * t16;
+        let t30 = t1 * t28;
+        let t31 = t0 * sin_beta * t4 * t16;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = m_t + m_p;
+        mass[(0, 0)] = p0;
         mass[(0, 2)] = sin_alpha * t0;
         mass[(2, 0)] = mass[(0, 2)];
         mass[(0, 3)] = cos_alpha * t2;
         mass[(3, 0)] = mass[(0, 3)];
         mass[(0, 4)] = -t1 * t3;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = m_t + m_p + m_b;
+        mass[(1, 1)] = p1;
         mass[(1, 2)] = m_p * sin_beta;
         mass[(2, 1)] = mass[(1, 2)];
         mass[(1, 4)] = t2;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = m_p + J_w * (lit::<Real>(1.0) / r_d).simd_powi(2);
+        mass[(2, 2)] = p2;
         mass[(3, 3)] = m_p * t4 * t5;
         mass[(4, 4)] = m_p * t4;
         let mut coriolis_force = zeros::<Real, 5, 1>();
@@ -1335,52 +1385,52 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         let l_ddot = qdd[2];
         let alpha_ddot = qdd[3];
         let beta_ddot = qdd[4];
-        let t33 = sin_alpha * t22 - cos_alpha * alpha_ddot;
-        let t34 = cos_alpha * t23 + sin_alpha * beta_ddot;
-        let t35 = sin_alpha * g + cos_alpha * x_ddot;
-        let t36 = sin_alpha * x_ddot;
-        let t37 = t19 * t26 + t27 - t36;
-        let t38 = sin_beta * t37;
-        let t39 = cos_beta * y_ddot;
+        let t32 = sin_alpha * t22 - cos_alpha * alpha_ddot;
+        let t33 = cos_alpha * t23 + sin_alpha * beta_ddot;
+        let t34 = sin_alpha * g + cos_alpha * x_ddot;
+        let t35 = sin_alpha * x_ddot;
+        let t36 = t19 * t26 + t27 - t35;
+        let t37 = sin_beta * t36;
+        let t38 = cos_beta * y_ddot;
         let mut dtau_dq = zeros::<Real, 5, 5>();
-        dtau_dq[(0, 2)] = -m_p * (cos_beta * t33 + sin_beta * t34);
+        dtau_dq[(0, 2)] = -m_p * (cos_beta * t32 + sin_beta * t33);
         dtau_dq[(0, 3)] = m_p
             * (l
                 * (sin_beta * (sin_alpha * t23 - cos_alpha * beta_ddot)
                     - cos_beta * (cos_alpha * t22 + sin_alpha * alpha_ddot))
                 + t10 * l_ddot - t12 * t24);
         dtau_dq[(0, 4)] = -m_p
-            * (l * (cos_beta * t34 - sin_beta * t33) + t12 * t25 + t3 * l_ddot);
+            * (l * (cos_beta * t33 - sin_beta * t32) + t12 * t25 + t3 * l_ddot);
         dtau_dq[(1, 2)] = -m_p * (sin_beta * t9 - cos_beta * beta_ddot);
         dtau_dq[(1, 4)] = -m_p
             * (l * (cos_beta * t9 + sin_beta * beta_ddot) + t8 * t12
                 - cos_beta * l_ddot);
         dtau_dq[(2, 2)] = -m_p * t15;
-        dtau_dq[(2, 3)] = t0 * t35;
-        dtau_dq[(2, 4)] = m_p * (t38 + t39);
+        dtau_dq[(2, 3)] = t0 * t34;
+        dtau_dq[(2, 4)] = m_p * (t37 + t38);
         dtau_dq[(3, 2)] = -t0
-            * (t26 * (t8 * t16 - cos_beta * alpha_ddot) - t35 - cos_beta * l_dot * t16);
-        dtau_dq[(3, 3)] = t2 * (t27 - t36);
+            * (t26 * (t8 * t16 - cos_beta * alpha_ddot) - t34 - cos_beta * l_dot * t16);
+        dtau_dq[(3, 3)] = t2 * (t27 - t35);
         dtau_dq[(3, 4)] = -t1
             * (sin_beta
-                * (t35 + cos_beta * lit::<Real>(2.0) * (l * alpha_ddot + l_dot * t16))
+                * (t34 + cos_beta * lit::<Real>(2.0) * (l * alpha_ddot + l_dot * t16))
                 - l * t23 * (lit::<Real>(1.0) - t5 * lit::<Real>(2.0)));
-        dtau_dq[(4, 2)] = m_p * (t20 + t38 + t39 + beta_ddot * t26);
-        dtau_dq[(4, 3)] = -t1 * sin_beta * t35;
-        dtau_dq[(4, 4)] = t1 * (cos_beta * t37 - l * t14 - sin_beta * y_ddot);
+        dtau_dq[(4, 2)] = m_p * (t20 + t37 + t38 + beta_ddot * t26);
+        dtau_dq[(4, 3)] = -t1 * sin_beta * t34;
+        dtau_dq[(4, 4)] = t1 * (cos_beta * t36 - l * t14 - sin_beta * y_ddot);
         let mut dtau_dqd = zeros::<Real, 5, 5>();
-        dtau_dqd[(0, 2)] = t11 * t28;
-        dtau_dqd[(0, 3)] = -t28 * (l * t24 - t10 * l_dot);
-        dtau_dqd[(0, 4)] = -t28 * (l * t25 + t3 * l_dot);
-        dtau_dqd[(1, 2)] = t0 * t29;
-        dtau_dqd[(1, 4)] = -t28 * (t13 - t17);
-        dtau_dqd[(2, 3)] = -t30;
-        dtau_dqd[(2, 4)] = -t31;
-        dtau_dqd[(3, 2)] = t30;
+        dtau_dqd[(0, 2)] = t11 * p6;
+        dtau_dqd[(0, 3)] = -p6 * (l * t24 - t10 * l_dot);
+        dtau_dqd[(0, 4)] = -p6 * (l * t25 + t3 * l_dot);
+        dtau_dqd[(1, 2)] = t0 * t28;
+        dtau_dqd[(1, 4)] = -p6 * (t13 - t17);
+        dtau_dqd[(2, 3)] = -t29;
+        dtau_dqd[(2, 4)] = -t30;
+        dtau_dqd[(3, 2)] = t29;
         dtau_dqd[(3, 3)] = lit::<Real>(2.0) * t18;
-        dtau_dqd[(3, 4)] = -t32;
-        dtau_dqd[(4, 2)] = t31;
-        dtau_dqd[(4, 3)] = t32;
+        dtau_dqd[(3, 4)] = -t31;
+        dtau_dqd[(4, 2)] = t30;
+        dtau_dqd[(4, 3)] = t31;
         dtau_dqd[(4, 4)] = t1 * t12;
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,

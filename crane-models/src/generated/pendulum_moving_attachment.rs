@@ -15,9 +15,9 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// cart mass (not in the note; makes M regular) (unit: kg).
     pub m0: Real,
     /// load mass (the note gives no value) (unit: kg).
@@ -26,6 +26,48 @@ pub struct Params<Real> {
     pub L: Real,
     /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m0 = values.m0;
+        let m = values.m;
+        let L = values.L;
+        let t0 = L * L;
+        Params {
+            values,
+            p0: m0 + m,
+            p1: m * t0,
+            p2: m * L,
+            p3: t0,
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Pendulum with moving attachment point (cart of mass m0) (`models/pendulum_moving_attachment.toml`).
@@ -109,12 +151,14 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         if values.len() != 4 {
             return None;
         }
-        Some(Params {
-            m0: values[0],
-            m: values[1],
-            L: values[2],
-            g: values[3],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m0: values[0],
+                m: values[1],
+                L: values[2],
+                g: values[3],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -126,15 +170,16 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         q: &SVector<Real, 2>,
     ) -> SMatrix<Real, 2, 2> {
         let theta = q[1];
-        let m0 = params.m0;
         let m = params.m;
         let L = params.L;
+        let p0 = params.p0;
+        let p1 = params.p1;
         let cos_theta = theta.simd_cos();
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = m0 + m;
+        mass[(0, 0)] = p0;
         mass[(0, 1)] = -m * L * cos_theta;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(1, 1)] = m * L * L;
+        mass[(1, 1)] = p1;
         mass
     }
 
@@ -190,22 +235,21 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
     ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>, SVector<Real, 2>) {
         let theta = q[1];
         let theta_dot = qd[1];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * L;
-        let t1 = t0 * sin_theta;
+        let t0 = p2 * sin_theta;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = m0 + m;
-        mass[(0, 1)] = -cos_theta * t0;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = -cos_theta * p2;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(1, 1)] = m * L * L;
+        mass[(1, 1)] = p1;
         let mut coriolis = zeros::<Real, 2, 2>();
-        coriolis[(0, 1)] = theta_dot * t1;
+        coriolis[(0, 1)] = theta_dot * t0;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[1] = t1 * g;
+        gravity[1] = t0 * g;
         (mass, coriolis, gravity)
     }
 
@@ -216,22 +260,21 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
     ) -> (SMatrix<Real, 2, 2>, SVector<Real, 2>, SVector<Real, 2>) {
         let theta = q[1];
         let theta_dot = qd[1];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * L;
-        let t1 = t0 * sin_theta;
+        let t0 = p2 * sin_theta;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = m0 + m;
-        mass[(0, 1)] = -cos_theta * t0;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = -cos_theta * p2;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(1, 1)] = m * L * L;
+        mass[(1, 1)] = p1;
         let mut coriolis_force = zeros::<Real, 2, 1>();
-        coriolis_force[0] = theta_dot * theta_dot * t1;
+        coriolis_force[0] = theta_dot * theta_dot * t0;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[1] = t1 * g;
+        gravity[1] = t0 * g;
         (mass, coriolis_force, gravity)
     }
 
@@ -257,12 +300,13 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let theta = q[1];
         let x0_dot = qd[0];
         let theta_dot = qd[1];
-        let m0 = params.m0;
         let m = params.m;
         let L = params.L;
+        let p0 = params.p0;
+        let p3 = params.p3;
         let cos_theta = theta.simd_cos();
-        (x0_dot * (x0_dot * (m0 + m) - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
-            + m * theta_dot * theta_dot * L * L) * lit::<Real>(0.5)
+        (x0_dot * (x0_dot * p0 - m * theta_dot * L * cos_theta * lit::<Real>(2.0))
+            + m * theta_dot * theta_dot * p3) * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: SimdRealField + Copy>(
@@ -309,17 +353,15 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let theta_dot = qd[1];
         let x0_ddot = qdd[0];
         let theta_ddot = qdd[1];
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
+        let p2 = params.p2;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * L;
         let mut dtau_dq = zeros::<Real, 2, 2>();
         dtau_dq[(0, 1)] = (theta_dot * theta_dot * cos_theta + sin_theta * theta_ddot)
-            * t0;
-        dtau_dq[(1, 1)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
+            * p2;
+        dtau_dq[(1, 1)] = p2 * (cos_theta * g + sin_theta * x0_ddot);
         let mut dtau_dqd = zeros::<Real, 2, 2>();
-        dtau_dqd[(0, 1)] = theta_dot * sin_theta * t0 * lit::<Real>(2.0);
+        dtau_dqd[(0, 1)] = theta_dot * sin_theta * p2 * lit::<Real>(2.0);
         (dtau_dq, dtau_dqd)
     }
 
@@ -392,23 +434,22 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
     ) -> Result<ForwardDynamicsDerivatives<Real, 2>, ModelError> {
         let theta = q[1];
         let theta_dot = qd[1];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * L;
-        let t1 = theta_dot * theta_dot;
-        let t2 = t0 * sin_theta;
+        let t0 = theta_dot * theta_dot;
+        let t1 = p2 * sin_theta;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = m0 + m;
-        mass[(0, 1)] = -cos_theta * t0;
+        mass[(0, 0)] = p0;
+        mass[(0, 1)] = -cos_theta * p2;
         mass[(1, 0)] = mass[(0, 1)];
-        mass[(1, 1)] = m * L * L;
+        mass[(1, 1)] = p1;
         let mut coriolis_force = zeros::<Real, 2, 1>();
-        coriolis_force[0] = t1 * t2;
+        coriolis_force[0] = t0 * t1;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[1] = t2 * g;
+        gravity[1] = t1 * g;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -419,10 +460,10 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         let x0_ddot = qdd[0];
         let theta_ddot = qdd[1];
         let mut dtau_dq = zeros::<Real, 2, 2>();
-        dtau_dq[(0, 1)] = t0 * (cos_theta * t1 + sin_theta * theta_ddot);
-        dtau_dq[(1, 1)] = t0 * (cos_theta * g + sin_theta * x0_ddot);
+        dtau_dq[(0, 1)] = p2 * (cos_theta * t0 + sin_theta * theta_ddot);
+        dtau_dq[(1, 1)] = p2 * (cos_theta * g + sin_theta * x0_ddot);
         let mut dtau_dqd = zeros::<Real, 2, 2>();
-        dtau_dqd[(0, 1)] = theta_dot * t2 * lit::<Real>(2.0);
+        dtau_dqd[(0, 1)] = theta_dot * t1 * lit::<Real>(2.0);
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,
             mass_factor,

@@ -15,15 +15,52 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// cart mass (not in the note; makes M regular) (unit: kg).
     pub m0: Real,
     /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
     /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m0 = values.m0;
+        let m = values.m;
+        let g = values.g;
+        Params {
+            values,
+            p0: m0 + m,
+            p1: m * g,
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Pendulum with moving attachment point and varying rope length (`models/pendulum_varying_rope.toml`).
@@ -126,11 +163,13 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         if values.len() != 3 {
             return None;
         }
-        Some(Params {
-            m0: values[0],
-            m: values[1],
-            g: values[2],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m0: values[0],
+                m: values[1],
+                g: values[2],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -143,11 +182,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
     ) -> SMatrix<Real, 3, 3> {
         let L = q[1];
         let theta = q[2];
-        let m0 = params.m0;
         let m = params.m;
+        let p0 = params.p0;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let mut mass = zeros::<Real, 3, 3>();
-        mass[(0, 0)] = m0 + m;
+        mass[(0, 0)] = p0;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(0, 2)] = -m * L * cos_theta;
@@ -186,13 +225,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
     ) -> SVector<Real, 3> {
         let L = q[1];
         let theta = q[2];
-        let m = params.m;
-        let g = params.g;
+        let p1 = params.p1;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * g;
         let mut gravity = zeros::<Real, 3, 1>();
-        gravity[1] = -cos_theta * t0;
-        gravity[2] = t0 * L * sin_theta;
+        gravity[1] = -cos_theta * p1;
+        gravity[2] = p1 * L * sin_theta;
         gravity
     }
 
@@ -225,16 +262,16 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let L_dot = qd[1];
         let theta_dot = qd[2];
-        let m0 = params.m0;
         let m = params.m;
         let g = params.g;
+        let p0 = params.p0;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = m * cos_theta;
         let t2 = sin_theta * t0;
         let t3 = t0 * theta_dot;
         let mut mass = zeros::<Real, 3, 3>();
-        mass[(0, 0)] = m0 + m;
+        mass[(0, 0)] = p0;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(0, 2)] = -cos_theta * t0;
@@ -262,16 +299,16 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let L_dot = qd[1];
         let theta_dot = qd[2];
-        let m0 = params.m0;
         let m = params.m;
         let g = params.g;
+        let p0 = params.p0;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = m * theta_dot;
         let t2 = L * t1;
         let t3 = L_dot * lit::<Real>(2.0);
         let mut mass = zeros::<Real, 3, 3>();
-        mass[(0, 0)] = m0 + m;
+        mass[(0, 0)] = p0;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(0, 2)] = -cos_theta * t0;
@@ -294,14 +331,12 @@ impl LagrangianModel<3> for PendulumVaryingRope {
     ) -> SMatrix<Real, 3, 3> {
         let L = q[1];
         let theta = q[2];
-        let m = params.m;
-        let g = params.g;
+        let p1 = params.p1;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = m * g;
         let mut stiffness = zeros::<Real, 3, 3>();
-        stiffness[(1, 2)] = sin_theta * t0;
+        stiffness[(1, 2)] = sin_theta * p1;
         stiffness[(2, 1)] = stiffness[(1, 2)];
-        stiffness[(2, 2)] = t0 * L * cos_theta;
+        stiffness[(2, 2)] = p1 * L * cos_theta;
         stiffness
     }
 
@@ -480,9 +515,9 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let theta = q[2];
         let L_dot = qd[1];
         let theta_dot = qd[2];
-        let m0 = params.m0;
         let m = params.m;
         let g = params.g;
+        let p0 = params.p0;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
         let t0 = m * L;
         let t1 = sin_theta * L * theta_dot;
@@ -494,7 +529,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let t7 = sin_theta * g;
         let t8 = t0 * t4;
         let mut mass = zeros::<Real, 3, 3>();
-        mass[(0, 0)] = m0 + m;
+        mass[(0, 0)] = p0;
         mass[(0, 1)] = -m * sin_theta;
         mass[(1, 0)] = mass[(0, 1)];
         mass[(0, 2)] = -cos_theta * t0;

@@ -15,15 +15,55 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
     /// rope length (the note gives no value) (unit: m).
     pub L: Real,
     /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m = values.m;
+        let L = values.L;
+        let g = values.g;
+        let t0 = L * L;
+        Params {
+            values,
+            p0: m * t0,
+            p1: t0,
+            p2: g * m * L,
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Simple pendulum (`models/simple_pendulum.toml`).
@@ -79,11 +119,13 @@ impl LagrangianModel<1> for SimplePendulum {
         if values.len() != 3 {
             return None;
         }
-        Some(Params {
-            m: values[0],
-            L: values[1],
-            g: values[2],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m: values[0],
+                L: values[1],
+                g: values[2],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -94,10 +136,9 @@ impl LagrangianModel<1> for SimplePendulum {
         params: &Params<Real>,
         _q: &SVector<Real, 1>,
     ) -> SMatrix<Real, 1, 1> {
-        let m = params.m;
-        let L = params.L;
+        let p0 = params.p0;
         let mut mass = zeros::<Real, 1, 1>();
-        mass[(0, 0)] = m * L * L;
+        mass[(0, 0)] = p0;
         mass
     }
 
@@ -142,9 +183,10 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
         let sin_theta = theta.simd_sin();
         let mut mass = zeros::<Real, 1, 1>();
-        mass[(0, 0)] = m * L * L;
+        mass[(0, 0)] = p0;
         let coriolis = zeros::<Real, 1, 1>();
         let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
@@ -160,9 +202,10 @@ impl LagrangianModel<1> for SimplePendulum {
         let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
         let sin_theta = theta.simd_sin();
         let mut mass = zeros::<Real, 1, 1>();
-        mass[(0, 0)] = m * L * L;
+        mass[(0, 0)] = p0;
         let coriolis_force = zeros::<Real, 1, 1>();
         let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
@@ -190,8 +233,8 @@ impl LagrangianModel<1> for SimplePendulum {
     ) -> Real {
         let theta_dot = qd[0];
         let m = params.m;
-        let L = params.L;
-        theta_dot * theta_dot * m * L * L * lit::<Real>(0.5)
+        let p1 = params.p1;
+        theta_dot * theta_dot * m * p1 * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: SimdRealField + Copy>(
@@ -306,16 +349,14 @@ impl LagrangianModel<1> for SimplePendulum {
         tau: &SVector<Real, 1>,
     ) -> Result<ForwardDynamicsDerivatives<Real, 1>, ModelError> {
         let theta = q[0];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p0 = params.p0;
+        let p2 = params.p2;
         let (sin_theta, cos_theta) = theta.simd_sin_cos();
-        let t0 = g * m * L;
         let mut mass = zeros::<Real, 1, 1>();
-        mass[(0, 0)] = m * L * L;
+        mass[(0, 0)] = p0;
         let coriolis_force = zeros::<Real, 1, 1>();
         let mut gravity = zeros::<Real, 1, 1>();
-        gravity[0] = sin_theta * t0;
+        gravity[0] = sin_theta * p2;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -324,7 +365,7 @@ impl LagrangianModel<1> for SimplePendulum {
             &Self::CHOLESKY_PATTERN,
         )?;
         let mut dtau_dq = zeros::<Real, 1, 1>();
-        dtau_dq[(0, 0)] = t0 * cos_theta;
+        dtau_dq[(0, 0)] = p2 * cos_theta;
         let dtau_dqd = zeros::<Real, 1, 1>();
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,

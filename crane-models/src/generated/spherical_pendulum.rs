@@ -15,15 +15,60 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// load mass (the note gives no value) (unit: kg).
     pub m: Real,
     /// rope length (the note gives no value) (unit: m).
     pub L: Real,
     /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+    p4: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m = values.m;
+        let L = values.L;
+        let g = values.g;
+        let t0 = L * L;
+        let t1 = L * m;
+        Params {
+            values,
+            p0: t0,
+            p1: t0 * m,
+            p2: g * t1,
+            p3: t1,
+            p4: m * lit::<Real>(2.0),
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Spherical pendulum with Euler angles (`models/spherical_pendulum.toml`).
@@ -92,11 +137,13 @@ impl LagrangianModel<2> for SphericalPendulum {
         if values.len() != 3 {
             return None;
         }
-        Some(Params {
-            m: values[0],
-            L: values[1],
-            g: values[2],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m: values[0],
+                L: values[1],
+                g: values[2],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -109,12 +156,12 @@ impl LagrangianModel<2> for SphericalPendulum {
     ) -> SMatrix<Real, 2, 2> {
         let phi_y = q[1];
         let m = params.m;
-        let L = params.L;
-        let t0 = L * L;
+        let p0 = params.p0;
+        let p1 = params.p1;
         let cos_phi_y = phi_y.simd_cos();
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = m * t0 * cos_phi_y * cos_phi_y;
-        mass[(1, 1)] = m * t0;
+        mass[(0, 0)] = m * p0 * cos_phi_y * cos_phi_y;
+        mass[(1, 1)] = p1;
         mass
     }
 
@@ -126,10 +173,9 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y = q[1];
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
-        let m = params.m;
-        let L = params.L;
+        let p1 = params.p1;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = m * L * L * sin_phi_y * cos_phi_y;
+        let t0 = p1 * sin_phi_y * cos_phi_y;
         let t1 = t0 * phi_x_dot;
         let mut coriolis = zeros::<Real, 2, 2>();
         coriolis[(0, 0)] = -phi_y_dot * t0;
@@ -144,15 +190,12 @@ impl LagrangianModel<2> for SphericalPendulum {
     ) -> SVector<Real, 2> {
         let phi_x = q[0];
         let phi_y = q[1];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p2 = params.p2;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = g * m * L;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[0] = sin_phi_x * cos_phi_y * t0;
-        gravity[1] = t0 * cos_phi_x * sin_phi_y;
+        gravity[0] = sin_phi_x * cos_phi_y * p2;
+        gravity[1] = p2 * cos_phi_x * sin_phi_y;
         gravity
     }
 
@@ -164,10 +207,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y = q[1];
         let phi_y_dot = qd[1];
         let m = params.m;
-        let L = params.L;
+        let p0 = params.p0;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let mut mass_dot = zeros::<Real, 2, 2>();
-        mass_dot[(0, 0)] = -phi_y_dot * m * L * L * sin_phi_y * cos_phi_y
+        mass_dot[(0, 0)] = -phi_y_dot * m * p0 * sin_phi_y * cos_phi_y
             * lit::<Real>(2.0);
         mass_dot
     }
@@ -181,25 +224,22 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y = q[1];
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = m * L * L;
-        let t1 = t0 * cos_phi_y * sin_phi_y;
-        let t2 = t1 * phi_x_dot;
+        let t0 = p1 * cos_phi_y * sin_phi_y;
+        let t1 = t0 * phi_x_dot;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t3 = g * m * L;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
-        mass[(1, 1)] = t0;
+        mass[(0, 0)] = cos_phi_y * cos_phi_y * p1;
+        mass[(1, 1)] = p1;
         let mut coriolis = zeros::<Real, 2, 2>();
-        coriolis[(0, 0)] = -phi_y_dot * t1;
-        coriolis[(0, 1)] = -t2;
-        coriolis[(1, 0)] = t2;
+        coriolis[(0, 0)] = -phi_y_dot * t0;
+        coriolis[(0, 1)] = -t1;
+        coriolis[(1, 0)] = t1;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[0] = cos_phi_y * sin_phi_x * t3;
-        gravity[1] = sin_phi_y * t3 * cos_phi_x;
+        gravity[0] = cos_phi_y * sin_phi_x * p2;
+        gravity[1] = sin_phi_y * p2 * cos_phi_x;
         (mass, coriolis, gravity)
     }
 
@@ -212,23 +252,20 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y = q[1];
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = m * L * L;
-        let t1 = cos_phi_y * phi_x_dot * t0 * sin_phi_y;
+        let t0 = cos_phi_y * phi_x_dot * p1 * sin_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t2 = g * m * L;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = cos_phi_y * cos_phi_y * t0;
-        mass[(1, 1)] = t0;
+        mass[(0, 0)] = cos_phi_y * cos_phi_y * p1;
+        mass[(1, 1)] = p1;
         let mut coriolis_force = zeros::<Real, 2, 1>();
-        coriolis_force[0] = -phi_y_dot * lit::<Real>(2.0) * t1;
-        coriolis_force[1] = phi_x_dot * t1;
+        coriolis_force[0] = -phi_y_dot * lit::<Real>(2.0) * t0;
+        coriolis_force[1] = phi_x_dot * t0;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[0] = cos_phi_y * sin_phi_x * t2;
-        gravity[1] = sin_phi_y * t2 * cos_phi_x;
+        gravity[0] = cos_phi_y * sin_phi_x * p2;
+        gravity[1] = sin_phi_y * p2 * cos_phi_x;
         (mass, coriolis_force, gravity)
     }
 
@@ -238,18 +275,15 @@ impl LagrangianModel<2> for SphericalPendulum {
     ) -> SMatrix<Real, 2, 2> {
         let phi_x = q[0];
         let phi_y = q[1];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p2 = params.p2;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = g * m * L;
-        let t1 = cos_phi_x * cos_phi_y * t0;
+        let t0 = cos_phi_x * cos_phi_y * p2;
         let mut stiffness = zeros::<Real, 2, 2>();
-        stiffness[(0, 0)] = t1;
-        stiffness[(0, 1)] = -t0 * sin_phi_x * sin_phi_y;
+        stiffness[(0, 0)] = t0;
+        stiffness[(0, 1)] = -p2 * sin_phi_x * sin_phi_y;
         stiffness[(1, 0)] = stiffness[(0, 1)];
-        stiffness[(1, 1)] = t1;
+        stiffness[(1, 1)] = t0;
         stiffness
     }
 
@@ -262,10 +296,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
         let m = params.m;
-        let L = params.L;
+        let p0 = params.p0;
         let cos_phi_y = phi_y.simd_cos();
-        (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot) * m * L
-            * L * lit::<Real>(0.5)
+        (phi_x_dot * phi_x_dot * cos_phi_y * cos_phi_y + phi_y_dot * phi_y_dot) * m * p0
+            * lit::<Real>(0.5)
     }
 
     fn potential_energy<Real: SimdRealField + Copy>(
@@ -294,17 +328,16 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y_dot = qd[1];
         let phi_x_ddot = qdd[0];
         let phi_y_ddot = qdd[1];
-        let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p3 = params.p3;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t0 = L * m;
         let mut tau = zeros::<Real, 2, 1>();
         tau[0] = -cos_phi_y
             * ((phi_x_dot * phi_y_dot * sin_phi_y * lit::<Real>(2.0)
-                - cos_phi_y * phi_x_ddot) * L - g * sin_phi_x) * t0;
-        tau[1] = t0
+                - cos_phi_y * phi_x_ddot) * L - g * sin_phi_x) * p3;
+        tau[1] = p3
             * (L * (cos_phi_y * sin_phi_y * phi_x_dot * phi_x_dot + phi_y_ddot)
                 + sin_phi_y * g * cos_phi_x);
         tau
@@ -321,30 +354,31 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
         let phi_x_ddot = qdd[0];
-        let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p0 = params.p0;
+        let p3 = params.p3;
+        let p4 = params.p4;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = m * L;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t1 = g * cos_phi_x;
-        let t2 = (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
+        let t0 = g * cos_phi_x;
+        let t1 = (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
             * phi_x_dot;
-        let t3 = cos_phi_y * sin_phi_y;
-        let t4 = g * sin_phi_y;
-        let t5 = m * lit::<Real>(2.0) * t3 * L * L;
-        let t6 = phi_x_dot * t5;
+        let t2 = cos_phi_y * sin_phi_y;
+        let t3 = g * sin_phi_y;
+        let t4 = p4 * t2 * p0;
+        let t5 = phi_x_dot * t4;
         let mut dtau_dq = zeros::<Real, 2, 2>();
-        dtau_dq[(0, 0)] = cos_phi_y * t0 * t1;
-        dtau_dq[(0, 1)] = t0
-            * (L * lit::<Real>(2.0) * (phi_y_dot * t2 - phi_x_ddot * t3)
-                - sin_phi_x * t4);
-        dtau_dq[(1, 0)] = -t0 * sin_phi_x * t4;
-        dtau_dq[(1, 1)] = -t0 * (L * phi_x_dot * t2 - cos_phi_y * t1);
+        dtau_dq[(0, 0)] = cos_phi_y * p3 * t0;
+        dtau_dq[(0, 1)] = p3
+            * (L * lit::<Real>(2.0) * (phi_y_dot * t1 - phi_x_ddot * t2)
+                - sin_phi_x * t3);
+        dtau_dq[(1, 0)] = -p3 * sin_phi_x * t3;
+        dtau_dq[(1, 1)] = -p3 * (L * phi_x_dot * t1 - cos_phi_y * t0);
         let mut dtau_dqd = zeros::<Real, 2, 2>();
-        dtau_dqd[(0, 0)] = -phi_y_dot * t5;
-        dtau_dqd[(0, 1)] = -t6;
-        dtau_dqd[(1, 0)] = t6;
+        dtau_dqd[(0, 0)] = -phi_y_dot * t4;
+        dtau_dqd[(0, 1)] = -t5;
+        dtau_dqd[(1, 0)] = t5;
         (dtau_dq, dtau_dqd)
     }
 
@@ -417,31 +451,30 @@ impl LagrangianModel<2> for SphericalPendulum {
         let phi_y = q[1];
         let phi_x_dot = qd[0];
         let phi_y_dot = qd[1];
-        let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t0 = cos_phi_y * cos_phi_y;
-        let t1 = m * L * L;
-        let t2 = cos_phi_y * sin_phi_y;
-        let t3 = t1 * t2;
-        let t4 = lit::<Real>(2.0) * t3;
+        let t1 = cos_phi_y * sin_phi_y;
+        let t2 = p1 * t1;
+        let t3 = lit::<Real>(2.0) * t2;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t5 = m * L;
-        let t6 = g * t5;
-        let t7 = cos_phi_y * cos_phi_x;
-        let t8 = phi_x_dot * (lit::<Real>(1.0) - t0 * lit::<Real>(2.0));
-        let t9 = sin_phi_y * sin_phi_x;
-        let t10 = phi_x_dot * t4;
+        let t4 = cos_phi_y * cos_phi_x;
+        let t5 = phi_x_dot * (lit::<Real>(1.0) - t0 * lit::<Real>(2.0));
+        let t6 = sin_phi_y * sin_phi_x;
+        let t7 = phi_x_dot * t3;
         let mut mass = zeros::<Real, 2, 2>();
-        mass[(0, 0)] = t0 * t1;
-        mass[(1, 1)] = t1;
+        mass[(0, 0)] = t0 * p1;
+        mass[(1, 1)] = p1;
         let mut coriolis_force = zeros::<Real, 2, 1>();
-        coriolis_force[0] = -phi_x_dot * phi_y_dot * t4;
-        coriolis_force[1] = t3 * phi_x_dot * phi_x_dot;
+        coriolis_force[0] = -phi_x_dot * phi_y_dot * t3;
+        coriolis_force[1] = t2 * phi_x_dot * phi_x_dot;
         let mut gravity = zeros::<Real, 2, 1>();
-        gravity[0] = cos_phi_y * sin_phi_x * t6;
-        gravity[1] = sin_phi_y * t6 * cos_phi_x;
+        gravity[0] = cos_phi_y * sin_phi_x * p2;
+        gravity[1] = sin_phi_y * p2 * cos_phi_x;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -451,15 +484,15 @@ impl LagrangianModel<2> for SphericalPendulum {
         )?;
         let phi_x_ddot = qdd[0];
         let mut dtau_dq = zeros::<Real, 2, 2>();
-        dtau_dq[(0, 0)] = t6 * t7;
-        dtau_dq[(0, 1)] = t5
-            * (L * lit::<Real>(2.0) * (phi_y_dot * t8 - t2 * phi_x_ddot) - g * t9);
-        dtau_dq[(1, 0)] = -t6 * t9;
-        dtau_dq[(1, 1)] = -t5 * (L * phi_x_dot * t8 - g * t7);
+        dtau_dq[(0, 0)] = p2 * t4;
+        dtau_dq[(0, 1)] = p3
+            * (lit::<Real>(2.0) * L * (phi_y_dot * t5 - t1 * phi_x_ddot) - g * t6);
+        dtau_dq[(1, 0)] = -p2 * t6;
+        dtau_dq[(1, 1)] = -p3 * (phi_x_dot * L * t5 - t4 * g);
         let mut dtau_dqd = zeros::<Real, 2, 2>();
-        dtau_dqd[(0, 0)] = -phi_y_dot * t4;
-        dtau_dqd[(0, 1)] = -t10;
-        dtau_dqd[(1, 0)] = t10;
+        dtau_dqd[(0, 0)] = -phi_y_dot * t3;
+        dtau_dqd[(0, 1)] = -t7;
+        dtau_dqd[(1, 0)] = t7;
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,
             mass_factor,

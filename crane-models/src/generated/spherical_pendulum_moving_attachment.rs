@@ -15,9 +15,9 @@ use ::crane_models::runtime::{
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
-/// Parameters, with the source's values as defaults.
+/// Parameter values, with the source's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params<Real> {
+pub struct ParameterValues<Real> {
     /// attachment (trolley/hook) mass (not in the note; makes M regular) (unit: kg).
     pub m0: Real,
     /// load mass (the note gives no value) (unit: kg).
@@ -26,6 +26,59 @@ pub struct Params<Real> {
     pub L: Real,
     /// acceleration due to gravity (unit: m/s^2).
     pub g: Real,
+}
+
+/// The parameters as the functions take them: their values, read through `Deref`
+/// (`params.m`) and never written, and what the functions compute from them alone,
+/// computed once by [`Params::new`]. Changing a value means building `Params` again,
+/// so nothing computed from the values can go stale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<Real> {
+    values: ParameterValues<Real>,
+    p0: Real,
+    p1: Real,
+    p2: Real,
+    p3: Real,
+    p4: Real,
+    p5: Real,
+    p6: Real,
+    p7: Real,
+}
+
+impl<Real: SimdRealField + Copy> Params<Real> {
+    /// The parameters from their values, with everything computed from them alone.
+    pub fn new(values: ParameterValues<Real>) -> Self {
+        let m0 = values.m0;
+        let m = values.m;
+        let L = values.L;
+        let g = values.g;
+        let t0 = m0 + m;
+        let t1 = m * L;
+        let t2 = L * L;
+        Params {
+            values,
+            p0: t0,
+            p1: t1,
+            p2: t2,
+            p3: m * t2,
+            p4: t0 * g,
+            p5: L * m * g,
+            p6: t1 * g,
+            p7: t1 * lit::<Real>(2.0),
+        }
+    }
+
+    /// The values.
+    pub fn values(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
+}
+
+impl<Real> ::core::ops::Deref for Params<Real> {
+    type Target = ParameterValues<Real>;
+    fn deref(&self) -> &ParameterValues<Real> {
+        &self.values
+    }
 }
 
 /// Spherical pendulum with moving attachment point (body of mass m0) (`models/spherical_pendulum_moving_attachment.toml`).
@@ -170,12 +223,14 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         if values.len() != 4 {
             return None;
         }
-        Some(Params {
-            m0: values[0],
-            m: values[1],
-            L: values[2],
-            g: values[3],
-        })
+        Some(
+            Params::new(ParameterValues {
+                m0: values[0],
+                m: values[1],
+                L: values[2],
+                g: values[3],
+            }),
+        )
     }
 
     fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
@@ -188,32 +243,31 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
     ) -> SMatrix<Real, 5, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
-        let m0 = params.m0;
         let m = params.m;
-        let L = params.L;
-        let t0 = m0 + m;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p2 = params.p2;
+        let p3 = params.p3;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t1 = m * L;
-        let t2 = cos_phi_y * t1;
+        let t0 = cos_phi_y * p1;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t3 = t1 * sin_phi_y;
-        let t4 = L * L;
+        let t1 = p1 * sin_phi_y;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = t0;
-        mass[(0, 4)] = -t2;
+        mass[(0, 0)] = p0;
+        mass[(0, 4)] = -t0;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t2 * cos_phi_x;
+        mass[(1, 1)] = p0;
+        mass[(1, 3)] = t0 * cos_phi_x;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(1, 4)] = -sin_phi_x * t3;
+        mass[(1, 4)] = -sin_phi_x * t1;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = t0;
-        mass[(2, 3)] = t2 * sin_phi_x;
+        mass[(2, 2)] = p0;
+        mass[(2, 3)] = t0 * sin_phi_x;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(2, 4)] = cos_phi_x * t3;
+        mass[(2, 4)] = cos_phi_x * t1;
         mass[(4, 2)] = mass[(2, 4)];
-        mass[(3, 3)] = m * t4 * cos_phi_y * cos_phi_y;
-        mass[(4, 4)] = m * t4;
+        mass[(3, 3)] = m * p2 * cos_phi_y * cos_phi_y;
+        mass[(4, 4)] = p3;
         mass
     }
 
@@ -227,27 +281,27 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_x_dot = qd[3];
         let phi_y_dot = qd[4];
         let m = params.m;
-        let L = params.L;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = m * L;
-        let t1 = sin_phi_y * t0;
-        let t2 = t0 * cos_phi_y;
+        let t0 = sin_phi_y * p1;
+        let t1 = p1 * cos_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t3 = sin_phi_x * phi_x_dot;
-        let t4 = phi_y_dot * cos_phi_x;
-        let t5 = phi_x_dot * cos_phi_x;
-        let t6 = phi_y_dot * sin_phi_x;
-        let t7 = sin_phi_y * m * cos_phi_y * L * L;
-        let t8 = phi_x_dot * t7;
+        let t2 = sin_phi_x * phi_x_dot;
+        let t3 = phi_y_dot * cos_phi_x;
+        let t4 = phi_x_dot * cos_phi_x;
+        let t5 = phi_y_dot * sin_phi_x;
+        let t6 = sin_phi_y * m * cos_phi_y * p2;
+        let t7 = phi_x_dot * t6;
         let mut coriolis = zeros::<Real, 5, 5>();
-        coriolis[(0, 4)] = phi_y_dot * t1;
-        coriolis[(1, 3)] = -(t2 * t3 + t1 * t4);
-        coriolis[(1, 4)] = -(t1 * t5 + t2 * t6);
-        coriolis[(2, 3)] = t2 * t5 - t1 * t6;
-        coriolis[(2, 4)] = t2 * t4 - t1 * t3;
-        coriolis[(3, 3)] = -phi_y_dot * t7;
-        coriolis[(3, 4)] = -t8;
-        coriolis[(4, 3)] = t8;
+        coriolis[(0, 4)] = phi_y_dot * t0;
+        coriolis[(1, 3)] = -(t1 * t2 + t0 * t3);
+        coriolis[(1, 4)] = -(t0 * t4 + t1 * t5);
+        coriolis[(2, 3)] = t1 * t4 - t0 * t5;
+        coriolis[(2, 4)] = t1 * t3 - t0 * t2;
+        coriolis[(3, 3)] = -phi_y_dot * t6;
+        coriolis[(3, 4)] = -t7;
+        coriolis[(4, 3)] = t7;
         coriolis
     }
 
@@ -257,17 +311,14 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
     ) -> SVector<Real, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p4 = params.p4;
+        let p5 = params.p5;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = L * m * g;
         let mut gravity = zeros::<Real, 5, 1>();
-        gravity[2] = (m0 + m) * g;
-        gravity[3] = sin_phi_x * cos_phi_y * t0;
-        gravity[4] = t0 * cos_phi_x * sin_phi_y;
+        gravity[2] = p4;
+        gravity[3] = sin_phi_x * cos_phi_y * p5;
+        gravity[4] = p5 * cos_phi_x * sin_phi_y;
         gravity
     }
 
@@ -281,26 +332,26 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_x_dot = qd[3];
         let phi_y_dot = qd[4];
         let m = params.m;
-        let L = params.L;
-        let t0 = m * L;
+        let p1 = params.p1;
+        let p2 = params.p2;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t1 = phi_y_dot * sin_phi_y;
+        let t0 = phi_y_dot * sin_phi_y;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t2 = phi_x_dot * cos_phi_y;
-        let t3 = sin_phi_y * phi_x_dot;
-        let t4 = phi_y_dot * cos_phi_y;
+        let t1 = phi_x_dot * cos_phi_y;
+        let t2 = sin_phi_y * phi_x_dot;
+        let t3 = phi_y_dot * cos_phi_y;
         let mut mass_dot = zeros::<Real, 5, 5>();
-        mass_dot[(0, 4)] = t0 * t1;
+        mass_dot[(0, 4)] = p1 * t0;
         mass_dot[(4, 0)] = mass_dot[(0, 4)];
-        mass_dot[(1, 3)] = -t0 * (sin_phi_x * t2 + t1 * cos_phi_x);
+        mass_dot[(1, 3)] = -p1 * (sin_phi_x * t1 + t0 * cos_phi_x);
         mass_dot[(3, 1)] = mass_dot[(1, 3)];
-        mass_dot[(1, 4)] = -t0 * (cos_phi_x * t3 + sin_phi_x * t4);
+        mass_dot[(1, 4)] = -p1 * (cos_phi_x * t2 + sin_phi_x * t3);
         mass_dot[(4, 1)] = mass_dot[(1, 4)];
-        mass_dot[(2, 3)] = t0 * (t2 * cos_phi_x - t1 * sin_phi_x);
+        mass_dot[(2, 3)] = p1 * (t1 * cos_phi_x - t0 * sin_phi_x);
         mass_dot[(3, 2)] = mass_dot[(2, 3)];
-        mass_dot[(2, 4)] = -t0 * (sin_phi_x * t3 - cos_phi_x * t4);
+        mass_dot[(2, 4)] = -p1 * (sin_phi_x * t2 - cos_phi_x * t3);
         mass_dot[(4, 2)] = mass_dot[(2, 4)];
-        mass_dot[(3, 3)] = -m * t1 * cos_phi_y * L * L * lit::<Real>(2.0);
+        mass_dot[(3, 3)] = -t0 * cos_phi_y * m * p2 * lit::<Real>(2.0);
         mass_dot
     }
 
@@ -313,52 +364,50 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y = q[4];
         let phi_x_dot = qd[3];
         let phi_y_dot = qd[4];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
-        let t0 = m0 + m;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p3 = params.p3;
+        let p4 = params.p4;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t1 = m * L;
-        let t2 = cos_phi_y * t1;
+        let t0 = cos_phi_y * p1;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t3 = t2 * cos_phi_x;
-        let t4 = t1 * sin_phi_y;
-        let t5 = sin_phi_x * t4;
-        let t6 = t2 * sin_phi_x;
-        let t7 = cos_phi_x * t4;
-        let t8 = m * L * L;
-        let t9 = t8 * cos_phi_y * sin_phi_y;
-        let t10 = phi_x_dot * t9;
+        let t1 = t0 * cos_phi_x;
+        let t2 = p1 * sin_phi_y;
+        let t3 = sin_phi_x * t2;
+        let t4 = t0 * sin_phi_x;
+        let t5 = cos_phi_x * t2;
+        let t6 = p3 * cos_phi_y * sin_phi_y;
+        let t7 = phi_x_dot * t6;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = t0;
-        mass[(0, 4)] = -t2;
+        mass[(0, 0)] = p0;
+        mass[(0, 4)] = -t0;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t3;
+        mass[(1, 1)] = p0;
+        mass[(1, 3)] = t1;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(1, 4)] = -t5;
+        mass[(1, 4)] = -t3;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = t0;
-        mass[(2, 3)] = t6;
+        mass[(2, 2)] = p0;
+        mass[(2, 3)] = t4;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(2, 4)] = t7;
+        mass[(2, 4)] = t5;
         mass[(4, 2)] = mass[(2, 4)];
-        mass[(3, 3)] = cos_phi_y * cos_phi_y * t8;
-        mass[(4, 4)] = t8;
+        mass[(3, 3)] = cos_phi_y * cos_phi_y * p3;
+        mass[(4, 4)] = p3;
         let mut coriolis = zeros::<Real, 5, 5>();
-        coriolis[(0, 4)] = t4 * phi_y_dot;
-        coriolis[(1, 3)] = -(t6 * phi_x_dot + t7 * phi_y_dot);
-        coriolis[(1, 4)] = -(t7 * phi_x_dot + t6 * phi_y_dot);
-        coriolis[(2, 3)] = t3 * phi_x_dot - t5 * phi_y_dot;
-        coriolis[(2, 4)] = t3 * phi_y_dot - t5 * phi_x_dot;
-        coriolis[(3, 3)] = -phi_y_dot * t9;
-        coriolis[(3, 4)] = -t10;
-        coriolis[(4, 3)] = t10;
+        coriolis[(0, 4)] = t2 * phi_y_dot;
+        coriolis[(1, 3)] = -(t4 * phi_x_dot + t5 * phi_y_dot);
+        coriolis[(1, 4)] = -(t5 * phi_x_dot + t4 * phi_y_dot);
+        coriolis[(2, 3)] = t1 * phi_x_dot - t3 * phi_y_dot;
+        coriolis[(2, 4)] = t1 * phi_y_dot - t3 * phi_x_dot;
+        coriolis[(3, 3)] = -phi_y_dot * t6;
+        coriolis[(3, 4)] = -t7;
+        coriolis[(4, 3)] = t7;
         let mut gravity = zeros::<Real, 5, 1>();
-        gravity[2] = t0 * g;
-        gravity[3] = t6 * g;
-        gravity[4] = t7 * g;
+        gravity[2] = p4;
+        gravity[3] = t4 * g;
+        gravity[4] = t5 * g;
         (mass, coriolis, gravity)
     }
 
@@ -371,51 +420,49 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y = q[4];
         let phi_x_dot = qd[3];
         let phi_y_dot = qd[4];
-        let m0 = params.m0;
-        let m = params.m;
-        let L = params.L;
         let g = params.g;
-        let t0 = m0 + m;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p3 = params.p3;
+        let p4 = params.p4;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t1 = m * L;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t2 = t1 * cos_phi_x;
-        let t3 = t1 * sin_phi_x;
-        let t4 = m * L * L;
-        let t5 = t1 * phi_y_dot;
-        let t6 = phi_y_dot * t5;
-        let t7 = cos_phi_y * phi_x_dot;
-        let t8 = phi_x_dot * t7;
-        let t9 = sin_phi_y * phi_x_dot;
-        let t10 = t9 * t5 * lit::<Real>(2.0);
-        let t11 = cos_phi_y * t6;
-        let t12 = t4 * t7;
+        let t0 = p1 * cos_phi_x;
+        let t1 = p1 * sin_phi_x;
+        let t2 = p1 * phi_y_dot;
+        let t3 = phi_y_dot * t2;
+        let t4 = cos_phi_y * phi_x_dot;
+        let t5 = phi_x_dot * t4;
+        let t6 = sin_phi_y * phi_x_dot;
+        let t7 = t6 * t2 * lit::<Real>(2.0);
+        let t8 = cos_phi_y * t3;
+        let t9 = p3 * t4;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = t0;
-        mass[(0, 4)] = -cos_phi_y * t1;
+        mass[(0, 0)] = p0;
+        mass[(0, 4)] = -cos_phi_y * p1;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = cos_phi_y * t2;
+        mass[(1, 1)] = p0;
+        mass[(1, 3)] = cos_phi_y * t0;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(1, 4)] = -sin_phi_y * t3;
+        mass[(1, 4)] = -sin_phi_y * t1;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = t0;
-        mass[(2, 3)] = cos_phi_y * t3;
+        mass[(2, 2)] = p0;
+        mass[(2, 3)] = cos_phi_y * t1;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(2, 4)] = t2 * sin_phi_y;
+        mass[(2, 4)] = t0 * sin_phi_y;
         mass[(4, 2)] = mass[(2, 4)];
-        mass[(3, 3)] = cos_phi_y * cos_phi_y * t4;
-        mass[(4, 4)] = t4;
+        mass[(3, 3)] = cos_phi_y * cos_phi_y * p3;
+        mass[(4, 4)] = p3;
         let mut coriolis_force = zeros::<Real, 5, 1>();
-        coriolis_force[0] = sin_phi_y * t6;
-        coriolis_force[1] = -(t3 * t8 + cos_phi_x * t10 + sin_phi_x * t11);
-        coriolis_force[2] = t2 * t8 + cos_phi_x * t11 - sin_phi_x * t10;
-        coriolis_force[3] = -sin_phi_y * phi_y_dot * lit::<Real>(2.0) * t12;
-        coriolis_force[4] = t9 * t12;
+        coriolis_force[0] = sin_phi_y * t3;
+        coriolis_force[1] = -(t1 * t5 + cos_phi_x * t7 + sin_phi_x * t8);
+        coriolis_force[2] = t0 * t5 + cos_phi_x * t8 - sin_phi_x * t7;
+        coriolis_force[3] = -sin_phi_y * phi_y_dot * lit::<Real>(2.0) * t9;
+        coriolis_force[4] = t6 * t9;
         let mut gravity = zeros::<Real, 5, 1>();
-        gravity[2] = t0 * g;
-        gravity[3] = cos_phi_y * t3 * g;
-        gravity[4] = t2 * sin_phi_y * g;
+        gravity[2] = p4;
+        gravity[3] = cos_phi_y * t1 * g;
+        gravity[4] = t0 * sin_phi_y * g;
         (mass, coriolis_force, gravity)
     }
 
@@ -425,18 +472,15 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
     ) -> SMatrix<Real, 5, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
-        let m = params.m;
-        let L = params.L;
-        let g = params.g;
+        let p6 = params.p6;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t0 = g * m * L;
-        let t1 = cos_phi_x * cos_phi_y * t0;
+        let t0 = cos_phi_x * cos_phi_y * p6;
         let mut stiffness = zeros::<Real, 5, 5>();
-        stiffness[(3, 3)] = t1;
-        stiffness[(3, 4)] = -t0 * sin_phi_x * sin_phi_y;
+        stiffness[(3, 3)] = t0;
+        stiffness[(3, 4)] = -p6 * sin_phi_x * sin_phi_y;
         stiffness[(4, 3)] = stiffness[(3, 4)];
-        stiffness[(4, 4)] = t1;
+        stiffness[(4, 4)] = t0;
         stiffness
     }
 
@@ -541,58 +585,58 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let z0_ddot = qdd[2];
         let phi_x_ddot = qdd[3];
         let phi_y_ddot = qdd[4];
-        let m = params.m;
         let L = params.L;
         let g = params.g;
+        let p1 = params.p1;
+        let p3 = params.p3;
+        let p7 = params.p7;
         let t0 = phi_y_dot * phi_y_dot;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
         let t1 = sin_phi_y * phi_y_ddot;
-        let t2 = m * L;
-        let t3 = phi_y_dot * sin_phi_y;
-        let t4 = phi_x_dot * lit::<Real>(2.0) * t3 - cos_phi_y * phi_x_ddot;
+        let t2 = phi_y_dot * sin_phi_y;
+        let t3 = phi_x_dot * lit::<Real>(2.0) * t2 - cos_phi_y * phi_x_ddot;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t5 = phi_x_dot * phi_x_dot;
-        let t6 = t0 + t5;
-        let t7 = t1 + cos_phi_y * t6;
-        let t8 = cos_phi_y * lit::<Real>(2.0);
-        let t9 = phi_y_dot * phi_x_dot;
-        let t10 = t8 * t9 + sin_phi_y * phi_x_ddot;
-        let t11 = sin_phi_y * t6 - cos_phi_y * phi_y_ddot;
-        let t12 = g + z0_ddot;
-        let t13 = cos_phi_x * t12;
-        let t14 = sin_phi_x * y0_ddot;
-        let t15 = sin_phi_x * t12;
-        let t16 = L * t8;
-        let t17 = cos_phi_x * y0_ddot;
-        let t18 = t2 * lit::<Real>(2.0);
-        let t19 = cos_phi_y * phi_x_dot;
-        let t20 = sin_phi_y * phi_x_dot;
-        let t21 = phi_y_dot * cos_phi_y;
-        let t22 = t8 * m * L * L;
-        let t23 = t20 * t22;
+        let t4 = phi_x_dot * phi_x_dot;
+        let t5 = t0 + t4;
+        let t6 = t1 + cos_phi_y * t5;
+        let t7 = cos_phi_y * lit::<Real>(2.0);
+        let t8 = phi_y_dot * phi_x_dot;
+        let t9 = t7 * t8 + sin_phi_y * phi_x_ddot;
+        let t10 = sin_phi_y * t5 - cos_phi_y * phi_y_ddot;
+        let t11 = g + z0_ddot;
+        let t12 = cos_phi_x * t11;
+        let t13 = sin_phi_x * y0_ddot;
+        let t14 = sin_phi_x * t11;
+        let t15 = t7 * L;
+        let t16 = cos_phi_x * y0_ddot;
+        let t17 = cos_phi_y * phi_x_dot;
+        let t18 = sin_phi_y * phi_x_dot;
+        let t19 = phi_y_dot * cos_phi_y;
+        let t20 = t7 * p3;
+        let t21 = t18 * t20;
         let mut dtau_dq = zeros::<Real, 5, 5>();
-        dtau_dq[(0, 4)] = (t0 * cos_phi_y + t1) * t2;
-        dtau_dq[(1, 3)] = t2 * (t4 * sin_phi_x - t7 * cos_phi_x);
-        dtau_dq[(1, 4)] = -t2 * (cos_phi_x * t10 - sin_phi_x * t11);
-        dtau_dq[(2, 3)] = -t2 * (sin_phi_x * t7 + t4 * cos_phi_x);
-        dtau_dq[(2, 4)] = -t2 * (cos_phi_x * t11 + sin_phi_x * t10);
-        dtau_dq[(3, 3)] = cos_phi_y * t2 * (t13 - t14);
-        dtau_dq[(3, 4)] = t2
-            * (L * lit::<Real>(2.0) * t9
+        dtau_dq[(0, 4)] = (t0 * cos_phi_y + t1) * p1;
+        dtau_dq[(1, 3)] = p1 * (t3 * sin_phi_x - t6 * cos_phi_x);
+        dtau_dq[(1, 4)] = -p1 * (cos_phi_x * t9 - sin_phi_x * t10);
+        dtau_dq[(2, 3)] = -p1 * (sin_phi_x * t6 + t3 * cos_phi_x);
+        dtau_dq[(2, 4)] = -p1 * (cos_phi_x * t10 + sin_phi_x * t9);
+        dtau_dq[(3, 3)] = cos_phi_y * p1 * (t12 - t13);
+        dtau_dq[(3, 4)] = p1
+            * (lit::<Real>(2.0) * t8 * L
                 * (lit::<Real>(1.0) - lit::<Real>(2.0) * cos_phi_y * cos_phi_y)
-                - sin_phi_y * (t15 + phi_x_ddot * t16 + t17));
-        dtau_dq[(4, 3)] = -sin_phi_y * t2 * (t15 + t17);
-        dtau_dq[(4, 4)] = -t2
-            * (L * t5 - cos_phi_y * (t13 + t5 * t16 - t14) - sin_phi_y * x0_ddot);
+                - sin_phi_y * (t14 + phi_x_ddot * t15 + t16));
+        dtau_dq[(4, 3)] = -sin_phi_y * p1 * (t14 + t16);
+        dtau_dq[(4, 4)] = -p1
+            * (t4 * L - cos_phi_y * (t12 + t4 * t15 - t13) - sin_phi_y * x0_ddot);
         let mut dtau_dqd = zeros::<Real, 5, 5>();
-        dtau_dqd[(0, 4)] = t3 * t18;
-        dtau_dqd[(1, 3)] = -t18 * (sin_phi_x * t19 + t3 * cos_phi_x);
-        dtau_dqd[(1, 4)] = -t18 * (cos_phi_x * t20 + sin_phi_x * t21);
-        dtau_dqd[(2, 3)] = t18 * (cos_phi_x * t19 - t3 * sin_phi_x);
-        dtau_dqd[(2, 4)] = -t18 * (sin_phi_x * t20 - cos_phi_x * t21);
-        dtau_dqd[(3, 3)] = -t3 * t22;
-        dtau_dqd[(3, 4)] = -t23;
-        dtau_dqd[(4, 3)] = t23;
+        dtau_dqd[(0, 4)] = t2 * p7;
+        dtau_dqd[(1, 3)] = -p7 * (sin_phi_x * t17 + t2 * cos_phi_x);
+        dtau_dqd[(1, 4)] = -p7 * (cos_phi_x * t18 + sin_phi_x * t19);
+        dtau_dqd[(2, 3)] = p7 * (cos_phi_x * t17 - t2 * sin_phi_x);
+        dtau_dqd[(2, 4)] = -p7 * (sin_phi_x * t18 - cos_phi_x * t19);
+        dtau_dqd[(3, 3)] = -t2 * t20;
+        dtau_dqd[(3, 4)] = -t21;
+        dtau_dqd[(4, 3)] = t21;
         (dtau_dq, dtau_dqd)
     }
 
@@ -671,59 +715,58 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let phi_y = q[4];
         let phi_x_dot = qd[3];
         let phi_y_dot = qd[4];
-        let m0 = params.m0;
-        let m = params.m;
         let L = params.L;
         let g = params.g;
-        let t0 = m0 + m;
+        let p0 = params.p0;
+        let p1 = params.p1;
+        let p3 = params.p3;
+        let p4 = params.p4;
+        let p7 = params.p7;
         let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
-        let t1 = m * L;
         let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
-        let t2 = cos_phi_y * cos_phi_x;
-        let t3 = t1 * sin_phi_y;
-        let t4 = cos_phi_y * sin_phi_x;
-        let t5 = cos_phi_y * cos_phi_y;
-        let t6 = m * L * L;
-        let t7 = phi_y_dot * phi_y_dot;
-        let t8 = t4 * phi_x_dot;
-        let t9 = sin_phi_y * phi_y_dot;
-        let t10 = lit::<Real>(2.0) * t9;
-        let t11 = t2 * phi_x_dot;
-        let t12 = cos_phi_y * lit::<Real>(2.0);
-        let t13 = t6 * t12;
-        let t14 = phi_x_dot * phi_x_dot;
-        let t15 = t7 + t14;
-        let t16 = phi_y_dot * phi_x_dot;
-        let t17 = L * t12;
-        let t18 = t1 * lit::<Real>(2.0);
-        let t19 = sin_phi_y * phi_x_dot;
-        let t20 = t13 * t19;
+        let t0 = cos_phi_y * cos_phi_x;
+        let t1 = p1 * sin_phi_y;
+        let t2 = cos_phi_y * sin_phi_x;
+        let t3 = cos_phi_y * cos_phi_y;
+        let t4 = phi_y_dot * phi_y_dot;
+        let t5 = t2 * phi_x_dot;
+        let t6 = sin_phi_y * phi_y_dot;
+        let t7 = lit::<Real>(2.0) * t6;
+        let t8 = t0 * phi_x_dot;
+        let t9 = cos_phi_y * lit::<Real>(2.0);
+        let t10 = p3 * t9;
+        let t11 = phi_x_dot * phi_x_dot;
+        let t12 = t4 + t11;
+        let t13 = phi_y_dot * phi_x_dot;
+        let t14 = t9 * L;
+        let t15 = sin_phi_y * phi_x_dot;
+        let t16 = t10 * t15;
         let mut mass = zeros::<Real, 5, 5>();
-        mass[(0, 0)] = t0;
-        mass[(0, 4)] = -cos_phi_y * t1;
+        mass[(0, 0)] = p0;
+        mass[(0, 4)] = -cos_phi_y * p1;
         mass[(4, 0)] = mass[(0, 4)];
-        mass[(1, 1)] = t0;
-        mass[(1, 3)] = t1 * t2;
+        mass[(1, 1)] = p0;
+        mass[(1, 3)] = p1 * t0;
         mass[(3, 1)] = mass[(1, 3)];
-        mass[(1, 4)] = -sin_phi_x * t3;
+        mass[(1, 4)] = -sin_phi_x * t1;
         mass[(4, 1)] = mass[(1, 4)];
-        mass[(2, 2)] = t0;
-        mass[(2, 3)] = t1 * t4;
+        mass[(2, 2)] = p0;
+        mass[(2, 3)] = p1 * t2;
         mass[(3, 2)] = mass[(2, 3)];
-        mass[(2, 4)] = cos_phi_x * t3;
+        mass[(2, 4)] = cos_phi_x * t1;
         mass[(4, 2)] = mass[(2, 4)];
-        mass[(3, 3)] = t5 * t6;
-        mass[(4, 4)] = t6;
+        mass[(3, 3)] = t3 * p3;
+        mass[(4, 4)] = p3;
         let mut coriolis_force = zeros::<Real, 5, 1>();
-        coriolis_force[0] = t3 * t7;
-        coriolis_force[1] = -t1 * (phi_x_dot * (t8 + cos_phi_x * t10) + t4 * t7);
-        coriolis_force[2] = t1 * (phi_x_dot * (t11 - sin_phi_x * t10) + t2 * t7);
-        coriolis_force[3] = -phi_x_dot * t9 * t13;
-        coriolis_force[4] = cos_phi_y * sin_phi_y * t6 * t14;
+        coriolis_force[0] = t1 * t4;
+        coriolis_force[1] = -p1 * (phi_x_dot * (t5 + cos_phi_x * t7) + t2 * t4);
+        coriolis_force[2] = p1 * (phi_x_dot * (t8 - sin_phi_x * t7) + t0 * t4);
+        coriolis_force[3] = -phi_x_dot * t6 * t10;
+        coriolis_force[4] = cos_phi_y * sin_phi_y * p3 * t11;
         let mut gravity = zeros::<Real, 5, 1>();
-        gravity[2] = t0 * g;
-        gravity[3] = t1 * t4 * g;
-        gravity[4] = cos_phi_x * t3 * g;
+        gravity[2] = p4;
+        gravity[3] = p1 * t2 * g;
+        gravity[4] = cos_phi_x * t1 * g;
         let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
             &mass,
             &coriolis_force,
@@ -736,38 +779,38 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         let z0_ddot = qdd[2];
         let phi_x_ddot = qdd[3];
         let phi_y_ddot = qdd[4];
-        let t21 = sin_phi_y * phi_y_ddot;
-        let t22 = phi_x_dot * t10 - cos_phi_y * phi_x_ddot;
-        let t23 = t21 + cos_phi_y * t15;
-        let t24 = t12 * t16 + sin_phi_y * phi_x_ddot;
-        let t25 = sin_phi_y * t15 - cos_phi_y * phi_y_ddot;
-        let t26 = g + z0_ddot;
-        let t27 = cos_phi_x * t26;
-        let t28 = sin_phi_x * y0_ddot;
-        let t29 = sin_phi_x * t26;
-        let t30 = cos_phi_x * y0_ddot;
+        let t17 = sin_phi_y * phi_y_ddot;
+        let t18 = phi_x_dot * t7 - cos_phi_y * phi_x_ddot;
+        let t19 = t17 + cos_phi_y * t12;
+        let t20 = t9 * t13 + sin_phi_y * phi_x_ddot;
+        let t21 = sin_phi_y * t12 - cos_phi_y * phi_y_ddot;
+        let t22 = g + z0_ddot;
+        let t23 = cos_phi_x * t22;
+        let t24 = sin_phi_x * y0_ddot;
+        let t25 = sin_phi_x * t22;
+        let t26 = cos_phi_x * y0_ddot;
         let mut dtau_dq = zeros::<Real, 5, 5>();
-        dtau_dq[(0, 4)] = t1 * (cos_phi_y * t7 + t21);
-        dtau_dq[(1, 3)] = t1 * (sin_phi_x * t22 - cos_phi_x * t23);
-        dtau_dq[(1, 4)] = -t1 * (cos_phi_x * t24 - sin_phi_x * t25);
-        dtau_dq[(2, 3)] = -t1 * (sin_phi_x * t23 + cos_phi_x * t22);
-        dtau_dq[(2, 4)] = -t1 * (cos_phi_x * t25 + sin_phi_x * t24);
-        dtau_dq[(3, 3)] = cos_phi_y * t1 * (t27 - t28);
-        dtau_dq[(3, 4)] = t1
-            * (L * lit::<Real>(2.0) * t16 * (lit::<Real>(1.0) - t5 * lit::<Real>(2.0))
-                - sin_phi_y * (t29 + phi_x_ddot * t17 + t30));
-        dtau_dq[(4, 3)] = -t3 * (t29 + t30);
-        dtau_dq[(4, 4)] = -t1
-            * (L * t14 - cos_phi_y * (t27 + t14 * t17 - t28) - sin_phi_y * x0_ddot);
+        dtau_dq[(0, 4)] = p1 * (cos_phi_y * t4 + t17);
+        dtau_dq[(1, 3)] = p1 * (sin_phi_x * t18 - cos_phi_x * t19);
+        dtau_dq[(1, 4)] = -p1 * (cos_phi_x * t20 - sin_phi_x * t21);
+        dtau_dq[(2, 3)] = -p1 * (sin_phi_x * t19 + cos_phi_x * t18);
+        dtau_dq[(2, 4)] = -p1 * (cos_phi_x * t21 + sin_phi_x * t20);
+        dtau_dq[(3, 3)] = cos_phi_y * p1 * (t23 - t24);
+        dtau_dq[(3, 4)] = p1
+            * (lit::<Real>(2.0) * t13 * L * (lit::<Real>(1.0) - t3 * lit::<Real>(2.0))
+                - sin_phi_y * (t25 + phi_x_ddot * t14 + t26));
+        dtau_dq[(4, 3)] = -t1 * (t25 + t26);
+        dtau_dq[(4, 4)] = -p1
+            * (t11 * L - cos_phi_y * (t23 + t11 * t14 - t24) - sin_phi_y * x0_ddot);
         let mut dtau_dqd = zeros::<Real, 5, 5>();
-        dtau_dqd[(0, 4)] = t9 * t18;
-        dtau_dqd[(1, 3)] = -t18 * (t8 + cos_phi_x * t9);
-        dtau_dqd[(1, 4)] = -t18 * (cos_phi_x * t19 + t4 * phi_y_dot);
-        dtau_dqd[(2, 3)] = t18 * (t11 - sin_phi_x * t9);
-        dtau_dqd[(2, 4)] = -t18 * (sin_phi_x * t19 - t2 * phi_y_dot);
-        dtau_dqd[(3, 3)] = -t9 * t13;
-        dtau_dqd[(3, 4)] = -t20;
-        dtau_dqd[(4, 3)] = t20;
+        dtau_dqd[(0, 4)] = t6 * p7;
+        dtau_dqd[(1, 3)] = -p7 * (t5 + cos_phi_x * t6);
+        dtau_dqd[(1, 4)] = -p7 * (cos_phi_x * t15 + t2 * phi_y_dot);
+        dtau_dqd[(2, 3)] = p7 * (t8 - sin_phi_x * t6);
+        dtau_dqd[(2, 4)] = -p7 * (sin_phi_x * t15 - t0 * phi_y_dot);
+        dtau_dqd[(3, 3)] = -t6 * t10;
+        dtau_dqd[(3, 4)] = -t16;
+        dtau_dqd[(4, 3)] = t16;
         ForwardDynamicsDerivatives::from_inverse_dynamics_derivatives(
             qdd,
             mass_factor,

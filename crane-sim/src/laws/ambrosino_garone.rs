@@ -5,7 +5,7 @@
 use crate::controller::{Controller, Design, Law, LyapunovClaim};
 use crate::riccati::lqr;
 use crane_models::LagrangianModel;
-use crane_models::generated::knuckle_boom_crane::{KnuckleBoomCrane, Params};
+use crane_models::generated::knuckle_boom_crane::{KnuckleBoomCrane, ParameterValues, Params};
 use nalgebra::{DMatrix, DVector, SVector};
 
 const STATES: [&str; 12] = [
@@ -86,7 +86,7 @@ fn energy(design: &Design) -> Result<Box<dyn Controller>, String> {
 
 impl Controller for Energy {
     fn inputs(&mut self, _t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        let Params {
+        let ParameterValues {
             m,
             m_B,
             m_J,
@@ -94,7 +94,7 @@ impl Controller for Energy {
             l_J,
             g,
             ..
-        } = self.params;
+        } = *self.params.values();
         // (23)-(25): the weight of boom, jib and payload on β, γ, and the payload's on d
         let compensation = [
             0.0,
