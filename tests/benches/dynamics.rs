@@ -6,8 +6,9 @@
 //!   - `forward_dynamics` (that, its finiteness checks and the Cholesky solve that skips M's
 //!     structural zeros) against the same checks around (M, C, G), C·q̇ and nalgebra's
 //!     general Cholesky, which is how forward dynamics was computed before;
-//! - ∂q̈/∂(q, q̇) from the generated derivatives of the inverse dynamics
-//!   (`forward_dynamics_derivatives`) against forward-mode dual numbers through
+//! - ∂q̈/∂(q, q̇) from `forward_dynamics_derivatives` (one generated pass: (M, C q̇, G), the
+//!   solve for q̈, then the derivatives of the inverse dynamics at it, sharing every sin, cos
+//!   and subexpression) against forward-mode dual numbers through
 //!   `forward_dynamics` (2N evaluations, the generic way to get the same Jacobians), and
 //!   against CasADi's generated C for q̈ and its Jacobian (`build-tools/casadi/dynamics_c.py`:
 //!   its own derivation of the same model file, `solve` and `jacobian` on SX with CSE,
