@@ -73,8 +73,7 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         qd: &[SVector<f64, N>],
         out: &mut [Terms<N>],
     ) -> Result<(), ModelError> {
-        same_length("qd", q.len(), qd.len())?;
-        same_length("out", q.len(), out.len())?;
+        same_lengths(q.len(), &[("qd", qd.len()), ("out", out.len())])?;
         for (start, lanes) in chunks(q.len()) {
             let (m, c, g) = M::mass_coriolis_gravity(
                 &self.lanes,
@@ -99,9 +98,10 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         tau: &[SVector<f64, N>],
         out: &mut [Result<SVector<f64, N>, ModelError>],
     ) -> Result<(), ModelError> {
-        same_length("qd", q.len(), qd.len())?;
-        same_length("tau", q.len(), tau.len())?;
-        same_length("out", q.len(), out.len())?;
+        same_lengths(
+            q.len(),
+            &[("qd", qd.len()), ("tau", tau.len()), ("out", out.len())],
+        )?;
         for (start, lanes) in chunks(q.len()) {
             let range = start..start + lanes;
             let (qdd, valid) = self.forward_dynamics_lanes(
@@ -146,9 +146,10 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         tau: &[SVector<f64, N>],
         out: &mut [Result<ForwardDynamicsDerivatives<f64, N>, ModelError>],
     ) -> Result<(), ModelError> {
-        same_length("qd", q.len(), qd.len())?;
-        same_length("tau", q.len(), tau.len())?;
-        same_length("out", q.len(), out.len())?;
+        same_lengths(
+            q.len(),
+            &[("qd", qd.len()), ("tau", tau.len()), ("out", out.len())],
+        )?;
         for (start, lanes) in chunks(q.len()) {
             let range = start..start + lanes;
             let (q_lanes, qd_lanes) = (pack(&q[range.clone()]), pack(&qd[range.clone()]));
@@ -249,15 +250,15 @@ fn chunks(len: usize) -> impl Iterator<Item = (usize, usize)> {
         .map(move |start| (start, LANES.min(len - start)))
 }
 
-fn same_length(what: &'static str, expected: usize, found: usize) -> Result<(), ModelError> {
-    if expected == found {
-        Ok(())
-    } else {
-        Err(ModelError::WrongLength {
+/// Every slice as long as `q` (`expected`): the error names the first that is not.
+fn same_lengths(expected: usize, given: &[(&'static str, usize)]) -> Result<(), ModelError> {
+    match given.iter().find(|&&(_, found)| found != expected) {
+        Some(&(what, found)) => Err(ModelError::WrongLength {
             what,
             expected,
             found,
-        })
+        }),
+        None => Ok(()),
     }
 }
 
