@@ -725,12 +725,7 @@ impl<'a> Printer<'a> {
     fn forward_dynamics_derivatives_body(mut self, outputs: &[Quantity], n: usize) -> TokenStream {
         let reads = self.program.reads_accelerations();
         self.bind_where(|id| !reads[id.0 as usize]);
-        let mut values = Vec::new();
-        for (k, &quantity) in outputs.iter().enumerate().take(3) {
-            let (statements, value) = self.output(k, quantity, n);
-            self.statements.extend(statements);
-            values.push(value);
-        }
+        let mut values = self.set_outputs(outputs, 0..3, n);
         let [mass, coriolis_force, gravity] = [&values[0], &values[1], &values[2]];
         self.statements.push(quote! {
             let (qdd, mass_factor) = ::crane_models::runtime::solve_accelerations(
@@ -738,11 +733,7 @@ impl<'a> Printer<'a> {
             )?;
         });
         self.bind_where(|id| reads[id.0 as usize]);
-        for (k, &quantity) in outputs.iter().enumerate().skip(3) {
-            let (statements, value) = self.output(k, quantity, n);
-            self.statements.extend(statements);
-            values.push(value);
-        }
+        values.extend(self.set_outputs(outputs, 3..outputs.len(), n));
         let statements = &self.statements;
         let [by_q, by_qd] = [&values[3], &values[4]];
         quote! {
@@ -754,12 +745,7 @@ impl<'a> Printer<'a> {
     /// The whole body of a function returning `outputs`, in `Ok(...)` when `fallible`.
     fn function_body(mut self, outputs: &[Quantity], n: usize, fallible: bool) -> TokenStream {
         self.bind_all();
-        let mut values = Vec::new();
-        for (k, &quantity) in outputs.iter().enumerate() {
-            let (statements, value) = self.output(k, quantity, n);
-            self.statements.extend(statements);
-            values.push(value);
-        }
+        let values = self.set_outputs(outputs, 0..outputs.len(), n);
         let statements = &self.statements;
         let value = match values.as_slice() {
             [one] => one.clone(),
@@ -770,6 +756,22 @@ impl<'a> Printer<'a> {
         } else {
             quote! { #(#statements)* #value }
         }
+    }
+
+    /// The statements of outputs `which` of `outputs`, appended; their values, in order.
+    fn set_outputs(
+        &mut self,
+        outputs: &[Quantity],
+        which: std::ops::Range<usize>,
+        n: usize,
+    ) -> Vec<TokenStream> {
+        which
+            .map(|k| {
+                let (statements, value) = self.output(k, outputs[k], n);
+                self.statements.extend(statements);
+                value
+            })
+            .collect()
     }
 
     fn bind(&mut self, id: NodeId, name: Ident, value: TokenStream) {
