@@ -224,30 +224,10 @@ fn copy_into(
     if let Some(&at) = copied.get(&id) {
         return at;
     }
-    let mut node = from.node(id).clone();
-    let mut remap = |x: NodeId| copy_into(from, x, to, copied);
-    node = match node {
-        Node::Num(_) | Node::Input(_) => node,
-        Node::Derived(k, a) => Node::Derived(k, remap(a)),
-        Node::Sin(a) => Node::Sin(remap(a)),
-        Node::Cos(a) => Node::Cos(remap(a)),
-        Node::Sqrt(a) => Node::Sqrt(remap(a)),
-        Node::Root(a, n) => Node::Root(remap(a), n),
-        Node::Apply(f, a) => Node::Apply(f, remap(a)),
-        Node::Recip(a) => Node::Recip(remap(a)),
-        Node::Pow(a, k) => Node::Pow(remap(a), k),
-        Node::Neg(a) => Node::Neg(remap(a)),
-        Node::Mul(f) => {
-            let mut f: Vec<NodeId> = f.into_iter().map(&mut remap).collect();
-            f.sort();
-            Node::Mul(f)
-        }
-        Node::Sum(t) => {
-            let mut t: Vec<(bool, NodeId)> = t.into_iter().map(|(m, x)| (m, remap(x))).collect();
-            t.sort_by_key(|&(m, id)| (m, id));
-            Node::Sum(t)
-        }
-    };
+    // as deep as the longest chain of parameters, so it grows the stack like `rebuild`
+    let node = stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
+        with_children(from.node(id).clone(), |x| copy_into(from, x, to, copied))
+    });
     let (i, _) = to.nodes.insert_full(node);
     let at = NodeId(i as u32);
     copied.insert(id, at);
@@ -1001,6 +981,34 @@ fn share_pairs(program: Program, budget: &mut Budget) -> Result<Program, Algebra
     Ok(rebuild(&nodes, &program.outputs))
 }
 
+/// `node` with each child `x` replaced by `f(x)`, the factors of a product and the terms of
+/// a sum sorted again, so equal nodes intern to one.
+fn with_children(node: Node, mut f: impl FnMut(NodeId) -> NodeId) -> Node {
+    match node {
+        Node::Num(_) | Node::Input(_) => node,
+        Node::Derived(k, a) => Node::Derived(k, f(a)),
+        Node::Sin(a) => Node::Sin(f(a)),
+        Node::Cos(a) => Node::Cos(f(a)),
+        Node::Sqrt(a) => Node::Sqrt(f(a)),
+        Node::Root(a, n) => Node::Root(f(a), n),
+        Node::Apply(e, a) => Node::Apply(e, f(a)),
+        Node::Recip(a) => Node::Recip(f(a)),
+        Node::Pow(a, k) => Node::Pow(f(a), k),
+        Node::Neg(a) => Node::Neg(f(a)),
+        Node::Mul(factors) => {
+            let mut factors: Vec<NodeId> = factors.into_iter().map(f).collect();
+            factors.sort();
+            Node::Mul(factors)
+        }
+        Node::Sum(terms) => {
+            let mut terms: Vec<(bool, NodeId)> =
+                terms.into_iter().map(|(m, x)| (m, f(x))).collect();
+            terms.sort_by_key(|&(m, id)| (m, id));
+            Node::Sum(terms)
+        }
+    }
+}
+
 /// Removes the first element matching `pred`.
 fn remove_one<T>(v: &mut Vec<T>, pred: impl Fn(&T) -> bool) {
     if let Some(i) = v.iter().position(pred) {
@@ -1032,35 +1040,9 @@ fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
         map: &mut HashMap<NodeId, NodeId>,
         program: &mut Program,
     ) -> NodeId {
-        let mut node = nodes[id.0 as usize].clone();
-        let remap = |x: NodeId, map: &mut HashMap<NodeId, NodeId>, program: &mut Program| {
+        let node = with_children(nodes[id.0 as usize].clone(), |x| {
             visit(x, nodes, map, program)
-        };
-        node = match node {
-            Node::Num(_) | Node::Input(_) => node,
-            Node::Derived(k, a) => Node::Derived(k, remap(a, map, program)),
-            Node::Sin(a) => Node::Sin(remap(a, map, program)),
-            Node::Cos(a) => Node::Cos(remap(a, map, program)),
-            Node::Sqrt(a) => Node::Sqrt(remap(a, map, program)),
-            Node::Root(a, n) => Node::Root(remap(a, map, program), n),
-            Node::Apply(f, a) => Node::Apply(f, remap(a, map, program)),
-            Node::Recip(a) => Node::Recip(remap(a, map, program)),
-            Node::Pow(a, k) => Node::Pow(remap(a, map, program), k),
-            Node::Neg(a) => Node::Neg(remap(a, map, program)),
-            Node::Mul(f) => {
-                let mut f: Vec<NodeId> = f.into_iter().map(|x| remap(x, map, program)).collect();
-                f.sort();
-                Node::Mul(f)
-            }
-            Node::Sum(t) => {
-                let mut t: Vec<(bool, NodeId)> = t
-                    .into_iter()
-                    .map(|(s, x)| (s, remap(x, map, program)))
-                    .collect();
-                t.sort_by_key(|&(m, id)| (m, id));
-                Node::Sum(t)
-            }
-        };
+        });
         let (i, _) = program.nodes.insert_full(node);
         let new = NodeId(i as u32);
         map.insert(id, new);

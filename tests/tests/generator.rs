@@ -232,6 +232,30 @@ fn long_chains_need_no_deep_stack() {
     );
 }
 
+/// A chain of 4000 derived parameters, each of the one before, moves whole into
+/// `Params::new` and still derives on a 1 MiB stack.
+#[test]
+fn deep_parameter_chains_need_no_deep_stack() {
+    let result = std::thread::Builder::new()
+        .stack_size(1 << 20)
+        .spawn(|| {
+            let derived: String = (1..4000)
+                .map(|k| format!("d{k} = \"sqrt(d{} + L)\"\n", k - 1))
+                .collect();
+            let extra = format!("[derived]\nd0 = \"sqrt(m + L)\"\n{derived}");
+            generate_model("models/pendulum.toml", &pendulum(&extra, "d3999*theta^2"))
+                .map(|g| g.source)
+        })
+        .unwrap()
+        .join()
+        .expect("no stack overflow");
+    let source = result.unwrap_or_else(|d| panic!("{d}"));
+    assert!(
+        source.contains("pub fn new(values: ParameterValues<Real>)"),
+        "{source}"
+    );
+}
+
 /// Every identifier in every generated file is a keyword, a name the generated code owns
 /// (`build_tools::names`) or one of the model's own names: so refusing the owned names in
 /// model files is enough to keep the two apart.
