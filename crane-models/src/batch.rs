@@ -80,10 +80,14 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
                 &pack(&q[start..start + lanes]),
                 &pack(&qd[start..start + lanes]),
             );
-            let out = &mut out[start..start + lanes];
-            scatter(&m, out, |t| &mut t.mass_matrix);
-            scatter(&c, out, |t| &mut t.coriolis_matrix);
-            scatter(&g, out, |t| &mut t.gravity_vector);
+            let (m, c, g) = (unpack(&m), unpack(&c), unpack(&g));
+            for (lane, terms) in out[start..start + lanes].iter_mut().enumerate() {
+                *terms = Terms {
+                    mass_matrix: m[lane],
+                    coriolis_matrix: c[lane],
+                    gravity_vector: g[lane],
+                };
+            }
         }
         Ok(())
     }
@@ -281,23 +285,6 @@ fn pack<const R: usize, const C: usize>(items: &[SMatrix<f64, R, C>]) -> SMatrix
         }
     }
     packed
-}
-
-/// Lane k of `x` into the matrix `field` picks out of `out[k]`, for each k of `out`: written
-/// in place, without a matrix per lane in between.
-fn scatter<T, const R: usize, const C: usize>(
-    x: &SMatrix<Lanes, R, C>,
-    out: &mut [T],
-    field: impl Fn(&mut T) -> &mut SMatrix<f64, R, C>,
-) {
-    for j in 0..C {
-        for i in 0..R {
-            let values: [f64; LANES] = x[(i, j)].into();
-            for (item, value) in out.iter_mut().zip(values) {
-                field(item)[(i, j)] = value;
-            }
-        }
-    }
 }
 
 /// Every lane of a matrix of lanes, lane `k` at `k`.
