@@ -28,6 +28,8 @@ pub enum Builtin {
     Inner,
     /// `norm2(v)`
     Norm2,
+    /// `norm(v)`
+    Norm,
     /// `transpose(A)`
     Transpose,
     /// `Rx(a)`
@@ -108,6 +110,13 @@ pub(crate) const BUILTINS: &[BuiltinInfo] = &[
         1,
         "norm2(v)",
         "squared norm of a 3-vector",
+    ),
+    row(
+        Builtin::Norm,
+        "norm",
+        1,
+        "norm(v)",
+        "norm of a 3-vector, never NaN, with the derivative 0 at v = 0",
     ),
     row(
         Builtin::Transpose,
@@ -226,7 +235,7 @@ mod tests {
             assert!(BUILTINS[i + 1..].iter().all(|b| b.name != a.name));
         }
         assert_eq!(closest_function("sine"), Some("sin"));
-        assert_eq!(closest_function("norm"), Some("norm2"));
+        assert_eq!(closest_function("nrom2"), Some("norm2"));
         assert_eq!(closest_function("xyzzy"), None);
     }
 }

@@ -1,11 +1,13 @@
-//! Derive stage: energies → Euler–Lagrange quantities, checked at sample states.
+//! Derive stage: energies → Euler–Lagrange quantities, and the checks at sample states.
 //!
 //! In: an [`Expanded`] model (T quadratic in q̇, V free of q̇) and the parsed model it came
 //! from (for domains, default parameters and diagnostics). Out: [`Derived`]: the mass
-//! matrix M, the Christoffel-form Coriolis matrix C, the gravity vector G, Ṁ, ∂G/∂q, T and
-//! V, all as polynomials of the algebra it takes over; or a diagnostic when the model is
-//! not a Lagrangian system: M not positive definite at a sample state of the domain (the
-//! state is named), or T or V not a real number at any sample state.
+//! matrix M, the Christoffel-form Coriolis matrix C, the gravity vector G, Ṁ, ∂G/∂q, T, V,
+//! the inverse dynamics and the applied forces with their derivatives, all as polynomials
+//! of the algebra it takes over. [`check_at_sample_states`] then refuses, with a
+//! diagnostic naming the quantity, the state and the line, a model that is not a
+//! Lagrangian system there: a quantity that is not finite, M not positive definite, D not
+//! positive semidefinite, inputs that cannot be told apart.
 //!
 //! M is read off T's coefficients (T = ½ q̇ᵀ M q̇, so M_ii is twice the coefficient of
 //! q̇_i² and M_ij the coefficient of q̇_i q̇_j), which equals ∂²T/∂q̇_i∂q̇_j exactly and
@@ -13,7 +15,7 @@
 
 use crate::diagnostic::Diagnostic;
 use crate::expand::Expanded;
-use crate::functions::{Energy, Quantity};
+use crate::functions::{Energy, Quantity, Shape};
 use crate::parse::{Domain, ModelFile};
 use crate::symbolic::{
     Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymId, SymKind,
@@ -67,6 +69,15 @@ pub struct Derived {
     pub dissipation: Poly,
     /// R(q) = ∂²D/∂q̇², so that D = ½ q̇ᵀ R q̇ and ∂D/∂q̇ = R q̇.
     pub damping_matrix: Matrix,
+    /// The generalized force of each `[forces]` entry, then of each shorthand input: what
+    /// a diagnostic about τ points at.
+    pub applied_forces: Vec<Vec<Poly>>,
+    /// Coordinate symbols, in order.
+    pub coordinate_symbols: Vec<SymId>,
+    /// Velocity symbols, in coordinate order.
+    pub velocity_symbols: Vec<SymId>,
+    /// Input symbols, in input order.
+    pub input_symbols: Vec<SymId>,
 }
 
 impl Derived {
@@ -177,8 +188,11 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         generalized_forces_by_velocities: applied.by_velocities,
         dissipation,
         damping_matrix: applied.damping,
+        applied_forces: forces,
+        coordinate_symbols: coordinates,
+        velocity_symbols: applied.velocity_symbols,
+        input_symbols: inputs,
     };
-    check_at_sample_states(model, &derived)?;
     Ok(derived)
 }
 
@@ -264,6 +278,7 @@ struct AppliedQuantities {
     damping: Matrix,
     by_coordinates: Matrix,
     by_velocities: Matrix,
+    velocity_symbols: Vec<SymId>,
 }
 
 impl AppliedForces<'_> {
@@ -361,6 +376,7 @@ impl AppliedForces<'_> {
             damping,
             by_coordinates,
             by_velocities,
+            velocity_symbols,
         })
     }
 }
@@ -504,26 +520,114 @@ pub(crate) fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Refuses a model whose M is not positive definite at a sample state, or whose T or V is
-/// not a real number at any of them, with the default parameters.
-fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnostic> {
-    let alg = &d.algebra;
+/// The quantities the generated code computes, each checked to be finite at every sample
+/// state, at rest and moving, in this order (so the first failure reported is the one
+/// closest to its cause).
+const CHECKED: &[Quantity] = &[
+    Quantity::KineticEnergy,
+    Quantity::MassMatrix,
+    Quantity::MassMatrixDot,
+    Quantity::CoriolisMatrix,
+    Quantity::PotentialEnergy,
+    Quantity::GravityVector,
+    Quantity::GravityJacobian,
+    Quantity::InverseDynamicsByCoordinates,
+    Quantity::InverseDynamicsByVelocities,
+    Quantity::Dissipation,
+    Quantity::DampingMatrix,
+    Quantity::InputMatrix,
+    Quantity::GeneralizedForces,
+    Quantity::GeneralizedForcesByCoordinates,
+    Quantity::GeneralizedForcesByVelocities,
+];
+
+/// One state the physics is checked at: q, q̇, q̈ and u.
+struct SampleState {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    u: Vec<f64>,
+}
+
+impl SampleState {
+    /// Sample `s`, moving or at rest (q̇ = 0: drag and friction laws are most often
+    /// singular there, and equilibria are where a model is linearised).
+    fn new(model: &ModelFile, domains: &[&Domain], s: usize, moving: bool) -> SampleState {
+        let q = sample_state(domains, s);
+        let n = q.len();
+        // velocities and accelerations of either sign and unequal sizes, so that no
+        // velocity-dependent term cancels by symmetry
+        let wave = |k: usize, phase: f64| {
+            let u = (0.5 + 0.618_033_988_749_894_9 * (s + 1) as f64 + phase * k as f64).fract();
+            2.0 * u - 1.0
+        };
+        let qd = if moving {
+            (0..n).map(|i| wave(i, std::f64::consts::FRAC_1_SQRT_2)).collect()
+        } else {
+            vec![0.0; n]
+        };
+        let qdd = (0..n).map(|i| wave(i, 0.302_775_637)).collect();
+        let u = model
+            .input_names()
+            .iter()
+            .enumerate()
+            .map(|(k, _)| {
+                let x = 0.5 + 0.5 * wave(k, 0.236_067_977);
+                let decl = model.inputs.get(k);
+                match (decl.and_then(|d| d.min), decl.and_then(|d| d.max)) {
+                    (Some(lo), Some(hi)) => lo + (hi - lo) * x,
+                    (Some(lo), None) => lo + x,
+                    (None, Some(hi)) => hi - x,
+                    (None, None) => 2.0 * x - 1.0,
+                }
+            })
+            .collect();
+        SampleState { q, qd, qdd, u }
+    }
+
+    /// How diagnostics show it.
+    fn shown(&self, model: &ModelFile) -> String {
+        let mut out = format!("q = ({})", shown(model, &self.q));
+        if self.qd.iter().all(|&v| v == 0.0) {
+            out.push_str(" at rest");
+        } else {
+            out.push_str(&format!(", q̇ = ({})", numbers(&self.qd)));
+        }
+        if !self.u.is_empty() {
+            let inputs: Vec<String> = model
+                .input_names()
+                .iter()
+                .zip(&self.u)
+                .map(|(name, v)| format!("{name} = {v:.4}"))
+                .collect();
+            out.push_str(&format!(", u = ({})", inputs.join(", ")));
+        }
+        out
+    }
+}
+
+/// Refuses a model, with the default parameters, whose generated quantities are not all
+/// finite at every sample state (at rest and moving), whose M is not positive definite at
+/// one, whose D is not positive semidefinite at one, or whose inputs cannot be told apart
+/// at one. Run after the simplify stage, so that a constant beyond `f64` is named there,
+/// as the constant it is, before it shows here as an infinite value.
+pub fn check_at_sample_states(model: &ModelFile, d: &mut Derived) -> Result<(), Diagnostic> {
     let domains: Vec<&Domain> = model.coordinates.iter().map(|c| &c.domain).collect();
-    let mut real_potential = false;
+    let n = d.coordinates();
+    for s in 0..SAMPLE_STATES {
+        for moving in [false, true] {
+            let state = SampleState::new(model, &domains, s, moving);
+            check_finite(model, d, &state)?;
+        }
+    }
     let mut first_bad_mass: Option<(Vec<f64>, &'static str)> = None;
     for s in 0..SAMPLE_STATES {
-        let q = sample_state(&domains, s);
-        let mut evaluator = Evaluator::new(alg, symbol_values(model, d, &q));
-        // an infinite value is a constant beyond f64, which the simplify stage names
-        if !evaluator.poly(&d.potential_energy).is_nan() {
-            real_potential = true;
-        }
-        if first_bad_mass.is_some() {
-            continue;
-        }
+        let state = SampleState::new(model, &domains, s, false);
+        let q = &state.q;
+        let mut evaluator = Evaluator::new(&d.algebra, symbol_values(model, d, &state));
         let mass = values(&mut evaluator, &d.mass_matrix);
         if let Some(why) = not_positive_definite(&mass) {
-            first_bad_mass = Some((q, why));
+            first_bad_mass.get_or_insert((q.clone(), why));
             continue;
         }
         let damping = values(&mut evaluator, &d.damping_matrix);
@@ -532,48 +636,157 @@ fn check_at_sample_states(model: &ModelFile, d: &Derived) -> Result<(), Diagnost
                 model.dissipation.as_ref().map_or(model.kinetic.span, |e| e.span),
                 format!(
                     "D is not positive semidefinite in the velocities at q = ({}) with the default parameters: it would feed energy in instead of dissipating it",
-                    shown(model, &q)
+                    shown(model, q)
                 ),
             ));
         }
         let input = values(&mut evaluator, &d.input_matrix);
-        if let Some(j) = dependent_column(&input) {
+        if let Some(dependent) = dependent_column(&input) {
             let names = model.input_names();
+            let (j, why) = match dependent {
+                DependentColumn::Zero(j) => (
+                    j,
+                    "is zero there, so the input has no effect on the motion".to_owned(),
+                ),
+                DependentColumn::Combination(j) => (
+                    j,
+                    format!(
+                        "is a combination of the columns of {} there, so the inputs cannot be told apart by their effect",
+                        names[..j]
+                            .iter()
+                            .map(|n| format!("`{n}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                ),
+            };
             return Err(model.error(
                 input_span(model, j),
                 format!(
-                    "ambiguous actuation: the input map's column of `{}` is a combination of the columns of {} at q = ({}), so the inputs cannot be told apart by their effect",
+                    "ambiguous actuation: the input map's column of `{}` at q = ({}) {why}",
                     names[j],
-                    names[..j].iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "),
-                    shown(model, &q)
+                    shown(model, q)
                 ),
             ));
         }
     }
     if let Some((q, why)) = first_bad_mass {
-        let state: Vec<String> = model
-            .coordinates
-            .iter()
-            .zip(&q)
-            .map(|(c, v)| format!("{} = {v:.4}", c.name.text))
-            .collect();
         return Err(model.error(
             model.kinetic.span,
             format!(
                 "M is {why} at q = ({}) with the default parameters, so T is not a positive definite quadratic form there; give every coordinate inertia, or narrow the domains",
-                state.join(", ")
+                shown(model, &q)
             ),
         ));
     }
-    if !real_potential {
-        return Err(model.error(
-            model.potential.span,
-            format!(
-                "V is not a real number at any of {SAMPLE_STATES} states sampled in the domain (a square root of a negative number, or a division by zero?)"
-            ),
-        ));
-    }
+    debug_assert_eq!(n, model.coordinates.len());
     Ok(())
+}
+
+/// The first entry of [`CHECKED`] that is not finite at `state`, reported where it comes
+/// from in the model file.
+fn check_finite(model: &ModelFile, d: &mut Derived, state: &SampleState) -> Result<(), Diagnostic> {
+    let n = d.coordinates();
+    let values = symbol_values(model, d, state);
+    let mut evaluator = Evaluator::new(&d.algebra, values.clone());
+    let mut bad = None;
+    'search: for &quantity in CHECKED {
+        let (rows, cols) = match quantity.shape() {
+            Shape::Scalar => (1, 1),
+            Shape::Vector => (n, 1),
+            Shape::Symmetric | Shape::Square => (n, n),
+            Shape::InputColumns => (n, d.inputs),
+        };
+        for row in 0..rows {
+            for col in 0..cols {
+                let v = evaluator.poly(d.entry(quantity, row, col));
+                if !v.is_finite() {
+                    bad = Some((quantity, row, col, v));
+                    break 'search;
+                }
+            }
+        }
+    }
+    let Some((quantity, row, col, value)) = bad else {
+        return Ok(());
+    };
+    let entry = match quantity.shape() {
+        Shape::Scalar => String::new(),
+        Shape::Vector => format!("[{row}]"),
+        _ => format!("[{row}][{col}]"),
+    };
+    let what = if value.is_nan() {
+        "not a real number"
+    } else {
+        "infinite"
+    };
+    let (span, source) = source_of(model, d, quantity, row, col, &values);
+    Err(model.error(
+        span,
+        format!(
+            "{}{entry} is {what} at {} with the default parameters{source}; the generated code would return it as a result (a square root or power of a negative number, a division by zero, or a value beyond f64?)",
+            quantity.symbol(),
+            state.shown(model),
+        ),
+    ))
+}
+
+/// Where a quantity that is not finite comes from: T, V, D, or the first force whose own
+/// contribution (or its derivative, for the Jacobians of τ) is not finite there.
+fn source_of(
+    model: &ModelFile,
+    d: &mut Derived,
+    quantity: Quantity,
+    row: usize,
+    col: usize,
+    values: &[f64],
+) -> (crate::diagnostic::Span, String) {
+    match quantity.energy() {
+        Energy::Kinetic => return (model.kinetic.span, String::new()),
+        Energy::Potential => return (model.potential.span, String::new()),
+        Energy::Applied => {}
+    }
+    let dissipation = |model: &ModelFile, from: &str| {
+        model
+            .dissipation
+            .as_ref()
+            .map(|e| (e.span, from.to_owned()))
+    };
+    if matches!(quantity, Quantity::Dissipation | Quantity::DampingMatrix)
+        && let Some(found) = dissipation(model, "")
+    {
+        return found;
+    }
+    let by = match quantity {
+        Quantity::GeneralizedForcesByCoordinates => Some(d.coordinate_symbols[col]),
+        Quantity::GeneralizedForcesByVelocities => Some(d.velocity_symbols[col]),
+        Quantity::InputMatrix => Some(d.input_symbols[col]),
+        _ => None,
+    };
+    for (f, declared) in model.forces.iter().enumerate() {
+        let q = d.applied_forces[f][row].clone();
+        let contribution = match by {
+            Some(s) => d.algebra.diff(&q, s).unwrap_or(q),
+            None => q,
+        };
+        if !Evaluator::new(&d.algebra, values.to_vec())
+            .poly(&contribution)
+            .is_finite()
+        {
+            return (
+                declared.value().span,
+                format!(" (from force `{}`)", declared.name.text),
+            );
+        }
+    }
+    dissipation(model, " (from D)").unwrap_or((crate::generate::applied_span(model), String::new()))
+}
+
+fn numbers(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:.4}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The entries of a matrix of polynomials at the evaluator's point.
@@ -620,33 +833,41 @@ fn not_positive_semidefinite(m: &[Vec<f64>]) -> bool {
     not_positive_definite(&shifted) == Some("indefinite")
 }
 
-/// The first column of `b` (rows of a matrix) that is a linear combination of the columns
-/// before it, by Gram–Schmidt with a tolerance relative to the column's own norm.
-fn dependent_column(b: &[Vec<f64>]) -> Option<usize> {
+/// A column of B that adds nothing to the columns before it.
+enum DependentColumn {
+    /// Column j is zero.
+    Zero(usize),
+    /// Column j is a linear combination of the columns before it.
+    Combination(usize),
+}
+
+/// The first column of `b` (rows of a matrix, all entries finite) that is zero or a linear
+/// combination of the columns before it, by Gram–Schmidt with a tolerance relative to the
+/// column's own norm.
+fn dependent_column(b: &[Vec<f64>]) -> Option<DependentColumn> {
     let columns = b.first().map_or(0, Vec::len);
     let mut basis: Vec<Vec<f64>> = Vec::new();
     for j in 0..columns {
         let mut v: Vec<f64> = b.iter().map(|row| row[j]).collect();
-        if v.iter().any(|x| !x.is_finite()) {
-            return None;
-        }
         let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm == 0.0 {
+            return Some(DependentColumn::Zero(j));
+        }
         for e in &basis {
             let p: f64 = v.iter().zip(e).map(|(a, b)| a * b).sum();
             v.iter_mut().zip(e).for_each(|(a, b)| *a -= p * b);
         }
         let rest = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if rest <= 1e-9 * norm || norm == 0.0 {
-            return Some(j);
+        if rest <= 1e-9 * norm {
+            return Some(DependentColumn::Combination(j));
         }
         basis.push(v.iter().map(|x| x / rest).collect());
     }
     None
 }
 
-/// The value of every symbol of `d`'s algebra at coordinates `q` and default parameters
-/// (velocities 0; they do not enter M or V).
-fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
+/// The value of every symbol of `d`'s algebra at `state` with the default parameters.
+fn symbol_values(model: &ModelFile, d: &Derived, state: &SampleState) -> Vec<f64> {
     let alg = &d.algebra;
     let base: Vec<f64> = model.parameters.iter().map(|p| p.value).collect();
     let mut parameters = base.clone();
@@ -656,13 +877,13 @@ fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
         values.clear();
         values.extend(
             (0..count).map(|i| match alg.sym(crate::symbolic::SymId(i as u32)).kind {
-                SymKind::Coordinate(k) => q[k],
+                SymKind::Coordinate(k) => state.q[k],
+                SymKind::Velocity(k) => state.qd[k],
+                SymKind::Acceleration(k) => state.qdd[k],
+                SymKind::Input(k) => state.u[k],
                 SymKind::Parameter(k) => parameters.get(k).copied().unwrap_or(f64::NAN),
                 SymKind::Pi => std::f64::consts::PI,
-                SymKind::Velocity(_)
-                | SymKind::Acceleration(_)
-                | SymKind::Input(_)
-                | SymKind::Local => 0.0,
+                SymKind::Local => 0.0,
             }),
         );
     };
@@ -680,12 +901,8 @@ fn symbol_values(model: &ModelFile, d: &Derived, q: &[f64]) -> Vec<f64> {
 /// pivot tolerance relative to the largest diagonal entry.
 fn not_positive_definite(m: &[Vec<f64>]) -> Option<&'static str> {
     let n = m.len();
-    if m.iter().flatten().any(|x| x.is_nan()) {
+    if m.iter().flatten().any(|x| !x.is_finite()) {
         return Some("not a real matrix");
-    }
-    // an infinite entry is a constant beyond f64, which the simplify stage names
-    if m.iter().flatten().any(|x| x.is_infinite()) {
-        return None;
     }
     let scale = (0..n).map(|i| m[i][i].abs()).fold(0.0, f64::max);
     let mut l = vec![vec![0.0; n]; n];

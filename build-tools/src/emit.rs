@@ -998,16 +998,23 @@ impl<'a> Printer<'a> {
                 quote! { #x.simd_powf(lit::<Real>(#e)) }
             }
             Node::Apply(f, x) => {
-                let x = self.operand(*x);
-                let method = format_ident!(
-                    "{}",
-                    match f {
-                        Elementary::Tanh => "simd_tanh",
-                        Elementary::Exp => "simd_exp",
-                        Elementary::Abs => "simd_abs",
-                        Elementary::Sign => "simd_signum",
+                let method = match f {
+                    Elementary::Tanh => "simd_tanh",
+                    Elementary::Exp => "simd_exp",
+                    Elementary::Abs => "simd_abs",
+                    Elementary::Sign => "simd_signum",
+                    // not methods of SimdRealField: the runtime defines them for every lane
+                    Elementary::RootOfSquares => {
+                        let x = self.expr(*x);
+                        return quote! { ::crane_models::runtime::root_of_squares(#x) };
                     }
-                );
+                    Elementary::ReciprocalRootOfSquares => {
+                        let x = self.expr(*x);
+                        return quote! { ::crane_models::runtime::reciprocal_root_of_squares(#x) };
+                    }
+                };
+                let x = self.operand(*x);
+                let method = format_ident!("{method}");
                 quote! { #x.#method() }
             }
             Node::Recip(x) => {

@@ -225,11 +225,12 @@ impl Expander<'_> {
     }
 
     fn has_velocity(&self, v: &Value) -> bool {
-        match v {
-            Value::Scalar(p) => self.poly_has_velocity(p),
-            Value::Vector(v) => v.iter().any(|p| self.poly_has_velocity(p)),
-            Value::Matrix(m) => m.iter().flatten().any(|p| self.poly_has_velocity(p)),
-        }
+        value_polys(v).any(|p| self.poly_has_velocity(p))
+    }
+
+    fn has_input(&self, v: &Value) -> bool {
+        let inputs: Vec<SymId> = self.inputs.iter().map(|i| i.0).collect();
+        value_polys(v).any(|p| self.alg.depends_on(p, &|s| inputs.contains(&s)))
     }
 
     fn eval_scalar(&mut self, e: &Expr, what: &str) -> Res<Poly> {
@@ -243,16 +244,21 @@ impl Expander<'_> {
     }
 
     fn eval_potential(&mut self, e: &Expr) -> Res<Poly> {
-        if let Some(span) = self.first_velocity_use(e) {
+        let v = self.eval_scalar(e, "V")?;
+        if self.poly_has_velocity(&v) {
+            let span = self.first_velocity_use(e).unwrap_or(e.span);
             return Err(self.err(
                 span,
                 "V must not depend on velocities: the potential energy is a function of q only",
             ));
         }
-        self.eval_scalar(e, "V")
+        Ok(v)
     }
 
-    /// The span of the first `dot(...)` or velocity-dependent definition used in `e`.
+    /// Where in `e`, whose value has velocities, they come from: the first `dot(...)`,
+    /// `dt(...)` of something that moves, or definition with velocities. Whether a value
+    /// has velocities is always decided on the expanded value; this only points at the
+    /// cause, so a `dt` of a constant (which is zero) is not blamed.
     fn first_velocity_use(&self, e: &Expr) -> Option<Span> {
         match &e.kind {
             ExprKind::Number(_) => None,
@@ -271,14 +277,40 @@ impl Expander<'_> {
             ExprKind::Power(a, b) | ExprKind::Index(a, b) => self
                 .first_velocity_use(a)
                 .or_else(|| self.first_velocity_use(b)),
-            ExprKind::Call { name, args, .. } => {
-                if name == "dot" {
-                    Some(e.span)
-                } else {
-                    args.iter().find_map(|a| self.first_velocity_use(a))
-                }
-            }
+            ExprKind::Call { name, args, .. } => match name.as_str() {
+                "dot" => Some(e.span),
+                "dt" if args.iter().any(|a| self.mentions_coordinate(a)) => Some(e.span),
+                _ => args.iter().find_map(|a| self.first_velocity_use(a)),
+            },
             ExprKind::List(items) => items.iter().find_map(|a| self.first_velocity_use(a)),
+        }
+    }
+
+    /// Whether `e` names a coordinate, directly or through a definition (so `dt(e)` may
+    /// be nonzero).
+    fn mentions_coordinate(&self, e: &Expr) -> bool {
+        match &e.kind {
+            ExprKind::Number(_) => false,
+            ExprKind::Name(n) => match self.names.get(n.as_str()) {
+                Some(Binding::Coordinate(_)) => true,
+                Some(Binding::Definition(i)) => {
+                    let coordinates: Vec<SymId> = self.coordinates.iter().map(|c| c.0).collect();
+                    self.definitions[*i].as_ref().is_none_or(|(value, _)| {
+                        value_polys(value)
+                            .any(|p| self.alg.depends_on(p, &|s| coordinates.contains(&s)))
+                    })
+                }
+                _ => false,
+            },
+            ExprKind::Neg(a) => self.mentions_coordinate(a),
+            ExprKind::Sum(operands) | ExprKind::Product(operands) => {
+                operands.iter().any(|(_, a)| self.mentions_coordinate(a))
+            }
+            ExprKind::Power(a, b) | ExprKind::Index(a, b) => {
+                self.mentions_coordinate(a) || self.mentions_coordinate(b)
+            }
+            ExprKind::Call { args, .. } => args.iter().any(|a| self.mentions_coordinate(a)),
+            ExprKind::List(items) => items.iter().any(|a| self.mentions_coordinate(a)),
         }
     }
 
@@ -397,10 +429,11 @@ impl Expander<'_> {
                         format!("the force of `{label}` must be a 3-vector"),
                     ));
                 };
-                if let Some(span) = self.first_velocity_use(point) {
+                let p = self.eval_vector(point, "at")?;
+                if p.iter().any(|pk| self.poly_has_velocity(pk)) {
+                    let span = self.first_velocity_use(point).unwrap_or(point.span);
                     return Err(self.err(span, format!("the point `{label}` acts at must not depend on velocities: it is a position p(q)")));
                 }
-                let p = self.eval_vector(point, "at")?;
                 // Q_i = F · ∂p/∂q_i
                 let by: Vec<SymId> = self.coordinates.iter().map(|c| c.0).collect();
                 q = self
@@ -855,6 +888,11 @@ impl Expander<'_> {
                 if self.has_velocity(&v) {
                     return Err(self.err(args[0].span, "`dt` of an expression with velocities would need accelerations; T and V cannot use them"));
                 }
+                // dt is the chain rule through q alone: an input's rate of change is not
+                // known to the model, so dt of one would silently be zero
+                if self.has_input(&v) {
+                    return Err(self.err(args[0].span, "`dt` of an expression with inputs: the model knows no rate of change of an input (dt differentiates through the coordinates only); declare the rate as an input of its own"));
+                }
                 self.time_derivative(v).map_err(|e| self.alg_err(span, e))
             }
             Builtin::Abs | Builtin::Tanh | Builtin::Exp => {
@@ -870,6 +908,15 @@ impl Expander<'_> {
                     .map_err(|e| self.alg_err(span, e))
             }
             Builtin::Integrate => self.integrate(args, span),
+            Builtin::Norm => {
+                let v = self.eval_vector(&args[0], "norm")?;
+                let squares = self.inner(&v, &v).map_err(|e| self.alg_err(span, e))?;
+                self.root_of_squares(&squares, span)
+            }
+            Builtin::Sqrt if is_sum_of_squares(&args[0]) => {
+                let squares = self.eval_scalar(&args[0], "the argument of `sqrt`")?;
+                self.root_of_squares(&squares, span)
+            }
             Builtin::Sin | Builtin::Cos | Builtin::Sqrt => {
                 let u = self.eval_scalar(&args[0], &format!("the argument of `{name}`"))?;
                 let value = match info.builtin {
@@ -986,6 +1033,26 @@ impl Expander<'_> {
         })
     }
 
+    /// √(a sum of squares), as [`Elementary::RootOfSquares`]: its expanded form can round
+    /// below zero, and its derivative must exist where the sum vanishes (a still payload
+    /// under quadratic drag).
+    /// Of parameters alone the sum is computed as written, from squares, and cannot round
+    /// below zero: there it stays a plain square root.
+    fn root_of_squares(&mut self, squares: &Poly, span: Span) -> Res<Value> {
+        let states: Vec<SymId> = self
+            .coordinates
+            .iter()
+            .chain(&self.velocities)
+            .map(|c| c.0)
+            .collect();
+        let value = if self.alg.depends_on(squares, &|s| states.contains(&s)) {
+            self.alg.apply(Elementary::RootOfSquares, squares)
+        } else {
+            self.alg.sqrt(squares)
+        };
+        value.map(Value::Scalar).map_err(|e| self.alg_err(span, e))
+    }
+
     fn eval_vector(&mut self, e: &Expr, func: &str) -> Res<[Poly; 3]> {
         match self.eval(e)? {
             Value::Vector(v) => Ok(*v),
@@ -1039,6 +1106,30 @@ impl Expander<'_> {
             }
         }
         Ok(acc)
+    }
+}
+
+/// Whether `e` is written as a sum of squares: `norm2(v)`, or terms that are each a
+/// square (`a^2`) or such a sum again, added, never subtracted.
+fn is_sum_of_squares(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Call { name, .. } => name == "norm2",
+        ExprKind::Power(_, exponent) => {
+            matches!(&exponent.kind, ExprKind::Number(c) if *c == Coef::from_integer(2.into()))
+        }
+        ExprKind::Sum(terms) => terms
+            .iter()
+            .all(|(minus, term)| !*minus && is_sum_of_squares(term)),
+        _ => false,
+    }
+}
+
+/// Every entry of a value.
+fn value_polys(v: &Value) -> Box<dyn Iterator<Item = &Poly> + '_> {
+    match v {
+        Value::Scalar(p) => Box::new(std::iter::once(p)),
+        Value::Vector(v) => Box::new(v.iter()),
+        Value::Matrix(m) => Box::new(m.iter().flatten()),
     }
 }
 

@@ -4,13 +4,13 @@
 //! function from its input to its output, and this module only chains them;
 //! [`update`] writes or checks the generated directory, in one function with a [`Mode`].
 
-use crate::derive::derive;
+use crate::derive::{Derived, check_at_sample_states, derive};
 use crate::diagnostic::{Diagnostic, Span};
 use crate::emit::{emit_model, emit_registry, model_tokens};
 use crate::expand::expand;
 use crate::functions::Energy;
 use crate::parse::{ModelFile, parse_model};
-use crate::simplify::{LoweringError, OpCounts, Programs, simplify};
+use crate::simplify::{LoweringError, OpCounts, Programs, has_constant_out_of_range, simplify};
 use std::path::{Path, PathBuf};
 
 /// One model's generated module and what it took.
@@ -27,28 +27,62 @@ pub struct Generated {
     pub work: u64,
 }
 
-/// Runs parse → expand → derive → simplify on one model file: the parsed model and one
-/// program per generated function, ready to emit.
+/// Runs parse → expand → derive → simplify on one model file, then checks the derived
+/// quantities at sample states: the parsed model and one program per generated function,
+/// ready to emit.
 pub(crate) fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
     let text = text.replace("\r\n", "\n");
     let model = parse_model(path, &text)?;
     let expanded = expand(&model)?;
-    let derived = derive(&model, expanded)?;
-    let programs = simplify(&derived).map_err(|e| lowering_error(&model, &e))?;
+    let mut derived = derive(&model, expanded)?;
+    let programs = simplify(&derived).map_err(|e| lowering_error(&model, &mut derived, &e))?;
+    check_at_sample_states(&model, &mut derived)?;
     Ok((model, programs))
 }
 
-fn lowering_error(model: &ModelFile, e: &LoweringError) -> Diagnostic {
+fn lowering_error(model: &ModelFile, derived: &mut Derived, e: &LoweringError) -> Diagnostic {
     let span = match e.quantity.energy() {
         Energy::Kinetic => model.kinetic.span,
         Energy::Potential => model.potential.span,
-        Energy::Applied => applied_span(model),
+        Energy::Applied => applied_source(model, derived).unwrap_or_else(|| applied_span(model)),
     };
     model.error(span, e.to_string())
 }
 
-/// Where a diagnostic about D or the applied forces points: D, else the first force.
-fn applied_span(model: &ModelFile) -> crate::diagnostic::Span {
+/// The first of D and the forces (in file order) that holds a constant beyond `f64`, in
+/// itself or in one of its derivatives by q, q̇ or u.
+fn applied_source(model: &ModelFile, derived: &mut Derived) -> Option<Span> {
+    let alg = &mut derived.algebra;
+    let by: Vec<_> = derived
+        .coordinate_symbols
+        .iter()
+        .chain(&derived.velocity_symbols)
+        .chain(&derived.input_symbols)
+        .copied()
+        .collect();
+    let mut out_of_range = |p: &crate::symbolic::Poly| {
+        has_constant_out_of_range(alg, p)
+            || by.iter().any(|&s| {
+                alg.diff(p, s)
+                    .is_ok_and(|dp| has_constant_out_of_range(alg, &dp))
+            })
+    };
+    if let Some(d) = &model.dissipation
+        && out_of_range(&derived.dissipation)
+    {
+        return Some(d.span);
+    }
+    model
+        .forces
+        .iter()
+        .zip(&derived.applied_forces)
+        .find(|(_, q)| q.iter().any(&mut out_of_range))
+        .map(|(f, _)| f.value().span)
+}
+
+/// Where a diagnostic about D or the applied forces points when nothing more precise is
+/// known: D, else the first force.
+pub(crate) fn applied_span(model: &ModelFile) -> crate::diagnostic::Span {
     model
         .dissipation
         .as_ref()

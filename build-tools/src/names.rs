@@ -319,8 +319,67 @@ pub(crate) fn check_model_id(id: &str) -> Option<String> {
     if RUST_KEYWORDS.contains(&id) || id == "registry" || id == "mod" {
         return Some(format!("model file name `{id}` is reserved"));
     }
+    if CRATES.contains(&id) {
+        return Some(format!(
+            "model file name `{id}` is the name of a crate that code using the models can see; a module of that name would make `{id}::...` ambiguous there, so choose another name"
+        ));
+    }
     None
 }
+
+/// Crates whose names a model module must not take: the standard ones, the workspace's own
+/// and every direct dependency of a workspace crate (a test holds this list to the
+/// manifests), and the ones a crate using `model!` is likeliest to have.
+pub(crate) const CRATES: &[&str] = &[
+    // the standard library and the compiler's built-in crates
+    "std",
+    "core",
+    "alloc",
+    "proc_macro",
+    "test",
+    // the workspace
+    "build_tools",
+    "crane_cli",
+    "crane_derive",
+    "crane_models",
+    "crane_sim",
+    "crane_tests",
+    "inline_crane",
+    // direct dependencies of the workspace's crates
+    "clap",
+    "indexmap",
+    "indicatif",
+    "libloading",
+    "nalgebra",
+    "num_bigint",
+    "num_dual",
+    "num_integer",
+    "num_rational",
+    "num_traits",
+    "plotters",
+    "prettyplease",
+    "proc_macro2",
+    "proptest",
+    "quote",
+    "serde",
+    "serde_json",
+    "simba",
+    "similar",
+    "stacker",
+    "syn",
+    "toml",
+    "trybuild",
+    // what numerical Rust code commonly depends on beside them
+    "approx",
+    "ndarray",
+    "num",
+    "num_complex",
+    "rand",
+    "rayon",
+    "thiserror",
+    "anyhow",
+    "wide",
+];
 
 #[cfg(test)]
 mod tests {
@@ -342,5 +401,37 @@ mod tests {
         assert!(check_type_name("Crane3d").is_none());
         assert!(check_model_id("knuckle_boom_crane").is_none());
         assert!(check_model_id("Bad-Name").is_some());
+        assert!(check_model_id("nalgebra").is_some());
+    }
+
+    /// Every crate a workspace manifest depends on is a name no model file may take.
+    #[test]
+    fn every_dependency_of_the_workspace_is_a_reserved_model_id() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let workspace: toml::Table =
+            toml::from_str(&std::fs::read_to_string(root.join("Cargo.toml")).unwrap()).unwrap();
+        let members = workspace["workspace"]["members"].as_array().unwrap();
+        let mut missing = Vec::new();
+        for member in members {
+            let dir = root.join(member.as_str().unwrap());
+            let manifest: toml::Table =
+                toml::from_str(&std::fs::read_to_string(dir.join("Cargo.toml")).unwrap()).unwrap();
+            let name = manifest["package"]["name"]
+                .as_str()
+                .unwrap()
+                .replace('-', "_");
+            let mut names = vec![name];
+            for table in ["dependencies", "dev-dependencies", "build-dependencies"] {
+                if let Some(deps) = manifest.get(table).and_then(|t| t.as_table()) {
+                    names.extend(deps.keys().map(|k| k.replace('-', "_")));
+                }
+            }
+            for name in names {
+                if check_model_id(&name).is_none() {
+                    missing.push(format!("{name} (of {})", member.as_str().unwrap()));
+                }
+            }
+        }
+        assert!(missing.is_empty(), "add to names::CRATES: {missing:?}");
     }
 }

@@ -100,6 +100,20 @@ impl std::fmt::Display for LoweringError {
     }
 }
 
+/// Whether `p` holds, in a coefficient or inside a function's argument, a constant that no
+/// `f64` can hold: how a diagnostic finds which force of a model a lowering error is in.
+pub(crate) fn has_constant_out_of_range(alg: &Algebra, p: &Poly) -> bool {
+    p.terms().iter().any(|(m, c)| {
+        Constant::new(c).is_none()
+            || m.factors().iter().any(|&(a, _)| match alg.atom(a) {
+                Atom::Sym(_) => false,
+                Atom::Sin(u) | Atom::Cos(u) | Atom::Root(u, _) | Atom::Apply(_, u) => {
+                    has_constant_out_of_range(alg, u)
+                }
+            })
+    })
+}
+
 /// A nonzero rational in scientific notation with two significant digits, e.g. `3.0e308`.
 fn scientific(c: &Coef) -> String {
     let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len() as i64;
@@ -500,8 +514,8 @@ struct Lowering<'a> {
     atoms: HashMap<AtomId, NodeId>,
     /// What is being lowered, for errors.
     quantity: Quantity,
-    /// The first constant that has no `f64` value.
-    out_of_range: Option<String>,
+    /// The first constant beyond `f64`, and the quantity it is in.
+    out_of_range: Option<(Quantity, String)>,
     /// Terms factored so far, charged to the budget when the program is finished.
     work: u64,
 }
@@ -603,7 +617,7 @@ impl<'a> Lowering<'a> {
             kind: LoweringErrorKind::Budget(e),
         };
         budget.charge(self.work).map_err(over_budget)?;
-        if let Some(value) = self.out_of_range {
+        if let Some((quantity, value)) = self.out_of_range {
             return Err(LoweringError {
                 quantity,
                 kind: LoweringErrorKind::ConstantOutOfRange { value },
@@ -621,7 +635,9 @@ impl<'a> Lowering<'a> {
         match Constant::new(&c) {
             Some(k) => self.intern(Node::Num(k)),
             None => {
-                self.out_of_range.get_or_insert_with(|| scientific(&c));
+                let quantity = self.quantity;
+                self.out_of_range
+                    .get_or_insert_with(|| (quantity, scientific(&c)));
                 // the program is refused in `finish`; any node keeps the lowering going
                 self.intern(Node::Input(Input::Pi))
             }

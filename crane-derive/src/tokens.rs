@@ -66,7 +66,25 @@ fn walk(
     cursor: &mut Position,
     layout: &mut Layout,
 ) -> Result<(), (Span, String)> {
-    for tree in stream {
+    let mut trees = stream.into_iter().peekable();
+    while let Some(tree) = trees.next() {
+        // `///` and `//!` comments reach a macro as `#[doc = "..."]` and `#![doc = "..."]`,
+        // every token at the comment's start; they are comments of the model, not part of it
+        if let TokenTree::Punct(punct) = &tree
+            && punct.as_char() == '#'
+        {
+            let mut ahead = trees.clone();
+            let inner = matches!(ahead.peek(), Some(TokenTree::Punct(p)) if p.as_char() == '!');
+            if inner {
+                ahead.next();
+            }
+            if let Some(TokenTree::Group(group)) = ahead.next()
+                && is_doc_attribute(&group)
+            {
+                trees = ahead;
+                continue;
+            }
+        }
         let (span, text, string_literal) = match tree {
             TokenTree::Group(group) => {
                 let (open, close) = match group.delimiter() {
@@ -91,6 +109,12 @@ fn walk(
         place(span, &text, string_literal, cursor, layout)?;
     }
     Ok(())
+}
+
+/// Whether `group` is the `[doc = "..."]` of a doc comment.
+fn is_doc_attribute(group: &proc_macro2::Group) -> bool {
+    group.delimiter() == Delimiter::Bracket
+        && matches!(group.stream().into_iter().next(), Some(TokenTree::Ident(i)) if i == "doc")
 }
 
 /// Appends `text` at the source position of `span`, padding from `cursor`.
@@ -216,6 +240,17 @@ mod tests {
                 .to_string();
             assert_eq!(from_tokens, from_file, "{}", file.display());
         }
+    }
+
+    #[test]
+    fn doc_comments_in_the_token_form_are_comments() {
+        let source =
+            "//! a crane\n[model]\n/// the type\nname = \"X\"\n\n[energy]\nT = \"m*dot(x)^2\"\n";
+        let layout = laid_out(source);
+        let expected = "\n[model]\n\nname = \"X\"\n\n[energy]\nT = \"m*dot(x)^2\"";
+        assert_eq!(layout.text.trim_end(), expected);
+        // a `#` that is not a doc attribute is still laid out, for the parser to refuse
+        assert!(laid_out("a = 1\n# b").text.contains('#'));
     }
 
     #[test]

@@ -118,3 +118,95 @@ fn token_form_matches_the_string_form() {
         TokenPendulum::coordinate_names()
     );
 }
+
+// A crane with quadratic payload drag, written as a user would from the docs: as
+// `sqrt(norm2(v))*v` (a sum of squares under a root) and with `norm`. Both must give finite
+// forces and derivatives at rest, where a plain square root divides by zero, so the crane
+// can be linearised at its equilibria.
+crane_derive::model!(
+    drag_crane,
+    r#"
+[model]
+name = "DragCrane"
+title = "Trolley and pendulum with quadratic payload drag"
+source = "inline"
+[coordinates]
+x     = { unit = "m", doc = "trolley" }
+theta = { unit = "rad", domain = "abs(theta) < pi/2", doc = "swing" }
+[parameters]
+m_t = { value = 10, unit = "kg", doc = "trolley mass" }
+m_p = { value = 50, unit = "kg", doc = "payload mass" }
+L   = { value = 3, unit = "m", doc = "rope length" }
+g   = { value = 9.81, unit = "m/s^2", doc = "gravity" }
+c_d = { value = 0.8, unit = "N s^2/m^2", doc = "drag coefficient" }
+w   = { value = 0, unit = "m/s", doc = "wind speed along x" }
+[inputs]
+F = { unit = "N", min = -500, max = 500, doc = "trolley drive" }
+[let]
+p = "[x + L*sin(theta), 0, -L*cos(theta)]"
+v = "dt(p) - [w, 0, 0]"
+[energy]
+T = "m_t/2*dot(x)^2 + m_p/2*norm2(dt(p))"
+V = "m_p*g*p[2]"
+[forces.drive]
+on = "x"
+force = "F"
+[forces.drag_root]
+at = "p"
+force = "-c_d/2*sqrt(norm2(v))*v"
+[forces.drag_norm]
+at = "p"
+force = "-c_d/2*norm(v)*v"
+"#
+);
+
+#[test]
+fn quadratic_drag_is_finite_at_rest_and_its_derivatives_match_finite_differences() {
+    use drag_crane::DragCrane;
+    let p = DragCrane::default_params();
+    let u = [0.0];
+    // at rest: drag and its derivative by q̇ vanish (|v| v has derivative 2|v| = 0)
+    for q in [SVector::from([0.0, 0.0]), SVector::from([1.5, 0.3])] {
+        let rest = SVector::zeros();
+        let tau = DragCrane::generalized_forces(&p, &q, &rest, &u).unwrap();
+        let (by_q, by_qd) = DragCrane::generalized_forces_derivatives(&p, &q, &rest, &u).unwrap();
+        assert!(tau.iter().all(|x| *x == 0.0), "{tau}");
+        assert!(by_q.iter().chain(by_qd.iter()).all(|x| *x == 0.0));
+    }
+    // the hanging equilibrium linearises, with finite A and B
+    let lin = DragCrane::linearize(
+        &p,
+        &SVector::zeros(),
+        &SVector::zeros(),
+        &nalgebra::DVector::from_element(1, 0.0),
+    )
+    .unwrap();
+    assert!(lin.a.iter().chain(lin.b.iter()).all(|x| x.is_finite()));
+    assert_eq!(lin.controllability_rank(), 4);
+    // moving: ∂τ/∂q̇ against central differences of τ; the two drags add up to c_d |v| v
+    let q = SVector::from([0.2, 0.4]);
+    let qd = SVector::from([0.7, -1.1]);
+    let (_, by_qd) = DragCrane::generalized_forces_derivatives(&p, &q, &qd, &u).unwrap();
+    let h = 1e-6;
+    for j in 0..2 {
+        let mut step = SVector::<f64, 2>::zeros();
+        step[j] = h;
+        let plus = DragCrane::generalized_forces(&p, &q, &(qd + step), &u).unwrap();
+        let minus = DragCrane::generalized_forces(&p, &q, &(qd - step), &u).unwrap();
+        let fd = (plus - minus) / (2.0 * h);
+        for i in 0..2 {
+            assert!(
+                (by_qd[(i, j)] - fd[i]).abs() < 1e-6,
+                "{i} {j}: {} {}",
+                by_qd[(i, j)],
+                fd[i]
+            );
+        }
+    }
+    let l = 3.0_f64;
+    let velocity = [qd[0] + l * q[1].cos() * qd[1], l * q[1].sin() * qd[1]];
+    let speed = (velocity[0].powi(2) + velocity[1].powi(2)).sqrt();
+    let tau = DragCrane::generalized_forces(&p, &q, &qd, &u).unwrap();
+    // Q_x = F_x; F = −c_d |v| v with c_d = 0.8
+    assert!((tau[0] + 0.8 * speed * velocity[0]).abs() < 1e-12, "{tau}");
+}

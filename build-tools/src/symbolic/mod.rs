@@ -84,6 +84,14 @@ pub enum Elementary {
     /// `sign(u)`, odd, only as the derivative of `|u|`; its own derivative is zero (it is
     /// constant wherever it is differentiable).
     Sign,
+    /// `√max(u, 0)`: `norm(v)` with u = |v|², and `sqrt` of a sum of squares. Rounding can
+    /// leave an expanded sum of squares slightly negative, where a plain square root is
+    /// NaN; d√u = ½ du · (1/√u), the reciprocal taken as 0 at u ≤ 0, so the derivative
+    /// of |v| is the subgradient 0 at v = 0 (as `abs` takes ±1 at 0).
+    RootOfSquares,
+    /// `1/√u` for u > 0 and 0 for u ≤ 0, only as the derivative of [`Self::RootOfSquares`];
+    /// d(1/√u) = −½ du · (1/√u)³.
+    ReciprocalRootOfSquares,
 }
 
 impl Elementary {
@@ -94,6 +102,8 @@ impl Elementary {
             Elementary::Exp => "exp",
             Elementary::Abs => "abs",
             Elementary::Sign => "sign",
+            Elementary::RootOfSquares => "norm",
+            Elementary::ReciprocalRootOfSquares => "reciprocal_norm",
         }
     }
 
@@ -104,6 +114,14 @@ impl Elementary {
             Elementary::Exp => x.exp(),
             Elementary::Abs => x.abs(),
             Elementary::Sign => x.signum(),
+            Elementary::RootOfSquares => x.max(0.0).sqrt(),
+            Elementary::ReciprocalRootOfSquares => {
+                if x > 0.0 {
+                    1.0 / x.sqrt()
+                } else {
+                    0.0
+                }
+            }
         }
     }
 }
@@ -125,6 +143,8 @@ pub enum AlgebraError {
     TooMuchWork(u64),
     /// The derivation ran past its wall-clock limit.
     TooSlow(Duration),
+    /// A function of a constant whose value no `f64` holds, e.g. `exp(710)`.
+    NotFinite(String),
 }
 
 impl std::fmt::Display for AlgebraError {
@@ -154,6 +174,10 @@ impl std::fmt::Display for AlgebraError {
                 f,
                 "the derivation took longer than {} s; the model is too large to derive",
                 limit.as_secs()
+            ),
+            AlgebraError::NotFinite(value) => write!(
+                f,
+                "{value} has no finite f64 value (f64 reaches to about 1.8e308)"
             ),
         }
     }
@@ -476,16 +500,32 @@ impl Algebra {
     /// it, and a constant argument of `abs` or `sign` is evaluated exactly.
     pub(crate) fn apply(&mut self, f: Elementary, u: &Poly) -> Result<Poly, AlgebraError> {
         if let Some(c) = u.as_constant() {
+            let positive = c.is_positive();
             match f {
                 Elementary::Abs => return Ok(Poly::constant(c.abs())),
                 Elementary::Sign => return Ok(Poly::constant(c.signum())),
                 Elementary::Tanh if c.is_zero() => return Ok(Poly::zero()),
                 Elementary::Exp if c.is_zero() => return Ok(Poly::constant(Coef::one())),
+                Elementary::RootOfSquares if positive => return self.sqrt(u),
+                Elementary::ReciprocalRootOfSquares if positive => {
+                    return self.powr(u, &Coef::new((-1).into(), 2.into()));
+                }
+                Elementary::RootOfSquares | Elementary::ReciprocalRootOfSquares => {
+                    return Ok(Poly::zero());
+                }
                 _ => {}
+            }
+            // a constant stays exact, but its value must exist in f64 where it is printed
+            let value = c.to_f64().map(|x| f.eval(x));
+            if !value.is_some_and(f64::is_finite) {
+                return Err(AlgebraError::NotFinite(format!("{}({c})", f.name())));
             }
         }
         let (negative, arg) = match f {
-            Elementary::Exp => (false, u.clone()),
+            // not odd or even: the sign of the argument stays inside
+            Elementary::Exp | Elementary::RootOfSquares | Elementary::ReciprocalRootOfSquares => {
+                (false, u.clone())
+            }
             _ => canonical_sign(u),
         };
         let atom = Poly::atom(self.intern(Atom::Apply(f, arg))?);
@@ -668,6 +708,14 @@ impl Algebra {
                         Elementary::Exp => Poly::atom(a),
                         Elementary::Abs => self.apply(Elementary::Sign, &u)?,
                         Elementary::Sign => Poly::zero(),
+                        Elementary::RootOfSquares => self
+                            .apply(Elementary::ReciprocalRootOfSquares, &u)?
+                            .scale(&Coef::new(1.into(), 2.into())),
+                        Elementary::ReciprocalRootOfSquares => {
+                            let r = Poly::atom(a);
+                            let r2 = self.mul(&r, &r)?;
+                            self.mul(&r2, &r)?.scale(&Coef::new((-1).into(), 2.into()))
+                        }
                     };
                     self.mul(&outer, &du)?
                 }
