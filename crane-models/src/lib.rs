@@ -12,6 +12,7 @@
 extern crate self as crane_models;
 
 pub mod batch;
+pub mod equilibrium;
 #[rustfmt::skip] // generated files are formatted by the generator, byte for byte
 pub mod generated;
 pub mod runtime;

@@ -7,7 +7,10 @@
 use crate::controller::Law;
 use crate::integrate::Tolerances;
 use crate::laws;
-use crate::simulate::{Disturbance, Integrator, Noise, OnDomainExit, Setup, plant_input_names};
+use crate::simulate::{
+    DEFAULT_MAX_EVALUATIONS, Disturbance, Integrator, Noise, OnDomainExit, Setup, is_multiple,
+    plant_input_names,
+};
 use crane_models::Model;
 use crane_models::generated::MODELS;
 use indexmap::IndexMap;
@@ -278,6 +281,7 @@ struct RawSimulation {
     step: Option<Spanned<f64>>,
     output_step: Spanned<f64>,
     on_domain_exit: Option<Spanned<String>>,
+    max_evaluations: Option<Spanned<i64>>,
 }
 
 #[derive(Deserialize)]
@@ -300,9 +304,28 @@ struct RawClaim {
 struct Reader<'a> {
     path: &'a str,
     text: &'a str,
+    /// Byte offset of the start of each line, so a claim's line is a binary search and a
+    /// file of thousands of claims reads in linear time.
+    line_starts: Vec<usize>,
 }
 
-impl Reader<'_> {
+impl<'a> Reader<'a> {
+    fn new(path: &'a str, text: &'a str) -> Self {
+        let line_starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        Reader {
+            path,
+            text,
+            line_starts,
+        }
+    }
+
+    /// The 1-based line of byte `offset`.
+    fn line_of(&self, offset: usize) -> usize {
+        self.line_starts.partition_point(|&start| start <= offset)
+    }
+
     fn err(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
         Diagnostic::at(self.path, self.text, span, message)
     }
@@ -391,285 +414,61 @@ impl Reader<'_> {
     }
 }
 
-/// Reads the scenario file `path` (shown as given) with contents `text`.
+/// Reads the scenario file `path` (shown as given) with contents `text`: the sections in
+/// file order, each by a function of its own, later ones checked against earlier ones.
 pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
-    let r = Reader { path, text };
+    let r = Reader::new(path, text);
     let raw: RawScenario = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         r.err(span, e.message().trim_end().to_owned())
     })?;
-    let model_name = raw.model.get_ref();
-    let model = MODELS
-        .iter()
-        .copied()
-        .find(|m| m.id() == model_name)
-        .ok_or_else(|| {
-            let ids: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
-            let why = format!(
-                "no model `{model_name}`{}",
-                suggestion(model_name, &ids, "crane list")
-            );
-            r.err(raw.model.span(), why)
-        })?;
-    let coordinates: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
-    let parameters: Vec<&str> = model.parameters().iter().map(|p| p.name).collect();
-    // the plant's inputs: the model's, then any actuator the scenario adds (a paper that puts a
-    // torque on a coordinate the model leaves free)
-    let mut actuators: Vec<usize> = Vec::new();
-    for key in raw.actuated.iter().flat_map(|list| list.get_ref()) {
-        let i = r.index_of(
-            key,
-            &coordinates,
-            &format!("a coordinate of `{model_name}`"),
-        )?;
-        if actuators.contains(&i) {
-            return Err(r.err(key.span(), format!("`{}` is listed twice", key.get_ref())));
-        }
-        if let Some(input) = model.inputs().iter().find(|u| u.acts_on == Some(i)) {
-            let why = format!(
-                "`{}` is already driven by the model's input `{}`; an extra actuator on it would make its actuation ambiguous",
-                key.get_ref(),
-                input.name
-            );
-            return Err(r.err(key.span(), why));
-        }
-        actuators.push(i);
-    }
+    let model = read_model(&r, &raw.model)?;
+    let names = Names::of(model);
+    let actuators = read_actuators(&r, &names, raw.actuated.as_ref())?;
     let actuated = plant_input_names(model, &actuators);
-    let coordinate_of = format!("a coordinate of `{model_name}`");
-    let parameter_of = format!("a parameter of `{model_name}`");
-    let n = coordinates.len();
-
     let defaults: Vec<f64> = model.parameters().iter().map(|p| p.default).collect();
-    let params = r.values(&raw.parameters, &parameters, &parameter_of, defaults)?;
-    let q0 = r.values(&raw.initial.q, &coordinates, &coordinate_of, vec![0.0; n])?;
-    let qd0 = r.values(&raw.initial.qd, &coordinates, &coordinate_of, vec![0.0; n])?;
-    for (key, _) in &raw.initial.q {
-        let i = r.index_of(key, &coordinates, &coordinate_of)?;
-        let info = &model.coordinates()[i];
-        if !info.domain.contains(q0[i]) {
-            let why = format!(
-                "{} = {} is outside its domain {}",
-                info.name, q0[i], info.domain.text
-            );
-            return Err(r.err(key.span(), why));
-        }
+    let params = r.values(
+        &raw.parameters,
+        &names.parameters,
+        &names.parameter_of,
+        defaults,
+    )?;
+    let (q0, qd0) = read_initial(&r, &names, &raw.initial)?;
+    if let Some(list) = &raw.actuated {
+        check_extra_actuators(&r, model, &params, &q0, list, &actuators)?;
     }
-    // an extra actuator whose force the model's inputs can already produce at the start
-    // would make the plant's inputs ambiguous
-    if let (Some(list), Ok(input)) = (&raw.actuated, model.input_matrix(&params, &q0)) {
-        let mut columns: Vec<Vec<f64>> = input
-            .column_iter()
-            .map(|c| c.iter().copied().collect())
-            .collect();
-        for (key, &i) in list.get_ref().iter().zip(&actuators) {
-            columns.push((0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect());
-            if dependent_last(&columns) {
-                let why = format!(
-                    "`{}` is already driven by the model's inputs at the start (its unit force is a combination of their columns of B); an extra actuator on it would make its actuation ambiguous",
-                    key.get_ref()
-                );
-                return Err(r.err(key.span(), why));
-            }
-        }
-    }
-    let target = r.values(&raw.target.q, &coordinates, &coordinate_of, vec![0.0; n])?;
-
-    let simulation = raw.simulation.get_ref();
-    let duration = r.positive(&simulation.duration, "duration")?;
-    let output_step = r.positive(&simulation.output_step, "output_step")?;
-    if output_step > duration {
-        return Err(r.err(
-            simulation.output_step.span(),
-            "output_step is longer than the run",
-        ));
-    }
-    if duration / output_step > MAX_COUNT {
-        let why = format!(
-            "duration / output_step is {:.3e} samples; at most {MAX_COUNT:.0e} are kept in memory",
-            duration / output_step
-        );
-        return Err(r.err(simulation.output_step.span(), why));
-    }
-    let integrator = match r.choice(&simulation.integrator, &["dopri5", "rk4"], "an integrator")? {
-        "dopri5" => {
-            if let Some(step) = &simulation.step {
-                return Err(r.err(
-                    step.span(),
-                    "`step` is for rk4; dopri5 chooses its own steps",
-                ));
-            }
-            let tolerance = |v: &Option<Spanned<f64>>, name: &str| match v {
-                Some(v) => r.positive(v, name),
-                None => Err(r.err(
-                    simulation.integrator.span(),
-                    format!("dopri5 needs `{name}`"),
-                )),
-            };
-            let rtol = tolerance(&simulation.rtol, "rtol")?;
-            if !(MIN_RTOL..1.0).contains(&rtol) {
-                let span = simulation.rtol.as_ref().map_or(0..0, |v| v.span());
-                let why = format!(
-                    "rtol must lie in [{MIN_RTOL:e}, 1): f64 cannot keep a step's error below {MIN_RTOL:e} of the state"
-                );
-                return Err(r.err(span, why));
-            }
-            Integrator::DormandPrince(Tolerances {
-                rtol,
-                atol: tolerance(&simulation.atol, "atol")?,
-            })
-        }
-        _ => {
-            if let Some(v) = simulation.rtol.as_ref().or(simulation.atol.as_ref()) {
-                return Err(r.err(v.span(), "rtol and atol are for dopri5; rk4 takes `step`"));
-            }
-            let step = match &simulation.step {
-                Some(v) => r.positive(v, "step")?,
-                None => return Err(r.err(simulation.integrator.span(), "rk4 needs `step`")),
-            };
-            if !divides(step, output_step) {
-                return Err(r.err(
-                    simulation.output_step.span(),
-                    format!("output_step must be a whole number of rk4 steps of {step} s"),
-                ));
-            }
-            if duration / step > MAX_COUNT {
-                let why = format!(
-                    "duration / step is {:.3e} steps; at most {MAX_COUNT:.0e}",
-                    duration / step
-                );
-                return Err(r.err(simulation.step.as_ref().map_or(0..0, |v| v.span()), why));
-            }
-            Integrator::RungeKutta4 { step }
-        }
+    let target = r.values(
+        &raw.target.q,
+        &names.coordinates,
+        &names.coordinate_of,
+        vec![0.0; names.n()],
+    )?;
+    check_in_domain(
+        &r,
+        &names,
+        &raw.target.q,
+        &target,
+        "in the target: a law cannot steer the crane where the model does not hold",
+    )?;
+    let run = read_simulation(&r, raw.simulation.get_ref())?;
+    let control = match &raw.controller {
+        None => Control::open_loop(actuated.len()),
+        Some(c) => read_controller(&r, &names, &params, &target, &actuators, &actuated, &run, c)?,
     };
-    let on_domain_exit = match &simulation.on_domain_exit {
-        None => OnDomainExit::Stop,
-        Some(v) => match r.choice(v, &["stop", "report"], "a domain-exit rule")? {
-            "stop" => OnDomainExit::Stop,
-            _ => OnDomainExit::Report,
-        },
-    };
-
-    let mut sample_time = None;
-    let mut saturation = vec![None; actuated.len()];
-    let controller = match &raw.controller {
-        None => None,
-        Some(spanned) => {
-            let c = spanned.get_ref();
-            let law = laws::find(c.law.get_ref()).ok_or_else(|| {
-                let names: Vec<&str> = laws::all().map(|l| l.name).collect();
-                let name = c.law.get_ref();
-                r.err(
-                    c.law.span(),
-                    format!("no law `{name}`{}", suggestion(name, &names, "crane laws")),
-                )
-            })?;
-            if !law.models.contains(&model_name.as_str()) {
-                let why = format!(
-                    "law `{}` controls {}, not `{model_name}`",
-                    law.name,
-                    law.models
-                        .iter()
-                        .map(|m| format!("`{m}`"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                );
-                return Err(r.err(c.law.span(), why));
-            }
-            let gains = read_gains(&r, law, c.gains.as_ref(), spanned.span())?;
-            let believed = r.values(&c.believed, &parameters, &parameter_of, params.clone())?;
-            for (key, value) in &c.saturation {
-                let actuated_of = format!("an input of this plant of `{model_name}`");
-                let i = r.index_of(key, &actuated, &actuated_of)?;
-                saturation[i] = Some(r.positive(value, "a saturation limit")?);
-            }
-            if let Some(ts) = &c.sample_time {
-                let ts_value = r.finite(ts, "sample_time")?;
-                if ts_value < 0.0 {
-                    return Err(r.err(ts.span(), "sample_time must not be negative"));
-                }
-                if ts_value > 0.0 {
-                    if duration / ts_value > MAX_COUNT {
-                        let why = format!(
-                            "duration / sample_time is {:.3e} samples; at most {MAX_COUNT:.0e}",
-                            duration / ts_value
-                        );
-                        return Err(r.err(ts.span(), why));
-                    }
-                    if let Integrator::RungeKutta4 { step } = integrator
-                        && !divides(step, ts_value)
-                    {
-                        let why =
-                            format!("sample_time must be a whole number of rk4 steps of {step} s");
-                        return Err(r.err(ts.span(), why));
-                    }
-                    sample_time = Some(ts_value);
-                }
-            }
-            let spec = ControllerSpec {
-                law,
-                gains,
-                believed,
-            };
-            // a law that cannot be built for this plant (another input set, a target it cannot
-            // hold, a design with no solution) is the file's mistake: say so where the law is named
-            if let Err(why) = laws::build(&spec, model, &target, &actuators) {
-                return Err(r.err(c.law.span(), format!("law `{}`: {why}", law.name)));
-            }
-            Some(spec)
-        }
-    };
-
-    let mut disturbances = Vec::new();
-    for spanned in &raw.disturbance {
-        let d = spanned.get_ref();
-        let coordinate = r.index_of(&d.coordinate, &coordinates, &coordinate_of)?;
-        let start = r.finite(&d.start, "start")?;
-        let end = r.finite(&d.end, "end")?;
-        if start < 0.0 || end <= start {
-            return Err(r.err(d.end.span(), "a disturbance needs 0 <= start < end"));
-        }
-        disturbances.push(Disturbance {
-            coordinate,
-            start,
-            end,
-            value: r.finite(&d.value, "value")?,
-        });
-    }
-
+    let disturbances = raw
+        .disturbance
+        .iter()
+        .map(|d| read_disturbance(&r, &names, d.get_ref()))
+        .collect::<Result<Vec<_>, _>>()?;
     let noise = match &raw.noise {
         None => None,
-        Some(spanned) => {
-            if sample_time.is_none() {
-                return Err(r.err(
-                    spanned.span(),
-                    "measurement noise needs a sampled law (controller.sample_time > 0): one draw per sample",
-                ));
-            }
-            let spec = spanned.get_ref();
-            let std = r.values(&spec.std, &coordinates, &coordinate_of, vec![0.0; n])?;
-            for (key, value) in &spec.std {
-                if *value.get_ref() < 0.0 {
-                    return Err(r.err(key.span(), "a standard deviation must not be negative"));
-                }
-            }
-            let seed = *spec.seed.get_ref();
-            if seed < 0 {
-                return Err(r.err(spec.seed.span(), "the seed must not be negative"));
-            }
-            Some(Noise {
-                std,
-                seed: seed as u64,
-            })
-        }
+        Some(noise) => Some(read_noise(&r, &names, control.sample_time, noise)?),
     };
-
-    let mut claims = Vec::new();
-    for spanned in &raw.claims {
-        claims.push(read_claim(&r, spanned, &coordinates, &actuated, duration)?);
-    }
-
+    let claims = raw
+        .claims
+        .iter()
+        .map(|c| read_claim(&r, c, &names.coordinates, &actuated, run.duration))
+        .collect::<Result<Vec<_>, _>>()?;
     let name = std::path::Path::new(path)
         .file_stem()
         .and_then(|s| s.to_str())
@@ -686,22 +485,460 @@ pub fn parse_scenario(path: &str, text: &str) -> Result<Scenario, Diagnostic> {
             figure: r.text(&raw.source.figure, "figure")?,
         },
         target,
-        controller,
+        controller: control.spec,
         setup: Setup {
             params,
             q0,
             qd0,
-            duration,
-            integrator,
-            output_step,
-            sample_time,
+            duration: run.duration,
+            integrator: run.integrator,
+            output_step: run.output_step,
+            sample_time: control.sample_time,
             actuators,
-            saturation,
+            saturation: control.saturation,
             disturbances,
             noise,
-            on_domain_exit,
+            on_domain_exit: run.on_domain_exit,
+            max_evaluations: run.max_evaluations,
         },
         claims,
+    })
+}
+
+/// The names of a model that a scenario refers to, and how messages call them.
+struct Names {
+    model: &'static dyn Model,
+    coordinates: Vec<&'static str>,
+    parameters: Vec<&'static str>,
+    coordinate_of: String,
+    parameter_of: String,
+}
+
+impl Names {
+    fn of(model: &'static dyn Model) -> Names {
+        Names {
+            model,
+            coordinates: model.coordinates().iter().map(|c| c.name).collect(),
+            parameters: model.parameters().iter().map(|p| p.name).collect(),
+            coordinate_of: format!("a coordinate of `{}`", model.id()),
+            parameter_of: format!("a parameter of `{}`", model.id()),
+        }
+    }
+
+    fn n(&self) -> usize {
+        self.coordinates.len()
+    }
+}
+
+/// `model = "..."`: a model of the registry.
+fn read_model(r: &Reader, name: &Spanned<String>) -> Result<&'static dyn Model, Diagnostic> {
+    let wanted = name.get_ref();
+    MODELS
+        .iter()
+        .copied()
+        .find(|m| m.id() == wanted)
+        .ok_or_else(|| {
+            let ids: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
+            let why = format!(
+                "no model `{wanted}`{}",
+                suggestion(wanted, &ids, "crane list")
+            );
+            r.err(name.span(), why)
+        })
+}
+
+/// `actuated = [...]`: the coordinates the scenario adds an actuator on (a paper that puts a
+/// torque on a coordinate the model leaves free), each once and none the model drives.
+fn read_actuators(
+    r: &Reader,
+    names: &Names,
+    list: Option<&Spanned<Vec<Spanned<String>>>>,
+) -> Result<Vec<usize>, Diagnostic> {
+    let mut actuators: Vec<usize> = Vec::new();
+    for key in list.iter().flat_map(|list| list.get_ref()) {
+        let i = r.index_of(key, &names.coordinates, &names.coordinate_of)?;
+        if actuators.contains(&i) {
+            return Err(r.err(key.span(), format!("`{}` is listed twice", key.get_ref())));
+        }
+        if let Some(input) = names.model.inputs().iter().find(|u| u.acts_on == Some(i)) {
+            let why = format!(
+                "`{}` is already driven by the model's input `{}`; an extra actuator on it would make its actuation ambiguous",
+                key.get_ref(),
+                input.name
+            );
+            return Err(r.err(key.span(), why));
+        }
+        actuators.push(i);
+    }
+    Ok(actuators)
+}
+
+/// `[initial]`: q inside the domains, and q̇.
+fn read_initial(
+    r: &Reader,
+    names: &Names,
+    initial: &RawInitial,
+) -> Result<(Vec<f64>, Vec<f64>), Diagnostic> {
+    let n = names.n();
+    let q0 = r.values(
+        &initial.q,
+        &names.coordinates,
+        &names.coordinate_of,
+        vec![0.0; n],
+    )?;
+    let qd0 = r.values(
+        &initial.qd,
+        &names.coordinates,
+        &names.coordinate_of,
+        vec![0.0; n],
+    )?;
+    check_in_domain(r, names, &initial.q, &q0, "in the initial state")?;
+    Ok((q0, qd0))
+}
+
+/// Every coordinate the table gives lies in its domain.
+fn check_in_domain(
+    r: &Reader,
+    names: &Names,
+    table: &Table,
+    values: &[f64],
+    what: &str,
+) -> Result<(), Diagnostic> {
+    for (key, _) in table {
+        let i = r.index_of(key, &names.coordinates, &names.coordinate_of)?;
+        let info = &names.model.coordinates()[i];
+        if !info.domain.contains(values[i]) {
+            let why = format!(
+                "{} = {} is outside its domain {} ({what})",
+                info.name, values[i], info.domain.text
+            );
+            return Err(r.err(key.span(), why));
+        }
+    }
+    Ok(())
+}
+
+/// An extra actuator whose force the model's inputs can already produce at the start would
+/// make the plant's inputs ambiguous.
+fn check_extra_actuators(
+    r: &Reader,
+    model: &dyn Model,
+    params: &[f64],
+    q0: &[f64],
+    list: &Spanned<Vec<Spanned<String>>>,
+    actuators: &[usize],
+) -> Result<(), Diagnostic> {
+    let Ok(input) = model.input_matrix(params, q0) else {
+        return Ok(());
+    };
+    let n = q0.len();
+    let mut columns: Vec<Vec<f64>> = input
+        .column_iter()
+        .map(|c| c.iter().copied().collect())
+        .collect();
+    for (key, &i) in list.get_ref().iter().zip(actuators) {
+        columns.push((0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect());
+        if dependent_last(&columns) {
+            let why = format!(
+                "`{}` is already driven by the model's inputs at the start (its unit force is a combination of their columns of B); an extra actuator on it would make its actuation ambiguous",
+                key.get_ref()
+            );
+            return Err(r.err(key.span(), why));
+        }
+    }
+    Ok(())
+}
+
+/// `[simulation]`, checked.
+struct Run {
+    duration: f64,
+    output_step: f64,
+    integrator: Integrator,
+    on_domain_exit: OnDomainExit,
+    max_evaluations: usize,
+}
+
+/// `[simulation]`: a run whose output grid ends at its end, that fits in memory, and whose
+/// integrator can resolve its tolerances.
+fn read_simulation(r: &Reader, simulation: &RawSimulation) -> Result<Run, Diagnostic> {
+    let duration = r.positive(&simulation.duration, "duration")?;
+    let output_step = r.positive(&simulation.output_step, "output_step")?;
+    if output_step > duration {
+        return Err(r.err(
+            simulation.output_step.span(),
+            "output_step is longer than the run",
+        ));
+    }
+    if duration / output_step > MAX_COUNT {
+        let why = format!(
+            "duration / output_step is {:.3e} samples; at most {MAX_COUNT:.0e} are kept in memory",
+            duration / output_step
+        );
+        return Err(r.err(simulation.output_step.span(), why));
+    }
+    if !is_multiple(duration, output_step) {
+        let why = format!(
+            "duration {duration} s is not a whole number of output steps of {output_step} s: the output grid must end where the run does"
+        );
+        return Err(r.err(simulation.duration.span(), why));
+    }
+    let integrator = match r.choice(&simulation.integrator, &["dopri5", "rk4"], "an integrator")? {
+        "dopri5" => read_dormand_prince(r, simulation)?,
+        _ => read_rk4(r, simulation, duration, output_step)?,
+    };
+    let on_domain_exit = match &simulation.on_domain_exit {
+        None => OnDomainExit::Stop,
+        Some(v) => match r.choice(v, &["stop", "report"], "a domain-exit rule")? {
+            "stop" => OnDomainExit::Stop,
+            _ => OnDomainExit::Report,
+        },
+    };
+    let max_evaluations = match &simulation.max_evaluations {
+        None => DEFAULT_MAX_EVALUATIONS,
+        Some(v) => {
+            let limit = *v.get_ref();
+            if !(1..=MAX_EVALUATIONS).contains(&limit) {
+                return Err(r.err(
+                    v.span(),
+                    format!("max_evaluations must lie in [1, {MAX_EVALUATIONS}]"),
+                ));
+            }
+            limit as usize
+        }
+    };
+    Ok(Run {
+        duration,
+        output_step,
+        integrator,
+        on_domain_exit,
+        max_evaluations,
+    })
+}
+
+/// The most evaluations a file may allow: about an hour of the largest model.
+const MAX_EVALUATIONS: i64 = 2_000_000_000;
+
+fn read_dormand_prince(r: &Reader, simulation: &RawSimulation) -> Result<Integrator, Diagnostic> {
+    if let Some(step) = &simulation.step {
+        return Err(r.err(
+            step.span(),
+            "`step` is for rk4; dopri5 chooses its own steps",
+        ));
+    }
+    let tolerance = |v: &Option<Spanned<f64>>, name: &str| match v {
+        Some(v) => r.positive(v, name),
+        None => Err(r.err(
+            simulation.integrator.span(),
+            format!("dopri5 needs `{name}`"),
+        )),
+    };
+    let rtol = tolerance(&simulation.rtol, "rtol")?;
+    if !(MIN_RTOL..1.0).contains(&rtol) {
+        let span = simulation.rtol.as_ref().map_or(0..0, |v| v.span());
+        let why = format!(
+            "rtol must lie in [{MIN_RTOL:e}, 1): f64 cannot keep a step's error below {MIN_RTOL:e} of the state"
+        );
+        return Err(r.err(span, why));
+    }
+    Ok(Integrator::DormandPrince(Tolerances {
+        rtol,
+        atol: tolerance(&simulation.atol, "atol")?,
+    }))
+}
+
+fn read_rk4(
+    r: &Reader,
+    simulation: &RawSimulation,
+    duration: f64,
+    output_step: f64,
+) -> Result<Integrator, Diagnostic> {
+    if let Some(v) = simulation.rtol.as_ref().or(simulation.atol.as_ref()) {
+        return Err(r.err(v.span(), "rtol and atol are for dopri5; rk4 takes `step`"));
+    }
+    let step = match &simulation.step {
+        Some(v) => r.positive(v, "step")?,
+        None => return Err(r.err(simulation.integrator.span(), "rk4 needs `step`")),
+    };
+    if !is_multiple(output_step, step) {
+        return Err(r.err(
+            simulation.output_step.span(),
+            format!("output_step must be a whole number of rk4 steps of {step} s"),
+        ));
+    }
+    if duration / step > MAX_COUNT {
+        let why = format!(
+            "duration / step is {:.3e} steps; at most {MAX_COUNT:.0e}",
+            duration / step
+        );
+        return Err(r.err(simulation.step.as_ref().map_or(0..0, |v| v.span()), why));
+    }
+    Ok(Integrator::RungeKutta4 { step })
+}
+
+/// `[controller]`, checked: the law, when it is sampled, and the input limits.
+struct Control {
+    spec: Option<ControllerSpec>,
+    sample_time: Option<f64>,
+    saturation: Vec<Option<f64>>,
+}
+
+impl Control {
+    fn open_loop(inputs: usize) -> Control {
+        Control {
+            spec: None,
+            sample_time: None,
+            saturation: vec![None; inputs],
+        }
+    }
+}
+
+/// `[controller]`: a law of this model with all its gains, believed parameters, limits on
+/// the plant's inputs, a sample time on the integrator's grid, and a law that can be built.
+#[allow(clippy::too_many_arguments)]
+fn read_controller(
+    r: &Reader,
+    names: &Names,
+    params: &[f64],
+    target: &[f64],
+    actuators: &[usize],
+    actuated: &[&str],
+    run: &Run,
+    spanned: &Spanned<RawController>,
+) -> Result<Control, Diagnostic> {
+    let c = spanned.get_ref();
+    let model = names.model;
+    let model_name = model.id();
+    let law = laws::find(c.law.get_ref()).ok_or_else(|| {
+        let all: Vec<&str> = laws::all().map(|l| l.name).collect();
+        let name = c.law.get_ref();
+        r.err(
+            c.law.span(),
+            format!("no law `{name}`{}", suggestion(name, &all, "crane laws")),
+        )
+    })?;
+    if !law.models.contains(&model_name) {
+        let why = format!(
+            "law `{}` controls {}, not `{model_name}`",
+            law.name,
+            law.models
+                .iter()
+                .map(|m| format!("`{m}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        return Err(r.err(c.law.span(), why));
+    }
+    let gains = read_gains(r, law, c.gains.as_ref(), spanned.span())?;
+    let believed = r.values(
+        &c.believed,
+        &names.parameters,
+        &names.parameter_of,
+        params.to_vec(),
+    )?;
+    let mut saturation = vec![None; actuated.len()];
+    for (key, value) in &c.saturation {
+        let actuated_of = format!("an input of this plant of `{model_name}`");
+        let i = r.index_of(key, actuated, &actuated_of)?;
+        saturation[i] = Some(r.positive(value, "a saturation limit")?);
+    }
+    let sample_time = match &c.sample_time {
+        None => None,
+        Some(ts) => read_sample_time(r, ts, run)?,
+    };
+    let spec = ControllerSpec {
+        law,
+        gains,
+        believed,
+    };
+    // a law that cannot be built for this plant (another input set, a target it cannot
+    // hold, a design with no solution) is the file's mistake: say so where the law is named
+    if let Err(why) = laws::build(&spec, model, target, actuators) {
+        return Err(r.err(c.law.span(), format!("law `{}`: {why}", law.name)));
+    }
+    Ok(Control {
+        spec: Some(spec),
+        sample_time,
+        saturation,
+    })
+}
+
+/// `sample_time`: 0 for a continuous law, else a whole number of RK4 steps.
+fn read_sample_time(r: &Reader, ts: &Spanned<f64>, run: &Run) -> Result<Option<f64>, Diagnostic> {
+    let value = r.finite(ts, "sample_time")?;
+    if value < 0.0 {
+        return Err(r.err(ts.span(), "sample_time must not be negative"));
+    }
+    if value == 0.0 {
+        return Ok(None);
+    }
+    if run.duration / value > MAX_COUNT {
+        let why = format!(
+            "duration / sample_time is {:.3e} samples; at most {MAX_COUNT:.0e}",
+            run.duration / value
+        );
+        return Err(r.err(ts.span(), why));
+    }
+    if let Integrator::RungeKutta4 { step } = run.integrator
+        && !is_multiple(value, step)
+    {
+        let why = format!("sample_time must be a whole number of rk4 steps of {step} s");
+        return Err(r.err(ts.span(), why));
+    }
+    Ok(Some(value))
+}
+
+/// `[[disturbance]]`: a constant generalized force on a coordinate over a time window.
+fn read_disturbance(
+    r: &Reader,
+    names: &Names,
+    d: &RawDisturbance,
+) -> Result<Disturbance, Diagnostic> {
+    let coordinate = r.index_of(&d.coordinate, &names.coordinates, &names.coordinate_of)?;
+    let start = r.finite(&d.start, "start")?;
+    let end = r.finite(&d.end, "end")?;
+    if start < 0.0 || end <= start {
+        return Err(r.err(d.end.span(), "a disturbance needs 0 <= start < end"));
+    }
+    Ok(Disturbance {
+        coordinate,
+        start,
+        end,
+        value: r.finite(&d.value, "value")?,
+    })
+}
+
+/// `[noise]`: one draw per sample of a sampled law.
+fn read_noise(
+    r: &Reader,
+    names: &Names,
+    sample_time: Option<f64>,
+    spanned: &Spanned<RawNoise>,
+) -> Result<Noise, Diagnostic> {
+    if sample_time.is_none() {
+        return Err(r.err(
+            spanned.span(),
+            "measurement noise needs a sampled law (controller.sample_time > 0): one draw per sample",
+        ));
+    }
+    let spec = spanned.get_ref();
+    let std = r.values(
+        &spec.std,
+        &names.coordinates,
+        &names.coordinate_of,
+        vec![0.0; names.n()],
+    )?;
+    for (key, value) in &spec.std {
+        if *value.get_ref() < 0.0 {
+            return Err(r.err(key.span(), "a standard deviation must not be negative"));
+        }
+    }
+    let seed = *spec.seed.get_ref();
+    if seed < 0 {
+        return Err(r.err(spec.seed.span(), "the seed must not be negative"));
+    }
+    Ok(Noise {
+        std,
+        seed: seed as u64,
     })
 }
 
@@ -755,11 +992,6 @@ fn edit_distance(a: &str, b: &str) -> usize {
         }
     }
     row[b.len()]
-}
-
-fn divides(step: f64, value: f64) -> bool {
-    let ratio = value / step;
-    ratio.round() >= 1.0 && (ratio - ratio.round()).abs() < 1e-9 * ratio
 }
 
 fn read_gains(
@@ -903,7 +1135,7 @@ fn read_claim(
         tolerance,
         why: r.text(&c.why, "why")?,
         agrees,
-        line: r.text[..spanned.span().start].matches('\n').count() + 1,
+        line: r.line_of(spanned.span().start),
     })
 }
 
@@ -918,9 +1150,37 @@ impl Scenario {
     }
 }
 
-/// Reads the scenario file at `path`.
+/// The largest scenario file read: far beyond any run a paper describes (a file of 10⁵
+/// claims is about 30 MB), small enough that a mistaken path cannot fill memory.
+pub const MAX_SCENARIO_BYTES: u64 = 64 << 20;
+
+/// Reads the scenario file at `path`: a regular file (a FIFO or a device is refused, not
+/// read) of at most [`MAX_SCENARIO_BYTES`].
 pub fn read_scenario(path: &std::path::Path) -> Result<Scenario, String> {
+    use std::io::Read;
     let shown = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: {e}"))?;
+    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
+    if !metadata.is_file() {
+        return Err(format!(
+            "{shown}: not a regular file; a scenario is a TOML file (docs/scenarios.md)"
+        ));
+    }
+    let too_large = || {
+        format!(
+            "{shown}: larger than {} MiB; a scenario file is a few kilobytes",
+            MAX_SCENARIO_BYTES >> 20
+        )
+    };
+    if metadata.len() > MAX_SCENARIO_BYTES {
+        return Err(too_large());
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|file| file.take(MAX_SCENARIO_BYTES + 1).read_to_string(&mut text))
+        .map_err(|e| format!("{shown}: {e}"))?;
+    // the file may have grown since it was measured
+    if text.len() as u64 > MAX_SCENARIO_BYTES {
+        return Err(too_large());
+    }
     parse_scenario(&shown, &text.replace("\r\n", "\n")).map_err(|d| d.to_string())
 }

@@ -88,7 +88,14 @@ pub struct Setup {
     pub noise: Option<Noise>,
     /// What leaving a domain does.
     pub on_domain_exit: OnDomainExit,
+    /// The most right-hand-side evaluations the run may take: a stiff or unstable run ends
+    /// there, with what it computed, instead of running for hours.
+    pub max_evaluations: usize,
 }
+
+/// The default of [`Setup::max_evaluations`]: some seconds of work for the largest model, far
+/// beyond what any of the papers' runs needs.
+pub const DEFAULT_MAX_EVALUATIONS: usize = 20_000_000;
 
 /// Why a run ended early.
 #[derive(Clone, Debug, PartialEq)]
@@ -112,6 +119,13 @@ pub enum SimulationError {
         /// When.
         t: f64,
     },
+    /// The run took [`Setup::max_evaluations`] evaluations of the dynamics before its end.
+    WorkLimit {
+        /// When.
+        t: f64,
+        /// The limit.
+        evaluations: usize,
+    },
     /// The setup does not fit the model (lengths) or itself (steps).
     Setup(String),
 }
@@ -128,6 +142,10 @@ impl fmt::Display for SimulationError {
             SimulationError::NotFinite { t } => {
                 write!(f, "at t = {t:.6} s: the state is not finite")
             }
+            SimulationError::WorkLimit { t, evaluations } => write!(
+                f,
+                "at t = {t:.6} s: the integrator used its {evaluations} evaluations of the dynamics (simulation.max_evaluations); the run is stiff or unstable there, or needs a larger limit"
+            ),
             SimulationError::Setup(why) => write!(f, "{why}"),
         }
     }
@@ -251,6 +269,7 @@ impl ModelVisitor for Run<'_> {
 enum Stop {
     Dynamics(f64, ModelError),
     Left(DomainExit),
+    WorkLimit(f64),
 }
 
 /// Samples waiting for their input: the state is known, u and the energies come after the
@@ -339,6 +358,8 @@ struct Loop<'a, M: LagrangianModel<N>, const N: usize> {
     params: M::Params<f64>,
     actuated: Vec<usize>,
     statistics: Statistics,
+    /// Right-hand-side evaluations so far, held to [`Setup::max_evaluations`].
+    evaluations: usize,
     outside: [bool; N],
     exits: Vec<DomainExit>,
 }
@@ -388,6 +409,12 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         if !positive(setup.duration) || !positive(setup.output_step) {
             return Err("duration and output_step must be positive".to_owned());
         }
+        if !is_multiple(setup.duration, setup.output_step) {
+            return Err(
+                "duration must be a whole number of output steps, so the output grid ends where the run does"
+                    .to_owned(),
+            );
+        }
         if setup.sample_time.is_some_and(|ts| !positive(ts)) {
             return Err("sample_time must be positive".to_owned());
         }
@@ -405,6 +432,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
             params,
             actuated,
             statistics: Statistics::default(),
+            evaluations: 0,
             outside: [false; N],
             exits: Vec::new(),
         })
@@ -415,7 +443,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let duration = self.setup.duration;
         let mut ends: Vec<f64> = Vec::new();
         if let Some(ts) = self.setup.sample_time {
-            let count = (duration / ts - 1e-9).floor() as usize;
+            let count = (duration / ts - GRID_TOLERANCE).floor() as usize;
             ends.extend((1..=count).map(|k| k as f64 * ts));
         }
         for d in &self.setup.disturbances {
@@ -574,7 +602,13 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let saturation = self.setup.saturation.clone();
         let mut u = held.to_vec();
         let model_inputs = M::INPUTS.len();
+        let max_evaluations = self.setup.max_evaluations;
+        let evaluations = std::cell::Cell::new(self.evaluations);
         let mut f = |t: f64, x: &State<N>| -> Result<State<N>, Stop> {
+            evaluations.set(evaluations.get() + 1);
+            if evaluations.get() > max_evaluations {
+                return Err(Stop::WorkLimit(t));
+            }
             if continuous {
                 controller.inputs(t, x.q.as_slice(), x.qd.as_slice(), &mut u);
                 for (value, limit) in u.iter_mut().zip(&saturation) {
@@ -613,7 +647,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                 let mut outcome = Ok(x0);
                 while t < end - 1e-12 * end.max(1.0) {
                     // steps on the global grid k h, shortened only where a segment ends off it
-                    let grid_next = ((t / h + 1e-9).floor() + 1.0) * h;
+                    let grid_next = ((t / h + GRID_TOLERANCE).floor() + 1.0) * h;
                     let next = if grid_next > end - 1e-12 * end.max(1.0) {
                         end
                     } else {
@@ -643,11 +677,19 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                 outcome
             }
         };
+        self.evaluations = evaluations.get();
         outcome.map_err(|error| match error {
             IntegrationError::RightHandSide {
                 error: Stop::Dynamics(t, error),
                 ..
             } => SimulationError::Dynamics { t, error },
+            IntegrationError::RightHandSide {
+                error: Stop::WorkLimit(t),
+                ..
+            } => SimulationError::WorkLimit {
+                t,
+                evaluations: max_evaluations,
+            },
             IntegrationError::RightHandSide {
                 error: Stop::Left(exit),
                 ..
@@ -695,10 +737,12 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let limit = stop_at.as_ref().map_or(step_end, |e| e.t);
         loop {
             let t = pending.next_output as f64 * output_step;
-            if t > limit + 1e-9 * output_step || t > duration + 1e-9 * output_step {
+            if t > limit + GRID_TOLERANCE * output_step
+                || t > duration + GRID_TOLERANCE * output_step
+            {
                 break;
             }
-            let x = if (t - step_end).abs() <= 1e-9 * output_step {
+            let x = if (t - step_end).abs() <= GRID_TOLERANCE * output_step {
                 step.end
             } else {
                 step.at(t)
@@ -723,7 +767,7 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
     ) -> Result<(), Stop> {
         (self.progress)(t);
         let grid = pending.next_output as f64 * output_step;
-        if (grid - t).abs() <= 1e-9 * output_step {
+        if (grid - t).abs() <= GRID_TOLERANCE * output_step {
             pending.samples.push((grid, *x));
             pending.next_output += 1;
         }
@@ -762,9 +806,17 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
     }
 }
 
-fn is_multiple(value: f64, step: f64) -> bool {
+/// How far, relative to their ratio, a value may be from a whole number of steps and still
+/// count as one: far above the rounding of decimal steps such as 0.01, far below any step a
+/// file would mean.
+pub const GRID_TOLERANCE: f64 = 1e-9;
+
+/// Whether `value` is a whole number (at least one) of `step`s, to [`GRID_TOLERANCE`]: what
+/// the scenario reader and the simulation both ask of the output grid, the RK4 step and the
+/// sample time.
+pub fn is_multiple(value: f64, step: f64) -> bool {
     let ratio = value / step;
-    (ratio - ratio.round()).abs() < 1e-9 * ratio.max(1.0) && ratio.round() >= 1.0
+    ratio.round() >= 1.0 && (ratio - ratio.round()).abs() <= GRID_TOLERANCE * ratio.max(1.0)
 }
 
 fn domain_text(domain: &Interval) -> &'static str {

@@ -34,6 +34,7 @@ fn setup(
         disturbances: Vec::new(),
         noise: None,
         on_domain_exit: OnDomainExit::Stop,
+        max_evaluations: crane_sim::simulate::DEFAULT_MAX_EVALUATIONS,
     }
 }
 

@@ -119,7 +119,7 @@ fn help_describes_every_command() {
             "show       Describe a model",
             "eval       Print M, C, G, Mdot",
             "linearize  Print A, B and the controllability rank",
-            "simulate   Run a scenario file",
+            "simulate   Run scenario files",
             "laws       List the control laws",
         ] {
             assert!(
@@ -153,6 +153,11 @@ fn help_of_each_command_describes_its_flags() {
                 "Generalized velocities",
                 "--param <NAME=VALUE>",
                 "Override one parameter's default",
+                "--u <V1,... | NAME=V,...>",
+                "`inputs`",
+                "B (N rows",
+                "tau = B u",
+                "qdd",
             ],
         ),
         (
@@ -243,7 +248,8 @@ fn eval_takes_unquoted_negative_values_and_keeps_its_keys() {
             "inputs",
             "u",
             "B",
-            "tau"
+            "tau",
+            "qdd"
         ]
     );
     assert_eq!(v["model"], "overhead_crane_3d");
@@ -700,18 +706,19 @@ fn show_prints_the_model_as_aligned_text() {
 
     let header = lines
         .iter()
-        .position(|l| l.trim_start().starts_with("name") && l.contains("actuated"))
+        .position(|l| l.trim_start().starts_with("name") && l.contains("driven by"))
         .expect("a coordinate table");
     assert_eq!(lines[header - 1], "coordinates");
-    let columns = ["unit", "domain", "actuated", "doc"].map(|c| lines[header].find(c).unwrap());
+    let columns = ["unit", "domain", "driven by", "doc"].map(|c| lines[header].find(c).unwrap());
     for (row, c) in lines[header + 1..].iter().zip(m.coordinates()) {
         let domain = if c.domain.text.is_empty() {
             "unbounded"
         } else {
             c.domain.text
         };
-        let actuated = if c.actuated { "yes" } else { "no" };
-        for (column, cell) in columns.iter().zip([c.unit, domain, actuated, c.doc]) {
+        // the shorthand `actuated = true` names the input after its coordinate
+        let driven = if c.actuated { c.name } else { "-" };
+        for (column, cell) in columns.iter().zip([c.unit, domain, driven, c.doc]) {
             assert_eq!(&row[*column..*column + cell.len()], cell, "row {row:?}");
         }
         assert_eq!(row[..columns[0]].trim(), c.name);
@@ -742,17 +749,29 @@ fn show_prints_the_model_as_aligned_text() {
 fn show_marks_bounded_and_unbounded_domains_and_actuation() {
     let out = crane(&["show", "overhead_crane_3d"]);
     let text = out.ok();
-    let row = |name: &str| {
+    let row = |text: &str, name: &str| {
         text.lines()
             .find(|l| l.split_whitespace().next() == Some(name))
             .unwrap_or_else(|| panic!("no row {name}: {text}"))
             .split_whitespace()
+            .map(str::to_owned)
             .collect::<Vec<_>>()
     };
-    assert_eq!(row("x")[..4], ["x", "m", "unbounded", "yes"]);
-    assert_eq!(row("alpha")[..2], ["alpha", "rad"]);
-    assert!(row("alpha").contains(&"no"));
+    assert_eq!(row(text, "x")[..4], ["x", "m", "unbounded", "x"]);
+    assert_eq!(row(text, "alpha")[..2], ["alpha", "rad"]);
+    assert!(row(text, "alpha").contains(&"-".to_owned()));
     assert!(text.contains("abs(alpha) < pi"), "{text}");
+    // a model with [inputs]: the coordinates they drive (models/overhead_crane_winch.toml:
+    // F_x on x, F_y on y, the winch torque on the rope length) and the inputs with bounds
+    let winch = crane(&["show", "overhead_crane_winch"]);
+    let text = winch.ok();
+    assert_eq!(row(text, "x")[3], "F_x");
+    assert_eq!(row(text, "y")[3], "F_y");
+    assert!(row(text, "l").contains(&"tau_w".to_owned()));
+    assert!(row(text, "beta").contains(&"-".to_owned()));
+    assert!(text.contains("inputs (the order of --u)"), "{text}");
+    assert_eq!(row(text, "tau_w")[..5], ["tau_w", "N", "m", "-10", "10"]);
+    assert_eq!(row(text, "F_x")[..4], ["F_x", "N", "-200", "200"]);
 }
 
 #[test]
@@ -761,7 +780,15 @@ fn show_json_matches_the_model_for_every_model() {
         let v = crane(&["show", m.id(), "--json"]).json();
         assert_eq!(
             keys(&v),
-            ["id", "title", "type", "source", "coordinates", "parameters"]
+            [
+                "id",
+                "title",
+                "type",
+                "source",
+                "coordinates",
+                "inputs",
+                "parameters"
+            ]
         );
         assert_eq!(v["id"], m.id());
         assert_eq!(v["title"], m.title());
@@ -770,10 +797,20 @@ fn show_json_matches_the_model_for_every_model() {
         let coordinates = v["coordinates"].as_array().unwrap();
         assert_eq!(coordinates.len(), m.coordinates().len());
         for (j, c) in coordinates.iter().zip(m.coordinates()) {
-            assert_eq!(keys(j), ["name", "unit", "domain", "actuated", "doc"]);
+            assert_eq!(
+                keys(j),
+                ["name", "unit", "domain", "actuated", "driven_by", "doc"]
+            );
             assert_eq!(j["name"], c.name);
             assert_eq!(j["unit"], c.unit);
-            assert_eq!(j["actuated"], c.actuated);
+            if c.actuated {
+                assert_eq!(j["actuated"], true);
+                assert_eq!(j["driven_by"], serde_json::json!([c.name]));
+            }
+            assert_eq!(
+                j["actuated"],
+                !j["driven_by"].as_array().unwrap().is_empty()
+            );
             assert_eq!(j["doc"], c.doc);
             if c.domain.text.is_empty() {
                 assert_eq!(j["domain"], Value::Null, "{}", c.name);
@@ -784,6 +821,14 @@ fn show_json_matches_the_model_for_every_model() {
                 assert_eq!(j["domain"]["lower_inclusive"], c.domain.lower_inclusive);
                 assert_eq!(j["domain"]["upper_inclusive"], c.domain.upper_inclusive);
             }
+        }
+        let inputs = v["inputs"].as_array().unwrap();
+        assert_eq!(inputs.len(), m.inputs().len());
+        for (j, i) in inputs.iter().zip(m.inputs()) {
+            assert_eq!(keys(j), ["name", "unit", "min", "max", "doc"]);
+            assert_eq!(j["name"], i.name);
+            assert_eq!(j["min"].as_f64(), i.min);
+            assert_eq!(j["max"].as_f64(), i.max);
         }
         let parameters = v["parameters"].as_array().unwrap();
         assert_eq!(parameters.len(), m.parameters().len());
@@ -1019,5 +1064,192 @@ fn laws_lists_every_law_with_its_gains() {
             "{}",
             law.name
         );
+    }
+}
+
+#[test]
+fn eval_prints_the_accelerations_the_equations_give() {
+    let v = crane(&[
+        "eval",
+        "overhead_crane_winch",
+        "--q",
+        "0.3,-0.2,1.5,0.2,-0.1",
+        "--qd",
+        "0.4,0.1,-0.2,0.5,-0.3",
+        "--u",
+        "F_x=20,tau_w=3",
+    ])
+    .json();
+    // q̈ from the printed M, C, G and τ by an LU solve of M q̈ = τ − C q̇ − G, not the
+    // runtime's structured Cholesky
+    let n = 5;
+    let matrix =
+        |key: &str| nalgebra::DMatrix::from_fn(n, n, |i, j| v[key][i][j].as_f64().unwrap());
+    let vector = |key: &str| nalgebra::DVector::from_vec(numbers(&v[key]));
+    let rhs = vector("tau") - matrix("C") * vector("qd") - vector("G");
+    let expected = matrix("M").lu().solve(&rhs).unwrap();
+    let qdd = numbers(&v["qdd"]);
+    for (found, want) in qdd.iter().zip(expected.iter()) {
+        assert!(
+            (found - want).abs() <= 1e-10 * (1.0 + want.abs()),
+            "{qdd:?} {expected}"
+        );
+    }
+}
+
+#[test]
+fn linearize_finds_the_deflected_equilibrium_of_a_payload_in_the_wind() {
+    // models/overhead_crane_winch.toml blows a steady wind w_x on the payload: at rest it
+    // cannot hang plumb, and the rope lines up with drag plus weight, tan α = k_d w² / (m_p g)
+    let v = crane(&["linearize", "overhead_crane_winch", "--param", "w_x=4"]).json();
+    let q = numbers(&v["equilibrium"]["q"]);
+    let (k_d, m_p, g, w): (f64, f64, f64, f64) = (0.025, 5.0, 9.81, 4.0);
+    let alpha: f64 = (k_d * w * w / (m_p * g)).atan();
+    assert!((q[3] - alpha).abs() < 1e-9, "{q:?} {alpha}");
+    assert!(q[4].abs() < 1e-12, "{q:?}");
+    let u = numbers(&v["equilibrium"]["u"]);
+    assert!(
+        (u[0] + k_d * w * w).abs() < 1e-9,
+        "the trolley drive holds the drag: {u:?}"
+    );
+    assert!(numbers(&v["acceleration"]).iter().all(|a| a.abs() < 1e-9));
+    // a q given by hand that the wind does not let rest is refused, naming the swing
+    let out = crane(&[
+        "linearize",
+        "overhead_crane_winch",
+        "--param",
+        "w_x=4",
+        "--q",
+        "0,0,1,0,0",
+    ]);
+    assert!(out.fails().contains("alpha"), "{}", out.stderr);
+}
+
+/// A scenario file at `dir/name.toml` with the given duration and extra `[simulation]` lines.
+fn pendulum_scenario(dir: &std::path::Path, name: &str, extra: &str) -> std::path::PathBuf {
+    let path = dir.join(format!("{name}.toml"));
+    let text = OVER_THE_TOP.replace("theta = 8.0", "theta = 1.0").replace(
+        "output_step = 0.01\n",
+        &format!("output_step = 0.01\n{extra}"),
+    );
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn two_scenarios_of_one_name_are_refused_before_either_runs() {
+    let out = scratch("same-name");
+    std::fs::create_dir_all(out.join("a")).unwrap();
+    std::fs::create_dir_all(out.join("b")).unwrap();
+    let first = pendulum_scenario(&out.join("a"), "swing", "");
+    let second = pendulum_scenario(&out.join("b"), "swing", "");
+    let results = out.join("results");
+    let run = crane(&[
+        "simulate",
+        first.to_str().unwrap(),
+        second.to_str().unwrap(),
+        "--out",
+        results.to_str().unwrap(),
+    ]);
+    assert!(
+        run.fails().contains("are both named `swing`"),
+        "{}",
+        run.stderr
+    );
+    assert!(!results.join("swing.csv").exists());
+}
+
+#[test]
+fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
+    let out = scratch("overwrite");
+    let scenario = pendulum_scenario(&out, "swing", "");
+    let before = std::fs::read_to_string(&scenario).unwrap();
+    let run = crane(&[
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--markdown",
+        scenario.to_str().unwrap(),
+    ]);
+    assert!(
+        run.fails().contains("is an input scenario"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), before);
+}
+
+#[test]
+fn the_markdown_links_images_relative_to_itself() {
+    for (markdown_dir, out_dir) in [(".", "."), (".", "plots"), ("docs", "plots")] {
+        let root = scratch(&format!("links-{}", out_dir.len() + markdown_dir.len()));
+        let scenario = pendulum_scenario(&root, "swing", "");
+        std::fs::create_dir_all(root.join(markdown_dir)).unwrap();
+        let markdown = root.join(markdown_dir).join("runs.md");
+        let out = root.join(out_dir);
+        crane(&[
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--markdown",
+            markdown.to_str().unwrap(),
+        ])
+        .ok();
+        let text = std::fs::read_to_string(&markdown).unwrap();
+        let link = text
+            .split("](")
+            .nth(1)
+            .and_then(|rest| rest.split(')').next())
+            .unwrap_or_else(|| panic!("no image link: {text}"));
+        assert!(!link.starts_with('/'), "{link}");
+        assert!(
+            markdown.parent().unwrap().join(link).is_file(),
+            "{markdown_dir} / {out_dir}: the link {link} names no file"
+        );
+    }
+}
+
+#[test]
+fn a_run_that_uses_up_its_work_limit_ends_with_its_files_and_exits_1() {
+    let out = scratch("work-limit");
+    let scenario = pendulum_scenario(&out, "stiff", "max_evaluations = 500\n");
+    let run = crane(&[
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains("500 evaluations"), "{}", run.stderr);
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("stiff.json")).unwrap()).unwrap();
+    assert_eq!(summary["completed"], false);
+    assert!(out.join("stiff.csv").is_file());
+}
+
+#[test]
+fn only_regular_files_are_read_as_scenarios() {
+    let out = scratch("not-files");
+    for path in ["/dev/zero", "/dev/null", out.to_str().unwrap()] {
+        let run = crane(&["simulate", path, "--out", out.to_str().unwrap()]);
+        assert!(
+            run.fails().contains("not a regular file"),
+            "{path}: {}",
+            run.stderr
+        );
+    }
+    let fifo = out.join("fifo.toml");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        // opening a FIFO with no writer would block: it must be refused before it is opened
+        let run = crane(&[
+            "simulate",
+            fifo.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(run.fails().contains("not a regular file"), "{}", run.stderr);
     }
 }

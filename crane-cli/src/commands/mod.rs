@@ -1,0 +1,8 @@
+//! One module per command, each a `run(args) -> Result<(), Error>` over its own `Args`.
+
+pub mod eval;
+pub mod laws;
+pub mod linearize;
+pub mod list;
+pub mod show;
+pub mod simulate;
