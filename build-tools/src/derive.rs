@@ -562,7 +562,9 @@ impl SampleState {
             2.0 * u - 1.0
         };
         let qd = if moving {
-            (0..n).map(|i| wave(i, std::f64::consts::FRAC_1_SQRT_2)).collect()
+            (0..n)
+                .map(|i| wave(i, std::f64::consts::FRAC_1_SQRT_2))
+                .collect()
         } else {
             vec![0.0; n]
         };
