@@ -243,7 +243,103 @@ fn clean_rust(source: &str) -> Result<syn::File, String> {
     let tokens = quote::ToTokens::into_token_stream(file.clone());
     let buffer = syn::buffer::TokenBuffer::new2(tokens);
     finite_literals(buffer.begin())?;
+    reads_only_its_arguments(&file)?;
     Ok(file)
+}
+
+/// The state arguments a generated function may take: a function that reads one it does not
+/// take (a `potential_energy` reading `qd`) does not compile.
+const STATE_ARGUMENTS: &[&str] = &["q", "qd", "qdd", "u", "tau"];
+
+/// Every function of the file names only the state arguments it takes.
+fn reads_only_its_arguments(file: &syn::File) -> Result<(), String> {
+    fn functions(
+        items: &[syn::Item],
+        out: &mut Vec<(String, Vec<String>, proc_macro2::TokenStream)>,
+    ) {
+        for item in items {
+            match item {
+                syn::Item::Impl(i) => {
+                    for member in &i.items {
+                        if let syn::ImplItem::Fn(f) = member {
+                            out.push(signature(
+                                &f.sig,
+                                quote::ToTokens::to_token_stream(&f.block),
+                            ));
+                        }
+                    }
+                }
+                syn::Item::Fn(f) => out.push(signature(
+                    &f.sig,
+                    quote::ToTokens::to_token_stream(&f.block),
+                )),
+                syn::Item::Mod(m) => {
+                    if let Some((_, items)) = &m.content {
+                        functions(items, out);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    fn signature(
+        sig: &syn::Signature,
+        body: proc_macro2::TokenStream,
+    ) -> (String, Vec<String>, proc_macro2::TokenStream) {
+        let arguments = sig
+            .inputs
+            .iter()
+            .filter_map(|a| match a {
+                syn::FnArg::Typed(t) => match &*t.pat {
+                    syn::Pat::Ident(i) => Some(i.ident.to_string()),
+                    _ => None,
+                },
+                syn::FnArg::Receiver(_) => None,
+            })
+            .collect();
+        (sig.ident.to_string(), arguments, body)
+    }
+    fn names(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
+        for tree in tokens {
+            match tree {
+                proc_macro2::TokenTree::Ident(i) => out.push(i.to_string()),
+                proc_macro2::TokenTree::Group(g) => names(g.stream(), out),
+                _ => {}
+            }
+        }
+    }
+    let mut all = Vec::new();
+    functions(&file.items, &mut all);
+    for (name, arguments, body) in all {
+        let mut used = Vec::new();
+        names(body.clone(), &mut used);
+        // a local of the same name (`let q = ...`) is the function's own
+        let text = body.to_string();
+        let bound: Vec<String> = text
+            .split("let ")
+            .skip(1)
+            .flat_map(|rest| {
+                // `let x`, `let mut x` or `let (x, mut y)`
+                let pattern = match rest.strip_prefix('(') {
+                    Some(tuple) => tuple.split(')').next().unwrap_or(""),
+                    None => rest.split([':', '=']).next().unwrap_or(""),
+                };
+                pattern
+                    .split(',')
+                    .filter_map(|name| name.split_whitespace().last().map(str::to_owned))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        for state in STATE_ARGUMENTS {
+            if used.iter().any(|u| u == state)
+                && !arguments.iter().any(|a| a == state)
+                && !bound.iter().any(|b| b == state)
+            {
+                return Err(format!("`{name}` reads `{state}`, which it does not take"));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Every float literal is finite, and no name stands for an infinity or a NaN.
@@ -324,10 +420,32 @@ const ALPHABET: &[char] = &[
     '\r', '\\', '\u{202E}', '\u{2066}',
 ];
 
+/// Pieces of the language that reach its checks: velocities through `dt`, inputs in odd
+/// places, roots, norms and exponentials at the edge of their domain.
+const TOKENS: &[&str] = &[
+    "dt(",
+    "dt(x)",
+    "dt(p)[2]",
+    "dot(x)",
+    "*dt(x)^2",
+    "norm(",
+    "norm(dt(p))",
+    "sqrt(-1)*",
+    "sqrt(norm2(dt(p)))*",
+    "exp(710)*",
+    "exp(",
+    "abs(",
+    "tanh(",
+    "1e308*",
+    "+ F",
+    "*F",
+];
+
 #[derive(Clone, Debug)]
 enum Mutation {
     Delete(usize, usize),
     Insert(usize, char),
+    InsertToken(usize, &'static str),
     DuplicateLine(usize),
     Swap(usize, usize),
 }
@@ -337,6 +455,8 @@ fn mutation() -> impl Strategy<Value = Mutation> {
         (any::<usize>(), 1usize..12).prop_map(|(a, n)| Mutation::Delete(a, n)),
         (any::<usize>(), proptest::sample::select(ALPHABET))
             .prop_map(|(a, c)| Mutation::Insert(a, c)),
+        (any::<usize>(), proptest::sample::select(TOKENS))
+            .prop_map(|(a, t)| Mutation::InsertToken(a, t)),
         any::<usize>().prop_map(Mutation::DuplicateLine),
         (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::Swap(a, b)),
     ]
@@ -353,6 +473,15 @@ fn apply(text: &str, mutations: &[Mutation]) -> String {
                 chars.drain(at.min(end)..end);
             }
             Mutation::Insert(at, c) => chars.insert(at % (chars.len() + 1), c),
+            Mutation::InsertToken(at, token) => {
+                // after a quote, so that most tokens land at the start of an expression
+                let quotes: Vec<usize> = (0..chars.len()).filter(|&i| chars[i] == '"').collect();
+                let at = match quotes.len() {
+                    0 => at % (chars.len() + 1),
+                    k => quotes[at % k] + 1,
+                };
+                chars.splice(at..at, token.chars());
+            }
             Mutation::DuplicateLine(at) => {
                 let s: String = chars.iter().collect();
                 let lines: Vec<&str> = s.lines().collect();
@@ -2184,4 +2313,24 @@ fn the_listed_inputs() {
         inputs.len(),
         failures.join("\n")
     );
+}
+
+#[test]
+fn the_argument_check_sees_a_function_reading_what_it_does_not_take() {
+    // what a V with `dt(x)^2` in it generated before velocities were decided on the
+    // expanded value: a potential energy that reads the velocities
+    let bad = syn::parse_file(
+        "impl M { fn potential_energy(params: &P, q: &Q) -> R { let x_dot = qd[0]; x_dot * q[0] } }",
+    )
+    .unwrap();
+    assert!(
+        reads_only_its_arguments(&bad)
+            .unwrap_err()
+            .contains("reads `qd`")
+    );
+    let good = syn::parse_file(
+        "impl M { fn kinetic_energy(params: &P, q: &Q, qd: &Q) -> R { let (a, mut tau) = (qd[0], q[0]); a * tau } }",
+    )
+    .unwrap();
+    assert!(reads_only_its_arguments(&good).is_ok());
 }
