@@ -781,7 +781,17 @@ fn source_of(
             );
         }
     }
-    dissipation(model, " (from D)").unwrap_or((crate::generate::applied_span(model), String::new()))
+    dissipation(model, " (from D)").unwrap_or((applied_span(model), String::new()))
+}
+
+/// Where a diagnostic about D or the applied forces points when nothing more precise is
+/// known: D, else the first force.
+pub(crate) fn applied_span(model: &ModelFile) -> crate::diagnostic::Span {
+    model
+        .dissipation
+        .as_ref()
+        .or(model.forces.first().map(|f| f.value()))
+        .map_or(model.kinetic.span, |e| e.span)
 }
 
 fn numbers(v: &[f64]) -> String {

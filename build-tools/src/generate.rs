@@ -4,7 +4,7 @@
 //! function from its input to its output, and this module only chains them;
 //! [`update`] writes or checks the generated directory, in one function with a [`Mode`].
 
-use crate::derive::{Derived, check_at_sample_states, derive};
+use crate::derive::{Derived, applied_span, check_at_sample_states, derive};
 use crate::diagnostic::{Diagnostic, Span};
 use crate::emit::{emit_model, emit_registry, model_tokens};
 use crate::expand::expand;
@@ -78,16 +78,6 @@ fn applied_source(model: &ModelFile, derived: &mut Derived) -> Option<Span> {
         .zip(&derived.applied_forces)
         .find(|(_, q)| q.iter().any(&mut out_of_range))
         .map(|(f, _)| f.value().span)
-}
-
-/// Where a diagnostic about D or the applied forces points when nothing more precise is
-/// known: D, else the first force.
-pub(crate) fn applied_span(model: &ModelFile) -> crate::diagnostic::Span {
-    model
-        .dissipation
-        .as_ref()
-        .or(model.forces.first().map(|f| f.value()))
-        .map_or(model.kinetic.span, |e| e.span)
 }
 
 /// Runs parse → expand → derive → simplify → emit on one model file.

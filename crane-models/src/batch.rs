@@ -8,7 +8,7 @@
 //! call gives, and the other lanes of its batch are unaffected.
 
 use crate::runtime::{
-    ForwardDynamicsDerivatives, LagrangianModel, ModelError, StructuredCholesky, zeros,
+    ForwardDynamicsDerivatives, LagrangianModel, ModelError, StructuredLdlt, zeros,
 };
 use nalgebra::{SMatrix, SVector, SimdBool, SimdPartialOrd, SimdValue};
 
@@ -179,7 +179,7 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
                         acceleration: acceleration[lane],
                         by_coordinates: -by_q[lane],
                         by_velocities: -by_qd[lane],
-                        mass_factor: StructuredCholesky {
+                        mass_factor: StructuredLdlt {
                             u: u[lane],
                             inverse_diagonal: inverse_diagonal[lane],
                         },
@@ -200,7 +200,7 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         tau: &SVector<Lanes, N>,
     ) -> Solved<N> {
         let (m, coriolis, g) = M::mass_coriolis_force_gravity(&self.lanes, q, qd);
-        let (factor, positive) = StructuredCholesky::factor(&m, &M::CHOLESKY_PATTERN);
+        let (factor, positive) = StructuredLdlt::factor(&m, &M::CHOLESKY_PATTERN);
         let acceleration = factor.solve(&(tau - coriolis - g));
         let mut solved = Solved {
             factor,
@@ -221,7 +221,7 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
 
 /// One chunk's solve for q̈, lane by lane.
 struct Solved<const N: usize> {
-    factor: StructuredCholesky<Lanes, N>,
+    factor: StructuredLdlt<Lanes, N>,
     acceleration: SVector<Lanes, N>,
     /// The lanes whose pivots were all positive.
     positive: <Lanes as SimdValue>::SimdBool,
@@ -299,4 +299,42 @@ fn unpack<const R: usize, const C: usize>(x: &SMatrix<Lanes, R, C>) -> [SMatrix<
         }
     }
     lanes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::runtime::solve_positive_definite;
+    use nalgebra::{SMatrix, SVector};
+
+    /// Lanes factor independently: an indefinite or NaN lane is flagged alone, and every
+    /// positive definite lane solves as if it were factored by itself.
+    #[test]
+    fn each_lane_is_factored_on_its_own() {
+        use nalgebra::{SimdBool, SimdValue};
+        let full = [[true; 2]; 2];
+        let matrices = [
+            SMatrix::<f64, 2, 2>::new(4.0, 1.0, 1.0, 3.0),
+            SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 1.0),
+            SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0),
+            SMatrix::<f64, 2, 2>::new(2.0, -0.5, -0.5, 9.0),
+        ];
+        let m = SMatrix::<Lanes, 2, 2>::from_fn(|i, j| {
+            Lanes::from(std::array::from_fn(|lane| matrices[lane][(i, j)]))
+        });
+        let b = SVector::<Lanes, 2>::new(Lanes::splat(1.0), Lanes::splat(-2.0));
+        let (factor, positive) = StructuredLdlt::factor(&m, &full);
+        assert_eq!(positive.bitmask(), 0b1001);
+        let x = factor.solve(&b);
+        for lane in [0, 3] {
+            let alone =
+                solve_positive_definite(&matrices[lane], &SVector::from([1.0, -2.0]), &full)
+                    .unwrap();
+            let ours = x.map(|v| v.extract(lane));
+            assert!(
+                (ours - alone).amax() < 1e-15,
+                "lane {lane}: {ours} vs {alone}"
+            );
+        }
+    }
 }

@@ -1,6 +1,9 @@
 //! The control-law interface: in, the time and the measured state; out, the plant's inputs
-//! (the model's, then any extra actuators). Laws live in [`crate::laws`], one module per paper, and are found by
-//! name through [`crate::laws::find`].
+//! (the model's, then any extra actuators); and what a law is declared and built with.
+//!
+//! This module depends on no other of the crate: the laws (`laws`, one module per paper,
+//! with the registry that finds them by name) are written against it, and the scenario
+//! reader resolves a file's law through that registry into a [`ControllerSpec`].
 
 use crane_models::Model;
 
@@ -105,6 +108,17 @@ pub fn names(model: &dyn Model, indices: &[usize]) -> String {
         .map(|&i| all[i].name)
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// The law of a scenario, resolved.
+#[derive(Clone)]
+pub struct ControllerSpec {
+    /// The law.
+    pub law: &'static Law,
+    /// Its gains, in the law's order.
+    pub gains: Vec<f64>,
+    /// The parameters the law believes, in model order.
+    pub believed: Vec<f64>,
 }
 
 /// A control law as the registry lists it.

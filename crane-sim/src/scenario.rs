@@ -4,7 +4,7 @@
 //! The format is documented in `docs/scenarios.md`. Every name is resolved against the model
 //! and the law here, so a scenario that reads cannot fail later for a reason the file shows.
 
-use crate::controller::Law;
+use crate::controller::{ControllerSpec, Law};
 use crate::integrate::Tolerances;
 use crate::laws;
 use crate::simulate::{
@@ -81,17 +81,6 @@ pub struct Source {
     pub section: String,
     /// Its figure(s).
     pub figure: String,
-}
-
-/// The law of a scenario, resolved.
-#[derive(Clone)]
-pub struct ControllerSpec {
-    /// The law.
-    pub law: &'static Law,
-    /// Its gains, in the law's order.
-    pub gains: Vec<f64>,
-    /// The parameters the law believes, in model order.
-    pub believed: Vec<f64>,
 }
 
 /// A quantity computed from a trajectory for a claim.

@@ -1,8 +1,8 @@
 //! The papers' control laws, one module per paper, each a list of [`Law`]s behind the one
-//! [`Controller`] trait.
+//! [`Controller`] trait, and the registry that finds and builds them: in, a law's name or a
+//! [`ControllerSpec`]; out, the law. Depends on `controller` (and `riccati`) alone.
 
-use crate::controller::{Controller, Design, Law};
-use crate::scenario::ControllerSpec;
+use crate::controller::{Controller, ControllerSpec, Design, Law};
 use crane_models::Model;
 
 pub mod ambrosino_garone;
