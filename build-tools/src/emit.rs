@@ -42,9 +42,10 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     let (id, name, title, source) = (&model.id, &model.name, &model.title, &model.source);
     let path = markdown_text(&model.path);
     let module_doc = doc_lines(&format!(
-        "{}.\n\nSource: {}.\n\nGenerated from `{path}`.",
+        "{}.\n\nSource: {}.\n\nGenerated from `{path}`.\n\n{}",
         markdown_text(title),
-        markdown_text(source)
+        markdown_text(source),
+        equations_doc(model, &programs.equations)
     ));
     let struct_doc = format!(" {} (`{path}`).", markdown_text(title));
     let params = params_struct(model, &names, &programs.parameters);
@@ -108,6 +109,65 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
     }
 }
 
+/// The longest line of the equations in the module documentation; a longer formula wraps
+/// before a `+` or `-` between terms.
+const EQUATION_WIDTH: usize = 96;
+
+/// The equations of motion as a section of the module documentation: what a reviewer
+/// checks, where the code below is the same in factored, straight-line form.
+fn equations_doc(model: &ModelFile, equations: &[crate::simplify::Equation]) -> String {
+    let names: Vec<&str> = model
+        .coordinates
+        .iter()
+        .map(|c| c.name.text.as_str())
+        .collect();
+    let mut out = format!(
+        "# Equations of motion\n\nM(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = ({}), as derived, \
+         before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).\n",
+        names.join(", ")
+    );
+    for equation in equations {
+        out.push_str(&format!("\n{}:\n\n```text\n", equation.heading));
+        if equation.entries.is_empty() {
+            out.push_str("0\n");
+        }
+        for (entry, formula) in &equation.entries {
+            out.push_str(&wrapped(&format!("{entry} = {formula}"), entry.len() + 3));
+        }
+        out.push_str("```\n");
+    }
+    out
+}
+
+/// `line` broken before ` + ` and ` - ` so that no line passes [`EQUATION_WIDTH`] where a
+/// break is possible, continuation lines indented by `indent`.
+fn wrapped(line: &str, indent: usize) -> String {
+    let mut out = String::new();
+    let mut current = String::new();
+    let mut rest = line;
+    while !rest.is_empty() {
+        // the next term: up to the next ` + ` or ` - ` after the first character
+        let cut = [" + ", " - "]
+            .iter()
+            .filter_map(|sep| rest[1..].find(sep).map(|i| i + 1))
+            .min()
+            .unwrap_or(rest.len());
+        let (term, tail) = rest.split_at(cut);
+        if !current.is_empty() && current.chars().count() + term.chars().count() > EQUATION_WIDTH {
+            out.push_str(current.trim_end());
+            out.push('\n');
+            current = " ".repeat(indent);
+            current.push_str(term.trim_start());
+        } else {
+            current.push_str(term);
+        }
+        rest = tail;
+    }
+    out.push_str(current.trim_end());
+    out.push('\n');
+    out
+}
+
 /// `ParameterValues<Real>`, one public field per base parameter, and `Params<Real>`, what
 /// the functions take: the values (read through `Deref`, never written) and the outputs of
 /// the parameters' program as private fields, computed by `Params::new` from the values.
@@ -154,6 +214,18 @@ fn params_struct(model: &ModelFile, names: &Names, parameters: &Program) -> Toke
         }
     }
     let hoisted = names.hoisted.iter().map(|h| format_ident!("{}", h));
+    // each field says what it holds, so a reviewer can check it against the model file
+    let formulas = parameters
+        .outputs
+        .iter()
+        .zip(&names.hoisted)
+        .map(|(o, name)| {
+            let value = o.value.map_or_else(
+                || "0".to_owned(),
+                |v| formula(parameters, names, v, Precedence::Sum),
+            );
+            format!(" `{name} = {value}`")
+        });
     let body = Printer::new(names, parameters).parameters_body();
     quote! {
         #[doc = " Parameter values, with the source's values as defaults."]
@@ -167,7 +239,7 @@ fn params_struct(model: &ModelFile, names: &Names, parameters: &Program) -> Toke
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct Params<Real> {
             values: ParameterValues<Real>,
-            #(#hoisted: Real,)*
+            #(#[doc = #formulas] #hoisted: Real,)*
         }
 
         impl<Real: SimdRealField + Copy> Params<Real> {
@@ -474,6 +546,143 @@ fn mentions(tokens: &TokenStream, name: &str) -> bool {
 
 /// Model-file text as literal Markdown in a doc comment: brackets, angle brackets and
 /// backticks are escaped so rustdoc reads no links, HTML or code spans into it.
+/// How tightly an operator binds, for parentheses in [`formula`].
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Precedence {
+    Sum,
+    Product,
+    Power,
+}
+
+/// Node `id` of `program` as a formula in the model's names (`(4*m + m_B)*l_B^2/4`), for
+/// doc comments: parenthesised where the context binds tighter than `id` does.
+fn formula(program: &Program, names: &Names, id: NodeId, context: Precedence) -> String {
+    let own = |id: NodeId, context| formula(program, names, id, context);
+    let call = |f: &str, x: NodeId| format!("{f}({})", own(x, Precedence::Sum));
+    let (text, binds) = match program.node(id) {
+        Node::Num(c) => {
+            let exact = c.exact();
+            if exact.is_integer() {
+                (exact.to_string(), Precedence::Power)
+            } else {
+                (exact.to_string(), Precedence::Product)
+            }
+        }
+        Node::Derived(k, _) => (names.parameters[*k].clone(), Precedence::Power),
+        Node::Input(input) => (
+            match input {
+                Input::Parameter(k) => names.parameters[*k].clone(),
+                Input::Hoisted(k) => names.hoisted[*k].clone(),
+                Input::Pi => "pi".to_owned(),
+                Input::Coordinate(i) => names.coordinates[*i].clone(),
+                Input::Velocity(i) => format!("dot({})", names.coordinates[*i]),
+                Input::Acceleration(i) => format!("ddot({})", names.coordinates[*i]),
+                Input::Control(k) => names.inputs[*k].clone().unwrap_or_else(|| format!("u{k}")),
+            },
+            Precedence::Power,
+        ),
+        Node::Sin(x) => (call("sin", *x), Precedence::Power),
+        Node::Cos(x) => (call("cos", *x), Precedence::Power),
+        Node::Sqrt(x) => (call("sqrt", *x), Precedence::Power),
+        Node::Root(x, n) => (
+            format!("{}^(1/{n})", own(*x, Precedence::Power)),
+            Precedence::Power,
+        ),
+        Node::Apply(f, x) => (call(f.name(), *x), Precedence::Power),
+        Node::Recip(x) => (
+            format!("1/{}", own(*x, Precedence::Power)),
+            Precedence::Product,
+        ),
+        // a rational constant in a product is written by `product`; alone it needs no help
+        Node::Pow(x, k) => (
+            format!("{}^{k}", own(*x, Precedence::Power)),
+            Precedence::Power,
+        ),
+        Node::Mul(factors) => (product(program, names, factors), Precedence::Product),
+        Node::Sum(terms) => {
+            let mut text = String::new();
+            for (i, &(minus, t)) in terms.iter().enumerate() {
+                match (i, minus) {
+                    (0, true) => text.push('-'),
+                    (0, false) => {}
+                    (_, true) => text.push_str(" - "),
+                    (_, false) => text.push_str(" + "),
+                }
+                text.push_str(&own(t, Precedence::Product));
+            }
+            (text, Precedence::Sum)
+        }
+        Node::Neg(x) => (format!("-{}", own(*x, Precedence::Power)), Precedence::Sum),
+    };
+    if binds < context {
+        format!("({text})")
+    } else {
+        text
+    }
+}
+
+/// A product as a reader writes it: the number first (a reciprocal one as a division at the
+/// end), equal factors as a power, reciprocals as divisions: `l_B^2*m/2`.
+fn product(program: &Program, names: &Names, factors: &[NodeId]) -> String {
+    // products of products (shared pairs) read as one product
+    fn flatten(program: &Program, factors: &[NodeId], out: &mut Vec<NodeId>) {
+        for &f in factors {
+            match program.node(f) {
+                Node::Mul(inner) => flatten(program, inner, out),
+                _ => out.push(f),
+            }
+        }
+    }
+    let mut flat = Vec::new();
+    flatten(program, factors, &mut flat);
+    let mut number: Option<crate::symbolic::Coef> = None;
+    let mut numerator: Vec<(NodeId, u32)> = Vec::new();
+    let mut denominator: Vec<NodeId> = Vec::new();
+    for f in flat {
+        match program.node(f) {
+            Node::Num(c) => {
+                number = Some(match number {
+                    Some(n) => n * c.exact(),
+                    None => c.exact().clone(),
+                })
+            }
+            Node::Recip(x) => denominator.push(*x),
+            _ => match numerator.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, k)) => *k += 1,
+                None => numerator.push((f, 1)),
+            },
+        }
+    }
+    let power = |(f, k): &(NodeId, u32)| match k {
+        1 => formula(program, names, *f, Precedence::Product),
+        _ => format!("{}^{k}", formula(program, names, *f, Precedence::Power)),
+    };
+    let mut parts: Vec<String> = Vec::new();
+    let mut divisor = None;
+    if let Some(c) = &number {
+        if c.numer() == &1.into() && !c.is_integer() {
+            divisor = Some(c.denom().to_string());
+        } else {
+            parts.push(c.to_string());
+        }
+    }
+    parts.extend(numerator.iter().map(power));
+    let mut text = if parts.is_empty() {
+        "1".to_owned()
+    } else {
+        parts.join("*")
+    };
+    for d in denominator {
+        text.push('/');
+        text.push_str(&formula(program, names, d, Precedence::Power));
+    }
+    if let Some(d) = divisor {
+        text.push('/');
+        text.push_str(&d);
+    }
+    text
+}
+
 fn markdown_text(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {

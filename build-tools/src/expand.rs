@@ -134,7 +134,14 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         inputs_allowed: false,
     };
     for (k, name) in file.input_names().into_iter().enumerate() {
-        let symbol = ex.alg.symbol(name, SymKind::Input(k));
+        // a shorthand input is named after its coordinate; `u_x` tells the two apart where
+        // formulas are shown
+        let shown = if file.shorthand_inputs() {
+            format!("u_{name}")
+        } else {
+            name.to_owned()
+        };
+        let symbol = ex.alg.symbol(&shown, SymKind::Input(k));
         ex.inputs.push(symbol);
         if !file.shorthand_inputs() {
             ex.names.insert(name.to_owned(), Binding::Input(k));

@@ -41,6 +41,11 @@ impl Constant {
         })
     }
 
+    /// The exact value.
+    pub(crate) fn exact(&self) -> &Coef {
+        &self.exact
+    }
+
     /// The `f64` value.
     pub(crate) fn value(&self) -> f64 {
         self.value
@@ -133,6 +138,8 @@ fn scientific(c: &Coef) -> String {
 /// they use of the parameters alone.
 pub struct Programs {
     programs: Vec<Program>,
+    /// The equations of motion as formulas, for the generated module's documentation.
+    pub(crate) equations: Vec<Equation>,
     /// Output k (row k of output 0) is [`Input::Hoisted`]`(k)`; it reads only parameters.
     pub(crate) parameters: Program,
     work: u64,
@@ -165,9 +172,77 @@ pub fn simplify(derived: &Derived) -> Result<Programs, LoweringError> {
     let (programs, parameters) = hoist_parameters(programs);
     Ok(Programs {
         programs,
+        equations: equations(derived),
         parameters,
         work: budget.work(),
     })
+}
+
+/// One quantity of the equations of motion, entry by entry, as formulas in the model's names.
+pub(crate) struct Equation {
+    /// What it is, e.g. "M (symmetric: the upper triangle)".
+    pub(crate) heading: &'static str,
+    /// Its nonzero entries: (`M[0][1]`, the formula).
+    pub(crate) entries: Vec<(String, String)>,
+}
+
+/// M, C q̇, G, B and τ as the derivation gives them, before any factoring: what a reviewer
+/// checks against the model file and the paper.
+fn equations(derived: &Derived) -> Vec<Equation> {
+    let alg = &derived.algebra;
+    let n = derived.coordinates();
+    let vector = |v: &[Poly], name: &str| -> Vec<(String, String)> {
+        v.iter()
+            .enumerate()
+            .filter(|(_, p)| !p.is_zero())
+            .map(|(i, p)| (format!("{name}[{i}]"), alg.display(p)))
+            .collect()
+    };
+    let mut mass = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            let p = &derived.mass_matrix[i][j];
+            if !p.is_zero() {
+                mass.push((format!("M[{i}][{j}]"), alg.display(p)));
+            }
+        }
+    }
+    let mut out = vec![
+        Equation {
+            heading: "M, the mass matrix (symmetric: its upper triangle)",
+            entries: mass,
+        },
+        Equation {
+            heading: "C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols)",
+            entries: vector(&derived.coriolis_force, "Cqd"),
+        },
+        Equation {
+            heading: "G = ∂V/∂q, the gravity vector",
+            entries: vector(&derived.gravity_vector, "G"),
+        },
+    ];
+    if derived.inputs > 0 {
+        let mut input = Vec::new();
+        for i in 0..n {
+            for k in 0..derived.inputs {
+                let p = &derived.input_matrix[i][k];
+                if !p.is_zero() {
+                    input.push((format!("B[{i}][{k}]"), alg.display(p)));
+                }
+            }
+        }
+        out.push(Equation {
+            heading: "B, the input map (row: coordinate, column: input)",
+            entries: input,
+        });
+    }
+    if derived.generalized_forces.iter().any(|p| !p.is_zero()) {
+        out.push(Equation {
+            heading: "τ = B u + Q − ∂D/∂q̇, the generalized forces",
+            entries: vector(&derived.generalized_forces, "tau"),
+        });
+    }
+    out
 }
 
 /// Moves what every program computes from the parameters alone into one shared program:

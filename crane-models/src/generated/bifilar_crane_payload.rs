@@ -6,6 +6,200 @@
 //! Source: Cibicik, Myhre, Egeland: Modeling and Control of a Bifilar Crane Payload, eqs. (1)-(19), (27)-(35), Table I.
 //!
 //! Generated from `models/bifilar_crane_payload.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (phi, psi, theta, x, y, z, alpha), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = h0^2*m1 + 1/12*m1*l_p^2 - 1/12*m1*l_p^2*cos(theta)^2
+//! M[0][1] = -1/12*m1*l_p^2*cos(phi)*sin(theta)*cos(theta)
+//! M[0][3] = -h0*m1*sin(alpha)*cos(phi) + h0*m1*cos(alpha)*sin(psi)*sin(phi)
+//! M[0][4] = h0*m1*sin(alpha)*sin(psi)*sin(phi) + h0*m1*cos(alpha)*cos(phi)
+//! M[0][5] = h0*m1*cos(psi)*sin(phi)
+//! M[0][6] = -h0^2*m1*sin(psi) - 1/12*m1*l_p^2*sin(psi) + 1/12*m1*l_p^2*sin(psi)*cos(theta)^2
+//!           - 1/12*m1*l_p^2*cos(psi)*sin(phi)*sin(theta)*cos(theta)
+//! M[1][1] = h0^2*m1*cos(phi)^2 + 1/12*m1*l_p^2 - 1/12*m1*l_p^2*cos(phi)^2
+//!           + 1/12*m1*l_p^2*cos(phi)^2*cos(theta)^2
+//! M[1][2] = -1/12*m1*l_p^2*sin(phi)
+//! M[1][3] = -h0*m1*cos(alpha)*cos(psi)*cos(phi)
+//! M[1][4] = -h0*m1*sin(alpha)*cos(psi)*cos(phi)
+//! M[1][5] = h0*m1*sin(psi)*cos(phi)
+//! M[1][6] = h0^2*m1*cos(psi)*sin(phi)*cos(phi)
+//!           + 1/12*m1*l_p^2*sin(psi)*cos(phi)*sin(theta)*cos(theta)
+//!           - 1/12*m1*l_p^2*cos(psi)*sin(phi)*cos(phi)
+//!           + 1/12*m1*l_p^2*cos(psi)*sin(phi)*cos(phi)*cos(theta)^2
+//! M[2][2] = 1/12*m1*l_p^2
+//! M[2][6] = 1/12*m1*l_p^2*cos(psi)*cos(phi)
+//! M[3][3] = m1 + m2
+//! M[3][6] = h0*m1*sin(alpha)*sin(psi)*cos(phi) - h0*m1*cos(alpha)*sin(phi)
+//! M[4][4] = m1 + m2
+//! M[4][6] = -h0*m1*sin(alpha)*sin(phi) - h0*m1*cos(alpha)*sin(psi)*cos(phi)
+//! M[5][5] = m1 + m2
+//! M[6][6] = h0^2*m1 - h0^2*m1*cos(psi)^2*cos(phi)^2 + 1/12*m1*l_p^2
+//!           + 1/6*m1*l_p^2*sin(psi)*cos(psi)*sin(phi)*sin(theta)*cos(theta)
+//!           - 1/12*m1*l_p^2*cos(psi)^2 + 1/12*m1*l_p^2*cos(psi)^2*cos(phi)^2
+//!           - 1/12*m1*l_p^2*cos(psi)^2*cos(phi)^2*cos(theta)^2
+//!           + 1/6*m1*l_p^2*cos(psi)^2*cos(theta)^2 - 1/12*m1*l_p^2*cos(theta)^2 + 1/12*m2*l_c^2
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = 1/6*phi_dot*theta_dot*m1*l_p^2*sin(theta)*cos(theta)
+//!          + 1/6*psi_dot*theta_dot*m1*l_p^2*cos(phi)
+//!          - 1/6*psi_dot*theta_dot*m1*l_p^2*cos(phi)*cos(theta)^2
+//!          - 2*psi_dot*alpha_dot*h0^2*m1*cos(psi)*cos(phi)^2
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*sin(phi)*sin(theta)*cos(theta)
+//!          - 1/6*psi_dot*alpha_dot*m1*l_p^2*cos(psi)
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(phi)^2
+//!          - 1/6*psi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(phi)^2*cos(theta)^2
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(theta)^2
+//!          + psi_dot^2*h0^2*m1*sin(phi)*cos(phi) - 1/12*psi_dot^2*m1*l_p^2*sin(phi)*cos(phi)
+//!          + 1/12*psi_dot^2*m1*l_p^2*sin(phi)*cos(phi)*cos(theta)^2
+//!          - 1/6*theta_dot*alpha_dot*m1*l_p^2*sin(psi)*sin(theta)*cos(theta)
+//!          + 1/6*theta_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)
+//!          - 1/6*theta_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(theta)^2
+//!          - alpha_dot^2*h0^2*m1*cos(psi)^2*sin(phi)*cos(phi)
+//!          - 1/12*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)*sin(theta)*cos(theta)
+//!          + 1/12*alpha_dot^2*m1*l_p^2*cos(psi)^2*sin(phi)*cos(phi)
+//!          - 1/12*alpha_dot^2*m1*l_p^2*cos(psi)^2*sin(phi)*cos(phi)*cos(theta)^2
+//! Cqd[1] = -2*phi_dot*psi_dot*h0^2*m1*sin(phi)*cos(phi)
+//!          + 1/6*phi_dot*psi_dot*m1*l_p^2*sin(phi)*cos(phi)
+//!          - 1/6*phi_dot*psi_dot*m1*l_p^2*sin(phi)*cos(phi)*cos(theta)^2
+//!          - 1/6*phi_dot*theta_dot*m1*l_p^2*cos(phi)*cos(theta)^2
+//!          + 2*phi_dot*alpha_dot*h0^2*m1*cos(psi)*cos(phi)^2
+//!          - 1/6*phi_dot*alpha_dot*m1*l_p^2*sin(psi)*sin(phi)*sin(theta)*cos(theta)
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)
+//!          - 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(phi)^2
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(phi)^2*cos(theta)^2
+//!          - 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)*cos(theta)^2
+//!          + 1/12*phi_dot^2*m1*l_p^2*sin(phi)*sin(theta)*cos(theta)
+//!          - 1/6*psi_dot*theta_dot*m1*l_p^2*cos(phi)^2*sin(theta)*cos(theta)
+//!          + 1/6*theta_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(phi)*cos(theta)^2
+//!          - 1/6*theta_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(phi)*sin(theta)*cos(theta)
+//!          - alpha_dot^2*h0^2*m1*sin(psi)*cos(psi)*cos(phi)^2
+//!          - 1/12*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)
+//!          + 1/12*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)^2
+//!          - 1/12*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)^2*cos(theta)^2
+//!          + 1/6*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*cos(theta)^2
+//!          - 1/6*alpha_dot^2*m1*l_p^2*cos(psi)^2*sin(phi)*sin(theta)*cos(theta)
+//!          + 1/12*alpha_dot^2*m1*l_p^2*sin(phi)*sin(theta)*cos(theta)
+//! Cqd[2] = -1/6*phi_dot*psi_dot*m1*l_p^2*cos(phi)
+//!          + 1/6*phi_dot*psi_dot*m1*l_p^2*cos(phi)*cos(theta)^2
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*sin(psi)*sin(theta)*cos(theta)
+//!          - 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(theta)^2
+//!          - 1/12*phi_dot^2*m1*l_p^2*sin(theta)*cos(theta)
+//!          - 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(phi)*cos(theta)^2
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(phi)*sin(theta)*cos(theta)
+//!          + 1/12*psi_dot^2*m1*l_p^2*cos(phi)^2*sin(theta)*cos(theta)
+//!          + 1/12*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*sin(phi)
+//!          - 1/6*alpha_dot^2*m1*l_p^2*sin(psi)*cos(psi)*sin(phi)*cos(theta)^2
+//!          - 1/12*alpha_dot^2*m1*l_p^2*cos(psi)^2*cos(phi)^2*sin(theta)*cos(theta)
+//!          + 1/6*alpha_dot^2*m1*l_p^2*cos(psi)^2*sin(theta)*cos(theta)
+//!          - 1/12*alpha_dot^2*m1*l_p^2*sin(theta)*cos(theta)
+//! Cqd[3] = 2*phi_dot*psi_dot*h0*m1*cos(alpha)*cos(psi)*sin(phi)
+//!          - 2*phi_dot*alpha_dot*h0*m1*sin(alpha)*sin(psi)*sin(phi)
+//!          - 2*phi_dot*alpha_dot*h0*m1*cos(alpha)*cos(phi) + phi_dot^2*h0*m1*sin(alpha)*sin(phi)
+//!          + phi_dot^2*h0*m1*cos(alpha)*sin(psi)*cos(phi)
+//!          + 2*psi_dot*alpha_dot*h0*m1*sin(alpha)*cos(psi)*cos(phi)
+//!          + psi_dot^2*h0*m1*cos(alpha)*sin(psi)*cos(phi) + alpha_dot^2*h0*m1*sin(alpha)*sin(phi)
+//!          + alpha_dot^2*h0*m1*cos(alpha)*sin(psi)*cos(phi)
+//! Cqd[4] = 2*phi_dot*psi_dot*h0*m1*sin(alpha)*cos(psi)*sin(phi)
+//!          - 2*phi_dot*alpha_dot*h0*m1*sin(alpha)*cos(phi)
+//!          + 2*phi_dot*alpha_dot*h0*m1*cos(alpha)*sin(psi)*sin(phi)
+//!          + phi_dot^2*h0*m1*sin(alpha)*sin(psi)*cos(phi) - phi_dot^2*h0*m1*cos(alpha)*sin(phi)
+//!          - 2*psi_dot*alpha_dot*h0*m1*cos(alpha)*cos(psi)*cos(phi)
+//!          + psi_dot^2*h0*m1*sin(alpha)*sin(psi)*cos(phi)
+//!          + alpha_dot^2*h0*m1*sin(alpha)*sin(psi)*cos(phi)
+//!          - alpha_dot^2*h0*m1*cos(alpha)*sin(phi)
+//! Cqd[5] = -2*phi_dot*psi_dot*h0*m1*sin(psi)*sin(phi) + phi_dot^2*h0*m1*cos(psi)*cos(phi)
+//!          + psi_dot^2*h0*m1*cos(psi)*cos(phi)
+//! Cqd[6] = -2*phi_dot*psi_dot*h0^2*m1*cos(psi) + 2*phi_dot*psi_dot*h0^2*m1*cos(psi)*cos(phi)^2
+//!          - 1/6*phi_dot*psi_dot*m1*l_p^2*cos(psi)*cos(phi)^2
+//!          + 1/6*phi_dot*psi_dot*m1*l_p^2*cos(psi)*cos(phi)^2*cos(theta)^2
+//!          - 1/6*phi_dot*theta_dot*m1*l_p^2*sin(psi)*sin(theta)*cos(theta)
+//!          - 1/6*phi_dot*theta_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(theta)^2
+//!          + 2*phi_dot*alpha_dot*h0^2*m1*cos(psi)^2*sin(phi)*cos(phi)
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)*sin(theta)*cos(theta)
+//!          - 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)^2*sin(phi)*cos(phi)
+//!          + 1/6*phi_dot*alpha_dot*m1*l_p^2*cos(psi)^2*sin(phi)*cos(phi)*cos(theta)^2
+//!          - 1/12*phi_dot^2*m1*l_p^2*cos(psi)*cos(phi)*sin(theta)*cos(theta)
+//!          - 1/6*psi_dot*theta_dot*m1*l_p^2*sin(psi)*cos(phi)
+//!          + 1/6*psi_dot*theta_dot*m1*l_p^2*sin(psi)*cos(phi)*cos(theta)^2
+//!          - 1/6*psi_dot*theta_dot*m1*l_p^2*cos(psi)*sin(phi)*cos(phi)*sin(theta)*cos(theta)
+//!          + 2*psi_dot*alpha_dot*h0^2*m1*sin(psi)*cos(psi)*cos(phi)^2
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)
+//!          - 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)^2
+//!          + 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*cos(phi)^2*cos(theta)^2
+//!          - 1/3*psi_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*cos(theta)^2
+//!          + 1/3*psi_dot*alpha_dot*m1*l_p^2*cos(psi)^2*sin(phi)*sin(theta)*cos(theta)
+//!          - 1/6*psi_dot*alpha_dot*m1*l_p^2*sin(phi)*sin(theta)*cos(theta)
+//!          - psi_dot^2*h0^2*m1*sin(psi)*sin(phi)*cos(phi)
+//!          + 1/12*psi_dot^2*m1*l_p^2*sin(psi)*sin(phi)*cos(phi)
+//!          - 1/12*psi_dot^2*m1*l_p^2*sin(psi)*sin(phi)*cos(phi)*cos(theta)^2
+//!          + 1/12*psi_dot^2*m1*l_p^2*cos(psi)*cos(phi)*sin(theta)*cos(theta)
+//!          - 1/6*theta_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*sin(phi)
+//!          + 1/3*theta_dot*alpha_dot*m1*l_p^2*sin(psi)*cos(psi)*sin(phi)*cos(theta)^2
+//!          + 1/6*theta_dot*alpha_dot*m1*l_p^2*cos(psi)^2*cos(phi)^2*sin(theta)*cos(theta)
+//!          - 1/3*theta_dot*alpha_dot*m1*l_p^2*cos(psi)^2*sin(theta)*cos(theta)
+//!          + 1/6*theta_dot*alpha_dot*m1*l_p^2*sin(theta)*cos(theta)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[0] = 1/2*m1*g*cos(psi)*sin(phi)*(2*b*c*cos(psi)*cos(theta) - b^2 - 2*c*a*cbeta*cos(psi)
+//!        - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)
+//!        + 1/2*m1*g*cos(psi)*sin(phi)*(2*b*c*cos(psi)*cos(theta) - b^2 - 2*c*a*cbeta*cos(psi)
+//!        + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)
+//! G[1] = 1/2*b*c*m1*g*sin(psi)*cos(psi)*cos(phi)*cos(theta)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        + 1/2*b*c*m1*g*sin(psi)*cos(psi)*cos(phi)*cos(theta)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        - 1/2*c*m1*g*a*cbeta*sin(psi)*cos(psi)*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        - 1/2*c*m1*g*a*cbeta*sin(psi)*cos(psi)*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        + 1/2*c*m1*g*a*sbeta*cos(psi)^2*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        - 1/2*c*m1*g*a*sbeta*cos(psi)^2*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        - 1/2*c^2*m1*g*sin(psi)*cos(psi)^2*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        - 1/2*c^2*m1*g*sin(psi)*cos(psi)^2*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        + 1/2*m1*g*sin(psi)*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2 - 2*c*a*cbeta*cos(psi)
+//!        - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)
+//!        + 1/2*m1*g*sin(psi)*cos(phi)*(2*b*c*cos(psi)*cos(theta) - b^2 - 2*c*a*cbeta*cos(psi)
+//!        + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)
+//! G[2] = 1/2*b*c*m1*g*cos(psi)^2*cos(phi)*sin(theta)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) - 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//!        + 1/2*b*c*m1*g*cos(psi)^2*cos(phi)*sin(theta)*(2*b*c*cos(psi)*cos(theta) - b^2
+//!        - 2*c*a*cbeta*cos(psi) + 2*c*a*sbeta*sin(psi) + c^2 - c^2*cos(psi)^2 + a^2)^(1/2)^-1
+//! G[5] = m1*g + m2*g
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[3][0] = 1
+//! B[4][1] = 1
+//! B[5][2] = 1
+//! B[6][3] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[3] = tau_1
+//! tau[4] = tau_2
+//! tau[5] = tau_3
+//! tau[6] = tau_4
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -49,35 +243,65 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = 12*h0^2`
     p0: Real,
+    /// `p1 = l_p^2`
     p1: Real,
+    /// `p2 = m1/12`
     p2: Real,
+    /// `p3 = l_p^2*m1/12`
     p3: Real,
+    /// `p4 = h0*m1`
     p4: Real,
+    /// `p5 = m1 + m2`
     p5: Real,
+    /// `p6 = m2*l_c^2`
     p6: Real,
+    /// `p7 = 12*h0^2`
     p7: Real,
+    /// `a = a`
     a: Real,
+    /// `cbeta = cbeta`
     cbeta: Real,
+    /// `sbeta = sbeta`
     sbeta: Real,
+    /// `p8 = 2*a`
     p8: Real,
+    /// `p9 = b^2 - a^2`
     p9: Real,
+    /// `p10 = m1*g/2`
     p10: Real,
+    /// `p11 = (m1 + m2)*g`
     p11: Real,
+    /// `p12 = m1/6`
     p12: Real,
+    /// `p13 = a*cbeta`
     p13: Real,
+    /// `p14 = a*sbeta`
     p14: Real,
+    /// `p15 = b*c`
     p15: Real,
+    /// `p16 = sbeta^2`
     p16: Real,
+    /// `p17 = 12*h0`
     p17: Real,
+    /// `p18 = l_c^2`
     p18: Real,
+    /// `p19 = h0^2`
     p19: Real,
+    /// `p20 = 6*g`
     p20: Real,
+    /// `p21 = 6*c*g`
     p21: Real,
+    /// `p22 = 6*h0`
     p22: Real,
+    /// `p23 = 6*b*c*g`
     p23: Real,
+    /// `p24 = l_p^2*m1/6`
     p24: Real,
+    /// `p25 = 2*h0*m1`
     p25: Real,
+    /// `p26 = 3*g`
     p26: Real,
 }
 

@@ -6,6 +6,91 @@
 //! Source: Vrabel, Feedback stabilization of double pendulum: application to the crane systems with time-varying rope length (2018), Section 2 (KE, PE, eqs. L_z, L_l1, L_theta1, L_theta2), Section 4 data.
 //!
 //! Generated from `models/double_pendulum_crane.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (z, l1, theta1, theta2), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = M + m_h + m_p
+//! M[0][1] = m_h*sin(theta1) + m_p*sin(theta1)
+//! M[0][2] = l1*m_h*cos(theta1) + l1*m_p*cos(theta1)
+//! M[0][3] = m_p*l2*cos(theta2)
+//! M[1][1] = m_h + m_p
+//! M[1][3] = m_p*l2*sin(theta1)*cos(theta2) - m_p*l2*cos(theta1)*sin(theta2)
+//! M[2][2] = l1^2*m_h + l1^2*m_p + I_h
+//! M[2][3] = l1*m_p*l2*sin(theta1)*sin(theta2) + l1*m_p*l2*cos(theta1)*cos(theta2)
+//! M[3][3] = m_p*l2^2 + I_p
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = -l1*theta1_dot^2*m_h*sin(theta1) - l1*theta1_dot^2*m_p*sin(theta1)
+//!          + 2*l1_dot*theta1_dot*m_h*cos(theta1) + 2*l1_dot*theta1_dot*m_p*cos(theta1)
+//!          - theta2_dot^2*m_p*l2*sin(theta2)
+//! Cqd[1] = -l1*theta1_dot^2*m_h - l1*theta1_dot^2*m_p
+//!          - theta2_dot^2*m_p*l2*sin(theta1)*sin(theta2)
+//!          - theta2_dot^2*m_p*l2*cos(theta1)*cos(theta2)
+//! Cqd[2] = 2*l1*l1_dot*theta1_dot*m_h + 2*l1*l1_dot*theta1_dot*m_p
+//!          + l1*theta2_dot^2*m_p*l2*sin(theta1)*cos(theta2)
+//!          - l1*theta2_dot^2*m_p*l2*cos(theta1)*sin(theta2)
+//! Cqd[3] = -l1*theta1_dot^2*m_p*l2*sin(theta1)*cos(theta2)
+//!          + l1*theta1_dot^2*m_p*l2*cos(theta1)*sin(theta2)
+//!          + 2*l1_dot*theta1_dot*m_p*l2*sin(theta1)*sin(theta2)
+//!          + 2*l1_dot*theta1_dot*m_p*l2*cos(theta1)*cos(theta2)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[1] = -m_h*g*cos(theta1) - m_p*g*cos(theta1)
+//! G[2] = l1*m_h*g*sin(theta1) + l1*m_p*g*sin(theta1)
+//! G[3] = m_p*l2*g*sin(theta2)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = (2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p
+//!           + m_p^2*I_h*l2^2 - m_p^2*I_h*l2^2*cos(2*theta2))^-1
+//! B[2][2] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = F_z
+//! tau[1] = -2*M*m_h*m_p*I_h*l2^2*g*cos(theta1)*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p
+//!          + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - 2*M*m_h*I_h*I_p*g*cos(theta1)*(2*M*m_p*I_h*l2^2
+//!          + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - 2*M*m_p*I_h*I_p*g*cos(theta1)*(2*M*m_p*I_h*l2^2
+//!          + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - M*m_p^2*I_h*l2^2*g*cos(theta1)*(2*M*m_p*I_h*l2^2
+//!          + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - M*m_p^2*I_h*l2^2*g*cos(theta1
+//!          - 2*theta2)*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p
+//!          + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2 - m_p^2*I_h*l2^2*cos(2*theta2))^-1
+//!          - 4*m_h*m_p*I_h*I_p*g*cos(theta1)*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2
+//!          + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2 - m_p^2*I_h*l2^2*cos(2*theta2))^-1
+//!          - 2*m_h*m_p^2*I_h*l2^2*g*cos(theta1)*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p
+//!          + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1
+//!          - 2*m_h^2*m_p*I_h*l2^2*g*cos(theta1)*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p
+//!          + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - 2*m_h^2*I_h*I_p*g*cos(theta1)*(2*M*m_p*I_h*l2^2
+//!          + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 - 2*m_p^2*I_h*I_p*g*cos(theta1)*(2*M*m_p*I_h*l2^2
+//!          + 2*M*I_h*I_p + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1 + u2*(2*M*m_p*I_h*l2^2 + 2*M*I_h*I_p
+//!          + 2*m_h*m_p*I_h*l2^2 + 2*m_h*I_h*I_p + 2*m_p*I_h*I_p + m_p^2*I_h*l2^2
+//!          - m_p^2*I_h*l2^2*cos(2*theta2))^-1
+//! tau[2] = F_theta1
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -41,20 +126,35 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = M + m_h + m_p`
     p0: Real,
+    /// `p1 = m_h + m_p`
     p1: Real,
+    /// `p2 = m_p*l2`
     p2: Real,
+    /// `p3 = m_p*l2^2 + I_p`
     p3: Real,
+    /// `p4 = (m_h + m_p)*g`
     p4: Real,
+    /// `p5 = 2*m_p*l2`
     p5: Real,
+    /// `p6 = 2*(M + m_h)`
     p6: Real,
+    /// `p7 = 2*I_p`
     p7: Real,
+    /// `p8 = 2*I_p*(M + m_h)`
     p8: Real,
+    /// `p9 = l2^2`
     p9: Real,
+    /// `p10 = m_p*(2*m_h*(2*I_p + l2^2*(M + m_h + m_p)) + M*(m_p*l2^2 + 2*I_p) + 2*m_p*I_p) + 2*m_h*(M + m_h)*I_p`
     p10: Real,
+    /// `p11 = m_p^2`
     p11: Real,
+    /// `p12 = 2*(M + m_h)*I_p`
     p12: Real,
+    /// `p13 = l2^2*m_p^2`
     p13: Real,
+    /// `p14 = M*l2^2*m_p^2`
     p14: Real,
 }
 

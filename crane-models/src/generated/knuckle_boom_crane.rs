@@ -6,6 +6,178 @@
 //! Source: Ambrosino, Garone: Modelling and control of a knuckle boom crane (Int. J. Control, 2021), section 2, eqs. (1)-(14), Tables 1-2, Appendix A.
 //!
 //! Generated from `models/knuckle_boom_crane.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (alpha, beta, gamma, d, theta1, theta2), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = 2*d*m*l_B*cos(beta)*sin(theta2) + 2*d*m*l_J*cos(gamma)*sin(theta2) + d^2*m
+//!           - d^2*m*cos(theta1)^2*cos(theta2)^2 + 1/4*m_B*l_B^2*cos(beta)^2
+//!           + m_J*l_B*l_J*cos(beta)*cos(gamma) + m_J*l_B^2*cos(beta)^2
+//!           + 1/4*m_J*l_J^2*cos(gamma)^2 + 2*m*l_B*l_J*cos(beta)*cos(gamma) + m*l_B^2*cos(beta)^2
+//!           + m*l_J^2*cos(gamma)^2 + I_tot + I_Bz*cos(beta)^2 + I_Jz*cos(gamma)^2
+//! M[0][1] = d*m*l_B*sin(beta)*sin(theta1)*cos(theta2)
+//! M[0][2] = d*m*l_J*sin(gamma)*sin(theta1)*cos(theta2)
+//! M[0][3] = m*l_B*cos(beta)*sin(theta1)*cos(theta2) + m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//! M[0][4] = d*m*l_B*cos(beta)*cos(theta1)*cos(theta2) + d*m*l_J*cos(gamma)*cos(theta1)*cos(theta2)
+//!           + d^2*m*cos(theta1)*sin(theta2)*cos(theta2)
+//! M[0][5] = -d*m*l_B*cos(beta)*sin(theta1)*sin(theta2)
+//!           - d*m*l_J*cos(gamma)*sin(theta1)*sin(theta2) - d^2*m*sin(theta1)
+//! M[1][1] = 1/4*m_B*l_B^2 + m_J*l_B^2 + m*l_B^2 + I_B
+//! M[1][2] = 1/2*m_J*l_B*l_J*sin(beta)*sin(gamma) + 1/2*m_J*l_B*l_J*cos(beta)*cos(gamma)
+//!           + m*l_B*l_J*sin(beta)*sin(gamma) + m*l_B*l_J*cos(beta)*cos(gamma)
+//! M[1][3] = -m*l_B*sin(beta)*sin(theta2) - m*l_B*cos(beta)*cos(theta1)*cos(theta2)
+//! M[1][4] = d*m*l_B*cos(beta)*sin(theta1)*cos(theta2)
+//! M[1][5] = -d*m*l_B*sin(beta)*cos(theta2) + d*m*l_B*cos(beta)*cos(theta1)*sin(theta2)
+//! M[2][2] = 1/4*m_J*l_J^2 + m*l_J^2 + I_J
+//! M[2][3] = -m*l_J*sin(gamma)*sin(theta2) - m*l_J*cos(gamma)*cos(theta1)*cos(theta2)
+//! M[2][4] = d*m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//! M[2][5] = -d*m*l_J*sin(gamma)*cos(theta2) + d*m*l_J*cos(gamma)*cos(theta1)*sin(theta2)
+//! M[3][3] = m
+//! M[4][4] = d^2*m*cos(theta2)^2
+//! M[5][5] = d^2*m
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = -2*d*alpha_dot*beta_dot*m*l_B*sin(beta)*sin(theta2)
+//!          - 2*d*alpha_dot*gamma_dot*m*l_J*sin(gamma)*sin(theta2) + 2*d*alpha_dot*d_dot*m
+//!          - 2*d*alpha_dot*d_dot*m*cos(theta1)^2*cos(theta2)^2
+//!          + 2*d*alpha_dot*theta2_dot*m*l_B*cos(beta)*cos(theta2)
+//!          + 2*d*alpha_dot*theta2_dot*m*l_J*cos(gamma)*cos(theta2)
+//!          + d*beta_dot^2*m*l_B*cos(beta)*sin(theta1)*cos(theta2)
+//!          + d*gamma_dot^2*m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//!          + 2*d*d_dot*theta1_dot*m*cos(theta1)*sin(theta2)*cos(theta2)
+//!          - 2*d*d_dot*theta2_dot*m*sin(theta1)
+//!          - 2*d*theta1_dot*theta2_dot*m*l_B*cos(beta)*cos(theta1)*sin(theta2)
+//!          - 2*d*theta1_dot*theta2_dot*m*l_J*cos(gamma)*cos(theta1)*sin(theta2)
+//!          - d*theta1_dot^2*m*l_B*cos(beta)*sin(theta1)*cos(theta2)
+//!          - d*theta1_dot^2*m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//!          - d*theta2_dot^2*m*l_B*cos(beta)*sin(theta1)*cos(theta2)
+//!          - d*theta2_dot^2*m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//!          + 2*d^2*alpha_dot*theta1_dot*m*sin(theta1)*cos(theta1)*cos(theta2)^2
+//!          + 2*d^2*alpha_dot*theta2_dot*m*cos(theta1)^2*sin(theta2)*cos(theta2)
+//!          - 2*d^2*theta1_dot*theta2_dot*m*cos(theta1)
+//!          + 2*d^2*theta1_dot*theta2_dot*m*cos(theta1)*cos(theta2)^2
+//!          - d^2*theta1_dot^2*m*sin(theta1)*sin(theta2)*cos(theta2)
+//!          - 1/2*alpha_dot*beta_dot*m_B*l_B^2*sin(beta)*cos(beta)
+//!          - alpha_dot*beta_dot*m_J*l_B*l_J*sin(beta)*cos(gamma)
+//!          - 2*alpha_dot*beta_dot*m_J*l_B^2*sin(beta)*cos(beta)
+//!          - 2*alpha_dot*beta_dot*m*l_B*l_J*sin(beta)*cos(gamma)
+//!          - 2*alpha_dot*beta_dot*m*l_B^2*sin(beta)*cos(beta)
+//!          - 2*alpha_dot*beta_dot*I_Bz*sin(beta)*cos(beta)
+//!          - alpha_dot*gamma_dot*m_J*l_B*l_J*cos(beta)*sin(gamma)
+//!          - 1/2*alpha_dot*gamma_dot*m_J*l_J^2*sin(gamma)*cos(gamma)
+//!          - 2*alpha_dot*gamma_dot*m*l_B*l_J*cos(beta)*sin(gamma)
+//!          - 2*alpha_dot*gamma_dot*m*l_J^2*sin(gamma)*cos(gamma)
+//!          - 2*alpha_dot*gamma_dot*I_Jz*sin(gamma)*cos(gamma)
+//!          + 2*alpha_dot*d_dot*m*l_B*cos(beta)*sin(theta2)
+//!          + 2*alpha_dot*d_dot*m*l_J*cos(gamma)*sin(theta2)
+//!          + 2*d_dot*theta1_dot*m*l_B*cos(beta)*cos(theta1)*cos(theta2)
+//!          + 2*d_dot*theta1_dot*m*l_J*cos(gamma)*cos(theta1)*cos(theta2)
+//!          - 2*d_dot*theta2_dot*m*l_B*cos(beta)*sin(theta1)*sin(theta2)
+//!          - 2*d_dot*theta2_dot*m*l_J*cos(gamma)*sin(theta1)*sin(theta2)
+//! Cqd[1] = 2*d*alpha_dot*theta1_dot*m*l_B*sin(beta)*cos(theta1)*cos(theta2)
+//!          - 2*d*alpha_dot*theta2_dot*m*l_B*sin(beta)*sin(theta1)*sin(theta2)
+//!          + d*alpha_dot^2*m*l_B*sin(beta)*sin(theta2)
+//!          - 2*d*theta1_dot*theta2_dot*m*l_B*cos(beta)*sin(theta1)*sin(theta2)
+//!          + d*theta1_dot^2*m*l_B*cos(beta)*cos(theta1)*cos(theta2)
+//!          + d*theta2_dot^2*m*l_B*sin(beta)*sin(theta2)
+//!          + d*theta2_dot^2*m*l_B*cos(beta)*cos(theta1)*cos(theta2)
+//!          + 2*alpha_dot*d_dot*m*l_B*sin(beta)*sin(theta1)*cos(theta2)
+//!          + 1/4*alpha_dot^2*m_B*l_B^2*sin(beta)*cos(beta)
+//!          + 1/2*alpha_dot^2*m_J*l_B*l_J*sin(beta)*cos(gamma)
+//!          + alpha_dot^2*m_J*l_B^2*sin(beta)*cos(beta)
+//!          + alpha_dot^2*m*l_B*l_J*sin(beta)*cos(gamma) + alpha_dot^2*m*l_B^2*sin(beta)*cos(beta)
+//!          + alpha_dot^2*I_Bz*sin(beta)*cos(beta)
+//!          + 1/2*gamma_dot^2*m_J*l_B*l_J*sin(beta)*cos(gamma)
+//!          - 1/2*gamma_dot^2*m_J*l_B*l_J*cos(beta)*sin(gamma)
+//!          + gamma_dot^2*m*l_B*l_J*sin(beta)*cos(gamma)
+//!          - gamma_dot^2*m*l_B*l_J*cos(beta)*sin(gamma)
+//!          + 2*d_dot*theta1_dot*m*l_B*cos(beta)*sin(theta1)*cos(theta2)
+//!          - 2*d_dot*theta2_dot*m*l_B*sin(beta)*cos(theta2)
+//!          + 2*d_dot*theta2_dot*m*l_B*cos(beta)*cos(theta1)*sin(theta2)
+//! Cqd[2] = 2*d*alpha_dot*theta1_dot*m*l_J*sin(gamma)*cos(theta1)*cos(theta2)
+//!          - 2*d*alpha_dot*theta2_dot*m*l_J*sin(gamma)*sin(theta1)*sin(theta2)
+//!          + d*alpha_dot^2*m*l_J*sin(gamma)*sin(theta2)
+//!          - 2*d*theta1_dot*theta2_dot*m*l_J*cos(gamma)*sin(theta1)*sin(theta2)
+//!          + d*theta1_dot^2*m*l_J*cos(gamma)*cos(theta1)*cos(theta2)
+//!          + d*theta2_dot^2*m*l_J*sin(gamma)*sin(theta2)
+//!          + d*theta2_dot^2*m*l_J*cos(gamma)*cos(theta1)*cos(theta2)
+//!          + 2*alpha_dot*d_dot*m*l_J*sin(gamma)*sin(theta1)*cos(theta2)
+//!          + 1/2*alpha_dot^2*m_J*l_B*l_J*cos(beta)*sin(gamma)
+//!          + 1/4*alpha_dot^2*m_J*l_J^2*sin(gamma)*cos(gamma)
+//!          + alpha_dot^2*m*l_B*l_J*cos(beta)*sin(gamma)
+//!          + alpha_dot^2*m*l_J^2*sin(gamma)*cos(gamma) + alpha_dot^2*I_Jz*sin(gamma)*cos(gamma)
+//!          - 1/2*beta_dot^2*m_J*l_B*l_J*sin(beta)*cos(gamma)
+//!          + 1/2*beta_dot^2*m_J*l_B*l_J*cos(beta)*sin(gamma)
+//!          - beta_dot^2*m*l_B*l_J*sin(beta)*cos(gamma) + beta_dot^2*m*l_B*l_J*cos(beta)*sin(gamma)
+//!          + 2*d_dot*theta1_dot*m*l_J*cos(gamma)*sin(theta1)*cos(theta2)
+//!          - 2*d_dot*theta2_dot*m*l_J*sin(gamma)*cos(theta2)
+//!          + 2*d_dot*theta2_dot*m*l_J*cos(gamma)*cos(theta1)*sin(theta2)
+//! Cqd[3] = -2*d*alpha_dot*theta1_dot*m*cos(theta1)*sin(theta2)*cos(theta2)
+//!          + 2*d*alpha_dot*theta2_dot*m*sin(theta1) - d*alpha_dot^2*m
+//!          + d*alpha_dot^2*m*cos(theta1)^2*cos(theta2)^2 - d*theta1_dot^2*m*cos(theta2)^2
+//!          - d*theta2_dot^2*m - 2*alpha_dot*beta_dot*m*l_B*sin(beta)*sin(theta1)*cos(theta2)
+//!          - 2*alpha_dot*gamma_dot*m*l_J*sin(gamma)*sin(theta1)*cos(theta2)
+//!          - alpha_dot^2*m*l_B*cos(beta)*sin(theta2) - alpha_dot^2*m*l_J*cos(gamma)*sin(theta2)
+//!          + beta_dot^2*m*l_B*sin(beta)*cos(theta1)*cos(theta2)
+//!          - beta_dot^2*m*l_B*cos(beta)*sin(theta2)
+//!          + gamma_dot^2*m*l_J*sin(gamma)*cos(theta1)*cos(theta2)
+//!          - gamma_dot^2*m*l_J*cos(gamma)*sin(theta2)
+//! Cqd[4] = -2*d*alpha_dot*beta_dot*m*l_B*sin(beta)*cos(theta1)*cos(theta2)
+//!          - 2*d*alpha_dot*gamma_dot*m*l_J*sin(gamma)*cos(theta1)*cos(theta2)
+//!          + 2*d*alpha_dot*d_dot*m*cos(theta1)*sin(theta2)*cos(theta2)
+//!          - d*beta_dot^2*m*l_B*sin(beta)*sin(theta1)*cos(theta2)
+//!          - d*gamma_dot^2*m*l_J*sin(gamma)*sin(theta1)*cos(theta2)
+//!          + 2*d*d_dot*theta1_dot*m*cos(theta2)^2
+//!          + 2*d^2*alpha_dot*theta2_dot*m*cos(theta1)*cos(theta2)^2
+//!          - d^2*alpha_dot^2*m*sin(theta1)*cos(theta1)*cos(theta2)^2
+//!          - 2*d^2*theta1_dot*theta2_dot*m*sin(theta2)*cos(theta2)
+//! Cqd[5] = 2*d*alpha_dot*beta_dot*m*l_B*sin(beta)*sin(theta1)*sin(theta2)
+//!          + 2*d*alpha_dot*gamma_dot*m*l_J*sin(gamma)*sin(theta1)*sin(theta2)
+//!          - 2*d*alpha_dot*d_dot*m*sin(theta1) - d*alpha_dot^2*m*l_B*cos(beta)*cos(theta2)
+//!          - d*alpha_dot^2*m*l_J*cos(gamma)*cos(theta2)
+//!          - d*beta_dot^2*m*l_B*sin(beta)*cos(theta1)*sin(theta2)
+//!          - d*beta_dot^2*m*l_B*cos(beta)*cos(theta2)
+//!          - d*gamma_dot^2*m*l_J*sin(gamma)*cos(theta1)*sin(theta2)
+//!          - d*gamma_dot^2*m*l_J*cos(gamma)*cos(theta2) + 2*d*d_dot*theta2_dot*m
+//!          - 2*d^2*alpha_dot*theta1_dot*m*cos(theta1)*cos(theta2)^2
+//!          - d^2*alpha_dot^2*m*cos(theta1)^2*sin(theta2)*cos(theta2)
+//!          + d^2*theta1_dot^2*m*sin(theta2)*cos(theta2)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[1] = 1/2*m_B*l_B*g*cos(beta) + m_J*l_B*g*cos(beta) + m*l_B*g*cos(beta)
+//! G[2] = 1/2*m_J*l_J*g*cos(gamma) + m*l_J*g*cos(gamma)
+//! G[3] = -m*g*cos(theta1)*cos(theta2)
+//! G[4] = d*m*g*sin(theta1)*cos(theta2)
+//! G[5] = d*m*g*cos(theta1)*sin(theta2)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = 1
+//! B[2][2] = 1
+//! B[3][3] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = u1
+//! tau[1] = u2
+//! tau[2] = u3
+//! tau[3] = u4
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -53,33 +225,61 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = l_J^2`
     p0: Real,
+    /// `p1 = l_J^2*m_J + 4*I_Jz`
     p1: Real,
+    /// `p2 = 4*I_tot`
     p2: Real,
+    /// `p3 = (l_B^2*(m_B + 4*m_J + 4*m) + 4*I_B)/4`
     p3: Real,
+    /// `p4 = (l_J^2*(m_J + 4*m) + 4*I_J)/4`
     p4: Real,
+    /// `p5 = m_B + 2*m_J + 2*m`
     p5: Real,
+    /// `p6 = g/2`
     p6: Real,
+    /// `p7 = m_J + 2*m`
     p7: Real,
+    /// `p8 = m*g`
     p8: Real,
+    /// `p9 = l_B*m`
     p9: Real,
+    /// `p10 = l_J*m`
     p10: Real,
+    /// `p11 = 2*m`
     p11: Real,
+    /// `p12 = 4*m`
     p12: Real,
+    /// `p13 = l_J/2`
     p13: Real,
+    /// `p14 = l_B*l_J/2`
     p14: Real,
+    /// `p15 = l_B/2`
     p15: Real,
+    /// `p16 = 4*m_J`
     p16: Real,
+    /// `p17 = l_J^2*m_J + 4*I_J`
     p17: Real,
+    /// `p18 = m_T*h_T`
     p18: Real,
+    /// `p19 = 2*l_B`
     p19: Real,
+    /// `p20 = 2*g`
     p20: Real,
+    /// `p21 = 2*m_J`
     p21: Real,
+    /// `p22 = 4*I_Bz`
     p22: Real,
+    /// `p23 = 4*I_Jz`
     p23: Real,
+    /// `p24 = l_J*l_B`
     p24: Real,
+    /// `p25 = l_J*l_B/2`
     p25: Real,
+    /// `p26 = 2*l_B*m`
     p26: Real,
+    /// `p27 = 2*l_J*m`
     p27: Real,
 }
 

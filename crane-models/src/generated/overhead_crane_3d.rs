@@ -6,6 +6,53 @@
 //! Source: Laus, Moreno, de Pieri, Castelan: Passivity based control of a 3D overhead crane, eqs. (1)-(7), Table 1.
 //!
 //! Generated from `models/overhead_crane_3d.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (x, y, alpha, beta), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m_t + m_p
+//! M[0][2] = R*m_p*cos(beta)*cos(alpha)
+//! M[0][3] = -R*m_p*sin(beta)*sin(alpha)
+//! M[1][1] = m_t + m_b + m_p
+//! M[1][3] = R*m_p*cos(beta)
+//! M[2][2] = R^2*m_p*cos(beta)^2 + I_p
+//! M[3][3] = R^2*m_p + I_p
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = -2*alpha_dot*beta_dot*R*m_p*sin(beta)*cos(alpha)
+//!          - alpha_dot^2*R*m_p*cos(beta)*sin(alpha) - beta_dot^2*R*m_p*cos(beta)*sin(alpha)
+//! Cqd[1] = -beta_dot^2*R*m_p*sin(beta)
+//! Cqd[2] = -2*alpha_dot*beta_dot*R^2*m_p*sin(beta)*cos(beta)
+//! Cqd[3] = alpha_dot^2*R^2*m_p*sin(beta)*cos(beta)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[2] = R*m_p*g*cos(beta)*sin(alpha)
+//! G[3] = R*m_p*g*sin(beta)*cos(alpha)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = u_x
+//! tau[1] = u_y
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -39,15 +86,25 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m_t + m_p`
     p0: Real,
+    /// `p1 = m_p*R`
     p1: Real,
+    /// `p2 = m_t + m_p + m_b`
     p2: Real,
+    /// `p3 = R^2`
     p3: Real,
+    /// `p4 = I_p + m_p*R^2`
     p4: Real,
+    /// `p5 = m_p*R*g`
     p5: Real,
+    /// `p6 = m_p*R^2`
     p6: Real,
+    /// `p7 = m_t + m_b`
     p7: Real,
+    /// `p8 = 2*R`
     p8: Real,
+    /// `p9 = 2*m_p*R`
     p9: Real,
 }
 

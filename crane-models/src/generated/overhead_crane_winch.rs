@@ -6,6 +6,148 @@
 //! Source: representative laboratory crane; kinematics as overhead_crane_3d (Laus et al., eq. (1)) with the rope length a coordinate.
 //!
 //! Generated from `models/overhead_crane_winch.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (x, y, l, alpha, beta), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m_t + m_p
+//! M[0][2] = m_p*cos(beta)*sin(alpha)
+//! M[0][3] = l*m_p*cos(beta)*cos(alpha)
+//! M[0][4] = -l*m_p*sin(beta)*sin(alpha)
+//! M[1][1] = m_t + m_b + m_p
+//! M[1][2] = m_p*sin(beta)
+//! M[1][4] = l*m_p*cos(beta)
+//! M[2][2] = m_p + J_w*r_d^-2
+//! M[3][3] = l^2*m_p*cos(beta)^2
+//! M[4][4] = l^2*m_p
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = -2*l*alpha_dot*beta_dot*m_p*sin(beta)*cos(alpha)
+//!          - l*alpha_dot^2*m_p*cos(beta)*sin(alpha) - l*beta_dot^2*m_p*cos(beta)*sin(alpha)
+//!          + 2*l_dot*alpha_dot*m_p*cos(beta)*cos(alpha)
+//!          - 2*l_dot*beta_dot*m_p*sin(beta)*sin(alpha)
+//! Cqd[1] = -l*beta_dot^2*m_p*sin(beta) + 2*l_dot*beta_dot*m_p*cos(beta)
+//! Cqd[2] = -l*alpha_dot^2*m_p*cos(beta)^2 - l*beta_dot^2*m_p
+//! Cqd[3] = 2*l*l_dot*alpha_dot*m_p*cos(beta)^2 - 2*l^2*alpha_dot*beta_dot*m_p*sin(beta)*cos(beta)
+//! Cqd[4] = 2*l*l_dot*beta_dot*m_p + l^2*alpha_dot^2*m_p*sin(beta)*cos(beta)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[2] = -m_p*g*cos(beta)*cos(alpha)
+//! G[3] = l*m_p*g*cos(beta)*sin(alpha)
+//! G[4] = l*m_p*g*sin(beta)*cos(alpha)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = 1
+//! B[2][2] = -r_d^-1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = -l*alpha_dot*k_d*cos(beta)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*beta_dot*k_d*sin(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - x_dot*b_x - x_dot*k_d*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l_dot*k_d*cos(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - F_cx*tanh(x_dot*v_s^-1) + k_d*w_x*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x) + F_x
+//! tau[1] = -l*beta_dot*k_d*cos(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - y_dot*b_y - y_dot*k_d*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - l_dot*k_d*sin(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - F_cy*tanh(y_dot*v_s^-1) + k_d*w_y*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta)
+//!          - w_y) + F_y
+//! tau[2] = -l*alpha_dot*k_d*cos(beta)^2*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*alpha_dot*k_d*cos(beta)^2*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          - l*beta_dot*k_d*sin(beta)*cos(beta)*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*beta_dot*k_d*sin(beta)*cos(beta)*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          + l*beta_dot*k_d*sin(beta)*cos(beta)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l*beta_dot*k_d*sin(beta)*cos(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta)
+//!          - w_y) - x_dot*k_d*cos(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - y_dot*k_d*sin(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - l_dot*b_l + l_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          - l_dot*k_d*cos(beta)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l_dot*k_d*cos(beta)^2*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - l_dot*k_d*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y) - r_d^-1*tau_w
+//!          + k_d*w_x*cos(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + k_d*w_y*sin(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//! tau[3] = -l*x_dot*k_d*cos(beta)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l*l_dot*k_d*cos(beta)^2*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*l_dot*k_d*cos(beta)^2*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          + l*k_d*w_x*cos(beta)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l^2*alpha_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l^2*alpha_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          - l^2*alpha_dot*k_d*cos(beta)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          + l^2*beta_dot*k_d*sin(beta)*cos(beta)*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l^2*beta_dot*k_d*sin(beta)*cos(beta)*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha)) - alpha_dot*c_s
+//! tau[4] = l*x_dot*k_d*sin(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l*y_dot*k_d*cos(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          - l*l_dot*k_d*sin(beta)*cos(beta)*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*l_dot*k_d*sin(beta)*cos(beta)*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          + l*l_dot*k_d*sin(beta)*cos(beta)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l*l_dot*k_d*sin(beta)*cos(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta)
+//!          - w_y) - l*k_d*w_x*sin(beta)*sin(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l*k_d*w_y*cos(beta)*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta) - w_y)
+//!          + l^2*alpha_dot*k_d*sin(beta)*cos(beta)*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l^2*alpha_dot*k_d*sin(beta)*cos(beta)*sin(alpha)*cos(alpha)*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          - l^2*beta_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          + l^2*beta_dot*k_d*cos(beta)^2*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          + l^2*beta_dot*k_d*cos(beta)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l^2*beta_dot*k_d*cos(beta)^2*abs(l*beta_dot*cos(beta) + y_dot + l_dot*sin(beta)
+//!          - w_y) + l^2*beta_dot*k_d*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - l^2*beta_dot*k_d*cos(alpha)^2*abs(l*alpha_dot*cos(beta)*sin(alpha)
+//!          + l*beta_dot*sin(beta)*cos(alpha) - l_dot*cos(beta)*cos(alpha))
+//!          - l^2*beta_dot*k_d*abs(l*alpha_dot*cos(beta)*cos(alpha)
+//!          - l*beta_dot*sin(beta)*sin(alpha) + x_dot + l_dot*cos(beta)*sin(alpha) - w_x)
+//!          - beta_dot*c_s
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -59,15 +201,25 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m_t + m_p`
     p0: Real,
+    /// `p1 = m_t + m_p + m_b`
     p1: Real,
+    /// `p2 = m_p + J_w*(1/r_d)^2`
     p2: Real,
+    /// `p3 = m_p*g`
     p3: Real,
+    /// `p4 = m_t + m_b`
     p4: Real,
+    /// `p5 = (1/r_d)^2`
     p5: Real,
+    /// `p6 = 2*m_p`
     p6: Real,
+    /// `p7 = -(1/r_d)`
     p7: Real,
+    /// `p8 = 1/v_s`
     p8: Real,
+    /// `p9 = 1/r_d`
     p9: Real,
 }
 

@@ -6,6 +6,42 @@
 //! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.3, eqs. (11)-(18).
 //!
 //! Generated from `models/pendulum_moving_attachment.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (x0, theta), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m0 + m
+//! M[0][1] = -m*L*cos(theta)
+//! M[1][1] = m*L^2
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = theta_dot^2*m*L*sin(theta)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[1] = m*L*g*sin(theta)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = u_x0
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -35,9 +71,13 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m0 + m`
     p0: Real,
+    /// `p1 = m*L^2`
     p1: Real,
+    /// `p2 = m*L`
     p2: Real,
+    /// `p3 = L^2`
     p3: Real,
 }
 

@@ -6,6 +6,49 @@
 //! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.8, eqs. (48)-(58).
 //!
 //! Generated from `models/pendulum_varying_rope.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (x0, L, theta), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m0 + m
+//! M[0][1] = -m*sin(theta)
+//! M[0][2] = -L*m*cos(theta)
+//! M[1][1] = m
+//! M[2][2] = L^2*m
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = L*theta_dot^2*m*sin(theta) - 2*L_dot*theta_dot*m*cos(theta)
+//! Cqd[1] = -L*theta_dot^2*m
+//! Cqd[2] = 2*L*L_dot*theta_dot*m
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[1] = -m*g*cos(theta)
+//! G[2] = L*m*g*sin(theta)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = u_x0
+//! tau[1] = u_L
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -33,7 +76,9 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m0 + m`
     p0: Real,
+    /// `p1 = m*g`
     p1: Real,
 }
 

@@ -6,6 +6,28 @@
 //! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.2, eqs. (4)-(10).
 //!
 //! Generated from `models/simple_pendulum.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (theta), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m*L^2
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! 0
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[0] = m*L*g*sin(theta)
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -33,8 +55,11 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m*L^2`
     p0: Real,
+    /// `p1 = L^2`
     p1: Real,
+    /// `p2 = g*m*L`
     p2: Real,
 }
 

@@ -6,6 +6,31 @@
 //! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.1, eqs. (59)-(74).
 //!
 //! Generated from `models/spherical_pendulum.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (phi_x, phi_y), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m*L^2*cos(phi_y)^2
+//! M[1][1] = m*L^2
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = -2*phi_x_dot*phi_y_dot*m*L^2*sin(phi_y)*cos(phi_y)
+//! Cqd[1] = phi_x_dot^2*m*L^2*sin(phi_y)*cos(phi_y)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[0] = m*L*g*sin(phi_x)*cos(phi_y)
+//! G[1] = m*L*g*cos(phi_x)*sin(phi_y)
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -33,10 +58,15 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = L^2`
     p0: Real,
+    /// `p1 = L^2*m`
     p1: Real,
+    /// `p2 = g*L*m`
     p2: Real,
+    /// `p3 = L*m`
     p3: Real,
+    /// `p4 = 2*m`
     p4: Real,
 }
 

@@ -6,6 +6,61 @@
 //! Source: Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.2, eqs. (77)-(112).
 //!
 //! Generated from `models/spherical_pendulum_moving_attachment.toml`.
+//!
+//! # Equations of motion
+//!
+//! M(q) q̈ + C(q, q̇) q̇ + G(q) = τ(q, q̇, u) with q = (x0, y0, z0, phi_x, phi_y), as derived, before factoring (`x_dot` is the velocity of `x`; entries not listed are zero).
+//!
+//! M, the mass matrix (symmetric: its upper triangle):
+//!
+//! ```text
+//! M[0][0] = m0 + m
+//! M[0][4] = -m*L*cos(phi_y)
+//! M[1][1] = m0 + m
+//! M[1][3] = m*L*cos(phi_x)*cos(phi_y)
+//! M[1][4] = -m*L*sin(phi_x)*sin(phi_y)
+//! M[2][2] = m0 + m
+//! M[2][3] = m*L*sin(phi_x)*cos(phi_y)
+//! M[2][4] = m*L*cos(phi_x)*sin(phi_y)
+//! M[3][3] = m*L^2*cos(phi_y)^2
+//! M[4][4] = m*L^2
+//! ```
+//!
+//! C q̇, the Coriolis and centrifugal forces (C from Christoffel symbols):
+//!
+//! ```text
+//! Cqd[0] = phi_y_dot^2*m*L*sin(phi_y)
+//! Cqd[1] = -2*phi_x_dot*phi_y_dot*m*L*cos(phi_x)*sin(phi_y)
+//!          - phi_x_dot^2*m*L*sin(phi_x)*cos(phi_y) - phi_y_dot^2*m*L*sin(phi_x)*cos(phi_y)
+//! Cqd[2] = -2*phi_x_dot*phi_y_dot*m*L*sin(phi_x)*sin(phi_y)
+//!          + phi_x_dot^2*m*L*cos(phi_x)*cos(phi_y) + phi_y_dot^2*m*L*cos(phi_x)*cos(phi_y)
+//! Cqd[3] = -2*phi_x_dot*phi_y_dot*m*L^2*sin(phi_y)*cos(phi_y)
+//! Cqd[4] = phi_x_dot^2*m*L^2*sin(phi_y)*cos(phi_y)
+//! ```
+//!
+//! G = ∂V/∂q, the gravity vector:
+//!
+//! ```text
+//! G[2] = m0*g + m*g
+//! G[3] = m*L*g*sin(phi_x)*cos(phi_y)
+//! G[4] = m*L*g*cos(phi_x)*sin(phi_y)
+//! ```
+//!
+//! B, the input map (row: coordinate, column: input):
+//!
+//! ```text
+//! B[0][0] = 1
+//! B[1][1] = 1
+//! B[2][2] = 1
+//! ```
+//!
+//! τ = B u + Q − ∂D/∂q̇, the generalized forces:
+//!
+//! ```text
+//! tau[0] = u_x0
+//! tau[1] = u_y0
+//! tau[2] = u_z0
+//! ```
 
 #![allow(non_snake_case, clippy::all)]
 
@@ -35,13 +90,21 @@ pub struct ParameterValues<Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<Real> {
     values: ParameterValues<Real>,
+    /// `p0 = m0 + m`
     p0: Real,
+    /// `p1 = m*L`
     p1: Real,
+    /// `p2 = L^2`
     p2: Real,
+    /// `p3 = m*L^2`
     p3: Real,
+    /// `p4 = (m0 + m)*g`
     p4: Real,
+    /// `p5 = L*m*g`
     p5: Real,
+    /// `p6 = m*L*g`
     p6: Real,
+    /// `p7 = 2*m*L`
     p7: Real,
 }
 
