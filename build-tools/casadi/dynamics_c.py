@@ -1,73 +1,23 @@
 #!/usr/bin/env python3
-"""CasADi's generated C for forward dynamics and its Jacobian, for the dynamics benchmark.
+"""Runs crane_casadi.dynamics_c (its docstring says how): `python3 build-tools/casadi/dynamics_c.py --help`.
 
-For each model file, builds M, C, G with crosscheck.py's own parser and derivation, then
+This file is a launcher that CI, the Rust tests and the benchmarks call by path. Python puts
+its folder first on the module path, so the crane_casadi package beside it is imported from
+the checkout whether or not it is installed; its dependencies must be installed."""
 
-    qdd = solve(M, tau - C qd - G)            (CasADi's symbolic solve on SX)
-    J   = jacobian(qdd, [q; qd])              (N x 2N)
-
-and generates one C function per model, as a CasADi user would for an optimal-control
-solver, with common subexpressions eliminated (the `cse` option):
-
-    int fdj_<id>(const double** arg, double** res, long long int* iw, double* w, int mem);
-
-arg = (q[N], qd[N], tau[N], p[K]), res = (qdd[N], J[N x 2N] column-major, dense). Prints
-one JSON object: per model id, the C file, N, K and the work sizes sz_arg, sz_res, sz_iw,
-sz_w the generated code reports.
-
-Usage: dynamics_c.py --out DIR MODEL.toml ...
-"""
-
-import argparse
-import json
-import re
+import os
 import sys
-from pathlib import Path
 
-import casadi as ca
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import crosscheck  # noqa: E402
-
-CODEGEN_OPTIONS = {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"}
-
-
-def forward_dynamics_jacobian(path):
-    file = crosscheck.read_model(path)
-    model = crosscheck.build_model(file)
-    M, C, G, _ = crosscheck.mass_coriolis_gravity(model)
-    n = model.q.numel()
-    tau = ca.SX.sym("tau", n)
-    qdd = ca.solve(M, tau - ca.mtimes(C, model.qd) - G)
-    jacobian = ca.jacobian(qdd, ca.vertcat(model.q, model.qd))
-    name = f"fdj_{file.model_id}"
-    function = ca.Function(name, [model.q, model.qd, tau, model.p],
-                           [ca.densify(qdd), ca.densify(jacobian)],
-                           ["q", "qd", "tau", "p"], ["qdd", "J"], {"cse": True})
-    return file.model_id, function, n, model.p.numel()
-
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, type=Path)
-    parser.add_argument("models", nargs="+", type=Path)
-    args = parser.parse_args()
-    args.out.mkdir(parents=True, exist_ok=True)
-    report = {}
-    for path in args.models:
-        model_id, function, n, k = forward_dynamics_jacobian(path)
-        generator = ca.CodeGenerator(f"fdj_{model_id}.c", CODEGEN_OPTIONS)
-        generator.add(function)
-        generator.generate(f"{args.out}/")
-        c_file = args.out / f"fdj_{model_id}.c"
-        text = c_file.read_text(encoding="utf-8")
-        body = re.search(rf"int fdj_{re.escape(model_id)}_work\([^)]*\) \{{(.*?)\n\}}", text, re.S)
-        sizes = dict(re.findall(r"if \((sz_\w+)\) \*\1 = (\d+);", body[1]))
-        report[model_id] = {"c_file": str(c_file), "n": n, "k": k,
-                            **{key: int(sizes[key]) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")},
-                            "instructions": function.n_instructions()}
-    print(json.dumps(report))
-
+try:
+    from crane_casadi.dynamics_c import main
+except ModuleNotFoundError as missing:
+    here = os.path.relpath(os.path.dirname(os.path.abspath(__file__)))
+    print(
+        f"{sys.argv[0]}: the Python module `{missing.name}` is missing; install this package and its "
+        f"dependencies with: python3 -m pip install -e '{here}'",
+        file=sys.stderr,
+    )
+    sys.exit(2)
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -289,12 +289,24 @@ fn a_new_model_file_is_all_it_takes() {
     }
     eprintln!("structure tests of {MODEL_ID}: {ours:?}");
 
-    // Step 3: the CasADi fixture, then the fixture test.
-    run(
+    // Step 3: the CasADi fixture, with the second opinion compared against the generated
+    // code through the copy's own `crane eval`, then the fixture test.
+    cargo_in_copy("crane binary", &["build", "--release", "--bin", "crane"]);
+    let crane = format!("{nested_target}/release/crane");
+    let opinion = run(
         "CasADi cross-check",
         &copy,
         "python3",
-        &["build-tools/casadi/crosscheck.py", &model_rel],
+        &[
+            "build-tools/casadi/crosscheck.py",
+            "--crane",
+            &crane,
+            &model_rel,
+        ],
+    );
+    assert!(
+        opinion.contains("CasADi and the generated code agree"),
+        "the second opinion does not say the derivations agree:\n{opinion}"
     );
     let fixture_rel = format!("tests/fixtures/casadi/{MODEL_ID}.json");
     let fixture = std::fs::read_to_string(copy.join(&fixture_rel))

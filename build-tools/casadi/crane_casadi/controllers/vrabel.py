@@ -29,6 +29,15 @@ Gains K_ij / Khat_ij are the entries (row i = input, column j = state x_j) of th
 matrices; the scenario files list them with the paper's four decimals.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import casadi as ca
+
+    from crane_casadi.simulate import Context
+
 MODEL = "double_pendulum_crane"
 STATE = ("z", "l1", "theta1", "theta2")
 SECTION4_INPUTS = ("F_z", "u2", "F_theta1")
@@ -36,42 +45,46 @@ SECTION4_INPUTS = ("F_z", "u2", "F_theta1")
 SECTION5_INPUTS = SECTION4_INPUTS + ("theta2",)
 
 
-def _gain_names(symbol, rows):
+def _gain_names(symbol: str, rows: int) -> tuple[str, ...]:
     return tuple(f"{symbol}{i}{j}" for i in range(1, rows + 1) for j in range(1, 9))
 
 
-def _state(ctx):
+def _state(ctx: Context) -> list[ca.SX]:
     """x1..x8 of the paper, measured from the target."""
     q = [ctx.coordinate(c) - ctx.target.get(c, 0.0) for c in STATE]
     qd = [ctx.velocity(c) for c in STATE]
     return q + qd
 
 
-def _feedback(ctx, symbol, rows):
+def _feedback(ctx: Context, symbol: str, rows: int) -> list[ca.SX | float]:
     x = _state(ctx)
-    return [-sum(ctx.gains[f"{symbol}{i}{j}"] * x[j - 1] for j in range(1, 9))
-            for i in range(1, rows + 1)]
+    return [-sum(ctx.gains[f"{symbol}{i}{j}"] * x[j - 1] for j in range(1, 9)) for i in range(1, rows + 1)]
 
 
-def _require_inputs(ctx, law, expected, hint):
+def _require_inputs(ctx: Context, law: str, expected: tuple[str, ...], hint: str) -> None:
     """Row i of K is the paper's u_i; the plant's inputs have to be those, in that order."""
     if ctx.model.model_id != MODEL or tuple(ctx.inputs) != expected:
         raise ValueError(
             f"{law}: written for the inputs {', '.join(expected)} of {MODEL}, not "
-            f"{', '.join(ctx.inputs) or 'none'} of {ctx.model.model_id}{hint}")
+            f"{', '.join(ctx.inputs) or 'none'} of {ctx.model.model_id}{hint}"
+        )
 
 
-def section4(ctx):
+def section4(ctx: Context) -> list[ca.SX | float]:
     """Section 4: (F_z, u2, F_theta1) = -K x; the model turns u2 into F_l1 by (1), F_theta2 = 0."""
     _require_inputs(ctx, "vrabel_section4", SECTION4_INPUTS, "")
     return _feedback(ctx, "K", 3)
 
 
-def section5(ctx):
+def section5(ctx: Context) -> list[ca.SX | float]:
     """Section 5: (F_z, u2, F_theta1, F_theta2) = -K^ x; the model turns u2 into F_l1 by (1)."""
-    _require_inputs(ctx, "vrabel_section5", SECTION5_INPUTS,
-                    "; F_theta2 = u4 needs the scenario's `actuated = [\"theta2\"]`, and dropping it "
-                    "would simulate another closed loop")
+    _require_inputs(
+        ctx,
+        "vrabel_section5",
+        SECTION5_INPUTS,
+        '; F_theta2 = u4 needs the scenario\'s `actuated = ["theta2"]`, and dropping it '
+        "would simulate another closed loop",
+    )
     return _feedback(ctx, "Khat", 4)
 
 

@@ -43,27 +43,35 @@ Laws:
   horizontal ones) is added so that the closed loop of a vertical coordinate is (144) too.
 """
 
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
 import casadi as ca
 
+if TYPE_CHECKING:
+    from crane_casadi.simulate import Context
 
-def _rope_length(ctx):
+
+def _rope_length(ctx: Context) -> ca.SX | float:
     """L as the law knows it: the measured coordinate if the model hoists, else the parameter."""
     if "L" in ctx.model.coordinates:
         return ctx.coordinate("L")
     return ctx.params["L"]
 
 
-def _omega0(ctx):
+def _omega0(ctx: Context) -> ca.SX:
     return ca.sqrt(ctx.params["g"] / _rope_length(ctx))
 
 
-def _require(ctx, names):
+def _require(ctx: Context, names: Iterable[str]) -> None:
     missing = [name for name in names if name not in ctx.model.coordinates]
     if missing:
         raise ValueError(f"{ctx.model.model_id}: the law needs the coordinates {', '.join(missing)}")
 
 
-def _realise(ctx, accelerations):
+def _realise(ctx: Context, accelerations: dict[str, ca.SX]) -> list[ca.SX]:
     """The actuated forces that give the actuated coordinates the accelerations asked for.
 
     `accelerations` maps actuated coordinate -> SX; the ones left out get 0."""
@@ -84,7 +92,7 @@ def _realise(ctx, accelerations):
     return [u[i] for i in range(len(a))]
 
 
-def damping(ctx):
+def damping(ctx: Context) -> list[ca.SX]:
     """(20): x0'' = -2 L zeta omega0 theta', which gives the closed loop (21)."""
     _require(ctx, ("x0", "theta"))
     zeta = ctx.gains["zeta"]
@@ -92,7 +100,7 @@ def damping(ctx):
     return _realise(ctx, {"x0": -2 * L * zeta * _omega0(ctx) * ctx.velocity("theta")})
 
 
-def velocity_damping(ctx):
+def velocity_damping(ctx: Context) -> list[ca.SX]:
     """The velocity form of (20) (remark after (23)) through the velocity loop (39).
 
     v0d = -2 L zeta omega0 theta is (20) integrated once, with the integration constant that
@@ -105,7 +113,7 @@ def velocity_damping(ctx):
     return _realise(ctx, {"x0": (v0d - ctx.velocity("x0")) / T_v})
 
 
-def outer_loop(ctx):
+def outer_loop(ctx: Context) -> list[ca.SX]:
     """(28)-(29) with u_s of (38): x0'' = u_p + u_s, u_p = -2 L zeta omega0 theta'."""
     _require(ctx, ("x0", "theta"))
     zeta, k_p, k_d = (ctx.gains[name] for name in ("zeta", "k_p", "k_d"))
@@ -116,14 +124,14 @@ def outer_loop(ctx):
     return _realise(ctx, {"x0": u_p + u_s})
 
 
-def _spherical(ctx, y0_dd, phi_y_term):
+def _spherical(ctx: Context, y0_dd: ca.SX, phi_y_term: ca.SX) -> list[ca.SX]:
     """(117) / (136): x0'' cancels the y0'' sin(phi_x) sin(phi_y) term of (115)."""
     phi_x, phi_y = ctx.coordinate("phi_x"), ctx.coordinate("phi_y")
     x0_dd = phi_y_term - y0_dd * ca.sin(phi_x) * ca.sin(phi_y) / ca.cos(phi_y)
     return _realise(ctx, {"x0": x0_dd, "y0": y0_dd})
 
 
-def spherical_damping(ctx):
+def spherical_damping(ctx: Context) -> list[ca.SX]:
     """(116)-(117), z0'' = 0; closed loop (118)-(119)."""
     _require(ctx, ("x0", "y0", "phi_x", "phi_y"))
     zeta = ctx.gains["zeta"]
@@ -132,7 +140,7 @@ def spherical_damping(ctx):
     return _spherical(ctx, y0_dd, -2 * zeta * w0 * L * ctx.velocity("phi_y"))
 
 
-def spherical_pd(ctx):
+def spherical_pd(ctx: Context) -> list[ca.SX]:
     """(135)-(136), z0'' = 0; linear closed loop (139)-(140) (the printed (137)-(138) have
     slips, errata E14, E15)."""
     _require(ctx, ("x0", "y0", "phi_x", "phi_y"))
@@ -143,7 +151,7 @@ def spherical_pd(ctx):
     return _spherical(ctx, y0_dd, -L * (k_d * ctx.velocity("phi_y") + k_p * phi_y))
 
 
-def pd(ctx):
+def pd(ctx: Context) -> list[ca.SX]:
     """(142)-(144): u = -k_p x1 - k_d x2 with x1 = q - q_d and x2 = q', plus the weight G."""
     k_p, k_d = ctx.gains["k_p"], ctx.gains["k_d"]
     names = ctx.model.coordinates

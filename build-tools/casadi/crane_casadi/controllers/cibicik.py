@@ -26,12 +26,19 @@ G_a is the printed (45), built from the parameters the law believes: it is the g
 the cart and payload together, which the z actuator carries at rest.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import casadi as ca
+
+if TYPE_CHECKING:
+    from crane_casadi.simulate import Context
 
 UNACTUATED = ("phi", "psi", "theta")
 
 
-def _g_a(ctx, name):
+def _g_a(ctx: Context, name: str) -> float:
     # (45): only the vertical actuator carries the weight; the other entries are 0.
     if name == "z":
         p = ctx.params
@@ -39,13 +46,14 @@ def _g_a(ctx, name):
     return 0.0
 
 
-def energy_pd(ctx):
+def energy_pd(ctx: Context) -> list[ca.SX]:
     """Eq. (59): tau_a = -k_D qd_a - k_P (q_a - q_a*) + G_a, one scalar k_P and k_D for all four."""
     for name in UNACTUATED:
         if ctx.target.get(name, 0.0) != 0.0:
             raise ValueError(
                 f"cibicik_energy: target {name} = {ctx.target[name]} is not reachable; "
-                "the law regulates the payload to its hanging equilibrium phi = psi = theta = 0")
+                "the law regulates the payload to its hanging equilibrium phi = psi = theta = 0"
+            )
     k_P, k_D = ctx.gains["k_P"], ctx.gains["k_D"]
     u = []
     for name in ctx.actuated:
@@ -54,7 +62,7 @@ def energy_pd(ctx):
     return u
 
 
-def lyapunov(ctx):
+def lyapunov(ctx: Context) -> ca.SX:
     """V of (46)/(48) in model coordinates (shifted by the target as the law is).
 
     e3 p_m^1 is the payload CoG height below the cart, so with the model's potential

@@ -40,10 +40,17 @@ inverse always exists.
 The gains are scalars in Section 4 (Table 1: k_d = 600, k_p = 120, k_E = 0.05, k_v = 50).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import casadi as ca
 
+if TYPE_CHECKING:
+    from crane_casadi.simulate import Context
 
-def _parts(ctx):
+
+def _parts(ctx: Context) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
     """(r, r', e, E, A, b) of the law, in the model's coordinates."""
     names = ctx.actuated
     index = [ctx.model.coordinates.index(name) for name in names]
@@ -57,12 +64,12 @@ def _parts(ctx):
     for column, i in enumerate(index):
         unit[i, column] = 1
     solved = ca.solve(ctx.M, ca.horzcat(unit, ca.mtimes(ctx.C, ctx.qd) + ctx.G))
-    A = solved[index, :len(index)]
+    A = solved[index, : len(index)]
     b = solved[index, len(index)]
     return r_dot, e, E, A, b
 
 
-def _law(ctx, sign_of_b):
+def _law(ctx: Context, sign_of_b: float) -> list[ca.SX]:
     k_E, k_v, k_p, k_d = (ctx.gains[name] for name in ("k_E", "k_v", "k_p", "k_d"))
     r_dot, e, E, A, b = _parts(ctx)
     m = r_dot.numel()
@@ -71,21 +78,21 @@ def _law(ctx, sign_of_b):
     return [F[i] for i in range(m)]
 
 
-def passivity(ctx):
+def passivity(ctx: Context) -> list[ca.SX]:
     """(44)-(45) as the derivation (39)-(43) requires: V' = -k_d |r'|^2."""
     return _law(ctx, +1.0)
 
 
-def passivity_printed(ctx):
+def passivity_printed(ctx: Context) -> list[ca.SX]:
     """(44)-(45) with W as printed in (38): the term k_v W / det M has the opposite sign."""
     return _law(ctx, -1.0)
 
 
-def lyapunov(ctx):
+def lyapunov(ctx: Context) -> ca.SX:
     """V of (34) with scalar gains: the function the derived law makes non-increasing."""
     k_E, k_v, k_p = (ctx.gains[name] for name in ("k_E", "k_v", "k_p"))
     r_dot, e, E, _, _ = _parts(ctx)
-    return k_E / 2 * E ** 2 + k_v / 2 * ca.dot(r_dot, r_dot) + k_p / 2 * ca.dot(e, e)
+    return k_E / 2 * E**2 + k_v / 2 * ca.dot(r_dot, r_dot) + k_p / 2 * ca.dot(e, e)
 
 
 GAINS = ("k_E", "k_v", "k_p", "k_d")

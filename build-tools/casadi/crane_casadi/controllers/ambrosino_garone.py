@@ -44,52 +44,58 @@ The linearisation and u_eq use the parameters the law believes (the paper design
 the nominal model; Fig. 25 repeats Scenario 3, the lighter payload, with it).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import casadi as ca
 import numpy as np
 import scipy.linalg
+from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from crane_casadi.simulate import Context
 
 INPUTS = ("u1", "u2", "u3", "u4")
 # the coordinates INPUTS drive, in the same order
 ACTUATED = ("alpha", "beta", "gamma", "d")
 COORDINATES = ("alpha", "beta", "gamma", "d", "theta1", "theta2")
 
-ENERGY_GAINS = ("k_palpha", "k_pbeta", "k_pgamma", "k_pd",
-                "k_dalpha", "k_dbeta", "k_dgamma", "k_dd")
+ENERGY_GAINS = ("k_palpha", "k_pbeta", "k_pgamma", "k_pd", "k_dalpha", "k_dbeta", "k_dgamma", "k_dd")
 
-LQR_GAINS = tuple(f"q_{c}" for c in COORDINATES) + tuple(f"q_{c}_dot" for c in COORDINATES) \
-    + tuple(f"r_{c}" for c in ACTUATED)
+LQR_GAINS = (
+    tuple(f"q_{c}" for c in COORDINATES) + tuple(f"q_{c}_dot" for c in COORDINATES) + tuple(f"r_{c}" for c in ACTUATED)
+)
 
 
-def _check_model(ctx, law):
+def _check_model(ctx: Context, law: str) -> None:
     # the inputs first: ctx.actuated refuses a plant with an input that is not a force on one coordinate
-    if (tuple(ctx.model.coordinates) != COORDINATES or tuple(ctx.inputs) != INPUTS
-            or tuple(ctx.actuated) != ACTUATED):
+    if tuple(ctx.model.coordinates) != COORDINATES or tuple(ctx.inputs) != INPUTS or tuple(ctx.actuated) != ACTUATED:
         raise ValueError(
             f"{law}: written for knuckle_boom_crane (q = {', '.join(COORDINATES)}, inputs "
             f"{', '.join(INPUTS)} on {', '.join(ACTUATED)}), not the inputs {', '.join(ctx.inputs) or 'none'} "
-            f"of {ctx.model.model_id}")
+            f"of {ctx.model.model_id}"
+        )
 
 
-def _errors(ctx):
+def _errors(ctx: Context) -> dict[str, ca.SX]:
     return {c: ctx.target[c] - ctx.coordinate(c) for c in ACTUATED}
 
 
-def energy(ctx):
+def energy(ctx: Context) -> list[ca.SX]:
     """(22)-(25): PD on each actuated joint plus the gravity compensation of (23)-(25)."""
     _check_model(ctx, "ambrosino_garone_energy")
     k, p, e = ctx.gains, ctx.params, _errors(ctx)
     g, m, m_B, m_J, l_B, l_J = (p[n] for n in ("g", "m", "m_B", "m_J", "l_B", "l_J"))
     beta, gamma = ctx.coordinate("beta"), ctx.coordinate("gamma")
     u1 = k["k_palpha"] * e["alpha"] - k["k_dalpha"] * ctx.velocity("alpha")
-    u2 = (k["k_pbeta"] * e["beta"] - k["k_dbeta"] * ctx.velocity("beta")
-          + g * l_B * ca.cos(beta) * (m + m_B / 2 + m_J))
-    u3 = (k["k_pgamma"] * e["gamma"] - k["k_dgamma"] * ctx.velocity("gamma")
-          + g * l_J * ca.cos(gamma) * (m + m_J / 2))
+    u2 = k["k_pbeta"] * e["beta"] - k["k_dbeta"] * ctx.velocity("beta") + g * l_B * ca.cos(beta) * (m + m_B / 2 + m_J)
+    u3 = k["k_pgamma"] * e["gamma"] - k["k_dgamma"] * ctx.velocity("gamma") + g * l_J * ca.cos(gamma) * (m + m_J / 2)
     u4 = k["k_pd"] * e["d"] - k["k_dd"] * ctx.velocity("d") - m * g
     return [u1, u2, u3, u4]
 
 
-def lyapunov(ctx):
+def lyapunov(ctx: Context) -> ca.SX:
     """V of (19) with the law's parameters: non-increasing along the loop when they are the plant's."""
     k, p, e = ctx.gains, ctx.params, _errors(ctx)
     d = ctx.coordinate("d")
@@ -100,7 +106,7 @@ def lyapunov(ctx):
     return kinetic + swing + springs
 
 
-def lqr_gain(ctx):
+def lqr_gain(ctx: Context) -> NDArray[np.float64]:
     """K of the LQR (4 x 12) from the linearisation at the target and Q, R of the scenario."""
     k = ctx.gains
     A, B = ctx.linearization(dict(ctx.target))
@@ -114,7 +120,7 @@ def lqr_gain(ctx):
     return K
 
 
-def lqr(ctx):
+def lqr(ctx: Context) -> list[ca.DM | ca.SX]:
     """u = u_eq - K (x - x_d), the comparison law of section 5."""
     _check_model(ctx, "ambrosino_garone_lqr")
     K = lqr_gain(ctx)

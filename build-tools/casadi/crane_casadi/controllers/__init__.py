@@ -1,0 +1,1 @@
+"""The papers' control laws for simulate.py: each module has a ``LAWS`` dict (see simulate.Registry)."""
