@@ -186,27 +186,7 @@ pub(crate) fn is_builtin(name: &str) -> bool {
 
 /// The function whose name is closest to `name` (edit distance at most 2), for hints.
 pub(crate) fn closest_function(name: &str) -> Option<&'static str> {
-    BUILTINS
-        .iter()
-        .map(|b| (edit_distance(name, b.name), b.name))
-        .filter(|(d, _)| *d <= 2)
-        .min()
-        .map(|(_, n)| n)
-}
-
-/// Levenshtein distance, for "did you mean" hints.
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != *cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
+    crate::diagnostic::closest(name, BUILTINS.iter().map(|b| b.name), 2)
 }
 
 #[cfg(test)]

@@ -672,19 +672,9 @@ impl Expander<'_> {
     }
 
     fn suggestion(&self, n: &str) -> String {
-        let mut best: Option<(usize, &str)> = None;
         // a different case is the likeliest slip (`M` for `m`), so it ranks first
-        for k in self.names.keys().map(String::as_str) {
-            let d = if k.eq_ignore_ascii_case(n) {
-                0
-            } else {
-                builtins::edit_distance(n, k)
-            };
-            if d <= 2 && best.is_none_or(|(bd, bk)| (d, k) < (bd, bk)) {
-                best = Some((d, k));
-            }
-        }
-        best.map(|(_, k)| format!("; did you mean `{k}`?"))
+        crate::diagnostic::closest(n, self.names.keys().map(String::as_str), 2)
+            .map(|k| format!("; did you mean `{k}`?"))
             .unwrap_or_default()
     }
 

@@ -15,62 +15,10 @@ use crane_models::Model;
 use crane_models::generated::MODELS;
 use indexmap::IndexMap;
 use serde::Deserialize;
-use std::fmt;
 use std::ops::Range;
 use toml::Spanned;
 
-/// An error in a scenario file, shown as `file:line:column: error: message` with the line.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Diagnostic {
-    /// The file as given.
-    pub file: String,
-    /// 1-based line.
-    pub line: usize,
-    /// 1-based column, in characters.
-    pub column: usize,
-    /// What is wrong.
-    pub message: String,
-    /// The offending line.
-    pub source_line: String,
-}
-
-impl Diagnostic {
-    fn at(file: &str, text: &str, span: Range<usize>, message: impl Into<String>) -> Self {
-        let mut start = span.start.min(text.len());
-        while !text.is_char_boundary(start) {
-            start -= 1;
-        }
-        let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
-        Diagnostic {
-            file: file.to_owned(),
-            line: text[..start].matches('\n').count() + 1,
-            column: text[line_start..start].chars().count() + 1,
-            message: message.into(),
-            source_line: text[line_start..line_end].trim_end_matches('\r').to_owned(),
-        }
-    }
-}
-
-impl fmt::Display for Diagnostic {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let gutter = self.line.to_string();
-        let pad = " ".repeat(gutter.len());
-        let lead: String = self
-            .source_line
-            .chars()
-            .take(self.column - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        write!(
-            f,
-            "{}:{}:{}: error: {}\n{pad} |\n{gutter} | {}\n{pad} | {lead}^",
-            self.file, self.line, self.column, self.message, self.source_line
-        )
-    }
-}
-
-impl std::error::Error for Diagnostic {}
+pub use crane_diagnostics::Diagnostic;
 
 /// Where the paper reports the simulation.
 #[derive(Clone, Debug, PartialEq)]
@@ -316,6 +264,7 @@ impl<'a> Reader<'a> {
     }
 
     fn err(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
+        let span = crane_diagnostics::Span::new(span.start, span.end);
         Diagnostic::at(self.path, self.text, span, message)
     }
 
@@ -957,30 +906,10 @@ fn dependent_last(columns: &[Vec<f64>]) -> bool {
 /// "; did you mean `x`?" for the closest name within three edits, else where to look: a list
 /// of every model in a message would change with every model added.
 fn suggestion(name: &str, names: &[&str], command: &str) -> String {
-    let closest = names
-        .iter()
-        .map(|n| (edit_distance(name, n), *n))
-        .min()
-        .filter(|(d, _)| *d <= 3);
-    match closest {
-        Some((_, n)) => format!("; did you mean `{n}`?"),
+    match crane_diagnostics::closest(name, names.iter().copied(), 3) {
+        Some(n) => format!("; did you mean `{n}`?"),
         None => format!(" (`{command}` shows them all)"),
     }
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != *cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
-        }
-    }
-    row[b.len()]
 }
 
 fn read_gains(
