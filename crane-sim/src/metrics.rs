@@ -3,7 +3,8 @@
 
 use crate::scenario::{Claim, Compare, Metric, Scenario, Signal};
 use crate::simulate::{Trajectory, plant_input_names};
-use serde_json::{Map, Value, json};
+use indexmap::IndexMap;
+use serde::Serialize;
 
 /// The samples of one signal.
 pub fn signal(trajectory: &Trajectory, signal: Signal) -> Vec<f64> {
@@ -86,76 +87,206 @@ pub fn settling_band(scenario: &Scenario, coordinate: usize) -> f64 {
     if travel > 0.0 { 0.02 * travel } else { 0.01 }
 }
 
-/// The summary of a run as JSON: how it ended, the final state, per coordinate its peak and its
-/// settling time, per input its peak, the energy and the law's Lyapunov function at start and
-/// end, and each claim with our value and its verdict.
-pub fn summary(scenario: &Scenario, trajectory: &Trajectory) -> Value {
+/// What a run did, as `crane simulate` writes it to NAME.json: a typed record, so a field
+/// cannot be misspelt or change type between runs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// The scenario file as given.
+    pub scenario: String,
+    /// The model id.
+    pub model: &'static str,
+    /// The law's name; `None` for an open-loop run.
+    pub law: Option<&'static str>,
+    /// Whether the run reached its end.
+    pub completed: bool,
+    /// Why it ended early.
+    pub error: Option<String>,
+    /// The last sample's time, s.
+    pub end_time: Option<f64>,
+    /// Per coordinate, by name.
+    pub coordinates: IndexMap<&'static str, CoordinateSummary>,
+    /// Per plant input, as `u.<name>`.
+    pub inputs: IndexMap<String, InputSummary>,
+    /// T + V at the start and the end.
+    pub energy: StartEnd,
+    /// The law's Lyapunov function at the start and the end, where it has one.
+    pub lyapunov: Option<StartEnd>,
+    /// Every exit from a domain (with `on_domain_exit = "report"`).
+    pub domain_exits: Vec<DomainExitSummary>,
+    /// The integrator's work.
+    pub steps: Steps,
+    /// Every claim of the paper, with our value.
+    pub claims: Vec<ClaimSummary>,
+}
+
+/// One coordinate over the run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CoordinateSummary {
+    /// Its unit.
+    pub unit: &'static str,
+    /// Its value at the end.
+    #[serde(rename = "final")]
+    pub last: Option<f64>,
+    /// Its velocity at the end.
+    pub final_velocity: Option<f64>,
+    /// Its set point.
+    pub target: f64,
+    /// The largest |value|.
+    pub peak_abs: Option<f64>,
+    /// The band of its settling time.
+    pub settling_band: f64,
+    /// When it last entered the band around the target, s.
+    pub settling_time: Option<f64>,
+}
+
+/// One plant input over the run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InputSummary {
+    /// The largest |u|.
+    pub peak_abs: Option<f64>,
+    /// u at the end.
+    #[serde(rename = "final")]
+    pub last: Option<f64>,
+}
+
+/// A quantity at the start and at the end of the run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StartEnd {
+    /// At the first sample.
+    pub start: Option<f64>,
+    /// At the last sample.
+    pub end: Option<f64>,
+}
+
+/// A coordinate leaving its domain.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DomainExitSummary {
+    /// When, s.
+    pub t: f64,
+    /// Which coordinate.
+    pub coordinate: &'static str,
+    /// Its value there.
+    pub value: f64,
+    /// The domain as written.
+    pub domain: &'static str,
+}
+
+/// The integrator's work.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Steps {
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Evaluations of the dynamics.
+    pub evaluations: usize,
+}
+
+/// A claim of the paper and our value.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ClaimSummary {
+    /// The claim in words.
+    pub text: String,
+    /// Where the paper makes it.
+    #[serde(rename = "where")]
+    pub place: String,
+    /// The signal it is about.
+    pub signal: String,
+    /// The paper's value.
+    pub paper: f64,
+    /// Ours; `None` where the run gives none (it ended before the claim's window).
+    pub ours: Option<f64>,
+    /// The tolerance of the comparison.
+    pub tolerance: f64,
+    /// Whether the comparison holds.
+    pub holds: bool,
+    /// What the scenario file records: `agrees` or `disagrees`.
+    pub expected: &'static str,
+}
+
+/// The summary of a run.
+pub fn summary(scenario: &Scenario, trajectory: &Trajectory) -> Summary {
     let model = scenario.model;
-    let mut coordinates = Map::new();
-    for (i, info) in model.coordinates().iter().enumerate() {
-        let values = signal(trajectory, Signal::Coordinate(i));
-        let band = settling_band(scenario, i);
-        let settling = settling_time(&trajectory.t, &values, scenario.target[i], band);
-        coordinates.insert(
-            info.name.to_owned(),
-            json!({
-                "unit": info.unit,
-                "final": values.last(),
-                "final_velocity": trajectory.qd.last().map(|qd| qd[i]),
-                "target": scenario.target[i],
-                "peak_abs": evaluate(&trajectory.t, &values, Metric::MaxAbs, 0.0),
-                "settling_band": band,
-                "settling_time": settling,
-            }),
-        );
-    }
-    let mut inputs = Map::new();
-    for (i, name) in plant_input_names(model, &scenario.setup.actuators)
+    let coordinates = model
+        .coordinates()
         .iter()
         .enumerate()
-    {
-        let values = signal(trajectory, Signal::Input(i));
-        inputs.insert(
-            format!("u.{name}"),
-            json!({
-                "peak_abs": evaluate(&trajectory.t, &values, Metric::MaxAbs, 0.0),
-                "final": values.last(),
-            }),
-        );
-    }
-    let claims: Vec<Value> = scenario
+        .map(|(i, info)| {
+            let values = signal(trajectory, Signal::Coordinate(i));
+            let band = settling_band(scenario, i);
+            let summary = CoordinateSummary {
+                unit: info.unit,
+                last: values.last().copied(),
+                final_velocity: trajectory.qd.last().map(|qd| qd[i]),
+                target: scenario.target[i],
+                peak_abs: evaluate(&trajectory.t, &values, Metric::MaxAbs, 0.0),
+                settling_band: band,
+                settling_time: settling_time(&trajectory.t, &values, scenario.target[i], band),
+            };
+            (info.name, summary)
+        })
+        .collect();
+    let inputs = plant_input_names(model, &scenario.setup.actuators)
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let values = signal(trajectory, Signal::Input(i));
+            let summary = InputSummary {
+                peak_abs: evaluate(&trajectory.t, &values, Metric::MaxAbs, 0.0),
+                last: values.last().copied(),
+            };
+            (format!("u.{name}"), summary)
+        })
+        .collect();
+    let claims = scenario
         .claims
         .iter()
         .map(|claim| {
             let ours = claim_value(scenario, trajectory, claim);
-            let holds = ours.is_some_and(|v| comparison_holds(claim, v));
-            json!({
-                "text": claim.text,
-                "where": claim.place,
-                "signal": claim.signal_name,
-                "paper": claim.paper,
-                "ours": ours,
-                "tolerance": claim.tolerance,
-                "holds": holds,
-                "expected": if claim.agrees { "agrees" } else { "disagrees" },
-            })
+            ClaimSummary {
+                text: claim.text.clone(),
+                place: claim.place.clone(),
+                signal: claim.signal_name.clone(),
+                paper: claim.paper,
+                ours,
+                tolerance: claim.tolerance,
+                holds: ours.is_some_and(|v| comparison_holds(claim, v)),
+                expected: if claim.agrees { "agrees" } else { "disagrees" },
+            }
         })
         .collect();
-    json!({
-        "scenario": scenario.path,
-        "model": model.id(),
-        "law": scenario.controller.as_ref().map(|c| c.law.name),
-        "completed": trajectory.ending.is_ok(),
-        "error": trajectory.ending.as_ref().err().map(|e| e.to_string()),
-        "end_time": trajectory.t.last(),
-        "coordinates": coordinates,
-        "inputs": inputs,
-        "energy": {"start": trajectory.energy.first(), "end": trajectory.energy.last()},
-        "lyapunov": trajectory.lyapunov.as_ref().map(|v| json!({"start": v.first(), "end": v.last()})),
-        "domain_exits": trajectory.exits.iter().map(|e| json!({"t": e.t, "coordinate": e.coordinate, "value": e.value, "domain": e.domain})).collect::<Vec<_>>(),
-        "steps": {"accepted": trajectory.statistics.accepted, "rejected": trajectory.statistics.rejected, "evaluations": trajectory.statistics.evaluations},
-        "claims": claims,
-    })
+    let start_end = |v: &[f64]| StartEnd {
+        start: v.first().copied(),
+        end: v.last().copied(),
+    };
+    Summary {
+        scenario: scenario.path.clone(),
+        model: model.id(),
+        law: scenario.controller.as_ref().map(|c| c.law.name),
+        completed: trajectory.ending.is_ok(),
+        error: trajectory.ending.as_ref().err().map(|e| e.to_string()),
+        end_time: trajectory.t.last().copied(),
+        coordinates,
+        inputs,
+        energy: start_end(&trajectory.energy),
+        lyapunov: trajectory.lyapunov.as_deref().map(start_end),
+        domain_exits: trajectory
+            .exits
+            .iter()
+            .map(|e| DomainExitSummary {
+                t: e.t,
+                coordinate: e.coordinate,
+                value: e.value,
+                domain: e.domain,
+            })
+            .collect(),
+        steps: Steps {
+            accepted: trajectory.statistics.accepted,
+            rejected: trajectory.statistics.rejected,
+            evaluations: trajectory.statistics.evaluations,
+        },
+        claims,
+    }
 }
 
 #[cfg(test)]

@@ -2,10 +2,10 @@
 //! CSV (t, q, q̇, u), the summary as JSON and the plots (actuated coordinates, swing
 //! coordinates, inputs against time) as SVG.
 
+use crate::metrics::Summary;
 use crate::scenario::Scenario;
 use crate::simulate::{Trajectory, plant_actuated, plant_input_names};
 use plotters::prelude::*;
-use serde_json::Value;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -182,7 +182,7 @@ pub fn write_all(
     dir: &Path,
     scenario: &Scenario,
     trajectory: &Trajectory,
-    summary: &Value,
+    summary: &Summary,
 ) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let json = serde_json::to_string_pretty(summary).map_err(|e| e.to_string())? + "\n";
