@@ -11,17 +11,14 @@ use crane_models::LagrangianModel;
 use crane_sim::integrate::{State, rk4_step};
 use crane_sim::scenario::{Scenario, read_scenario};
 use crane_tests::bench::replace_section;
+use crane_tests::workspace_root;
 use nalgebra::SVector;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
 const REPEATS: usize = 7;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn median(mut values: Vec<f64>) -> f64 {
     values.sort_by(f64::total_cmp);
@@ -51,7 +48,7 @@ fn ours(scenario: &Scenario) -> f64 {
 
 fn casadi(paths: &[PathBuf]) -> Option<serde_json::Value> {
     let output = Command::new("python3")
-        .arg(root().join("build-tools/casadi/simulate.py"))
+        .arg(workspace_root().join("build-tools/casadi/simulate.py"))
         .args(["--time", &REPEATS.to_string()])
         .args(paths)
         .output()
@@ -142,7 +139,7 @@ const SECTION_HEADING: &str = "\n## Simulation\n";
 
 fn main() {
     let write = std::env::args().any(|a| a == "--write");
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join("scenarios"))
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(workspace_root().join("scenarios"))
         .expect("scenarios/")
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
@@ -184,7 +181,7 @@ fn main() {
     report.push_str(&ROWS.lock().expect("rows"));
     print!("{report}");
     if write {
-        let path = root().join("docs/performance.md");
+        let path = workspace_root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).expect("docs/performance.md");
         let heading = SECTION_HEADING.trim();
         std::fs::write(&path, replace_section(&previous, heading, &report))

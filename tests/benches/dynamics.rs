@@ -24,11 +24,12 @@ use crane_tests::bench::{
     CasadiFunction, alternate as alternate_rounds, load_casadi, replace_section,
 };
 use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
+use crane_tests::workspace_root;
 use nalgebra::SVector;
 use num_dual::Dual64;
 use serde_json::Value;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::sync::Mutex;
 
@@ -266,19 +267,12 @@ fn general_forward_dynamics<M: LagrangianModel<N>, const N: usize>(
     finite(qdd.as_slice()).then_some(qdd)
 }
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the workspace")
-        .to_path_buf()
-}
-
 /// Generates CasADi's C for every model into `dir`; `None` (with the reason printed) when
 /// Python with CasADi is not there.
 fn generate_casadi(dir: &Path) -> Option<Value> {
-    let models = model_files(&root().join("models")).ok()?;
+    let models = model_files(&workspace_root().join("models")).ok()?;
     let output = Command::new("python3")
-        .arg(root().join("build-tools/casadi/dynamics_c.py"))
+        .arg(workspace_root().join("build-tools/casadi/dynamics_c.py"))
         .arg("--out")
         .arg(dir)
         .args(&models)
@@ -305,7 +299,7 @@ const HEADER: &str = "| model | (M, C q̇, G) (ns) | (M, C, G), C·q̇ (ns) | ra
 
 macro_rules! bench_row {
     ($module:ident, $model:ident, $n:literal) => {
-        let dir = root().join("target/bench-dynamics");
+        let dir = workspace_root().join("target/bench-dynamics");
         let casadi = CASADI.lock().expect("casadi").then_some(dir.as_path());
         row::<crane_models::generated::$module::$model, $n>(stringify!($module), casadi);
     };
@@ -319,7 +313,7 @@ fn main() {
     if !std::env::args().any(|a| a == "--bench") {
         return;
     }
-    let dir = root().join("target/bench-dynamics");
+    let dir = workspace_root().join("target/bench-dynamics");
     std::fs::create_dir_all(&dir).expect("target/bench-dynamics");
     *CASADI.lock().expect("casadi") = generate_casadi(&dir).is_some();
     println!("{HEADER}");
@@ -336,7 +330,7 @@ fn main() {
              (agreement: largest difference relative to the largest entry).\n\n{HEADER}\n{}",
             ROWS.lock().expect("rows")
         );
-        let path = root().join("docs/performance.md");
+        let path = workspace_root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).unwrap_or_default();
         std::fs::write(&path, replace_section(&previous, HEADING, &section))
             .expect("write docs/performance.md");

@@ -17,11 +17,12 @@ use build_tools::generate_model;
 use crane_models::LagrangianModel;
 use crane_tests::bench::{CasadiFunction, compile_and_load, load_casadi};
 use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
+use crane_tests::workspace_root;
 use nalgebra::SVector;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -293,19 +294,12 @@ fn time_symplex(f: &SymplexFunction, e: &Evaluation) -> (f64, f64, Vec<Vec<f64>>
     (ours, theirs, outputs)
 }
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
-
 /// The JSON summary `json` that `side` writes: read back as it is with `reuse`, else made
 /// anew by running `side`. `None` (with the reason printed) when the side does not run,
 /// e.g. when Python, casadi or sympy is missing.
 fn side_summary(reuse: bool, json: &Path, mut side: Command, what: &str) -> Option<Value> {
     if !(reuse && json.exists()) {
-        match side.current_dir(root()).status() {
+        match side.current_dir(workspace_root()).status() {
             Ok(s) if s.success() => {}
             other => {
                 eprintln!("the {what} did not run ({other:?}); its columns stay empty");
@@ -320,7 +314,7 @@ fn side_summary(reuse: bool, json: &Path, mut side: Command, what: &str) -> Opti
 fn python_side(out: &Path) -> Command {
     let mut python = Command::new("python3");
     python
-        .arg(root().join("build-tools/casadi/bench.py"))
+        .arg(workspace_root().join("build-tools/casadi/bench.py"))
         .arg("--out")
         .arg(out);
     python
@@ -331,9 +325,9 @@ fn symplex_side(out: &Path) -> Command {
     let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
     cargo
         .args(["run", "--release", "-q", "--manifest-path"])
-        .arg(root().join("tests/symplex-side/Cargo.toml"))
+        .arg(workspace_root().join("tests/symplex-side/Cargo.toml"))
         .arg("--target-dir")
-        .arg(root().join("target/symplex-side"))
+        .arg(workspace_root().join("target/symplex-side"))
         .arg("--")
         .arg("--out")
         .arg(out);
@@ -368,7 +362,7 @@ fn machine() -> String {
 
 fn main() {
     let write = std::env::args().any(|a| a == "--write");
-    let out = root().join("target/bench-python");
+    let out = workspace_root().join("target/bench-python");
     std::fs::create_dir_all(&out).unwrap();
     // `-- --reuse` keeps the last Python and symplex runs (SymPy's simplify takes minutes)
     let reuse = std::env::args().any(|a| a == "--reuse");
@@ -378,7 +372,7 @@ fn main() {
         python_side(&out),
         "Python side (CasADi, SymPy)",
     );
-    let symplex_out = root().join("target/bench-symplex");
+    let symplex_out = workspace_root().join("target/bench-symplex");
     std::fs::create_dir_all(&symplex_out).unwrap();
     let symplex = side_summary(
         reuse,
@@ -411,7 +405,7 @@ fn main() {
     let mut symplex_total = (0.0, 0.0);
     let (mut ours_total, mut casadi_total, mut sympy_total) = (0.0, 0.0, 0.0);
     let mut sympy_complete = true;
-    for file in model_files(&root().join("models")).unwrap() {
+    for file in model_files(&workspace_root().join("models")).unwrap() {
         let shown = format!("models/{}", file.file_name().unwrap().to_str().unwrap());
         let text = std::fs::read_to_string(&file).unwrap();
         let generated = generate_model(&shown, &text).expect("model generates");
@@ -560,7 +554,7 @@ sin/cos of each angle once;\nagreement = largest relative difference between the
     if write {
         // the Pinocchio, dynamics and simulation benchmarks own the sections from the first
         // of their headings on
-        let path = root().join("docs/performance.md");
+        let path = workspace_root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).unwrap_or_default();
         if let Some(at) = [PINOCCHIO_HEADING, DYNAMICS_HEADING, SIMULATION_HEADING]
             .iter()
@@ -637,20 +631,20 @@ fn max_difference(id: &str, e: &Evaluation, casadi: &[Vec<f64>]) -> f64 {
 /// Compile time of `crane-models` alone (its dependencies already built), debug and release,
 /// in a target directory of its own so the numbers do not depend on what was built before.
 fn compile_times() -> String {
-    let target = root().join("target/bench-compile");
+    let target = workspace_root().join("target/bench-compile");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let build = |release: bool| -> Option<f64> {
         let mut cmd = Command::new(&cargo);
         cmd.args(["build", "-q", "-p", "crane-models", "--lib"])
             .arg("--target-dir")
             .arg(&target)
-            .current_dir(root());
+            .current_dir(workspace_root());
         if release {
             cmd.arg("--release");
         }
         cmd.status().ok().filter(|s| s.success())?;
         // touch the crate so only it is rebuilt
-        let lib = root().join("crane-models/src/lib.rs");
+        let lib = workspace_root().join("crane-models/src/lib.rs");
         let text = std::fs::read(&lib).ok()?;
         std::fs::write(&lib, &text).ok()?;
         let start = Instant::now();

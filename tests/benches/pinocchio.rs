@@ -22,6 +22,7 @@ use crane_models::generated::knuckle_boom_crane::KnuckleBoomCrane;
 use crane_models::generated::overhead_crane_3d::OverheadCrane3d;
 use crane_tests::bench::{alternate as alternate_rounds, replace_section};
 use crane_tests::sampling::{coordinate_at, rate_at};
+use crane_tests::workspace_root;
 use nalgebra::{SMatrix, SVector};
 use num_dual::{Dual2, Dual64, DualNum};
 use std::ffi::{CStr, c_char, c_void};
@@ -692,13 +693,6 @@ fn row<P: Counterpart<N>, const N: usize>(side: &Side) -> Result<String, String>
     ))
 }
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("workspace")
-        .to_path_buf()
-}
-
 /// Where the `pin` wheel put Pinocchio (its `cmeel.prefix`), and Pinocchio's version.
 fn pinocchio_prefix() -> Result<(PathBuf, String), String> {
     // the wheel `pin` depends on `libpinocchio`, which holds the headers and libraries
@@ -748,8 +742,8 @@ fn eigen_include() -> Result<PathBuf, String> {
 fn build() -> Result<(PathBuf, String, String), String> {
     let (prefix, version) = pinocchio_prefix()?;
     let eigen = eigen_include()?;
-    let source = root().join(SOURCE);
-    let out = root().join("target/pinocchio-side");
+    let source = workspace_root().join(SOURCE);
+    let out = workspace_root().join("target/pinocchio-side");
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let so = out.join("libcrane_pinocchio.so");
     let lib = prefix.join("lib");
@@ -848,7 +842,7 @@ fn main() {
     }
     println!("\n{report}");
     if write {
-        let path = root().join("docs/performance.md");
+        let path = workspace_root().join("docs/performance.md");
         let previous = std::fs::read_to_string(&path).expect("docs/performance.md");
         std::fs::write(&path, replace_section(&previous, HEADING, &report))
             .expect("write docs/performance.md");

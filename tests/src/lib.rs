@@ -5,6 +5,14 @@
 //! Every comparison of computed values with reference values goes through
 //! [`checks::close`]: relative to a stated scale, with an absolute floor of 1.
 
+/// The workspace's root directory: every test, benchmark and fixture path is relative to it.
+pub fn workspace_root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the tests crate is inside the workspace")
+        .to_path_buf()
+}
+
 pub mod bench;
 pub mod checks;
 pub mod sampling;

@@ -3,12 +3,9 @@
 //! a cycle among them is a failure naming it, so stages stay stages (parse → expand →
 //! derive → simplify → emit; read → simulate → measure → report).
 
+use crane_tests::workspace_root;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 /// Every `.rs` file under `dir`.
 fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -107,12 +104,13 @@ fn graph(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
 #[test]
 fn the_modules_of_every_crate_depend_one_way() {
     let manifest: toml::Table =
-        toml::from_str(&std::fs::read_to_string(root().join("Cargo.toml")).unwrap()).unwrap();
+        toml::from_str(&std::fs::read_to_string(workspace_root().join("Cargo.toml")).unwrap())
+            .unwrap();
     let members = manifest["workspace"]["members"].as_array().unwrap();
     assert!(members.len() >= 5);
     let mut cycles = Vec::new();
     for member in members {
-        let src = root().join(member.as_str().unwrap()).join("src");
+        let src = workspace_root().join(member.as_str().unwrap()).join("src");
         if let Some(found) = cycle(&graph(&src)) {
             cycles.push(format!(
                 "{}: {}",

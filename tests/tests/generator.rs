@@ -4,18 +4,12 @@
 
 use build_tools::generate::{generate_all, staleness_report};
 use build_tools::generate_model;
-use std::path::{Path, PathBuf};
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
+use crane_tests::workspace_root;
+use std::path::PathBuf;
 
 #[test]
 fn bad_model_files_get_the_expected_diagnostics() {
-    let dir = root().join("tests/bad-models");
+    let dir = workspace_root().join("tests/bad-models");
     let update = std::env::var_os("UPDATE_SNAPSHOTS").is_some();
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
@@ -51,8 +45,12 @@ fn bad_model_files_get_the_expected_diagnostics() {
 
 #[test]
 fn the_checked_in_generated_code_is_fresh() {
-    let expected = generate_all(&root().join("models"), "models").expect("models generate");
-    let report = staleness_report(&root().join("crane-models/src/generated"), &expected);
+    let expected =
+        generate_all(&workspace_root().join("models"), "models").expect("models generate");
+    let report = staleness_report(
+        &workspace_root().join("crane-models/src/generated"),
+        &expected,
+    );
     assert!(
         report.is_empty(),
         "run `cargo run --release -p build-tools -- generate`:\n{report}"
@@ -61,14 +59,14 @@ fn the_checked_in_generated_code_is_fresh() {
 
 #[test]
 fn generation_is_byte_identical_run_to_run() {
-    let first = generate_all(&root().join("models"), "models").unwrap();
-    let second = generate_all(&root().join("models"), "models").unwrap();
+    let first = generate_all(&workspace_root().join("models"), "models").unwrap();
+    let second = generate_all(&workspace_root().join("models"), "models").unwrap();
     assert_eq!(first, second);
 }
 
 #[test]
 fn the_staleness_check_catches_an_edited_and_an_orphaned_file() {
-    let expected = generate_all(&root().join("models"), "models").unwrap();
+    let expected = generate_all(&workspace_root().join("models"), "models").unwrap();
     let out = std::env::temp_dir().join(format!("crane-staleness-{}", std::process::id()));
     std::fs::create_dir_all(&out).unwrap();
     for (name, text) in &expected {
@@ -111,7 +109,7 @@ fn the_staleness_check_catches_an_edited_and_an_orphaned_file() {
 /// byte for byte the checked-in generated file (after its header), for every model.
 #[test]
 fn the_macro_expansion_is_the_generated_file() {
-    for file in build_tools::generate::model_files(&root().join("models")).unwrap() {
+    for file in build_tools::generate::model_files(&workspace_root().join("models")).unwrap() {
         let name = file.file_name().unwrap().to_str().unwrap().to_owned();
         let shown = format!("models/{name}");
         let text = std::fs::read_to_string(&file).unwrap();
@@ -129,9 +127,10 @@ fn the_macro_expansion_is_the_generated_file() {
         );
         let body = quote::quote! { #(#inner)* #(#items)* };
         let formatted = build_tools::emit::format_module(body).unwrap();
-        let generated =
-            std::fs::read_to_string(root().join(format!("crane-models/src/generated/{id}.rs")))
-                .unwrap();
+        let generated = std::fs::read_to_string(
+            workspace_root().join(format!("crane-models/src/generated/{id}.rs")),
+        )
+        .unwrap();
         let without_header = generated
             .strip_prefix(&build_tools::emit::header(&shown))
             .expect("header");
@@ -270,7 +269,7 @@ fn generated_code_uses_only_its_own_names_and_the_models() {
             }
         }
     }
-    for file in build_tools::generate::model_files(&root().join("models")).unwrap() {
+    for file in build_tools::generate::model_files(&workspace_root().join("models")).unwrap() {
         let name = file.file_name().unwrap().to_str().unwrap().to_owned();
         let shown = format!("models/{name}");
         let text = std::fs::read_to_string(&file).unwrap();

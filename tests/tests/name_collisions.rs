@@ -11,6 +11,7 @@
 //!
 //! A full table of the outcomes is written to `target/tmp/name-collisions.txt`.
 
+use crane_tests::workspace_root;
 use proc_macro2::{TokenStream, TokenTree};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
@@ -53,13 +54,6 @@ const CASE_PATH: &str = "models/name_collision.toml";
 /// Rounds of `cargo check`: after a failing round the cases it reported are set aside and
 /// the rest are checked again, so one run lists every case that breaks.
 const MAX_ROUNDS: usize = 6;
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("tests/ is inside the workspace")
-        .to_path_buf()
-}
 
 fn tmp_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_TARGET_TMPDIR"))

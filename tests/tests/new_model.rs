@@ -8,6 +8,7 @@
 //! test is ignored by default; `.ci/run` runs it with
 //! `cargo test -p crane-tests --test new_model -- --ignored`.
 
+use crane_tests::workspace_root;
 use std::collections::{BTreeMap, BTreeSet};
 use std::hash::{DefaultHasher, Hash, Hasher};
 use std::path::{Path, PathBuf};
@@ -55,13 +56,6 @@ const GENERATED_DIRS: &[&str] = &["crane-models/src/generated/", "tests/fixtures
 
 /// Lines of a failed command's output shown in the failure message.
 const TAIL_LINES: usize = 60;
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("tests/ is inside the workspace")
-        .to_path_buf()
-}
 
 /// The cargo target directory of this build (the parent of `CARGO_TARGET_TMPDIR`).
 fn target_dir() -> PathBuf {

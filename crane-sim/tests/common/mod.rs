@@ -6,11 +6,10 @@ use crane_sim::controller::Controller;
 use crane_sim::integrate::Tolerances;
 use crane_sim::scenario::{Scenario, parse_scenario};
 use crane_sim::simulate::{Integrator, Trajectory, simulate};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+/// The workspace root, as the workspace's tests crate finds it.
+pub use crane_tests::workspace_root as root;
 
 pub fn scenarios() -> Vec<Scenario> {
     let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join("scenarios"))

@@ -1,511 +1,6 @@
-//! The pipeline never panics, never hangs and never emits broken Rust, on arbitrary
-//! text, on mutated model files and on generated model files that put hostile
-//! expressions and text into a small valid model.
-//!
-//! Every input runs through [`check`]: `generate_model` in a thread of its own with a
-//! 2 MiB stack (the default for spawned threads), so the stack it gets does not depend
-//! on how the tests are run. The properties, for every input:
-//!
-//! - it does not panic, and returns within [`LIMIT`], measured per input;
-//! - when it returns `Ok`, the source parses as a Rust file (`syn::parse_file`), has no
-//!   control character but `\n`, no bidirectional-text control, and every float literal
-//!   in it is finite;
-//! - when the generated model file carries a reference for its energies (most generated
-//!   expressions do: their values are known), the emitted `V`, `G`, `T` and `M[0][0]`,
-//!   run by a small interpreter of the emitted code, equal the reference at a point, so
-//!   an overflow that wraps silently shows up too.
-//!
-//! A stack overflow aborts the process it happens in, and a hang cannot be stopped
-//! inside it, so every fuzzing test runs its cases in a child process (proptest's
-//! `fork`): an abort fails that test with the input that caused it, and after a hang
-//! the child exits so the runaway computation dies with it. The listed inputs of
-//! [`the_listed_inputs`] each get a child process of their own for the same reason.
+//! Generated model files: expressions with known values placed into a small valid model, the reference they must evaluate to, an interpreter of the emitted code, the generators of hostile expressions and hostile text.
 
-use build_tools::generate_model;
-use crane_tests::checks::{Scale, close};
-use num_dual::{Dual64, DualNum};
-use proptest::prelude::*;
-use proptest::test_runner::{TestCaseError, TestRunner};
-use std::collections::BTreeMap;
-use std::fmt;
-use std::path::PathBuf;
-use std::sync::LazyLock;
-use std::sync::mpsc;
-use std::time::{Duration, Instant};
-
-/// Longest any one input may take.
-const LIMIT: Duration = Duration::from_secs(10);
-
-/// Stack of the thread each input runs in: the default of spawned threads, stated so
-/// that `RUST_MIN_STACK` does not change it.
-const STACK: usize = 2 << 20;
-
-/// The configuration of every fuzzing test: `cases` inputs, each case in a child
-/// process, a generous time-out in the parent on top of the per-input [`LIMIT`], and a
-/// bounded shrink (a shrink step that hangs costs [`LIMIT`]).
-fn config(cases: u32) -> ProptestConfig {
-    // CI draws the same inputs on every run, so what lands is what was seen to pass there;
-    // elsewhere every run explores new ones
-    let rng_seed = if std::env::var_os("CI").is_some() {
-        proptest::test_runner::RngSeed::Fixed(20_261_215)
-    } else {
-        proptest::test_runner::RngSeed::Random
-    };
-    ProptestConfig {
-        cases,
-        rng_seed,
-        fork: true,
-        timeout: 3 * LIMIT.as_millis() as u32,
-        failure_persistence: None,
-        max_shrink_iters: 256,
-        max_shrink_time: 60_000,
-        ..ProptestConfig::default()
-    }
-}
-
-// ---------------------------------------------------------------- running one input
-
-/// One input: the model file's text, a short description for messages, and, when it
-/// is known, what its energies evaluate to.
-#[derive(Clone)]
-struct Case {
-    label: String,
-    text: String,
-    reference: Option<Reference>,
-}
-
-impl fmt::Debug for Case {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        // thousands of terms would bury the message: the description, then the text cut
-        // short
-        const SHOWN: usize = 1500;
-        let chars = self.text.chars().count();
-        if chars <= SHOWN {
-            write!(f, "{}:\n{}", self.label, self.text)
-        } else {
-            let head: String = self.text.chars().take(SHOWN).collect();
-            write!(
-                f,
-                "{}:\n{head}\n... ({} more characters)",
-                self.label,
-                chars - SHOWN
-            )
-        }
-    }
-}
-
-/// Whether this process is a child that runs cases for a parent (proptest's fork, or
-/// [`the_listed_inputs`]): then a hang ends the process, which takes the runaway thread
-/// with it, and the parent reports the input.
-fn in_child_process() -> bool {
-    std::env::var_os(FORK_FILE).is_some() || std::env::var_os(LISTED_INPUT).is_some()
-}
-
-/// Set by proptest in a forked child: the file it reports its cases to.
-const FORK_FILE: &str = "_PROPTEST_FORKFILE";
-
-/// The file that says a case of the run of `test` by process `parent` hung. Shrinking
-/// a hang costs [`LIMIT`] a step, so once one hangs the run stops shrinking: every
-/// later case passes, and the one reported is the last that failed. [`fuzz`] removes
-/// it before and after its run.
-fn hang_marker(parent: u32, test: &str) -> PathBuf {
-    let test = test.replace("::", "-");
-    std::env::temp_dir().join(format!("crane-robustness-{parent}-{test}.hung"))
-}
-
-/// In a forked child of the [`fuzz`] run of `test`, the hang marker of that run.
-fn own_hang_marker(test: Option<&str>) -> Option<PathBuf> {
-    std::env::var_os(FORK_FILE)?;
-    Some(hang_marker(std::os::unix::process::parent_id(), test?))
-}
-
-/// Runs `generate_model` on the case in a thread with a [`STACK`] stack and checks
-/// every property.
-fn check(case: &Case) -> Result<(), String> {
-    check_in(None, case)
-}
-
-/// [`check`] as a case of the fuzzing test `test`.
-fn check_in(test: Option<&str>, case: &Case) -> Result<(), String> {
-    if own_hang_marker(test).is_some_and(|m| m.exists()) {
-        return Ok(());
-    }
-    let text = case.text.clone();
-    let (send, receive) = mpsc::channel();
-    let start = Instant::now();
-    std::thread::Builder::new()
-        .name("generate_model".into())
-        .stack_size(STACK)
-        .spawn(move || {
-            let result = std::panic::catch_unwind(|| {
-                generate_model("models/fuzzed.toml", &text).map(|g| g.source)
-            });
-            let _ = send.send((result, start.elapsed()));
-        })
-        .map_err(|e| format!("cannot start a thread: {e}"))?;
-    let (result, elapsed) = match receive.recv_timeout(LIMIT) {
-        Ok(done) => done,
-        Err(_) => {
-            let message = format!("{}: no result after {LIMIT:?} (a hang)", case.label);
-            if in_child_process() {
-                // the thread cannot be stopped; the process can
-                eprintln!("{message}\n{case:?}");
-                if let Some(marker) = own_hang_marker(test) {
-                    let _ = std::fs::write(marker, &case.label);
-                }
-                std::process::exit(3);
-            }
-            return Err(message);
-        }
-    };
-    let outcome = match result {
-        Ok(outcome) => outcome,
-        Err(payload) => {
-            let message = payload
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| payload.downcast_ref::<&str>().map(|s| (*s).to_owned()))
-                .unwrap_or_else(|| "a panic without a message".to_owned());
-            return Err(format!("{}: panicked: {message}", case.label));
-        }
-    };
-    if elapsed > LIMIT {
-        return Err(format!(
-            "{}: took {elapsed:?}, more than {LIMIT:?}",
-            case.label
-        ));
-    }
-    let Ok(source) = outcome else {
-        // a diagnostic is a fine answer to a bad model
-        return Ok(());
-    };
-    let file = clean_rust(&source).map_err(|e| format!("{}: {e}", case.label))?;
-    if let Some(reference) = &case.reference {
-        reference
-            .matches(&file)
-            .map_err(|e| format!("{}: accepted, but {e}", case.label))?;
-    }
-    Ok(())
-}
-
-/// Runs `cases` cases of `strategy` through [`check`] as the test `name`
-/// (`module::function`), each in a forked child (see the module docs).
-fn fuzz(name: &'static str, cases: u32, strategy: impl Strategy<Value = Case>) {
-    let marker = hang_marker(std::process::id(), name);
-    let _ = std::fs::remove_file(&marker);
-    let mut runner = TestRunner::new(ProptestConfig {
-        test_name: Some(name),
-        source_file: Some(file!()),
-        ..config(cases)
-    });
-    let result = runner.run(&strategy, |case| {
-        check_in(Some(name), &case).map_err(TestCaseError::fail)
-    });
-    let _ = std::fs::remove_file(&marker);
-    if let Err(e) = result {
-        panic!("{e}\n{runner}");
-    }
-}
-
-/// A `#[test]` that runs [`fuzz`] under its own name.
-macro_rules! fuzz_test {
-    ($(#[$attr:meta])* $name:ident, $cases:expr, $strategy:expr $(,)?) => {
-        $(#[$attr])*
-        #[test]
-        fn $name() {
-            fuzz(concat!(module_path!(), "::", stringify!($name)), $cases, $strategy);
-        }
-    };
-}
-
-// ---------------------------------------------------------------- what Ok output must be
-
-/// Bidirectional-text controls: they make source read differently from how it
-/// compiles, and rustc rejects them in comments and literals.
-const BIDI: &[char] = &[
-    '\u{061C}', '\u{200E}', '\u{200F}', '\u{202A}', '\u{202B}', '\u{202C}', '\u{202D}', '\u{202E}',
-    '\u{2066}', '\u{2067}', '\u{2068}', '\u{2069}',
-];
-
-/// The generated source is a Rust file, free of control characters other than `\n`
-/// and of bidi controls, with only finite float literals.
-fn clean_rust(source: &str) -> Result<syn::File, String> {
-    for (line, text) in source.split('\n').enumerate() {
-        if let Some(c) = text.chars().find(|c| c.is_control() || BIDI.contains(c)) {
-            return Err(format!(
-                "the source has {c:?} on line {}: {text:?}",
-                line + 1
-            ));
-        }
-    }
-    let file =
-        syn::parse_file(source).map_err(|e| format!("the source is not a Rust file: {e}"))?;
-    let tokens = quote::ToTokens::into_token_stream(file.clone());
-    let buffer = syn::buffer::TokenBuffer::new2(tokens);
-    finite_literals(buffer.begin())?;
-    reads_only_its_arguments(&file)?;
-    Ok(file)
-}
-
-/// The state arguments a generated function may take: a function that reads one it does not
-/// take (a `potential_energy` reading `qd`) does not compile.
-const STATE_ARGUMENTS: &[&str] = &["q", "qd", "qdd", "u", "tau"];
-
-/// Every function of the file names only the state arguments it takes.
-fn reads_only_its_arguments(file: &syn::File) -> Result<(), String> {
-    fn functions(
-        items: &[syn::Item],
-        out: &mut Vec<(String, Vec<String>, proc_macro2::TokenStream)>,
-    ) {
-        for item in items {
-            match item {
-                syn::Item::Impl(i) => {
-                    for member in &i.items {
-                        if let syn::ImplItem::Fn(f) = member {
-                            out.push(signature(
-                                &f.sig,
-                                quote::ToTokens::to_token_stream(&f.block),
-                            ));
-                        }
-                    }
-                }
-                syn::Item::Fn(f) => out.push(signature(
-                    &f.sig,
-                    quote::ToTokens::to_token_stream(&f.block),
-                )),
-                syn::Item::Mod(m) => {
-                    if let Some((_, items)) = &m.content {
-                        functions(items, out);
-                    }
-                }
-                _ => {}
-            }
-        }
-    }
-    fn signature(
-        sig: &syn::Signature,
-        body: proc_macro2::TokenStream,
-    ) -> (String, Vec<String>, proc_macro2::TokenStream) {
-        let arguments = sig
-            .inputs
-            .iter()
-            .filter_map(|a| match a {
-                syn::FnArg::Typed(t) => match &*t.pat {
-                    syn::Pat::Ident(i) => Some(i.ident.to_string()),
-                    _ => None,
-                },
-                syn::FnArg::Receiver(_) => None,
-            })
-            .collect();
-        (sig.ident.to_string(), arguments, body)
-    }
-    fn names(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
-        for tree in tokens {
-            match tree {
-                proc_macro2::TokenTree::Ident(i) => out.push(i.to_string()),
-                proc_macro2::TokenTree::Group(g) => names(g.stream(), out),
-                _ => {}
-            }
-        }
-    }
-    let mut all = Vec::new();
-    functions(&file.items, &mut all);
-    for (name, arguments, body) in all {
-        let mut used = Vec::new();
-        names(body.clone(), &mut used);
-        // a local of the same name (`let q = ...`) is the function's own
-        let text = body.to_string();
-        let bound: Vec<String> = text
-            .split("let ")
-            .skip(1)
-            .flat_map(|rest| {
-                // `let x`, `let mut x` or `let (x, mut y)`
-                let pattern = match rest.strip_prefix('(') {
-                    Some(tuple) => tuple.split(')').next().unwrap_or(""),
-                    None => rest.split([':', '=']).next().unwrap_or(""),
-                };
-                pattern
-                    .split(',')
-                    .filter_map(|name| name.split_whitespace().last().map(str::to_owned))
-                    .collect::<Vec<_>>()
-            })
-            .collect();
-        for state in STATE_ARGUMENTS {
-            if used.iter().any(|u| u == state)
-                && !arguments.iter().any(|a| a == state)
-                && !bound.iter().any(|b| b == state)
-            {
-                return Err(format!("`{name}` reads `{state}`, which it does not take"));
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Every float literal is finite, and no name stands for an infinity or a NaN.
-fn finite_literals(mut cursor: syn::buffer::Cursor<'_>) -> Result<(), String> {
-    while !cursor.eof() {
-        if let Some((inside, _, _, next)) = cursor.any_group() {
-            finite_literals(inside)?;
-            cursor = next;
-        } else if let Some((literal, next)) = cursor.literal() {
-            let text = literal.to_string();
-            if let Ok(syn::Lit::Float(f)) = syn::parse_str::<syn::Lit>(&text) {
-                match f.base10_parse::<f64>() {
-                    Ok(v) if v.is_finite() => {}
-                    _ => return Err(format!("the float literal {text} is not finite")),
-                }
-            }
-            cursor = next;
-        } else if let Some((ident, next)) = cursor.ident() {
-            let name = ident.to_string();
-            if ["inf", "NaN", "nan", "INFINITY", "NEG_INFINITY", "NAN"].contains(&name.as_str()) {
-                return Err(format!("the source has `{name}`, not a finite number"));
-            }
-            cursor = next;
-        } else if let Some((_, next)) = cursor.token_tree() {
-            cursor = next;
-        } else {
-            break;
-        }
-    }
-    Ok(())
-}
-
-// ---------------------------------------------------------------- model files on disk
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the workspace")
-        .to_path_buf()
-}
-
-/// Every `models/*.toml`, read when the tests run, as (file name, text).
-static MODEL_FILES: LazyLock<Vec<(String, String)>> = LazyLock::new(|| {
-    let dir = root().join("models");
-    let mut files: Vec<(String, String)> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .map(|entry| entry.expect("a directory entry").path())
-        .filter(|path| path.extension().is_some_and(|e| e == "toml"))
-        .map(|path| {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            let text = std::fs::read_to_string(&path)
-                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            (name, text)
-        })
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no model files in {}", dir.display());
-    files
-});
-
-#[test]
-fn every_model_file_generates_clean_rust() {
-    for (name, text) in MODEL_FILES.iter() {
-        let generated = generate_model(&format!("models/{name}"), text)
-            .unwrap_or_else(|d| panic!("{name}: {d}"));
-        if let Err(e) = clean_rust(&generated.source) {
-            panic!("{name}: {e}");
-        }
-    }
-}
-
-// ---------------------------------------------------------------- mutations of text
-
-/// Characters that mean something in model files, so mutations reach deep into the pipeline.
-const ALPHABET: &[char] = &[
-    '(', ')', '[', ']', '*', '^', '+', '-', '/', ',', '=', '"', '\'', '.', ' ', '\n', '#', '{',
-    '}', '<', '>', 'x', 'q', 'd', 't', 's', 'i', 'n', 'o', '0', '1', '2', '9', 'e', 'π', '\u{0}',
-    '\r', '\\', '\u{202E}', '\u{2066}',
-];
-
-/// Pieces of the language that reach its checks: velocities through `dt`, inputs in odd
-/// places, roots, norms and exponentials at the edge of their domain.
-const TOKENS: &[&str] = &[
-    "dt(",
-    "dt(x)",
-    "dt(p)[2]",
-    "dot(x)",
-    "*dt(x)^2",
-    "norm(",
-    "norm(dt(p))",
-    "sqrt(-1)*",
-    "sqrt(norm2(dt(p)))*",
-    "exp(710)*",
-    "exp(",
-    "abs(",
-    "tanh(",
-    "1e308*",
-    "+ F",
-    "*F",
-];
-
-#[derive(Clone, Debug)]
-enum Mutation {
-    Delete(usize, usize),
-    Insert(usize, char),
-    InsertToken(usize, &'static str),
-    DuplicateLine(usize),
-    Swap(usize, usize),
-}
-
-fn mutation() -> impl Strategy<Value = Mutation> {
-    prop_oneof![
-        (any::<usize>(), 1usize..12).prop_map(|(a, n)| Mutation::Delete(a, n)),
-        (any::<usize>(), proptest::sample::select(ALPHABET))
-            .prop_map(|(a, c)| Mutation::Insert(a, c)),
-        (any::<usize>(), proptest::sample::select(TOKENS))
-            .prop_map(|(a, t)| Mutation::InsertToken(a, t)),
-        any::<usize>().prop_map(Mutation::DuplicateLine),
-        (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::Swap(a, b)),
-    ]
-}
-
-fn apply(text: &str, mutations: &[Mutation]) -> String {
-    let mut chars: Vec<char> = text.chars().collect();
-    for m in mutations {
-        let n = chars.len().max(1);
-        match *m {
-            Mutation::Delete(at, len) => {
-                let at = at % n;
-                let end = (at + len).min(chars.len());
-                chars.drain(at.min(end)..end);
-            }
-            Mutation::Insert(at, c) => chars.insert(at % (chars.len() + 1), c),
-            Mutation::InsertToken(at, token) => {
-                // after a quote, so that most tokens land at the start of an expression
-                let quotes: Vec<usize> = (0..chars.len()).filter(|&i| chars[i] == '"').collect();
-                let at = match quotes.len() {
-                    0 => at % (chars.len() + 1),
-                    k => quotes[at % k] + 1,
-                };
-                chars.splice(at..at, token.chars());
-            }
-            Mutation::DuplicateLine(at) => {
-                let s: String = chars.iter().collect();
-                let lines: Vec<&str> = s.lines().collect();
-                if !lines.is_empty() {
-                    let k = at % lines.len();
-                    let mut out: Vec<&str> = lines.clone();
-                    out.insert(k, lines[k]);
-                    chars = out.join("\n").chars().collect();
-                }
-            }
-            Mutation::Swap(a, b) => {
-                if !chars.is_empty() {
-                    let (a, b) = (a % chars.len(), b % chars.len());
-                    chars.swap(a, b);
-                }
-            }
-        }
-    }
-    chars.into_iter().collect()
-}
-
-fn model_file() -> impl Strategy<Value = (String, String)> {
-    proptest::sample::select(MODEL_FILES.clone())
-}
+use super::*;
 
 // ---------------------------------------------------------------- expressions with values
 
@@ -513,7 +8,7 @@ fn model_file() -> impl Strategy<Value = (String, String)> {
 /// Long and deep structures are built as text around a short value (see `Alias`), so
 /// neither building nor evaluating them recurses deeply here.
 #[derive(Clone, Debug)]
-enum E {
+pub(crate) enum E {
     /// The coordinate `x`.
     X,
     /// The coordinate `y`.
@@ -544,17 +39,17 @@ enum E {
 }
 
 impl E {
-    fn num(n: i64) -> E {
+    pub(crate) fn num(n: i64) -> E {
         E::Const(n.to_string(), n as f64)
     }
 
-    fn is_atom(&self) -> bool {
+    pub(crate) fn is_atom(&self) -> bool {
         matches!(self, E::X | E::Y | E::M | E::K)
             || matches!(self, E::Const(t, _) if t.bytes().all(|b| b.is_ascii_digit()))
     }
 
     /// The text, fully parenthesised where it is compound.
-    fn text(&self) -> String {
+    pub(crate) fn text(&self) -> String {
         let wrap = |e: &E| {
             if e.is_atom() {
                 e.text()
@@ -600,7 +95,7 @@ impl E {
 
     /// The value at (x, y), with m and k at their defaults, and its derivative along the
     /// dual parts of x and y.
-    fn eval(&self, x: Dual64, y: Dual64) -> Dual64 {
+    pub(crate) fn eval(&self, x: Dual64, y: Dual64) -> Dual64 {
         match self {
             E::X => x,
             E::Y => y,
@@ -631,7 +126,7 @@ impl E {
 
     /// A bound on the degree in x and y, to place the evaluation point where high
     /// powers stay finite.
-    fn degree(&self) -> f64 {
+    pub(crate) fn degree(&self) -> f64 {
         match self {
             E::X | E::Y => 1.0,
             E::M | E::K | E::Const(..) | E::Sin(_) | E::Cos(_) => 0.0,
@@ -645,21 +140,21 @@ impl E {
 }
 
 /// Default of the skeleton's parameter `m`.
-const M_VALUE: f64 = 2.0;
+pub(crate) const M_VALUE: f64 = 2.0;
 /// Default of the skeleton's parameter `k`.
-const K_VALUE: f64 = 3.0;
+pub(crate) const K_VALUE: f64 = 3.0;
 
 /// A piece of model text to insert, with its value when known.
 #[derive(Clone, Debug)]
-struct Piece {
-    text: String,
-    value: Option<E>,
+pub(crate) struct Piece {
+    pub(crate) text: String,
+    pub(crate) value: Option<E>,
     /// Has velocities in it: goes into T only.
-    velocities: bool,
+    pub(crate) velocities: bool,
 }
 
 impl Piece {
-    fn known(e: E) -> Piece {
+    pub(crate) fn known(e: E) -> Piece {
         Piece {
             text: e.text(),
             value: Some(e),
@@ -667,7 +162,7 @@ impl Piece {
         }
     }
 
-    fn raw(text: impl Into<String>) -> Piece {
+    pub(crate) fn raw(text: impl Into<String>) -> Piece {
         Piece {
             text: text.into(),
             value: None,
@@ -675,7 +170,7 @@ impl Piece {
         }
     }
 
-    fn kinetic(text: impl Into<String>) -> Piece {
+    pub(crate) fn kinetic(text: impl Into<String>) -> Piece {
         Piece {
             text: text.into(),
             value: None,
@@ -688,7 +183,7 @@ impl Piece {
 
 /// Where a piece goes in the skeleton.
 #[derive(Clone, Copy, Debug)]
-enum Place {
+pub(crate) enum Place {
     /// `V = ... + (piece)`
     PotentialTerm,
     /// `V = (...)*(piece)`
@@ -713,7 +208,7 @@ enum Place {
 
 /// Text slots of the skeleton.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Slot {
+pub(crate) enum Slot {
     Title,
     Source,
     CoordinateDoc,
@@ -725,23 +220,23 @@ enum Slot {
 /// The small valid model every generated model file starts from; its energies are
 /// T = m/2 (ẋ² + ẏ²), V = k/2 (x² + y²).
 #[derive(Clone, Debug, Default)]
-struct Skeleton {
-    texts: BTreeMap<String, String>,
-    lets: Vec<(String, String)>,
-    derived: Vec<(String, String)>,
-    domain: Option<String>,
-    potential_terms: Vec<String>,
-    potential_factors: Vec<String>,
-    kinetic_terms: Vec<String>,
-    kinetic_coefficients: Vec<String>,
-    whole_kinetic: Option<String>,
+pub(crate) struct Skeleton {
+    pub(crate) texts: BTreeMap<String, String>,
+    pub(crate) lets: Vec<(String, String)>,
+    pub(crate) derived: Vec<(String, String)>,
+    pub(crate) domain: Option<String>,
+    pub(crate) potential_terms: Vec<String>,
+    pub(crate) potential_factors: Vec<String>,
+    pub(crate) kinetic_terms: Vec<String>,
+    pub(crate) kinetic_coefficients: Vec<String>,
+    pub(crate) whole_kinetic: Option<String>,
     /// V − V₀ and the coefficient of ẋ² added to T, when every inserted piece is known.
-    potential: Option<(Vec<E>, Vec<E>)>,
-    kinetic: Option<Vec<E>>,
+    pub(crate) potential: Option<(Vec<E>, Vec<E>)>,
+    pub(crate) kinetic: Option<Vec<E>>,
 }
 
 impl Skeleton {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Skeleton {
             potential: Some((Vec::new(), Vec::new())),
             kinetic: Some(Vec::new()),
@@ -749,7 +244,7 @@ impl Skeleton {
         }
     }
 
-    fn insert(&mut self, piece: &Piece, place: Place) {
+    pub(crate) fn insert(&mut self, piece: &Piece, place: Place) {
         let text = piece.text.clone();
         let name = format!("u{}", self.lets.len() + 1);
         let known = piece.value.clone();
@@ -808,14 +303,14 @@ impl Skeleton {
 
     /// Text of a slot, as TOML: a basic string with the given content as is (the
     /// content is already TOML, escapes and all).
-    fn slot(&self, slot: Slot, default: &str) -> String {
+    pub(crate) fn slot(&self, slot: Slot, default: &str) -> String {
         self.texts
             .get(&format!("{slot:?}"))
             .cloned()
             .unwrap_or_else(|| format!("\"{default}\""))
     }
 
-    fn toml(&self) -> String {
+    pub(crate) fn toml(&self) -> String {
         let mut out = String::new();
         out.push_str("[model]\nname = \"Fuzzed\"\n");
         out.push_str(&format!(
@@ -883,7 +378,7 @@ impl Skeleton {
     }
 
     /// What the emitted energies must evaluate to, when every piece in them is known.
-    fn reference(&self) -> Option<Reference> {
+    pub(crate) fn reference(&self) -> Option<Reference> {
         let (terms, factors) = self.potential.clone()?;
         let coefficients = self.kinetic.clone()?;
         let mut v = vec![E::Product(vec![
@@ -912,7 +407,7 @@ impl Skeleton {
     }
 }
 
-fn case(label: impl Into<String>, skeleton: &Skeleton) -> Case {
+pub(crate) fn case(label: impl Into<String>, skeleton: &Skeleton) -> Case {
     Case {
         label: label.into(),
         text: skeleton.toml(),
@@ -924,13 +419,13 @@ fn case(label: impl Into<String>, skeleton: &Skeleton) -> Case {
 
 /// V(q) and the coefficient c(q) of ẋ² added to T = m/2 (ẋ² + ẏ²), at one state.
 #[derive(Clone, Debug)]
-struct Reference {
-    potential: E,
-    coefficient: E,
-    q: [f64; 2],
-    qd: [f64; 2],
+pub(crate) struct Reference {
+    pub(crate) potential: E,
+    pub(crate) coefficient: E,
+    pub(crate) q: [f64; 2],
+    pub(crate) qd: [f64; 2],
     /// The highest total degree of the energies.
-    degree: f64,
+    pub(crate) degree: f64,
 }
 
 impl Reference {
@@ -940,7 +435,7 @@ impl Reference {
     /// expanded high power near 1, like a squaring chain's, loses digits to cancellation
     /// that the nested form the reference evaluates does not), unless the reference itself
     /// is not finite there.
-    fn matches(&self, file: &syn::File) -> Result<(), String> {
+    pub(crate) fn matches(&self, file: &syn::File) -> Result<(), String> {
         let [x, y] = self.q;
         let along_x = self.potential.eval(Dual64::new(x, 1.0), Dual64::from(y));
         let along_y = self.potential.eval(Dual64::from(x), Dual64::new(y, 1.0));
@@ -986,7 +481,7 @@ impl Reference {
 /// Runs one function of a generated file on f64 values: just enough of Rust for what
 /// the emitter writes (lets, arithmetic, `lit`, `sin`/`cos`/`sqrt`/`powi`/`powf`,
 /// indexing and `zeros()` results filled entry by entry).
-mod interpret {
+pub(crate) mod interpret {
     use super::{K_VALUE, M_VALUE};
     use std::collections::{BTreeMap, HashMap};
     use syn::{BinOp, Expr, ImplItem, Item, Lit, Member, Pat, Stmt, UnOp};
@@ -1261,7 +756,7 @@ mod interpret {
 /// The reference check is not vacuous: on a small model whose energies are known it
 /// passes, and with a wrong V or T coefficient it fails.
 #[test]
-fn the_reference_check_sees_wrong_values() {
+pub(crate) fn the_reference_check_sees_wrong_values() {
     let cube = E::Pow(Box::new(E::Sum(vec![(false, E::X), (false, E::Y)])), 3);
     // non-negative, so that M stays positive definite
     let coefficient = E::Product(vec![E::M, E::Pow(Box::new(E::Sin(Box::new(E::X))), 2)]);
@@ -1292,7 +787,7 @@ fn the_reference_check_sees_wrong_values() {
 
 /// Mantissas that reach the ends of f64: 1, 9, f64::MAX, f64::MIN_POSITIVE and the
 /// smallest subnormal, as digits (their exponents are added separately).
-const MANTISSAS: &[(&str, i64)] = &[
+pub(crate) const MANTISSAS: &[(&str, i64)] = &[
     ("1", 0),
     ("2", 0),
     ("9", 0),
@@ -1302,7 +797,7 @@ const MANTISSAS: &[(&str, i64)] = &[
 ];
 
 /// A number literal `digits e exponent` whose exponent reaches the lexer's limit.
-fn literal() -> impl Strategy<Value = (String, f64, i64)> {
+pub(crate) fn literal() -> impl Strategy<Value = (String, f64, i64)> {
     let exponent = prop_oneof![
         3 => 150i64..=300,
         3 => -300i64..=-150,
@@ -1317,7 +812,7 @@ fn literal() -> impl Strategy<Value = (String, f64, i64)> {
 
 /// Products, quotients and powers of huge and tiny literals, possibly times x or y to
 /// a power so that the constant grows or shrinks further under differentiation.
-fn huge_constant() -> impl Strategy<Value = Piece> {
+pub(crate) fn huge_constant() -> impl Strategy<Value = Piece> {
     (
         proptest::collection::vec((literal(), any::<bool>()), 1..=4),
         prop_oneof![Just(1i64), 2i64..=8, Just(-1i64), Just(-2i64)],
@@ -1372,7 +867,7 @@ fn huge_constant() -> impl Strategy<Value = Piece> {
 }
 
 /// Powers of powers of `base`, `((b^64)^64)^...`, possibly to a rational power at the end.
-fn tower(base: impl Strategy<Value = E>) -> impl Strategy<Value = E> {
+pub(crate) fn tower(base: impl Strategy<Value = E>) -> impl Strategy<Value = E> {
     let exponent = proptest::sample::select(vec![2i64, 3, 7, 16, 63, 64, -1, -2, -64]);
     (
         base,
@@ -1395,7 +890,7 @@ fn tower(base: impl Strategy<Value = E>) -> impl Strategy<Value = E> {
 /// a second tower, whose exponents overflow an i32 on the way: in a power, a product, or
 /// a derivative. The monomials are of x and y only, which the reference check puts near
 /// 1, so that the values stay in f64's range where the exponents do not.
-fn power_tower() -> impl Strategy<Value = Piece> {
+pub(crate) fn power_tower() -> impl Strategy<Value = Piece> {
     let monomial = || {
         prop_oneof![
             Just(E::X),
@@ -1421,7 +916,7 @@ fn power_tower() -> impl Strategy<Value = Piece> {
 
 /// Towers of powers of sums, whose expansion grows exponentially: `((x + y)/2)^64^...`,
 /// `(x + 1)^...`, and of `sin(x)`, whose even powers are polynomials in `cos(x)`.
-fn sum_tower() -> impl Strategy<Value = Piece> {
+pub(crate) fn sum_tower() -> impl Strategy<Value = Piece> {
     let sum = prop_oneof![
         Just(E::Product(vec![
             E::Const("1/2".into(), 0.5),
@@ -1434,7 +929,7 @@ fn sum_tower() -> impl Strategy<Value = Piece> {
 }
 
 /// `sqrt(sqrt(...(x)))`: roots of roots.
-fn root_tower() -> impl Strategy<Value = Piece> {
+pub(crate) fn root_tower() -> impl Strategy<Value = Piece> {
     (1usize..=12).prop_map(|n| {
         let text = format!("{}x{}", "sqrt(".repeat(n), ")".repeat(n));
         let value = E::Root(Box::new(E::X), 1, 1i64 << n);
@@ -1447,13 +942,13 @@ fn root_tower() -> impl Strategy<Value = Piece> {
 }
 
 /// Counts of terms: a few, or thousands.
-fn count() -> impl Strategy<Value = usize> {
+pub(crate) fn count() -> impl Strategy<Value = usize> {
     prop_oneof![1usize..=20, 1000usize..=6000]
 }
 
 /// `x + x + ... + x`, `x*x*...*x`, `1 - x - x - ...`, `x - x + x ...` and `x*-x*-x...`
 /// over thousands of terms.
-fn long_flat() -> impl Strategy<Value = Piece> {
+pub(crate) fn long_flat() -> impl Strategy<Value = Piece> {
     let term = prop_oneof![
         Just(E::X),
         Just(E::num(1)),
@@ -1514,7 +1009,7 @@ fn long_flat() -> impl Strategy<Value = Piece> {
 
 /// Long postfix index chains (`v[0][0]...`, `A[1][1][1]...`), literal matrices indexed
 /// inside literal matrices, and odd indices.
-fn index_chain() -> impl Strategy<Value = Piece> {
+pub(crate) fn index_chain() -> impl Strategy<Value = Piece> {
     let postfix = (
         prop_oneof![
             Just("v"),
@@ -1580,7 +1075,7 @@ fn index_chain() -> impl Strategy<Value = Piece> {
 }
 
 /// Thousands of unary minuses or pluses, bare, spaced or parenthesised.
-fn unary_chain() -> impl Strategy<Value = Piece> {
+pub(crate) fn unary_chain() -> impl Strategy<Value = Piece> {
     (0usize..4, count()).prop_map(|(kind, n)| {
         let sign = if n % 2 == 1 {
             E::Neg(Box::new(E::X))
@@ -1603,7 +1098,7 @@ fn unary_chain() -> impl Strategy<Value = Piece> {
 
 /// A squaring chain of `let`s, `a1 = (x+1)^2`, `a2 = (a1+1)^2`, ...: unused, or used
 /// when short.
-fn squaring_chain() -> impl Strategy<Value = (Vec<(String, String)>, Option<E>, bool)> {
+pub(crate) fn squaring_chain() -> impl Strategy<Value = (Vec<(String, String)>, Option<E>, bool)> {
     let step = proptest::sample::select(vec!["(P+1)^2", "P*P + x", "P^2 - P", "(P + x)^2"]);
     (proptest::collection::vec(step, 1..=30), any::<bool>()).prop_map(|(steps, used)| {
         let mut lets = Vec::new();
@@ -1636,7 +1131,7 @@ fn squaring_chain() -> impl Strategy<Value = (Vec<(String, String)>, Option<E>, 
 }
 
 /// `Rx(x)*Ry(y)*Rz(x)*...` applied to a point, in T.
-fn rotation_chain() -> impl Strategy<Value = (String, String)> {
+pub(crate) fn rotation_chain() -> impl Strategy<Value = (String, String)> {
     let factor = (
         proptest::sample::select(vec!["Rx", "Ry", "Rz"]),
         proptest::sample::select(vec!["x", "y", "x + y", "2*x", "x*y"]),
@@ -1656,7 +1151,7 @@ fn rotation_chain() -> impl Strategy<Value = (String, String)> {
 
 /// `(x + y + m + 1 + ...)^p` as a coefficient of ẋ² in T (small enough to derive in
 /// well under a second; [`listed_inputs`] has one that is not).
-fn power_of_sum() -> impl Strategy<Value = Piece> {
+pub(crate) fn power_of_sum() -> impl Strategy<Value = Piece> {
     let summand = prop_oneof![
         Just(E::X),
         Just(E::Y),
@@ -1677,7 +1172,7 @@ fn power_of_sum() -> impl Strategy<Value = Piece> {
 
 /// Energies the derivation has to refuse or survive: velocities in denominators, zero
 /// T, roots of negatives, divisions by zero, odd integrals.
-fn odd_energy() -> impl Strategy<Value = Piece> {
+pub(crate) fn odd_energy() -> impl Strategy<Value = Piece> {
     let kinetic = proptest::sample::select(vec![
         "m*dot(x)^4/dot(y)^2",
         "0",
@@ -1745,7 +1240,7 @@ fn odd_energy() -> impl Strategy<Value = Piece> {
 }
 
 /// Where a piece without velocities may go.
-fn place() -> impl Strategy<Value = Place> {
+pub(crate) fn place() -> impl Strategy<Value = Place> {
     prop_oneof![
         4 => Just(Place::PotentialTerm),
         1 => Just(Place::PotentialFactor),
@@ -1758,7 +1253,7 @@ fn place() -> impl Strategy<Value = Place> {
     ]
 }
 
-fn kinetic_place() -> impl Strategy<Value = Place> {
+pub(crate) fn kinetic_place() -> impl Strategy<Value = Place> {
     prop_oneof![
         Just(Place::KineticTerm),
         Just(Place::WholeKinetic),
@@ -1767,7 +1262,7 @@ fn kinetic_place() -> impl Strategy<Value = Place> {
 }
 
 /// The skeleton with one to three pieces at random places.
-fn model_with(
+pub(crate) fn model_with(
     piece: impl Strategy<Value = Piece>,
     what: &'static str,
 ) -> impl Strategy<Value = Case> {
@@ -1790,7 +1285,7 @@ fn model_with(
 // ---------------------------------------------------------------- hostile text
 
 /// Characters rustc, TOML or the emitter treat specially.
-const DANGEROUS: &[char] = &[
+pub(crate) const DANGEROUS: &[char] = &[
     '\r',
     '\n',
     '\t',
@@ -1830,13 +1325,13 @@ const DANGEROUS: &[char] = &[
 ];
 
 /// Sequences that mean something in Rust source or doc comments.
-const FRAGMENTS: &[&str] = &[
+pub(crate) const FRAGMENTS: &[&str] = &[
     "*/", "/*", "//", "#[", "\"#", "r#\"", "}}", "{}", "\")", "```", "<script>",
 ];
 
 /// How one dangerous character is written in the TOML string.
 #[derive(Clone, Copy, Debug)]
-enum Spelling {
+pub(crate) enum Spelling {
     /// As is (TOML rejects raw control characters, which is one more path).
     Raw,
     /// `\uXXXX`
@@ -1845,7 +1340,7 @@ enum Spelling {
     Short,
 }
 
-fn spell(c: char, how: Spelling) -> String {
+pub(crate) fn spell(c: char, how: Spelling) -> String {
     match how {
         Spelling::Raw => c.to_string(),
         Spelling::Escape => {
@@ -1870,7 +1365,7 @@ fn spell(c: char, how: Spelling) -> String {
 
 /// The TOML text of a string value: plain words with dangerous characters and
 /// fragments mixed in, as a basic string (usually) or a literal string.
-fn hostile_string() -> impl Strategy<Value = String> {
+pub(crate) fn hostile_string() -> impl Strategy<Value = String> {
     let spelling = prop_oneof![1 => Just(Spelling::Raw), 2 => Just(Spelling::Escape), 2 => Just(Spelling::Short)];
     let part = prop_oneof![
         3 => "[a-zA-Z0-9 .,;:()/^*=+-]{1,8}",
@@ -1888,7 +1383,7 @@ fn hostile_string() -> impl Strategy<Value = String> {
     })
 }
 
-fn slot() -> impl Strategy<Value = Slot> {
+pub(crate) fn slot() -> impl Strategy<Value = Slot> {
     proptest::sample::select(vec![
         Slot::Title,
         Slot::Source,
@@ -1901,7 +1396,7 @@ fn slot() -> impl Strategy<Value = Slot> {
 
 /// The skeleton with hostile text in one to three of its text slots, and now and then
 /// a bare carriage return for a line end.
-fn hostile_text_model() -> impl Strategy<Value = Case> {
+pub(crate) fn hostile_text_model() -> impl Strategy<Value = Case> {
     (
         proptest::collection::vec((slot(), hostile_string()), 1..=3),
         proptest::option::of((any::<usize>(), prop_oneof![Just("\r"), Just("\r\n")])),
@@ -1928,7 +1423,7 @@ fn hostile_text_model() -> impl Strategy<Value = Case> {
 
 /// A squaring chain of lets, with now and then a chain of rotations in T and a power
 /// of a sum as a coefficient in T.
-fn let_chain_model() -> impl Strategy<Value = Case> {
+pub(crate) fn let_chain_model() -> impl Strategy<Value = Case> {
     (
         squaring_chain(),
         proptest::option::weighted(0.3, rotation_chain()),
@@ -1963,7 +1458,7 @@ fn let_chain_model() -> impl Strategy<Value = Case> {
 }
 
 /// Generated models of every kind, then mutated like the model files.
-fn mutated_generated_model() -> impl Strategy<Value = Case> {
+pub(crate) fn mutated_generated_model() -> impl Strategy<Value = Case> {
     let piece = prop_oneof![
         huge_constant(),
         power_tower(),
@@ -1983,354 +1478,4 @@ fn mutated_generated_model() -> impl Strategy<Value = Case> {
             // a mutation may change the value
             reference: case.reference.filter(|_| mutations.is_empty()),
         })
-}
-
-// ---------------------------------------------------------------- the fuzzing tests
-//
-// A failure reads "Test failed: <label>: <what>" with the minimal input below it; an
-// abort reads "failed in other process", with the child's "has overflowed its stack"
-// above it.
-
-fuzz_test!(
-    arbitrary_text,
-    400,
-    "\\PC{0,400}".prop_map(|text| Case {
-        label: "arbitrary text".into(),
-        text,
-        reference: None,
-    }),
-);
-
-fuzz_test!(
-    mutated_model_files,
-    400,
-    (model_file(), proptest::collection::vec(mutation(), 1..6)).prop_map(
-        |((name, text), mutations)| Case {
-            label: format!("{name} after {mutations:?}"),
-            text: apply(&text, &mutations),
-            reference: None,
-        }
-    ),
-);
-
-fuzz_test!(
-    constants_without_a_finite_f64,
-    150,
-    model_with(huge_constant(), "huge or tiny constants"),
-);
-
-fuzz_test!(
-    exponents_past_i32,
-    150,
-    model_with(
-        prop_oneof![3 => power_tower(), 1 => root_tower()],
-        "power towers"
-    ),
-);
-
-fuzz_test!(
-    text_with_control_and_bidi_characters,
-    150,
-    hostile_text_model(),
-);
-
-fuzz_test!(odd_energies, 150, model_with(odd_energy(), "odd energies"),);
-
-fuzz_test!(
-    long_sums_products_and_chains,
-    40,
-    model_with(
-        prop_oneof![long_flat(), index_chain(), unary_chain()],
-        "long chains"
-    ),
-);
-
-fuzz_test!(mutated_generated_models, 40, mutated_generated_model());
-
-fuzz_test!(
-    // the pipeline takes seconds to refuse a long chain of rotations
-    let_chains_rotations_and_powers_of_sums,
-    24,
-    let_chain_model(),
-);
-
-// ---------------------------------------------------------------- the listed inputs
-
-/// Environment variable that makes [`the_listed_inputs`] run one input, in a child.
-const LISTED_INPUT: &str = "CRANE_ROBUSTNESS_LISTED_INPUT";
-
-/// The failures these tests were written to find, each as a model file: an input per
-/// kind, so each kind has a test that names it.
-fn listed_inputs() -> Vec<(&'static str, Case)> {
-    let potential = |label: &'static str, text: &str| {
-        let mut s = Skeleton::new();
-        s.insert(&Piece::raw(text), Place::PotentialTerm);
-        (label, case(label, &s))
-    };
-    let known = |label: &'static str, e: E, place: Place| {
-        let mut s = Skeleton::new();
-        s.insert(&Piece::known(e), place);
-        (label, case(label, &s))
-    };
-    let flat = |label: &'static str, text: String, value: E| {
-        let mut s = Skeleton::new();
-        s.insert(
-            &Piece {
-                text,
-                value: Some(value),
-                velocities: false,
-            },
-            Place::PotentialTerm,
-        );
-        (label, case(label, &s))
-    };
-    let mut tower = E::X;
-    for _ in 0..5 {
-        tower = E::Pow(Box::new(tower), 64);
-    }
-    let tower6 = E::Pow(Box::new(tower.clone()), 64);
-    let n = 5000;
-    let mut squares = Skeleton::new();
-    for i in 1..=24 {
-        let previous = if i == 1 {
-            "x".to_owned()
-        } else {
-            format!("a{}", i - 1)
-        };
-        squares
-            .lets
-            .push((format!("a{i}"), format!("({previous}+1)^2")));
-    }
-    let mut rotations = Skeleton::new();
-    rotations.lets.push((
-        "rot".into(),
-        format!("{}*[1, 0, 0]", ["Rx(x)*Ry(y)*Rz(x)"; 12].join("*")),
-    ));
-    rotations.insert(&Piece::kinetic("m/2*norm2(dt(rot))"), Place::KineticTerm);
-    let mut power_in_t = Skeleton::new();
-    power_in_t.insert(
-        &Piece::raw("(x + y + m + k + sin(x) + cos(y) + sin(y))^64"),
-        Place::KineticCoefficient,
-    );
-    let text = |label: &'static str, slot: Slot, value: &str| {
-        let mut s = Skeleton::new();
-        s.texts.insert(format!("{slot:?}"), value.to_owned());
-        (label, case(label, &s))
-    };
-    let whole_kinetic = |label: &'static str, t: &str| {
-        let mut s = Skeleton::new();
-        s.insert(&Piece::kinetic(t), Place::WholeKinetic);
-        (label, case(label, &s))
-    };
-    vec![
-        potential("V + 1e300*1e300", "1e300*1e300"),
-        potential("V + 1e-300*1e-300*x", "1e-300*1e-300*x"),
-        potential("V + (1e200)^5", "(1e200)^5"),
-        known(
-            "V + 1e300*1e300*x^2 (G = 2e600 x)",
-            E::Product(vec![
-                E::Const("1e300*1e300".into(), f64::INFINITY),
-                E::Pow(Box::new(E::X), 2),
-            ]),
-            Place::PotentialTerm,
-        ),
-        potential(
-            "V + 17976931348623157e292*x^2 (G overflows only)",
-            "17976931348623157e292*x^2",
-        ),
-        known(
-            "V + ((((x^64)^64)^64)^64)^64",
-            tower.clone(),
-            Place::PotentialTerm,
-        ),
-        known(
-            "V + (((((x^64)^64)^64)^64)^64)^64",
-            tower6,
-            Place::PotentialTerm,
-        ),
-        known(
-            "V + x^(2^30)*x^(2^30)",
-            E::Product(vec![tower.clone(), tower.clone()]),
-            Place::PotentialTerm,
-        ),
-        known(
-            "T + ((((x^64)^64)^64)^64)^64*dot(x)^2",
-            tower,
-            Place::KineticCoefficient,
-        ),
-        flat(
-            "V + x + x + ... (5000 terms)",
-            vec!["x"; n].join(" + "),
-            E::Product(vec![E::num(n as i64), E::X]),
-        ),
-        flat(
-            "V + x*x*...*x (5000 factors)",
-            vec!["x"; n].join("*"),
-            E::Pow(Box::new(E::X), n as i64),
-        ),
-        flat(
-            "V + 1 - x - x - ... (5000 terms)",
-            format!("1 - {}", vec!["x"; n].join(" - ")),
-            E::Sum(vec![
-                (false, E::num(1)),
-                (true, E::Product(vec![E::num(n as i64), E::X])),
-            ]),
-        ),
-        flat(
-            "V + v[0] + v[0] + ... (5000 terms)",
-            vec!["v[0]"; n].join(" + "),
-            E::Product(vec![E::num(n as i64), E::X]),
-        ),
-        potential(
-            "V + v[0][0]...[0] (5000 indices)",
-            &format!("v{}", "[0]".repeat(n)),
-        ),
-        potential(
-            "V + [[1,2,3],[1,2,3],[1,2,3]][0][1][0]... (5000 indices)",
-            &format!(
-                "[[1, 2, 3], [1, 2, 3], [1, 2, 3]]{}",
-                "[0][1]".repeat(n / 2)
-            ),
-        ),
-        potential(
-            "V + ---...-x (5000 minuses)",
-            &format!("{}x", "-".repeat(n)),
-        ),
-        (
-            "24 unused squaring lets",
-            case("24 unused squaring lets", &squares),
-        ),
-        (
-            "T with (Rx(x)*Ry(y)*Rz(x)) 12 times",
-            case("T with (Rx(x)*Ry(y)*Rz(x)) 12 times", &rotations),
-        ),
-        (
-            "T + (x + y + m + k + sin(x) + cos(y) + sin(y))^64*dot(x)^2",
-            case(
-                "T + (x + y + m + k + sin(x) + cos(y) + sin(y))^64*dot(x)^2",
-                &power_in_t,
-            ),
-        ),
-        text("title with \\r", Slot::Title, "\"a\\rb\""),
-        text("source with U+202E", Slot::Source, "\"a\u{202E}b\""),
-        text(
-            "doc with U+2066 (escaped)",
-            Slot::CoordinateDoc,
-            "\"a\\u2066b\"",
-        ),
-        text("unit with \\r", Slot::CoordinateUnit, "\"m\\r\""),
-        text(
-            "parameter doc with U+202E (escaped)",
-            Slot::ParameterDoc,
-            "\"a\\u202Eb\"",
-        ),
-        whole_kinetic("T = m*dot(x)^4/dot(y)^2", "m*dot(x)^4/dot(y)^2"),
-        whole_kinetic("T = 0", "0"),
-        potential("V + sqrt(-1)*x", "sqrt(-1)*x"),
-        // found by the reference check: emitted as `1 / sin_x * sin_x`
-        known(
-            "V + 1/sin(x)^2",
-            E::Alias(
-                "1/sin(x)^2".into(),
-                Box::new(E::Pow(Box::new(E::Sin(Box::new(E::X))), -2)),
-            ),
-            Place::PotentialTerm,
-        ),
-    ]
-}
-
-/// Each listed input in a child process of its own, so that one that aborts or hangs
-/// fails this test with its name and the others still run.
-#[test]
-fn the_listed_inputs() {
-    let inputs = listed_inputs();
-    if let Some(index) = std::env::var_os(LISTED_INPUT) {
-        let index: usize = index
-            .to_str()
-            .and_then(|s| s.parse().ok())
-            .expect("an index");
-        let (_, case) = &inputs[index];
-        if let Err(e) = check(case) {
-            panic!("{e}");
-        }
-        return;
-    }
-    let exe = std::env::current_exe().expect("the test binary");
-    let mut failures = Vec::new();
-    for (index, (label, _)) in inputs.iter().enumerate() {
-        let mut child = std::process::Command::new(&exe)
-            .args([
-                "the_listed_inputs",
-                "--exact",
-                "--nocapture",
-                "--test-threads=1",
-            ])
-            .env(LISTED_INPUT, index.to_string())
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .expect("the test binary runs");
-        // read as it comes, so a child that writes much does not block on a full pipe
-        let mut pipe = child.stderr.take().expect("a pipe");
-        let reader = std::thread::spawn(move || {
-            let mut text = String::new();
-            let _ = std::io::Read::read_to_string(&mut pipe, &mut text);
-            text
-        });
-        let start = Instant::now();
-        let status = loop {
-            if let Some(status) = child.try_wait().expect("waiting for the child") {
-                break Some(status);
-            }
-            if start.elapsed() > 2 * LIMIT {
-                let _ = child.kill();
-                let _ = child.wait();
-                break None;
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        };
-        let stderr = reader.join().unwrap_or_default();
-        let what = match status {
-            Some(s) if s.success() => continue,
-            Some(s) => {
-                let detail = stderr
-                    .lines()
-                    .take_while(|l| !l.starts_with("stack backtrace:"))
-                    .filter(|l| !l.trim().is_empty() && !l.starts_with("note:"))
-                    .take(4)
-                    .collect::<Vec<_>>()
-                    .join(" | ");
-                format!("{s}: {detail}")
-            }
-            None => format!("killed after {:?}", 2 * LIMIT),
-        };
-        failures.push(format!("{label}: {what}"));
-    }
-    assert!(
-        failures.is_empty(),
-        "{} of {} listed inputs fail:\n{}",
-        failures.len(),
-        inputs.len(),
-        failures.join("\n")
-    );
-}
-
-#[test]
-fn the_argument_check_sees_a_function_reading_what_it_does_not_take() {
-    // what a V with `dt(x)^2` in it generated before velocities were decided on the
-    // expanded value: a potential energy that reads the velocities
-    let bad = syn::parse_file(
-        "impl M { fn potential_energy(params: &P, q: &Q) -> R { let x_dot = qd[0]; x_dot * q[0] } }",
-    )
-    .unwrap();
-    assert!(
-        reads_only_its_arguments(&bad)
-            .unwrap_err()
-            .contains("reads `qd`")
-    );
-    let good = syn::parse_file(
-        "impl M { fn kinetic_energy(params: &P, q: &Q, qd: &Q) -> R { let (a, mut tau) = (qd[0], q[0]); a * tau } }",
-    )
-    .unwrap();
-    assert!(reads_only_its_arguments(&good).is_ok());
 }
