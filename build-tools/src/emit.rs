@@ -80,14 +80,14 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
             const INPUTS: &'static [InputInfo] = &[#(#inputs)*];
             const CHOLESKY_PATTERN: [[bool; #size]; #size] = #pattern;
 
-            fn params_from_values<Real: SimdRealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
+            fn params_from_slice<Real: SimdRealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
                 if values.len() != #param_count {
                     return None;
                 }
                 Some(Params::new(ParameterValues { #(#param_names: values[#param_indices],)* #marker }))
             }
 
-            fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+            fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
                 vec![#(params.#param_names),*]
             }
 

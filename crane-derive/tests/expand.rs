@@ -70,7 +70,7 @@ fn pi_in_the_energies_works_on_every_scalar() {
     let g = PiSpring::gravity_vector(&p, &SVector::from([0.1]));
     let by_hand = 3.0 * (0.1 - std::f64::consts::FRAC_PI_4);
     assert!((g[0] - by_hand).abs() < 1e-15, "{} vs {by_hand}", g[0]);
-    let lanes = PiSpring::params_from_values(&[Lanes::splat(2.0), Lanes::splat(3.0)]).unwrap();
+    let lanes = PiSpring::params_from_slice(&[Lanes::splat(2.0), Lanes::splat(3.0)]).unwrap();
     let g = PiSpring::gravity_vector(&lanes, &SVector::from([Lanes::splat(0.1)]));
     assert!((g[0].extract(3) - by_hand).abs() < 1e-15);
 }

@@ -50,13 +50,13 @@ pub struct Batch<M: LagrangianModel<N>, const N: usize> {
 impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
     /// The model with `params` in every lane.
     pub fn new(params: &M::Params<f64>) -> Self {
-        let values: Vec<Lanes> = M::params_values(params)
+        let values: Vec<Lanes> = M::params_to_vec(params)
             .into_iter()
             .map(Lanes::splat)
             .collect();
         Batch {
-            lanes: M::params_from_values(&values)
-                .expect("params_values gives one value per parameter"),
+            lanes: M::params_from_slice(&values)
+                .expect("params_to_vec gives one value per parameter"),
             scalar: params.clone(),
         }
     }

@@ -366,7 +366,7 @@ struct Loop<'a, M: LagrangianModel<N>, const N: usize> {
 
 impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
     fn new(setup: &'a Setup, progress: &'a mut dyn FnMut(f64)) -> Result<Self, String> {
-        let params = M::params_from_values(&setup.params).ok_or_else(|| {
+        let params = M::params_from_slice(&setup.params).ok_or_else(|| {
             format!(
                 "{} parameters given, `{}` has {}",
                 setup.params.len(),

@@ -17,7 +17,7 @@ fn closed_loop_eigenvalues(scenario_name: &str) -> Vec<f64> {
         .find(|s| s.name == scenario_name)
         .expect("the scenario");
     let mut controller = common::law(&scenario);
-    let params = DoublePendulumCrane::params_from_values(&scenario.setup.params).unwrap();
+    let params = DoublePendulumCrane::params_from_slice(&scenario.setup.params).unwrap();
     let actuators = scenario.setup.actuators.clone();
     let m = DoublePendulumCrane::INPUTS.len();
     // the generic forward dynamics: the target l1 = 0 is on the domain's edge, and the

@@ -46,9 +46,9 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str) {
         .iter()
         .map(|info| parameter_at(info, 0.5))
         .collect();
-    let p = M::params_from_values(&values).expect("one value per parameter");
+    let p = M::params_from_slice(&values).expect("one value per parameter");
     let narrow: Vec<f32> = values.iter().map(|&v| v as f32).collect();
-    let p32 = M::params_from_values(&narrow).expect("one value per parameter");
+    let p32 = M::params_from_slice(&narrow).expect("one value per parameter");
     let batch = Batch::<M, N>::new(&p);
     let mut r = Uniform(0x9e3779b97f4a7c15);
     let mut draw = |f: &dyn Fn(usize, f64) -> f64| -> Vec<SVector<f64, N>> {

@@ -81,7 +81,7 @@ fn casadi_agreement<M: LagrangianModel<N>, const N: usize>(
     p: &M::Params<f64>,
     s: &States<N>,
 ) -> Result<f64, String> {
-    let params = M::params_values(p);
+    let params = M::params_to_vec(p);
     let (mut iw, mut w) = f.work();
     let mut worst = 0.0f64;
     for k in 0..STATES {
@@ -123,7 +123,7 @@ fn time_casadi<M: LagrangianModel<N>, const N: usize>(
     p: &M::Params<f64>,
     s: &States<N>,
 ) -> (f64, f64) {
-    let params = M::params_values(p);
+    let params = M::params_to_vec(p);
     let (mut iw, mut w) = f.work();
     let mut qdd = vec![0.0; N];
     let mut jacobian = vec![0.0; 2 * N * N];
@@ -150,15 +150,15 @@ fn time_casadi<M: LagrangianModel<N>, const N: usize>(
 }
 
 fn row<M: LagrangianModel<N>, const N: usize>(id: &str, casadi: Option<&Path>) {
-    let p = M::params_from_values(
+    let p = M::params_from_slice(
         &M::PARAMETERS
             .iter()
             .map(|info| parameter_at(info, 0.5))
             .collect::<Vec<_>>(),
     )
     .expect("one value per parameter");
-    let pd = M::params_from_values(
-        &M::params_values(&p)
+    let pd = M::params_from_slice(
+        &M::params_to_vec(&p)
             .into_iter()
             .map(Dual64::from)
             .collect::<Vec<_>>(),

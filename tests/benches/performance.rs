@@ -89,7 +89,7 @@ where
     M::Params<f64>: 'static,
 {
     let inputs = inputs::<M, N>();
-    let p = M::params_from_values(&inputs.params).unwrap();
+    let p = M::params_from_slice(&inputs.params).unwrap();
     let states: Vec<(SVector<f64, N>, SVector<f64, N>)> = inputs
         .q
         .iter()
@@ -606,7 +606,7 @@ fn max_difference(id: &str, e: &Evaluation, casadi: &[Vec<f64>]) -> f64 {
         ($module:ident, $model:ident, $n:literal) => {
             if id == stringify!($module) {
                 type M = crane_models::generated::$module::$model;
-                let p = <M as LagrangianModel<$n>>::params_from_values(&e.inputs.params).unwrap();
+                let p = <M as LagrangianModel<$n>>::params_from_slice(&e.inputs.params).unwrap();
                 for ((q, qd), theirs) in e.inputs.q.iter().zip(&e.inputs.qd).zip(casadi) {
                     let (m, c, g) = <M as LagrangianModel<$n>>::mass_coriolis_gravity(
                         &p,

@@ -567,7 +567,7 @@ fn alternate(ours: impl FnMut(), theirs: impl FnMut()) -> (f64, f64) {
 /// One row of the table, or why there is none.
 fn row<P: Counterpart<N>, const N: usize>(side: &Side) -> Result<String, String> {
     let params = P::default_params();
-    let crane = Crane::<N>::new::<P>(side, &P::params_values(&params))?;
+    let crane = Crane::<N>::new::<P>(side, &P::params_to_vec(&params))?;
     let s = states::<P, N>();
     let worst = verify::<P, N>(&crane, &params, &s);
     for w in &worst {

@@ -25,7 +25,7 @@ fn params<M: LagrangianModel<N>, const N: usize, R: nalgebra::RealField + Copy>(
     lift: impl Fn(f64) -> R,
 ) -> M::Params<R> {
     let lifted: Vec<R> = values.iter().map(|&v| lift(v)).collect();
-    M::params_from_values(&lifted).expect("one value per parameter")
+    M::params_from_slice(&lifted).expect("one value per parameter")
 }
 
 /// Largest absolute entry, at least 1, as the scale for relative comparisons.

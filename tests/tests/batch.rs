@@ -45,7 +45,7 @@ const LANE_TOLERANCE: f64 = 1e-12;
 fn batch_equals_single_calls<M: LagrangianModel<N>, const N: usize>() {
     // 11 states: two full chunks and a short one
     let (values, q, qd, tau) = sample::<M, N>(0x5eed_0001 + N as u64, 11);
-    let params = M::params_from_values(&values).unwrap();
+    let params = M::params_from_slice(&values).unwrap();
     let batch = Batch::<M, N>::new(&params);
 
     let mut terms = vec![Terms::default(); q.len()];
@@ -100,7 +100,7 @@ fn batch_equals_single_calls<M: LagrangianModel<N>, const N: usize>() {
 /// M's conditioning in the solves.
 fn batch_derivatives_equal_single_calls<M: LagrangianModel<N>, const N: usize>() {
     let (values, mut q, qd, tau) = sample::<M, N>(0x5eed_0005 + N as u64, 7);
-    let params = M::params_from_values(&values).unwrap();
+    let params = M::params_from_slice(&values).unwrap();
     q[5] = SVector::repeat(f64::NAN);
     let mut out = vec![Err(ModelError::MassMatrixNotPositiveDefinite); q.len()];
     Batch::<M, N>::new(&params)
@@ -167,7 +167,7 @@ fn batch_derivatives_equal_single_calls<M: LagrangianModel<N>, const N: usize>()
 /// good lanes of the same chunk are untouched.
 fn failing_lanes_fail_alone<M: LagrangianModel<N>, const N: usize>() {
     let (values, mut q, mut qd, mut tau) = sample::<M, N>(0x5eed_0002 + N as u64, 8);
-    let params = M::params_from_values(&values).unwrap();
+    let params = M::params_from_slice(&values).unwrap();
     q[1] = SVector::repeat(f64::NAN);
     qd[2] = SVector::repeat(1e200);
     tau[5][N - 1] = f64::INFINITY;
@@ -204,7 +204,7 @@ fn failing_lanes_fail_alone<M: LagrangianModel<N>, const N: usize>() {
 
 fn slices_of_different_lengths_are_refused<M: LagrangianModel<N>, const N: usize>() {
     let (values, q, qd, tau) = sample::<M, N>(0x5eed_0003, 5);
-    let params = M::params_from_values(&values).unwrap();
+    let params = M::params_from_slice(&values).unwrap();
     let batch = Batch::<M, N>::new(&params);
     let mut out = vec![Ok(SVector::zeros()); 5];
     assert_eq!(
@@ -230,9 +230,9 @@ fn slices_of_different_lengths_are_refused<M: LagrangianModel<N>, const N: usize
 /// the headroom a condition number of M in the hundreds needs for q̈.
 fn single_precision_follows_double<M: LagrangianModel<N>, const N: usize>() {
     let (values, q, qd, tau) = sample::<M, N>(0x5eed_0004 + N as u64, 6);
-    let params = M::params_from_values(&values).unwrap();
+    let params = M::params_from_slice(&values).unwrap();
     let narrow = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
-    let params32 = M::params_from_values(&narrow(&values)).unwrap();
+    let params32 = M::params_from_slice(&narrow(&values)).unwrap();
     for i in 0..q.len() {
         let (q32, qd32, tau32) = (
             q[i].cast::<f32>(),

@@ -694,7 +694,7 @@ fn cibicik_case(
         printed.l_c,
         printed.g,
     ];
-    BifilarCranePayload::params_from_values(&values).unwrap()
+    BifilarCranePayload::params_from_slice(&values).unwrap()
 }
 
 fn cibicik_cases() -> [cibicik::Params; 3] {
@@ -823,7 +823,7 @@ fn ambrosino_model_params(
     let values = [
         p.m_B, p.m_J, p.m, p.l_B, p.l_J, p.I_tot, p.I_B, p.I_J, 0.0, 0.0, d.m_T, d.h_T, p.g,
     ];
-    KnuckleBoomCrane::params_from_values(&values).unwrap()
+    KnuckleBoomCrane::params_from_slice(&values).unwrap()
 }
 
 fn matrix6(a: [[f64; 6]; 6]) -> SMatrix<f64, 6, 6> {

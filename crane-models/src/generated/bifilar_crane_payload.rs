@@ -575,7 +575,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         [true, true, true, true, true, true, true],
         [true, true, true, true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 8 {
@@ -595,7 +595,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.h0, params.b, params.c, params.m1, params.m2, params.l_p, params.l_c,
             params.g

@@ -351,7 +351,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         [true, true, true, true],
         [true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 7 {
@@ -370,7 +370,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.M, params.m_h, params.m_p, params.I_h, params.I_p, params.l2, params.g
         ]

@@ -568,7 +568,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         [true, true, true, true, true, true],
         [true, true, true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 13 {
@@ -593,7 +593,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.m_B, params.m_J, params.m, params.l_B, params.l_J, params.I_tot,
             params.I_B, params.I_J, params.I_Bz, params.I_Jz, params.m_T, params.h_T,

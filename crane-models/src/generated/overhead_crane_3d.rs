@@ -274,7 +274,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         [true, false, true, true],
         [true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 6 {
@@ -292,7 +292,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.R, params.m_t, params.m_b, params.m_p, params.I_p, params.g]
     }
 

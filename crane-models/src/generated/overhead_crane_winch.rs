@@ -471,7 +471,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         [true, false, true, true, true],
         [true, true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 16 {
@@ -499,7 +499,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![
             params.m_t, params.m_b, params.m_p, params.J_w, params.r_d, params.g, params
             .b_x, params.b_y, params.F_cx, params.F_cy, params.v_s, params.b_l, params

@@ -185,7 +185,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         },
     ];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, true], [true, true]];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 4 {
@@ -201,7 +201,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.L, params.g]
     }
 

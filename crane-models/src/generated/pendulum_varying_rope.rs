@@ -202,7 +202,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         [true, true, true],
         [true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 3 {
@@ -217,7 +217,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.g]
     }
 

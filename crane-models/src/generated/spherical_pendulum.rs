@@ -161,7 +161,7 @@ impl LagrangianModel<2> for SphericalPendulum {
     ];
     const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, false], [false, true]];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 3 {
@@ -176,7 +176,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m, params.L, params.g]
     }
 

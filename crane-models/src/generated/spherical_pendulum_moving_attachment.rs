@@ -280,7 +280,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         [false, true, true, true, true],
         [true, true, true, true, true],
     ];
-    fn params_from_values<Real: SimdRealField + Copy>(
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
         if values.len() != 4 {
@@ -296,7 +296,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         )
     }
 
-    fn params_values<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Params<Real>) -> Vec<Real> {
         vec![params.m0, params.m, params.L, params.g]
     }
 

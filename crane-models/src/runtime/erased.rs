@@ -142,7 +142,7 @@ fn state<const N: usize>(
 
 impl<M: LagrangianModel<N>, const N: usize> Erased<M, N> {
     fn params(values: &[f64]) -> Result<M::Params<f64>, ModelError> {
-        M::params_from_values(values).ok_or(ModelError::WrongLength {
+        M::params_from_slice(values).ok_or(ModelError::WrongLength {
             what: "params",
             expected: M::PARAMETERS.len(),
             found: values.len(),

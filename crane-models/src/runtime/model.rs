@@ -34,12 +34,15 @@ pub trait LagrangianModel<const N: usize> {
     /// structure of M with its fill-in, known when the model is generated.
     const CHOLESKY_PATTERN: [[bool; N]; N];
 
-    /// Parameters from values in [`Self::PARAMETERS`] order; `None` on a length mismatch.
-    fn params_from_values<Real: SimdRealField + Copy>(
+    /// Parameters from a slice of their values in [`Self::PARAMETERS`] order; `None` on a
+    /// length mismatch. (The generated `ParameterValues` is the same values by name, and
+    /// `Params::new` builds the parameters from it.)
+    fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Self::Params<Real>>;
-    /// Parameter values in [`Self::PARAMETERS`] order.
-    fn params_values<Real: SimdRealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
+    /// The parameters' values in [`Self::PARAMETERS`] order: the inverse of
+    /// [`Self::params_from_slice`].
+    fn params_to_vec<Real: SimdRealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
 
     /// Mass matrix M(q), symmetric positive definite inside the domain.
     fn mass_matrix<Real: SimdRealField + Copy>(
@@ -146,7 +149,7 @@ pub trait LagrangianModel<const N: usize> {
     /// The parameters with the source's values.
     fn default_params() -> Self::Params<f64> {
         let values: Vec<f64> = Self::PARAMETERS.iter().map(|p| p.default).collect();
-        Self::params_from_values(&values).expect("one default per parameter")
+        Self::params_from_slice(&values).expect("one default per parameter")
     }
 
     /// Coordinate names, in order.

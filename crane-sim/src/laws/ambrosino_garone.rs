@@ -74,7 +74,7 @@ struct Energy {
 fn energy(design: &Design) -> Result<Box<dyn Controller>, String> {
     design.require_model_inputs()?;
     let params =
-        KnuckleBoomCrane::params_from_values(design.params).ok_or("wrong number of parameters")?;
+        KnuckleBoomCrane::params_from_slice(design.params).ok_or("wrong number of parameters")?;
     let names = ["alpha", "beta", "gamma", "d"];
     Ok(Box::new(Energy {
         params,

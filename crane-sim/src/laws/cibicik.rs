@@ -37,7 +37,7 @@ fn energy(design: &Design) -> Result<Box<dyn Controller>, String> {
         }
     }
     design.require_model_inputs()?;
-    let params = BifilarCranePayload::params_from_values(design.params)
+    let params = BifilarCranePayload::params_from_slice(design.params)
         .ok_or("wrong number of parameters")?;
     Ok(Box::new(Energy {
         params,

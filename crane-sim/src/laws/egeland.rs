@@ -154,7 +154,7 @@ struct Builder<'a> {
 impl ModelVisitor for Builder<'_> {
     type Output = Result<Box<dyn Controller>, String>;
     fn visit<M: LagrangianModel<N> + 'static, const N: usize>(self) -> Self::Output {
-        let params = M::params_from_values(self.params).ok_or("wrong number of parameters")?;
+        let params = M::params_from_slice(self.params).ok_or("wrong number of parameters")?;
         let actuated: Vec<usize> = (0..N).filter(|&i| M::COORDINATES[i].actuated).collect();
         let passive: Vec<usize> = (0..N).filter(|&i| !M::COORDINATES[i].actuated).collect();
         Ok(Box::new(Acceleration::<M, N> {

@@ -52,7 +52,7 @@ fn printed(design: &Design) -> Result<Box<dyn Controller>, String> {
 fn build(design: &Design, w_sign: f64) -> Result<Box<dyn Controller>, String> {
     design.require_model_inputs()?;
     let params =
-        OverheadCrane3d::params_from_values(design.params).ok_or("wrong number of parameters")?;
+        OverheadCrane3d::params_from_slice(design.params).ok_or("wrong number of parameters")?;
     Ok(Box::new(Passivity {
         params,
         target: Vector2::new(design.target_of("x"), design.target_of("y")),
