@@ -408,12 +408,18 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         .iter()
         .map(|q| quantity_type(*q, n))
         .collect();
-    let returns = match types.as_slice() {
-        [one] => one.clone(),
-        many => quote! { (#(#many),*) },
+    let result = function.result_struct();
+    let returns = match (types.as_slice(), result) {
+        ([one], _) => one.clone(),
+        (_, Some(r)) => {
+            let name = format_ident!("{}", r.name);
+            quote! { ::crane_models::runtime::#name<Real, #size> }
+        }
+        (many, None) => quote! { (#(#many),*) },
     };
     let takes_inputs = function.arguments.contains(&Argument::Inputs);
-    let body = Printer::new(names, program).function_body(function.outputs, n, takes_inputs);
+    let body =
+        Printer::new(names, program).function_body(function.outputs, n, takes_inputs, result);
     let (returns, body) = if takes_inputs {
         let m = index(names.inputs.len());
         (
@@ -952,13 +958,24 @@ impl<'a> Printer<'a> {
     }
 
     /// The whole body of a function returning `outputs`, in `Ok(...)` when `fallible`.
-    fn function_body(mut self, outputs: &[Quantity], n: usize, fallible: bool) -> TokenStream {
+    fn function_body(
+        mut self,
+        outputs: &[Quantity],
+        n: usize,
+        fallible: bool,
+        result: Option<crate::functions::ResultStruct>,
+    ) -> TokenStream {
         self.bind_all();
         let values = self.set_outputs(outputs, 0..outputs.len(), n);
         let statements = &self.statements;
-        let value = match values.as_slice() {
-            [one] => one.clone(),
-            many => quote! { (#(#many),*) },
+        let value = match (values.as_slice(), result) {
+            ([one], _) => one.clone(),
+            (many, Some(r)) => {
+                let name = format_ident!("{}", r.name);
+                let fields = r.fields.iter().map(|f| format_ident!("{}", f));
+                quote! { ::crane_models::runtime::#name { #(#fields: #many),* } }
+            }
+            (many, None) => quote! { (#(#many),*) },
         };
         if fallible {
             quote! { #(#statements)* Ok(#value) }

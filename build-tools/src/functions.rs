@@ -268,6 +268,54 @@ pub const FUNCTIONS: &[Function] = &[
     },
 ];
 
+/// The runtime struct a function with several outputs returns, and its fields in the
+/// order of the outputs (see `crane_models::runtime::results`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ResultStruct {
+    /// The struct's name.
+    pub name: &'static str,
+    /// One field per output.
+    pub fields: &'static [&'static str],
+}
+
+impl Function {
+    /// What the function returns when it has several outputs; `None` for one output (it
+    /// returns that quantity's type) and for forward dynamics with its derivatives, whose
+    /// result the runtime builds.
+    pub fn result_struct(&self) -> Option<ResultStruct> {
+        use Quantity as Q;
+        let fields: &'static [&'static str] = match self.outputs {
+            [Q::MassMatrix, Q::CoriolisMatrix, Q::GravityVector] => {
+                return Some(ResultStruct {
+                    name: "MassCoriolisGravity",
+                    fields: &["mass_matrix", "coriolis_matrix", "gravity_vector"],
+                });
+            }
+            [Q::MassMatrix, Q::CoriolisForce, Q::GravityVector]
+                if self.kind == Kind::Evaluation =>
+            {
+                return Some(ResultStruct {
+                    name: "MassCoriolisForceGravity",
+                    fields: &["mass_matrix", "coriolis_force", "gravity_vector"],
+                });
+            }
+            [
+                Q::InverseDynamicsByCoordinates,
+                Q::InverseDynamicsByVelocities,
+            ]
+            | [
+                Q::GeneralizedForcesByCoordinates,
+                Q::GeneralizedForcesByVelocities,
+            ] => &["by_coordinates", "by_velocities"],
+            _ => return None,
+        };
+        Some(ResultStruct {
+            name: "StateJacobians",
+            fields,
+        })
+    }
+}
+
 const fn function(
     name: &'static str,
     arguments: &'static [Argument],
@@ -278,5 +326,21 @@ const fn function(
         arguments,
         outputs,
         kind: Kind::Evaluation,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every function with several outputs returns a named struct, never a tuple.
+    #[test]
+    fn several_outputs_come_in_a_named_struct() {
+        for f in FUNCTIONS.iter().filter(|f| f.kind == Kind::Evaluation) {
+            match f.result_struct() {
+                Some(r) => assert_eq!(r.fields.len(), f.outputs.len(), "{}", f.name),
+                None => assert_eq!(f.outputs.len(), 1, "{} returns a tuple", f.name),
+            }
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! The macro on a file and inline gives working models.
 
 use crane_models::LagrangianModel;
+use crane_models::runtime::StateJacobians;
 use nalgebra::SVector;
 
 crane_derive::model!("tests/models/cart_pendulum.toml");
@@ -169,7 +170,10 @@ fn quadratic_drag_is_finite_at_rest_and_its_derivatives_match_finite_differences
     for q in [SVector::from([0.0, 0.0]), SVector::from([1.5, 0.3])] {
         let rest = SVector::zeros();
         let tau = DragCrane::generalized_forces(&p, &q, &rest, &u).unwrap();
-        let (by_q, by_qd) = DragCrane::generalized_forces_derivatives(&p, &q, &rest, &u).unwrap();
+        let StateJacobians {
+            by_coordinates: by_q,
+            by_velocities: by_qd,
+        } = DragCrane::generalized_forces_derivatives(&p, &q, &rest, &u).unwrap();
         assert!(tau.iter().all(|x| *x == 0.0), "{tau}");
         assert!(by_q.iter().chain(by_qd.iter()).all(|x| *x == 0.0));
     }
@@ -186,7 +190,10 @@ fn quadratic_drag_is_finite_at_rest_and_its_derivatives_match_finite_differences
     // moving: ∂τ/∂q̇ against central differences of τ; the two drags add up to c_d |v| v
     let q = SVector::from([0.2, 0.4]);
     let qd = SVector::from([0.7, -1.1]);
-    let (_, by_qd) = DragCrane::generalized_forces_derivatives(&p, &q, &qd, &u).unwrap();
+    let StateJacobians {
+        by_coordinates: _,
+        by_velocities: by_qd,
+    } = DragCrane::generalized_forces_derivatives(&p, &q, &qd, &u).unwrap();
     let h = 1e-6;
     for j in 0..2 {
         let mut step = SVector::<f64, 2>::zeros();

@@ -10,6 +10,7 @@
 use crate::runtime::{
     ForwardDynamicsDerivatives, LagrangianModel, ModelError, StructuredLdlt, zeros,
 };
+use crate::runtime::{MassCoriolisForceGravity, MassCoriolisGravity, StateJacobians};
 use nalgebra::{SMatrix, SVector, SimdBool, SimdPartialOrd, SimdValue};
 
 /// Four `f64` lanes: one state per lane.
@@ -75,7 +76,11 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
     ) -> Result<(), ModelError> {
         same_lengths(q.len(), &[("qd", qd.len()), ("out", out.len())])?;
         for (start, lanes) in chunks(q.len()) {
-            let (m, c, g) = M::mass_coriolis_gravity(
+            let MassCoriolisGravity {
+                mass_matrix: m,
+                coriolis_matrix: c,
+                gravity_vector: g,
+            } = M::mass_coriolis_gravity(
                 &self.lanes,
                 &pack(&q[start..start + lanes]),
                 &pack(&qd[start..start + lanes]),
@@ -158,7 +163,10 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
             let range = start..start + lanes;
             let (q_lanes, qd_lanes) = (pack(&q[range.clone()]), pack(&qd[range.clone()]));
             let mut solved = self.solve_lanes(&q_lanes, &qd_lanes, &pack(&tau[range.clone()]));
-            let (by_q, by_qd) = M::inverse_dynamics_derivatives(
+            let StateJacobians {
+                by_coordinates: by_q,
+                by_velocities: by_qd,
+            } = M::inverse_dynamics_derivatives(
                 &self.lanes,
                 &q_lanes,
                 &qd_lanes,
@@ -199,7 +207,11 @@ impl<M: LagrangianModel<N>, const N: usize> Batch<M, N> {
         qd: &SVector<Lanes, N>,
         tau: &SVector<Lanes, N>,
     ) -> Solved<N> {
-        let (m, coriolis, g) = M::mass_coriolis_force_gravity(&self.lanes, q, qd);
+        let MassCoriolisForceGravity {
+            mass_matrix: m,
+            coriolis_force: coriolis,
+            gravity_vector: g,
+        } = M::mass_coriolis_force_gravity(&self.lanes, q, qd);
         let (factor, positive) = StructuredLdlt::factor(&m, &M::CHOLESKY_PATTERN);
         let acceleration = factor.solve(&(tau - coriolis - g));
         let mut solved = Solved {

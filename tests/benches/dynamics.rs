@@ -20,6 +20,7 @@
 
 use build_tools::generate::model_files;
 use crane_models::LagrangianModel;
+use crane_models::runtime::MassCoriolisGravity;
 use crane_tests::bench::{
     CasadiFunction, alternate as alternate_rounds, load_casadi, replace_section,
 };
@@ -172,7 +173,11 @@ fn row<M: LagrangianModel<N>, const N: usize>(id: &str, casadi: Option<&Path>) {
     };
     let through_full_coriolis = || {
         for k in 0..STATES {
-            let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q[k], &s.qd[k]);
+            let MassCoriolisGravity {
+                mass_matrix: m,
+                coriolis_matrix: c,
+                gravity_vector: g,
+            } = M::mass_coriolis_gravity(&p, &s.q[k], &s.qd[k]);
             black_box((m, c * s.qd[k], g));
         }
     };
@@ -257,7 +262,11 @@ fn general_forward_dynamics<M: LagrangianModel<N>, const N: usize>(
     tau: &SVector<f64, N>,
 ) -> Option<SVector<f64, N>> {
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-    let (m, c, g) = M::mass_coriolis_gravity(p, q, qd);
+    let MassCoriolisGravity {
+        mass_matrix: m,
+        coriolis_matrix: c,
+        gravity_vector: g,
+    } = M::mass_coriolis_gravity(p, q, qd);
     let coriolis = c * qd;
     if !finite(m.as_slice()) || !finite(coriolis.as_slice()) || !finite(g.as_slice()) {
         return None;

@@ -15,6 +15,7 @@
 use build_tools::generate::model_files;
 use build_tools::generate_model;
 use crane_models::LagrangianModel;
+use crane_models::runtime::MassCoriolisGravity;
 use crane_tests::bench::{CasadiFunction, compile_and_load, load_casadi};
 use crane_tests::sampling::{coordinate_at, parameter_at, rate_at};
 use crane_tests::workspace_root;
@@ -608,7 +609,11 @@ fn max_difference(id: &str, e: &Evaluation, casadi: &[Vec<f64>]) -> f64 {
                 type M = crane_models::generated::$module::$model;
                 let p = <M as LagrangianModel<$n>>::params_from_slice(&e.inputs.params).unwrap();
                 for ((q, qd), theirs) in e.inputs.q.iter().zip(&e.inputs.qd).zip(casadi) {
-                    let (m, c, g) = <M as LagrangianModel<$n>>::mass_coriolis_gravity(
+                    let MassCoriolisGravity {
+                        mass_matrix: m,
+                        coriolis_matrix: c,
+                        gravity_vector: g,
+                    } = <M as LagrangianModel<$n>>::mass_coriolis_gravity(
                         &p,
                         &SVector::from_column_slice(q),
                         &SVector::from_column_slice(qd),

@@ -20,6 +20,7 @@ use crane_models::LagrangianModel;
 use crane_models::generated::double_pendulum_crane::DoublePendulumCrane;
 use crane_models::generated::knuckle_boom_crane::KnuckleBoomCrane;
 use crane_models::generated::overhead_crane_3d::OverheadCrane3d;
+use crane_models::runtime::{MassCoriolisGravity, StateJacobians};
 use crane_tests::bench::{alternate as alternate_rounds, replace_section};
 use crane_tests::sampling::{coordinate_at, rate_at};
 use crane_tests::workspace_root;
@@ -521,7 +522,11 @@ fn verify<P: Counterpart<N>, const N: usize>(
         let (j, jt) = (change.j, change.j.transpose());
         let (mp, cp, gp) = crane.mass_coriolis_gravity(&change.q, &change.v);
         let mass = jt * mp * j;
-        let (m, c, g) = P::mass_coriolis_gravity(params, q, qd);
+        let MassCoriolisGravity {
+            mass_matrix: m,
+            coriolis_matrix: c,
+            gravity_vector: g,
+        } = P::mass_coriolis_gravity(params, q, qd);
         worst[0].update(k, &m, &mass);
         // Christoffel symbols of the first kind pick up M_p times the second derivatives
         // of f under a change of coordinates
@@ -551,7 +556,10 @@ fn verify<P: Counterpart<N>, const N: usize>(
         let (by_q_p, by_v_p) = crane.rnea_derivatives(&change.q, &change.v, &change.a);
         let id_p = crane.rnea(&change.q, &change.v, &change.a);
         let (id_q, id_v) = change.inverse_dynamics_derivatives(&id_p, &by_q_p, &by_v_p, &mp);
-        let (ours_q, ours_v) = P::inverse_dynamics_derivatives(params, q, qd, qdd);
+        let StateJacobians {
+            by_coordinates: ours_q,
+            by_velocities: ours_v,
+        } = P::inverse_dynamics_derivatives(params, q, qd, qdd);
         worst[7].update(k, &ours_q, &id_q);
         worst[8].update(k, &ours_v, &id_v);
     }

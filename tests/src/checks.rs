@@ -4,6 +4,7 @@
 //! algebra identities.
 
 use crane_models::LagrangianModel;
+use crane_models::runtime::{MassCoriolisForceGravity, MassCoriolisGravity, StateJacobians};
 use nalgebra::{SMatrix, SVector};
 use num_dual::{Dual64, HyperDual64};
 
@@ -509,7 +510,11 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
     s: &State<N>,
 ) -> Result<(), String> {
     let p = params::<M, N, f64>(&s.params, |v| v);
-    let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
+    let MassCoriolisGravity {
+        mass_matrix: m,
+        coriolis_matrix: c,
+        gravity_vector: g,
+    } = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
     close(
         "one-pass M",
         &m,
@@ -531,7 +536,11 @@ pub fn one_pass_equals_separate<M: LagrangianModel<N>, const N: usize>(
         1e-14,
         Scale::Largest,
     )?;
-    let (m2, coriolis_force, g2) = M::mass_coriolis_force_gravity(&p, &s.q, &s.qd);
+    let MassCoriolisForceGravity {
+        mass_matrix: m2,
+        coriolis_force,
+        gravity_vector: g2,
+    } = M::mass_coriolis_force_gravity(&p, &s.q, &s.qd);
     close("M of (M, C q̇, G)", &m2, &m, 1e-14, Scale::Largest)?;
     close("G of (M, C q̇, G)", &g2, &g, 1e-14, Scale::Largest)?;
     let terms = (c.abs() * s.qd.abs()).amax();
@@ -568,7 +577,10 @@ pub fn fused_forward_dynamics_derivatives<M: LagrangianModel<N>, const N: usize>
         tol,
         Scale::Largest,
     )?;
-    let (by_q, by_qd) = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
+    let StateJacobians {
+        by_coordinates: by_q,
+        by_velocities: by_qd,
+    } = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
     close(
         "∂q̈/∂q of the one pass",
         &fused.by_coordinates,
@@ -626,7 +638,11 @@ pub fn inverse_dynamics_derivatives_are_derivatives<M: LagrangianModel<N>, const
 ) -> Result<(), String> {
     let p = params::<M, N, f64>(&s.params, |v| v);
     let pd = params::<M, N, Dual64>(&s.params, Dual64::from);
-    let (m, c, g) = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
+    let MassCoriolisGravity {
+        mass_matrix: m,
+        coriolis_matrix: c,
+        gravity_vector: g,
+    } = M::mass_coriolis_gravity(&p, &s.q, &s.qd);
     let tau = M::inverse_dynamics(&p, &s.q, &s.qd, &s.qdd);
     let terms = (m * s.qdd).abs() + (c * s.qd).abs() + g.abs();
     close(
@@ -648,12 +664,19 @@ pub fn inverse_dynamics_derivatives_are_derivatives<M: LagrangianModel<N>, const
             (&mut by_q, (seed(&s.q, true), seed(&s.qd, false))),
             (&mut by_qd, (seed(&s.q, false), seed(&s.qd, true))),
         ] {
-            let (m, c, g) = M::mass_coriolis_gravity(&pd, &q, &qd);
+            let MassCoriolisGravity {
+                mass_matrix: m,
+                coriolis_matrix: c,
+                gravity_vector: g,
+            } = M::mass_coriolis_gravity(&pd, &q, &qd);
             let tau = m * qdd + c * qd + g;
             by.set_column(k, &tau.map(|x| x.eps));
         }
     }
-    let (dq, dqd) = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
+    let StateJacobians {
+        by_coordinates: dq,
+        by_velocities: dqd,
+    } = M::inverse_dynamics_derivatives(&p, &s.q, &s.qd, &s.qdd);
     close("∂ID/∂q vs dual numbers", &dq, &by_q, 1e-10, Scale::Largest)?;
     close(
         "∂ID/∂q̇ vs dual numbers",
@@ -749,8 +772,10 @@ pub fn power_balance<M: LagrangianModel<N>, const N: usize>(
     // ∂τ/∂(q, q̇) by dual numbers through the generated τ; a column where num-dual's tanh
     // (sinh/cosh) overflows is taken by central differences at a looser tolerance
     let ud: Vec<Dual64> = u.iter().map(|&x| Dual64::from(x)).collect();
-    let (dq, dqd) =
-        M::generalized_forces_derivatives(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
+    let StateJacobians {
+        by_coordinates: dq,
+        by_velocities: dqd,
+    } = M::generalized_forces_derivatives(&p, &s.q, &s.qd, u).map_err(|e| e.to_string())?;
     let size = scale(&dq).max(scale(&dqd));
     for k in 0..N {
         for (what, ours, by_q) in [("∂τ/∂q", &dq, true), ("∂τ/∂q̇", &dqd, false)] {

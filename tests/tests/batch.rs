@@ -4,6 +4,7 @@
 
 use crane_models::LagrangianModel;
 use crane_models::batch::{Batch, Terms};
+use crane_models::runtime::MassCoriolisGravity;
 use crane_models::runtime::ModelError;
 use crane_tests::checks::{Scale, close};
 use crane_tests::sampling::{Uniform, coordinate_at, parameter_at, rate_at};
@@ -51,7 +52,11 @@ fn batch_equals_single_calls<M: LagrangianModel<N>, const N: usize>() {
     let mut terms = vec![Terms::default(); q.len()];
     batch.mass_coriolis_gravity(&q, &qd, &mut terms).unwrap();
     for (i, t) in terms.iter().enumerate() {
-        let (m, c, g) = M::mass_coriolis_gravity(&params, &q[i], &qd[i]);
+        let MassCoriolisGravity {
+            mass_matrix: m,
+            coriolis_matrix: c,
+            gravity_vector: g,
+        } = M::mass_coriolis_gravity(&params, &q[i], &qd[i]);
         let what = |name: &str| format!("{} state {i}: {name}", M::ID);
         close(
             &what("M"),
@@ -239,8 +244,16 @@ fn single_precision_follows_double<M: LagrangianModel<N>, const N: usize>() {
             qd[i].cast::<f32>(),
             tau[i].cast::<f32>(),
         );
-        let (m, c, g) = M::mass_coriolis_gravity(&params, &q[i], &qd[i]);
-        let (m32, c32, g32) = M::mass_coriolis_gravity(&params32, &q32, &qd32);
+        let MassCoriolisGravity {
+            mass_matrix: m,
+            coriolis_matrix: c,
+            gravity_vector: g,
+        } = M::mass_coriolis_gravity(&params, &q[i], &qd[i]);
+        let MassCoriolisGravity {
+            mass_matrix: m32,
+            coriolis_matrix: c32,
+            gravity_vector: g32,
+        } = M::mass_coriolis_gravity(&params32, &q32, &qd32);
         let what = |name: &str| format!("{} state {i}: {name} in f32", M::ID);
         close(&what("M"), &m32.cast::<f64>(), &m, 1e-5, Scale::Largest).unwrap();
         close(&what("C"), &c32.cast::<f64>(), &c, 1e-5, Scale::Largest).unwrap();

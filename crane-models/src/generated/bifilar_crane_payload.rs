@@ -949,7 +949,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
-    ) -> (SMatrix<Real, 7, 7>, SMatrix<Real, 7, 7>, SVector<Real, 7>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 7> {
         let phi = q[0];
         let psi = q[1];
         let theta = q[2];
@@ -1125,14 +1125,18 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 + cos_psi * sbeta * a * (t68 - t69)) + sin_psi * t66) * t72;
         gravity[2] = sin_theta * t24 * c * t71 * t72;
         gravity[5] = p11;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
-    ) -> (SMatrix<Real, 7, 7>, SVector<Real, 7>, SVector<Real, 7>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 7> {
         let phi = q[0];
         let psi = q[1];
         let theta = q[2];
@@ -1295,7 +1299,11 @@ impl LagrangianModel<7> for BifilarCranePayload {
                 + cos_psi * sbeta * a * (t64 - t65)) + sin_psi * t62) * t68;
         gravity[2] = sin_theta * t22 * c * t67 * t68;
         gravity[5] = p11;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -1682,7 +1690,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         q: &SVector<Real, 7>,
         qd: &SVector<Real, 7>,
         qdd: &SVector<Real, 7>,
-    ) -> (SMatrix<Real, 7, 7>, SMatrix<Real, 7, 7>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 7> {
         let phi = q[0];
         let psi = q[1];
         let theta = q[2];
@@ -2169,7 +2177,10 @@ impl LagrangianModel<7> for BifilarCranePayload {
                         * (sin_psi * t158
                             - cos_psi * (cos_phi * phi_dot * t65 - cos_theta * t154))
                         - sin_psi * t157) - t24 * t142) + p0 * t81 * t134);
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -2214,7 +2225,7 @@ impl LagrangianModel<7> for BifilarCranePayload {
         _q: &SVector<Real, 7>,
         _qd: &SVector<Real, 7>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 7, 7>, SMatrix<Real, 7, 7>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 7>, ModelError> {
         if u.len() != 4 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -2224,7 +2235,10 @@ impl LagrangianModel<7> for BifilarCranePayload {
         }
         let dforces_dq = zeros::<Real, 7, 7>();
         let dforces_dqd = zeros::<Real, 7, 7>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

@@ -504,7 +504,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>, SVector<Real, 4>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 4> {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
@@ -557,14 +557,18 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         gravity[1] = -t3 * g;
         gravity[2] = t4 * g;
         gravity[3] = t5 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SVector<Real, 4>, SVector<Real, 4>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 4> {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
@@ -613,7 +617,11 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         gravity[1] = -t4 * g;
         gravity[2] = sin_theta1 * t0 * g;
         gravity[3] = p2 * sin_theta2 * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -746,7 +754,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
         qdd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 4> {
         let l1 = q[1];
         let theta1 = q[2];
         let theta2 = q[3];
@@ -820,7 +828,10 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         dtau_dqd[(2, 3)] = l1 * t7 * p5;
         dtau_dqd[(3, 1)] = t19 * p5;
         dtau_dqd[(3, 2)] = -p5 * (l1 * t18 - l1_dot * t8);
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -895,7 +906,7 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 4>, ModelError> {
         if u.len() != 3 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -933,7 +944,10 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             * (g * (t3 * (p10 * cos_theta1 + p14 * cos_t0) * sin_t1 - sin_t0 * M)
                 - t2 * sin_t1 * u2);
         let dforces_dqd = zeros::<Real, 4, 4>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

@@ -972,7 +972,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
-    ) -> (SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>, SVector<Real, 6>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 6> {
         let beta = q[1];
         let gamma = q[2];
         let d = q[3];
@@ -1172,14 +1172,18 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         gravity[3] = -t14 * t79;
         gravity[4] = t49 * g;
         gravity[5] = t50 * t79;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
-    ) -> (SMatrix<Real, 6, 6>, SVector<Real, 6>, SVector<Real, 6>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 6> {
         let beta = q[1];
         let gamma = q[2];
         let d = q[3];
@@ -1350,7 +1354,11 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         gravity[3] = -cos_theta1 * t14 * g;
         gravity[4] = t11 * g;
         gravity[5] = t9 * t21 * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -1671,7 +1679,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         q: &SVector<Real, 6>,
         qd: &SVector<Real, 6>,
         qdd: &SVector<Real, 6>,
-    ) -> (SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 6> {
         let beta = q[1];
         let gamma = q[2];
         let d = q[3];
@@ -2088,7 +2096,10 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         dtau_dqd[(5, 3)] = -t172;
         dtau_dqd[(5, 4)] = -t174;
         dtau_dqd[(5, 5)] = d_dot * t171;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -2133,7 +2144,7 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         _q: &SVector<Real, 6>,
         _qd: &SVector<Real, 6>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 6, 6>, SMatrix<Real, 6, 6>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 6>, ModelError> {
         if u.len() != 4 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -2143,7 +2154,10 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         }
         let dforces_dq = zeros::<Real, 6, 6>();
         let dforces_dqd = zeros::<Real, 6, 6>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

@@ -401,7 +401,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>, SVector<Real, 4>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 4> {
         let alpha = q[2];
         let beta = q[3];
         let alpha_dot = qd[2];
@@ -442,14 +442,18 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let mut gravity = zeros::<Real, 4, 1>();
         gravity[2] = t2 * g;
         gravity[3] = t3 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SVector<Real, 4>, SVector<Real, 4>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 4> {
         let alpha = q[2];
         let beta = q[3];
         let alpha_dot = qd[2];
@@ -488,7 +492,11 @@ impl LagrangianModel<4> for OverheadCrane3d {
         let mut gravity = zeros::<Real, 4, 1>();
         gravity[2] = p1 * t1 * g;
         gravity[3] = cos_alpha * t0 * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -599,7 +607,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         q: &SVector<Real, 4>,
         qd: &SVector<Real, 4>,
         qdd: &SVector<Real, 4>,
-    ) -> (SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 4> {
         let alpha = q[2];
         let beta = q[3];
         let alpha_dot = qd[2];
@@ -651,7 +659,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         dtau_dqd[(2, 2)] = -t0 * t11;
         dtau_dqd[(2, 3)] = -t12;
         dtau_dqd[(3, 2)] = t12;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -688,7 +699,7 @@ impl LagrangianModel<4> for OverheadCrane3d {
         _q: &SVector<Real, 4>,
         _qd: &SVector<Real, 4>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 4, 4>, SMatrix<Real, 4, 4>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 4>, ModelError> {
         if u.len() != 2 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -698,7 +709,10 @@ impl LagrangianModel<4> for OverheadCrane3d {
         }
         let dforces_dq = zeros::<Real, 4, 4>();
         let dforces_dqd = zeros::<Real, 4, 4>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

@@ -646,7 +646,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>, SVector<Real, 5>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 5> {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
@@ -709,14 +709,18 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         gravity[2] = -t6 * g;
         gravity[3] = t8 * g;
         gravity[4] = t9 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SVector<Real, 5>, SVector<Real, 5>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 5> {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
@@ -773,7 +777,11 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         gravity[2] = -t0 * t15;
         gravity[3] = t1 * t8 * g;
         gravity[4] = t1 * sin_beta * t15;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -903,7 +911,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
         qdd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 5> {
         let l = q[2];
         let alpha = q[3];
         let beta = q[4];
@@ -990,7 +998,10 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         dtau_dqd[(4, 2)] = t29;
         dtau_dqd[(4, 3)] = t30;
         dtau_dqd[(4, 4)] = l_dot * t27;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -1076,7 +1087,7 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 5>, ModelError> {
         if u.len() != 3 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -1407,7 +1418,10 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         dforces_dqd[(4, 3)] = t141;
         dforces_dqd[(4, 4)] = -(c_s
             + t140 * (t41 + t125 + sin_beta * (t120 + sin_beta * t135)));
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

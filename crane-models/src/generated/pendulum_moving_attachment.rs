@@ -272,7 +272,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>, SVector<Real, 2>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 2> {
         let theta = q[1];
         let theta_dot = qd[1];
         let g = params.g;
@@ -290,14 +290,18 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         coriolis[(0, 1)] = theta_dot * t0;
         let mut gravity = zeros::<Real, 2, 1>();
         gravity[1] = t0 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SVector<Real, 2>, SVector<Real, 2>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 2> {
         let theta = q[1];
         let theta_dot = qd[1];
         let g = params.g;
@@ -315,7 +319,11 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         coriolis_force[0] = theta_dot * theta_dot * t0;
         let mut gravity = zeros::<Real, 2, 1>();
         gravity[1] = t0 * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -388,7 +396,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
         qdd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 2> {
         let theta = q[1];
         let theta_dot = qd[1];
         let x0_ddot = qdd[0];
@@ -402,7 +410,10 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         dtau_dq[(1, 1)] = p2 * (cos_theta * g + sin_theta * x0_ddot);
         let mut dtau_dqd = zeros::<Real, 2, 2>();
         dtau_dqd[(0, 1)] = theta_dot * sin_theta * p2 * lit::<Real>(2.0);
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -437,7 +448,7 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 2>, ModelError> {
         if u.len() != 1 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -447,7 +458,10 @@ impl LagrangianModel<2> for PendulumMovingAttachment {
         }
         let dforces_dq = zeros::<Real, 2, 2>();
         let dforces_dqd = zeros::<Real, 2, 2>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

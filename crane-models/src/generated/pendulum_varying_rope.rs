@@ -302,7 +302,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
-    ) -> (SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>, SVector<Real, 3>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 3> {
         let L = q[1];
         let theta = q[2];
         let L_dot = qd[1];
@@ -332,14 +332,18 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let mut gravity = zeros::<Real, 3, 1>();
         gravity[1] = -t1 * g;
         gravity[2] = t2 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
-    ) -> (SMatrix<Real, 3, 3>, SVector<Real, 3>, SVector<Real, 3>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 3> {
         let L = q[1];
         let theta = q[2];
         let L_dot = qd[1];
@@ -367,7 +371,11 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         let mut gravity = zeros::<Real, 3, 1>();
         gravity[1] = -m * cos_theta * g;
         gravity[2] = sin_theta * t0 * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -451,7 +459,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         q: &SVector<Real, 3>,
         qd: &SVector<Real, 3>,
         qdd: &SVector<Real, 3>,
-    ) -> (SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 3> {
         let L = q[1];
         let theta = q[2];
         let L_dot = qd[1];
@@ -484,7 +492,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         dtau_dqd[(1, 2)] = -t5;
         dtau_dqd[(2, 1)] = t5;
         dtau_dqd[(2, 2)] = L_dot * lit::<Real>(2.0) * t4;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -521,7 +532,7 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         _q: &SVector<Real, 3>,
         _qd: &SVector<Real, 3>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 3, 3>, SMatrix<Real, 3, 3>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 3>, ModelError> {
         if u.len() != 2 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -531,7 +542,10 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         }
         let dforces_dq = zeros::<Real, 3, 3>();
         let dforces_dqd = zeros::<Real, 3, 3>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

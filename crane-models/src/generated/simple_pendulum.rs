@@ -203,7 +203,7 @@ impl LagrangianModel<1> for SimplePendulum {
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
-    ) -> (SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>, SVector<Real, 1>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 1> {
         let theta = q[0];
         let m = params.m;
         let L = params.L;
@@ -215,14 +215,18 @@ impl LagrangianModel<1> for SimplePendulum {
         let coriolis = zeros::<Real, 1, 1>();
         let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
-    ) -> (SMatrix<Real, 1, 1>, SVector<Real, 1>, SVector<Real, 1>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 1> {
         let theta = q[0];
         let m = params.m;
         let L = params.L;
@@ -234,7 +238,11 @@ impl LagrangianModel<1> for SimplePendulum {
         let coriolis_force = zeros::<Real, 1, 1>();
         let mut gravity = zeros::<Real, 1, 1>();
         gravity[0] = m * L * g * sin_theta;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -296,7 +304,7 @@ impl LagrangianModel<1> for SimplePendulum {
         q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
         _qdd: &SVector<Real, 1>,
-    ) -> (SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 1> {
         let theta = q[0];
         let m = params.m;
         let L = params.L;
@@ -305,7 +313,10 @@ impl LagrangianModel<1> for SimplePendulum {
         let mut dtau_dq = zeros::<Real, 1, 1>();
         dtau_dq[(0, 0)] = m * L * g * cos_theta;
         let dtau_dqd = zeros::<Real, 1, 1>();
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -338,7 +349,7 @@ impl LagrangianModel<1> for SimplePendulum {
         _q: &SVector<Real, 1>,
         _qd: &SVector<Real, 1>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 1, 1>, SMatrix<Real, 1, 1>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 1>, ModelError> {
         if u.len() != 0 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -348,7 +359,10 @@ impl LagrangianModel<1> for SimplePendulum {
         }
         let dforces_dq = zeros::<Real, 1, 1>();
         let dforces_dqd = zeros::<Real, 1, 1>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

@@ -249,7 +249,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>, SVector<Real, 2>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 2> {
         let phi_x = q[0];
         let phi_y = q[1];
         let phi_x_dot = qd[0];
@@ -270,14 +270,18 @@ impl LagrangianModel<2> for SphericalPendulum {
         let mut gravity = zeros::<Real, 2, 1>();
         gravity[0] = cos_phi_y * sin_phi_x * p2;
         gravity[1] = sin_phi_y * p2 * cos_phi_x;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SVector<Real, 2>, SVector<Real, 2>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 2> {
         let phi_x = q[0];
         let phi_y = q[1];
         let phi_x_dot = qd[0];
@@ -296,7 +300,11 @@ impl LagrangianModel<2> for SphericalPendulum {
         let mut gravity = zeros::<Real, 2, 1>();
         gravity[0] = cos_phi_y * sin_phi_x * p2;
         gravity[1] = sin_phi_y * p2 * cos_phi_x;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -378,7 +386,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         q: &SVector<Real, 2>,
         qd: &SVector<Real, 2>,
         qdd: &SVector<Real, 2>,
-    ) -> (SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 2> {
         let phi_x = q[0];
         let phi_y = q[1];
         let phi_x_dot = qd[0];
@@ -409,7 +417,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         dtau_dqd[(0, 0)] = -phi_y_dot * t4;
         dtau_dqd[(0, 1)] = -t5;
         dtau_dqd[(1, 0)] = t5;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -442,7 +453,7 @@ impl LagrangianModel<2> for SphericalPendulum {
         _q: &SVector<Real, 2>,
         _qd: &SVector<Real, 2>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 2, 2>, SMatrix<Real, 2, 2>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 2>, ModelError> {
         if u.len() != 0 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -452,7 +463,10 @@ impl LagrangianModel<2> for SphericalPendulum {
         }
         let dforces_dq = zeros::<Real, 2, 2>();
         let dforces_dqd = zeros::<Real, 2, 2>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

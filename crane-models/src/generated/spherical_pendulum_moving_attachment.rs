@@ -422,7 +422,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>, SVector<Real, 5>) {
+    ) -> ::crane_models::runtime::MassCoriolisGravity<Real, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
         let phi_x_dot = qd[3];
@@ -471,14 +471,18 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         gravity[2] = p4;
         gravity[3] = t4 * g;
         gravity[4] = t5 * g;
-        (mass, coriolis, gravity)
+        ::crane_models::runtime::MassCoriolisGravity {
+            mass_matrix: mass,
+            coriolis_matrix: coriolis,
+            gravity_vector: gravity,
+        }
     }
 
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Params<Real>,
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SVector<Real, 5>, SVector<Real, 5>) {
+    ) -> ::crane_models::runtime::MassCoriolisForceGravity<Real, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
         let phi_x_dot = qd[3];
@@ -526,7 +530,11 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         gravity[2] = p4;
         gravity[3] = cos_phi_y * t1 * g;
         gravity[4] = t0 * sin_phi_y * g;
-        (mass, coriolis_force, gravity)
+        ::crane_models::runtime::MassCoriolisForceGravity {
+            mass_matrix: mass,
+            coriolis_force: coriolis_force,
+            gravity_vector: gravity,
+        }
     }
 
     fn gravity_jacobian<Real: SimdRealField + Copy>(
@@ -638,7 +646,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         q: &SVector<Real, 5>,
         qd: &SVector<Real, 5>,
         qdd: &SVector<Real, 5>,
-    ) -> (SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>) {
+    ) -> ::crane_models::runtime::StateJacobians<Real, 5> {
         let phi_x = q[3];
         let phi_y = q[4];
         let phi_x_dot = qd[3];
@@ -700,7 +708,10 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         dtau_dqd[(3, 3)] = -t2 * t20;
         dtau_dqd[(3, 4)] = -t21;
         dtau_dqd[(4, 3)] = t21;
-        (dtau_dq, dtau_dqd)
+        ::crane_models::runtime::StateJacobians {
+            by_coordinates: dtau_dq,
+            by_velocities: dtau_dqd,
+        }
     }
 
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -739,7 +750,7 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         _q: &SVector<Real, 5>,
         _qd: &SVector<Real, 5>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, 5, 5>, SMatrix<Real, 5, 5>), ModelError> {
+    ) -> Result<::crane_models::runtime::StateJacobians<Real, 5>, ModelError> {
         if u.len() != 3 {
             return Err(ModelError::WrongLength {
                 what: "u",
@@ -749,7 +760,10 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         }
         let dforces_dq = zeros::<Real, 5, 5>();
         let dforces_dqd = zeros::<Real, 5, 5>();
-        Ok((dforces_dq, dforces_dqd))
+        Ok(::crane_models::runtime::StateJacobians {
+            by_coordinates: dforces_dq,
+            by_velocities: dforces_dqd,
+        })
     }
 
     fn dissipation<Real: SimdRealField + Copy>(

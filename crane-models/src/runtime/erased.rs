@@ -4,6 +4,7 @@ use super::error::ModelError;
 use super::info::{CoordinateInfo, InputInfo, ParameterInfo};
 use super::linearization::Linearization;
 use super::model::LagrangianModel;
+use crate::runtime::StateJacobians;
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use std::marker::PhantomData;
 /// Everything a model evaluates at one state, as plain `f64`.
@@ -228,7 +229,10 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
         let qd: SVector<f64, N> = state("qd", qd)?;
         M::check_domain(&q)?;
         let forces = M::generalized_forces(&p, &q, &qd, u)?;
-        let (by_q, by_qd) = M::generalized_forces_derivatives(&p, &q, &qd, u)?;
+        let StateJacobians {
+            by_coordinates: by_q,
+            by_velocities: by_qd,
+        } = M::generalized_forces_derivatives(&p, &q, &qd, u)?;
         let dynamic = |m: SMatrix<f64, N, N>| DMatrix::from_iterator(N, N, m.iter().copied());
         Ok(ForceEvaluation {
             input_matrix: M::input_matrix(&p, &q),
@@ -270,7 +274,10 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
         let qdd: SVector<f64, N> = state("qdd", qdd)?;
         M::check_domain(&q)?;
         let tau = M::inverse_dynamics(&p, &q, &qd, &qdd);
-        let (by_q, by_qd) = M::inverse_dynamics_derivatives(&p, &q, &qd, &qdd);
+        let StateJacobians {
+            by_coordinates: by_q,
+            by_velocities: by_qd,
+        } = M::inverse_dynamics_derivatives(&p, &q, &qd, &qdd);
         let dynamic = |m: SMatrix<f64, N, N>| DMatrix::from_iterator(N, N, m.iter().copied());
         Ok((tau.iter().copied().collect(), dynamic(by_q), dynamic(by_qd)))
     }

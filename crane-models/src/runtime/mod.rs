@@ -12,6 +12,7 @@ mod info;
 mod ldlt;
 mod linearization;
 mod model;
+mod results;
 
 pub use codegen::{lit, reciprocal_root_of_squares, root_of_squares, zeros};
 pub use derivatives::{ForceDerivatives, ForwardDynamicsDerivatives};
@@ -24,6 +25,7 @@ pub use info::{CoordinateInfo, InputInfo, Interval, ParameterInfo};
 pub use ldlt::StructuredLdlt;
 pub use linearization::Linearization;
 pub use model::LagrangianModel;
+pub use results::{MassCoriolisForceGravity, MassCoriolisGravity, StateJacobians};
 
 #[cfg(test)]
 mod tests {

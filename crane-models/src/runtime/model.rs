@@ -5,6 +5,7 @@ use super::error::ModelError;
 use super::forward::{accelerations, solve_positive_definite};
 use super::info::{CoordinateInfo, InputInfo, ParameterInfo};
 use super::linearization::Linearization;
+use super::results::{MassCoriolisForceGravity, MassCoriolisGravity, StateJacobians};
 use nalgebra::{DMatrix, DVector, RealField, SMatrix, SVector, SimdRealField};
 use std::fmt;
 /// A Lagrangian model with `N` generalized coordinates:
@@ -37,9 +38,8 @@ pub trait LagrangianModel<const N: usize> {
     /// Parameters from a slice of their values in [`Self::PARAMETERS`] order; `None` on a
     /// length mismatch. (The generated `ParameterValues` is the same values by name, and
     /// `Params::new` builds the parameters from it.)
-    fn params_from_slice<Real: SimdRealField + Copy>(
-        values: &[Real],
-    ) -> Option<Self::Params<Real>>;
+    fn params_from_slice<Real: SimdRealField + Copy>(values: &[Real])
+    -> Option<Self::Params<Real>>;
     /// The parameters' values in [`Self::PARAMETERS`] order: the inverse of
     /// [`Self::params_from_slice`].
     fn params_to_vec<Real: SimdRealField + Copy>(params: &Self::Params<Real>) -> Vec<Real>;
@@ -68,19 +68,17 @@ pub trait LagrangianModel<const N: usize> {
     ) -> SMatrix<Real, N, N>;
     /// (M, C, G) in one pass that shares every sin, cos and subexpression: what
     /// simulation needs per step.
-    #[allow(clippy::type_complexity)]
     fn mass_coriolis_gravity<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
-    ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>, SVector<Real, N>);
+    ) -> MassCoriolisGravity<Real, N>;
     /// (M, C q̇, G) in one pass: what forward dynamics needs, without forming C.
-    #[allow(clippy::type_complexity)]
     fn mass_coriolis_force_gravity<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
-    ) -> (SMatrix<Real, N, N>, SVector<Real, N>, SVector<Real, N>);
+    ) -> MassCoriolisForceGravity<Real, N>;
     /// ∂G/∂q = ∂²V/∂q² (symmetric), for linearisation.
     fn gravity_jacobian<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
@@ -105,13 +103,12 @@ pub trait LagrangianModel<const N: usize> {
         qdd: &SVector<Real, N>,
     ) -> SVector<Real, N>;
     /// (∂ID/∂q, ∂ID/∂q̇) at any state, in one pass; row i is the derivative of τ_i.
-    #[allow(clippy::type_complexity)]
     fn inverse_dynamics_derivatives<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
         qdd: &SVector<Real, N>,
-    ) -> (SMatrix<Real, N, N>, SMatrix<Real, N, N>);
+    ) -> StateJacobians<Real, N>;
 
     /// B(q) = ∂τ/∂u (N × number of inputs): how the inputs enter the generalized forces.
     fn input_matrix<Real: SimdRealField + Copy>(
@@ -127,13 +124,12 @@ pub trait LagrangianModel<const N: usize> {
         u: &[Real],
     ) -> Result<SVector<Real, N>, ModelError>;
     /// (∂τ/∂q, ∂τ/∂q̇) of [`Self::generalized_forces`] in one pass.
-    #[allow(clippy::type_complexity)]
     fn generalized_forces_derivatives<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
         qd: &SVector<Real, N>,
         u: &[Real],
-    ) -> Result<(SMatrix<Real, N, N>, SMatrix<Real, N, N>), ModelError>;
+    ) -> Result<StateJacobians<Real, N>, ModelError>;
     /// The Rayleigh dissipation function D(q, q̇) (zero for a model without one).
     fn dissipation<Real: SimdRealField + Copy>(
         params: &Self::Params<Real>,
@@ -210,8 +206,10 @@ pub trait LagrangianModel<const N: usize> {
         u: &[f64],
     ) -> Result<ForceDerivatives<N>, ModelError> {
         let forces = Self::generalized_forces(params, q, qd, u)?;
-        let (by_coordinates, by_velocities) =
-            Self::generalized_forces_derivatives(params, q, qd, u)?;
+        let StateJacobians {
+            by_coordinates,
+            by_velocities,
+        } = Self::generalized_forces_derivatives(params, q, qd, u)?;
         Ok(ForceDerivatives {
             forces,
             by_coordinates,
@@ -248,7 +246,11 @@ pub trait LagrangianModel<const N: usize> {
         qd: &SVector<Real, N>,
         tau: &SVector<Real, N>,
     ) -> Result<SVector<Real, N>, ModelError> {
-        let (m, coriolis, g) = Self::mass_coriolis_force_gravity(params, q, qd);
+        let MassCoriolisForceGravity {
+            mass_matrix: m,
+            coriolis_force: coriolis,
+            gravity_vector: g,
+        } = Self::mass_coriolis_force_gravity(params, q, qd);
         let solve =
             |rhs: &SVector<Real, N>| solve_positive_definite(&m, rhs, &Self::CHOLESKY_PATTERN);
         accelerations(&m, &coriolis, &g, tau, solve)

@@ -8,6 +8,7 @@
 //! coordinates the note does not move (the rope length, z0) get a_d = 0.
 
 use crate::controller::{Controller, Design, Law, LyapunovClaim, coordinate_index};
+use crane_models::runtime::MassCoriolisForceGravity;
 use crane_models::{LagrangianModel, ModelVisitor};
 use nalgebra::{DMatrix, DVector, SVector};
 
@@ -236,7 +237,11 @@ impl<M: LagrangianModel<N>, const N: usize> Controller for Acceleration<M, N> {
             }
             return;
         }
-        let (m, coriolis, gravity) = M::mass_coriolis_force_gravity(&self.params, &qv, &qdv);
+        let MassCoriolisForceGravity {
+            mass_matrix: m,
+            coriolis_force: coriolis,
+            gravity_vector: gravity,
+        } = M::mass_coriolis_force_gravity(&self.params, &qv, &qdv);
         let h = coriolis + gravity;
         let a_d = self.demanded(q, qd);
         let (act, pas) = (&self.actuated, &self.passive);

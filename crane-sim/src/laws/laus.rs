@@ -6,6 +6,7 @@
 use crate::controller::{Controller, Design, Law, LyapunovClaim};
 use crane_models::LagrangianModel;
 use crane_models::generated::overhead_crane_3d::{OverheadCrane3d, Params};
+use crane_models::runtime::MassCoriolisForceGravity;
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 
 /// The paper's laws.
@@ -75,8 +76,11 @@ impl Controller for Passivity {
     fn inputs(&mut self, _t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
         let q = SVector::<f64, 4>::from_column_slice(q);
         let qd = SVector::<f64, 4>::from_column_slice(qd);
-        let (m, coriolis, gravity) =
-            OverheadCrane3d::mass_coriolis_force_gravity(&self.params, &q, &qd);
+        let MassCoriolisForceGravity {
+            mass_matrix: m,
+            coriolis_force: coriolis,
+            gravity_vector: gravity,
+        } = OverheadCrane3d::mass_coriolis_force_gravity(&self.params, &q, &qd);
         let h = coriolis + gravity;
         // r̈ = A F − b with A = [M⁻¹]_rr and b = [M⁻¹ h]_r: one solve of M against [e_x, e_y, h]
         let mut rhs = SMatrix::<f64, 4, 3>::zeros();

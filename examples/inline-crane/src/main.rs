@@ -4,6 +4,7 @@
 //! Ṁ − 2C is skew-symmetric there.
 
 use crane_models::LagrangianModel;
+use crane_models::runtime::MassCoriolisGravity;
 use nalgebra::SVector;
 
 crane_derive::model!(tower_crane {
@@ -41,7 +42,11 @@ fn main() {
     let p = TowerCrane::default_params();
     let q = SVector::from([0.3, 12.0, 0.05, -0.02]);
     let qd = SVector::from([0.1, 0.5, -0.2, 0.1]);
-    let (m, c, g) = TowerCrane::mass_coriolis_gravity(&p, &q, &qd);
+    let MassCoriolisGravity {
+        mass_matrix: m,
+        coriolis_matrix: c,
+        gravity_vector: g,
+    } = TowerCrane::mass_coriolis_gravity(&p, &q, &qd);
     println!("coordinates: {:?}", TowerCrane::coordinate_names());
     println!("M = {m}C = {c}G = {g}");
     let n = TowerCrane::mass_matrix_dot(&p, &q, &qd) - c * 2.0;
@@ -64,7 +69,11 @@ mod tests {
             let t = k as f64 / 20.0;
             let q = SVector::from([t, 5.0 + 10.0 * t, 0.4 * (t - 0.5), -0.3 * t]);
             let qd = SVector::from([0.2 - t, 1.0, -t, 0.5]);
-            let (m, c, _) = TowerCrane::mass_coriolis_gravity(&p, &q, &qd);
+            let MassCoriolisGravity {
+                mass_matrix: m,
+                coriolis_matrix: c,
+                gravity_vector: _,
+            } = TowerCrane::mass_coriolis_gravity(&p, &q, &qd);
             assert!(m.cholesky().is_some(), "M is positive definite");
             let n = TowerCrane::mass_matrix_dot(&p, &q, &qd) - c * 2.0;
             assert!((n + n.transpose()).amax() <= 1e-9 * n.amax().max(1.0));

@@ -1,6 +1,5 @@
 //! What the generated source must be when the pipeline accepts an input: clean Rust, finite literals, functions that read only their arguments.
 
-
 // ---------------------------------------------------------------- what Ok output must be
 
 /// Bidirectional-text controls: they make source read differently from how it
