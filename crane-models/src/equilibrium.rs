@@ -323,4 +323,38 @@ mod tests {
             e.u
         );
     }
+
+    #[test]
+    fn quadratic_drag_written_with_norm_has_a_deflected_equilibrium_that_linearises() {
+        // models/tower_crane_drag.toml: drag -c_d |v_rel| v_rel, zero relative speed
+        // nowhere at rest in the wind, but its derivative must exist there too
+        let m = model("tower_crane_drag");
+        let params = defaults(m);
+        let index = |name: &str| m.parameters().iter().position(|p| p.name == name).unwrap();
+        let (c_d, m_p, g, w) = (
+            params[index("c_d")],
+            params[index("m_p")],
+            params[index("g")],
+            params[index("w_x")],
+        );
+        let e = find_equilibrium(m, &params, &rest_configuration(m)).unwrap();
+        // with the jib along the wind, the drag c_d w² pulls the payload outwards
+        let theta_1 = m
+            .coordinates()
+            .iter()
+            .position(|c| c.name == "theta_1")
+            .unwrap();
+        let expected = (c_d * w * w / (m_p * g)).atan();
+        assert!((e.q[theta_1] - expected).abs() < 1e-12, "{:?}", e.q);
+        assert!(
+            (e.u[1] + c_d * w * w).abs() < 1e-9,
+            "the trolley holds the drag: {:?}",
+            e.u
+        );
+        assert!(e.u[0].abs() < 1e-9, "no torque about the mast: {:?}", e.u);
+        let rest = vec![0.0; e.q.len()];
+        let lin = m.linearize(&params, &e.q, &rest, &e.u).unwrap();
+        assert!(lin.a.iter().chain(lin.b.iter()).all(|x| x.is_finite()));
+        assert_eq!(lin.controllability_rank(), 2 * e.q.len());
+    }
 }

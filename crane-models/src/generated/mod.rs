@@ -33,6 +33,9 @@ pub mod spherical_pendulum;
 #[rustfmt::skip]
 pub mod spherical_pendulum_moving_attachment;
 
+#[rustfmt::skip]
+pub mod tower_crane_drag;
+
 use crate::runtime::{Erased, Model, ModelVisitor};
 
 /// Every generated model, ordered by id.
@@ -50,6 +53,7 @@ pub static MODELS: &[&dyn Model] = &[
         spherical_pendulum_moving_attachment::SphericalPendulumMovingAttachment,
         5,
     >::NEW,
+    &Erased::<tower_crane_drag::TowerCraneDrag, 4>::NEW,
 ];
 /// Runs `visitor` on the model with this id, as a type; `None` for an unknown id.
 pub fn visit<V: ModelVisitor>(id: &str, visitor: V) -> Option<V::Output> {
@@ -91,6 +95,9 @@ pub fn visit<V: ModelVisitor>(id: &str, visitor: V) -> Option<V::Output> {
                     >(),
             )
         }
+        "tower_crane_drag" => {
+            Some(visitor.visit::<tower_crane_drag::TowerCraneDrag, 4>())
+        }
         _ => None,
     }
 }
@@ -110,5 +117,6 @@ macro_rules! for_each_model {
         $callback!(simple_pendulum, SimplePendulum, 1);
         $callback!(spherical_pendulum, SphericalPendulum, 2);
         $callback!(spherical_pendulum_moving_attachment, SphericalPendulumMovingAttachment, 5);
+        $callback!(tower_crane_drag, TowerCraneDrag, 4);
     };
 }
