@@ -15,7 +15,9 @@ use crate::simplify::{Input, Node, NodeId, Program, Programs};
 use crate::symbolic::Elementary;
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
 use quote::{format_ident, quote};
-use std::collections::HashMap;
+// Fx is several times faster than the default SipHash on the small keys the derivation
+// hashes, and nothing here depends on iteration order
+use rustc_hash::FxHashMap as HashMap;
 
 /// The command that writes generated files, named in their headers.
 pub const GENERATE_COMMAND: &str = "cargo run --release -p build-tools -- generate";
@@ -905,7 +907,7 @@ impl<'a> Printer<'a> {
         Printer {
             names,
             program,
-            bound: HashMap::new(),
+            bound: HashMap::default(),
             statements: Vec::new(),
             temporaries: 0,
             source: format_ident!("params"),

@@ -373,6 +373,7 @@ pub(crate) const CRATES: &[&str] = &[
     "serde_json",
     "simba",
     "similar",
+    "rustc_hash",
     "stacker",
     "strsim",
     "syn",

@@ -18,9 +18,11 @@ use crate::functions::{FUNCTIONS, Function, Quantity, Shape};
 use crate::symbolic::{
     Algebra, AlgebraError, Atom, AtomId, Budget, Coef, Elementary, Monomial, Poly, SymKind,
 };
-use indexmap::IndexSet;
+type IndexSet<T> = indexmap::IndexSet<T, rustc_hash::FxBuildHasher>;
 use num_traits::{One, Signed, ToPrimitive, Zero};
-use std::collections::HashMap;
+// Fx is several times faster than the default SipHash on the small keys the derivation
+// hashes, and nothing here depends on iteration order
+use rustc_hash::FxHashMap as HashMap;
 
 /// A non-negative constant of a program: exact, with the `f64` it is printed as, which is
 /// finite and either zero or normal by construction (so printing it cannot fail).
@@ -252,7 +254,7 @@ fn equations(derived: &Derived) -> Vec<Equation> {
 /// worth a field and stays.
 fn hoist_parameters(programs: Vec<Program>) -> (Vec<Program>, Program) {
     let mut shared = Program::default();
-    let mut index_of: HashMap<NodeId, usize> = HashMap::new();
+    let mut index_of: HashMap<NodeId, usize> = HashMap::default();
     let programs = programs
         .into_iter()
         .map(|program| {
@@ -277,7 +279,7 @@ fn hoist_parameters(programs: Vec<Program>) -> (Vec<Program>, Program) {
                     hoisted[v.0 as usize] |= constant[v.0 as usize] && !trivial(v);
                 }
             }
-            let mut copied = HashMap::new();
+            let mut copied = HashMap::default();
             let mut nodes: Vec<Node> = program.nodes.iter().cloned().collect();
             for id in live {
                 if !hoisted[id.0 as usize] {
@@ -602,7 +604,7 @@ impl<'a> Lowering<'a> {
             base_parameters: derived.base_parameters,
             derived_parameters: &derived.derived_parameters,
             program: Program::default(),
-            atoms: HashMap::new(),
+            atoms: HashMap::default(),
             quantity: Quantity::KineticEnergy,
             out_of_range: None,
             work: 0,
@@ -862,7 +864,7 @@ impl<'a> Lowering<'a> {
 
     /// A sum with no common factor: factor out the atom in most terms, recursively.
     fn factor_sum(&mut self, p: &Poly) -> NodeId {
-        let mut counts: HashMap<AtomId, usize> = HashMap::new();
+        let mut counts: HashMap<AtomId, usize> = HashMap::default();
         for (m, _) in p.terms() {
             for &(a, e) in m.factors() {
                 if e > 0 {
@@ -987,8 +989,8 @@ fn share_pairs(program: Program, budget: &mut Budget) -> Result<Program, Algebra
         // one unit per node looked at and per pair counted
         let mut scanned = users.len() as u64;
         // products
-        let mut pairs: HashMap<(NodeId, NodeId), usize> = HashMap::new();
-        let mut sums: HashMap<(NodeId, NodeId, bool), usize> = HashMap::new();
+        let mut pairs: HashMap<(NodeId, NodeId), usize> = HashMap::default();
+        let mut sums: HashMap<(NodeId, NodeId, bool), usize> = HashMap::default();
         for &u in &users {
             match &nodes[u] {
                 Node::Mul(f) if f.len() >= 3 => {
@@ -1111,7 +1113,7 @@ fn remove_one<T>(v: &mut Vec<T>, pred: impl Fn(&T) -> bool) {
 /// reachable nodes re-interned children first, so ids are in dependency order again.
 fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
     let mut program = Program::default();
-    let mut map: HashMap<NodeId, NodeId> = HashMap::new();
+    let mut map: HashMap<NodeId, NodeId> = HashMap::default();
     fn visit(
         id: NodeId,
         nodes: &[Node],

@@ -15,9 +15,11 @@ mod poly;
 
 pub use poly::{Coef, Monomial, Poly};
 
-use indexmap::IndexSet;
+type IndexSet<T> = indexmap::IndexSet<T, rustc_hash::FxBuildHasher>;
 use num_traits::{One, Signed, ToPrimitive, Zero};
-use std::collections::HashMap;
+// Fx is several times faster than the default SipHash on the small keys the derivation
+// hashes, and nothing here depends on iteration order
+use rustc_hash::FxHashMap as HashMap;
 use std::time::{Duration, Instant};
 
 /// Index of a symbol in an [`Algebra`].
@@ -276,10 +278,10 @@ impl Algebra {
             max_terms: MAX_TERMS,
             budget,
             symbols: Vec::new(),
-            atoms: IndexSet::new(),
+            atoms: IndexSet::default(),
             depths: Vec::new(),
-            sin_to_cos: HashMap::new(),
-            atom_derivatives: HashMap::new(),
+            sin_to_cos: HashMap::default(),
+            atom_derivatives: HashMap::default(),
         }
     }
 
@@ -364,7 +366,7 @@ impl Algebra {
         let (na, nb) = (a.len() as u64, b.len() as u64);
         self.budget
             .charge(na.saturating_mul(weight(b)) + nb.saturating_mul(weight(a)))?;
-        let mut acc: HashMap<Monomial, Coef> = HashMap::new();
+        let mut acc: HashMap<Monomial, Coef> = HashMap::default();
         for (ma, ca) in a.terms() {
             for (mb, cb) in b.terms() {
                 // every monomial stays within MAX_POWER, so one product cannot overflow i32
@@ -811,7 +813,7 @@ impl<'a> Evaluator<'a> {
         Evaluator {
             alg,
             symbols,
-            atoms: HashMap::new(),
+            atoms: HashMap::default(),
         }
     }
 

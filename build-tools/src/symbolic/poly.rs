@@ -5,7 +5,9 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use std::collections::HashMap;
+// Fx is several times faster than the default SipHash on the small keys the derivation
+// hashes, and nothing here depends on iteration order
+use rustc_hash::FxHashMap as HashMap;
 
 /// Exact rational coefficient.
 pub type Coef = BigRational;
@@ -145,7 +147,7 @@ impl Poly {
 
     /// From terms in any order; like monomials are collected, zero terms dropped.
     pub(crate) fn from_terms(terms: impl IntoIterator<Item = (Monomial, Coef)>) -> Self {
-        let mut acc: HashMap<Monomial, Coef> = HashMap::new();
+        let mut acc: HashMap<Monomial, Coef> = HashMap::default();
         for (m, c) in terms {
             *acc.entry(m).or_insert_with(Coef::zero) += c;
         }
