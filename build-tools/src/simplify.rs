@@ -1112,15 +1112,19 @@ fn remove_one<T>(v: &mut Vec<T>, pred: impl Fn(&T) -> bool) {
 /// A program from `nodes` (children possibly after parents) and outputs into them:
 /// reachable nodes re-interned children first, so ids are in dependency order again.
 fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
-    let mut program = Program::default();
-    let mut map: HashMap<NodeId, NodeId> = HashMap::default();
+    let mut program = Program {
+        nodes: IndexSet::with_capacity_and_hasher(nodes.len(), Default::default()),
+        outputs: Vec::with_capacity(outputs.len()),
+    };
+    // ids are dense, so the old-to-new map is a vector, not a hash map
+    let mut map: Vec<Option<NodeId>> = vec![None; nodes.len()];
     fn visit(
         id: NodeId,
         nodes: &[Node],
-        map: &mut HashMap<NodeId, NodeId>,
+        map: &mut Vec<Option<NodeId>>,
         program: &mut Program,
     ) -> NodeId {
-        if let Some(&m) = map.get(&id) {
+        if let Some(m) = map[id.0 as usize] {
             return m;
         }
         stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
@@ -1130,7 +1134,7 @@ fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
     fn visit_unbounded(
         id: NodeId,
         nodes: &[Node],
-        map: &mut HashMap<NodeId, NodeId>,
+        map: &mut Vec<Option<NodeId>>,
         program: &mut Program,
     ) -> NodeId {
         let node = with_children(nodes[id.0 as usize].clone(), |x| {
@@ -1138,7 +1142,7 @@ fn rebuild(nodes: &[Node], outputs: &[Output]) -> Program {
         });
         let (i, _) = program.nodes.insert_full(node);
         let new = NodeId(i as u32);
-        map.insert(id, new);
+        map[id.0 as usize] = Some(new);
         new
     }
     for o in outputs {
