@@ -6,20 +6,11 @@
 mod common;
 use common::crane;
 use crane_models::generated::MODELS;
+use crane_tests::sampling::Uniform;
 
-struct Uniform(u64);
-
-impl Uniform {
-    fn below(&mut self, n: usize) -> usize {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 % n as u64) as usize
-    }
-
-    fn pick<'a>(&mut self, items: &[&'a str]) -> &'a str {
-        items[self.below(items.len())]
-    }
+/// One of `items`, uniformly.
+fn pick<'a>(rng: &mut Uniform, items: &[&'a str]) -> &'a str {
+    items[rng.below(items.len())]
 }
 
 const COMMANDS: &[&str] = &[
@@ -86,15 +77,15 @@ const VALUES: &[&str] = &[
 
 /// A random command line of up to eight words after the command.
 fn command_line(rng: &mut Uniform, ids: &[&str]) -> Vec<String> {
-    let mut args = vec![rng.pick(COMMANDS).to_owned()];
+    let mut args = vec![pick(rng, COMMANDS).to_owned()];
     if rng.below(4) > 0 {
-        args.push(rng.pick(ids).to_owned());
+        args.push(pick(rng, ids).to_owned());
     }
     for _ in 0..rng.below(8) {
         let word = match rng.below(3) {
-            0 => rng.pick(FLAGS),
-            1 => rng.pick(VALUES),
-            _ => rng.pick(ids),
+            0 => pick(rng, FLAGS),
+            1 => pick(rng, VALUES),
+            _ => pick(rng, ids),
         };
         args.push(word.to_owned());
     }

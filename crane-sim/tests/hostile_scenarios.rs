@@ -5,6 +5,7 @@
 //! syntax, unknown names, deep nesting).
 
 use crane_sim::scenario::parse_scenario;
+use crane_tests::sampling::Uniform;
 
 const INSERTS: &[&str] = &[
     "1e308",
@@ -41,17 +42,6 @@ const INSERTS: &[&str] = &[
     "\n[target]\nq = { x = 1e300 }\n",
     "\n[[disturbance]]\ncoordinate = \"x\"\nstart = 0\nend = 1e300\nvalue = 1e300\n",
 ];
-
-struct Uniform(u64);
-
-impl Uniform {
-    fn below(&mut self, n: usize) -> usize {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 % n as u64) as usize
-    }
-}
 
 fn mutate(rng: &mut Uniform, text: &str) -> String {
     let mut out = text.to_owned();
