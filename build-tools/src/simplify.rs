@@ -595,6 +595,8 @@ struct Lowering<'a> {
     out_of_range: Option<(Quantity, String)>,
     /// Terms factored so far, charged to the budget when the program is finished.
     work: u64,
+    /// The algebra's (sin u, cos u) pairs, read once.
+    trig_pairs: Vec<(AtomId, AtomId)>,
 }
 
 impl<'a> Lowering<'a> {
@@ -608,6 +610,7 @@ impl<'a> Lowering<'a> {
             quantity: Quantity::KineticEnergy,
             out_of_range: None,
             work: 0,
+            trig_pairs: derived.algebra.trig_pairs(),
         }
     }
 
@@ -803,15 +806,16 @@ impl<'a> Lowering<'a> {
 
     /// `p` in the trigonometric basis with the fewest terms, angle by angle: the normal form
     /// keeps only cos powers, but `sin² u · x` is one term where `x − cos² u · x` is two.
-    fn fewest_terms(&self, p: &Poly) -> Poly {
-        let mut best = p.clone();
-        for (sin, cos) in self.alg.trig_pairs() {
+    fn fewest_terms<'p>(&self, p: &'p Poly) -> std::borrow::Cow<'p, Poly> {
+        // most polynomials have no cos² to trade: they are used as they are, not copied
+        let mut best = std::borrow::Cow::Borrowed(p);
+        for &(sin, cos) in &self.trig_pairs {
             if !best.terms().iter().any(|(m, _)| m.exponent(cos) >= 2) {
                 continue;
             }
             let other = Algebra::cos_squares_to_sin(&best, sin, cos);
             if other.len() < best.len() {
-                best = other;
+                best = std::borrow::Cow::Owned(other);
             }
         }
         best
@@ -828,7 +832,8 @@ impl<'a> Lowering<'a> {
             let k = self.num(c.abs());
             return if c.is_negative() { self.neg(k) } else { k };
         }
-        let p = &self.fewest_terms(p);
+        let fewest = self.fewest_terms(p);
+        let p: &Poly = &fewest;
         let (content, primitive) = p.primitive_part();
         // pulling out the content can push a coefficient out of f64's range even where
         // every coefficient of `p` is inside it: then it stays in
