@@ -615,7 +615,6 @@ impl SampleState {
 /// as the constant it is, before it shows here as an infinite value.
 pub fn check_at_sample_states(model: &ModelFile, d: &mut Derived) -> Result<(), Diagnostic> {
     let domains: Vec<&Domain> = model.coordinates.iter().map(|c| &c.domain).collect();
-    let n = d.coordinates();
     for s in 0..SAMPLE_STATES {
         for moving in [false, true] {
             let state = SampleState::new(model, &domains, s, moving);
@@ -681,7 +680,6 @@ pub fn check_at_sample_states(model: &ModelFile, d: &mut Derived) -> Result<(), 
             ),
         ));
     }
-    debug_assert_eq!(n, model.coordinates.len());
     Ok(())
 }
 

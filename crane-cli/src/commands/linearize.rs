@@ -8,7 +8,9 @@ use crate::output::{
     coordinate_names, input_names, matrix_json, params_json, print_json, require_finite,
 };
 use crane_models::Model;
-use crane_models::equilibrium::{equilibrium_inputs, find_equilibrium, rest_configuration};
+use crane_models::equilibrium::{
+    equilibrium_inputs, find_equilibrium, holding_inputs, rest_configuration,
+};
 use nalgebra::DVector;
 use serde_json::json;
 
@@ -61,44 +63,28 @@ pub fn run(a: &Args) -> Result<(), Error> {
         ("M", at_rest.mass_matrix.as_slice()),
         ("G", at_rest.gravity_vector.as_slice()),
     ])?;
-    let (q, u) = match (&a.q, given_u) {
-        (q, Some(u)) => (
-            q.as_ref()
-                .map_or_else(|| rest_configuration(model), |v| v.0.clone()),
-            u,
-        ),
-        (Some(q), None) if moving => {
-            let held = crane_models::equilibrium::holding_inputs(
-                model,
-                &params,
-                &q.0,
-                &a.qd.as_ref().map_or_else(Vec::new, |v| v.0.clone()),
-            )
-            .map_err(|e| e.to_string())?;
-            (q.0.clone(), held.inputs)
+    let qd =
+        a.qd.as_ref()
+            .map_or_else(|| vec![0.0; start.len()], |v| v.0.clone());
+    let (q, u) = match (a.q.is_some(), given_u) {
+        (_, Some(u)) => (start, u),
+        // about a moving state: the inputs that best hold it, whatever they leave over
+        (_, None) if moving => {
+            let held = holding_inputs(model, &params, &start, &qd).map_err(|e| e.to_string())?;
+            (start, held.inputs)
         }
-        (Some(q), None) => {
-            let u = equilibrium_inputs(model, &params, &q.0).map_err(|e| {
+        (true, None) => {
+            let u = equilibrium_inputs(model, &params, &start).map_err(|e| {
                 format!("{e}; choose q with the undriven coordinates where they rest, or give --u")
             })?;
-            (q.0.clone(), u)
+            (start, u)
         }
-        (None, None) if moving => {
-            let q = rest_configuration(model);
-            let qd = a.qd.as_ref().map_or_else(Vec::new, |v| v.0.clone());
-            let held = crane_models::equilibrium::holding_inputs(model, &params, &q, &qd)
-                .map_err(|e| e.to_string())?;
-            (q, held.inputs)
-        }
-        (None, None) => {
-            let e = find_equilibrium(model, &params, &rest_configuration(model))
+        (false, None) => {
+            let e = find_equilibrium(model, &params, &start)
                 .map_err(|e| format!("{e}; give --q and --u"))?;
             (e.q, e.u)
         }
     };
-    let qd =
-        a.qd.as_ref()
-            .map_or_else(|| vec![0.0; q.len()], |v| v.0.clone());
     let lin = model
         .linearize(&params, &q, &qd, &u)
         .map_err(|e| e.to_string())?;
