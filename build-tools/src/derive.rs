@@ -496,6 +496,10 @@ fn potential_quantities(
     Ok((gravity, gravity_jacobian))
 }
 
+/// The fractional golden ratio: the step of the additive recurrences that spread the
+/// sample states and their velocities, so no two coordinates move together.
+const PHI: f64 = 0.618_033_988_749_894_9;
+
 /// How many states of the domain the physics is checked at.
 const SAMPLE_STATES: usize = 8;
 
@@ -503,7 +507,6 @@ const SAMPLE_STATES: usize = 8;
 /// spread by a low-discrepancy sequence so no two coordinates move together.
 pub(crate) fn sample_state(domains: &[&Domain], s: usize) -> Vec<f64> {
     // additive recurrence with the golden ratio, a different phase per coordinate
-    const PHI: f64 = 0.618_033_988_749_894_9;
     domains
         .iter()
         .enumerate()
@@ -558,7 +561,7 @@ impl SampleState {
         // velocities and accelerations of either sign and unequal sizes, so that no
         // velocity-dependent term cancels by symmetry
         let wave = |k: usize, phase: f64| {
-            let u = (0.5 + 0.618_033_988_749_894_9 * (s + 1) as f64 + phase * k as f64).fract();
+            let u = (0.5 + PHI * (s + 1) as f64 + phase * k as f64).fract();
             2.0 * u - 1.0
         };
         let qd = if moving {
