@@ -74,6 +74,15 @@ impl Error {
             status: 2,
         }
     }
+
+    /// An exit status whose reason is already on stderr (a run's own message, a
+    /// diagnostic with its file and line): `main` prints nothing more.
+    pub fn reported(status: u8) -> Self {
+        Error {
+            message: String::new(),
+            status,
+        }
+    }
 }
 
 impl From<String> for Error {

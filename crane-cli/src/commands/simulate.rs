@@ -62,10 +62,7 @@ pub fn run(args: &Args) -> Result<(), Error> {
         println!("{}", file.display());
     }
     if ended_early {
-        return Err(Error {
-            message: String::new(),
-            status: 1,
-        });
+        return Err(Error::reported(1));
     }
     Ok(())
 }
@@ -73,10 +70,7 @@ pub fn run(args: &Args) -> Result<(), Error> {
 /// A message that already carries its own `file:line:col: error:` prefix.
 fn reported(message: String) -> Error {
     eprintln!("{message}");
-    Error {
-        message: String::new(),
-        status: 2,
-    }
+    Error::reported(2)
 }
 
 /// Refuses runs whose outputs would overwrite each other or an input.
