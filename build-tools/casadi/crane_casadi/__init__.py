@@ -8,6 +8,7 @@ Modules (each also a command: ``python3 build-tools/casadi/<module>.py``, or
 - rust: that comparison, run through the ``crane`` command-line program;
 - simulate: integrates the scenario files with CVODES into tests/fixtures/trajectories/;
 - riccati_fixture: SciPy's Riccati solutions, tests/fixtures/riccati.json;
+- care: those solutions refined by Newton-Kleinman steps, for the fixture and the LQR law;
 - bench: the CasADi and SymPy side of the derivation benchmark;
 - dynamics_c: CasADi's generated C of forward dynamics, for the dynamics benchmark;
 - controllers: the control laws of the papers, for simulate.

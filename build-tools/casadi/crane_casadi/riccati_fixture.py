@@ -17,10 +17,9 @@ from typing import TypeAlias
 import casadi as ca
 import numpy as np
 import scipy
-import scipy.linalg
 from numpy.typing import NDArray
 
-from crane_casadi import crosscheck
+from crane_casadi import care, crosscheck
 
 ROOT = crosscheck.ROOT
 FIXTURE = ROOT / "tests/fixtures/riccati.json"
@@ -73,12 +72,20 @@ def systems() -> list[tuple[str, Matrix, Matrix, Matrix, Matrix]]:
 def render() -> str:
     cases = []
     for name, a, b, q, r in systems():
-        p = scipy.linalg.solve_continuous_are(a, b, q, r)
+        p = care.solve(a, b, q, r)
         cases.append(
             {"name": name, "a": a.tolist(), "b": b.tolist(), "q": q.tolist(), "r": r.tolist(), "p": p.tolist()}
         )
     return (
-        json.dumps({"source": "scipy.linalg.solve_continuous_are " + scipy.__version__, "cases": cases}, indent=1)
+        json.dumps(
+            {
+                "source": "scipy.linalg.solve_continuous_are "
+                + scipy.__version__
+                + ", refined by Newton-Kleinman steps",
+                "cases": cases,
+            },
+            indent=1,
+        )
         + "\n"
     )
 
@@ -89,7 +96,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     text = render()
     if args.check:
-        if not FIXTURE.is_file() or json.loads(FIXTURE.read_text())["cases"] != json.loads(text)["cases"]:
+        if not FIXTURE.is_file() or not crosscheck.same_fixture(
+            json.loads(FIXTURE.read_text())["cases"], json.loads(text)["cases"]
+        ):
             print(
                 f"stale: {FIXTURE.relative_to(ROOT)}; run python3 build-tools/casadi/riccati_fixture.py",
                 file=sys.stderr,

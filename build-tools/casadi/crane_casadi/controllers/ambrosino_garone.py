@@ -50,8 +50,9 @@ from typing import TYPE_CHECKING
 
 import casadi as ca
 import numpy as np
-import scipy.linalg
 from numpy.typing import NDArray
+
+from crane_casadi import care
 
 if TYPE_CHECKING:
     from crane_casadi.simulate import Context
@@ -112,7 +113,7 @@ def lqr_gain(ctx: Context) -> NDArray[np.float64]:
     A, B = ctx.linearization(dict(ctx.target))
     Q = np.diag([k[f"q_{c}"] for c in COORDINATES] + [k[f"q_{c}_dot"] for c in COORDINATES])
     R = np.diag([k[f"r_{c}"] for c in ACTUATED])
-    P = scipy.linalg.solve_continuous_are(A, B, Q, R)
+    P = care.solve(A, B, Q, R)
     K = np.linalg.solve(R, B.T @ P)
     closed = np.linalg.eigvals(A - B @ K)
     if not np.all(closed.real < 0):
