@@ -9,12 +9,10 @@
 //! - [`metrics`]: a trajectory in, the summary and the values of the paper's claims out;
 //! - [`report`]: a trajectory and its summary in, CSV, JSON and SVG plots out.
 //!
-//! [`discrete`] gives the model as a discrete-time system (an RK4 step and its Jacobians) for
-//! multiple shooting. The control laws of the papers are in [`laws`], one module per paper, behind the one
+//! The control laws of the papers are in [`laws`], one module per paper, behind the one
 //! [`controller::Controller`] trait; [`riccati`] solves the Riccati equation of the LQR designs.
 
 pub mod controller;
-pub mod discrete;
 pub mod integrate;
 pub mod laws;
 pub mod metrics;

@@ -37,11 +37,16 @@ pub fn csv(scenario: &Scenario, trajectory: &Trajectory) -> String {
 /// Points per line in a plot.
 const PLOTTED_POINTS: usize = 600;
 
-/// One panel of the plot: which series, in which unit.
-struct Panel {
-    title: String,
-    unit: String,
-    series: Vec<(String, Vec<f64>)>,
+/// One panel of a plot: which series, in which unit.
+pub struct Panel {
+    /// The panel's caption.
+    pub title: String,
+    /// The unit of its vertical axis.
+    pub unit: String,
+    /// (name, value at each time) of each line.
+    pub series: Vec<(String, Vec<f64>)>,
+    /// The panel's own times, where they are not the plot's (a staircase of held inputs).
+    pub times: Option<Vec<f64>>,
 }
 
 fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
@@ -84,6 +89,7 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
                 title: title.to_owned(),
                 unit: shown.to_owned(),
                 series,
+                times: None,
             });
         }
     }
@@ -98,6 +104,7 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
             title: "inputs".to_owned(),
             unit: "N or N m".to_owned(),
             series: inputs,
+            times: None,
         });
     }
     out
@@ -105,19 +112,28 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
 
 /// The plots of a run as one SVG document: one panel per group of signals, against time.
 pub fn svg(scenario: &Scenario, trajectory: &Trajectory) -> Result<String, String> {
-    let panels = panels(scenario, trajectory);
+    plot(
+        &scenario.title,
+        &trajectory.t,
+        &panels(scenario, trajectory),
+    )
+}
+
+/// `panels` over the times `t`, stacked in one SVG document under `title`.
+pub fn plot(title: &str, t: &[f64], panels: &[Panel]) -> Result<String, String> {
     let height = 260 * panels.len() as u32 + 40;
     let mut document = String::new();
     {
         let root = SVGBackend::with_string(&mut document, (900, height)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let root = root
-            .titled(&scenario.title, ("sans-serif", 16))
+            .titled(title, ("sans-serif", 16))
             .map_err(|e| e.to_string())?;
         let areas = root.split_evenly((panels.len(), 1));
-        let t_end = trajectory.t.last().copied().unwrap_or(1.0).max(1e-9);
-        for (area, panel) in areas.iter().zip(&panels) {
-            draw_panel(area, panel, &trajectory.t, t_end).map_err(|e| e.to_string())?;
+        let t_end = t.last().copied().unwrap_or(1.0).max(1e-9);
+        for (area, panel) in areas.iter().zip(panels) {
+            let t = panel.times.as_deref().unwrap_or(t);
+            draw_panel(area, panel, t, t_end).map_err(|e| e.to_string())?;
         }
         root.present().map_err(|e| e.to_string())?;
     }

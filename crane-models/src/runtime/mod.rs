@@ -1,6 +1,6 @@
 //! The runtime every generated model plugs into, one concern per file: the trait
 //! ([`LagrangianModel`]), its metadata, its errors, forward dynamics and its derivatives,
-//! the structured LDLᵀ factor of M, linearisation, and the type-erased view ([`Model`]);
+//! the structured LDLᵀ factor of M, linearisation, the state x = (q, q̇), and the type-erased view ([`Model`]);
 //! `codegen` holds what only generated code calls.
 
 mod codegen;
@@ -13,6 +13,7 @@ mod ldlt;
 mod linearization;
 mod model;
 mod results;
+mod state;
 
 pub use codegen::{lit, reciprocal_root_of_squares, root_of_squares, zeros};
 pub use derivatives::{ForceDerivatives, ForwardDynamicsDerivatives};
@@ -26,6 +27,7 @@ pub use ldlt::StructuredLdlt;
 pub use linearization::Linearization;
 pub use model::LagrangianModel;
 pub use results::{MassCoriolisForceGravity, MassCoriolisGravity, StateJacobians};
+pub use state::State;
 
 #[cfg(test)]
 mod tests {

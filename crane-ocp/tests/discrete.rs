@@ -3,7 +3,7 @@
 
 use crane_models::LagrangianModel;
 use crane_models::runtime::Interval;
-use crane_sim::discrete::rk4_step_jacobians;
+use crane_ocp::discrete::rk4_step_jacobians;
 use crane_sim::integrate::{State, rk4_step};
 use nalgebra::{DMatrix, DVector, SVector};
 

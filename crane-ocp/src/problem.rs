@@ -1,0 +1,779 @@
+//! Optimal-control problem files: in, the path and text of `ocp/<name>.toml`; out, a checked
+//! [`Problem`] (model, horizon, start, target, cost weights, bounds) or a [`Diagnostic`] naming
+//! file, line and column.
+//!
+//! The format is documented in `docs/optimal-control.md`. Every name is resolved against the
+//! model here, and the target is checked to be an equilibrium the inputs can hold, so a problem
+//! that reads cannot fail later for a reason the file shows.
+
+use crate::sqp::Hessian;
+use crane_diagnostics::{Diagnostic, Span};
+use crane_models::Model;
+use crane_models::equilibrium::holding_inputs;
+use crane_models::generated::MODELS;
+use indexmap::IndexMap;
+use serde::Deserialize;
+use std::ops::Range;
+use toml::Spanned;
+
+/// The time grid: a fixed final time cut into shooting intervals.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Horizon {
+    /// The final time, s.
+    pub duration: f64,
+    /// The number N of shooting intervals.
+    pub intervals: usize,
+    /// RK4 steps per interval.
+    pub substeps: usize,
+}
+
+impl Horizon {
+    /// The length of one interval, s.
+    pub fn interval(&self) -> f64 {
+        self.duration / self.intervals as f64
+    }
+}
+
+/// How the horizon ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Terminal {
+    /// Only the terminal weights act on x_N.
+    Free,
+    /// x_N = (q_target, 0): at rest at the target.
+    AtRest,
+}
+
+/// Weights of the quadratic cost, one per coordinate or input.
+///
+/// J = Σ_{k<N} h (Σᵢ q_i (q_ik − q*_i)² + qd_i q̇_ik² + Σⱼ u_j (u_jk − u*_j)²)
+///   + Σ_{0<k<N} Σⱼ u_rate_j (u_jk − u_j,k−1)² / h + Σᵢ terminal_q_i (q_iN − q*_i)² + terminal_qd_i q̇_iN².
+#[derive(Clone, Debug, PartialEq)]
+pub struct Weights {
+    /// On q − q*, per coordinate.
+    pub q: Vec<f64>,
+    /// On q̇, per coordinate.
+    pub qd: Vec<f64>,
+    /// On u − u*, per input.
+    pub u: Vec<f64>,
+    /// On the input's rate of change, per input.
+    pub u_rate: Vec<f64>,
+    /// On q_N − q*, per coordinate.
+    pub terminal_q: Vec<f64>,
+    /// On q̇_N, per coordinate.
+    pub terminal_qd: Vec<f64>,
+}
+
+/// A closed interval `[lower, upper]`; an unbounded side is infinite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bound {
+    /// The least value allowed.
+    pub lower: f64,
+    /// The greatest value allowed.
+    pub upper: f64,
+}
+
+impl Bound {
+    /// No bound.
+    pub const FREE: Bound = Bound {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+    };
+
+    /// The tighter of two bounds.
+    pub fn intersect(self, other: Bound) -> Bound {
+        Bound {
+            lower: self.lower.max(other.lower),
+            upper: self.upper.min(other.upper),
+        }
+    }
+
+    /// Whether `x` lies in the interval.
+    pub fn contains(&self, x: f64) -> bool {
+        self.lower <= x && x <= self.upper
+    }
+
+    /// `x` moved into the interval.
+    pub fn clamp(&self, x: f64) -> f64 {
+        x.max(self.lower).min(self.upper)
+    }
+}
+
+/// Bounds on the coordinates and velocities at nodes 1…N and on the inputs of every interval.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bounds {
+    /// Per coordinate: the file's bound within the model's domain.
+    pub q: Vec<Bound>,
+    /// Per coordinate.
+    pub qd: Vec<Bound>,
+    /// Per input: the file's bound, else the model's `[inputs]` min/max.
+    pub u: Vec<Bound>,
+}
+
+/// Settings of the SQP solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverSettings {
+    /// The most SQP iterations.
+    pub max_iterations: usize,
+    /// The KKT tolerance: stationarity, feasibility and complementarity, each scaled.
+    pub tolerance: f64,
+    /// The QP's Hessian.
+    pub hessian: Hessian,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings {
+            max_iterations: 200,
+            tolerance: 1e-8,
+            hessian: Hessian::GaussNewton,
+        }
+    }
+}
+
+/// A checked optimal-control problem.
+#[derive(Clone)]
+pub struct Problem {
+    /// The file as given.
+    pub path: String,
+    /// The file stem: the name of the outputs.
+    pub name: String,
+    /// One-line description.
+    pub title: String,
+    /// Where the setting comes from.
+    pub source: String,
+    /// The model.
+    pub model: &'static dyn Model,
+    /// Its parameters, defaults overridden by the file.
+    pub parameters: Vec<f64>,
+    /// The time grid.
+    pub horizon: Horizon,
+    /// x(0) = (q, q̇), 2n values.
+    pub initial: Vec<f64>,
+    /// The target q*, n values (q̇* = 0).
+    pub target: Vec<f64>,
+    /// The inputs u* that hold the target at rest.
+    pub target_inputs: Vec<f64>,
+    /// How the horizon ends.
+    pub terminal: Terminal,
+    /// The cost.
+    pub weights: Weights,
+    /// The bounds.
+    pub bounds: Bounds,
+    /// The solver's settings.
+    pub solver: SolverSettings,
+}
+
+impl std::fmt::Debug for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Problem")
+            .field("path", &self.path)
+            .field("model", &self.model.id())
+            .field("horizon", &self.horizon)
+            .field("terminal", &self.terminal)
+            .finish_non_exhaustive()
+    }
+}
+
+type Table = IndexMap<Spanned<String>, Spanned<f64>>;
+type BoundTable = IndexMap<Spanned<String>, Spanned<Vec<Spanned<f64>>>>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProblem {
+    title: Spanned<String>,
+    model: Spanned<String>,
+    source: Spanned<String>,
+    #[serde(default)]
+    parameters: Table,
+    horizon: Spanned<RawHorizon>,
+    #[serde(default)]
+    initial: RawState,
+    #[serde(default)]
+    target: RawTarget,
+    terminal: Option<RawTerminal>,
+    cost: Spanned<RawCost>,
+    #[serde(default)]
+    bounds: RawBounds,
+    #[serde(default)]
+    solver: RawSolver,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawHorizon {
+    duration: Spanned<f64>,
+    intervals: Spanned<i64>,
+    substeps: Option<Spanned<i64>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawState {
+    #[serde(default)]
+    q: Table,
+    #[serde(default)]
+    qd: Table,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawTarget {
+    #[serde(default)]
+    q: Table,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTerminal {
+    at_rest: Spanned<bool>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCost {
+    #[serde(default)]
+    q: Table,
+    #[serde(default)]
+    qd: Table,
+    #[serde(default)]
+    u: Table,
+    #[serde(default)]
+    u_rate: Table,
+    #[serde(default)]
+    terminal_q: Table,
+    #[serde(default)]
+    terminal_qd: Table,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawBounds {
+    #[serde(default)]
+    q: BoundTable,
+    #[serde(default)]
+    qd: BoundTable,
+    #[serde(default)]
+    u: BoundTable,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawSolver {
+    max_iterations: Option<Spanned<i64>>,
+    tolerance: Option<Spanned<f64>>,
+    hessian: Option<Spanned<String>>,
+}
+
+/// The most shooting intervals: far beyond any horizon here (a real-time controller uses tens),
+/// small enough that a typo cannot ask for gigabytes of Jacobians.
+pub const MAX_INTERVALS: i64 = 10_000;
+/// The most RK4 steps per interval.
+pub const MAX_SUBSTEPS: i64 = 100;
+/// The most SQP iterations a file may ask for.
+pub const MAX_ITERATIONS: i64 = 10_000;
+
+struct Reader<'a> {
+    path: &'a str,
+    text: &'a str,
+}
+
+impl Reader<'_> {
+    fn err(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(
+            self.path,
+            self.text,
+            Span::new(span.start, span.end),
+            message,
+        )
+    }
+
+    fn finite(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
+        let v = *value.get_ref();
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.err(
+                value.span(),
+                format!("{what} must be a finite number, not {v}"),
+            ))
+        }
+    }
+
+    fn positive(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
+        let v = self.finite(value, what)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(value.span(), format!("{what} must be positive, not {v}")))
+        }
+    }
+
+    fn count(&self, value: &Spanned<i64>, what: &str, most: i64) -> Result<usize, Diagnostic> {
+        let v = *value.get_ref();
+        if (1..=most).contains(&v) {
+            Ok(v as usize)
+        } else {
+            Err(self.err(
+                value.span(),
+                format!("{what} must be a whole number from 1 to {most}, not {v}"),
+            ))
+        }
+    }
+
+    fn text(&self, value: &Spanned<String>, what: &str) -> Result<String, Diagnostic> {
+        let v = value.get_ref().trim();
+        if v.is_empty() {
+            Err(self.err(value.span(), format!("{what} must not be empty")))
+        } else {
+            Ok(v.to_owned())
+        }
+    }
+
+    fn index_of(
+        &self,
+        key: &Spanned<String>,
+        names: &[&str],
+        what: &str,
+    ) -> Result<usize, Diagnostic> {
+        let name = key.get_ref();
+        names.iter().position(|n| n == name).ok_or_else(|| {
+            let hint = crane_diagnostics::closest(name, names.iter().copied(), 2)
+                .map(|c| format!("; did you mean `{c}`?"))
+                .unwrap_or_default();
+            self.err(
+                key.span(),
+                format!(
+                    "`{name}` is not {what}; expected one of: {}{hint}",
+                    names.join(", ")
+                ),
+            )
+        })
+    }
+
+    /// Values per name over `names`, starting from `base`.
+    fn values(
+        &self,
+        table: &Table,
+        names: &[&str],
+        what: &str,
+        base: Vec<f64>,
+    ) -> Result<Vec<f64>, Diagnostic> {
+        let mut values = base;
+        for (key, value) in table {
+            let i = self.index_of(key, names, what)?;
+            values[i] = self.finite(value, &format!("`{}`", key.get_ref()))?;
+        }
+        Ok(values)
+    }
+
+    /// Non-negative weights per name over `names`, zero where not given.
+    fn weights(&self, table: &Table, names: &[&str], what: &str) -> Result<Vec<f64>, Diagnostic> {
+        let weights = self.values(table, names, what, vec![0.0; names.len()])?;
+        for (key, value) in table {
+            if *value.get_ref() < 0.0 {
+                return Err(self.err(
+                    value.span(),
+                    format!(
+                        "the weight on `{}` must not be negative: a negative weight rewards the error it should penalise",
+                        key.get_ref()
+                    ),
+                ));
+            }
+        }
+        Ok(weights)
+    }
+
+    /// `[lower, upper]` per name over `names`, intersected with `base`.
+    fn bounds(
+        &self,
+        table: &BoundTable,
+        names: &[&str],
+        what: &str,
+        base: Vec<Bound>,
+    ) -> Result<Vec<Bound>, Diagnostic> {
+        let mut bounds = base;
+        for (key, value) in table {
+            let i = self.index_of(key, names, what)?;
+            let pair = value.get_ref();
+            let [lower, upper] = pair.as_slice() else {
+                return Err(self.err(
+                    value.span(),
+                    format!(
+                        "the bound on `{}` must be [lower, upper], two numbers",
+                        key.get_ref()
+                    ),
+                ));
+            };
+            let read = |v: &Spanned<f64>| -> Result<f64, Diagnostic> {
+                let x = *v.get_ref();
+                if x.is_nan() {
+                    Err(self.err(v.span(), "a bound must be a number, not nan"))
+                } else {
+                    Ok(x)
+                }
+            };
+            let bound = Bound {
+                lower: read(lower)?,
+                upper: read(upper)?,
+            };
+            if bound.lower > bound.upper {
+                return Err(self.err(
+                    value.span(),
+                    format!(
+                        "the bound on `{}` is empty: lower {} exceeds upper {}",
+                        key.get_ref(),
+                        bound.lower,
+                        bound.upper
+                    ),
+                ));
+            }
+            let within = bounds[i].intersect(bound);
+            if within.lower > within.upper {
+                return Err(self.err(
+                    value.span(),
+                    format!(
+                        "the bound on `{}` lies outside its domain {}",
+                        key.get_ref(),
+                        describe(bounds[i])
+                    ),
+                ));
+            }
+            bounds[i] = within;
+        }
+        Ok(bounds)
+    }
+}
+
+fn describe(bound: Bound) -> String {
+    format!("[{}, {}]", bound.lower, bound.upper)
+}
+
+/// A closed interval strictly inside a model's domain: an open end moves in by 1e-6 of its
+/// size (at least 1e-6), so that no node is asked to sit where the model is undefined.
+fn domain_bound(domain: &crane_models::runtime::Interval) -> Bound {
+    let inset = |end: f64| 1e-6 * end.abs().max(1.0);
+    Bound {
+        lower: match domain.lower {
+            Some(lo) if domain.lower_inclusive => lo,
+            Some(lo) => lo + inset(lo),
+            None => f64::NEG_INFINITY,
+        },
+        upper: match domain.upper {
+            Some(hi) if domain.upper_inclusive => hi,
+            Some(hi) => hi - inset(hi),
+            None => f64::INFINITY,
+        },
+    }
+}
+
+/// Reads the problem file `path` (shown as given) with contents `text`.
+pub fn parse_problem(path: &str, text: &str) -> Result<Problem, Diagnostic> {
+    let r = Reader { path, text };
+    let raw: RawProblem = toml::from_str(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        r.err(span, e.message().to_owned())
+    })?;
+    let model = read_model(&r, &raw.model)?;
+    let coordinates: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
+    let inputs: Vec<&str> = model.inputs().iter().map(|i| i.name).collect();
+    let parameters = model
+        .parameters()
+        .iter()
+        .map(|p| p.name)
+        .collect::<Vec<_>>();
+    let defaults = model.parameters().iter().map(|p| p.default).collect();
+    let parameters = r.values(
+        &raw.parameters,
+        &parameters,
+        "a parameter of the model",
+        defaults,
+    )?;
+    let horizon = read_horizon(&r, &raw.horizon)?;
+    let n = coordinates.len();
+    let what = "a coordinate of the model";
+    let q0 = r.values(&raw.initial.q, &coordinates, what, vec![0.0; n])?;
+    let qd0 = r.values(&raw.initial.qd, &coordinates, what, vec![0.0; n])?;
+    check_in_domain(&r, model, &raw.initial.q, &q0, "the initial state")?;
+    let target = r.values(&raw.target.q, &coordinates, what, vec![0.0; n])?;
+    check_in_domain(&r, model, &raw.target.q, &target, "the target")?;
+    let terminal = match &raw.terminal {
+        Some(t) if *t.at_rest.get_ref() => Terminal::AtRest,
+        _ => Terminal::Free,
+    };
+    let target_inputs = read_target_inputs(&r, model, &parameters, &target, &raw)?;
+    let weights = read_weights(&r, &raw.cost, &coordinates, &inputs)?;
+    let bounds = read_bounds(&r, model, &raw.bounds, &coordinates, &inputs)?;
+    if terminal == Terminal::AtRest {
+        check_target_within_bounds(&r, &raw, &coordinates, &target, &bounds)?;
+    }
+    let solver = read_solver(&r, &raw.solver)?;
+    let name = std::path::Path::new(path)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "ocp".to_owned());
+    Ok(Problem {
+        path: path.to_owned(),
+        name,
+        title: r.text(&raw.title, "the title")?,
+        source: r.text(&raw.source, "the source")?,
+        model,
+        parameters,
+        horizon,
+        initial: q0.into_iter().chain(qd0).collect(),
+        target,
+        target_inputs,
+        terminal,
+        weights,
+        bounds,
+        solver,
+    })
+}
+
+fn read_model(r: &Reader, name: &Spanned<String>) -> Result<&'static dyn Model, Diagnostic> {
+    let ids: Vec<&str> = MODELS.iter().map(|m| m.id()).collect();
+    let i = r.index_of(name, &ids, "a model in models/")?;
+    let model = MODELS[i];
+    if model.inputs().is_empty() {
+        return Err(r.err(
+            name.span(),
+            format!(
+                "`{}` has no inputs: there is nothing to optimise; give it [inputs] or `actuated = true` coordinates",
+                model.id()
+            ),
+        ));
+    }
+    Ok(model)
+}
+
+fn read_horizon(r: &Reader, horizon: &Spanned<RawHorizon>) -> Result<Horizon, Diagnostic> {
+    let raw = horizon.get_ref();
+    let duration = r.positive(&raw.duration, "the duration")?;
+    let intervals = r.count(&raw.intervals, "the number of intervals", MAX_INTERVALS)?;
+    let substeps = match &raw.substeps {
+        Some(s) => r.count(s, "the number of RK4 steps per interval", MAX_SUBSTEPS)?,
+        None => 1,
+    };
+    Ok(Horizon {
+        duration,
+        intervals,
+        substeps,
+    })
+}
+
+/// Every coordinate the table gives lies in its domain.
+fn check_in_domain(
+    r: &Reader,
+    model: &dyn Model,
+    table: &Table,
+    values: &[f64],
+    what: &str,
+) -> Result<(), Diagnostic> {
+    for (key, _) in table {
+        let names: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
+        let i = r.index_of(key, &names, "a coordinate of the model")?;
+        let info = &model.coordinates()[i];
+        if !info.domain.contains(values[i]) {
+            return Err(r.err(
+                key.span(),
+                format!(
+                    "{} = {} is outside its domain {} ({what})",
+                    info.name, values[i], info.domain.text
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// u* holding the target at rest; an error when at rest is required and nothing holds it.
+fn read_target_inputs(
+    r: &Reader,
+    model: &dyn Model,
+    parameters: &[f64],
+    target: &[f64],
+    raw: &RawProblem,
+) -> Result<Vec<f64>, Diagnostic> {
+    let n = target.len();
+    let span = raw
+        .target
+        .q
+        .keys()
+        .next()
+        .map_or(raw.model.span(), |k| k.span());
+    let held = holding_inputs(model, parameters, target, &vec![0.0; n])
+        .map_err(|e| r.err(span.clone(), format!("the target cannot be evaluated: {e}")))?;
+    let at_rest = raw.terminal.as_ref().is_some_and(|t| *t.at_rest.get_ref());
+    if at_rest && !held.unheld.is_empty() {
+        let names: Vec<String> = held
+            .unheld
+            .iter()
+            .map(|&i| format!("{} ({:.3e})", model.coordinates()[i].name, held.residual[i]))
+            .collect();
+        return Err(r.err(
+            span,
+            format!(
+                "the target is not an equilibrium the inputs can hold, so `at_rest = true` cannot be met: the best inputs leave a generalized force on {}",
+                names.join(", ")
+            ),
+        ));
+    }
+    Ok(held.inputs)
+}
+
+fn read_weights(
+    r: &Reader,
+    cost: &Spanned<RawCost>,
+    coordinates: &[&str],
+    inputs: &[&str],
+) -> Result<Weights, Diagnostic> {
+    let c = cost.get_ref();
+    let on_q = "a coordinate of the model";
+    let on_u = "an input of the model";
+    let weights = Weights {
+        q: r.weights(&c.q, coordinates, on_q)?,
+        qd: r.weights(&c.qd, coordinates, on_q)?,
+        u: r.weights(&c.u, inputs, on_u)?,
+        u_rate: r.weights(&c.u_rate, inputs, on_u)?,
+        terminal_q: r.weights(&c.terminal_q, coordinates, on_q)?,
+        terminal_qd: r.weights(&c.terminal_qd, coordinates, on_q)?,
+    };
+    // every input must cost something, or the Gauss-Newton Hessian has no curvature along it
+    // and the optimum need not be unique
+    if let Some(j) = (0..inputs.len()).find(|&j| weights.u[j] == 0.0 && weights.u_rate[j] == 0.0) {
+        return Err(r.err(
+            cost.span(),
+            format!(
+                "input `{}` has neither a `u` nor a `u_rate` weight: give it a positive weight, or its optimum is not unique",
+                inputs[j]
+            ),
+        ));
+    }
+    Ok(weights)
+}
+
+fn read_bounds(
+    r: &Reader,
+    model: &dyn Model,
+    raw: &RawBounds,
+    coordinates: &[&str],
+    inputs: &[&str],
+) -> Result<Bounds, Diagnostic> {
+    let domains = model
+        .coordinates()
+        .iter()
+        .map(|c| domain_bound(&c.domain))
+        .collect();
+    let input_limits = model
+        .inputs()
+        .iter()
+        .map(|i| Bound {
+            lower: i.min.unwrap_or(f64::NEG_INFINITY),
+            upper: i.max.unwrap_or(f64::INFINITY),
+        })
+        .collect();
+    let on_q = "a coordinate of the model";
+    Ok(Bounds {
+        q: r.bounds(&raw.q, coordinates, on_q, domains)?,
+        qd: r.bounds(
+            &raw.qd,
+            coordinates,
+            on_q,
+            vec![Bound::FREE; coordinates.len()],
+        )?,
+        u: r.bounds(&raw.u, inputs, "an input of the model", input_limits)?,
+    })
+}
+
+/// At rest at the target needs the target and its holding inputs within the bounds.
+fn check_target_within_bounds(
+    r: &Reader,
+    raw: &RawProblem,
+    coordinates: &[&str],
+    target: &[f64],
+    bounds: &Bounds,
+) -> Result<(), Diagnostic> {
+    for (i, (x, bound)) in target.iter().zip(&bounds.q).enumerate() {
+        if !bound.contains(*x) {
+            let span = raw
+                .bounds
+                .q
+                .iter()
+                .find(|(k, _)| k.get_ref() == coordinates[i])
+                .map_or(raw.model.span(), |(_, v)| v.span());
+            return Err(r.err(
+                span,
+                format!(
+                    "the target {} = {x} lies outside its bound {}, so it cannot be reached at rest",
+                    coordinates[i],
+                    describe(*bound)
+                ),
+            ));
+        }
+    }
+    if let Some(i) = bounds.qd.iter().position(|b| !b.contains(0.0)) {
+        return Err(r.err(
+            raw.model.span(),
+            format!(
+                "the velocity bound on {} excludes 0, so the crane cannot come to rest",
+                coordinates[i]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn read_solver(r: &Reader, raw: &RawSolver) -> Result<SolverSettings, Diagnostic> {
+    let mut settings = SolverSettings::default();
+    if let Some(m) = &raw.max_iterations {
+        settings.max_iterations = r.count(m, "max_iterations", MAX_ITERATIONS)?;
+    }
+    if let Some(t) = &raw.tolerance {
+        let tolerance = r.positive(t, "the tolerance")?;
+        if !(1e-14..=1e-2).contains(&tolerance) {
+            return Err(r.err(
+                t.span(),
+                format!("the tolerance must lie in [1e-14, 1e-2], not {tolerance}"),
+            ));
+        }
+        settings.tolerance = tolerance;
+    }
+    if let Some(h) = &raw.hessian {
+        settings.hessian = match h.get_ref().as_str() {
+            "exact" => Hessian::Exact,
+            "gauss-newton" => Hessian::GaussNewton,
+            other => {
+                return Err(r.err(
+                    h.span(),
+                    format!("`{other}` is not a Hessian; expected one of: gauss-newton, exact"),
+                ));
+            }
+        };
+    }
+    Ok(settings)
+}
+
+/// The largest problem file read: a problem is a few kilobytes.
+pub const MAX_PROBLEM_BYTES: u64 = 1 << 20;
+
+/// Reads the problem file at `path`: a regular file of at most [`MAX_PROBLEM_BYTES`].
+pub fn read_problem(path: &std::path::Path) -> Result<Problem, String> {
+    use std::io::Read;
+    let shown = path.display().to_string();
+    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
+    if !metadata.is_file() {
+        return Err(format!(
+            "{shown}: not a regular file; a problem is a TOML file (docs/optimal-control.md)"
+        ));
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|file| file.take(MAX_PROBLEM_BYTES + 1).read_to_string(&mut text))
+        .map_err(|e| format!("{shown}: {e}"))?;
+    if text.len() as u64 > MAX_PROBLEM_BYTES {
+        return Err(format!(
+            "{shown}: larger than {} KiB; a problem file is a few kilobytes",
+            MAX_PROBLEM_BYTES >> 10
+        ));
+    }
+    parse_problem(&shown, &text.replace("\r\n", "\n")).map_err(|d| d.to_string())
+}
