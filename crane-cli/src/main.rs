@@ -8,6 +8,8 @@
 //!   about an equilibrium (found, deflected if need be) or any state as JSON;
 //! - `crane simulate SCENARIO... [--out DIR]` runs scenario files and writes each trajectory
 //!   (CSV), summary (JSON) and plots (SVG);
+//! - `crane optimize PROBLEM [--out DIR]` solves an optimal-control problem file and writes
+//!   the optimal trajectory (CSV), its summary (JSON) and plots (SVG);
 //! - `crane laws` lists the control laws scenarios can name.
 //!
 //! A bad argument or a result that is not finite goes to stderr with exit status 2; a
@@ -25,8 +27,8 @@ use std::process::ExitCode;
 #[command(
     name = "crane",
     version,
-    about = "Evaluate, linearise, describe and simulate the generated Euler–Lagrange crane models",
-    long_about = "Evaluate, linearise, describe and simulate the generated Euler–Lagrange crane models.\n\n\
+    about = "Evaluate, linearise, describe, simulate and optimise the generated Euler–Lagrange crane models",
+    long_about = "Evaluate, linearise, describe, simulate and optimise the generated Euler–Lagrange crane models.\n\n\
         Each model obeys M(q) q̈ + C(q, q̇) q̇ + G(q) = B(q) u + Q(q, q̇) − ∂D/∂q̇; its \
         parameters default to the values of its source (see `crane show MODEL`). Results are \
         JSON on stdout; errors go to stderr with exit status 2.",
@@ -53,6 +55,9 @@ enum Command {
     /// Run scenario files: trajectory as CSV, summary as JSON, plots as SVG
     #[command(long_about = commands::simulate::ABOUT)]
     Simulate(commands::simulate::Args),
+    /// Solve an optimal-control problem: trajectory as CSV, summary as JSON, plots as SVG
+    #[command(long_about = commands::optimize::ABOUT)]
+    Optimize(commands::optimize::Args),
     /// List the control laws: name, model, gains and source
     Laws,
 }
@@ -98,6 +103,7 @@ fn main() -> ExitCode {
         Command::Eval(a) => commands::eval::run(&a),
         Command::Linearize(a) => commands::linearize::run(&a),
         Command::Simulate(a) => commands::simulate::run(&a),
+        Command::Optimize(a) => commands::optimize::run(&a),
         Command::Laws => commands::laws::run(),
     };
     match result {

@@ -50,6 +50,7 @@ fn help_describes_every_command() {
             "eval       Print M, C, G, Mdot",
             "linearize  Print A, B and the controllability rank",
             "simulate   Run scenario files",
+            "optimize   Solve an optimal-control problem",
             "laws       List the control laws",
         ] {
             assert!(
@@ -1181,5 +1182,123 @@ fn only_regular_files_are_read_as_scenarios() {
             out.to_str().unwrap(),
         ]);
         assert!(run.fails().contains("not a regular file"), "{}", run.stderr);
+    }
+}
+
+// optimize
+
+#[test]
+fn optimize_writes_the_optimal_trajectory_summary_and_plot() {
+    let out = scratch("optimize");
+    let problem = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../ocp/overhead_crane_3d_laus_move.toml"
+    );
+    let run = crane(&["optimize", problem, "--out", out.to_str().unwrap()]);
+    assert_eq!(run.ok().lines().count(), 3, "{}", run.stdout);
+    let csv = std::fs::read_to_string(out.join("overhead_crane_3d_laus_move.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,x,y,alpha,beta,x_dot,y_dot,alpha_dot,beta_dot,u.x,u.y"
+    );
+    // one row per node: 40 intervals
+    assert_eq!(lines.clone().count(), 41);
+    let last: Vec<f64> = lines
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    // at rest at the target at t = 8 s
+    for (found, expected) in last[..9]
+        .iter()
+        .zip([8.0, 10.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    {
+        assert!((found - expected).abs() <= 1e-8, "{last:?}");
+    }
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("overhead_crane_3d_laus_move.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(summary["status"], "Converged");
+    assert_eq!(summary["converged"], true);
+    assert!(summary["kkt"]["stationarity"].as_f64().unwrap() < 1e-7);
+    assert!(summary["peak_abs_u"]["x"].as_f64().unwrap() <= 500.0 + 1e-9);
+    let svg = std::fs::read_to_string(out.join("overhead_crane_3d_laus_move.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("inputs (held over each interval)"));
+}
+
+#[test]
+fn optimize_refuses_a_bad_file_with_its_line_and_column() {
+    let out = scratch("optimize-bad");
+    let file = out.join("bad.toml");
+    std::fs::write(
+        &file,
+        "title = \"t\"\nmodel = \"overhead_crane_3d\"\nsource = \"s\"\n[horizon]\nduration = 5.0\nintervals = 10\n[cost]\nu = { x = 1.0, y = 1.0 }\nq = { alpah = 1.0 }\n",
+    )
+    .unwrap();
+    let run = crane(&[
+        "optimize",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = run.fails();
+    assert!(
+        stderr.contains("bad.toml:9:7: error: `alpah` is not a coordinate of the model")
+            && stderr.contains("did you mean `alpha`?"),
+        "{stderr}"
+    );
+    assert!(!out.join("bad.csv").exists());
+}
+
+#[test]
+fn optimize_never_writes_over_its_problem_file() {
+    let out = scratch("optimize-same");
+    let file = out.join("move.json");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../ocp/overhead_crane_3d_laus_move.toml"
+    ))
+    .unwrap();
+    // a problem file named like one of the outputs, in the output directory
+    std::fs::write(&file, &text).unwrap();
+    let run = crane(&[
+        "optimize",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.fails().contains("is the problem file"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+}
+
+#[test]
+fn a_closed_stdout_ends_simulate_and_optimize_without_a_panic() {
+    for (command, file) in [
+        (
+            "simulate",
+            "/../scenarios/simple_pendulum_egeland_open_loop.toml",
+        ),
+        ("optimize", "/../ocp/overhead_crane_3d_laus_move.toml"),
+    ] {
+        let out = scratch(&format!("closed-{command}"));
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let path = format!("{}{file}", env!("CARGO_MANIFEST_DIR"));
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_crane"))
+            .args([command, path.as_str(), "--out", out.to_str().unwrap()])
+            .stdout(writer)
+            .stderr(std::process::Stdio::piped())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!stderr.contains("panicked"), "{command}: {stderr}");
+        assert_eq!(output.status.code(), Some(0), "{command}: {stderr}");
     }
 }

@@ -19,6 +19,7 @@ const COMMANDS: &[&str] = &[
     "eval",
     "linearize",
     "simulate",
+    "optimize",
     "laws",
     "help",
     "bogus",

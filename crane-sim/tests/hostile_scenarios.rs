@@ -5,7 +5,7 @@
 //! syntax, unknown names, deep nesting).
 
 use crane_sim::scenario::parse_scenario;
-use crane_tests::sampling::Uniform;
+use crane_tests::sampling::{Uniform, mutate};
 
 const INSERTS: &[&str] = &[
     "1e308",
@@ -42,37 +42,6 @@ const INSERTS: &[&str] = &[
     "\n[target]\nq = { x = 1e300 }\n",
     "\n[[disturbance]]\ncoordinate = \"x\"\nstart = 0\nend = 1e300\nvalue = 1e300\n",
 ];
-
-fn mutate(rng: &mut Uniform, text: &str) -> String {
-    let mut out = text.to_owned();
-    for _ in 0..1 + rng.below(3) {
-        let mut at = rng.below(out.len() + 1);
-        while !out.is_char_boundary(at) {
-            at -= 1;
-        }
-        match rng.below(3) {
-            0 => out.insert_str(at, INSERTS[rng.below(INSERTS.len())]),
-            1 => {
-                let mut end = (at + 1 + rng.below(12)).min(out.len());
-                while !out.is_char_boundary(end) {
-                    end += 1;
-                }
-                out.replace_range(at..end, "");
-            }
-            _ => {
-                // replace a number with a hostile one
-                let numbers: Vec<usize> = out.match_indices(" = ").map(|(i, _)| i + 3).collect();
-                if let Some(&start) = numbers.get(rng.below(numbers.len().max(1))) {
-                    let end = out[start..]
-                        .find(['\n', ',', '}'])
-                        .map_or(out.len(), |e| start + e);
-                    out.replace_range(start..end, INSERTS[rng.below(10)]);
-                }
-            }
-        }
-    }
-    out
-}
 
 /// Every shipped scenario file, whatever is in `scenarios/`.
 fn shipped() -> Vec<String> {
@@ -113,7 +82,7 @@ fn mutated_scenario_files_are_read_or_refused_never_a_panic() {
     assert!(!bases.is_empty());
     for case in 0..3000 {
         let base = &bases[case % bases.len()];
-        let text = mutate(&mut rng, base);
+        let text = mutate(&mut rng, base, INSERTS);
         let outcome =
             std::panic::catch_unwind(|| match parse_scenario("scenarios/mutated.toml", &text) {
                 Ok(scenario) => {

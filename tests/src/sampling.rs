@@ -57,3 +57,36 @@ impl Uniform {
         (self.0 % n as u64) as usize
     }
 }
+
+/// `text` with one to three random edits: an insertion of one of `inserts`, a deletion of up
+/// to 12 characters, or the value after a ` = ` replaced by one of the first ten `inserts`
+/// (put the hostile numbers there). For fuzzing files a user writes.
+pub fn mutate(rng: &mut Uniform, text: &str, inserts: &[&str]) -> String {
+    let mut out = text.to_owned();
+    for _ in 0..1 + rng.below(3) {
+        let mut at = rng.below(out.len() + 1);
+        while !out.is_char_boundary(at) {
+            at -= 1;
+        }
+        match rng.below(3) {
+            0 => out.insert_str(at, inserts[rng.below(inserts.len())]),
+            1 => {
+                let mut end = (at + 1 + rng.below(12)).min(out.len());
+                while !out.is_char_boundary(end) {
+                    end += 1;
+                }
+                out.replace_range(at..end, "");
+            }
+            _ => {
+                let values: Vec<usize> = out.match_indices(" = ").map(|(i, _)| i + 3).collect();
+                if let Some(&start) = values.get(rng.below(values.len().max(1))) {
+                    let end = out[start..]
+                        .find(['\n', ',', '}'])
+                        .map_or(out.len(), |e| start + e);
+                    out.replace_range(start..end, inserts[rng.below(inserts.len().min(10))]);
+                }
+            }
+        }
+    }
+    out
+}

@@ -4,5 +4,6 @@ pub mod eval;
 pub mod laws;
 pub mod linearize;
 pub mod list;
+pub mod optimize;
 pub mod show;
 pub mod simulate;

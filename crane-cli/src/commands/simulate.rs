@@ -59,7 +59,7 @@ pub fn run(args: &Args) -> Result<(), Error> {
     if let Some(file) = &args.markdown {
         let text = crane_sim::report::markdown_document(&sections);
         std::fs::write(file, text).map_err(|e| format!("{}: {e}", file.display()))?;
-        println!("{}", file.display());
+        crate::output::print_text(&format!("{}\n", file.display()))?;
     }
     if ended_early {
         return Err(Error::reported(1));
@@ -167,7 +167,7 @@ fn run_one(scenario: &Scenario, out: &Path, image_dir: &str) -> Result<(String, 
     bar.finish_and_clear();
     let summary = crane_sim::metrics::summary(scenario, &trajectory);
     for file in crane_sim::report::write_all(out, scenario, &trajectory, &summary)? {
-        println!("{}", file.display());
+        crate::output::print_text(&format!("{}\n", file.display()))?;
     }
     if let Err(error) = &trajectory.ending {
         eprintln!("error: {}: the run ended early {error}", scenario.path);
