@@ -148,8 +148,7 @@ fn a_target_that_no_input_holds_is_refused_when_the_move_must_end_at_rest() {
     // the cable angle alpha is not actuated: the crane cannot hold it at 0.3 rad
     let text = BASE.replacen("q = { x = 1.0 }", "q = { x = 1.0, alpha = 0.3 }", 1);
     let error = crane_ocp::parse_problem("ocp/bad.toml", &text)
-        .err()
-        .expect("refused")
+        .expect_err("refused")
         .to_string();
     assert!(
         error.contains("not an equilibrium the inputs can hold") && error.contains("alpha"),
