@@ -10,7 +10,7 @@ from pathlib import Path
 from crane_casadi import simulate
 
 HERE = Path(__file__).resolve().parents[1]  # build-tools/casadi
-LAUNCHERS = ("crosscheck", "simulate", "riccati_fixture", "bench", "dynamics_c")
+LAUNCHERS = ("crosscheck", "simulate", "riccati_fixture", "bench", "dynamics_c", "optimize")
 
 
 class Launchers(unittest.TestCase):
