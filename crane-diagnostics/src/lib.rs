@@ -1,8 +1,10 @@
 //! Errors in an input file (a model file, a scenario file): where (file, line, column) and
 //! what is wrong, shown with the line and a caret under the offending text; and the
 //! "did you mean" hints they carry. In: a file's text and a byte span; out: a
-//! [`Diagnostic`]. Shared by the model pipeline and the scenario reader, so both report
-//! alike.
+//! [`Diagnostic`]. Shared by the model pipeline and the readers of scenario and problem
+//! files, so all report alike; [`fields`] holds the checks those readers make of a value.
+
+pub mod fields;
 
 use std::fmt;
 

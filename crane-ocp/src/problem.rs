@@ -7,13 +7,13 @@
 //! that reads cannot fail later for a reason the file shows.
 
 use crate::sqp::Hessian;
-use crane_diagnostics::{Diagnostic, Span};
+use crane_diagnostics::Diagnostic;
+use crane_diagnostics::fields::{Fields, Table};
 use crane_models::Model;
 use crane_models::equilibrium::holding_inputs;
 use crane_models::generated::MODELS;
 use indexmap::IndexMap;
 use serde::Deserialize;
-use std::ops::Range;
 use toml::Spanned;
 
 /// The time grid: a fixed final time cut into shooting intervals.
@@ -174,7 +174,6 @@ impl std::fmt::Debug for Problem {
     }
 }
 
-type Table = IndexMap<Spanned<String>, Spanned<f64>>;
 type BoundTable = IndexMap<Spanned<String>, Spanned<Vec<Spanned<f64>>>>;
 
 #[derive(Deserialize)]
@@ -273,41 +272,17 @@ pub const MAX_SUBSTEPS: i64 = 100;
 pub const MAX_ITERATIONS: i64 = 10_000;
 
 struct Reader<'a> {
-    path: &'a str,
-    text: &'a str,
+    fields: Fields<'a>,
+}
+
+impl<'a> std::ops::Deref for Reader<'a> {
+    type Target = Fields<'a>;
+    fn deref(&self) -> &Fields<'a> {
+        &self.fields
+    }
 }
 
 impl Reader<'_> {
-    fn err(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
-        Diagnostic::at(
-            self.path,
-            self.text,
-            Span::new(span.start, span.end),
-            message,
-        )
-    }
-
-    fn finite(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
-        let v = *value.get_ref();
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.err(
-                value.span(),
-                format!("{what} must be a finite number, not {v}"),
-            ))
-        }
-    }
-
-    fn positive(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
-        let v = self.finite(value, what)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(value.span(), format!("{what} must be positive, not {v}")))
-        }
-    }
-
     fn count(&self, value: &Spanned<i64>, what: &str, most: i64) -> Result<usize, Diagnostic> {
         let v = *value.get_ref();
         if (1..=most).contains(&v) {
@@ -318,52 +293,6 @@ impl Reader<'_> {
                 format!("{what} must be a whole number from 1 to {most}, not {v}"),
             ))
         }
-    }
-
-    fn text(&self, value: &Spanned<String>, what: &str) -> Result<String, Diagnostic> {
-        let v = value.get_ref().trim();
-        if v.is_empty() {
-            Err(self.err(value.span(), format!("{what} must not be empty")))
-        } else {
-            Ok(v.to_owned())
-        }
-    }
-
-    fn index_of(
-        &self,
-        key: &Spanned<String>,
-        names: &[&str],
-        what: &str,
-    ) -> Result<usize, Diagnostic> {
-        let name = key.get_ref();
-        names.iter().position(|n| n == name).ok_or_else(|| {
-            let hint = crane_diagnostics::closest(name, names.iter().copied(), 2)
-                .map(|c| format!("; did you mean `{c}`?"))
-                .unwrap_or_default();
-            self.err(
-                key.span(),
-                format!(
-                    "`{name}` is not {what}; expected one of: {}{hint}",
-                    names.join(", ")
-                ),
-            )
-        })
-    }
-
-    /// Values per name over `names`, starting from `base`.
-    fn values(
-        &self,
-        table: &Table,
-        names: &[&str],
-        what: &str,
-        base: Vec<f64>,
-    ) -> Result<Vec<f64>, Diagnostic> {
-        let mut values = base;
-        for (key, value) in table {
-            let i = self.index_of(key, names, what)?;
-            values[i] = self.finite(value, &format!("`{}`", key.get_ref()))?;
-        }
-        Ok(values)
     }
 
     /// Non-negative weights per name over `names`, zero where not given.
@@ -468,7 +397,9 @@ fn domain_bound(domain: &crane_models::runtime::Interval) -> Bound {
 
 /// Reads the problem file `path` (shown as given) with contents `text`.
 pub fn parse_problem(path: &str, text: &str) -> Result<Problem, Diagnostic> {
-    let r = Reader { path, text };
+    let r = Reader {
+        fields: Fields::new(path, text),
+    };
     let raw: RawProblem = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         r.err(span, e.message().to_owned())

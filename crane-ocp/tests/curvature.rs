@@ -2,33 +2,20 @@
 //! its exact Jacobian (μᵀ ∂F/∂z), which the RK4 step Jacobian test checks against the step.
 
 use crane_models::LagrangianModel;
-use crane_models::runtime::{Interval, State};
+use crane_models::runtime::State;
 use crane_ocp::discrete::{interval_curvature, interval_jacobians};
+use crane_tests::sampling::{Uniform, coordinate_at};
 use nalgebra::{DMatrix, DVector, SVector};
-
-fn inside(domain: &Interval, s: f64) -> f64 {
-    match (domain.lower, domain.upper) {
-        (Some(lo), Some(hi)) => lo + (0.3 + 0.4 * s) * (hi - lo),
-        (Some(lo), None) => lo + 0.5 + s,
-        (None, Some(hi)) => hi - 0.5 - s,
-        (None, None) => 2.0 * s - 1.0,
-    }
-}
 
 fn check<M: LagrangianModel<N>, const N: usize>() {
     let values: Vec<f64> = M::PARAMETERS.iter().map(|p| p.default).collect();
     let params = M::default_params();
     let m = M::INPUTS.len();
-    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Uniform(0x2545_f491_4f6c_dd1d);
+    let mut next = move || rng.draw();
     let (h, substeps) = (0.02, 2);
     for _ in 0..3 {
-        let q = SVector::<f64, N>::from_fn(|i, _| inside(&M::COORDINATES[i].domain, next()));
+        let q = SVector::<f64, N>::from_fn(|i, _| coordinate_at(&M::COORDINATES[i], next()));
         let qd = SVector::<f64, N>::from_fn(|_, _| next() - 0.5);
         let u = DVector::from_fn(m, |_, _| 20.0 * (next() - 0.5));
         let mu: Vec<f64> = (0..2 * N).map(|_| next() - 0.5).collect();

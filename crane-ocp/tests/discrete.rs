@@ -2,35 +2,20 @@
 //! the step itself computed by the integrator, not by the code under test.
 
 use crane_models::LagrangianModel;
-use crane_models::runtime::Interval;
 use crane_ocp::discrete::rk4_step_jacobians;
 use crane_sim::integrate::{State, rk4_step};
+use crane_tests::sampling::{Uniform, coordinate_at};
 use nalgebra::{DMatrix, DVector, SVector};
-
-/// A point strictly inside a domain, from a fraction in (0, 1).
-fn inside(domain: &Interval, s: f64) -> f64 {
-    match (domain.lower, domain.upper) {
-        (Some(lo), Some(hi)) => lo + (0.3 + 0.4 * s) * (hi - lo),
-        (Some(lo), None) => lo + 0.5 + s,
-        (None, Some(hi)) => hi - 0.5 - s,
-        (None, None) => 2.0 * s - 1.0,
-    }
-}
 
 fn check<M: LagrangianModel<N>, const N: usize>() {
     let params = M::default_params();
     let m = M::INPUTS.len();
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Uniform(0x2545_f491_4f6c_dd1d);
+    let mut next = move || rng.draw();
     let h = 0.01;
     for _ in 0..5 {
         let x = State::new(
-            SVector::from_fn(|i, _| inside(&M::COORDINATES[i].domain, next())),
+            SVector::from_fn(|i, _| coordinate_at(&M::COORDINATES[i], next())),
             SVector::from_fn(|_, _| next() - 0.5),
         );
         let u = DVector::from_fn(m, |_, _| 20.0 * (next() - 0.5));

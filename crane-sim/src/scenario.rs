@@ -11,9 +11,9 @@ use crate::simulate::{
     DEFAULT_MAX_EVALUATIONS, Disturbance, Integrator, Noise, OnDomainExit, Setup, is_multiple,
     plant_input_names,
 };
+use crane_diagnostics::fields::{Fields, Table};
 use crane_models::Model;
 use crane_models::generated::MODELS;
-use indexmap::IndexMap;
 use serde::Deserialize;
 use std::ops::Range;
 use toml::Spanned;
@@ -123,8 +123,6 @@ pub struct Scenario {
     /// The paper's claims.
     pub claims: Vec<Claim>,
 }
-
-type Table = IndexMap<Spanned<String>, Spanned<f64>>;
 
 /// The most output samples, RK4 steps or law samples a run may take: a file cannot ask for a
 /// run that outlasts memory or patience (10⁷ samples of a 7-DOF crane are about 2 GB).
@@ -239,11 +237,17 @@ struct RawClaim {
 }
 
 struct Reader<'a> {
-    path: &'a str,
-    text: &'a str,
+    fields: Fields<'a>,
     /// Byte offset of the start of each line, so a claim's line is a binary search and a
     /// file of thousands of claims reads in linear time.
     line_starts: Vec<usize>,
+}
+
+impl<'a> std::ops::Deref for Reader<'a> {
+    type Target = Fields<'a>;
+    fn deref(&self) -> &Fields<'a> {
+        &self.fields
+    }
 }
 
 impl<'a> Reader<'a> {
@@ -252,8 +256,7 @@ impl<'a> Reader<'a> {
             .chain(text.match_indices('\n').map(|(i, _)| i + 1))
             .collect();
         Reader {
-            path,
-            text,
+            fields: Fields::new(path, text),
             line_starts,
         }
     }
@@ -261,94 +264,6 @@ impl<'a> Reader<'a> {
     /// The 1-based line of byte `offset`.
     fn line_of(&self, offset: usize) -> usize {
         self.line_starts.partition_point(|&start| start <= offset)
-    }
-
-    fn err(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
-        let span = crane_diagnostics::Span::new(span.start, span.end);
-        Diagnostic::at(self.path, self.text, span, message)
-    }
-
-    fn finite(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
-        let v = *value.get_ref();
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.err(
-                value.span(),
-                format!("{what} must be a finite number, not {v}"),
-            ))
-        }
-    }
-
-    fn positive(&self, value: &Spanned<f64>, what: &str) -> Result<f64, Diagnostic> {
-        let v = self.finite(value, what)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(value.span(), format!("{what} must be positive, not {v}")))
-        }
-    }
-
-    fn text(&self, value: &Spanned<String>, what: &str) -> Result<String, Diagnostic> {
-        let v = value.get_ref().trim();
-        if v.is_empty() {
-            Err(self.err(value.span(), format!("{what} must not be empty")))
-        } else {
-            Ok(v.to_owned())
-        }
-    }
-
-    /// The index of a named item among `names`, or an error listing them.
-    fn index_of(
-        &self,
-        key: &Spanned<String>,
-        names: &[&str],
-        what: &str,
-    ) -> Result<usize, Diagnostic> {
-        let name = key.get_ref();
-        names.iter().position(|n| n == name).ok_or_else(|| {
-            self.err(
-                key.span(),
-                format!(
-                    "`{name}` is not {what}; expected one of: {}",
-                    names.join(", ")
-                ),
-            )
-        })
-    }
-
-    /// Values per name over `names`, starting from `base`.
-    fn values(
-        &self,
-        table: &Table,
-        names: &[&str],
-        what: &str,
-        base: Vec<f64>,
-    ) -> Result<Vec<f64>, Diagnostic> {
-        let mut values = base;
-        for (key, value) in table {
-            let i = self.index_of(key, names, what)?;
-            values[i] = self.finite(value, &format!("`{}`", key.get_ref()))?;
-        }
-        Ok(values)
-    }
-
-    fn choice<'c>(
-        &self,
-        value: &Spanned<String>,
-        options: &[&'c str],
-        what: &str,
-    ) -> Result<&'c str, Diagnostic> {
-        let v = value.get_ref().as_str();
-        options.iter().copied().find(|o| *o == v).ok_or_else(|| {
-            self.err(
-                value.span(),
-                format!(
-                    "`{v}` is not {what}; expected one of: {}",
-                    options.join(", ")
-                ),
-            )
-        })
     }
 }
 
