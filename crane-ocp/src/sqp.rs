@@ -72,17 +72,21 @@ pub struct Outcome {
     pub seconds: f64,
 }
 
-/// Why the solve could not start.
+/// Why the solve could not go on.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SolveError {
     /// The model refused the start.
     Start(ModelError),
+    /// The model refused an iterate the line search had accepted (its Hessian or residuals,
+    /// evaluated after its constraints were).
+    Iterate(ModelError),
 }
 
 impl std::fmt::Display for SolveError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SolveError::Start(e) => write!(f, "the initial guess cannot be evaluated: {e}"),
+            SolveError::Iterate(e) => write!(f, "an accepted iterate cannot be evaluated: {e}"),
         }
     }
 }
@@ -387,7 +391,7 @@ pub fn solve(nlp: &Nlp, start: &[f64], options: Options) -> Result<Outcome, Solv
         let exact = match options.hessian {
             Hessian::Exact if iterations > 0 => Some(
                 nlp.lagrangian_hessian(&w, &lambda)
-                    .map_err(SolveError::Start)?,
+                    .map_err(SolveError::Iterate)?,
             ),
             _ => None,
         };
@@ -404,7 +408,7 @@ pub fn solve(nlp: &Nlp, start: &[f64], options: Options) -> Result<Outcome, Solv
         qp_iterations += step.iterations;
         (lambda, lower, upper) = (step.lambda, step.lower, step.upper);
         // the multipliers belong to the linearisation at w, so (w, λ, μ) is judged at w
-        let residuals = kkt(nlp, &w, &lambda, &lower, &upper).map_err(SolveError::Start)?;
+        let residuals = kkt(nlp, &w, &lambda, &lower, &upper).map_err(SolveError::Iterate)?;
         let scale = multiplier_scale(&lambda, &lower, &upper);
         if converged(&residuals, options.tolerance, scale) {
             status = Status::Converged;
@@ -428,7 +432,7 @@ pub fn solve(nlp: &Nlp, start: &[f64], options: Options) -> Result<Outcome, Solv
             }
         }
     }
-    let kkt = kkt(nlp, &w, &lambda, &lower, &upper).map_err(SolveError::Start)?;
+    let kkt = kkt(nlp, &w, &lambda, &lower, &upper).map_err(SolveError::Iterate)?;
     Ok(Outcome {
         cost: nlp.cost(&w),
         w,
