@@ -6,7 +6,6 @@
 //! model here, and the target is checked to be an equilibrium the inputs can hold, so a problem
 //! that reads cannot fail later for a reason the file shows.
 
-use crate::sqp::Hessian;
 use crane_diagnostics::Diagnostic;
 use crane_diagnostics::fields::{Fields, Table};
 use crane_models::Model;
@@ -107,6 +106,16 @@ pub struct Bounds {
     pub qd: Vec<Bound>,
     /// Per input: the file's bound, else the model's `[inputs]` min/max.
     pub u: Vec<Bound>,
+}
+
+/// The QP's Hessian.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hessian {
+    /// ∇²J alone: constant, cheap, linear convergence; what a real-time iteration uses.
+    GaussNewton,
+    /// ∇²L with the dynamics' curvature (hyper-dual numbers), made convex by an augmented
+    /// term ρ JᵀJ (or, far from a minimum, a shift): quadratic convergence where it works.
+    Exact,
 }
 
 /// Settings of the SQP solver.

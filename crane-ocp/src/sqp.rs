@@ -10,6 +10,7 @@
 //! backtracking line search on the ℓ1 merit J + ν‖c‖₁, and a trial point the model refuses (a
 //! coordinate leaving its domain) is backtracked from like one that does not decrease it.
 
+pub use crate::problem::Hessian;
 use crate::transcription::{Nlp, Triplets};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -92,16 +93,6 @@ impl std::fmt::Display for SolveError {
 }
 
 impl std::error::Error for SolveError {}
-
-/// The QP's Hessian.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Hessian {
-    /// ∇²J alone: constant, cheap, linear convergence; what a real-time iteration uses.
-    GaussNewton,
-    /// ∇²L with the dynamics' curvature (hyper-dual numbers), made convex by an augmented
-    /// term ρ JᵀJ (or, far from a minimum, a shift): quadratic convergence where it works.
-    Exact,
-}
 
 /// Options of the iteration.
 #[derive(Clone, Copy, Debug, PartialEq)]
