@@ -1,6 +1,7 @@
-//! Reading the values of a TOML input file with their positions: in, a field as parsed with
-//! its span (`toml::Spanned`); out, the checked value or a [`Diagnostic`] at that span. The
-//! checks every reader of a file makes alike: finite, positive, non-empty, a known name.
+//! Reading a TOML input file and its values with their positions: in, a path, or a field as
+//! parsed with its span (`toml::Spanned`); out, the file's text, or the checked value or a
+//! [`Diagnostic`] at that span. What every reader of a file does alike: a regular file of
+//! bounded size, and values finite, positive, non-empty, a known name.
 
 use crate::{Diagnostic, Span, closest};
 
@@ -140,6 +141,43 @@ impl<'a> Fields<'a> {
             )
         })
     }
+}
+
+/// The text of the input file at `path` (`kind` names it in messages, e.g. "scenario", with
+/// `doc` the document of its format): a regular file (a FIFO or a device is refused, not read)
+/// of at most `most` bytes, line ends normalised to `\n`; or a message starting with the path.
+pub fn read_input(
+    path: &std::path::Path,
+    most: u64,
+    kind: &str,
+    doc: &str,
+) -> Result<String, String> {
+    use std::io::Read;
+    let shown = path.display();
+    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
+    if !metadata.is_file() {
+        return Err(format!(
+            "{shown}: not a regular file; a {kind} is a TOML file ({doc})"
+        ));
+    }
+    let too_large = || {
+        format!(
+            "{shown}: larger than {} MiB; a {kind} file is a few kilobytes",
+            most >> 20
+        )
+    };
+    if metadata.len() > most {
+        return Err(too_large());
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|file| file.take(most + 1).read_to_string(&mut text))
+        .map_err(|e| format!("{shown}: {e}"))?;
+    // the file may have grown since it was measured
+    if text.len() as u64 > most {
+        return Err(too_large());
+    }
+    Ok(text.replace("\r\n", "\n"))
 }
 
 #[cfg(test)]

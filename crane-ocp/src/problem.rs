@@ -697,23 +697,11 @@ pub const MAX_PROBLEM_BYTES: u64 = 1 << 20;
 
 /// Reads the problem file at `path`: a regular file of at most [`MAX_PROBLEM_BYTES`].
 pub fn read_problem(path: &std::path::Path) -> Result<Problem, String> {
-    use std::io::Read;
-    let shown = path.display().to_string();
-    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
-    if !metadata.is_file() {
-        return Err(format!(
-            "{shown}: not a regular file; a problem is a TOML file (docs/optimal-control.md)"
-        ));
-    }
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|file| file.take(MAX_PROBLEM_BYTES + 1).read_to_string(&mut text))
-        .map_err(|e| format!("{shown}: {e}"))?;
-    if text.len() as u64 > MAX_PROBLEM_BYTES {
-        return Err(format!(
-            "{shown}: larger than {} KiB; a problem file is a few kilobytes",
-            MAX_PROBLEM_BYTES >> 10
-        ));
-    }
-    parse_problem(&shown, &text.replace("\r\n", "\n")).map_err(|d| d.to_string())
+    let text = crane_diagnostics::fields::read_input(
+        path,
+        MAX_PROBLEM_BYTES,
+        "problem",
+        "docs/optimal-control.md",
+    )?;
+    parse_problem(&path.display().to_string(), &text).map_err(|d| d.to_string())
 }

@@ -990,30 +990,11 @@ pub const MAX_SCENARIO_BYTES: u64 = 64 << 20;
 /// Reads the scenario file at `path`: a regular file (a FIFO or a device is refused, not
 /// read) of at most [`MAX_SCENARIO_BYTES`].
 pub fn read_scenario(path: &std::path::Path) -> Result<Scenario, String> {
-    use std::io::Read;
-    let shown = path.display().to_string();
-    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
-    if !metadata.is_file() {
-        return Err(format!(
-            "{shown}: not a regular file; a scenario is a TOML file (docs/scenarios.md)"
-        ));
-    }
-    let too_large = || {
-        format!(
-            "{shown}: larger than {} MiB; a scenario file is a few kilobytes",
-            MAX_SCENARIO_BYTES >> 20
-        )
-    };
-    if metadata.len() > MAX_SCENARIO_BYTES {
-        return Err(too_large());
-    }
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|file| file.take(MAX_SCENARIO_BYTES + 1).read_to_string(&mut text))
-        .map_err(|e| format!("{shown}: {e}"))?;
-    // the file may have grown since it was measured
-    if text.len() as u64 > MAX_SCENARIO_BYTES {
-        return Err(too_large());
-    }
-    parse_scenario(&shown, &text.replace("\r\n", "\n")).map_err(|d| d.to_string())
+    let text = crane_diagnostics::fields::read_input(
+        path,
+        MAX_SCENARIO_BYTES,
+        "scenario",
+        "docs/scenarios.md",
+    )?;
+    parse_scenario(&path.display().to_string(), &text).map_err(|d| d.to_string())
 }
