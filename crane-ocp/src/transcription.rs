@@ -318,7 +318,7 @@ impl Nlp {
 
     /// ∇²L of the Lagrangian L = J + λᵀc at (w, λ), exactly: its upper triangle. Its blocks
     /// are those of z_k = (x_k, u_k), plus the cost's coupling of u_k and u_{k−1}. It may be
-    /// indefinite; the condensed QP makes it convex where it must.
+    /// indefinite; the SQP makes its QP convex (`sqp`, an augmented term ρ JᵀJ).
     pub fn lagrangian_hessian(&self, w: &[f64], lambda: &[f64]) -> Result<Triplets, ModelError> {
         let l = self.layout;
         let nx = 2 * l.coordinates;
@@ -447,7 +447,7 @@ impl Nlp {
         Ok((linearized.constraints, jac))
     }
 
-    /// c(w) with each interval's F and Jacobians, the structure the condensed QP uses.
+    /// c(w) with each interval's F and Jacobians, the blocks the Jacobian is assembled from.
     pub fn linearize(&self, w: &[f64]) -> Result<Linearized, ModelError> {
         let l = self.layout;
         let nx = 2 * l.coordinates;
