@@ -54,10 +54,8 @@ import argparse
 import difflib
 import json
 import math
-import re
 import sys
 import time
-import tomllib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -212,21 +210,8 @@ class Problem:
 
 
 def parse_file(path: Path) -> tuple[str, Reader]:
-    display = show(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise ProblemError(f"{display}: cannot read the file: {e}") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        message = str(e)
-        if position := re.search(r" \(at line (\d+), column (\d+)\)", message):
-            raise ProblemError(
-                f"{display}:{position[1]}:{position[2]}: TOML syntax error: {message[: position.start()]}"
-            ) from None
-        raise ProblemError(f"{display}:{len(text.splitlines()) or 1}:1: TOML syntax error: {message}") from None
-    return display, Reader(display, data, simulate.Positions(text))
+    r = simulate.read_toml(path)
+    return r.display, r
 
 
 def named(r: Reader, path: KeyPath, data: dict[str, Json], known: Sequence[str], what: str) -> dict[str, Json]:

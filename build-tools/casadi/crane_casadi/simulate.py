@@ -631,12 +631,10 @@ def inside(value: float, bound: DomainBound) -> bool:
     return not (upper is not None and (value > upper if upper_inclusive else value >= upper))
 
 
-def read_scenario(
-    path: Path, registry: "Registry", models_dir: Path = MODELS_DIR, model_cache: dict[str, LoadedModel] | None = None
-) -> Scenario:
-    """Reads and checks a scenario file; every error names the file, line and column."""
+def read_toml(path: Path) -> "Reader":
+    """A TOML input file (a scenario, a problem) read with its positions; a file that cannot be
+    read or parsed is a ScenarioError naming the file, line and column."""
     display = show(path)
-    model_cache = {} if model_cache is None else model_cache
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
@@ -651,7 +649,16 @@ def read_scenario(
             ) from None
         line = len(text.splitlines()) or 1
         raise ScenarioError(f"{display}:{line}:1: TOML syntax error: {message}") from None
-    r = Reader(display, data, Positions(text))
+    return Reader(display, data, Positions(text))
+
+
+def read_scenario(
+    path: Path, registry: "Registry", models_dir: Path = MODELS_DIR, model_cache: dict[str, LoadedModel] | None = None
+) -> Scenario:
+    """Reads and checks a scenario file; every error names the file, line and column."""
+    model_cache = {} if model_cache is None else model_cache
+    r = read_toml(path)
+    data = r.data
     r.table((), data, TOP_KEYS, required=("title", "model", "source", "simulation"))
 
     title = r.string(("title",), data["title"], nonempty=True)
@@ -833,7 +840,7 @@ def read_scenario(
 
     return Scenario(
         path,
-        display,
+        r.display,
         r,
         title,
         loaded,
