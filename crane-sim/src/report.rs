@@ -37,6 +37,16 @@ pub fn csv(scenario: &Scenario, trajectory: &Trajectory) -> String {
 /// Points per line in a plot.
 const PLOTTED_POINTS: usize = 600;
 
+/// The unit a coordinate in `unit` is plotted in, and the factor to it: angles in degrees,
+/// as the papers plot them, the rest as they are.
+pub fn plotted_unit(unit: &str) -> (&str, f64) {
+    if unit == "rad" {
+        ("deg", 180.0 / std::f64::consts::PI)
+    } else {
+        (unit, 1.0)
+    }
+}
+
 /// One panel of a plot: which series, in which unit.
 pub struct Panel {
     /// The panel's caption.
@@ -69,11 +79,7 @@ fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
             }
         }
         for unit in units {
-            let (shown, scale) = if unit == "rad" {
-                ("deg", 180.0 / std::f64::consts::PI)
-            } else {
-                (unit, 1.0)
-            };
+            let (shown, scale) = plotted_unit(unit);
             let series = coordinates
                 .iter()
                 .enumerate()

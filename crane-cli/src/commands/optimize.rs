@@ -149,12 +149,7 @@ fn svg(problem: &Problem, solution: &Solution) -> Result<String, String> {
         }
     }
     for unit in units {
-        // angles in degrees, as the papers plot them
-        let (shown, scale) = if unit == "rad" {
-            ("deg", 180.0 / std::f64::consts::PI)
-        } else {
-            (unit, 1.0)
-        };
+        let (shown, scale) = crane_sim::report::plotted_unit(unit);
         let of_unit = || {
             coordinates
                 .iter()
