@@ -991,7 +991,7 @@ fn laws_lists_every_law_with_its_gains() {
     let text = crane(&["laws"]).ok().to_owned();
     for law in crane_sim::laws::all() {
         assert!(
-            text.contains(law.name) && text.contains(&law.gains.join(", ")),
+            text.contains(law.name) && text.contains(&law.gains.describe()),
             "{}",
             law.name
         );

@@ -7,13 +7,17 @@
 //! - [`transcription`]: a problem in, the multiple-shooting program [`transcription::Nlp`] out,
 //!   its intervals stepped by [`discrete`];
 //! - [`sqp`]: a program in, a KKT point with its residuals out, each QP solved by Clarabel;
-//! - [`solution`]: a program and that point in, the trajectory on the time grid out.
+//! - [`solution`]: a program and that point in, the trajectory on the time grid out;
+//! - [`predictive`]: a problem and each sample's measured state in, the first input of the
+//!   plan out (receding-horizon control, warm-started by the shifted plan).
 
 pub mod discrete;
+pub mod predictive;
 pub mod problem;
 pub mod solution;
 pub mod sqp;
 pub mod transcription;
 
-pub use problem::{Problem, parse_problem, read_problem};
+pub use predictive::RecedingHorizon;
+pub use problem::{Predictive, Problem, parse_problem, read_predictive, read_problem};
 pub use solution::{Solution, optimize};

@@ -13,6 +13,7 @@ use crane_models::equilibrium::holding_inputs;
 use crane_models::generated::MODELS;
 use indexmap::IndexMap;
 use serde::Deserialize;
+use std::ops::Range;
 use toml::Spanned;
 
 /// The time grid: a fixed final time cut into shooting intervals.
@@ -415,7 +416,6 @@ pub fn parse_problem(path: &str, text: &str) -> Result<Problem, Diagnostic> {
     })?;
     let model = read_model(&r, &raw.model)?;
     let coordinates: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
-    let inputs: Vec<&str> = model.inputs().iter().map(|i| i.name).collect();
     let parameters = model
         .parameters()
         .iter()
@@ -436,17 +436,25 @@ pub fn parse_problem(path: &str, text: &str) -> Result<Problem, Diagnostic> {
     check_in_domain(&r, model, &raw.initial.q, &q0, "the initial state")?;
     let target = r.values(&raw.target.q, &coordinates, what, vec![0.0; n])?;
     check_in_domain(&r, model, &raw.target.q, &target, "the target")?;
-    let terminal = match &raw.terminal {
-        Some(t) if *t.at_rest.get_ref() => Terminal::AtRest,
-        _ => Terminal::Free,
-    };
-    let target_inputs = read_target_inputs(&r, model, &parameters, &target, &raw)?;
-    let weights = read_weights(&r, &raw.cost, &coordinates, &inputs)?;
-    let bounds = read_bounds(&r, model, &raw.bounds, &coordinates, &inputs)?;
-    if terminal == Terminal::AtRest {
-        check_target_within_bounds(&r, &raw, &coordinates, &target, &bounds)?;
-    }
-    let solver = read_solver(&r, &raw.solver)?;
+    let target_span = raw
+        .target
+        .q
+        .keys()
+        .next()
+        .map_or(raw.model.span(), |k| k.span());
+    let sections = read_sections(
+        &r,
+        model,
+        &parameters,
+        &target,
+        target_span,
+        Sections {
+            terminal: raw.terminal.as_ref(),
+            cost: &raw.cost,
+            bounds: &raw.bounds,
+            solver: &raw.solver,
+        },
+    )?;
     let name = std::path::Path::new(path)
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -461,11 +469,162 @@ pub fn parse_problem(path: &str, text: &str) -> Result<Problem, Diagnostic> {
         horizon,
         initial: q0.into_iter().chain(qd0).collect(),
         target,
+        target_inputs: sections.target_inputs,
+        terminal: sections.terminal,
+        weights: sections.weights,
+        bounds: sections.bounds,
+        solver: sections.solver,
+    })
+}
+
+/// The sections a problem file and a scenario's `[controller.nmpc]` share.
+struct Sections<'a> {
+    terminal: Option<&'a RawTerminal>,
+    cost: &'a Spanned<RawCost>,
+    bounds: &'a RawBounds,
+    solver: &'a RawSolver,
+}
+
+/// What [`Sections`] read into.
+struct ReadSections {
+    target_inputs: Vec<f64>,
+    terminal: Terminal,
+    weights: Weights,
+    bounds: Bounds,
+    solver: SolverSettings,
+}
+
+fn read_sections(
+    r: &Reader,
+    model: &dyn Model,
+    parameters: &[f64],
+    target: &[f64],
+    target_span: Range<usize>,
+    raw: Sections,
+) -> Result<ReadSections, Diagnostic> {
+    let coordinates: Vec<&str> = model.coordinates().iter().map(|c| c.name).collect();
+    let inputs: Vec<&str> = model.inputs().iter().map(|i| i.name).collect();
+    let terminal = match raw.terminal {
+        Some(t) if *t.at_rest.get_ref() => Terminal::AtRest,
+        _ => Terminal::Free,
+    };
+    let at_rest = terminal == Terminal::AtRest;
+    let target_inputs =
+        read_target_inputs(r, model, parameters, target, at_rest, target_span.clone())?;
+    let weights = read_weights(r, raw.cost, &coordinates, &inputs)?;
+    let bounds = read_bounds(r, model, raw.bounds, &coordinates, &inputs)?;
+    if at_rest {
+        check_target_within_bounds(r, raw.bounds, target_span, &coordinates, target, &bounds)?;
+    }
+    let solver = read_solver(r, raw.solver)?;
+    Ok(ReadSections {
         target_inputs,
         terminal,
         weights,
         bounds,
         solver,
+    })
+}
+
+/// How many SQP iterations a receding-horizon controller runs at each sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Iterations {
+    /// One: the real-time iteration, a single QP at the shifted previous solution.
+    RealTime,
+    /// Until the KKT tolerance holds (at most `max_iterations`).
+    Converge,
+}
+
+/// A receding-horizon controller's problem: the scenario's model, believed parameters and
+/// target, with the horizon, cost, bounds and solver of `[controller.nmpc]`; the start is the
+/// measured state, set at every sample.
+#[derive(Clone, Debug)]
+pub struct Predictive {
+    /// The problem solved at every sample, its `initial` a placeholder (the target at rest).
+    pub problem: Problem,
+    /// Iterations per sample.
+    pub iterations: Iterations,
+}
+
+/// A scenario's `[controller.nmpc]`: the sections `horizon`, `terminal`, `cost`, `bounds` and
+/// `solver` of a problem file (docs/optimal-control.md), and `iterations`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPredictive {
+    horizon: Spanned<RawHorizon>,
+    terminal: Option<RawTerminal>,
+    cost: Spanned<RawCost>,
+    #[serde(default)]
+    bounds: RawBounds,
+    #[serde(default)]
+    solver: RawSolver,
+    iterations: Option<Spanned<String>>,
+}
+
+/// Reads `[controller.nmpc]` of the scenario `fields` for `model` with the parameters the law
+/// believes and the scenario's target (`target_span` where the file gives it).
+pub fn read_predictive(
+    fields: Fields,
+    raw: &RawPredictive,
+    model: &'static dyn Model,
+    parameters: &[f64],
+    target: &[f64],
+    target_span: Range<usize>,
+) -> Result<Predictive, Diagnostic> {
+    let r = Reader { fields };
+    let horizon = read_horizon(&r, &raw.horizon)?;
+    let sections = read_sections(
+        &r,
+        model,
+        parameters,
+        target,
+        target_span,
+        Sections {
+            terminal: raw.terminal.as_ref(),
+            cost: &raw.cost,
+            bounds: &raw.bounds,
+            solver: &raw.solver,
+        },
+    )?;
+    let iterations = match &raw.iterations {
+        None => Iterations::Converge,
+        Some(i) => {
+            match i.get_ref().as_str() {
+                "converge" => Iterations::Converge,
+                "real-time" => Iterations::RealTime,
+                other => {
+                    return Err(r.err(
+                    i.span(),
+                    format!("`{other}` is not a way to iterate; expected one of: converge, real-time"),
+                ));
+                }
+            }
+        }
+    };
+    let n = target.len();
+    let problem = Problem {
+        path: fields.path.to_owned(),
+        name: "nmpc".to_owned(),
+        title: "receding-horizon controller".to_owned(),
+        source: String::new(),
+        model,
+        parameters: parameters.to_vec(),
+        horizon,
+        initial: target
+            .iter()
+            .copied()
+            .chain(std::iter::repeat_n(0.0, n))
+            .collect(),
+        target: target.to_vec(),
+        target_inputs: sections.target_inputs,
+        terminal: sections.terminal,
+        weights: sections.weights,
+        bounds: sections.bounds,
+        solver: sections.solver,
+    };
+    Ok(Predictive {
+        problem,
+        iterations,
     })
 }
 
@@ -531,18 +690,12 @@ fn read_target_inputs(
     model: &dyn Model,
     parameters: &[f64],
     target: &[f64],
-    raw: &RawProblem,
+    at_rest: bool,
+    span: Range<usize>,
 ) -> Result<Vec<f64>, Diagnostic> {
     let n = target.len();
-    let span = raw
-        .target
-        .q
-        .keys()
-        .next()
-        .map_or(raw.model.span(), |k| k.span());
     let held = holding_inputs(model, parameters, target, &vec![0.0; n])
         .map_err(|e| r.err(span.clone(), format!("the target cannot be evaluated: {e}")))?;
-    let at_rest = raw.terminal.as_ref().is_some_and(|t| *t.at_rest.get_ref());
     if at_rest && !held.unheld.is_empty() {
         let names: Vec<String> = held
             .unheld
@@ -627,7 +780,8 @@ fn read_bounds(
 /// At rest at the target needs the target and its holding inputs within the bounds.
 fn check_target_within_bounds(
     r: &Reader,
-    raw: &RawProblem,
+    raw: &RawBounds,
+    fallback: Range<usize>,
     coordinates: &[&str],
     target: &[f64],
     bounds: &Bounds,
@@ -635,11 +789,10 @@ fn check_target_within_bounds(
     for (i, (x, bound)) in target.iter().zip(&bounds.q).enumerate() {
         if !bound.contains(*x) {
             let span = raw
-                .bounds
                 .q
                 .iter()
                 .find(|(k, _)| k.get_ref() == coordinates[i])
-                .map_or(raw.model.span(), |(_, v)| v.span());
+                .map_or(fallback.clone(), |(_, v)| v.span());
             return Err(r.err(
                 span,
                 format!(
@@ -652,7 +805,7 @@ fn check_target_within_bounds(
     }
     if let Some(i) = bounds.qd.iter().position(|b| !b.contains(0.0)) {
         return Err(r.err(
-            raw.model.span(),
+            fallback,
             format!(
                 "the velocity bound on {} excludes 0, so the crane cannot come to rest",
                 coordinates[i]

@@ -153,6 +153,8 @@ struct QpStep {
 
 /// Clarabel's tolerances: well below the SQP's, so that the multipliers it returns do not
 /// limit the KKT residuals.
+/// The QP tolerance tried when [`QP_TOLERANCE`] stalls.
+const QP_FALLBACK_TOLERANCE: f64 = 1e-8;
 const QP_TOLERANCE: f64 = 1e-12;
 
 /// `triplets` as a compressed-column matrix, repeated entries added.
@@ -302,23 +304,38 @@ fn solve_qp(
     }
     let a = csc(neq + bound_rows.len(), n, &rows);
     let cones = [ZeroConeT(neq), NonnegativeConeT(bound_rows.len())];
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(QP_TOLERANCE)
-        .tol_gap_rel(QP_TOLERANCE)
-        .tol_feas(QP_TOLERANCE)
-        .tol_ktratio(QP_TOLERANCE * 100.0)
-        .max_iter(200)
-        .build()
-        .map_err(|e| format!("QP settings: {e:?}"))?;
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
-        .map_err(|e| format!("QP data: {e:?}"))?;
-    solver.solve();
-    let solution = &solver.solution;
-    match solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-        status => return Err(format!("the QP ended {status:?}")),
+    // tight tolerances first; Clarabel can stall short of them on a badly scaled QP (weights
+    // of 1e3 beside 1e-8), and a step to 1e-8 is still far more accurate than the SQP needs
+    let mut last = String::new();
+    let mut solved = None;
+    for tolerance in [QP_TOLERANCE, QP_FALLBACK_TOLERANCE] {
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .tol_gap_abs(tolerance)
+            .tol_gap_rel(tolerance)
+            .tol_feas(tolerance)
+            .tol_ktratio(tolerance * 100.0)
+            .max_iter(200)
+            .build()
+            .map_err(|e| format!("QP settings: {e:?}"))?;
+        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
+            .map_err(|e| format!("QP data: {e:?}"))?;
+        solver.solve();
+        match solver.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                solved = Some(solver.solution);
+                break;
+            }
+            SolverStatus::InsufficientProgress | SolverStatus::MaxIterations => {
+                last = format!("the QP ended {:?}", solver.solution.status);
+            }
+            status => return Err(format!("the QP ended {status:?}")),
+        }
     }
+    let Some(solution) = solved else {
+        return Err(last);
+    };
+    let solution = &solution;
     let mut lower = vec![0.0; n];
     let mut upper = vec![0.0; n];
     for (k, &(j, sign)) in bound_rows.iter().enumerate() {

@@ -254,6 +254,12 @@ impl Nlp {
         })
     }
 
+    /// Moves the start x(0) to `x0` (2n values): what a receding-horizon controller does with
+    /// each measurement.
+    pub fn set_initial(&mut self, x0: &[f64]) {
+        self.initial.copy_from_slice(x0);
+    }
+
     /// The number of variables.
     pub fn variables(&self) -> usize {
         self.layout.variables()

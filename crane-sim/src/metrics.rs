@@ -115,6 +115,9 @@ pub struct Summary {
     pub domain_exits: Vec<DomainExitSummary>,
     /// The integrator's work.
     pub steps: Steps,
+    /// What the law's solves did, for a law that solves a problem at every sample (NMPC).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub solver: Option<crate::controller::SolverReport>,
     /// Every claim of the paper, with our value.
     pub claims: Vec<ClaimSummary>,
 }
@@ -270,6 +273,7 @@ pub fn summary(scenario: &Scenario, trajectory: &Trajectory) -> Summary {
         inputs,
         energy: start_end(&trajectory.energy),
         lyapunov: trajectory.lyapunov.as_deref().map(start_end),
+        solver: trajectory.solver.clone(),
         domain_exits: trajectory
             .exits
             .iter()

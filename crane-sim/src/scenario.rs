@@ -4,7 +4,7 @@
 //! The format is documented in `docs/scenarios.md`. Every name is resolved against the model
 //! and the law here, so a scenario that reads cannot fail later for a reason the file shows.
 
-use crate::controller::{ControllerSpec, Law};
+use crate::controller::{ControllerSpec, Gains, Law, Models};
 use crate::integrate::Tolerances;
 use crate::laws;
 use crate::simulate::{
@@ -14,6 +14,7 @@ use crate::simulate::{
 use crane_diagnostics::fields::{Fields, Table};
 use crane_models::Model;
 use crane_models::generated::MODELS;
+use crane_ocp::problem::{Predictive, RawPredictive, read_predictive};
 use serde::Deserialize;
 use std::ops::Range;
 use toml::Spanned;
@@ -188,6 +189,7 @@ struct RawController {
     believed: Table,
     #[serde(default)]
     saturation: Table,
+    nmpc: Option<Spanned<RawPredictive>>,
 }
 
 #[derive(Deserialize)]
@@ -669,25 +671,56 @@ fn read_controller(
             format!("no law `{name}`{}", suggestion(name, &all, "crane laws")),
         )
     })?;
-    if !law.models.contains(&model_name) {
-        let why = format!(
-            "law `{}` controls {}, not `{model_name}`",
-            law.name,
-            law.models
-                .iter()
-                .map(|m| format!("`{m}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
+    if !law.models.includes(model) {
+        let why = match law.models {
+            Models::Only(ids) => format!(
+                "law `{}` controls {}, not `{model_name}`",
+                law.name,
+                ids.iter()
+                    .map(|m| format!("`{m}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Models::Any => format!(
+                "law `{}` controls a model through its inputs, and `{model_name}` has none",
+                law.name
+            ),
+        };
         return Err(r.err(c.law.span(), why));
     }
-    let gains = read_gains(r, law, c.gains.as_ref(), spanned.span())?;
+    let gain_names = law.gains.names(model);
+    let gains = read_gains(r, law, &gain_names, c.gains.as_ref(), spanned.span())?;
     let believed = r.values(
         &c.believed,
         &names.parameters,
         &names.parameter_of,
         params.to_vec(),
     )?;
+    let predictive = match (&law.gains, &c.nmpc) {
+        (Gains::Predictive, Some(table)) => Some(read_predictive(
+            r.fields,
+            table.get_ref(),
+            model,
+            &believed,
+            target,
+            table.span(),
+        )?),
+        (Gains::Predictive, None) => {
+            let why = format!(
+                "law `{}` needs its problem in [controller.nmpc] (docs/scenarios.md)",
+                law.name
+            );
+            return Err(r.err(c.law.span(), why));
+        }
+        (_, Some(table)) => {
+            let why = format!(
+                "[controller.nmpc] is the problem of law `nmpc`; law `{}` takes none",
+                law.name
+            );
+            return Err(r.err(table.span(), why));
+        }
+        (_, None) => None,
+    };
     let mut saturation = vec![None; actuated.len()];
     for (key, value) in &c.saturation {
         let actuated_of = format!("an input of this plant of `{model_name}`");
@@ -698,10 +731,15 @@ fn read_controller(
         None => None,
         Some(ts) => read_sample_time(r, ts, run)?,
     };
+    if let Some(p) = &predictive {
+        check_predictive_sample_time(r, c, spanned.span(), p, sample_time)?;
+    }
     let spec = ControllerSpec {
         law,
         gains,
+        gain_names,
         believed,
+        predictive,
     };
     // a law that cannot be built for this plant (another input set, a target it cannot
     // hold, a design with no solution) is the file's mistake: say so where the law is named
@@ -713,6 +751,34 @@ fn read_controller(
         sample_time,
         saturation,
     })
+}
+
+/// A receding-horizon law is sampled once per interval of its plan, so that the shifted plan
+/// starts the next sample.
+fn check_predictive_sample_time(
+    r: &Reader,
+    c: &RawController,
+    controller: Range<usize>,
+    predictive: &Predictive,
+    sample_time: Option<f64>,
+) -> Result<(), Diagnostic> {
+    let interval = predictive.problem.horizon.interval();
+    let span = c.sample_time.as_ref().map_or(controller, |t| t.span());
+    match sample_time {
+        Some(ts) if (ts - interval).abs() <= 1e-9 * interval => Ok(()),
+        Some(ts) => Err(r.err(
+            span,
+            format!(
+                "sample_time {ts} s differs from the plan's interval {interval} s (horizon duration / intervals): NMPC applies one interval of its plan per sample"
+            ),
+        )),
+        None => Err(r.err(
+            span,
+            format!(
+                "NMPC is a sampled law: give sample_time = {interval} s, the plan's interval"
+            ),
+        )),
+    }
 }
 
 /// `sample_time`: 0 for a continuous law, else a whole number of RK4 steps.
@@ -830,6 +896,7 @@ fn suggestion(name: &str, names: &[&str], command: &str) -> String {
 fn read_gains(
     r: &Reader,
     law: &'static Law,
+    names: &[String],
     gains: Option<&Spanned<Table>>,
     controller: Range<usize>,
 ) -> Result<Vec<f64>, Diagnostic> {
@@ -838,14 +905,22 @@ fn read_gains(
         Some(g) => (g.get_ref(), g.span()),
         None => (&empty, controller),
     };
-    let mut values = vec![f64::NAN; law.gains.len()];
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    // a law whose gains follow the model may have none for this one: its build says why
+    if names.is_empty()
+        && !matches!(law.gains, Gains::PerModel { .. })
+        && let Some(g) = gains
+    {
+        let why = format!("law `{}` takes no gains", law.name);
+        return Err(r.err(g.span(), why));
+    }
+    let mut values = vec![f64::NAN; names.len()];
     for (key, value) in table {
         let what = format!("a gain of law `{}`", law.name);
-        let i = r.index_of(key, law.gains, &what)?;
+        let i = r.index_of(key, &names, &what)?;
         values[i] = r.finite(value, &format!("gain `{}`", key.get_ref()))?;
     }
-    let missing: Vec<&str> = law
-        .gains
+    let missing: Vec<&str> = names
         .iter()
         .zip(&values)
         .filter(|(_, v)| v.is_nan())

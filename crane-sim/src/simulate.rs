@@ -6,7 +6,7 @@
 //! between, and the integration stops at each sample instant and disturbance edge so no step
 //! straddles a jump of τ.
 
-use crate::controller::Controller;
+use crate::controller::{Controller, SolverReport};
 use crate::integrate::{
     DormandPrince, IntegrationError, State, Statistics, Step, Tolerances, rk4_step,
 };
@@ -126,6 +126,13 @@ pub enum SimulationError {
         /// The limit.
         evaluations: usize,
     },
+    /// The law gave no finite input.
+    Law {
+        /// When.
+        t: f64,
+        /// Why, as the law says.
+        why: String,
+    },
     /// The setup does not fit the model (lengths) or itself (steps).
     Setup(String),
 }
@@ -146,6 +153,7 @@ impl fmt::Display for SimulationError {
                 f,
                 "at t = {t:.6} s: the integrator used its {evaluations} evaluations of the dynamics (simulation.max_evaluations); the run is stiff or unstable there, or needs a larger limit"
             ),
+            SimulationError::Law { t, why } => write!(f, "at t = {t:.6} s: {why}"),
             SimulationError::Setup(why) => write!(f, "{why}"),
         }
     }
@@ -203,6 +211,8 @@ pub struct Trajectory {
     pub ending: Result<(), SimulationError>,
     /// Work done.
     pub statistics: Statistics,
+    /// What the law's solves did, for a law that solves a problem at every sample.
+    pub solver: Option<SolverReport>,
 }
 
 /// The noise sequence of scenario files: splitmix64, two outputs per Box–Muller normal, so Rust
@@ -298,6 +308,7 @@ pub fn simulate_model<M: LagrangianModel<N>, const N: usize>(
         exits: Vec::new(),
         ending: Ok(()),
         statistics: Statistics::default(),
+        solver: None,
     };
     match Loop::<M, N>::new(setup, progress) {
         Ok(mut run) => {
@@ -305,6 +316,7 @@ pub fn simulate_model<M: LagrangianModel<N>, const N: usize>(
             trajectory.ending = ending;
             trajectory.statistics = run.statistics;
             trajectory.exits = std::mem::take(&mut run.exits);
+            trajectory.solver = controller.solver_report();
         }
         Err(why) => trajectory.ending = Err(SimulationError::Setup(why)),
     }
@@ -514,6 +526,13 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                     }
                 }
                 controller.inputs(t, measured.as_slice(), x.qd.as_slice(), &mut held);
+                if held.iter().any(|v| !v.is_finite()) {
+                    let why = controller
+                        .failure()
+                        .unwrap_or_else(|| format!("the law gave a non-finite input {held:?}"));
+                    result = Err(SimulationError::Law { t, why });
+                    break;
+                }
                 self.saturate(&mut held);
             }
             // the samples at the previous segment's end take the input that starts there

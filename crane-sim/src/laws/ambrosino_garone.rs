@@ -2,7 +2,7 @@
 //! PD law with gravity compensation (22)-(25) and the LQR of the comparison analysis, for
 //! `knuckle_boom_crane`.
 
-use crate::controller::{Controller, Design, Law, LyapunovClaim};
+use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models};
 use crate::riccati::lqr;
 use crane_models::LagrangianModel;
 use crane_models::generated::knuckle_boom_crane::{KnuckleBoomCrane, ParameterValues, Params};
@@ -27,10 +27,10 @@ const STATES: [&str; 12] = [
 pub const LAWS: &[Law] = &[
     Law {
         name: "ambrosino_garone_energy",
-        models: &["knuckle_boom_crane"],
-        gains: &[
+        models: Models::Only(&["knuckle_boom_crane"]),
+        gains: Gains::Named(&[
             "k_palpha", "k_pbeta", "k_pgamma", "k_pd", "k_dalpha", "k_dbeta", "k_dgamma", "k_dd",
-        ],
+        ]),
         source: "Ambrosino, Garone: Modelling and control of a knuckle boom crane (2021), eqs. (19)-(26)",
         doc: "PD on α, β, γ, d with the boom's, jib's and payload's weight compensated: V of (19) falls as −Σ k_d q̇²",
         lyapunov: LyapunovClaim::NonIncreasing,
@@ -38,8 +38,8 @@ pub const LAWS: &[Law] = &[
     },
     Law {
         name: "ambrosino_garone_lqr",
-        models: &["knuckle_boom_crane"],
-        gains: &[
+        models: Models::Only(&["knuckle_boom_crane"]),
+        gains: Gains::Named(&[
             "q_alpha",
             "q_beta",
             "q_gamma",
@@ -56,7 +56,7 @@ pub const LAWS: &[Law] = &[
             "r_beta",
             "r_gamma",
             "r_d",
-        ],
+        ]),
         source: "Ambrosino, Garone: Modelling and control of a knuckle boom crane (2021), section 5, comparison analysis",
         doc: "u = u_eq − K (x − x_d), K the LQR gain for Q, R on the linearisation at the target (x = [q; q̇])",
         lyapunov: LyapunovClaim::None,

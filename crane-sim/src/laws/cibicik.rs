@@ -1,7 +1,7 @@
 //! Cibicik, Myhre & Egeland, Modeling and Control of a Bifilar Crane Payload, section III:
 //! the energy-based PD law with gravity compensation (59) for `bifilar_crane_payload`.
 
-use crate::controller::{Controller, Design, Law, LyapunovClaim};
+use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models};
 use crane_models::LagrangianModel;
 use crane_models::generated::bifilar_crane_payload::{BifilarCranePayload, Params};
 use nalgebra::SVector;
@@ -9,8 +9,8 @@ use nalgebra::SVector;
 /// The paper's laws.
 pub const LAWS: &[Law] = &[Law {
     name: "cibicik_energy",
-    models: &["bifilar_crane_payload"],
-    gains: &["k_P", "k_D"],
+    models: Models::Only(&["bifilar_crane_payload"]),
+    gains: Gains::Named(&["k_P", "k_D"]),
     source: "Cibicik, Myhre, Egeland: Modeling and Control of a Bifilar Crane Payload, eqs. (45)-(59)",
     doc: "τ_a = −k_D q̇_a − k_P (q_a − q_a*) + G_a on x, y, z, α; G_a = [0, 0, g (m1 + m2), 0]",
     lyapunov: LyapunovClaim::NonIncreasing,

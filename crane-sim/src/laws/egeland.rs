@@ -7,20 +7,20 @@
 //! q̈_p = M_pp⁻¹(−h_p − M_pa a_d), u = M_aa a_d + M_ap q̈_p + h_a, h = C q̇ + G. Actuated
 //! coordinates the note does not move (the rope length, z0) get a_d = 0.
 
-use crate::controller::{Controller, Design, Law, LyapunovClaim, coordinate_index};
+use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models, coordinate_index};
 use crane_models::runtime::MassCoriolisForceGravity;
 use crane_models::{LagrangianModel, ModelVisitor};
 use nalgebra::{DMatrix, DVector, SVector};
 
-const PLANAR: &[&str] = &["pendulum_moving_attachment", "pendulum_varying_rope"];
-const SPHERICAL: &[&str] = &["spherical_pendulum_moving_attachment"];
+const PLANAR: Models = Models::Only(&["pendulum_moving_attachment", "pendulum_varying_rope"]);
+const SPHERICAL: Models = Models::Only(&["spherical_pendulum_moving_attachment"]);
 
 /// The note's laws.
 pub const LAWS: &[Law] = &[
     Law {
         name: "egeland_damping",
         models: PLANAR,
-        gains: &["zeta"],
+        gains: Gains::Named(&["zeta"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.4, eq. (20); V of (44), (47)",
         doc: "ẍ0 = −2 L ζ ω0 θ̇: the sway is damped with ratio ζ (the cart is not stopped)",
         lyapunov: LyapunovClaim::NonIncreasing,
@@ -29,7 +29,7 @@ pub const LAWS: &[Law] = &[
     Law {
         name: "egeland_velocity_damping",
         models: PLANAR,
-        gains: &["zeta", "T_v"],
+        gains: Gains::Named(&["zeta", "T_v"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.4 after eq. (23), section 2.6 eq. (39)",
         doc: "ẋ0 commanded to −2 L ζ ω0 θ through a velocity loop of time constant T_v",
         lyapunov: LyapunovClaim::None,
@@ -38,7 +38,7 @@ pub const LAWS: &[Law] = &[
     Law {
         name: "egeland_outer_loop",
         models: PLANAR,
-        gains: &["zeta", "k_p", "k_d"],
+        gains: Gains::Named(&["zeta", "k_p", "k_d"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 2.5, eqs. (28), (29), (38)",
         doc: "ẍ0 = −2 L ζ ω0 θ̇ + k_p (x_d − x0) − k_d ẋ0: sway damping inside a position loop",
         lyapunov: LyapunovClaim::None,
@@ -47,7 +47,7 @@ pub const LAWS: &[Law] = &[
     Law {
         name: "egeland_spherical_damping",
         models: SPHERICAL,
-        gains: &["zeta"],
+        gains: Gains::Named(&["zeta"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.3, eqs. (116)-(117); V of (122), (134)",
         doc: "ÿ0 = 2 ζ ω0 L φ̇x, ẍ0 = −2 ζ ω0 L φ̇y − ÿ0 sin φx sin φy / cos φy, z̈0 = 0",
         lyapunov: LyapunovClaim::NonIncreasing,
@@ -56,7 +56,7 @@ pub const LAWS: &[Law] = &[
     Law {
         name: "egeland_spherical_pd",
         models: SPHERICAL,
-        gains: &["k_p", "k_d"],
+        gains: Gains::Named(&["k_p", "k_d"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 3.5, eqs. (135)-(136)",
         doc: "ÿ0 = L (k_d φ̇x + k_p φx), ẍ0 = −L (k_d φ̇y + k_p φy) − ÿ0 sin φx sin φy / cos φy, z̈0 = 0",
         lyapunov: LyapunovClaim::None,
@@ -64,12 +64,12 @@ pub const LAWS: &[Law] = &[
     },
     Law {
         name: "egeland_pd",
-        models: &[
+        models: Models::Only(&[
             "pendulum_moving_attachment",
             "pendulum_varying_rope",
             "spherical_pendulum_moving_attachment",
-        ],
-        gains: &["k_p", "k_d"],
+        ]),
+        gains: Gains::Named(&["k_p", "k_d"]),
         source: "Egeland, Crane-Load Dynamics and Control (working note, 2018), section 4, eqs. (142)-(144)",
         doc: "u_i = G_i(q) − k_p (q_i − q_i*) − k_d q̇_i on every actuated coordinate (the weight compensated)",
         lyapunov: LyapunovClaim::None,

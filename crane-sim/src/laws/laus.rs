@@ -3,7 +3,7 @@
 //! (39)-(43) requires it and as (38) prints it (the printed W has the opposite sign of the one
 //! the dynamics (19) give: docs/errata.md).
 
-use crate::controller::{Controller, Design, Law, LyapunovClaim};
+use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models};
 use crane_models::LagrangianModel;
 use crane_models::generated::overhead_crane_3d::{OverheadCrane3d, Params};
 use crane_models::runtime::MassCoriolisForceGravity;
@@ -13,8 +13,8 @@ use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 pub const LAWS: &[Law] = &[
     Law {
         name: "laus_passivity",
-        models: &["overhead_crane_3d"],
-        gains: &["k_E", "k_v", "k_p", "k_d"],
+        models: Models::Only(&["overhead_crane_3d"]),
+        gains: Gains::Named(&["k_E", "k_v", "k_p", "k_d"]),
         source: "Laus, Moreno, de Pieri, Castelan: Passivity based control of a 3D overhead crane, eqs. (34)-(45)",
         doc: "F = Ω⁻¹ (k_p e − k_d ṙ + k_v b), Ω = k_E E I + k_v A, with ṙ̇ = A F − b from the dynamics: V̇ = −k_d |ṙ|²",
         lyapunov: LyapunovClaim::NonIncreasing,
@@ -22,8 +22,8 @@ pub const LAWS: &[Law] = &[
     },
     Law {
         name: "laus_passivity_printed",
-        models: &["overhead_crane_3d"],
-        gains: &["k_E", "k_v", "k_p", "k_d"],
+        models: Models::Only(&["overhead_crane_3d"]),
+        gains: Gains::Named(&["k_E", "k_v", "k_p", "k_d"]),
         source: "Laus, Moreno, de Pieri, Castelan: Passivity based control of a 3D overhead crane, eqs. (38), (44)-(45) as printed",
         doc: "(44) with W of (38) as printed, i.e. F = Ω⁻¹ (k_p e − k_d ṙ − k_v b): V̇ is not sign-definite",
         lyapunov: LyapunovClaim::Refuted,

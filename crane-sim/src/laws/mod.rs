@@ -1,4 +1,4 @@
-//! The papers' control laws, one module per paper, each a list of [`Law`]s behind the one
+//! The control laws: those for any model (`generic`) and the papers', one module per paper, each a list of [`Law`]s behind the one
 //! [`Controller`] trait, and the registry that finds and builds them: in, a law's name or a
 //! [`ControllerSpec`]; out, the law. Depends on `controller` (and `riccati`) alone.
 
@@ -8,11 +8,13 @@ use crane_models::Model;
 pub mod ambrosino_garone;
 pub mod cibicik;
 pub mod egeland;
+pub mod generic;
 pub mod laus;
 pub mod vrabel;
 
-/// Every paper's laws.
+/// Every paper's laws, and the laws for any model.
 const PAPERS: &[&[Law]] = &[
+    generic::LAWS,
     ambrosino_garone::LAWS,
     cibicik::LAWS,
     egeland::LAWS,
@@ -43,8 +45,10 @@ pub fn build(
         params: &spec.believed,
         target,
         gains: &spec.gains,
+        gain_names: &spec.gain_names,
         actuators,
         law: spec.law,
+        predictive: spec.predictive.as_ref(),
     };
     (spec.law.build)(&design)
 }

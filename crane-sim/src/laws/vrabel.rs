@@ -4,17 +4,17 @@
 //! in the model file. Section 5 adds a torque F_θ2 = u4 on θ2, which the model leaves free:
 //! its scenarios give the plant that actuator (`actuated = ["theta2"]`).
 
-use crate::controller::{Controller, Design, Law, LyapunovClaim};
+use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models};
 
 /// The paper's laws.
 pub const LAWS: &[Law] = &[
     Law {
         name: "vrabel_section4",
-        models: &["double_pendulum_crane"],
-        gains: &[
+        models: Models::Only(&["double_pendulum_crane"]),
+        gains: Gains::Named(&[
             "K11", "K12", "K13", "K14", "K15", "K16", "K17", "K18", "K21", "K22", "K23", "K24",
             "K25", "K26", "K27", "K28", "K31", "K32", "K33", "K34", "K35", "K36", "K37", "K38",
-        ],
+        ]),
         source: "Vrabel: Feedback stabilization of double pendulum (2018), section 4 (K of place); eq. (1) is in the model",
         doc: "(u1, u2, u3) = −K (q − q*, q̇); the model turns u2 into F_l1 by eq. (1)",
         lyapunov: LyapunovClaim::None,
@@ -22,13 +22,13 @@ pub const LAWS: &[Law] = &[
     },
     Law {
         name: "vrabel_section5",
-        models: &["double_pendulum_crane"],
-        gains: &[
+        models: Models::Only(&["double_pendulum_crane"]),
+        gains: Gains::Named(&[
             "Khat11", "Khat12", "Khat13", "Khat14", "Khat15", "Khat16", "Khat17", "Khat18",
             "Khat21", "Khat22", "Khat23", "Khat24", "Khat25", "Khat26", "Khat27", "Khat28",
             "Khat31", "Khat32", "Khat33", "Khat34", "Khat35", "Khat36", "Khat37", "Khat38",
             "Khat41", "Khat42", "Khat43", "Khat44", "Khat45", "Khat46", "Khat47", "Khat48",
-        ],
+        ]),
         source: "Vrabel: Feedback stabilization of double pendulum (2018), section 5 (K-hat of place); eq. (1) is in the model",
         doc: "(u1, ..., u4) = −K̂ (q − q*, q̇); as section 4 plus F_θ2 = u4, a torque on θ2 the plant must have",
         lyapunov: LyapunovClaim::None,
