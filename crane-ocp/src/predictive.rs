@@ -3,7 +3,8 @@
 //!
 //! The plan of one sample, shifted by one interval, starts the next: the nodes move forward
 //! and the last input and state are repeated. With [`Iterations::RealTime`] each sample runs a
-//! single SQP iteration from there (one QP, the real-time iteration); with
+//! single SQP iteration from there (one QP, the real-time iteration), after a first sample
+//! solved to the tolerance; with
 //! [`Iterations::Converge`] the SQP runs to its tolerance. This module sits above `sqp` and
 //! `transcription` and is used by a simulator's control law.
 
@@ -51,6 +52,11 @@ impl RecedingHorizon {
         self.predictive.problem.horizon.interval()
     }
 
+    /// The number of inputs the controller gives.
+    pub fn inputs(&self) -> usize {
+        self.predictive.problem.model.inputs().len()
+    }
+
     /// The solves so far.
     pub fn steps(&self) -> &[Step] {
         &self.steps
@@ -62,31 +68,42 @@ impl RecedingHorizon {
     /// QP keeps every iterate's inputs inside them.
     pub fn control(&mut self, x: &[f64], u: &mut [f64]) -> Result<(), String> {
         let settings = self.predictive.problem.solver;
-        let options = Options {
-            max_iterations: match self.predictive.iterations {
-                Iterations::RealTime => 1,
-                Iterations::Converge => settings.max_iterations,
-            },
+        let converged = Options {
+            max_iterations: settings.max_iterations,
             tolerance: settings.tolerance,
             hessian: settings.hessian,
         };
-        let nlp = match &mut self.nlp {
+        // a real-time iteration refines a plan that was once converged: the first sample, and
+        // one that starts afresh, solve to the tolerance
+        let options = match self.predictive.iterations {
+            Iterations::RealTime => Options {
+                max_iterations: 1,
+                ..converged
+            },
+            Iterations::Converge => converged,
+        };
+        let warm = match &mut self.nlp {
             Some(nlp) => {
                 nlp.set_initial(x);
                 shift(&mut self.plan, nlp);
-                nlp
+                // the start node is pinned by an equality: begin the plan there
+                self.plan[nlp.layout.state(0)].copy_from_slice(x);
+                sqp::solve(nlp, &self.plan, options).ok()
             }
+            None => None,
+        };
+        // no plan yet, or one the model cannot be evaluated along (a node outside where M is
+        // positive definite): start afresh from the problem's guess from this state
+        let outcome = match warm {
+            Some(outcome) => outcome,
             None => {
                 let mut problem = self.predictive.problem.clone();
                 problem.initial = x.to_vec();
-                let nlp = Nlp::new(&problem)?;
-                self.plan = nlp.initial_guess().to_vec();
-                self.nlp.insert(nlp)
+                let nlp = self.nlp.insert(Nlp::new(&problem)?);
+                sqp::solve(nlp, nlp.initial_guess(), converged).map_err(|e| e.to_string())?
             }
         };
-        // the start node is pinned by an equality: begin the plan there
-        self.plan[nlp.layout.state(0)].copy_from_slice(x);
-        let outcome = sqp::solve(nlp, &self.plan, options).map_err(|e| e.to_string())?;
+        let nlp = self.nlp.as_ref().expect("built above");
         u.copy_from_slice(&outcome.w[nlp.layout.input(0)]);
         self.steps.push(Step {
             iterations: outcome.iterations,

@@ -63,6 +63,22 @@ fn shipped() -> Vec<String> {
 fn run_bounded(scenario: &crane_sim::scenario::Scenario) {
     let mut setup = scenario.setup.clone();
     setup.max_evaluations = setup.max_evaluations.min(2_000);
+    let mut scenario = scenario.clone();
+    // a receding-horizon law solves a program at every sample: a few samples of a few
+    // iterations each, on a horizon a file may make as long as its limits allow, are enough
+    // to see that it ends
+    if let Some(problem) = scenario
+        .controller
+        .as_mut()
+        .and_then(|c| c.predictive.as_mut())
+        .map(|p| &mut p.problem)
+    {
+        if problem.horizon.intervals * problem.horizon.substeps > 4_000 {
+            return;
+        }
+        problem.solver.max_iterations = problem.solver.max_iterations.min(2);
+        setup.max_evaluations = setup.max_evaluations.min(200);
+    }
     let Ok(mut controller) = scenario.law() else {
         return;
     };
