@@ -135,7 +135,12 @@ fn ms(seconds: f64) -> String {
 
 fn main() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let theirs = casadi(&root);
+    // `-- KEY` runs the loops whose `scenario:N:iterations` contains KEY, ours alone (for a
+    // profiler)
+    let filter: Option<String> = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with("--"));
+    let theirs = if filter.is_some() { None } else { casadi(&root) };
     let mut report = format!(
         "{HEADING}\n\nProduced by `cargo bench -p crane-ocp --bench nmpc -- --write` (one run; the \
          CasADi side, `build-tools/casadi/optimize.py --nmpc-timing`, is run by it). The \
@@ -151,9 +156,12 @@ fn main() {
          |---|---:|---|---:|---:|---:|---:|---:|---:|\n"
     );
     for (name, intervals, iterations) in LOOPS {
+        let key = format!("{name}:{intervals}:{}", mode(*iterations));
+        if filter.as_ref().is_some_and(|f| !key.contains(f.as_str())) {
+            continue;
+        }
         let path = root.join("scenarios").join(format!("{name}.toml"));
         let ours = ours(&path, *intervals, *iterations);
-        let key = format!("{name}:{intervals}:{}", mode(*iterations));
         let side = |solver: &str| {
             theirs
                 .as_ref()

@@ -1,7 +1,8 @@
 //! Simulation speed, as ratios measured in one run: `cargo bench -p crane-sim --bench simulation`
 //! (`-- --write` puts the tables into the "Simulation" section of `docs/performance.md`).
 //!
-//! - every scenario: simulated seconds per wall-clock second, and our wall time over CasADi's
+//! - every scenario but those under NMPC (the `nmpc` benchmark of `crane-ocp` times those):
+//!   simulated seconds per wall-clock second, and our wall time over CasADi's
 //!   for the same scenario (CVODES on its SX function, same tolerances, integrators built
 //!   before timing; `build-tools/casadi/simulate.py --time`), medians of repeated runs;
 //! - every model: one RK4 step over the four forward-dynamics calls it makes, in alternating
@@ -143,6 +144,13 @@ fn main() {
         .expect("scenarios/")
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        // a run under NMPC is timed by its optimiser, not its integrator: `crane-ocp`'s `nmpc`
+        // benchmark measures that, against CasADi's solvers
+        .filter(|p| {
+            read_scenario(p).map_or(true, |s| {
+                s.controller.as_ref().is_none_or(|c| c.predictive.is_none())
+            })
+        })
         .collect();
     paths.sort();
     let reference = casadi(&paths);

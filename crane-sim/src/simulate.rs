@@ -516,6 +516,9 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
         let mut t = 0.0;
         let mut result = Ok(());
         for end in self.segment_ends() {
+            // the samples before this segment took the input held over the last one; one at
+            // its start waits for the input that starts there
+            self.flush(&mut pending, controller, &held, trajectory, Some(t));
             if setup.sample_time.is_some() {
                 let mut measured = x.q;
                 if let (Some(sequence), Some(spec)) = (noise.as_mut(), setup.noise.as_ref()) {
@@ -535,8 +538,6 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                 }
                 self.saturate(&mut held);
             }
-            // the samples at the previous segment's end take the input that starts there
-            self.flush(&mut pending, controller, &held, trajectory, false);
             let disturbance = self.disturbance_at(0.5 * (t + end));
             let outcome = self.segment(
                 controller,
@@ -559,25 +560,31 @@ impl<'a, M: LagrangianModel<N>, const N: usize> Loop<'a, M, N> {
                 }
             }
         }
-        self.flush(&mut pending, controller, &held, trajectory, true);
+        self.flush(&mut pending, controller, &held, trajectory, None);
         if let Some(dp) = &dormand_prince {
             self.statistics = dp.statistics;
         }
         result
     }
 
-    /// Turns pending samples into trajectory rows; the one at the segment's end waits for the
-    /// next segment's input unless `all`.
+    /// Turns the pending samples before `before` (all of them for `None`) into trajectory rows
+    /// under the input `held`; a sample at `before` itself waits for the input that starts
+    /// there.
     fn flush(
         &self,
         pending: &mut Pending<N>,
         controller: &mut dyn Controller,
         held: &[f64],
         trajectory: &mut Trajectory,
-        all: bool,
+        before: Option<f64>,
     ) {
-        let keep = if all { 0 } else { pending.samples.len().min(1) };
-        let ready = pending.samples.len() - keep;
+        let ready = match before {
+            None => pending.samples.len(),
+            Some(t) => {
+                let at = t - GRID_TOLERANCE * t.abs().max(1.0);
+                pending.samples.iter().take_while(|(s, _)| *s < at).count()
+            }
+        };
         let continuous = self.setup.sample_time.is_none();
         for (t, x) in pending.samples.drain(..ready) {
             let mut u = held.to_vec();

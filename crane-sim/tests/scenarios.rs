@@ -114,6 +114,7 @@ struct Fixture {
     t: Vec<f64>,
     q: Vec<Vec<f64>>,
     qd: Vec<Vec<f64>>,
+    u: Vec<Vec<f64>>,
     rtol: f64,
 }
 
@@ -157,6 +158,29 @@ fn trajectories_agree_with_the_independent_casadi_integration() {
             failures.push(format!(
                 "{}: differs from CasADi by {:.3e} (allowed {tolerance:.1e}) in {} at t = {}",
                 scenario.path, worst.0, worst.2, worst.1
+            ));
+        }
+        // the inputs applied at each sample (after saturation; a sampled law's new input at
+        // its sample instants), relative to the largest of each input over the run: a law's
+        // gains magnify the states' differences, so the inputs are judged on their own scale
+        let inputs = fixture.u.first().map_or(0, Vec::len);
+        let mut worst_input = (0.0f64, 0.0, 0);
+        for j in 0..inputs {
+            let scale = 1.0 + fixture.u.iter().map(|u| u[j].abs()).fold(0.0, f64::max);
+            for (k, t) in fixture.t.iter().enumerate() {
+                let Some(i) = trajectory.t.iter().position(|s| (s - t).abs() < 1e-9) else {
+                    continue;
+                };
+                let error = (trajectory.u[i][j] - fixture.u[k][j]).abs() / scale;
+                if error > worst_input.0 {
+                    worst_input = (error, *t, j);
+                }
+            }
+        }
+        if worst_input.0 > tolerance {
+            failures.push(format!(
+                "{}: input {} differs from CasADi's by {:.3e} of its largest value (allowed {tolerance:.1e}) at t = {}",
+                scenario.path, worst_input.2, worst_input.0, worst_input.1
             ));
         }
         compared += 1;

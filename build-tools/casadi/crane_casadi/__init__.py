@@ -12,5 +12,5 @@ Modules (each also a command: ``python3 build-tools/casadi/<module>.py``, or
 - care: those solutions refined by Newton-Kleinman steps, for the fixture and the LQR law;
 - bench: the CasADi and SymPy side of the derivation benchmark;
 - dynamics_c: CasADi's generated C of forward dynamics, for the dynamics benchmark;
-- controllers: the control laws of the papers, for simulate.
+- controllers: the control laws of the papers, and lqr, pd and nmpc for any model, for simulate.
 """

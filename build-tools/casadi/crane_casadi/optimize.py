@@ -25,6 +25,11 @@ bound inset by 1e-6 max(1, |end|); an input's bound is intersected with the mode
 min/max. IPOPT starts where the Rust side does: the states interpolated linearly from x(0)
 to (q*, 0) over k/N, the inputs u*, everything clipped into its bounds.
 
+The same transcription is the program of a scenario's law `nmpc` (read_predictive, RecedingHorizon):
+its [controller.nmpc] has this file's sections horizon, terminal, cost, bounds and solver, read by
+the same readers, with x(0) a parameter set to the measured state at every sample. [solver]
+(max_iterations, tolerance, hessian) is the Rust SQP's: it is checked, and IPOPT keeps its own.
+
 The fixture tests/fixtures/ocp/<name>.json holds "problem", "model", "solver" ("ipopt"),
 "status" (IPOPT's return status), "iterations", "seconds" (IPOPT's t_wall_total), "cost",
 "t" (the N + 1 node times k h), "q" and "qd" (N + 1 rows) and "u" (N rows), one row a line.
@@ -54,10 +59,11 @@ import argparse
 import difflib
 import json
 import math
+import os
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -136,7 +142,8 @@ HORIZON_KEYS = ("duration", "intervals", "substeps")
 COST_KEYS = ("q", "qd", "u", "u_rate", "terminal_q", "terminal_qd")
 INPUT_WEIGHTS = ("u", "u_rate")
 BOUND_KEYS = ("q", "qd", "u")
-SOLVER_KEYS = ("max_iterations", "tolerance")
+SOLVER_KEYS = ("max_iterations", "tolerance", "hessian")
+HESSIANS = ("gauss-newton", "exact")
 COORDINATE = "a coordinate of the model"
 INPUT = "an input of the model"
 
@@ -250,8 +257,8 @@ def numbers(
     return values
 
 
-def weights(r: Reader, key: str, data: dict[str, Json], known: Sequence[str], what: str) -> Vector:
-    path = ("cost", key)
+def weights(r: Reader, key: str, data: dict[str, Json], known: Sequence[str], what: str, base: KeyPath = ()) -> Vector:
+    path = base + ("cost", key)
     values = numbers(r, path, data, known, what, [0.0] * len(known))
     for name, value in zip(known, values):
         if value < 0:
@@ -270,22 +277,30 @@ def integer(r: Reader, path: KeyPath, value: Json, most: int) -> int:
 
 
 def bounds(
-    r: Reader, key: str, data: dict[str, Json], known: Sequence[str], what: str, base: list[Interval]
+    r: Reader,
+    key: str,
+    data: dict[str, Json],
+    known: Sequence[str],
+    what: str,
+    base: list[Interval],
+    at: KeyPath = (),
 ) -> list[Interval]:
-    """`base` intersected with the [lower, upper] pairs of [bounds] `key`, by name."""
-    path = ("bounds", key)
+    """`base` intersected with the [lower, upper] pairs of [bounds] `key` (under the table `at`), by name."""
+    path = at + ("bounds", key)
     result = list(base)
     for name, value in named(r, path, data, known, what).items():
-        at = path + (name,)
+        where = path + (name,)
         if not (isinstance(value, list) and len(value) == 2 and all(is_number(v) for v in value)):
-            raise r.error(at, f"the bound on `{name}` must be [lower, upper], two numbers (inf for none)", value=True)
+            raise r.error(
+                where, f"the bound on `{name}` must be [lower, upper], two numbers (inf for none)", value=True
+            )
         lower, upper = float(value[0]), float(value[1])
         if lower > upper:
-            raise r.error(at, f"the bound on `{name}` is empty: lower {lower!r} exceeds upper {upper!r}", value=True)
+            raise r.error(where, f"the bound on `{name}` is empty: lower {lower!r} exceeds upper {upper!r}", value=True)
         index = list(known).index(name)
         within = (max(lower, result[index][0]), min(upper, result[index][1]))
         if within[0] > within[1]:
-            raise r.error(at, f"the bound on `{name}` lies outside {list(result[index])}", value=True)
+            raise r.error(where, f"the bound on `{name}` lies outside {list(result[index])}", value=True)
         result[index] = within
     return result
 
@@ -325,7 +340,7 @@ def read_problem(path: Path, models_dir: Path = MODELS_DIR) -> Problem:
     r.string(("title",), data["title"], nonempty=True)
     r.string(("source",), data["source"], nonempty=True)
     loaded, model_file = read_model(r, models_dir)
-    coordinates, inputs = loaded.coordinates, loaded.input_names
+    coordinates = loaded.coordinates
     model = loaded.model
     parameters = numbers(r, ("parameters",), data, model.parameters, "a parameter of the model", model.defaults)
     duration, intervals, substeps = read_horizon(r)
@@ -340,17 +355,8 @@ def read_problem(path: Path, models_dir: Path = MODELS_DIR) -> Problem:
     target = numbers(r, ("target", "q"), data, coordinates, COORDINATE, [0.0] * n)
     for what, key, q in (("the initial state", "initial", initial[:n]), ("the target", "target", target)):
         check_in_domain(r, loaded, key, q, what)
-    at_rest = lookup(data, ("terminal", "at_rest"))
-    if at_rest is not None and not isinstance(at_rest, bool):
-        raise r.error(("terminal", "at_rest"), "terminal.at_rest must be true or false", value=True)
-
     context = simulate.Context(loaded, dict(zip(model.parameters, parameters)), {}, {}, ca.SX.sym("t"))
-    holding = holding_inputs(r, context, target, bool(at_rest))
-    cost = read_weights(r, coordinates, inputs)
-    limits = read_bounds(r, loaded, model_file)
-    if at_rest:
-        check_reachable(r, coordinates, target, limits)
-    read_solver(r)
+    sections = read_sections(r, (), loaded, model_file, context, target)
     return Problem(
         path,
         display,
@@ -361,11 +367,49 @@ def read_problem(path: Path, models_dir: Path = MODELS_DIR) -> Problem:
         substeps,
         initial,
         target,
-        holding,
-        bool(at_rest),
-        cost,
-        limits,
+        sections.holding,
+        sections.at_rest,
+        sections.weights,
+        sections.bounds,
     )
+
+
+@dataclass(frozen=True)
+class Sections:
+    """What the sections a problem file shares with a scenario's [controller.nmpc] read into:
+    terminal, cost, bounds and solver (the horizon is read on its own)."""
+
+    at_rest: bool
+    holding: Vector
+    weights: Weights
+    bounds: Bounds
+
+
+def read_sections(
+    r: Reader,
+    base: KeyPath,
+    loaded: LoadedModel,
+    model_file: crosscheck.ModelFile,
+    context: simulate.Context,
+    target: Vector,
+) -> Sections:
+    """[terminal], [cost], [bounds] and [solver] under the table `base` (() for a problem file),
+    for the model with the parameters of `context` and the target q*."""
+    coordinates, inputs = loaded.coordinates, loaded.input_names
+    terminal: KeyPath = base + ("terminal",)
+    if lookup(r.data, terminal) is not None:
+        r.table(terminal, lookup(r.data, terminal), ("at_rest",))
+    at_rest = lookup(r.data, terminal + ("at_rest",))
+    if at_rest is not None and not isinstance(at_rest, bool):
+        at = terminal + ("at_rest",)
+        raise r.error(at, f"{simulate.path_name(at)} must be true or false", value=True)
+    holding = holding_inputs(r, context, target, bool(at_rest))
+    cost = read_weights(r, coordinates, inputs, base)
+    limits = read_bounds(r, loaded, model_file, base)
+    if at_rest:
+        check_reachable(r, coordinates, target, limits, base)
+    read_solver(r, base)
+    return Sections(bool(at_rest), holding, cost, limits)
 
 
 def read_model(r: Reader, models_dir: Path) -> tuple[LoadedModel, crosscheck.ModelFile]:
@@ -391,9 +435,9 @@ def read_model(r: Reader, models_dir: Path) -> tuple[LoadedModel, crosscheck.Mod
     return loaded, model_file
 
 
-def read_horizon(r: Reader) -> tuple[float, int, int]:
-    path: KeyPath = ("horizon",)
-    horizon = r.table(path, r.data["horizon"], HORIZON_KEYS, required=("duration", "intervals"))
+def read_horizon(r: Reader, base: KeyPath = ()) -> tuple[float, int, int]:
+    path: KeyPath = base + ("horizon",)
+    horizon = r.table(path, lookup(r.data, path), HORIZON_KEYS, required=("duration", "intervals"))
     duration = r.number(path + ("duration",), horizon["duration"], above=0.0)
     intervals = integer(r, path + ("intervals",), horizon["intervals"], MAX_INTERVALS)
     substeps = integer(r, path + ("substeps",), horizon.get("substeps", 1), MAX_SUBSTEPS)
@@ -433,60 +477,63 @@ def holding_inputs(r: Reader, context: simulate.Context, target: Vector, at_rest
     return u_star
 
 
-def read_weights(r: Reader, coordinates: list[str], inputs: list[str]) -> Weights:
+def read_weights(r: Reader, coordinates: list[str], inputs: list[str], base: KeyPath = ()) -> Weights:
     data = r.data
-    r.table(("cost",), data["cost"], COST_KEYS)
+    r.table(base + ("cost",), lookup(data, base + ("cost",)), COST_KEYS)
     names = {key: (inputs, INPUT) if key in INPUT_WEIGHTS else (coordinates, COORDINATE) for key in COST_KEYS}
-    result = Weights(**{key: weights(r, key, data, *names[key]) for key in COST_KEYS})
+    result = Weights(**{key: weights(r, key, data, *names[key], base) for key in COST_KEYS})
     for j, name in enumerate(inputs):
         if result.u[j] == 0 and result.u_rate[j] == 0:
             raise r.error(
-                ("cost",),
+                base + ("cost",),
                 f"input `{name}` has neither a `u` nor a `u_rate` weight: give it a positive weight, or its optimum "
                 "is not unique",
             )
     return result
 
 
-def read_bounds(r: Reader, loaded: LoadedModel, model_file: crosscheck.ModelFile) -> Bounds:
-    if "bounds" in r.data:
-        r.table(("bounds",), r.data["bounds"], BOUND_KEYS)
+def read_bounds(r: Reader, loaded: LoadedModel, model_file: crosscheck.ModelFile, base: KeyPath = ()) -> Bounds:
+    if lookup(r.data, base + ("bounds",)) is not None:
+        r.table(base + ("bounds",), lookup(r.data, base + ("bounds",)), BOUND_KEYS)
     coordinates, inputs = loaded.coordinates, loaded.input_names
     domains = [domain_interval(bound) for bound in loaded.bounds]
     return Bounds(
-        q=bounds(r, "q", r.data, coordinates, COORDINATE, domains),
-        qd=bounds(r, "qd", r.data, coordinates, COORDINATE, [FREE] * len(coordinates)),
-        u=bounds(r, "u", r.data, inputs, INPUT, input_limits(model_file, inputs)),
+        q=bounds(r, "q", r.data, coordinates, COORDINATE, domains, base),
+        qd=bounds(r, "qd", r.data, coordinates, COORDINATE, [FREE] * len(coordinates), base),
+        u=bounds(r, "u", r.data, inputs, INPUT, input_limits(model_file, inputs), base),
     )
 
 
-def check_reachable(r: Reader, coordinates: list[str], target: Vector, limits: Bounds) -> None:
+def check_reachable(r: Reader, coordinates: list[str], target: Vector, limits: Bounds, base: KeyPath = ()) -> None:
     """At rest at the target needs the target within the q bounds and 0 within the qd bounds."""
     for name, value, (lower, upper) in zip(coordinates, target, limits.q):
         if not lower <= value <= upper:
             raise r.error(
-                ("bounds", "q", name) if name in (lookup(r.data, ("bounds", "q")) or {}) else ("target",),
+                base + ("bounds", "q", name) if name in (lookup(r.data, base + ("bounds", "q")) or {}) else ("target",),
                 f"the target {name} = {float(value)!r} lies outside its bound [{lower!r}, {upper!r}], so it cannot "
                 "be reached at rest",
             )
     for name, (lower, upper) in zip(coordinates, limits.qd):
         if not lower <= 0.0 <= upper:
             raise r.error(
-                ("bounds", "qd", name), f"the velocity bound on {name} excludes 0, so the crane cannot come to rest"
+                base + ("bounds", "qd", name),
+                f"the velocity bound on {name} excludes 0, so the crane cannot come to rest",
             )
 
 
-def read_solver(r: Reader) -> None:
+def read_solver(r: Reader, base: KeyPath = ()) -> None:
     """[solver] is the Rust SQP's; it is checked here, and IPOPT keeps its own settings."""
-    if "solver" not in r.data:
+    path: KeyPath = base + ("solver",)
+    if lookup(r.data, path) is None:
         return
-    path: KeyPath = ("solver",)
-    solver = r.table(path, r.data["solver"], SOLVER_KEYS)
+    solver = r.table(path, lookup(r.data, path), SOLVER_KEYS)
     if "max_iterations" in solver:
         integer(r, path + ("max_iterations",), solver["max_iterations"], MAX_ITERATIONS)
     if "tolerance" in solver:
         low, high = TOLERANCE_RANGE
         r.number(path + ("tolerance",), solver["tolerance"], minimum=low, maximum=high)
+    if "hessian" in solver:
+        r.string(path + ("hessian",), solver["hessian"], HESSIANS)
 
 
 # -- the program ------------------------------------------------------------------
@@ -542,7 +589,9 @@ class Layout:
 
 @dataclass
 class Nlp:
-    """The multiple-shooting program: w, J(w), c(w) = 0 and the bounds and start of w."""
+    """The multiple-shooting program: w, J(w), c(w) = 0 and the bounds and start of w; with a
+    parameter, x(0) is that symbol (a receding-horizon controller's measured state), else the
+    problem's own, a constant."""
 
     layout: Layout
     w: ca.MX
@@ -551,6 +600,14 @@ class Nlp:
     lower: Vector
     upper: Vector
     guess: Vector
+    parameter: ca.MX = field(default_factory=lambda: ca.MX(0, 1))
+
+    def program(self) -> dict[str, ca.MX]:
+        """The program as nlpsol takes it."""
+        program = {"x": self.w, "f": self.cost, "g": self.constraints}
+        if self.parameter.numel():
+            program["p"] = self.parameter
+        return program
 
 
 def layout_of(problem: Problem) -> Layout:
@@ -584,11 +641,13 @@ def cost_expression(problem: Problem, X: ca.MX, U: ca.MX) -> ca.MX:
     return result
 
 
-def constraint_expression(problem: Problem, X: ca.MX, U: ca.MX) -> ca.MX:
-    """c(w): the start, the N continuity blocks in interval order, the rest at the target."""
+def constraint_expression(problem: Problem, X: ca.MX, U: ca.MX, initial: ca.MX | None = None) -> ca.MX:
+    """c(w): the start (x(0) = `initial`, else the problem's), the N continuity blocks in interval
+    order, the rest at the target."""
     N = problem.intervals
     following = interval_function(problem).map(N)(X[:, :N], U)
-    rows = [X[:, 0] - ca.DM(problem.initial), ca.vec(X[:, 1:] - following)]
+    start = ca.DM(problem.initial) if initial is None else initial
+    rows = [X[:, 0] - start, ca.vec(X[:, 1:] - following)]
     if problem.at_rest:
         rows.append(X[:, N] - ca.DM(problem.reference))
     result: ca.MX = ca.vertcat(*rows)
@@ -619,19 +678,23 @@ def initial_guess(problem: Problem, layout: Layout, lower: Vector, upper: Vector
     return clipped
 
 
-def transcribe(problem: Problem) -> Nlp:
+def transcribe(problem: Problem, parametric: bool = False) -> Nlp:
+    """The program of the problem; `parametric`: with x(0) a parameter of the program (its
+    guess is still built from the problem's x(0))."""
     layout = layout_of(problem)
     w = ca.MX.sym("w", layout.variables)
     X, U = split(layout, w)
     lower, upper = variable_bounds(problem, layout)
+    parameter = ca.MX.sym("x0", 2 * layout.coordinates) if parametric else ca.MX(0, 1)
     return Nlp(
         layout,
         w,
         cost_expression(problem, X, U),
-        constraint_expression(problem, X, U),
+        constraint_expression(problem, X, U, parameter if parametric else None),
         lower,
         upper,
         initial_guess(problem, layout, lower, upper),
+        parameter,
     )
 
 
@@ -654,7 +717,7 @@ class Solution:
 def solve(nlp: Nlp, plugin: str = "ipopt") -> Solution:
     """Solves the program from its guess with IPOPT, or with sqpmethod for `plugin` = "sqpmethod"."""
     options = IPOPT_OPTIONS if plugin == "ipopt" else SQP_OPTIONS
-    solver = ca.nlpsol("ocp", plugin, {"x": nlp.w, "f": nlp.cost, "g": nlp.constraints}, options)
+    solver = ca.nlpsol("ocp", plugin, nlp.program(), options)
     zeros = np.zeros(nlp.constraints.numel())
     result = solver(x0=nlp.guess, lbx=nlp.lower, ubx=nlp.upper, lbg=zeros, ubg=zeros)
     stats = solver.stats()
@@ -667,6 +730,228 @@ def solve(nlp: Nlp, plugin: str = "ipopt") -> Solution:
         float(result["f"]),
         np.array(result["x"].full()).ravel(),
     )
+
+
+# -- receding horizon: the program of a scenario's law `nmpc` -----------------------
+
+PREDICTIVE_KEYS = ("horizon", "terminal", "cost", "bounds", "solver", "iterations")
+ITERATIONS = ("converge", "real-time")
+# Threads evaluating the intervals' derivatives, at most.
+MAX_THREADS = 8
+# The law samples once per interval of its plan: sample_time = duration / intervals to this, relative.
+SAMPLE_TOLERANCE = 1e-9
+# Each sample's IPOPT: the problem files' settings, started from the previous sample's plan and
+# multipliers shifted by one interval (a barrier parameter and bound pushes for a point that is
+# already close; the converged point does not depend on them).
+RECEDING_IPOPT_OPTIONS: dict[str, Any] = {
+    **IPOPT_OPTIONS,
+    "ipopt": {
+        **IPOPT_OPTIONS["ipopt"],
+        "warm_start_init_point": "yes",
+        "mu_init": 1e-8,
+        "warm_start_bound_push": 1e-9,
+        "warm_start_bound_frac": 1e-9,
+        "warm_start_slack_bound_push": 1e-9,
+        "warm_start_slack_bound_frac": 1e-9,
+        "warm_start_mult_bound_push": 1e-9,
+    },
+}
+
+
+def read_predictive(
+    r: Reader, path: KeyPath, loaded: LoadedModel, context: simulate.Context, sample_time: float
+) -> Problem:
+    """A scenario's [controller.nmpc] at `path`: the sections horizon, terminal, cost, bounds and
+    solver of a problem file, read by the problem file's readers, for the scenario's model with
+    the parameters the law believes (context.params) and the scenario's target (context.target);
+    x(0) is the target at rest, a placeholder for the state measured at each sample.
+
+    `iterations` must be "converge" (the default): the real-time iteration (one SQP step per
+    sample) is the Rust solver's own approximation, with nothing independent to compare it to.
+    sample_time must be the plan's interval, duration / intervals."""
+    r.table(path, lookup(r.data, path), PREDICTIVE_KEYS, required=("horizon", "cost"))
+    model_file = loaded.file
+    if model_file is None:  # load_model_for always keeps it
+        raise r.error(path, "the model file of this plant is not at hand")
+    duration, intervals, substeps = read_horizon(r, path)
+    coordinates = loaded.coordinates
+    target = np.array([float(context.target.get(name, 0.0)) for name in coordinates])
+    sections = read_sections(r, path, loaded, model_file, context, target)
+    iterations = lookup(r.data, path + ("iterations",))
+    if iterations is not None:
+        at = path + ("iterations",)
+        if r.string(at, iterations, ITERATIONS) == "real-time":
+            raise r.error(
+                at,
+                'iterations = "real-time" (one SQP iteration per sample) has no independent reference: the '
+                "CasADi fixture of a receding-horizon law is the converged solve at every sample; use "
+                '"converge" for a scenario that has a fixture',
+                value=True,
+            )
+    interval = duration / intervals
+    at_sample: KeyPath = path[:-1] + ("sample_time",)
+    if sample_time == 0:
+        raise r.error(path[:-1], f"NMPC is a sampled law: give sample_time = {interval!r} s, the plan's interval")
+    if abs(sample_time - interval) > SAMPLE_TOLERANCE * interval:
+        raise r.error(
+            at_sample,
+            f"sample_time {sample_time!r} s differs from the plan's interval {interval!r} s (horizon duration / "
+            "intervals): NMPC applies one interval of its plan per sample",
+            value=True,
+        )
+    n = len(coordinates)
+    return Problem(
+        Path(r.display),
+        r.display,
+        loaded,
+        context,
+        duration,
+        intervals,
+        substeps,
+        np.concatenate([target, np.zeros(n)]),
+        target,
+        sections.holding,
+        sections.at_rest,
+        sections.weights,
+        sections.bounds,
+    )
+
+
+def derivative_functions(problem: Problem, nlp: Nlp) -> dict[str, ca.Function]:
+    """nlpsol's jac_g and hess_lag of the program, assembled interval by interval.
+
+    The same derivatives CasADi forms of the whole program (the tests compare them), from
+    CasADi's AD of one interval, F and the Hessian of lam'F in (x_k, u_k), mapped over the N
+    intervals: the constant rows of the start and the rest, the cost's constant Hessian, and
+    the blocks of the continuity rows x_(k+1) - F(x_k, u_k), which sit on the contiguous
+    (x_k, u_k) of w. Each evaluation of the program's derivatives is then N calls of two small
+    SX functions, not a walk of the program's graph."""
+    layout, w = nlp.layout, nlp.w
+    n2, stride, N = 2 * layout.coordinates, layout.stride, layout.intervals
+    F = interval_function(problem)
+    x = ca.SX.sym("x", F.size1_in(0))
+    u = ca.SX.sym("u", F.size1_in(1))
+    lam = ca.SX.sym("lam", F.size1_out(0))
+    z = ca.vertcat(x, u)
+    value = F(x, u)
+    # the intervals are independent: evaluated on threads, with the same numbers as one by one
+    threads = max(1, min(os.cpu_count() or 1, N, MAX_THREADS))
+    jacobian = ca.Function("interval_jacobian", [x, u], [ca.jacobian(value, z)]).map(N, "thread", threads)
+    hessian = ca.Function("interval_hessian", [x, u, lam], [ca.hessian(ca.dot(lam, value), z)[0]])
+    hessian = hessian.map(N, "thread", threads)
+    X, U = split(layout, w)
+    rows = nlp.constraints.numel()
+    lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", rows)
+
+    def blocks(matrix: ca.MX) -> list[ca.MX]:
+        return [matrix[:, k * stride : (k + 1) * stride] for k in range(N)]
+
+    # d c / d w: the identity of x_0 in the start rows, of x_(k+1) in continuity block k, of x_N in
+    # the rest rows; -dF/d(x_k, u_k) beside it
+    ones = [(i, layout.state(0).start + i) for i in range(n2)]
+    ones += [(n2 * (k + 1) + i, layout.state(k + 1).start + i) for k in range(N) for i in range(n2)]
+    if problem.at_rest:
+        ones += [(n2 * (N + 1) + i, layout.state(N).start + i) for i in range(n2)]
+    constant = ca.DM(ca.Sparsity.triplet(rows, layout.variables, *map(list, zip(*ones))), 1.0)
+    interval = ca.diagcat(*[-block for block in blocks(jacobian(X[:, :N], U))])
+    varying = ca.vertcat(
+        ca.MX(n2, layout.variables),
+        ca.horzcat(interval, ca.MX(N * n2, n2)),
+        ca.MX(rows - n2 * (N + 1), layout.variables),
+    )
+    jac_g = ca.Function(
+        "nlp_jac_g",
+        [w, nlp.parameter],
+        [nlp.constraints, ca.MX(constant) + varying],
+        ["x", "p"],
+        ["g", "jac_g_x"],
+    )
+    # the cost is quadratic: its Hessian, evaluated anywhere, is the constant
+    cost_hessian = ca.Function("cost_hessian", [w], [ca.hessian(nlp.cost, w)[0]])(np.zeros(layout.variables))
+    continuity = ca.reshape(lam_g[n2 : n2 * (N + 1)], n2, N)
+    curvature = ca.diagcat(*[-block for block in blocks(hessian(X[:, :N], U, continuity))], ca.MX(n2, n2))
+    hess_lag = ca.Function(
+        "nlp_hess_l",
+        [w, nlp.parameter, lam_f, lam_g],
+        [ca.triu(lam_f * ca.MX(cost_hessian) + curvature)],
+        ["x", "p", "lam_f", "lam_g"],
+        ["triu_hess_gamma_x_x"],
+    )
+    return {"jac_g": jac_g, "hess_lag": hess_lag}
+
+
+class RecedingHorizon:
+    """Receding-horizon control over one problem: at every sample, the program from the measured
+    state x = (q, q'), solved by IPOPT to its tolerance, and the first input of the plan.
+
+    The program and its IPOPT are built once, with x(0) a parameter. The first sample starts
+    from the problem's guess (transcribe's, built from that measured state) with IPOPT's
+    settings for a problem file; every later one from the previous plan shifted by one
+    interval, x_k <- x_(k+1) and u_k <- u_(k+1), the last input and state repeated, its first
+    node set to the measurement, the multipliers shifted alike, and IPOPT's warm start."""
+
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+        self.nlp = transcribe(problem, parametric=True)
+        derivatives = derivative_functions(problem, self.nlp)
+        program = self.nlp.program()
+        self.cold = ca.nlpsol("nmpc_first", "ipopt", program, {**IPOPT_OPTIONS, **derivatives})
+        self.warm = ca.nlpsol("nmpc", "ipopt", program, {**RECEDING_IPOPT_OPTIONS, **derivatives})
+        self.zeros = np.zeros(self.nlp.constraints.numel())
+        self.reset()
+
+    def reset(self) -> None:
+        """Forgets the plans: the next sample is a first one."""
+        self.plan: Vector | None = None
+        self.multipliers: tuple[Vector, Vector] | None = None
+        self.solutions: list[Solution] = []
+
+    def control(self, x: Vector) -> Vector:
+        """The first input of the plan from x; a RuntimeError if IPOPT does not solve the program."""
+        layout, nlp = self.nlp.layout, self.nlp
+        x = np.asarray(x, dtype=float)
+        arguments: dict[str, Any] = {"p": x, "lbx": nlp.lower, "ubx": nlp.upper, "lbg": self.zeros, "ubg": self.zeros}
+        if self.plan is None or self.multipliers is None:
+            solver = self.cold
+            guess = initial_guess(replace(self.problem, initial=x), layout, nlp.lower, nlp.upper)
+        else:
+            solver = self.warm
+            guess = shifted(self.plan, layout.stride)
+            # the start and continuity blocks, 2n rows each; a terminal block stays where it is
+            blocks = 2 * layout.coordinates * (layout.intervals + 1)
+            arguments["lam_x0"] = shifted(self.multipliers[0], layout.stride)
+            arguments["lam_g0"] = shifted(self.multipliers[1], 2 * layout.coordinates, blocks)
+        guess[layout.state(0)] = x
+        result = solver(x0=guess, **arguments)
+        stats = solver.stats()
+        solution = Solution(
+            "ipopt",
+            str(stats["return_status"]),
+            bool(stats["success"]),
+            int(stats["iter_count"]),
+            float(stats["t_wall_total"]),
+            float(result["f"]),
+            np.array(result["x"].full()).ravel(),
+        )
+        self.solutions.append(solution)
+        if not solution.success:
+            raise RuntimeError(
+                f"IPOPT did not solve the receding-horizon problem from the measured state {list(x)}: "
+                f"{solution.status} after {solution.iterations} iterations"
+            )
+        self.plan = solution.w
+        self.multipliers = (np.array(result["lam_x"].full()).ravel(), np.array(result["lam_g"].full()).ravel())
+        first: Vector = solution.w[layout.input(0)].copy()
+        return first
+
+
+def shifted(values: Vector, stride: int, end: int | None = None) -> Vector:
+    """values[:end] moved forward by `stride` entries, the last `stride` of them left as they were
+    (so the last node repeats); the entries from `end` on stay."""
+    end = len(values) if end is None else end
+    result = np.array(values, dtype=float)
+    result[: end - stride] = values[stride:end]
+    return result
 
 
 # -- fixtures ---------------------------------------------------------------------

@@ -6,7 +6,9 @@ derived by crosscheck.py (M, C, G from T and V; the inputs, B(q) and the
 generalized force tau(q, q', u) = B(q) u + Q(q, q') - dD/dq' from [inputs],
 [forces] and [dissipation]), its control law is taken from the Python laws in
 the package crane_casadi.controllers (build-tools/casadi/crane_casadi/controllers/*.py,
-each module a `LAWS` dict, called with the `ctx` of class Context below), and the closed loop
+each module a `LAWS` dict, called with the `ctx` of class Context below: a law gives SX
+expressions of t, q and q', or, as nmpc does, a numeric law evaluated at each sample), and the
+closed loop
 
     M(q) q'' + C(q, q') q' + G(q) = tau_plant(q, q', u) + tau_disturbance,
     tau_plant(q, q', u) = tau(q, q', u[:m]) + sum_k e_(a_k) u[m + k]
@@ -461,6 +463,7 @@ class Controller:
     believed: dict[str, float]
     saturation: dict[int, float]  # index of a plant input -> limit
     path: KeyPath = ("controller", "law")  # where errors of the law itself are reported
+    table: object = None  # what the law's own [controller.<table>] was read into, if it takes one
 
 
 @dataclass
@@ -521,6 +524,7 @@ class LoadedModel:
     domain_texts: list[str | None]
     acts_on: list[int | None]  # per model input: the coordinate its constant unit column e_i of B drives
     actuators: list[int] = field(default_factory=list)  # coordinates of the scenario's extra unit actuators
+    file: crosscheck.ModelFile | None = None  # the model file as read (its [inputs] limits, say)
 
     @property
     def coordinates(self) -> list[str]:
@@ -575,7 +579,7 @@ def load_model_for(model_id: str, models_dir: Path, cache: dict[str, LoadedModel
                 domain_inclusive(text, name, file.where("coordinates", name, "domain")) if text else (False, False)
             )
             bounds.append((lower, upper, *inclusive))
-        cache[model_id] = LoadedModel(model, (M, C, G), bounds, texts, unit_columns(model))
+        cache[model_id] = LoadedModel(model, (M, C, G), bounds, texts, unit_columns(model), file=file)
     return cache[model_id]
 
 
@@ -743,7 +747,7 @@ def read_scenario(
 
     controller = None
     if "controller" in data:
-        controller = read_controller(r, data["controller"], registry, model, plant, input_names)
+        controller = read_controller(r, data["controller"], registry, loaded, plant, target)
 
     disturbances = []
     if "disturbance" in data:
@@ -867,36 +871,59 @@ def read_controller(
     r: Reader,
     table: Json,
     registry: "Registry",
-    model: crosscheck.Model,
+    loaded: LoadedModel,
     plant: dict[str, float],
-    input_names: list[str],
+    target: dict[str, float],
 ) -> Controller:
+    model, input_names = loaded.model, loaded.input_names
     c: KeyPath = ("controller",)
-    r.table(c, table, CONTROLLER_KEYS, required=("law",))
+    tables = registry.tables()
+    r.table(c, table, CONTROLLER_KEYS + tuple(key for key in tables if key not in CONTROLLER_KEYS), required=("law",))
     name = r.string(c + ("law",), table["law"])
     law = registry.laws.get(name)
     if law is None:
         raise r.error(c + ("law",), registry.unknown(name), value=True)
     sample_time = r.number(c + ("sample_time",), table.get("sample_time", 0.0), minimum=0.0)
-    gains = table.get("gains", {})
-    if "gains" in table:
-        r.table(c + ("gains",), gains, allowed=tuple(gains))
-    for gain in gains:
-        if gain not in law.gains:
-            raise r.error(
-                c + ("gains", gain),
-                f"`{gain}` is not a gain of law {name} ({', '.join(law.gains) or 'it has none'}; {show(law.module)})",
-            )
-    missing = [gain for gain in law.gains if gain not in gains]
-    if missing:
-        at = c + ("gains",) if "gains" in table else c
-        raise r.error(at, f"law {name} needs the gain(s) {', '.join(missing)} in controller.gains ({show(law.module)})")
-    gains = {gain: r.number(c + ("gains", gain), gains[gain]) for gain in law.gains}
     believed = dict(plant)
     if "believed" in table:
         believed.update(
             r.names(c + ("believed",), table["believed"], model.parameters, f"a parameter of model {model.model_id}")
         )
+    # The law's own view of the plant, for gain names that follow the model and for its table.
+    design: list[Context] = []
+
+    def context() -> Context:
+        if not design:
+            design.append(Context(loaded, believed, target, {}, ca.SX.sym("t"), sample_time=sample_time))
+        return design[0]
+
+    def unusable(e: Exception) -> ScenarioError:
+        return r.error(
+            c + ("law",),
+            f"law {name} ({frame_of(e, law.module)}) cannot be used on model {model.model_id}: {type(e).__name__}: {e}",
+            value=True,
+        )
+
+    try:
+        names = law.gain_names(context()) if callable(law.gains) else law.gains
+    except Exception as e:
+        raise unusable(e) from None
+    gains = table.get("gains", {})
+    if "gains" in table:
+        r.table(c + ("gains",), gains, allowed=tuple(gains))
+        if not names:
+            raise r.error(c + ("gains",), f"law {name} takes no gains ({show(law.module)})")
+    for gain in gains:
+        if gain not in names:
+            raise r.error(
+                c + ("gains", gain),
+                f"`{gain}` is not a gain of law {name} ({', '.join(names) or 'it has none'}; {show(law.module)})",
+            )
+    missing = [gain for gain in names if gain not in gains]
+    if missing:
+        at = c + ("gains",) if "gains" in table else c
+        raise r.error(at, f"law {name} needs the gain(s) {', '.join(missing)} in controller.gains ({show(law.module)})")
+    gains = {gain: r.number(c + ("gains", gain), gains[gain]) for gain in names}
     saturation = {}
     if "saturation" in table:
         given = r.names(
@@ -907,7 +934,28 @@ def read_controller(
             check=lambda p, v: r.number(p, v, above=0.0),
         )
         saturation = {input_names.index(name): value for name, value in given.items()}
-    return Controller(law, sample_time, gains, believed, saturation)
+    own = law.table[0] if law.table is not None else None
+    for key, owners in tables.items():
+        if key in table and key != own:
+            raise r.error(
+                c + (key,),
+                f"[controller.{key}] is the table of law {', '.join(owners)}; law {name} takes "
+                + (f"[controller.{own}]" if own else "none"),
+            )
+    value = None
+    if law.table is not None:
+        key, read = law.table
+        if key not in table:
+            raise r.error(
+                c + ("law",), f"law {name} needs its table [controller.{key}] ({show(law.module)})", value=True
+            )
+        try:
+            value = read(r, c + (key,), context())
+        except ScenarioError:
+            raise
+        except Exception as e:
+            raise unusable(e) from None
+    return Controller(law, sample_time, gains, believed, saturation, table=value)
 
 
 def read_claim(
@@ -973,16 +1021,61 @@ def signal_of(signal: str, coordinates: list[str], input_names: list[str]) -> tu
 # -- the controller modules -----------------------------------------------------
 
 
+# A law's own sub-table [controller.<name>]: its name, and the function reading it,
+# read(reader, path of the table, ctx) -> what ctx.table then is (errors by reader.error).
+TableReader: TypeAlias = Callable[["Reader", KeyPath, "Context"], object]
+
+
 @dataclass
 class Law:
     name: str
-    gains: tuple[str, ...]
+    # the gains' names, or a function of ctx giving them (names that follow the model)
+    gains: tuple[str, ...] | Callable[["Context"], Sequence[str]]
     function: Callable[["Context"], object]
     module: Path
+    table: tuple[str, TableReader] | None = None
+
+    def gain_names(self, ctx: "Context") -> tuple[str, ...]:
+        """The gains' names for the plant of ctx, checked as the registry checks a tuple."""
+        if not callable(self.gains):
+            return self.gains
+        names = self.gains(ctx)
+        if (
+            isinstance(names, str)
+            or not isinstance(names, (tuple, list))
+            or not all(isinstance(g, str) and IDENTIFIER.match(g) for g in names)
+            or len(set(names)) != len(names)
+        ):
+            raise ValueError(
+                f'LAWS[{self.name!r}]["gains"] gave {names!r} for model {ctx.model.model_id}, not a tuple of '
+                "distinct gain names"
+            )
+        return tuple(names)
+
+    def describe_gains(self) -> str:
+        """The gains as --laws lists them: the names, or the first line of the function's docstring."""
+        if not callable(self.gains):
+            return ", ".join(self.gains) or "-"
+        doc = (self.gains.__doc__ or "").strip().splitlines()
+        return doc[0] if doc else f"named per model by {getattr(self.gains, '__name__', 'a function')}(ctx)"
 
 
 class Registry:
     """The laws of every controller module in a folder (`<folder>/*.py`, each with a LAWS dict).
+
+    LAWS maps a law's name to {"gains": ..., "law": ...} and optionally "table":
+
+    - "gains": the tuple of the gains' names, or a function of ctx returning it, for names that
+      follow the model (`q_<coordinate>`); the scenario's controller.gains must give exactly
+      those. --laws shows such a function by the first line of its docstring.
+    - "law": a function of ctx returning the plant's inputs, a list of SX expressions of ctx.t,
+      ctx.q and ctx.qd (one per plant input), or a numeric law of the samples: a callable
+      law(t, q_measured, qd) -> the inputs as floats, called at every sample (only with
+      controller.sample_time > 0; a `reset()` of it is called at the start of every run).
+    - "table": (name, read) for a law that takes a sub-table [controller.<name>] (nmpc's
+      problem): the table must be given, read(reader, path, ctx) reads and checks it (its
+      errors by reader.error, with file:line:col) when the scenario is read, and the law finds
+      the result as ctx.table.
 
     The modules are imported as the submodules of a package: those of the package's own
     folder (the default) as crane_casadi.controllers.<name>; those of another folder
@@ -1025,6 +1118,14 @@ class Registry:
                 defined_in[law.name] = path
                 self.laws[law.name] = law
 
+    def tables(self) -> dict[str, list[str]]:
+        """The laws' own sub-tables of [controller]: name -> the laws taking it."""
+        result: dict[str, list[str]] = {}
+        for law in self.laws.values():
+            if law.table is not None:
+                result.setdefault(law.table[0], []).append(law.name)
+        return result
+
     def unknown(self, name: str) -> str:
         if name in self.ambiguous:
             modules = ", ".join(show(p) for p in self.ambiguous[name])
@@ -1066,20 +1167,35 @@ class Registry:
             where = f"{display}: LAWS[{law_name!r}]"
             if not isinstance(law_name, str) or not LAW_NAME.match(law_name):
                 raise ScenarioError(f"{where}: a law name is lowercase letters, digits and `_`")
-            if not isinstance(entry, dict) or set(entry) != {"gains", "law"}:
-                raise ScenarioError(f'{where} must be a dict with exactly the keys "gains" and "law"')
+            if not isinstance(entry, dict) or not {"gains", "law"} <= set(entry) <= {"gains", "law", "table"}:
+                raise ScenarioError(f'{where} must be a dict with the keys "gains" and "law" (and "table")')
             gains = entry["gains"]
-            if (
+            if callable(gains):
+                pass  # a function of ctx, whose names are checked where a scenario uses the law
+            elif (
                 isinstance(gains, str)
                 or not isinstance(gains, (tuple, list))
                 or not all(isinstance(g, str) and IDENTIFIER.match(g) for g in gains)
             ):
-                raise ScenarioError(f'{where}["gains"] must be a tuple of gain names')
-            if len(set(gains)) != len(gains):
+                raise ScenarioError(f'{where}["gains"] must be a tuple of gain names or a function of ctx giving one')
+            elif len(set(gains)) != len(gains):
                 raise ScenarioError(f'{where}["gains"] names a gain twice')
             if not callable(entry["law"]):
                 raise ScenarioError(f'{where}["law"] must be a function of ctx')
-            result.append(Law(law_name, tuple(gains), entry["law"], path))
+            table = entry.get("table")
+            if table is not None and not (
+                isinstance(table, tuple)
+                and len(table) == 2
+                and isinstance(table[0], str)
+                and LAW_NAME.match(table[0])
+                and table[0] not in CONTROLLER_KEYS
+                and callable(table[1])
+            ):
+                raise ScenarioError(
+                    f'{where}["table"] must be (name, read): the name of a sub-table of [controller] other than '
+                    f"{', '.join(CONTROLLER_KEYS)}, and a function read(reader, path, ctx)"
+                )
+            result.append(Law(law_name, gains if callable(gains) else tuple(gains), entry["law"], path, table))
         return result
 
 
@@ -1112,13 +1228,25 @@ class Context:
     plant input drives alone with unit gain, in input order (a ValueError if one
     does not); linearization(q_eq) and equilibrium_input(q_eq) for designs at an
     equilibrium (q_eq: coordinate -> value, missing = 0). All of B, forces and the
-    designs use the believed parameters."""
+    designs use the believed parameters. sample_time: controller.sample_time (0 for a
+    continuous law); table: what the law's own [controller.<table>] was read into (None for
+    a law without one); plant: the LoadedModel (the plant's inputs, domains and model file)."""
 
     def __init__(
-        self, loaded: LoadedModel, params: dict[str, float], target: dict[str, float], gains: dict[str, float], t: ca.SX
+        self,
+        loaded: LoadedModel,
+        params: dict[str, float],
+        target: dict[str, float],
+        gains: dict[str, float],
+        t: ca.SX,
+        sample_time: float = 0.0,
+        table: object = None,
     ) -> None:
         model = loaded.model
         self.model = model
+        self.plant = loaded
+        self.sample_time = sample_time
+        self.table = table
         self.q, self.qd, self.t = model.q, model.qd, t
         self.target = dict(target)
         self.gains = dict(gains)
@@ -1189,11 +1317,15 @@ class Context:
         solution: Vector = np.linalg.lstsq(np.array(B.full()), np.array(rhs.full()).ravel(), rcond=None)[0]
         return solution
 
-    def linearization(self, q_eq: dict[str, float]) -> tuple[Vector, Vector]:
-        """(A, B) of x' = f(x, u), x = [q; qd], at q = q_eq, qd = 0 and the equilibrium input;
-        f is the plant's, so B's columns are M^-1 times the plant's B(q_eq)."""
+    def linearization(
+        self, q_eq: dict[str, float], u_eq: Sequence[float] | Vector | None = None
+    ) -> tuple[Vector, Vector]:
+        """(A, B) of x' = f(x, u), x = [q; qd], at q = q_eq, qd = 0 and u = u_eq, by default the
+        equilibrium input; f is the plant's, so B's columns are M^-1 times the plant's B(q_eq)."""
         point = self._point(q_eq)
-        u0 = self.equilibrium_input(q_eq)
+        u0 = self.equilibrium_input(q_eq) if u_eq is None else np.array(u_eq, dtype=float)
+        if u0.shape != (len(self.inputs),):
+            raise ValueError(f"u_eq has {u0.size} entries, not one per input ({', '.join(self.inputs)})")
         if self._linear is None:
             x = ca.vertcat(self.q, self.qd)
             qdd = ca.solve(self.M, self._tau - ca.mtimes(self.C, self.qd) - self.G)
@@ -1220,9 +1352,48 @@ def plant_force_function(scenario: Scenario) -> ca.Function:
     return ca.Function("tau_plant", [model.q, model.qd, u], [tau])
 
 
+class NumericLaw:
+    """A law of the samples computed numerically (nmpc's solve): law(t, q_measured, qd) -> the
+    plant's inputs, with controller.saturation applied after it as to an expression."""
+
+    def __init__(self, name: str, function: Callable[..., Any], inputs: int, saturation: dict[int, float]) -> None:
+        self.name = name
+        self.function = function
+        self.inputs = inputs
+        self.saturation = dict(saturation)
+
+    def reset(self) -> None:
+        """The start of a run: a law that keeps state (the last plan) forgets it."""
+        reset = getattr(self.function, "reset", None)
+        if callable(reset):
+            reset()
+
+    def __call__(self, t: float, q: Vector, qd: Vector) -> Vector:
+        u = np.array(self.function(t, q, qd), dtype=float).ravel()
+        if u.shape != (self.inputs,):
+            raise ValueError(f"it gave {u.size} input(s), not {self.inputs}, one per input of the plant")
+        for index, limit in self.saturation.items():
+            u[index] = np.clip(u[index], -limit, limit)
+        return u
+
+
 def build_law(scenario: Scenario) -> tuple[ca.SX, ca.SX, ca.Function]:
     """(t, u, u_function): the saturated plant input u as SX in t, model.q and model.qd, and it as
-    a Function.
+    a Function; a ScenarioError for a numeric law (make_law gives that)."""
+    law = make_law(scenario)
+    if isinstance(law, NumericLaw):
+        assert scenario.controller is not None
+        raise scenario.reader.error(
+            scenario.controller.path,
+            f"law {law.name} is computed numerically at each sample; it has no expression",
+            value=True,
+        )
+    return law
+
+
+def make_law(scenario: Scenario) -> tuple[ca.SX, ca.SX, ca.Function] | NumericLaw:
+    """The law of the scenario: (t, u, u_function), the saturated plant input u as SX in t,
+    model.q and model.qd and it as a Function, or a NumericLaw.
 
     Open loop (no [controller]) is u = 0, which leaves the model's own forces acting. The law
     sees the parameters it believes; the plant keeps its own, so a mismatch reaches the loop
@@ -1235,7 +1406,15 @@ def build_law(scenario: Scenario) -> tuple[ca.SX, ca.SX, ca.Function]:
         u = ca.SX.zeros(m, 1)
     else:
         law = controller.law
-        ctx = Context(loaded, controller.believed, scenario.target, controller.gains, t)
+        ctx = Context(
+            loaded,
+            controller.believed,
+            scenario.target,
+            controller.gains,
+            t,
+            sample_time=controller.sample_time,
+            table=controller.table,
+        )
         origin = f"law {law.name} ({show(law.module)}) on model {model.model_id}"
 
         def failure(message: str) -> ScenarioError:
@@ -1247,6 +1426,10 @@ def build_law(scenario: Scenario) -> tuple[ca.SX, ca.SX, ca.Function]:
             raise failure(
                 f"law {law.name} ({frame_of(e, law.module)}) failed on model {model.model_id}: {type(e).__name__}: {e}"
             ) from None
+        if callable(result) and not isinstance(result, ca.Function):
+            if controller.sample_time == 0:
+                raise failure(f"{origin} is computed numerically at each sample: it needs controller.sample_time > 0")
+            return NumericLaw(law.name, result, m, controller.saturation)
         if isinstance(result, (ca.SX, ca.DM)) and (result.is_vector() or result.numel() == 0):
             result = [ca.vec(result)[i] for i in range(result.numel())]
         elif isinstance(result, np.ndarray) and (result.ndim == 1 or 1 in result.shape or result.size == 0):
@@ -1419,7 +1602,14 @@ class Simulator:
         self.n, self.m = n, m
         controller = scenario.controller
         self.sampled = controller is not None and controller.sample_time > 0
-        t, u_expr, self.u_function = build_law(scenario)
+        law = make_law(scenario)
+        self.numeric: NumericLaw | None = None
+        self.u_function: ca.Function | None = None
+        if isinstance(law, NumericLaw):
+            self.numeric = law
+            t, u_expr = ca.SX.sym("t"), ca.SX.zeros(m, 1)  # sampled: the held input is a parameter
+        else:
+            t, u_expr, self.u_function = law
 
         values = [scenario.plant_params[name] for name in model.parameters]
         M, C, G = (substitute(e, model.p, values) for e in loaded.terms)
@@ -1472,12 +1662,26 @@ class Simulator:
         self.u_held = np.zeros(self.m)
         result = Trajectory([], [], [], [], None, [], self.rtol, self.atol)
         outside = [False] * n
+        if self.numeric is not None:
+            self.numeric.reset()
 
         def sample(t: float, state: Vector) -> Vector:
             measured = state[:n].copy()
             for index, std in sc.noise_std.items():
                 measured[index] += std * noise.normal()
-            u: Vector = self.u_function(t, measured, state[n:]).full().ravel()
+            u: Vector
+            if self.numeric is not None:
+                try:
+                    u = self.numeric(t, measured, state[n:].copy())
+                except ScenarioError:
+                    raise
+                except Exception as e:
+                    raise ScenarioError(
+                        f"{sc.display}: law {self.numeric.name} failed at the sample t = {t!r}: {type(e).__name__}: {e}"
+                    ) from None
+            else:
+                assert self.u_function is not None
+                u = self.u_function(t, measured, state[n:]).full().ravel()
             if not np.all(np.isfinite(u)):
                 raise ScenarioError(f"{sc.display}: the law gave a non-finite input {list(u)} at t = {t!r}")
             return u
@@ -1511,6 +1715,7 @@ class Simulator:
 
         self._track(points, x, visit)
         if not self.sampled and result.t:
+            assert self.u_function is not None  # a numeric law is sampled
             # The continuous law is evaluated once for all samples: one call per sample would cost
             # more than the integration itself.
             u = (
@@ -1761,7 +1966,8 @@ def main(argv: list[str] | None = None) -> int:
         print(("" if every or args.laws else "warning: ") + problem, file=sys.stderr)
     if args.laws:
         for name, law in sorted(registry.laws.items()):
-            print(f"{name}  gains: {', '.join(law.gains) or '-'}  ({show(law.module)})")
+            table = f"  table: [controller.{law.table[0]}]" if law.table is not None else ""
+            print(f"{name}  gains: {law.describe_gains()}{table}  ({show(law.module)})")
         return 2 if registry.problems else 0
 
     paths = args.scenarios or sorted(SCENARIOS_DIR.glob("*.toml"))
