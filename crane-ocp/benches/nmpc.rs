@@ -137,10 +137,12 @@ fn main() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     // `-- KEY` runs the loops whose `scenario:N:iterations` contains KEY, ours alone (for a
     // profiler)
-    let filter: Option<String> = std::env::args()
-        .skip(1)
-        .find(|a| !a.starts_with("--"));
-    let theirs = if filter.is_some() { None } else { casadi(&root) };
+    let filter: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with("--"));
+    let theirs = if filter.is_some() {
+        None
+    } else {
+        casadi(&root)
+    };
     let mut report = format!(
         "{HEADING}\n\nProduced by `cargo bench -p crane-ocp --bench nmpc -- --write` (one run; the \
          CasADi side, `build-tools/casadi/optimize.py --nmpc-timing`, is run by it). The \

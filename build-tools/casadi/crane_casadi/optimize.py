@@ -49,6 +49,13 @@ repository is used):
     optimize.py --timing ...            write nothing; print one JSON object of each solver's
                                         status, iterations, seconds and cost per problem
                                         (for the benchmark, crane-ocp/benches/optimize.rs)
+    optimize.py --nmpc-timing K SCENARIO.toml:N:MODE ...
+                                        run each scenario's [controller.nmpc] problem, cut into
+                                        N intervals, as a K-sample receding-horizon loop on its
+                                        own discretisation (MODE converge: IPOPT and sqpmethod;
+                                        real-time: sqpmethod with one iteration per sample) and
+                                        print the median and worst sample time after the first
+                                        (for crane-ocp/benches/nmpc.rs)
 
 Exit status: 0 on success; 1 if --check finds stale, missing or orphaned fixtures, or if
 IPOPT did not solve a problem (its fixture is written all the same); 2 if a problem file or
@@ -1081,6 +1088,92 @@ def timing(paths: Sequence[Path], models_dir: Path, sqpmethod: bool) -> int:
     return 0
 
 
+# -- the NMPC benchmark's CasADi side ---------------------------------------------------
+
+
+class SqpHorizon:
+    """The receding-horizon loop of RecedingHorizon with CasADi's sqpmethod (qrqp QPs, exact
+    Hessian): converged at every sample, or, for the real-time iteration, one SQP iteration per
+    sample after a converged first one."""
+
+    def __init__(self, problem: Problem, real_time: bool) -> None:
+        self.nlp = transcribe(problem, parametric=True)
+        program = self.nlp.program()
+        # CasADi's own derivatives of the program (the interval-wise ones are IPOPT options)
+        self.first = ca.nlpsol("nmpc_first", "sqpmethod", program, SQP_OPTIONS)
+        options = {**SQP_OPTIONS, **({"max_iter": 1} if real_time else {})}
+        self.later = ca.nlpsol("nmpc", "sqpmethod", program, options)
+        self.problem = problem
+        self.zeros = np.zeros(self.nlp.constraints.numel())
+        self.plan: Vector | None = None
+        self.multipliers: tuple[Vector, Vector] | None = None
+        self.seconds: list[float] = []
+
+    def control(self, x: Vector) -> Vector:
+        layout, nlp = self.nlp.layout, self.nlp
+        arguments: dict[str, Any] = {"p": x, "lbx": nlp.lower, "ubx": nlp.upper, "lbg": self.zeros, "ubg": self.zeros}
+        if self.plan is None or self.multipliers is None:
+            solver = self.first
+            guess = initial_guess(replace(self.problem, initial=x), layout, nlp.lower, nlp.upper)
+        else:
+            solver = self.later
+            guess = shifted(self.plan, layout.stride)
+            blocks = 2 * layout.coordinates * (layout.intervals + 1)
+            arguments["lam_x0"] = shifted(self.multipliers[0], layout.stride)
+            arguments["lam_g0"] = shifted(self.multipliers[1], 2 * layout.coordinates, blocks)
+        guess[layout.state(0)] = x
+        result = solver(x0=guess, **arguments)
+        self.seconds.append(float(solver.stats()["t_wall_total"]))
+        self.plan = np.array(result["x"].full()).ravel()
+        self.multipliers = (np.array(result["lam_x"].full()).ravel(), np.array(result["lam_g"].full()).ravel())
+        first: Vector = self.plan[layout.input(0)].copy()
+        return first
+
+
+def nmpc_problem(path: Path, intervals: int, models_dir: Path) -> tuple[Problem, Vector]:
+    """The [controller.nmpc] problem of the scenario `path` with its horizon cut into
+    `intervals` (RK4 steps no longer than the file's), and the scenario's initial state."""
+    scenario = simulate.read_scenario(path, simulate.Registry(), models_dir)
+    controller = scenario.controller
+    if controller is None or not isinstance(controller.table, Problem):
+        raise ProblemError(f"{show(path)}: not a scenario under the law nmpc")
+    problem: Problem = controller.table
+    substeps = math.ceil(problem.intervals * problem.substeps / intervals)
+    problem = replace(problem, intervals=intervals, substeps=substeps)
+    return problem, np.array(scenario.initial_q + scenario.initial_qd, dtype=float)
+
+
+def nmpc_timing(samples: int, loops: Sequence[str], models_dir: Path) -> int:
+    """Runs each loop `SCENARIO:N:converge|real-time` for `samples` samples with the program's
+    own discretisation as the plant and prints {loop: {solver: {median, worst}}} of the samples
+    after the first, in seconds: IPOPT (converged loops only) and sqpmethod."""
+    results: dict[str, Json] = {}
+    for spec in loops:
+        path_text, intervals_text, mode = spec.rsplit(":", 2)
+        path = Path(path_text)
+        try:
+            problem, x0 = nmpc_problem(path, int(intervals_text), models_dir)
+        except (ProblemError, ScenarioError) as e:
+            print(str(e), file=sys.stderr)
+            return 2
+        plant = interval_function(problem)
+        horizons: dict[str, Any] = {"sqpmethod": SqpHorizon(problem, mode == "real-time")}
+        if mode == "converge":
+            horizons["ipopt"] = RecedingHorizon(problem)
+        entry: dict[str, Json] = {}
+        for name, horizon in horizons.items():
+            x = x0.copy()
+            for _ in range(samples):
+                u = horizon.control(x)
+                x = np.array(plant(x, u).full()).ravel()
+            seconds = horizon.seconds if isinstance(horizon, SqpHorizon) else [s.seconds for s in horizon.solutions]
+            later = sorted(seconds[1:])
+            entry[name] = {"median": later[len(later) // 2], "worst": later[-1]}
+        results[f"{path.stem}:{intervals_text}:{mode}"] = entry
+    print(json.dumps(results))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Solve the optimal-control problems with CasADi and IPOPT.")
     parser.add_argument("problems", nargs="*", type=Path, help="problem files (default: every ocp/*.toml)")
@@ -1089,7 +1182,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--models", type=Path, default=MODELS_DIR, help="folder of the model files")
     parser.add_argument("--sqpmethod", action="store_true", help="also solve with sqpmethod + qrqp and print it")
     parser.add_argument("--timing", action="store_true", help="write nothing; print each solve as JSON")
+    parser.add_argument(
+        "--nmpc-timing",
+        type=int,
+        metavar="SAMPLES",
+        help="the problems are SCENARIO.toml:N:converge|real-time loops; print their sample times as JSON",
+    )
     args = parser.parse_args(argv)
+    if args.nmpc_timing is not None:
+        return nmpc_timing(args.nmpc_timing, [str(p) for p in args.problems], args.models)
     if args.timing:
         return timing(args.problems or sorted(OCP_DIR.glob("*.toml")), args.models, args.sqpmethod)
 
