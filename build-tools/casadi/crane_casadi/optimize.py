@@ -887,6 +887,28 @@ def derivative_functions(problem: Problem, nlp: Nlp) -> dict[str, ca.Function]:
     return {"jac_g": jac_g, "hess_lag": hess_lag}
 
 
+def sample_arguments(
+    problem: Problem, nlp: Nlp, plan: Vector | None, multipliers: tuple[Vector, Vector] | None, x: Vector
+) -> dict[str, Any]:
+    """The solver's arguments at a sample from the measured state x: the first sample starts
+    from the problem's guess built from x; a later one from the previous plan and multipliers
+    shifted by one interval. Either way the first node is x."""
+    layout = nlp.layout
+    zeros = np.zeros(nlp.constraints.numel())
+    arguments: dict[str, Any] = {"p": x, "lbx": nlp.lower, "ubx": nlp.upper, "lbg": zeros, "ubg": zeros}
+    if plan is None or multipliers is None:
+        guess = initial_guess(replace(problem, initial=x), layout, nlp.lower, nlp.upper)
+    else:
+        guess = shifted(plan, layout.stride)
+        # the start and continuity blocks, 2n rows each; a terminal block stays where it is
+        blocks = 2 * layout.coordinates * (layout.intervals + 1)
+        arguments["lam_x0"] = shifted(multipliers[0], layout.stride)
+        arguments["lam_g0"] = shifted(multipliers[1], 2 * layout.coordinates, blocks)
+    guess[layout.state(0)] = x
+    arguments["x0"] = guess
+    return arguments
+
+
 class RecedingHorizon:
     """Receding-horizon control over one problem: at every sample, the program from the measured
     state x = (q, q'), solved by IPOPT to its tolerance, and the first input of the plan.
@@ -904,7 +926,6 @@ class RecedingHorizon:
         program = self.nlp.program()
         self.cold = ca.nlpsol("nmpc_first", "ipopt", program, {**IPOPT_OPTIONS, **derivatives})
         self.warm = ca.nlpsol("nmpc", "ipopt", program, {**RECEDING_IPOPT_OPTIONS, **derivatives})
-        self.zeros = np.zeros(self.nlp.constraints.numel())
         self.reset()
 
     def reset(self) -> None:
@@ -915,21 +936,11 @@ class RecedingHorizon:
 
     def control(self, x: Vector) -> Vector:
         """The first input of the plan from x; a RuntimeError if IPOPT does not solve the program."""
-        layout, nlp = self.nlp.layout, self.nlp
+        layout = self.nlp.layout
         x = np.asarray(x, dtype=float)
-        arguments: dict[str, Any] = {"p": x, "lbx": nlp.lower, "ubx": nlp.upper, "lbg": self.zeros, "ubg": self.zeros}
-        if self.plan is None or self.multipliers is None:
-            solver = self.cold
-            guess = initial_guess(replace(self.problem, initial=x), layout, nlp.lower, nlp.upper)
-        else:
-            solver = self.warm
-            guess = shifted(self.plan, layout.stride)
-            # the start and continuity blocks, 2n rows each; a terminal block stays where it is
-            blocks = 2 * layout.coordinates * (layout.intervals + 1)
-            arguments["lam_x0"] = shifted(self.multipliers[0], layout.stride)
-            arguments["lam_g0"] = shifted(self.multipliers[1], 2 * layout.coordinates, blocks)
-        guess[layout.state(0)] = x
-        result = solver(x0=guess, **arguments)
+        arguments = sample_arguments(self.problem, self.nlp, self.plan, self.multipliers, x)
+        solver = self.cold if self.plan is None or self.multipliers is None else self.warm
+        result = solver(**arguments)
         stats = solver.stats()
         solution = Solution(
             "ipopt",
@@ -1104,25 +1115,15 @@ class SqpHorizon:
         options = {**SQP_OPTIONS, **({"max_iter": 1} if real_time else {})}
         self.later = ca.nlpsol("nmpc", "sqpmethod", program, options)
         self.problem = problem
-        self.zeros = np.zeros(self.nlp.constraints.numel())
         self.plan: Vector | None = None
         self.multipliers: tuple[Vector, Vector] | None = None
         self.seconds: list[float] = []
 
     def control(self, x: Vector) -> Vector:
-        layout, nlp = self.nlp.layout, self.nlp
-        arguments: dict[str, Any] = {"p": x, "lbx": nlp.lower, "ubx": nlp.upper, "lbg": self.zeros, "ubg": self.zeros}
-        if self.plan is None or self.multipliers is None:
-            solver = self.first
-            guess = initial_guess(replace(self.problem, initial=x), layout, nlp.lower, nlp.upper)
-        else:
-            solver = self.later
-            guess = shifted(self.plan, layout.stride)
-            blocks = 2 * layout.coordinates * (layout.intervals + 1)
-            arguments["lam_x0"] = shifted(self.multipliers[0], layout.stride)
-            arguments["lam_g0"] = shifted(self.multipliers[1], 2 * layout.coordinates, blocks)
-        guess[layout.state(0)] = x
-        result = solver(x0=guess, **arguments)
+        layout = self.nlp.layout
+        arguments = sample_arguments(self.problem, self.nlp, self.plan, self.multipliers, x)
+        solver = self.first if self.plan is None or self.multipliers is None else self.later
+        result = solver(**arguments)
         self.seconds.append(float(solver.stats()["t_wall_total"]))
         self.plan = np.array(result["x"].full()).ravel()
         self.multipliers = (np.array(result["lam_x"].full()).ravel(), np.array(result["lam_g"].full()).ravel())
