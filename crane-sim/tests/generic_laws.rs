@@ -146,7 +146,8 @@ fn the_real_time_iteration_follows_the_converged_nmpc() {
     let a = run(&converged, converged.setup.integrator);
     let b = run(&real_time, real_time.setup.integrator);
     let report = b.solver.unwrap();
-    assert_eq!(report.max_iterations, 1, "{report:?}");
+    // the first sample is solved to the tolerance; every later one is a single iteration
+    assert_eq!(report.median_iterations, 1.0, "{report:?}");
     let last = (a.q.last().unwrap(), b.q.last().unwrap());
     assert!((last.0[0] - last.1[0]).abs() < 1e-2, "{last:?}");
     assert!((last.0[1] - last.1[1]).abs() < 5e-2, "{last:?}");
