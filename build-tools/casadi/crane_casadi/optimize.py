@@ -727,6 +727,11 @@ def solve(nlp: Nlp, plugin: str = "ipopt") -> Solution:
     solver = ca.nlpsol("ocp", plugin, nlp.program(), options)
     zeros = np.zeros(nlp.constraints.numel())
     result = solver(x0=nlp.guess, lbx=nlp.lower, ubx=nlp.upper, lbg=zeros, ubg=zeros)
+    return solution_of(plugin, solver, result)
+
+
+def solution_of(plugin: str, solver: ca.Function, result: dict[str, ca.DM]) -> Solution:
+    """The Solution of one call of `solver`, from its result and its stats."""
     stats = solver.stats()
     return Solution(
         plugin,
@@ -941,16 +946,7 @@ class RecedingHorizon:
         arguments = sample_arguments(self.problem, self.nlp, self.plan, self.multipliers, x)
         solver = self.cold if self.plan is None or self.multipliers is None else self.warm
         result = solver(**arguments)
-        stats = solver.stats()
-        solution = Solution(
-            "ipopt",
-            str(stats["return_status"]),
-            bool(stats["success"]),
-            int(stats["iter_count"]),
-            float(stats["t_wall_total"]),
-            float(result["f"]),
-            np.array(result["x"].full()).ravel(),
-        )
+        solution = solution_of("ipopt", solver, result)
         self.solutions.append(solution)
         if not solution.success:
             raise RuntimeError(

@@ -2,6 +2,7 @@
 //! PD law with gravity compensation (22)-(25) and the LQR of the comparison analysis, for
 //! `knuckle_boom_crane`.
 
+use super::generic::Regulator;
 use crate::controller::{Controller, Design, Gains, Law, LyapunovClaim, Models};
 use crate::riccati::lqr;
 use crane_models::LagrangianModel;
@@ -121,12 +122,6 @@ impl Controller for Energy {
     }
 }
 
-struct Regulator {
-    equilibrium: DVector<f64>,
-    input: DVector<f64>,
-    gain: DMatrix<f64>,
-}
-
 fn regulator(design: &Design) -> Result<Box<dyn Controller>, String> {
     design.require_model_inputs()?;
     // the equilibrium: the target with the payload hanging straight (θ = 0) and at rest,
@@ -155,19 +150,5 @@ fn regulator(design: &Design) -> Result<Box<dyn Controller>, String> {
         design.gain(&format!("r_{}", ["alpha", "beta", "gamma", "d"][i]))
     }));
     let solution = lqr(&linear.a, &linear.b, &weights, &costs)?;
-    let mut equilibrium = DVector::zeros(12);
-    equilibrium.rows_mut(0, 6).copy_from_slice(&q);
-    Ok(Box::new(Regulator {
-        equilibrium,
-        input: holding,
-        gain: solution.k,
-    }))
-}
-
-impl Controller for Regulator {
-    fn inputs(&mut self, _t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        let x = DVector::from_iterator(12, q.iter().chain(qd).copied());
-        let command = &self.input - &self.gain * (x - &self.equilibrium);
-        u.copy_from_slice(command.as_slice());
-    }
+    Ok(Box::new(Regulator::new(&q, holding, solution.k)))
 }

@@ -72,10 +72,24 @@ fn pd_gains(model: &dyn Model) -> Vec<String> {
     proportional.chain(derivative).collect()
 }
 
-struct Regulator {
+/// State feedback about an equilibrium: u = u* − K (x − x*), x = (q, q̇); the LQR laws' controller.
+pub(crate) struct Regulator {
     equilibrium: DVector<f64>,
     input: DVector<f64>,
     gain: DMatrix<f64>,
+}
+
+impl Regulator {
+    /// The regulator about the rest at `q` held by `input`, with the gain K (m × 2n).
+    pub(crate) fn new(q: &[f64], input: DVector<f64>, gain: DMatrix<f64>) -> Regulator {
+        let mut equilibrium = DVector::zeros(2 * q.len());
+        equilibrium.rows_mut(0, q.len()).copy_from_slice(q);
+        Regulator {
+            equilibrium,
+            input,
+            gain,
+        }
+    }
 }
 
 fn build_lqr(design: &Design) -> Result<Box<dyn Controller>, String> {
@@ -101,13 +115,11 @@ fn build_lqr(design: &Design) -> Result<Box<dyn Controller>, String> {
     let q = DMatrix::from_diagonal(&DVector::from_fn(2 * n, |i, _| weight(i)));
     let r = DMatrix::from_diagonal(&DVector::from_fn(m, |j, _| weight(2 * n + j)));
     let solution = lqr(&linear.a, &linear.b, &q, &r)?;
-    let mut equilibrium = DVector::zeros(2 * n);
-    equilibrium.rows_mut(0, n).copy_from_slice(&rest.q);
-    Ok(Box::new(Regulator {
-        equilibrium,
-        input: DVector::from_vec(rest.u),
-        gain: solution.k,
-    }))
+    Ok(Box::new(Regulator::new(
+        &rest.q,
+        DVector::from_vec(rest.u),
+        solution.k,
+    )))
 }
 
 impl Controller for Regulator {
