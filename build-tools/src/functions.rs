@@ -97,7 +97,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Its shape.
-    pub(crate) fn shape(self) -> Shape {
+    pub fn shape(self) -> Shape {
         match self {
             Quantity::MassMatrix
             | Quantity::MassMatrixDot
@@ -120,7 +120,7 @@ impl Quantity {
     }
 
     /// The local that holds it in generated code (listed in [`crate::names::GENERATED`]).
-    pub(crate) fn local(self) -> &'static str {
+    pub fn local(self) -> &'static str {
         match self {
             Quantity::MassMatrix => "mass",
             Quantity::CoriolisMatrix => "coriolis",

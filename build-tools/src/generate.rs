@@ -107,6 +107,17 @@ pub fn generate_model(path: &str, text: &str) -> Result<Generated, Diagnostic> {
     })
 }
 
+/// Runs parse → expand → derive → simplify → emit on one model file, printing C: the
+/// header and source, each as (file name, text).
+pub fn generate_c(path: &str, text: &str) -> Result<[(String, String); 2], Diagnostic> {
+    let (model, programs) = derive_programs(path, text)?;
+    let (header, source) = crate::emit::c::emit_c(&model, &programs);
+    Ok([
+        (format!("{}.h", model.id), header),
+        (format!("{}.c", model.id), source),
+    ])
+}
+
 /// What `crane_derive::model!` expands to: `pub mod <id> { <the generated file> }`.
 pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, Diagnostic> {
     let (model, programs) = derive_programs(path, text)?;
@@ -279,5 +290,62 @@ pub fn update(models_dir: &Path, out_dir: &Path, mode: Mode) -> Result<String, S
         log.push_str(&format!("wrote {}\n", shown(name)));
     }
     log.push_str(&format!("{} models up to date\n", files.len() - 1));
+    Ok(log)
+}
+
+/// The first line of every C file the exporter writes: a file that does not start with it
+/// is the user's, and is never overwritten.
+const C_GENERATED_MARK: &str = "/* @generated from ";
+
+/// Writes each of `models` (a model file's path, or the id of a file in `models_dir`) as
+/// C into `out`, creating it. Returns the lines to print; `Err` carries a diagnostic with
+/// file, line and column, an I/O error, or the refusal to overwrite a file this exporter
+/// did not write. Nothing is written unless every model exports.
+pub fn export_c(models_dir: &Path, models: &[&str], out: &Path) -> Result<String, String> {
+    let mut files = Vec::new();
+    for model in models {
+        let path = if model.ends_with(".toml") || model.contains('/') {
+            PathBuf::from(model)
+        } else {
+            models_dir.join(format!("{model}.toml"))
+        };
+        let shown = path.display().to_string();
+        if !std::fs::metadata(&path).is_ok_and(|m| m.is_file()) {
+            return Err(format!(
+                "{shown}: no such model file (give a model file or the id of one in {})",
+                models_dir.display()
+            ));
+        }
+        let text = std::fs::read(&path)
+            .map_err(|e| format!("{shown}: cannot read: {e}"))
+            .and_then(|b| String::from_utf8(b).map_err(|_| format!("{shown}: not UTF-8 text")))?;
+        files.extend(generate_c(&shown, &text).map_err(|d| d.to_string())?);
+    }
+    let mut names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+    names.sort();
+    if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+        return Err(format!("two models would both write {}", w[0]));
+    }
+    for (name, _) in &files {
+        let path = out.join(name);
+        if let Ok(existing) = std::fs::read_to_string(&path)
+            && !existing.starts_with(C_GENERATED_MARK)
+        {
+            return Err(format!(
+                "{}: exists and was not written by this exporter; not overwriting it",
+                path.display()
+            ));
+        }
+        if path.exists() && !path.is_file() {
+            return Err(format!("{}: exists and is not a file", path.display()));
+        }
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut log = String::new();
+    for (name, text) in &files {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        log.push_str(&format!("wrote {}\n", path.display()));
+    }
     Ok(log)
 }

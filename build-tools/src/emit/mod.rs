@@ -14,10 +14,11 @@ use crate::parse::ModelFile;
 use crate::simplify::{Input, Node, NodeId, Program, Programs};
 use crate::symbolic::Elementary;
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
+use program::{Call, Printer, Syntax};
 use quote::{format_ident, quote};
-// Fx is several times faster than the default SipHash on the small keys the derivation
-// hashes, and nothing here depends on iteration order
-use rustc_hash::FxHashMap as HashMap;
+
+pub mod c;
+mod program;
 
 /// The command that writes generated files, named in their headers.
 pub const GENERATE_COMMAND: &str = "cargo run --release -p build-tools -- generate";
@@ -228,7 +229,7 @@ fn params_struct(model: &ModelFile, names: &Names, parameters: &Program) -> Toke
             );
             format!(" `{name} = {value}`")
         });
-    let body = Printer::new(names, parameters).parameters_body();
+    let body = Printer::new(Rust::functions(), names, parameters).parameters_body();
     quote! {
         #[doc = " Parameter values, with the source's values as defaults."]
         #[derive(Clone, Copy, Debug, PartialEq)]
@@ -395,8 +396,8 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         Argument::Forces => quote! { tau: &SVector<Real, #size> },
     });
     if function.kind == Kind::ForwardDynamicsDerivatives {
-        let body =
-            Printer::new(names, program).forward_dynamics_derivatives_body(function.outputs, n);
+        let body = Printer::new(Rust::functions(), names, program)
+            .forward_dynamics_derivatives_body(function.outputs, n);
         return quote! {
             fn #name<Real: RealField + SimdRealField + Copy>(
                 #params: &Params<Real>, #(#arguments),*
@@ -420,8 +421,12 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
         (many, None) => quote! { (#(#many),*) },
     };
     let takes_inputs = function.arguments.contains(&Argument::Inputs);
-    let body =
-        Printer::new(names, program).function_body(function.outputs, n, takes_inputs, result);
+    let body = Printer::new(Rust::functions(), names, program).function_body(
+        function.outputs,
+        n,
+        takes_inputs,
+        result,
+    );
     let (returns, body) = if takes_inputs {
         let m = index(names.inputs.len());
         (
@@ -446,7 +451,7 @@ fn function_item(names: &Names, function: &Function, program: &Program, n: usize
 /// Which entries of the Cholesky factor L of M (row ≥ column) can be nonzero: those of M
 /// that are not identically zero, and the fill-in they cause. The runtime's factorisation
 /// skips the rest, so a structural zero of M costs nothing.
-fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
+fn cholesky_nonzeros(programs: &Programs, n: usize) -> Vec<Vec<bool>> {
     let mut nonzero = vec![vec![false; n]; n];
     if let Some(mass) = programs.get("mass_matrix") {
         for o in mass.outputs.iter().filter(|o| o.value.is_some()) {
@@ -462,7 +467,14 @@ fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
             nonzero[j][i] = nonzero[i][j];
         }
     }
-    let rows = nonzero.iter().map(|row| quote! { [#(#row),*] });
+    nonzero
+}
+
+/// [`cholesky_nonzeros`] as the `CHOLESKY_PATTERN` constant.
+fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
+    let rows = cholesky_nonzeros(programs, n)
+        .into_iter()
+        .map(|row| quote! { [#(#row),*] });
     quote! { [#(#rows),*] }
 }
 
@@ -875,25 +887,15 @@ impl Names {
     }
 
     /// The local an argument is read into; `None` for a shorthand input, read in place.
-    fn local(&self, input: Input) -> Option<Ident> {
+    fn local(&self, input: Input) -> Option<String> {
         match input {
-            Input::Control(k) => self.inputs[k].as_ref().map(|n| format_ident!("{}", n)),
-            _ => Some(self.input(input)),
-        }
-    }
-
-    fn input(&self, input: Input) -> Ident {
-        match input {
-            Input::Control(k) => match &self.inputs[k] {
-                Some(n) => format_ident!("{}", n),
-                None => format_ident!("u"),
-            },
-            Input::Coordinate(i) => format_ident!("{}", self.coordinates[i]),
-            Input::Velocity(i) => format_ident!("{}_dot", self.coordinates[i]),
-            Input::Acceleration(i) => format_ident!("{}_ddot", self.coordinates[i]),
-            Input::Parameter(i) => self.parameter(i),
-            Input::Pi => format_ident!("pi"),
-            Input::Hoisted(k) => format_ident!("{}", self.hoisted[k]),
+            Input::Control(k) => self.inputs[k].clone(),
+            Input::Coordinate(i) => Some(self.coordinates[i].clone()),
+            Input::Velocity(i) => Some(format!("{}_dot", self.coordinates[i])),
+            Input::Acceleration(i) => Some(format!("{}_ddot", self.coordinates[i])),
+            Input::Parameter(i) => Some(self.parameters[i].clone()),
+            Input::Pi => Some("pi".to_owned()),
+            Input::Hoisted(k) => Some(self.hoisted[k].clone()),
         }
     }
 }
@@ -920,40 +922,167 @@ fn stable_name(prefix: char, text: &str, taken: &std::collections::BTreeSet<Stri
     }
 }
 
-/// Prints one program: `let` bindings for arguments, sin/cos pairs, derived parameters
-/// and shared subexpressions, then the outputs.
-struct Printer<'a> {
-    names: &'a Names,
-    program: &'a Program,
-    bound: HashMap<NodeId, Ident>,
-    statements: Vec<TokenStream>,
-    /// The temporaries' names taken in this function.
-    temporaries: std::collections::BTreeSet<String>,
+/// How Rust over nalgebra's `SimdRealField` writes a program: generic `Real`, literals
+/// through `lit`, functions as `simd_` methods.
+pub(crate) struct Rust {
     /// Where the base parameters are read from: `params` in the functions, `values` in
     /// `Params::new`.
     source: Ident,
 }
 
-impl<'a> Printer<'a> {
-    fn new(names: &'a Names, program: &'a Program) -> Self {
-        Printer {
-            names,
-            program,
-            bound: HashMap::default(),
-            statements: Vec::new(),
-            temporaries: Default::default(),
+impl Rust {
+    fn functions() -> Self {
+        Rust {
             source: format_ident!("params"),
         }
     }
+}
 
+impl Syntax for Rust {
+    type Code = TokenStream;
+
+    fn text(&self, code: &TokenStream) -> String {
+        code.to_string()
+    }
+
+    fn name(&self, name: &str) -> TokenStream {
+        let name = format_ident!("{}", name);
+        quote! { #name }
+    }
+
+    fn number(&self, value: f64) -> TokenStream {
+        let v = float(value);
+        quote! { lit::<Real>(#v) }
+    }
+
+    fn read(&self, input: Input, names: &Names) -> TokenStream {
+        match input {
+            Input::Coordinate(i) => {
+                let i = index(i);
+                quote! { q[#i] }
+            }
+            Input::Velocity(i) => {
+                let i = index(i);
+                quote! { qd[#i] }
+            }
+            Input::Acceleration(i) => {
+                let i = index(i);
+                quote! { qdd[#i] }
+            }
+            Input::Parameter(k) => {
+                let name = names.parameter(k);
+                let source = &self.source;
+                quote! { #source.#name }
+            }
+            Input::Hoisted(k) => {
+                let name = format_ident!("{}", names.hoisted[k]);
+                quote! { params.#name }
+            }
+            Input::Pi => quote! { Real::simd_pi() },
+            Input::Control(k) => {
+                let k = index(k);
+                quote! { u[#k] }
+            }
+        }
+    }
+
+    fn bind(&self, name: &str, value: TokenStream) -> TokenStream {
+        let name = format_ident!("{}", name);
+        quote! { let #name = #value; }
+    }
+
+    fn sin_cos(&self, arg: &str, sin: &str, cos: &str) -> TokenStream {
+        let [arg, sin, cos] = [arg, sin, cos].map(|n| format_ident!("{}", n));
+        quote! { let (#sin, #cos) = #arg.simd_sin_cos(); }
+    }
+
+    fn call(&self, f: Call, x: TokenStream, compound: bool) -> TokenStream {
+        let method = match f {
+            Call::Sin => "simd_sin",
+            Call::Cos => "simd_cos",
+            Call::Sqrt => "simd_sqrt",
+            Call::Root(n) => {
+                let x = self.operand(x, compound);
+                let e = float(1.0 / f64::from(n));
+                return quote! { #x.simd_powf(lit::<Real>(#e)) };
+            }
+            Call::Apply(Elementary::Tanh) => "simd_tanh",
+            Call::Apply(Elementary::Exp) => "simd_exp",
+            Call::Apply(Elementary::Abs) => "simd_abs",
+            Call::Apply(Elementary::Sign) => "simd_signum",
+            // not methods of SimdRealField: the runtime defines them for every lane
+            Call::Apply(Elementary::RootOfSquares) => {
+                return quote! { ::crane_models::runtime::root_of_squares(#x) };
+            }
+            Call::Apply(Elementary::ReciprocalRootOfSquares) => {
+                return quote! { ::crane_models::runtime::reciprocal_root_of_squares(#x) };
+            }
+        };
+        let x = self.operand(x, compound);
+        let method = format_ident!("{method}");
+        quote! { #x.#method() }
+    }
+
+    fn reciprocal(&self, x: TokenStream, compound: bool) -> TokenStream {
+        // `1 / a * b` would divide by `a` alone
+        let x = self.operand(x, compound);
+        quote! { lit::<Real>(1.0) / #x }
+    }
+
+    fn power(&self, x: TokenStream, k: u32, compound: bool) -> TokenStream {
+        let x = self.operand(x, compound);
+        // exponents are bounded by MAX_POWER, far inside i32
+        let k = Literal::i32_unsuffixed(k as i32);
+        quote! { #x.simd_powi(#k) }
+    }
+
+    fn product(&self, factors: Vec<TokenStream>) -> TokenStream {
+        join(&factors, quote! { * })
+    }
+
+    fn sum(&self, terms: Vec<(bool, TokenStream)>) -> TokenStream {
+        let mut out = TokenStream::new();
+        for (position, (minus, e)) in terms.into_iter().enumerate() {
+            out.extend(match (position, minus) {
+                (0, false) => e,
+                (0, true) => quote! { -#e },
+                (_, true) => quote! { - #e },
+                (_, false) => quote! { + #e },
+            });
+        }
+        out
+    }
+
+    fn negation(&self, x: TokenStream) -> TokenStream {
+        quote! { -#x }
+    }
+
+    fn parenthesised(&self, x: TokenStream) -> TokenStream {
+        quote! { (#x) }
+    }
+}
+
+impl Rust {
+    /// `x` as the receiver of a method call.
+    fn operand(&self, x: TokenStream, compound: bool) -> TokenStream {
+        if compound {
+            quote! { (#x) }
+        } else {
+            x
+        }
+    }
+}
+
+impl Printer<'_, Rust> {
     /// The body of `Params::new`: the parameters' program, its outputs as the fields.
     fn parameters_body(mut self) -> TokenStream {
-        self.source = format_ident!("values");
+        self.syntax.source = format_ident!("values");
         self.bind_all();
         let fields = self.program.outputs.iter().map(|o| {
-            let field = format_ident!("{}", self.names.hoisted[o.row]);
+            let name = &self.names.hoisted[o.row];
+            let field = format_ident!("{}", name);
             match o.value {
-                Some(v) if self.bound.get(&v) == Some(&field) => quote! { #field },
+                Some(v) if self.bound.get(&v) == Some(name) => quote! { #field },
                 Some(v) => {
                     let value = self.expr(v);
                     quote! { #field: #value }
@@ -1034,138 +1163,6 @@ impl<'a> Printer<'a> {
             .collect()
     }
 
-    fn bind(&mut self, id: NodeId, name: Ident, value: TokenStream) {
-        self.statements.push(quote! { let #name = #value; });
-        self.bound.insert(id, name);
-    }
-
-    /// The name of a temporary holding `value`: `t` and a number drawn from the value's text,
-    /// which names only earlier temporaries and the model's own names, so an edit of the model
-    /// file renames only the temporaries whose values it changes.
-    fn temporary(&mut self, value: &TokenStream) -> Ident {
-        let name = stable_name('t', &value.to_string(), &self.temporaries);
-        self.temporaries.insert(name.clone());
-        format_ident!("{}", name)
-    }
-
-    /// Binds the arguments that are read, each sin/cos pair once, every derived parameter
-    /// and every subexpression used twice or more.
-    fn bind_all(&mut self) {
-        self.bind_where(|_| true);
-    }
-
-    /// [`Self::bind_all`] for the live nodes `include` keeps.
-    fn bind_where(&mut self, include: impl Fn(NodeId) -> bool) {
-        let program = self.program;
-        let live: Vec<NodeId> = program
-            .live_nodes()
-            .into_iter()
-            .filter(|&id| include(id))
-            .collect();
-        let uses = program.use_counts();
-        let mut inputs: Vec<(Input, NodeId)> = live
-            .iter()
-            .filter_map(|&id| match program.node(id) {
-                Node::Input(i) => Some((*i, id)),
-                _ => None,
-            })
-            .collect();
-        inputs.sort();
-        for (input, id) in inputs {
-            let value = match input {
-                Input::Coordinate(i) => {
-                    let i = index(i);
-                    quote! { q[#i] }
-                }
-                Input::Velocity(i) => {
-                    let i = index(i);
-                    quote! { qd[#i] }
-                }
-                Input::Acceleration(i) => {
-                    let i = index(i);
-                    quote! { qdd[#i] }
-                }
-                Input::Parameter(k) => {
-                    let name = self.names.parameter(k);
-                    let source = &self.source;
-                    quote! { #source.#name }
-                }
-                Input::Hoisted(k) => {
-                    let name = format_ident!("{}", self.names.hoisted[k]);
-                    quote! { params.#name }
-                }
-                Input::Pi => quote! { Real::simd_pi() },
-                Input::Control(k) => {
-                    let k = index(k);
-                    quote! { u[#k] }
-                }
-            };
-            if let Some(local) = self.names.local(input) {
-                self.bind(id, local, value);
-            }
-        }
-        // the arguments of sin/cos are bound, so each angle's sin and cos are computed once
-        let mut trig_args: Vec<NodeId> = live
-            .iter()
-            .filter_map(|&id| match program.node(id) {
-                Node::Sin(x) | Node::Cos(x) => Some(*x),
-                _ => None,
-            })
-            .collect();
-        trig_args.sort();
-        trig_args.dedup();
-        for &id in &live {
-            if self.bound.contains_key(&id) {
-                continue;
-            }
-            match program.node(id) {
-                Node::Sin(x) | Node::Cos(x) => self.bind_sin_cos(*x, &live),
-                Node::Derived(k, x) => {
-                    let value = self.expr(*x);
-                    self.bind(id, self.names.parameter(*k), value);
-                }
-                Node::Num(_) | Node::Input(_) => {}
-                _ if uses[id.0 as usize] >= 2 && !trig_args.contains(&id) => {
-                    let value = self.expr(id);
-                    let name = self.temporary(&value);
-                    self.bind(id, name, value);
-                }
-                _ => {}
-            }
-        }
-    }
-
-    /// `let (sin_x, cos_x) = x.sin_cos();`, or only the one of them the program uses.
-    fn bind_sin_cos(&mut self, x: NodeId, live: &[NodeId]) {
-        let arg = match self.bound.get(&x) {
-            Some(name) => name.clone(),
-            None => {
-                let value = self.expr(x);
-                let name = self.temporary(&value);
-                self.bind(x, name.clone(), value);
-                name
-            }
-        };
-        let find = |node: Node| {
-            live.iter()
-                .copied()
-                .find(|&id| *self.program.node(id) == node)
-        };
-        let (sin, cos) = (find(Node::Sin(x)), find(Node::Cos(x)));
-        let (sin_name, cos_name) = (format_ident!("sin_{}", arg), format_ident!("cos_{}", arg));
-        match (sin, cos) {
-            (Some(s), Some(c)) => {
-                self.statements
-                    .push(quote! { let (#sin_name, #cos_name) = #arg.simd_sin_cos(); });
-                self.bound.insert(s, sin_name);
-                self.bound.insert(c, cos_name);
-            }
-            (Some(s), None) => self.bind(s, sin_name, quote! { #arg.simd_sin() }),
-            (None, Some(c)) => self.bind(c, cos_name, quote! { #arg.simd_cos() }),
-            (None, None) => {}
-        }
-    }
-
     /// Output `k` of the function: the statements that compute it and its value, either a
     /// scalar expression or a zeroed local with its nonzero entries set (symmetric entries
     /// once, then mirrored).
@@ -1215,157 +1212,6 @@ impl<'a> Printer<'a> {
         let mut statements = vec![quote! { #binding = #zeros; }];
         statements.extend(sets);
         (statements, quote! { #local })
-    }
-
-    /// The expression for `id`, inlining what is not bound.
-    fn expr(&self, id: NodeId) -> TokenStream {
-        stacker::maybe_grow(64 * 1024, 1024 * 1024, || self.expr_unbounded(id))
-    }
-
-    fn expr_unbounded(&self, id: NodeId) -> TokenStream {
-        if let Some(name) = self.bound.get(&id) {
-            return quote! { #name };
-        }
-        match self.program.node(id) {
-            Node::Num(c) => {
-                let v = float(c.value());
-                quote! { lit::<Real>(#v) }
-            }
-            Node::Input(Input::Control(k)) if self.names.local(Input::Control(*k)).is_none() => {
-                let k = index(*k);
-                quote! { u[#k] }
-            }
-            Node::Input(i) => {
-                let name = self.names.input(*i);
-                quote! { #name }
-            }
-            Node::Derived(k, _) => {
-                let name = self.names.parameter(*k);
-                quote! { #name }
-            }
-            Node::Sin(x) => {
-                let x = self.operand(*x);
-                quote! { #x.simd_sin() }
-            }
-            Node::Cos(x) => {
-                let x = self.operand(*x);
-                quote! { #x.simd_cos() }
-            }
-            Node::Sqrt(x) => {
-                let x = self.operand(*x);
-                quote! { #x.simd_sqrt() }
-            }
-            Node::Root(x, n) => {
-                let x = self.operand(*x);
-                let e = float(1.0 / f64::from(*n));
-                quote! { #x.simd_powf(lit::<Real>(#e)) }
-            }
-            Node::Apply(f, x) => {
-                let method = match f {
-                    Elementary::Tanh => "simd_tanh",
-                    Elementary::Exp => "simd_exp",
-                    Elementary::Abs => "simd_abs",
-                    Elementary::Sign => "simd_signum",
-                    // not methods of SimdRealField: the runtime defines them for every lane
-                    Elementary::RootOfSquares => {
-                        let x = self.expr(*x);
-                        return quote! { ::crane_models::runtime::root_of_squares(#x) };
-                    }
-                    Elementary::ReciprocalRootOfSquares => {
-                        let x = self.expr(*x);
-                        return quote! { ::crane_models::runtime::reciprocal_root_of_squares(#x) };
-                    }
-                };
-                let x = self.operand(*x);
-                let method = format_ident!("{method}");
-                quote! { #x.#method() }
-            }
-            Node::Recip(x) => {
-                let x = self.divisor(*x);
-                quote! { lit::<Real>(1.0) / #x }
-            }
-            Node::Pow(x, k) => {
-                if self.is_name(*x) && *k <= 3 {
-                    // x * x is cheaper than powi for the small powers models have
-                    let parts: Vec<TokenStream> = (0..*k).map(|_| self.expr(*x)).collect();
-                    join(&parts, quote! { * })
-                } else {
-                    let x = self.operand(*x);
-                    // exponents are bounded by MAX_POWER, far inside i32
-                    let k = Literal::i32_unsuffixed(*k as i32);
-                    quote! { #x.simd_powi(#k) }
-                }
-            }
-            Node::Mul(factors) => {
-                let parts: Vec<TokenStream> = factors.iter().map(|&f| self.factor(f)).collect();
-                join(&parts, quote! { * })
-            }
-            Node::Sum(terms) => self.sum(terms),
-            Node::Neg(x) => {
-                let x = self.factor(*x);
-                quote! { -#x }
-            }
-        }
-    }
-
-    fn sum(&self, terms: &[(bool, NodeId)]) -> TokenStream {
-        let mut out = TokenStream::new();
-        for (position, &(minus, t)) in terms.iter().enumerate() {
-            // a subtracted sum keeps its parentheses; the lowering flattens most away
-            let e = if minus && !self.is_name(t) && matches!(self.program.node(t), Node::Sum(_)) {
-                let inner = self.expr(t);
-                quote! { (#inner) }
-            } else {
-                self.expr(t)
-            };
-            out.extend(match (position, minus) {
-                (0, false) => e,
-                (0, true) => quote! { -#e },
-                (_, true) => quote! { - #e },
-                (_, false) => quote! { + #e },
-            });
-        }
-        out
-    }
-
-    fn is_name(&self, id: NodeId) -> bool {
-        self.bound.contains_key(&id)
-            || matches!(self.program.node(id), Node::Input(_) | Node::Derived(..))
-    }
-
-    /// `id` as a factor of a product: sums and negations in parentheses.
-    fn factor(&self, id: NodeId) -> TokenStream {
-        let e = self.expr(id);
-        if self.is_name(id) {
-            return e;
-        }
-        match self.program.node(id) {
-            Node::Sum(_) | Node::Neg(_) | Node::Recip(_) => quote! { (#e) },
-            _ => e,
-        }
-    }
-
-    /// `id` after `/`: anything but a name, a number or a method call in parentheses, since
-    /// `1 / a * b` would divide by `a` alone.
-    fn divisor(&self, id: NodeId) -> TokenStream {
-        self.operand(id)
-    }
-
-    /// `id` as the receiver of a method call: anything compound in parentheses.
-    fn operand(&self, id: NodeId) -> TokenStream {
-        let e = self.expr(id);
-        if self.is_name(id) {
-            return e;
-        }
-        match self.program.node(id) {
-            Node::Num(_)
-            | Node::Sin(_)
-            | Node::Cos(_)
-            | Node::Sqrt(_)
-            | Node::Root(..)
-            | Node::Apply(..) => e,
-            _ => quote! { (#e) },
-        }
     }
 }
 
