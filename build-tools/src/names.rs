@@ -19,6 +19,76 @@ const RUST_KEYWORDS: &[&str] = &[
     "char", "str",
 ];
 
+/// C99 keywords that are not Rust's: models are also exported as C, where model names are
+/// locals and struct fields.
+const C_KEYWORDS: &[&str] = &[
+    "auto", "case", "default", "double", "float", "goto", "inline", "int", "long", "register",
+    "restrict", "short", "signed", "sizeof", "switch", "typedef", "unsigned", "void", "volatile",
+];
+
+/// What else is in scope where the C export names model quantities: what `<math.h>`
+/// defines (the functions the export calls, and every macro, in strict C99 and in GNU C,
+/// as `gcc -dM -E -include math.h` lists them), GNU C's predefined `linux` and `unix`, and
+/// the export's own locals. Its functions, types and macros start with `crane_` or
+/// `CRANE_`, which [`is_reserved`] refuses.
+pub const C_NAMES: &[&str] = &[
+    // functions the export calls
+    "sqrt",
+    "fabs",
+    "pow",
+    "tanh",
+    "exp",
+    "isfinite",
+    // macros of <math.h>
+    "FP_ILOGB0",
+    "FP_ILOGBNAN",
+    "FP_INFINITE",
+    "FP_NAN",
+    "FP_NORMAL",
+    "FP_SUBNORMAL",
+    "FP_ZERO",
+    "HUGE_VAL",
+    "HUGE_VALF",
+    "HUGE_VALL",
+    "INFINITY",
+    "MATH_ERREXCEPT",
+    "MATH_ERRNO",
+    "M_1_PI",
+    "M_2_PI",
+    "M_2_SQRTPI",
+    "M_E",
+    "M_LN10",
+    "M_LN2",
+    "M_LOG10E",
+    "M_LOG2E",
+    "M_PI",
+    "M_PI_2",
+    "M_PI_4",
+    "M_SQRT1_2",
+    "M_SQRT2",
+    "NAN",
+    "fpclassify",
+    "isgreater",
+    "isgreaterequal",
+    "isinf",
+    "isless",
+    "islessequal",
+    "islessgreater",
+    "isnan",
+    "isnormal",
+    "isunordered",
+    "math_errhandling",
+    "signbit",
+    // predefined in GNU C
+    "linux",
+    "unix",
+    // locals and arguments of the exported functions
+    "status",
+    "by_coordinates",
+    "by_velocities",
+    "by_forces",
+];
+
 /// Names in scope in every Rust 2024 module: the prelude, and the crates of the extern
 /// prelude that generated code names.
 pub const RUST_PRELUDE: &[&str] = &[
@@ -225,10 +295,14 @@ pub(crate) fn is_keyword(name: &str) -> bool {
 
 /// Whether `name` belongs to the generated code: listed above, or of a form the emitter
 /// makes up (`sin_x`, `cos_x`, `x_dot`, `x_ddot`, temporaries `t` and fields `p` followed by
-/// digits, such as `t41157` and `p53119`).
+/// digits, such as `t41157` and `p53119`), or to the C export (its names, and everything
+/// it defines, which starts with `crane_` or `CRANE_`).
 pub fn is_reserved(name: &str) -> bool {
     GENERATED.contains(&name)
         || RUST_PRELUDE.contains(&name)
+        || C_NAMES.contains(&name)
+        || name.starts_with("crane_")
+        || name.starts_with("CRANE_")
         || name.starts_with("sin_")
         || name.starts_with("cos_")
         || name.ends_with("_dot")
@@ -272,6 +346,11 @@ pub(crate) fn check_name(name: &str) -> Option<String> {
     if RUST_KEYWORDS.contains(&name) {
         return Some(format!(
             "`{name}` is a Rust keyword and cannot name a model quantity"
+        ));
+    }
+    if C_KEYWORDS.contains(&name) {
+        return Some(format!(
+            "`{name}` is a C keyword, and models are also exported as C; it cannot name a model quantity"
         ));
     }
     if crate::builtins::is_builtin(name) {

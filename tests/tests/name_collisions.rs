@@ -9,6 +9,11 @@
 //! generator accepts becomes a module of one temporary crate, checked with one
 //! `cargo check` (its own target directory, `target/name-collisions`).
 //!
+//! The same cases are exported as C, and every one the generator accepts must compile with
+//! `gcc -std=c99 -Wall -Wextra -Wpedantic -Werror`; the names tried then include C's
+//! keywords, every identifier of the shipped models' C, and every macro `<math.h>` defines
+//! in strict C99 and in GNU C (as gcc itself lists them).
+//!
 //! A full table of the outcomes is written to `target/tmp/name-collisions.txt`.
 
 use crane_tests::workspace_root;
@@ -44,6 +49,119 @@ const PRELUDE: &[&str] = &[
     // extern prelude
     "std core alloc",
 ];
+
+/// C99's keywords.
+const C_KEYWORDS: &str = "auto break case char const continue default do double else enum \
+    extern float for goto if inline int long register restrict return short signed sizeof \
+    static struct switch typedef union unsigned void volatile while";
+
+/// Identifiers of C text outside its comments.
+fn c_identifiers(text: &str, out: &mut BTreeSet<String>) {
+    let mut rest = text;
+    let mut code = String::new();
+    while let Some(start) = rest.find("/*") {
+        code.push_str(&rest[..start]);
+        rest = rest[start..]
+            .split_once("*/")
+            .map_or("", |(_, after)| after);
+    }
+    code.push_str(rest);
+    for word in code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')) {
+        if word.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_') {
+            out.insert(word.to_owned());
+        }
+    }
+}
+
+/// The names a model name meets in C: keywords, the shipped models' C, and the macros
+/// gcc defines with `<math.h>` included, in strict C99 and in GNU C.
+fn c_names(root: &Path) -> BTreeSet<String> {
+    let mut names: BTreeSet<String> = C_KEYWORDS.split_whitespace().map(str::to_owned).collect();
+    for path in build_tools::generate::model_files(&root.join("models")).expect("models/") {
+        let text = std::fs::read_to_string(&path).expect("model file");
+        let files = build_tools::generate::generate_c("models/x.toml", &text).expect("exports");
+        for (_, text) in files {
+            c_identifiers(&text, &mut names);
+        }
+    }
+    // temporaries and products (`t` or `p` and digits) are one rule, tried already with
+    // the thousands of them in the Rust
+    names.retain(|n| {
+        !(n.len() > 1
+            && (n.starts_with('t') || n.starts_with('p'))
+            && n[1..].bytes().all(|b| b.is_ascii_digit()))
+    });
+    for standard in [&["-std=c99"][..], &[]] {
+        let out = Command::new("gcc")
+            .args(standard)
+            .args(["-dM", "-E", "-include", "math.h", "-x", "c", "/dev/null"])
+            .output()
+            .expect("gcc runs");
+        assert!(out.status.success(), "gcc -dM -E fails");
+        for line in String::from_utf8_lossy(&out.stdout).lines() {
+            if let Some(name) = line
+                .strip_prefix("#define ")
+                .and_then(|l| l.split(|c: char| c == ' ' || c == '(').next())
+            {
+                names.insert(name.to_owned());
+            }
+        }
+    }
+    names
+}
+
+/// gcc on every accepted case's C (its header pasted in place of the include, so each file
+/// stands alone): the first error of each case that fails.
+fn check_c(dir: &Path, sources: &[[(String, String); 2]]) -> BTreeMap<usize, String> {
+    if dir.exists() {
+        std::fs::remove_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    }
+    std::fs::create_dir_all(dir).expect("create the C case directory");
+    let mut files = Vec::new();
+    for (i, [(header_name, header), (_, source)]) in sources.iter().enumerate() {
+        let include = format!("#include \"{header_name}\"");
+        let file = dir.join(format!("case_{i}.c"));
+        std::fs::write(&file, source.replace(&include, header)).expect("write C case");
+        files.push(file);
+    }
+    let mut errors = BTreeMap::new();
+    // a few hundred files per gcc, so no command line grows too long
+    for chunk in files.chunks(200) {
+        let out = Command::new("gcc")
+            .args([
+                "-std=c99",
+                "-Wall",
+                "-Wextra",
+                "-Wpedantic",
+                "-Werror",
+                "-fsyntax-only",
+            ])
+            .args(chunk)
+            .current_dir(dir)
+            .output()
+            .expect("gcc runs");
+        for line in String::from_utf8_lossy(&out.stderr).lines() {
+            let Some(rest) = line.split("case_").nth(1) else {
+                continue;
+            };
+            let Some((number, after)) = rest.split_once(".c:") else {
+                continue;
+            };
+            if after.contains("error") {
+                if let Ok(i) = number.parse::<usize>() {
+                    errors.entry(i).or_insert_with(|| line.to_owned());
+                }
+            }
+        }
+        if !out.status.success() && errors.is_empty() {
+            panic!(
+                "gcc fails, and not in a case: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    }
+    errors
+}
 
 /// Where the generated code lives.
 const GENERATED_DIR: &str = "crane-models/src/generated";
@@ -418,12 +536,16 @@ fn colliding_names_are_refused_or_compile() {
             .flat_map(|g| g.split_whitespace())
             .map(str::to_owned),
     );
+    names.extend(c_names(&root));
     let template = Template::new(&names);
     // a name like the model's own type
     names.insert(template.name.clone());
 
     let mut sources = Vec::new();
     let mut cases: Vec<(String, Role, String, Outcome)> = Vec::new();
+    // the C of each generated case, by the case's index
+    let mut c_cases: Vec<(usize, [(String, String); 2])> = Vec::new();
+    let mut c_refused: Vec<String> = Vec::new();
     for name in &names {
         for role in [
             Role::Coordinate,
@@ -437,6 +559,14 @@ fn colliding_names_are_refused_or_compile() {
             }
             let text = role.apply(&template, name).text();
             let outcome = generate(&text, name, &mut sources);
+            if matches!(outcome, Outcome::Generated(_)) {
+                match build_tools::generate::generate_c(CASE_PATH, &text) {
+                    Ok(files) => c_cases.push((cases.len(), files)),
+                    Err(d) => c_refused.push(format!(
+                        "{name} as {role:?}: Rust generated, C refused: {d}"
+                    )),
+                }
+            }
             cases.push((name.clone(), role, text, outcome));
         }
     }
@@ -475,17 +605,30 @@ fn colliding_names_are_refused_or_compile() {
         }
     }
 
+    let c_files: Vec<[(String, String); 2]> = c_cases.iter().map(|(_, f)| f.clone()).collect();
+    let c_broken: BTreeMap<usize, String> = check_c(&tmp_dir().join("name-collisions-c"), &c_files)
+        .into_iter()
+        .map(|(i, e)| (c_cases[i].0, e))
+        .collect();
+
     // the table, and what went wrong
     let mut table = String::new();
-    let mut failures: Vec<String> = Vec::new();
+    let mut failures: Vec<String> = c_refused;
     let (mut refused, mut compiled) = (0, 0);
-    for (name, role, text, outcome) in &cases {
+    for (index, (name, role, text, outcome)) in cases.iter().enumerate() {
         let (status, detail) = match outcome {
             Outcome::Refused(first) => {
                 refused += 1;
                 ("refused", first.clone())
             }
             Outcome::Generated(i) => match broken.get(i) {
+                None if c_broken.contains_key(&index) => {
+                    let error = &c_broken[&index];
+                    failures.push(format!(
+                        "{name} as {role:?}: its C does not compile: {error}"
+                    ));
+                    ("BROKEN C", error.clone())
+                }
                 None => {
                     compiled += 1;
                     ("compiles", format!("case_{i}"))
