@@ -101,7 +101,7 @@ fn c_names(root: &Path) -> BTreeSet<String> {
         for line in String::from_utf8_lossy(&out.stdout).lines() {
             if let Some(name) = line
                 .strip_prefix("#define ")
-                .and_then(|l| l.split(|c: char| c == ' ' || c == '(').next())
+                .and_then(|l| l.split([' ', '(']).next())
             {
                 names.insert(name.to_owned());
             }
@@ -147,10 +147,10 @@ fn check_c(dir: &Path, sources: &[[(String, String); 2]]) -> BTreeMap<usize, Str
             let Some((number, after)) = rest.split_once(".c:") else {
                 continue;
             };
-            if after.contains("error") {
-                if let Ok(i) = number.parse::<usize>() {
-                    errors.entry(i).or_insert_with(|| line.to_owned());
-                }
+            if after.contains("error")
+                && let Ok(i) = number.parse::<usize>()
+            {
+                errors.entry(i).or_insert_with(|| line.to_owned());
             }
         }
         if !out.status.success() && errors.is_empty() {
