@@ -54,7 +54,7 @@ pub const RETURN_CODES: &[(&str, &str)] = &[
 pub fn emit_c(model: &ModelFile, programs: &Programs) -> (String, String) {
     let names = Names::new(model, &programs.parameters);
     let pattern = super::cholesky_nonzeros(programs, model.coordinates.len());
-    let model = CModel::new(model, &names, pattern);
+    let model = CModel::new(model, &names, pattern, &programs.parameters);
     let mut declarations = Vec::new();
     let mut definitions = Vec::new();
     let parameters = model.parameters_new(&programs.parameters);
@@ -72,16 +72,21 @@ pub fn emit_c(model: &ModelFile, programs: &Programs) -> (String, String) {
 }
 
 /// Text from the model file inside a `/* */` comment: nothing in it can end the comment,
-/// open a nested one, form a trigraph or splice a line.
+/// open a nested one, form a trigraph (`??/` is a backslash in C99) or end a line with a
+/// backslash that would splice it to the next.
 fn comment(text: &str) -> String {
     let mut out: String = text
         .chars()
         .map(|c| if c.is_control() { ' ' } else { c })
         .collect();
-    for (from, to) in [("*/", "* /"), ("/*", "/ *"), ("??", "? ?"), ("\\", "\\ ")] {
+    // each replacement removes one occurrence and makes none, so the loops end
+    for (from, to) in [("*/", "* /"), ("/*", "/ *"), ("??", "? ?")] {
         while out.contains(from) {
             out = out.replace(from, to);
         }
+    }
+    if out.ends_with('\\') {
+        out.push(' ');
     }
     out
 }
@@ -246,12 +251,20 @@ struct CModel<'a> {
     m: usize,
     /// Which entries of M's factor L can be nonzero (row ≥ column).
     pattern: Vec<Vec<bool>>,
+    /// The parameters' program: the products [`Names::hoisted`] names.
+    parameters: &'a Program,
 }
 
 impl<'a> CModel<'a> {
-    fn new(model: &'a ModelFile, names: &'a Names, pattern: Vec<Vec<bool>>) -> Self {
+    fn new(
+        model: &'a ModelFile,
+        names: &'a Names,
+        pattern: Vec<Vec<bool>>,
+        parameters: &'a Program,
+    ) -> Self {
         CModel {
             pattern,
+            parameters,
             model,
             names,
             prefix: format!("crane_{}", model.id),
@@ -596,8 +609,13 @@ impl<'a> CModel<'a> {
                 comment(&p.unit)
             ));
         }
-        for name in &self.names.hoisted {
-            out.push_str(&format!("    double {name};\n"));
+        // each product says what it holds, so a reviewer can check it against the model file
+        for (o, name) in self.parameters.outputs.iter().zip(&self.names.hoisted) {
+            let value = o.value.map_or_else(
+                || "0".to_owned(),
+                |v| super::formula(self.parameters, self.names, v, super::Precedence::Sum),
+            );
+            out.push_str(&format!("    double {name}; /* = {} */\n", comment(&value)));
         }
         if self.model.parameters.is_empty() && self.names.hoisted.is_empty() {
             // C99 has no empty structs
