@@ -14,6 +14,7 @@ pub fn workspace_root() -> std::path::PathBuf {
 }
 
 pub mod bench;
+pub mod c_side;
 pub mod checks;
 pub mod sampling;
 

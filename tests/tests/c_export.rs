@@ -14,12 +14,11 @@
 
 use build_tools::functions::{Argument, FUNCTIONS, Kind, Quantity, Shape};
 use crane_models::runtime::{LagrangianModel, ModelError, ModelVisitor};
+use crane_tests::c_side::{Library, Returns, export_all};
 use crane_tests::sampling::{Uniform, coordinate_at, parameter_at, rate_at};
-use crane_tests::workspace_root;
 use nalgebra::{DMatrix, SMatrix, SVector};
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
 
 /// Random states per model and build.
 const STATES: usize = 40;
@@ -27,65 +26,6 @@ const STATES: usize = 40;
 const FAST_MATH: f64 = 1e-9;
 /// The same for what is solved with M, where reordering meets M's condition number.
 const FAST_MATH_SOLVED: f64 = 1e-6;
-
-const WARNINGS: &[&str] = &["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"];
-
-/// Every model file's C, written into a fresh directory: (id, directory).
-fn exported() -> Vec<(String, PathBuf)> {
-    let root = workspace_root();
-    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("c_export");
-    let _ = std::fs::remove_dir_all(&out);
-    let mut models = Vec::new();
-    for path in build_tools::generate::model_files(&root.join("models")).expect("models/") {
-        let shown = format!(
-            "models/{}",
-            path.file_name().unwrap_or_default().to_string_lossy()
-        );
-        let text = std::fs::read_to_string(&path).expect("model file");
-        let files = build_tools::generate::generate_c(&shown, &text)
-            .unwrap_or_else(|d| panic!("{shown} does not export: {d}"));
-        let id = files[0].0.trim_end_matches(".h").to_owned();
-        let dir = out.join(&id);
-        std::fs::create_dir_all(&dir).expect("output directory");
-        for (name, text) in &files {
-            std::fs::write(dir.join(name), text).expect("write C");
-        }
-        // the size of the parameters' struct, which only the compiler knows
-        std::fs::write(
-            dir.join("shim.c"),
-            format!(
-                "#include \"{id}.h\"\n#include <stddef.h>\n\
-                 size_t harness_params_size(void);\n\
-                 size_t harness_params_size(void) {{ return sizeof(crane_{id}_params); }}\n"
-            ),
-        )
-        .expect("write shim");
-        models.push((id, dir));
-    }
-    assert!(!models.is_empty(), "no model files in models/");
-    models
-}
-
-/// Compiles a model's C with `flags` into a shared library; panics with gcc's words.
-fn compile(id: &str, dir: &Path, name: &str, flags: &[&str]) -> PathBuf {
-    let library = dir.join(format!("lib{name}.so"));
-    let output = Command::new("gcc")
-        .args(WARNINGS)
-        .args(flags)
-        .args(["-fPIC", "-shared", "-o"])
-        .arg(&library)
-        .arg(dir.join(format!("{id}.c")))
-        .arg(dir.join("shim.c"))
-        .arg("-lm")
-        .output()
-        .expect("gcc runs");
-    assert!(
-        output.status.success(),
-        "gcc {flags:?} refuses {id}.c:\n{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    library
-}
 
 /// The return codes the header defines, by name.
 fn return_codes(header: &str) -> BTreeMap<String, i32> {
@@ -114,92 +54,6 @@ fn code_name(error: &ModelError) -> &'static str {
             other => panic!("no C code for NotFinite {{ {other} }}"),
         },
         other => panic!("no C code for {other:?}"),
-    }
-}
-
-/// A library's functions called with pointers only, as the C declares them: the
-/// parameters, the arguments, the outputs, in that order.
-struct Library {
-    library: libloading::Library,
-    id: String,
-}
-
-/// What a C function returns.
-enum Returns {
-    Nothing,
-    Double(f64),
-    Code(i32),
-}
-
-macro_rules! call_with {
-    ($library:expr, $name:expr, $returns:ty, $pointers:expr, $($i:literal)*) => {{
-        type F = unsafe extern "C" fn($(call_with!(@pointer $i)),*) -> $returns;
-        // SAFETY: every C function takes only pointers (and returns void, double or int,
-        // as the caller says); the pointers are to buffers of the sizes the header declares.
-        unsafe {
-            let f: libloading::Symbol<F> = $library.get($name.as_bytes()).expect("symbol");
-            f($($pointers[$i]),*)
-        }
-    }};
-    (@pointer $i:literal) => { *mut f64 };
-}
-
-impl Library {
-    fn open(path: &Path, id: &str) -> Self {
-        // SAFETY: the library is the one just compiled from the exported C, which runs no
-        // initialisers.
-        let library = unsafe { libloading::Library::new(path) }.expect("load library");
-        Library {
-            library,
-            id: id.to_owned(),
-        }
-    }
-
-    fn params_size(&self) -> usize {
-        // SAFETY: the shim's function takes nothing and returns a size.
-        unsafe {
-            let f: libloading::Symbol<unsafe extern "C" fn() -> usize> = self
-                .library
-                .get(b"harness_params_size")
-                .expect("shim symbol");
-            f()
-        }
-    }
-
-    /// `crane_<id>_params_new(values, params)`.
-    fn params(&self, values: &[f64]) -> Vec<f64> {
-        let size = self.params_size();
-        assert_eq!(size % 8, 0, "the parameters' struct holds doubles only");
-        let mut params = vec![f64::NAN; size / 8];
-        let mut values = values.to_vec();
-        let pointers = [values.as_mut_ptr(), params.as_mut_ptr()];
-        self.call_raw("params_new", &pointers, "void");
-        params
-    }
-
-    /// `crane_<id>_<function>` with these pointers.
-    fn call_raw(&self, function: &str, pointers: &[*mut f64], returns: &str) -> Returns {
-        let name = format!("crane_{}_{function}", self.id);
-        let lib = &self.library;
-        macro_rules! arity {
-            ($returns:ty, $wrap:expr) => {
-                match pointers.len() {
-                    2 => $wrap(call_with!(lib, name, $returns, pointers, 0 1)),
-                    3 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2)),
-                    4 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2 3)),
-                    5 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2 3 4)),
-                    6 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2 3 4 5)),
-                    7 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2 3 4 5 6)),
-                    8 => $wrap(call_with!(lib, name, $returns, pointers, 0 1 2 3 4 5 6 7)),
-                    n => panic!("{name} takes {n} pointers"),
-                }
-            };
-        }
-        match returns {
-            "double" => arity!(f64, Returns::Double),
-            "int" => arity!(i32, Returns::Code),
-            _ => arity!((), |()| Returns::Nothing),
-        }
     }
 }
 
@@ -341,7 +195,7 @@ fn c(
     let mut pointers = vec![params.as_mut_ptr()];
     pointers.extend(inputs.iter_mut().map(|v| v.as_mut_ptr()));
     pointers.extend(buffers.iter_mut().map(|v| v.as_mut_ptr()));
-    match library.call_raw(name, &pointers, returns) {
+    match library.call(name, &pointers, returns) {
         Returns::Double(x) => Ok(vec![vec![x]]),
         Returns::Code(0) => Ok(buffers
             .into_iter()
@@ -524,9 +378,9 @@ fn compare(
 fn agree(name: &str, flags: &[&str], agreement: Agreement) {
     let mut failures = Vec::new();
     let mut agreed = std::collections::BTreeSet::new();
-    for (seed, (id, dir)) in exported().into_iter().enumerate() {
-        let library = compile(&id, &dir, name, flags);
-        let library = Library::open(&library, &id);
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("c_export_{name}"));
+    for (seed, (id, dir)) in export_all(&out).into_iter().enumerate() {
+        let library = Library::compile(&id, &dir, name, flags);
         let header = std::fs::read_to_string(dir.join(format!("{id}.h"))).expect("header");
         let codes = return_codes(&header);
         let visit = Visit {
