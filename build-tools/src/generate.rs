@@ -118,6 +118,19 @@ pub fn generate_c(path: &str, text: &str) -> Result<[(String, String); 2], Diagn
     ])
 }
 
+/// [`generate_c`] and the CasADi external functions over it, `<id>_casadi.c`.
+pub fn generate_casadi(path: &str, text: &str) -> Result<[(String, String); 3], Diagnostic> {
+    let (model, programs) = derive_programs(path, text)?;
+    let (header, source) = crate::emit::c::emit_c(&model, &programs);
+    let header_name = format!("{}.h", model.id);
+    let external = crate::emit::casadi::emit_casadi(&model, &header_name);
+    Ok([
+        (header_name, header),
+        (format!("{}.c", model.id), source),
+        (format!("{}_casadi.c", model.id), external),
+    ])
+}
+
 /// What `crane_derive::model!` expands to: `pub mod <id> { <the generated file> }`.
 pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, Diagnostic> {
     let (model, programs) = derive_programs(path, text)?;
@@ -298,10 +311,15 @@ pub fn update(models_dir: &Path, out_dir: &Path, mode: Mode) -> Result<String, S
 const C_GENERATED_MARK: &str = "/* @generated from ";
 
 /// Writes each of `models` (a model file's path, or the id of a file in `models_dir`) as
-/// C into `out`, creating it. Returns the lines to print; `Err` carries a diagnostic with
+/// C into `out`, creating it; with `casadi`, also its CasADi external functions. Returns the lines to print; `Err` carries a diagnostic with
 /// file, line and column, an I/O error, or the refusal to overwrite a file this exporter
 /// did not write. Nothing is written unless every model exports.
-pub fn export_c(models_dir: &Path, models: &[&str], out: &Path) -> Result<String, String> {
+pub fn export_c(
+    models_dir: &Path,
+    models: &[&str],
+    out: &Path,
+    casadi: bool,
+) -> Result<String, String> {
     let mut files = Vec::new();
     for model in models {
         let path = if model.ends_with(".toml") || model.contains('/') {
@@ -319,7 +337,11 @@ pub fn export_c(models_dir: &Path, models: &[&str], out: &Path) -> Result<String
         let text = std::fs::read(&path)
             .map_err(|e| format!("{shown}: cannot read: {e}"))
             .and_then(|b| String::from_utf8(b).map_err(|_| format!("{shown}: not UTF-8 text")))?;
-        files.extend(generate_c(&shown, &text).map_err(|d| d.to_string())?);
+        if casadi {
+            files.extend(generate_casadi(&shown, &text).map_err(|d| d.to_string())?);
+        } else {
+            files.extend(generate_c(&shown, &text).map_err(|d| d.to_string())?);
+        }
     }
     let mut names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
     names.sort();

@@ -1,5 +1,6 @@
 //! `build-tools generate` writes every model's Rust; `build-tools check` fails when a
-//! checked-in file is stale; `build-tools export c MODEL... --out DIR` writes models as C.
+//! checked-in file is stale; `build-tools export c MODEL... --out DIR` writes models as C,
+//! `export casadi` as C with CasADi external functions.
 
 use build_tools::generate::{Mode, export_c, update};
 use std::path::{Path, PathBuf};
@@ -12,12 +13,14 @@ fn workspace_root() -> PathBuf {
         .unwrap_or_default()
 }
 
-const USAGE: &str = "usage: build-tools <generate|check|export c MODEL... --out DIR>\n\
+const USAGE: &str = "usage: build-tools <generate|check|export (c|casadi) MODEL... --out DIR>\n\
   generate                  write every model in models/ to crane-models/src/generated/\n\
   check                     exit non-zero with a diff when a generated file is stale\n\
   export c MODEL... --out DIR\n\
                             write each model (a model file, or the id of one in models/)\n\
-                            as C99, <id>.h and <id>.c, into DIR";
+                            as C99, <id>.h and <id>.c, into DIR\n\
+  export casadi MODEL... --out DIR\n\
+                            the same and <id>_casadi.c, its CasADi external functions";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -26,7 +29,8 @@ fn main() -> ExitCode {
     let mode = match args.as_slice() {
         ["generate"] => Mode::Write,
         ["check"] => Mode::Check,
-        ["export", "c", rest @ ..] => return export(&root, rest),
+        ["export", "c", rest @ ..] => return export(&root, rest, false),
+        ["export", "casadi", rest @ ..] => return export(&root, rest, true),
         ["--help" | "-h" | "help"] => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -49,8 +53,8 @@ fn main() -> ExitCode {
     }
 }
 
-/// `export c MODEL... --out DIR`.
-fn export(root: &Path, args: &[&str]) -> ExitCode {
+/// `export c MODEL... --out DIR`, and with `casadi` `export casadi ...`.
+fn export(root: &Path, args: &[&str], casadi: bool) -> ExitCode {
     let mut models = Vec::new();
     let mut out = None;
     let mut rest = args.iter();
@@ -68,12 +72,12 @@ fn export(root: &Path, args: &[&str]) -> ExitCode {
         }
     }
     let Some(out) = out else {
-        return usage_error("export c needs --out DIR");
+        return usage_error("export needs --out DIR");
     };
     if models.is_empty() {
-        return usage_error("export c needs at least one MODEL");
+        return usage_error("export needs at least one MODEL");
     }
-    match export_c(&root.join("models"), &models, &out) {
+    match export_c(&root.join("models"), &models, &out, casadi) {
         Ok(log) => {
             print!("{log}");
             ExitCode::SUCCESS

@@ -136,7 +136,7 @@ fn bad_flags_and_unknown_models_say_what_is_wrong() {
     for (args, expected) in [
         (
             &["export", "c", "simple_pendulum"][..],
-            "export c needs --out DIR",
+            "export needs --out DIR",
         ),
         (&["export", "c", "--out", dir_arg][..], "at least one MODEL"),
         (

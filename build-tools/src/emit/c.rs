@@ -4,14 +4,14 @@
 //! of `crane-models/c/<id>.h` and `<id>.c`: the parameters as a struct built by one
 //! function, one C function per row of the table, and forward dynamics with its
 //! derivatives, whose factorisation M = L D Lᵀ is written out for the model's structure.
-//! The programs are printed by the same [`Printer`] as the Rust, so each C function
+//! The programs are printed by the same `Printer` as the Rust, so each C function
 //! computes the same values in the same order as its Rust twin.
 //!
 //! The C is `double` throughout, allocates nothing, keeps no state and calls only `sin`,
 //! `cos`, `sqrt`, `tanh`, `exp`, `fabs` (and `pow`, for a root of order three or more,
 //! which no shipped model has). Model names appear as locals and struct fields: the parser
 //! refuses C keywords and every name this file uses itself ([`crate::names`]); model text
-//! appears only in comments, escaped by [`comment`].
+//! appears only in comments, escaped by `comment`.
 
 use super::Names;
 use super::program::{Call, Printer, Syntax};
@@ -24,7 +24,7 @@ use crate::symbolic::Elementary;
 pub const EXPORT_COMMAND: &str = "cargo run --release -p build-tools -- export c";
 
 /// The first lines of a C file: what it was written from and by what.
-fn generated_mark(path: &str) -> String {
+pub(crate) fn generated_mark(path: &str) -> String {
     format!(
         "/* @generated from {} by `{EXPORT_COMMAND}`.\n * Do not edit: change the model file and export it again. */\n\n",
         comment(path)
