@@ -131,6 +131,15 @@ pub fn generate_casadi(path: &str, text: &str) -> Result<[(String, String); 3], 
     ])
 }
 
+/// The files of an FMI 2.0 FMU of the model (description and C sources), by their paths in
+/// the archive, and the model id (the FMU's model identifier).
+pub fn generate_fmu(path: &str, text: &str) -> Result<(String, Vec<(String, String)>), Diagnostic> {
+    let (model, programs) = derive_programs(path, text)?;
+    let (header, source) = crate::emit::c::emit_c(&model, &programs);
+    let files = crate::emit::fmu::emit_fmu(&model, &header, &source);
+    Ok((model.id.clone(), files))
+}
+
 /// What `crane_derive::model!` expands to: `pub mod <id> { <the generated file> }`.
 pub fn model_module(path: &str, text: &str) -> Result<proc_macro2::TokenStream, Diagnostic> {
     let (model, programs) = derive_programs(path, text)?;

@@ -463,8 +463,10 @@ pub(crate) const CRATES: &[&str] = &[
     "stacker",
     "strsim",
     "syn",
+    "tempfile",
     "toml",
     "trybuild",
+    "zip",
     // what numerical Rust code commonly depends on beside them
     "approx",
     "ndarray",

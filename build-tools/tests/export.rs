@@ -244,3 +244,46 @@ fn model_text_stays_inside_the_comments() {
         .expect("gcc runs");
     assert!(compiled.status.success(), "{}", text(&compiled));
 }
+
+#[test]
+fn every_models_fmu_sources_compile_without_a_warning() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let models = build_tools::generate::model_files(&root.join("models")).expect("models/");
+    assert!(!models.is_empty());
+    for path in models {
+        let model = std::fs::read_to_string(&path).expect("model file");
+        let (id, files) = build_tools::generate::generate_fmu("models/m.toml", &model)
+            .unwrap_or_else(|d| panic!("{}: {d}", path.display()));
+        let dir = fresh_dir(&format!("export-fmu-{id}"));
+        for (name, contents) in &files {
+            let file = dir.join(name);
+            std::fs::create_dir_all(file.parent().expect("a folder")).expect("folder");
+            std::fs::write(&file, contents).expect("write");
+        }
+        let description = &files[0].1;
+        assert!(
+            description.starts_with("<?xml"),
+            "{id}: the description comes first"
+        );
+        assert!(description.contains(&format!("modelIdentifier=\"{id}\"")));
+        for source in ["fmu.c", &format!("{id}.c")] {
+            let compiled = Command::new("gcc")
+                .args([
+                    "-std=c99",
+                    "-Wall",
+                    "-Wextra",
+                    "-Wpedantic",
+                    "-Werror",
+                    "-fsyntax-only",
+                ])
+                .arg(dir.join("sources").join(source))
+                .output()
+                .expect("gcc runs");
+            assert!(
+                compiled.status.success(),
+                "{id} {source}: {}",
+                text(&compiled)
+            );
+        }
+    }
+}

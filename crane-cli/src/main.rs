@@ -10,6 +10,8 @@
 //!   (CSV), summary (JSON) and plots (SVG);
 //! - `crane optimize PROBLEM [--out DIR]` solves an optimal-control problem file and writes
 //!   the optimal trajectory (CSV), its summary (JSON) and plots (SVG);
+//! - `crane fmu MODEL --out FILE.fmu` writes a model as an FMI 2.0 FMU (model exchange and
+//!   co-simulation) with its C sources and a binary for this platform;
 //! - `crane laws` lists the control laws scenarios can name.
 //!
 //! A bad argument or a result that is not finite goes to stderr with exit status 2; a
@@ -58,6 +60,9 @@ enum Command {
     /// Solve an optimal-control problem: trajectory as CSV, summary as JSON, plots as SVG
     #[command(long_about = commands::optimize::ABOUT)]
     Optimize(commands::optimize::Args),
+    /// Write a model as an FMI 2.0 FMU (model exchange and co-simulation)
+    #[command(long_about = commands::fmu::ABOUT)]
+    Fmu(commands::fmu::Args),
     /// List the control laws: name, model, gains and source
     Laws,
 }
@@ -104,6 +109,7 @@ fn main() -> ExitCode {
         Command::Linearize(a) => commands::linearize::run(&a),
         Command::Simulate(a) => commands::simulate::run(&a),
         Command::Optimize(a) => commands::optimize::run(&a),
+        Command::Fmu(a) => commands::fmu::run(&a),
         Command::Laws => commands::laws::run(),
     };
     match result {

@@ -1302,3 +1302,121 @@ fn a_closed_stdout_ends_simulate_and_optimize_without_a_panic() {
         assert_eq!(output.status.code(), Some(0), "{command}: {stderr}");
     }
 }
+
+/// A fresh directory for one test's files.
+fn fmu_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    dir
+}
+
+fn model_file(id: &str) -> String {
+    let root = crane_tests::workspace_root();
+    root.join(format!("models/{id}.toml"))
+        .to_str()
+        .expect("UTF-8 path")
+        .to_owned()
+}
+
+#[test]
+fn fmu_writes_an_archive_with_description_sources_and_binary() {
+    let dir = fmu_dir("fmu-written");
+    let out = dir.join("pendulum.fmu");
+    let shown = crane(&[
+        "fmu",
+        &model_file("simple_pendulum"),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(shown.ok().contains("pendulum.fmu"));
+    let bytes = std::fs::read(&out).expect("the FMU");
+    // a zip archive, holding its entries by name
+    assert_eq!(&bytes[..4], b"PK\x03\x04");
+    let text = String::from_utf8_lossy(&bytes);
+    for entry in [
+        "modelDescription.xml",
+        "sources/simple_pendulum.c",
+        "sources/simple_pendulum.h",
+        "sources/fmu.c",
+        "sources/fmi2Functions.h",
+        "binaries/linux64/simple_pendulum.so",
+    ] {
+        assert!(text.contains(entry), "no {entry} in the archive");
+    }
+    // the same model gives the same bytes
+    let again = dir.join("again.fmu");
+    crane(&[
+        "fmu",
+        &model_file("simple_pendulum"),
+        "--out",
+        again.to_str().unwrap(),
+    ])
+    .ok();
+    assert_eq!(std::fs::read(&again).expect("the FMU"), bytes);
+}
+
+#[test]
+fn fmu_refuses_to_overwrite_a_file_or_to_write_another_kind() {
+    let dir = fmu_dir("fmu-refused");
+    let existing = dir.join("mine.fmu");
+    std::fs::write(&existing, "a user's file").expect("write");
+    let said = crane(&[
+        "fmu",
+        &model_file("simple_pendulum"),
+        "--out",
+        existing.to_str().unwrap(),
+    ]);
+    assert!(
+        said.fails().contains("exists; not overwriting it"),
+        "{}",
+        said.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), "a user's file");
+    let zip = dir.join("model.zip");
+    let said = crane(&[
+        "fmu",
+        &model_file("simple_pendulum"),
+        "--out",
+        zip.to_str().unwrap(),
+    ]);
+    assert!(said.fails().contains("ends in .fmu"), "{}", said.stderr);
+    assert!(!zip.exists());
+}
+
+#[test]
+fn fmu_reports_a_bad_model_file_with_its_line_and_column() {
+    let dir = fmu_dir("fmu-bad-model");
+    let model = dir.join("broken.toml");
+    let text = std::fs::read_to_string(model_file("simple_pendulum")).unwrap();
+    std::fs::write(&model, text.replace("m*g*(L + r[2])", "m*g*(L + r[2]")).unwrap();
+    let out = dir.join("broken.fmu");
+    let said = crane(&[
+        "fmu",
+        model.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = said.fails();
+    let prefix = format!("{}:", model.display());
+    let position = stderr
+        .lines()
+        .find_map(|l| l.strip_prefix(&prefix))
+        .unwrap_or_else(|| panic!("no line names {prefix}\n{stderr}"));
+    let mut parts = position.split(':');
+    assert!(
+        parts.next().is_some_and(|l| l.parse::<usize>().is_ok()),
+        "{stderr}"
+    );
+    assert!(
+        parts.next().is_some_and(|c| c.parse::<usize>().is_ok()),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "a failed export wrote its archive");
+    let said = crane(&["fmu", "no_such_crane", "--out", out.to_str().unwrap()]);
+    assert!(
+        said.fails().contains("cannot read the model file"),
+        "{}",
+        said.stderr
+    );
+}

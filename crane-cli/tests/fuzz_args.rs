@@ -21,6 +21,7 @@ const COMMANDS: &[&str] = &[
     "simulate",
     "optimize",
     "laws",
+    "fmu",
     "help",
     "bogus",
 ];

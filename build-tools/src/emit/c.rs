@@ -93,7 +93,7 @@ fn comment(text: &str) -> String {
 
 /// A `double` literal that round-trips, negative ones in parentheses so that no `--`
 /// or `- -` can form around them.
-fn number(value: f64) -> String {
+pub(crate) fn number(value: f64) -> String {
     let value = if value == 0.0 { 0.0 } else { value };
     if !value.is_finite() {
         // the simplify stage lets only finite constants through

@@ -4,7 +4,7 @@
 //! `FUNCTIONS` (in `functions.rs`). Out: the text of
 //! `crane-models/src/generated/<id>.rs`, formatted by prettyplease. Signatures, locals and
 //! returns come from the function table; a `Printer` (module `program`) turns one program into
-//! statements, in Rust here and in C in [`c`] ([`casadi`] wraps that C for CasADi).
+//! statements, in Rust here and in C in [`c`] ([`casadi`] wraps that C for CasADi, [`fmu`] as an FMU).
 //! Every identifier is a validated model name or one of [`crate::names`], and every text
 //! from the model file enters as a string literal or an escaped doc line, so a model file
 //! cannot inject code.
@@ -20,6 +20,7 @@ use quote::{format_ident, quote};
 
 pub mod c;
 pub mod casadi;
+pub mod fmu;
 mod program;
 
 /// The command that writes generated files, named in their headers.
