@@ -65,9 +65,11 @@ pub fn emit_c(model: &ModelFile, programs: &Programs) -> (String, String) {
         declarations.push(declaration);
         definitions.push(definition);
     }
-    let forward = model.forward_dynamics();
-    declarations.push(forward.0);
-    definitions.push(forward.1);
+    if let Some(program) = programs.get("mass_coriolis_force_gravity") {
+        let forward = model.forward_dynamics(program);
+        declarations.push(forward.0);
+        definitions.push(forward.1);
+    }
     (model.header(&declarations), model.source(&definitions))
 }
 
@@ -510,9 +512,9 @@ impl<'a> CModel<'a> {
         }
     }
 
-    /// `forward_dynamics`, declared for users, and the static factorisation, solve and
-    /// response both forward-dynamics functions share.
-    fn forward_dynamics(&self) -> (String, String) {
+    /// `forward_dynamics` from the program of `mass_coriolis_force_gravity`, which computes
+    /// M, C q̇ and G in one pass.
+    fn forward_dynamics(&self, program: &Program) -> (String, String) {
         let (prefix, n, params) = (&self.prefix, self.n, self.params_type());
         let signature = format!(
             "int {prefix}_forward_dynamics(const {params} *params, const double q[{n}], \
@@ -523,12 +525,35 @@ impl<'a> CModel<'a> {
              the Rust `{}::forward_dynamics`. */\n{signature};",
             self.model.name
         );
-        let definition = format!(
-            "{signature}\n{{\n    double mass[{n}][{n}];\n    double coriolis_force[{n}];\n    \
-             double gravity[{n}];\n    {prefix}_factor mass_factor;\n    \
-             {prefix}_mass_coriolis_force_gravity(params, q, qd, mass, coriolis_force, gravity);\n    \
-             return {prefix}_accelerations(mass, coriolis_force, gravity, tau, &mass_factor, qdd);\n}}\n"
-        );
+        // M, C q̇ and G printed in place rather than called: a call of an exported function
+        // from a shared library goes through its procedure linkage table
+        let outputs = [
+            Quantity::MassMatrix,
+            Quantity::CoriolisForce,
+            Quantity::GravityVector,
+        ];
+        let mut printer = Printer::new(C { from_values: false }, self.names, program);
+        printer.bind_all();
+        let used = super::used_inputs(program);
+        let mut body: Vec<String> = [
+            ("params", used.parameters),
+            ("q", used.coordinates),
+            ("qd", used.velocities),
+        ]
+        .iter()
+        .filter(|(_, read)| !read)
+        .map(|(name, _)| format!("(void){name};"))
+        .collect();
+        body.extend(printer.statements.iter().cloned());
+        for (k, quantity) in outputs.iter().enumerate() {
+            body.push(format!("{};", self.output(*quantity).unwrap_or_default()));
+            body.extend(self.write_output(&printer, k, *quantity));
+        }
+        body.push(format!("{prefix}_factor mass_factor;"));
+        body.push(format!(
+            "return {prefix}_accelerations(mass, coriolis_force, gravity, tau, &mass_factor, qdd);"
+        ));
+        let definition = format!("{signature}\n{{\n{}}}\n", indented(&body));
         (declaration, definition)
     }
 
