@@ -174,12 +174,14 @@ impl ModelVisitor for Bench<'_> {
             "forward_dynamics_derivatives",
             &mut || {
                 for [q, qd, tau] in &states {
-                    let _ = black_box(M::forward_dynamics_derivatives(
+                    // with M⁻¹ formed, as the C's `by_forces` is
+                    let r = M::forward_dynamics_derivatives(
                         &p,
                         black_box(q),
                         black_box(qd),
                         black_box(tau),
-                    ));
+                    );
+                    let _ = black_box(r.map(|r| (r.by_forces(), r)));
                 }
             },
             &mut || {
@@ -388,7 +390,8 @@ fn main() {
          `cargo bench -p crane-tests --bench c_export -- --write`: each model's C from \
          `build-tools export c` (gcc -O3) against the generated Rust (opt-level 3), per call, \
          median of alternating rounds over 64 states, after checking both give the same q̈ to the bit. \
-         The ratio is C / Rust; the target for forward dynamics and its derivatives is ≤ 1.2. \
+         The ratio is C / Rust; the target for forward dynamics and its derivatives is ≤ 1.2 \
+         (the Rust's derivatives timed with M⁻¹ formed by `by_forces()`, which the C returns). \
          The FMU row is the model-exchange right-hand side (τ under the inputs, then q̈) of the \
          FMU `crane fmu` writes, built from its sources with gcc -O3 and called through its \
          FMI 2.0 functions, against the Rust `generalized_forces` and `forward_dynamics`; \
