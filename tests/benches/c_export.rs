@@ -277,9 +277,15 @@ impl Fmu {
         let guid = CString::new(guid).expect("no NUL");
         // SAFETY: the FMI 2.0 signatures, as the FMU's headers declare them.
         unsafe {
-            let instantiate = *library.get::<Instantiate>(b"fmi2Instantiate").expect("symbol");
-            let set_states = *library.get::<States>(b"fmi2SetContinuousStates").expect("symbol");
-            let derivatives = *library.get::<Derivatives>(b"fmi2GetDerivatives").expect("symbol");
+            let instantiate = *library
+                .get::<Instantiate>(b"fmi2Instantiate")
+                .expect("symbol");
+            let set_states = *library
+                .get::<States>(b"fmi2SetContinuousStates")
+                .expect("symbol");
+            let derivatives = *library
+                .get::<Derivatives>(b"fmi2GetDerivatives")
+                .expect("symbol");
             let instance = instantiate(
                 name.as_ptr(),
                 0,
