@@ -315,10 +315,6 @@ pub fn update(models_dir: &Path, out_dir: &Path, mode: Mode) -> Result<String, S
     Ok(log)
 }
 
-/// The first line of every C file the exporter writes: a file that does not start with it
-/// is the user's, and is never overwritten.
-const C_GENERATED_MARK: &str = "/* @generated from ";
-
 /// Writes each of `models` (a model file's path, or the id of a file in `models_dir`) as
 /// C into `out`, creating it; with `casadi`, also its CasADi external functions. Returns the lines to print; `Err` carries a diagnostic with
 /// file, line and column, an I/O error, or the refusal to overwrite a file this exporter
@@ -360,7 +356,7 @@ pub fn export_c(
     for (name, _) in &files {
         let path = out.join(name);
         if let Ok(existing) = std::fs::read_to_string(&path)
-            && !existing.starts_with(C_GENERATED_MARK)
+            && !existing.starts_with(crate::emit::c::GENERATED_MARK)
         {
             return Err(format!(
                 "{}: exists and was not written by this exporter; not overwriting it",

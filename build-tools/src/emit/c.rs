@@ -23,10 +23,14 @@ use crate::symbolic::Elementary;
 /// The command that writes C files, named in their headers.
 pub const EXPORT_COMMAND: &str = "cargo run --release -p build-tools -- export c";
 
+/// How every file the exporter writes starts: a file that does not is the user's, and is
+/// never overwritten.
+pub const GENERATED_MARK: &str = "/* @generated from ";
+
 /// The first lines of a C file: what it was written from and by what.
 pub(crate) fn generated_mark(path: &str) -> String {
     format!(
-        "/* @generated from {} by `{EXPORT_COMMAND}`.\n * Do not edit: change the model file and export it again. */\n\n",
+        "{GENERATED_MARK}{} by `{EXPORT_COMMAND}`.\n * Do not edit: change the model file and export it again. */\n\n",
         comment(path)
     )
 }
@@ -890,7 +894,7 @@ fn unused_arguments(function: &Function, program: &Program) -> Vec<String> {
             Argument::Coordinates => ("q", used.coordinates),
             Argument::Velocities => ("qd", used.velocities),
             Argument::Accelerations => ("qdd", used.accelerations),
-            Argument::Inputs => ("u", program_reads_inputs(program)),
+            Argument::Inputs => ("u", used.inputs),
             Argument::Forces => ("tau", true),
         };
         if !read {
@@ -898,15 +902,6 @@ fn unused_arguments(function: &Function, program: &Program) -> Vec<String> {
         }
     }
     out
-}
-
-fn program_reads_inputs(program: &Program) -> bool {
-    program.live_nodes().into_iter().any(|id| {
-        matches!(
-            program.node(id),
-            crate::simplify::Node::Input(Input::Control(_))
-        )
-    })
 }
 
 /// Statements one per line, indented by four spaces (a statement's own lines too).

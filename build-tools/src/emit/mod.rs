@@ -797,6 +797,8 @@ struct UsedInputs {
     coordinates: bool,
     velocities: bool,
     accelerations: bool,
+    /// `u`, which the Rust reads anyway (it checks its length).
+    inputs: bool,
 }
 
 fn used_inputs(program: &Program) -> UsedInputs {
@@ -805,6 +807,7 @@ fn used_inputs(program: &Program) -> UsedInputs {
         coordinates: false,
         velocities: false,
         accelerations: false,
+        inputs: false,
     };
     for id in program.live_nodes() {
         match program.node(id) {
@@ -812,6 +815,7 @@ fn used_inputs(program: &Program) -> UsedInputs {
             Node::Input(Input::Velocity(_)) => used.velocities = true,
             Node::Input(Input::Acceleration(_)) => used.accelerations = true,
             Node::Input(Input::Parameter(_) | Input::Hoisted(_)) => used.parameters = true,
+            Node::Input(Input::Control(_)) => used.inputs = true,
             _ => {}
         }
     }
