@@ -18,7 +18,7 @@ use crate::expand::Expanded;
 use crate::functions::{Energy, Quantity, Shape};
 use crate::parse::{Domain, ModelFile};
 use crate::symbolic::{
-    Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymId, SymKind,
+    Algebra, AlgebraError, AtomId, Coef, Evaluator, Monomial, Poly, SymId, SymKind, ratio,
 };
 
 /// Euler–Lagrange quantities of one model, `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ`.
@@ -391,11 +391,7 @@ fn hessian_of_quadratic_form(form: &Poly, vel: &[AtomId]) -> Matrix {
         for (j, &vj) in vel.iter().enumerate().skip(i) {
             let pair = Monomial::from_pairs(vec![(vi, 1), (vj, 1)]);
             let c = form.coefficient_of(vel, &pair);
-            let entry = if i == j {
-                c.scale(&Coef::from_integer(2.into()))
-            } else {
-                c
-            };
+            let entry = if i == j { c.scale(&Coef::from(2)) } else { c };
             matrix[j][i] = entry.clone();
             matrix[i][j] = entry;
         }
@@ -411,7 +407,7 @@ fn kinetic_quantities(
     vel: &[AtomId],
 ) -> Result<(Matrix, Vec<Matrix>, Matrix, Matrix), AlgebraError> {
     let n = coordinates.len();
-    let half = Coef::new(1.into(), 2.into());
+    let half = ratio(1, 2);
 
     let mass = hessian_of_quadratic_form(kinetic, vel);
 

@@ -14,7 +14,7 @@ use crate::diagnostic::{Diagnostic, Span};
 use crate::parse::expr::{Expr, ExprKind};
 use crate::parse::{Force, ForceKind, ModelFile};
 use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Elementary, Poly, SymId, SymKind};
-use num_traits::{One, ToPrimitive};
+use num_traits::One;
 use std::collections::HashMap;
 
 /// The model with its energies as polynomials.
@@ -625,8 +625,8 @@ impl Expander<'_> {
     fn index(&mut self, e: &Expr) -> Res<usize> {
         let p = self.eval_scalar(e, "an index")?;
         p.as_constant()
-            .filter(|c| c.is_integer())
-            .and_then(|c| c.to_integer().to_usize())
+            .filter(|c| c.is_int())
+            .and_then(|c| usize::try_from(c.numerator()).ok())
             .filter(|&i| i < 3)
             .ok_or_else(|| self.err(e.span, "an index must be the constant 0, 1 or 2"))
     }
@@ -1112,7 +1112,7 @@ fn is_sum_of_squares(e: &Expr) -> bool {
     match &e.kind {
         ExprKind::Call { name, .. } => name == "norm2",
         ExprKind::Power(_, exponent) => {
-            matches!(&exponent.kind, ExprKind::Number(c) if *c == Coef::from_integer(2.into()))
+            matches!(&exponent.kind, ExprKind::Number(c) if *c == Coef::from(2))
         }
         ExprKind::Sum(terms) => terms
             .iter()

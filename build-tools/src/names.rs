@@ -437,6 +437,10 @@ pub(crate) const CRATES: &[&str] = &[
     // direct dependencies of the workspace's crates
     "clap",
     "clarabel",
+    "csv",
+    "dashu_base",
+    "dashu_int",
+    "dashu_ratio",
     "indexmap",
     "indicatif",
     "libloading",
@@ -448,6 +452,7 @@ pub(crate) const CRATES: &[&str] = &[
     "num_rational",
     "num_traits",
     "numpy",
+    "parquet",
     "plotters",
     "prettyplease",
     "proc_macro2",

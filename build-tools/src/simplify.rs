@@ -19,7 +19,7 @@ use crate::symbolic::{
     Algebra, AlgebraError, Atom, AtomId, Budget, Coef, Elementary, Monomial, Poly, SymKind,
 };
 type IndexSet<T> = indexmap::IndexSet<T, rustc_hash::FxBuildHasher>;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 // Fx is several times faster than the default SipHash on the small keys the derivation
 // hashes, and nothing here depends on iteration order
 use rustc_hash::FxHashMap as HashMap;
@@ -35,7 +35,7 @@ pub struct Constant {
 impl Constant {
     /// `c` as a constant, when its `f64` value is zero or a finite normal number.
     pub(crate) fn new(c: &Coef) -> Option<Constant> {
-        let value = c.to_f64()?;
+        let value = c.to_f64().value();
         let normal = value.is_finite() && value.abs() >= f64::MIN_POSITIVE;
         (c.is_zero() || normal).then(|| Constant {
             exact: c.clone(),
@@ -123,12 +123,13 @@ pub(crate) fn has_constant_out_of_range(alg: &Algebra, p: &Poly) -> bool {
 
 /// A nonzero rational in scientific notation with two significant digits, e.g. `3.0e308`.
 fn scientific(c: &Coef) -> String {
-    let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len() as i64;
-    let mut exponent = digits(c.numer()) - digits(c.denom());
-    let ten = Coef::from_integer(10.into());
+    use dashu_base::UnsignedAbs;
+    let digits = |n: &dashu_int::UBig| n.to_string().len() as i64;
+    let mut exponent = digits(&c.numerator().unsigned_abs()) - digits(c.denominator());
+    let ten = Coef::from(10);
     let scale = num_traits::pow(ten, exponent.unsigned_abs() as usize);
     let scaled = if exponent >= 0 { c / scale } else { c * scale };
-    let mut mantissa = scaled.abs().to_f64().unwrap_or(f64::NAN);
+    let mut mantissa = scaled.abs().to_f64().value();
     if mantissa < 1.0 {
         mantissa *= 10.0;
         exponent -= 1;
@@ -167,9 +168,10 @@ impl Programs {
 /// Builds the program of every generated function of `derived`.
 pub fn simplify(derived: &Derived) -> Result<Programs, LoweringError> {
     let mut budget = derived.algebra.budget().clone();
+    let mut memo = Memo::default();
     let programs: Vec<Program> = FUNCTIONS
         .iter()
-        .map(|function| function_program(derived, function, &mut budget))
+        .map(|function| function_program(derived, function, &mut budget, &mut memo))
         .collect::<Result<_, _>>()?;
     let (programs, parameters) = hoist_parameters(programs);
     Ok(Programs {
@@ -331,13 +333,14 @@ fn function_program(
     derived: &Derived,
     function: &Function,
     budget: &mut Budget,
+    memo: &mut Memo,
 ) -> Result<Program, LoweringError> {
-    let expanded = lower_function(derived, function, false, budget)?;
+    let expanded = lower_function(derived, function, false, budget, memo)?;
     let coriolis = [Quantity::CoriolisMatrix, Quantity::CoriolisForce];
     if !function.outputs.iter().any(|q| coriolis.contains(q)) {
         return Ok(expanded);
     }
-    let by_christoffel = lower_function(derived, function, true, budget)?;
+    let by_christoffel = lower_function(derived, function, true, budget, memo)?;
     Ok(
         if by_christoffel.op_counts().total() < expanded.op_counts().total() {
             by_christoffel
@@ -352,9 +355,10 @@ fn lower_function(
     function: &Function,
     by_christoffel: bool,
     budget: &mut Budget,
+    memo: &mut Memo,
 ) -> Result<Program, LoweringError> {
     let n = derived.coordinates();
-    let mut l = Lowering::new(derived);
+    let mut l = Lowering::new(derived, memo);
     for (output, &quantity) in function.outputs.iter().enumerate() {
         l.quantity = quantity;
         if quantity == Quantity::CoriolisMatrix && by_christoffel {
@@ -565,6 +569,23 @@ impl OpCounts {
     }
 }
 
+fn children_mut(n: &mut Node) -> Vec<&mut NodeId> {
+    match n {
+        Node::Num(_) | Node::Input(_) => Vec::new(),
+        Node::Derived(_, a)
+        | Node::Sin(a)
+        | Node::Cos(a)
+        | Node::Sqrt(a)
+        | Node::Root(a, _)
+        | Node::Apply(_, a)
+        | Node::Recip(a)
+        | Node::Pow(a, _)
+        | Node::Neg(a) => vec![a],
+        Node::Mul(f) => f.iter_mut().collect(),
+        Node::Sum(t) => t.iter_mut().map(|(_, id)| id).collect(),
+    }
+}
+
 fn children(n: &Node) -> Vec<NodeId> {
     match n {
         Node::Num(_) | Node::Input(_) => Vec::new(),
@@ -583,7 +604,59 @@ fn children(n: &Node) -> Vec<NodeId> {
 }
 
 /// Builds a program from polynomials of one algebra.
+/// One step of lowering a polynomial, as [`Lowering`] took it: what replaying it in another
+/// program must do, in order, to build there exactly what lowering the polynomial would.
+#[derive(Clone, Debug)]
+enum Step {
+    /// A constant ([`Lowering::num`]).
+    Num(Coef),
+    /// An atom ([`Lowering::atom`]), which lowers its argument where the program lacks it.
+    Atom(AtomId),
+    /// A node, its children the results of earlier steps.
+    Intern(Node),
+    /// Work charged to the budget.
+    Work(u64),
+}
+
+/// How lowering one polynomial went: its steps and the step whose node is the result.
+#[derive(Clone, Debug)]
+struct Recording {
+    steps: Vec<Step>,
+    result: usize,
+}
+
+/// The lowerings of the polynomials lowered so far, for every function of a model: M, G and
+/// the rest are outputs of several functions, each its own program, and lowering one again
+/// (finding the trigonometric form with fewest terms, the content, the common factors, the
+/// Horner factoring) costs far more than replaying the nodes it made.
+#[derive(Default)]
+pub(crate) struct Memo {
+    recordings: HashMap<Poly, Option<Recording>>,
+}
+
+/// A recording being made: the steps so far, and which step made each node of the program.
+struct Recorder {
+    steps: Vec<Step>,
+    made_by: HashMap<NodeId, usize>,
+    /// Set when a node is built from one no step made (inside an atom's own lowering): the
+    /// recording could not be replayed and is dropped.
+    broken: bool,
+    /// Above 0 inside a step that replays as one call (an atom, a constant).
+    inside: u32,
+}
+
+impl Recorder {
+    fn step(&mut self, step: Step, result: NodeId) {
+        if self.inside == 0 {
+            self.made_by.entry(result).or_insert(self.steps.len());
+            self.steps.push(step);
+        }
+    }
+}
+
 struct Lowering<'a> {
+    memo: &'a mut Memo,
+    recorder: Option<Recorder>,
     alg: &'a Algebra,
     base_parameters: usize,
     derived_parameters: &'a [Poly],
@@ -600,8 +673,10 @@ struct Lowering<'a> {
 }
 
 impl<'a> Lowering<'a> {
-    fn new(derived: &'a Derived) -> Self {
+    fn new(derived: &'a Derived, memo: &'a mut Memo) -> Self {
         Lowering {
+            memo,
+            recorder: None,
             alg: &derived.algebra,
             base_parameters: derived.base_parameters,
             derived_parameters: &derived.derived_parameters,
@@ -616,7 +691,7 @@ impl<'a> Lowering<'a> {
 
     /// Adds an output at (`row`, `col`) of result `output`.
     fn output(&mut self, output: usize, row: usize, col: usize, p: &Poly) {
-        let value = (!p.is_zero()).then(|| self.lower(p));
+        let value = (!p.is_zero()).then(|| self.lower_remembered(p));
         self.program.outputs.push(Output {
             output,
             row,
@@ -640,7 +715,7 @@ impl<'a> Lowering<'a> {
                     if gamma.is_zero() {
                         continue;
                     }
-                    let g = self.lower(gamma);
+                    let g = self.lower_remembered(gamma);
                     let v = self.atom(velocities[k]);
                     terms.push((false, self.mul(vec![g, v])));
                 }
@@ -663,7 +738,7 @@ impl<'a> Lowering<'a> {
         christoffel: &[Vec<Vec<Poly>>],
         velocities: &[AtomId],
     ) {
-        let two = Coef::from_integer(2.into());
+        let two = Coef::from(2);
         for (i, row) in christoffel.iter().enumerate() {
             let mut terms = Vec::new();
             for (j, symbols) in row.iter().enumerate() {
@@ -671,7 +746,7 @@ impl<'a> Lowering<'a> {
                     if gamma.is_zero() {
                         continue;
                     }
-                    let g = self.lower(gamma);
+                    let g = self.lower_remembered(gamma);
                     let (vj, vk) = (self.atom(velocities[j]), self.atom(velocities[k]));
                     let term = self.mul(vec![g, vj, vk]);
                     let term = if j == k { term } else { self.scale(&two, term) };
@@ -707,11 +782,93 @@ impl<'a> Lowering<'a> {
     }
 
     fn intern(&mut self, n: Node) -> NodeId {
+        let step = self.recorder.as_mut().filter(|r| r.inside == 0).map(|r| {
+            let mut local = n.clone();
+            for child in children_mut(&mut local) {
+                match r.made_by.get(child) {
+                    Some(&k) => *child = NodeId(k as u32),
+                    None => r.broken = true,
+                }
+            }
+            local
+        });
         let (i, _) = self.program.nodes.insert_full(n);
-        NodeId(i as u32)
+        let id = NodeId(i as u32);
+        if let (Some(local), Some(r)) = (step, self.recorder.as_mut()) {
+            r.step(Step::Intern(local), id);
+        }
+        id
+    }
+
+    /// `p` lowered, or its lowering replayed when some function lowered it before.
+    fn lower_remembered(&mut self, p: &Poly) -> NodeId {
+        if let Some(Some(recording)) = self.memo.recordings.get(p) {
+            let recording = recording.clone();
+            return self.replay(&recording);
+        }
+        self.recorder = Some(Recorder {
+            steps: Vec::new(),
+            made_by: HashMap::default(),
+            broken: false,
+            inside: 0,
+        });
+        let id = self.lower(p);
+        let recorder = self.recorder.take().expect("recording");
+        let recording = match recorder.made_by.get(&id) {
+            Some(&result) if !recorder.broken => Some(Recording {
+                steps: recorder.steps,
+                result,
+            }),
+            _ => None,
+        };
+        self.memo.recordings.insert(p.clone(), recording);
+        id
+    }
+
+    /// Takes the steps of `recording` in this program: the nodes lowering its polynomial
+    /// here would make, in the order it would make them, so the program is the same.
+    fn replay(&mut self, recording: &Recording) -> NodeId {
+        let mut results: Vec<NodeId> = Vec::with_capacity(recording.steps.len());
+        for step in &recording.steps {
+            let id = match step {
+                Step::Num(c) => self.num(c.clone()),
+                Step::Atom(a) => self.atom(*a),
+                Step::Work(w) => {
+                    self.work += w;
+                    NodeId(u32::MAX)
+                }
+                Step::Intern(node) => {
+                    let mut node = node.clone();
+                    for child in children_mut(&mut node) {
+                        *child = results[child.0 as usize];
+                    }
+                    // children in this program's order, as `mul` and `sum` sort them
+                    match &mut node {
+                        Node::Mul(factors) => factors.sort(),
+                        Node::Sum(terms) => terms.sort_by_key(|&(minus, id)| (minus, id)),
+                        _ => {}
+                    }
+                    self.intern(node)
+                }
+            };
+            results.push(id);
+        }
+        results[recording.result]
     }
 
     fn num(&mut self, c: Coef) -> NodeId {
+        if let Some(r) = self.recorder.as_mut() {
+            r.inside += 1;
+        }
+        let id = self.num_unrecorded(c.clone());
+        if let Some(r) = self.recorder.as_mut() {
+            r.inside -= 1;
+            r.step(Step::Num(c), id);
+        }
+        id
+    }
+
+    fn num_unrecorded(&mut self, c: Coef) -> NodeId {
         match Constant::new(&c) {
             Some(k) => self.intern(Node::Num(k)),
             None => {
@@ -828,6 +985,11 @@ impl<'a> Lowering<'a> {
 
     fn lower_unbounded(&mut self, p: &Poly) -> NodeId {
         self.work += p.len() as u64;
+        if let Some(r) = self.recorder.as_mut()
+            && r.inside == 0
+        {
+            r.steps.push(Step::Work(p.len() as u64));
+        }
         if let Some(c) = p.as_constant() {
             let k = self.num(c.abs());
             return if c.is_negative() { self.neg(k) } else { k };
@@ -930,6 +1092,18 @@ impl<'a> Lowering<'a> {
     }
 
     fn atom(&mut self, a: AtomId) -> NodeId {
+        if let Some(r) = self.recorder.as_mut() {
+            r.inside += 1;
+        }
+        let id = self.atom_unrecorded(a);
+        if let Some(r) = self.recorder.as_mut() {
+            r.inside -= 1;
+            r.step(Step::Atom(a), id);
+        }
+        id
+    }
+
+    fn atom_unrecorded(&mut self, a: AtomId) -> NodeId {
         if let Some(&id) = self.atoms.get(&a) {
             return id;
         }

@@ -331,28 +331,11 @@ fn input_infos(model: &ModelFile, acts_on: &[Option<usize>]) -> Vec<TokenStream>
             InputInfo { name: #name, unit: #unit, doc: #doc, min: #min, max: #max, acts_on: #acts_on },
         }
     };
-    if !model.shorthand_inputs() {
-        return model
-            .inputs
-            .iter()
-            .enumerate()
-            .map(|(k, i)| info(k, &i.name.text, &i.unit, &i.doc, i.min, i.max))
-            .collect();
-    }
     model
-        .coordinates
+        .described_inputs()
         .iter()
-        .filter(|c| c.actuated)
         .enumerate()
-        .map(|(k, c)| {
-            let doc = format!("generalized force on `{}` (`actuated = true`)", c.name.text);
-            let unit = match c.unit.as_str() {
-                "m" => "N".to_owned(),
-                "rad" => "N m".to_owned(),
-                other => format!("generalized force of {other}"),
-            };
-            info(k, &c.name.text, &unit, &doc, None, None)
-        })
+        .map(|(k, i)| info(k, &i.name, &i.unit, &i.doc, i.min, i.max))
         .collect()
 }
 
@@ -585,7 +568,7 @@ fn formula(program: &Program, names: &Names, id: NodeId, context: Precedence) ->
     let (text, binds) = match program.node(id) {
         Node::Num(c) => {
             let exact = c.exact();
-            if exact.is_integer() {
+            if exact.is_int() {
                 (exact.to_string(), Precedence::Power)
             } else {
                 (exact.to_string(), Precedence::Product)
@@ -683,8 +666,8 @@ fn product(program: &Program, names: &Names, factors: &[NodeId]) -> String {
     let mut parts: Vec<String> = Vec::new();
     let mut divisor = None;
     if let Some(c) = &number {
-        if c.numer() == &1.into() && !c.is_integer() {
-            divisor = Some(c.denom().to_string());
+        if c.numerator() == &dashu_int::IBig::ONE && !c.is_int() {
+            divisor = Some(c.denominator().to_string());
         } else {
             parts.push(c.to_string());
         }

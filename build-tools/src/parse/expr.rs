@@ -6,8 +6,7 @@
 
 use crate::diagnostic::Span;
 use crate::symbolic::Coef;
-use num_bigint::BigInt;
-use num_traits::Zero;
+use dashu_int::{IBig, UBig};
 
 /// Deepest nesting of parentheses, brackets, calls, indexing, powers and unary signs
 /// accepted; deeper input is rejected instead of risking the stack. Chains of `+ -` and
@@ -247,13 +246,13 @@ impl Lexer<'_> {
         if mantissa.len() > 60 {
             return Err(self.err(start, *i, "number has too many digits"));
         }
-        let m: BigInt = mantissa.parse().unwrap_or_else(|_| BigInt::zero());
+        let m: UBig = mantissa.parse().unwrap_or(UBig::ZERO);
         let scale = exponent - decimals;
-        let ten = BigInt::from(10);
+        let ten = UBig::from(10u8);
         let value = if scale >= 0 {
-            Coef::from_integer(m * num_traits::pow(ten, scale as usize))
+            Coef::from_parts(IBig::from(m * ten.pow(scale as usize)), UBig::ONE)
         } else {
-            Coef::new(m, num_traits::pow(ten, (-scale) as usize))
+            Coef::from_parts(IBig::from(m), ten.pow((-scale) as usize))
         };
         Ok(value)
     }

@@ -54,6 +54,27 @@ pub struct Domain {
     pub upper_inclusive: bool,
 }
 
+impl Domain {
+    /// Whether `x` is inside: finite, and within each bound given.
+    pub fn contains(&self, x: f64) -> bool {
+        let above = |lo: f64| {
+            if self.lower_inclusive {
+                x >= lo
+            } else {
+                x > lo
+            }
+        };
+        let below = |hi: f64| {
+            if self.upper_inclusive {
+                x <= hi
+            } else {
+                x < hi
+            }
+        };
+        x.is_finite() && self.lower.is_none_or(above) && self.upper.is_none_or(below)
+    }
+}
+
 /// A model parameter.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parameter {
@@ -138,6 +159,21 @@ impl Force {
     }
 }
 
+/// An input as the generated code describes it ([`ModelFile::described_inputs`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct InputDescription {
+    /// Name.
+    pub name: String,
+    /// Unit.
+    pub unit: String,
+    /// What it is.
+    pub doc: String,
+    /// Lower bound, if any.
+    pub min: Option<f64>,
+    /// Upper bound, if any.
+    pub max: Option<f64>,
+}
+
 /// A parsed and validated model file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelFile {
@@ -191,6 +227,40 @@ impl ModelFile {
         } else {
             self.inputs.iter().map(|i| i.name.text.as_str()).collect()
         }
+    }
+
+    /// Every input as the generated code describes it: the declared ones, or for
+    /// `actuated = true` one generalized force per actuated coordinate, named after it, in N
+    /// for a length and N m for an angle.
+    pub fn described_inputs(&self) -> Vec<InputDescription> {
+        if !self.shorthand_inputs() {
+            return self
+                .inputs
+                .iter()
+                .map(|i| InputDescription {
+                    name: i.name.text.clone(),
+                    unit: i.unit.clone(),
+                    doc: i.doc.clone(),
+                    min: i.min,
+                    max: i.max,
+                })
+                .collect();
+        }
+        self.coordinates
+            .iter()
+            .filter(|c| c.actuated)
+            .map(|c| InputDescription {
+                name: c.name.text.clone(),
+                unit: match c.unit.as_str() {
+                    "m" => "N".to_owned(),
+                    "rad" => "N m".to_owned(),
+                    other => format!("generalized force of {other}"),
+                },
+                doc: format!("generalized force on `{}` (`actuated = true`)", c.name.text),
+                min: None,
+                max: None,
+            })
+            .collect()
     }
 
     /// A diagnostic at `span` of this file.
@@ -759,9 +829,8 @@ fn parse_domain(
 
 /// Evaluates a constant expression (numbers, `pi`, arithmetic) to f64.
 fn constant_value(e: &Expr) -> Result<f64, (Span, String)> {
-    use num_traits::ToPrimitive;
     let value = match &e.kind {
-        ExprKind::Number(c) => c.to_f64().unwrap_or(f64::NAN),
+        ExprKind::Number(c) => c.to_f64().value(),
         ExprKind::Name(n) if n == "pi" => std::f64::consts::PI,
         ExprKind::Neg(inner) => -constant_value(inner)?,
         ExprKind::Sum(terms) => terms.iter().try_fold(0.0, |acc, (minus, t)| {

@@ -24,8 +24,9 @@ fn numbers_are_exact() {
         panic!("{:?}", e.kind)
     };
     let values: Vec<_> = terms.into_iter().map(|(_, t)| t.kind).collect();
-    let rational =
-        |n: i64, d: i64| ExprKind::Number(crate::symbolic::Coef::new(n.into(), d.into()));
+    let rational = |n: i64, d: i64| {
+        ExprKind::Number(crate::symbolic::Coef::from_parts_signed(n.into(), d.into()))
+    };
     assert_eq!(
         values,
         [rational(981, 100), rational(1, 1000), rational(250, 1)]

@@ -14,9 +14,10 @@
 mod poly;
 
 pub use poly::{Coef, Monomial, Poly};
+pub(crate) use poly::{bits, ratio};
 
 type IndexSet<T> = indexmap::IndexSet<T, rustc_hash::FxBuildHasher>;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 // Fx is several times faster than the default SipHash on the small keys the derivation
 // hashes, and nothing here depends on iteration order
 use rustc_hash::FxHashMap as HashMap;
@@ -375,7 +376,7 @@ impl Algebra {
                     return Err(AlgebraError::ExponentTooLarge);
                 }
                 let c = ca * cb;
-                if c.numer().bits().max(c.denom().bits()) > MAX_COEFFICIENT_BITS {
+                if bits(&c).0.max(bits(&c).1) > MAX_COEFFICIENT_BITS {
                     return Err(AlgebraError::CoefficientTooLarge);
                 }
                 if self.needs_reduction(&m) {
@@ -429,7 +430,7 @@ impl Algebra {
         if let Some((m, c)) = a.single_term() {
             // A monomial inverts exactly: negate every exponent.
             let inv = m.pow(-1);
-            let p = Poly::from_terms([(inv, c.recip())]);
+            let p = Poly::from_terms([(inv, Coef::ONE / c)]);
             return self.normalize(p);
         }
         // Pull out the rational content so `1/(2a + 2b)` and `1/(a + b)` share one atom.
@@ -437,20 +438,15 @@ impl Algebra {
         let atom = self.intern(Atom::Root(primitive, 1))?;
         Ok(Poly::from_terms([(
             Monomial::from_pairs(vec![(atom, -1)]),
-            content.recip(),
+            Coef::ONE / content,
         )]))
     }
 
     /// `a^(p/q)` for a rational exponent.
     pub(crate) fn powr(&mut self, a: &Poly, exponent: &Coef) -> Result<Poly, AlgebraError> {
-        let p = exponent
-            .numer()
-            .to_i64()
-            .ok_or(AlgebraError::ExponentTooLarge)?;
-        let q = exponent
-            .denom()
-            .to_i64()
-            .ok_or(AlgebraError::ExponentTooLarge)?;
+        let p = i64::try_from(exponent.numerator()).map_err(|_| AlgebraError::ExponentTooLarge)?;
+        let q =
+            i64::try_from(exponent.denominator()).map_err(|_| AlgebraError::ExponentTooLarge)?;
         if q == 1 {
             return self.powi(a, p);
         }
@@ -474,7 +470,7 @@ impl Algebra {
 
     /// `sqrt(a)`.
     pub(crate) fn sqrt(&mut self, a: &Poly) -> Result<Poly, AlgebraError> {
-        self.powr(a, &Coef::new(1.into(), 2.into()))
+        self.powr(a, &ratio(1, 2))
     }
 
     /// `sin(u)` in normal form.
@@ -510,7 +506,7 @@ impl Algebra {
                 Elementary::Exp if c.is_zero() => return Ok(Poly::constant(Coef::one())),
                 Elementary::RootOfSquares if positive => return self.sqrt(u),
                 Elementary::ReciprocalRootOfSquares if positive => {
-                    return self.powr(u, &Coef::new((-1).into(), 2.into()));
+                    return self.powr(u, &ratio(-1, 2));
                 }
                 Elementary::RootOfSquares | Elementary::ReciprocalRootOfSquares => {
                     return Ok(Poly::zero());
@@ -518,8 +514,8 @@ impl Algebra {
                 _ => {}
             }
             // a constant stays exact, but its value must exist in f64 where it is printed
-            let value = c.to_f64().map(|x| f.eval(x));
-            if !value.is_some_and(f64::is_finite) {
+            let value = f.eval(c.to_f64().value());
+            if !value.is_finite() {
                 return Err(AlgebraError::NotFinite(format!("{}({c})", f.name())));
             }
         }
@@ -579,8 +575,7 @@ impl Algebra {
                 };
                 let power = Monomial::from_pairs(vec![(sin, 2 * j)]);
                 terms.push((base.mul(&power), c * &binomial * sign));
-                binomial = binomial * Coef::from_integer((k - j).into())
-                    / Coef::from_integer((j + 1).into());
+                binomial = binomial * Coef::from(k - j) / Coef::from(j + 1);
             }
         }
         Poly::from_terms(terms)
@@ -652,7 +647,7 @@ impl Algebra {
                     continue;
                 }
                 let rest = m.with_exponent_at(index, e - 1);
-                let term = Poly::from_terms([(rest, c * Coef::from_integer(e.into()))]);
+                let term = Poly::from_terms([(rest, c * Coef::from(e))]);
                 let product = self.mul(&term, &da)?;
                 result = self.add(&result, &product)?;
             }
@@ -690,7 +685,7 @@ impl Algebra {
                 } else {
                     let own = Poly::from_terms([(
                         Monomial::from_pairs(vec![(a, 1 - n as i32)]),
-                        Coef::new(1.into(), (n as i64).into()),
+                        ratio(1, n as u64),
                     )]);
                     let own = self.normalize(own)?;
                     self.mul(&own, &du)?
@@ -712,11 +707,11 @@ impl Algebra {
                         Elementary::Sign => Poly::zero(),
                         Elementary::RootOfSquares => self
                             .apply(Elementary::ReciprocalRootOfSquares, &u)?
-                            .scale(&Coef::new(1.into(), 2.into())),
+                            .scale(&ratio(1, 2)),
                         Elementary::ReciprocalRootOfSquares => {
                             let r = Poly::atom(a);
                             let r2 = self.mul(&r, &r)?;
-                            self.mul(&r2, &r)?.scale(&Coef::new((-1).into(), 2.into()))
+                            self.mul(&r2, &r)?.scale(&ratio(-1, 2))
                         }
                     };
                     self.mul(&outer, &du)?
@@ -821,7 +816,7 @@ impl<'a> Evaluator<'a> {
     pub(crate) fn poly(&mut self, p: &Poly) -> f64 {
         let mut sum = 0.0;
         for (m, c) in p.terms() {
-            let mut term = c.to_f64().unwrap_or(f64::NAN);
+            let mut term = c.to_f64().value();
             for &(a, e) in m.factors() {
                 term *= self.atom(a).powi(e);
             }
@@ -878,9 +873,7 @@ pub(crate) fn integrate_polynomial(
         // ∫ s^k ds = (hi^(k+1) − lo^(k+1)) / (k + 1)
         let upper = alg.powi(hi, k as i64 + 1)?;
         let lower = alg.powi(lo, k as i64 + 1)?;
-        let antiderivative = alg
-            .sub(&upper, &lower)?
-            .scale(&Coef::new(1.into(), (k as i64 + 1).into()));
+        let antiderivative = alg.sub(&upper, &lower)?.scale(&ratio(1, k as u64 + 1));
         let term = Poly::from_terms([(rest, c.clone())]);
         let product = alg.mul(&term, &antiderivative)?;
         result = alg.add(&result, &product)?;
@@ -894,7 +887,7 @@ fn weight(p: &Poly) -> u64 {
     p.terms()
         .iter()
         .map(|(m, c)| {
-            let bits = c.numer().bits() + c.denom().bits();
+            let bits = bits(c).0 + bits(c).1;
             1 + m.factors().len() as u64 + bits * bits / 64
         })
         .sum()

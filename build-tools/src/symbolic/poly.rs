@@ -1,16 +1,31 @@
 //! Sparse polynomials over interned atoms, with exact rational coefficients.
 
 use super::AtomId;
-use num_bigint::BigInt;
-use num_integer::Integer;
-use num_rational::BigRational;
+use dashu_base::{BitTest, Gcd, UnsignedAbs};
+use dashu_int::{IBig, UBig};
 use num_traits::{One, Signed, Zero};
 // Fx is several times faster than the default SipHash on the small keys the derivation
 // hashes, and nothing here depends on iteration order
 use rustc_hash::FxHashMap as HashMap;
 
-/// Exact rational coefficient.
-pub type Coef = BigRational;
+/// Exact rational coefficient, in lowest terms. dashu's rationals keep numbers of up to two
+/// machine words inline: the derivation's coefficients are almost all that small, and
+/// arithmetic on them then allocates nothing.
+pub type Coef = dashu_ratio::RBig;
+
+/// `numerator / denominator` in lowest terms.
+pub(crate) fn ratio(numerator: i64, denominator: u64) -> Coef {
+    Coef::from_parts(numerator.into(), denominator.into())
+}
+
+/// The bit lengths of the magnitudes of `c`'s numerator and denominator.
+pub(crate) fn bits(c: &Coef) -> (u64, u64) {
+    let length = |n: usize| n as u64;
+    (
+        length(c.numerator().unsigned_abs().bit_len()),
+        length(c.denominator().bit_len()),
+    )
+}
 
 /// A product of atoms with nonzero integer exponents, sorted by atom id.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -137,7 +152,7 @@ impl Poly {
 
     /// An integer constant.
     pub(crate) fn int(n: i64) -> Self {
-        Poly::constant(Coef::from_integer(BigInt::from(n)))
+        Poly::constant(Coef::from(n))
     }
 
     /// A single atom.
@@ -229,20 +244,21 @@ impl Poly {
     /// (content, primitive part): `self = content · primitive`, the primitive part has
     /// coprime integer coefficients and a positive leading coefficient.
     pub(crate) fn primitive_part(&self) -> (Coef, Poly) {
-        let mut num_gcd = BigInt::zero();
-        let mut den_lcm = BigInt::one();
+        let mut num_gcd = UBig::ZERO;
+        let mut den_lcm = UBig::ONE;
         for (_, c) in &self.0 {
-            num_gcd = num_gcd.gcd(c.numer());
-            den_lcm = den_lcm.lcm(c.denom());
+            num_gcd = (&num_gcd).gcd(&c.numerator().unsigned_abs());
+            let d = c.denominator();
+            den_lcm = &den_lcm / (&den_lcm).gcd(d) * d;
         }
-        let mut content = Coef::new(num_gcd, den_lcm);
+        let mut content = Coef::from_parts(IBig::from(num_gcd), den_lcm);
         if self.0.first().is_some_and(|(_, c)| c.is_negative()) {
             content = -content;
         }
         if content.is_zero() {
             return (Coef::one(), self.clone());
         }
-        let inv = content.recip();
+        let inv = Coef::ONE / &content;
         (content, self.scale(&inv))
     }
 

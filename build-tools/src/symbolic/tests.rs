@@ -1,6 +1,4 @@
 use super::*;
-use num_bigint::BigInt;
-use num_traits::Pow;
 
 fn setup() -> (Algebra, Poly, Poly) {
     let mut alg = Algebra::new();
@@ -50,26 +48,20 @@ fn derivatives() {
     let p = alg.mul(&a3, &b).unwrap();
     let d = alg.diff(&p, SymId(0)).unwrap();
     let a2 = alg.powi(&a, 2).unwrap();
-    let expected = alg
-        .mul(&a2, &b)
-        .unwrap()
-        .scale(&Coef::from_integer(3.into()));
+    let expected = alg.mul(&a2, &b).unwrap().scale(&Coef::from(3));
     assert_eq!(d, expected);
     // d/da sin(a)^2 = 2 sin a cos a
     let s = alg.sin(&a).unwrap();
     let s2 = alg.mul(&s, &s).unwrap();
     let d = alg.diff(&s2, SymId(0)).unwrap();
     let c = alg.cos(&a).unwrap();
-    let expected = alg
-        .mul(&s, &c)
-        .unwrap()
-        .scale(&Coef::from_integer(2.into()));
+    let expected = alg.mul(&s, &c).unwrap().scale(&Coef::from(2));
     assert_eq!(d, expected);
     // d/da sqrt(a) = 1/(2 sqrt(a)), and sqrt(a)^2 = a
     let r = alg.sqrt(&a).unwrap();
     assert_eq!(alg.mul(&r, &r).unwrap(), a);
     let d = alg.diff(&r, SymId(0)).unwrap();
-    let expected = alg.recip(&r).unwrap().scale(&Coef::new(1.into(), 2.into()));
+    let expected = alg.recip(&r).unwrap().scale(&super::ratio(1, 2));
     assert_eq!(d, expected);
     // d/da 1/(a + b) = -1/(a + b)^2
     let sum = a.add(&b);
@@ -113,10 +105,13 @@ fn exponents_never_wrap() {
 #[test]
 fn coefficients_stay_exact_or_are_refused() {
     let (mut alg, a, _) = setup();
-    let huge = Poly::constant(Coef::from_integer(BigInt::from(10).pow(300u32)));
+    let huge = Poly::constant(Coef::from(dashu_int::IBig::from(10).pow(300)));
     // 1e300^2 is exact, 1e300^64 is refused
     let square = alg.mul(&huge, &huge).unwrap();
-    assert_eq!(square.as_constant().unwrap().numer().to_string().len(), 601);
+    assert_eq!(
+        square.as_constant().unwrap().numerator().to_string().len(),
+        601
+    );
     let product = alg.mul(&square, &a).unwrap();
     assert!(alg.powi(&product, 64).is_err());
     assert_eq!(alg.powi(&huge, 64), Err(AlgebraError::CoefficientTooLarge));
