@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The package against CasADi from Python, on the knuckle and bifilar cranes (knuckle alone
-with a model argument): one call of M, C and G, and a batch of 10^5 states.
+with a model argument): one call of M, C and G, and a batch of 10^5 states; and a model read
+from its file at run time against CasADi's SX function and the compiled model.
 
 CasADi's side is CasADi's own derivation of the same model file (crane_casadi.crosscheck), as
 the function (q, qd, p) -> (M, C, G): compiled (its generated C, gcc -O3, loaded with
@@ -31,6 +32,7 @@ from crane_casadi import bench, crosscheck
 from numpy.typing import NDArray
 
 import crane_lagrange as cl
+from performance import write_section
 
 ROOT = Path(__file__).resolve().parents[1]
 HEADING = "## Python"
@@ -70,6 +72,9 @@ def compiled(function: ca.Function, model_id: str, directory: Path) -> ca.Functi
 
 def measure(model_id: str, directory: Path) -> dict[str, float]:
     ours = cl.Model(model_id)
+    start = time.perf_counter()
+    from_file = cl.Model.from_file(ROOT / "models" / f"{model_id}.toml")
+    load = time.perf_counter() - start
     reference = crosscheck.load_model(ROOT / "models" / f"{model_id}.toml")
     M, C, G, _ = crosscheck.mass_coriolis_gravity(reference)
     virtual = bench.mcg_function(model_id, reference, M, C, G)
@@ -79,6 +84,8 @@ def measure(model_id: str, directory: Path) -> dict[str, float]:
     # the same numbers on both sides, at one state and over the batch
     theirs = [np.array(x) for x in external(q[0], qd[0], p)]
     for a, b in zip(ours.mass_coriolis_gravity(q[0], qd[0]), theirs):
+        assert np.allclose(a.reshape(b.shape), b, rtol=1e-9, atol=1e-9), model_id
+    for a, b in zip(from_file.mass_coriolis_gravity(q[0], qd[0]), theirs):
         assert np.allclose(a.reshape(b.shape), b, rtol=1e-9, atol=1e-9), model_id
     serial, threads = virtual.map(BATCH), virtual.map(BATCH, "thread", 2)
     external_map = external.map(BATCH, "thread", 2)
@@ -94,6 +101,8 @@ def measure(model_id: str, directory: Path) -> dict[str, float]:
         ),
         "single CasADi compiled": median_seconds(lambda: external(one_q, one_qd, p), 2000),
         "single CasADi SX": median_seconds(lambda: virtual(one_q, one_qd, p), 2000),
+        "single from file": median_seconds(lambda: from_file.mass_coriolis_gravity(one_q, one_qd), 2000),
+        "from file load": load,
         "batch ours": median_seconds(lambda: ours.mass_coriolis_gravity(q, qd), 1, 7),
         "batch CasADi map serial": median_seconds(lambda: serial(qt, qdt, p), 1, 3),
         "batch CasADi map 2 threads": median_seconds(lambda: threads(qt, qdt, p), 1, 3),
@@ -130,20 +139,24 @@ def table(all_results: dict[str, dict[str, float]]) -> str:
             f"| {r['batch CasADi map 2 threads'] / r['batch ours']:.1f} "
             f"| {r['batch CasADi compiled map 2 threads'] / r['batch ours']:.1f} |"
         )
+    lines += [
+        "",
+        "A model read from its file at run time (`Model.from_file`: the pipeline in-process, then the "
+        "programs evaluated from tapes, no compiler) against CasADi's SX virtual machine evaluating the "
+        "same M, C and G, and against the compiled model: one call from Python, and the time to read and "
+        "derive the file. Target: the file model at most 1x the SX function's time.",
+        "",
+        "| model | read and derive (ms) | one call from file (µs) | CasADi SX (µs) | from file / SX "
+        "| compiled (µs) | from file / compiled |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for model_id, r in all_results.items():
+        lines.append(
+            f"| {model_id} | {r['from file load'] * 1e3:.0f} | {r['single from file'] * 1e6:.2f} "
+            f"| {r['single CasADi SX'] * 1e6:.2f} | {r['single from file'] / r['single CasADi SX']:.3f} "
+            f"| {r['single ours'] * 1e6:.2f} | {r['single from file'] / r['single ours']:.2f} |"
+        )
     return "\n".join(lines) + "\n"
-
-
-def write(section: str) -> None:
-    path = ROOT / "docs" / "performance.md"
-    text = path.read_text(encoding="utf-8")
-    if HEADING in text:
-        start = text.index(HEADING)
-        following = text.find("\n## ", start + len(HEADING))
-        text = text[:start] + section + (text[following:] if following >= 0 else "")
-    else:
-        text = text.rstrip("\n") + "\n\n" + section
-    path.write_text(text, encoding="utf-8")
-    print(f"wrote {path.relative_to(ROOT)}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -156,7 +169,7 @@ def main(argv: list[str] | None = None) -> int:
     section = table(results)
     print(section)
     if args.write:
-        write(section)
+        write_section(HEADING, section)
     return 0
 
 

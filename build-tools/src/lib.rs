@@ -8,7 +8,9 @@
 //! - [`expand`]: model → scalar T(q, q̇) and V(q) in normal form ([`symbolic`]);
 //! - [`derive`](mod@derive): T, V → M, C (Christoffel), G, Ṁ;
 //! - [`simplify`]: polynomials → factored straight-line program with shared subexpressions;
-//! - [`emit`]: program → formatted Rust.
+//! - [`emit`]: program → formatted Rust (or C, or an FMU);
+//! - [`tape`]: program → register instructions run at run time, the emit stage's
+//!   alternative for a model evaluated without a compiler.
 //!
 //! [`generate`] runs them all.
 
@@ -23,6 +25,7 @@ pub mod names;
 pub mod parse;
 pub mod simplify;
 pub mod symbolic;
+pub mod tape;
 
 pub use diagnostic::Diagnostic;
 pub use generate::{Generated, generate_all, generate_model};

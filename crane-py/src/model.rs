@@ -11,6 +11,14 @@ use numpy::{
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
+use std::sync::Arc;
+
+use crate::description::Description;
+use crate::tapes::TapeEngine;
+use build_tools::tape::TapeModel;
+
+/// The largest model file read: far beyond any crane's (the largest shipped is a few KB).
+const MAX_MODEL_BYTES: u64 = 1 << 20;
 
 pyo3::create_exception!(
     crane_lagrange,
@@ -23,10 +31,21 @@ fn error(message: impl Into<String>) -> PyErr {
     CraneError::new_err(message.into())
 }
 
-/// A generated model with its parameters bound.
+/// Where a model's code comes from.
+#[derive(Clone)]
+enum Origin {
+    /// Generated and compiled in, looked up by id.
+    Compiled,
+    /// A model file run through the pipeline at run time (the path as given), its functions
+    /// evaluated from tapes.
+    File(String, Arc<TapeModel>),
+}
+
+/// A model with its parameters bound.
 #[pyclass(frozen, module = "crane_lagrange")]
 pub struct Model {
-    info: &'static dyn crane_models::Model,
+    description: Arc<Description>,
+    origin: Origin,
     values: Vec<f64>,
     engine: Box<dyn Engine>,
 }
@@ -109,11 +128,15 @@ fn shaped(
 }
 
 impl Model {
-    fn build(info: &'static dyn crane_models::Model, values: Vec<f64>) -> PyResult<Model> {
-        let engine = bind(info.id(), &values)
-            .ok_or_else(|| error(format!("model `{}` cannot be bound", info.id())))?;
+    fn build(description: Arc<Description>, origin: Origin, values: Vec<f64>) -> PyResult<Model> {
+        let engine: Box<dyn Engine> = match &origin {
+            Origin::Compiled => bind(&description.id, &values)
+                .ok_or_else(|| error(format!("model `{}` cannot be bound", description.id)))?,
+            Origin::File(_, tapes) => Box::new(TapeEngine::new(tapes.clone(), values.clone())),
+        };
         Ok(Model {
-            info,
+            description,
+            origin,
             values,
             engine,
         })
@@ -121,7 +144,7 @@ impl Model {
 
     /// The parameters: `base`, with `overrides` (name → value) applied.
     fn overridden(&self, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<f64>> {
-        parameter_values(self.info, self.values.clone(), overrides)
+        parameter_values(&self.description, self.values.clone(), overrides)
     }
 
     /// `quantity` at the given arguments (None for zeros), as arrays.
@@ -131,8 +154,8 @@ impl Model {
         quantity: Quantity,
         objects: &[Option<&Bound<'py, PyAny>>],
     ) -> PyResult<Bound<'py, PyAny>> {
-        let n = self.info.coordinates().len();
-        let m = self.info.inputs().len();
+        let n = self.description.coordinates.len();
+        let m = self.description.inputs.len();
         let mut given = Vec::new();
         for (argument, object) in quantity.arguments().iter().zip(objects) {
             let length = argument.length(n, m);
@@ -215,20 +238,24 @@ impl Model {
 
 /// `base` with `overrides` applied by name; every value finite.
 fn parameter_values(
-    info: &'static dyn crane_models::Model,
+    description: &Description,
     mut values: Vec<f64>,
     overrides: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Vec<f64>> {
     let Some(overrides) = overrides else {
         return Ok(values);
     };
-    let names: Vec<&str> = info.parameters().iter().map(|p| p.name).collect();
+    let names: Vec<&str> = description
+        .parameters
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
     for (key, value) in overrides.iter() {
         let name: String = key.extract()?;
         let Some(i) = names.iter().position(|n| *n == name) else {
             return Err(error(format!(
                 "`{name}` is not a parameter of model `{}`; its parameters: {}",
-                info.id(),
+                description.id,
                 names.join(", ")
             )));
         };
@@ -249,14 +276,6 @@ fn parameter_values(
         values[i] = v;
     }
     Ok(values)
-}
-
-fn domain_text(info: &crane_models::runtime::CoordinateInfo) -> &'static str {
-    if info.domain.text.is_empty() {
-        "finite"
-    } else {
-        info.domain.text
-    }
 }
 
 #[pymethods]
@@ -280,47 +299,92 @@ impl Model {
                 ids.join(", ")
             )));
         };
-        let defaults = info.parameters().iter().map(|p| p.default).collect();
-        Model::build(info, parameter_values(info, defaults, parameters)?)
+        let description = Arc::new(Description::of_compiled(info));
+        let defaults = description.parameters.iter().map(|p| p.default).collect();
+        let values = parameter_values(&description, defaults, parameters)?;
+        Model::build(description, Origin::Compiled, values)
+    }
+
+    /// The model of the file at `path`, run through the pipeline now (parse, expand, derive,
+    /// simplify) and evaluated from its programs without a compiler; its parameters at the
+    /// file's values but for those given by name. A bad file raises CraneError with its line
+    /// and column, as `build-tools generate` reports it.
+    #[staticmethod]
+    #[pyo3(signature = (path, **parameters))]
+    fn from_file(
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        parameters: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Model> {
+        let shown = path.display().to_string();
+        let tapes = py
+            .detach(|| {
+                let text = crane_diagnostics::fields::read_input(
+                    &path,
+                    MAX_MODEL_BYTES,
+                    "model",
+                    "docs/model-language.md",
+                )?;
+                TapeModel::new(&shown, &text).map_err(|d| d.to_string())
+            })
+            .map_err(error)?;
+        let description = Arc::new(Description::of_file(&tapes.model));
+        let defaults = description.parameters.iter().map(|p| p.default).collect();
+        let values = parameter_values(&description, defaults, parameters)?;
+        Model::build(description, Origin::File(shown, Arc::new(tapes)), values)
     }
 
     /// The same model with the parameters given by name changed.
     #[pyo3(signature = (**parameters))]
     fn with_parameters(&self, parameters: Option<&Bound<'_, PyDict>>) -> PyResult<Model> {
-        Model::build(self.info, self.overridden(parameters)?)
+        Model::build(
+            self.description.clone(),
+            self.origin.clone(),
+            self.overridden(parameters)?,
+        )
     }
 
     /// The model id, its file's stem.
     #[getter]
-    fn id(&self) -> &'static str {
-        self.info.id()
+    fn id(&self) -> &str {
+        &self.description.id
     }
 
     /// One-line description.
     #[getter]
-    fn title(&self) -> &'static str {
-        self.info.title()
+    fn title(&self) -> &str {
+        &self.description.title
     }
 
     /// The paper and equations it comes from.
     #[getter]
-    fn source(&self) -> &'static str {
-        self.info.source()
+    fn source(&self) -> &str {
+        &self.description.source
+    }
+
+    /// The model file it was read from at run time (`Model.from_file`), or None for a
+    /// compiled model.
+    #[getter]
+    fn file(&self) -> Option<&str> {
+        match &self.origin {
+            Origin::Compiled => None,
+            Origin::File(path, _) => Some(path),
+        }
     }
 
     /// The coordinates in order: name, unit, doc, domain (as written), and its
     /// bounds lower and upper (None where unbounded) with whether each belongs to it.
     #[getter]
     fn coordinates<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        self.info
-            .coordinates()
+        self.description
+            .coordinates
             .iter()
             .map(|c| {
                 let d = PyDict::new(py);
-                d.set_item("name", c.name)?;
-                d.set_item("unit", c.unit)?;
-                d.set_item("doc", c.doc)?;
-                d.set_item("domain", domain_text(c))?;
+                d.set_item("name", &c.name)?;
+                d.set_item("unit", &c.unit)?;
+                d.set_item("doc", &c.doc)?;
+                d.set_item("domain", &c.domain.text)?;
                 d.set_item("lower", c.domain.lower)?;
                 d.set_item("upper", c.domain.upper)?;
                 d.set_item("lower_inclusive", c.domain.lower_inclusive)?;
@@ -333,15 +397,15 @@ impl Model {
     /// The parameters in order: name, unit, doc, default, and the value this model uses.
     #[getter]
     fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        self.info
-            .parameters()
+        self.description
+            .parameters
             .iter()
             .zip(&self.values)
             .map(|(p, v)| {
                 let d = PyDict::new(py);
-                d.set_item("name", p.name)?;
-                d.set_item("unit", p.unit)?;
-                d.set_item("doc", p.doc)?;
+                d.set_item("name", &p.name)?;
+                d.set_item("unit", &p.unit)?;
+                d.set_item("doc", &p.doc)?;
                 d.set_item("default", p.default)?;
                 d.set_item("value", *v)?;
                 Ok(d)
@@ -352,14 +416,14 @@ impl Model {
     /// The inputs in order: name, unit, doc, min and max (None where unbounded).
     #[getter]
     fn inputs<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        self.info
-            .inputs()
+        self.description
+            .inputs
             .iter()
             .map(|i| {
                 let d = PyDict::new(py);
-                d.set_item("name", i.name)?;
-                d.set_item("unit", i.unit)?;
-                d.set_item("doc", i.doc)?;
+                d.set_item("name", &i.name)?;
+                d.set_item("unit", &i.unit)?;
+                d.set_item("doc", &i.doc)?;
                 d.set_item("min", i.min)?;
                 d.set_item("max", i.max)?;
                 Ok(d)
@@ -371,23 +435,29 @@ impl Model {
     #[getter]
     fn parameter_values<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for (p, v) in self.info.parameters().iter().zip(&self.values) {
-            d.set_item(p.name, *v)?;
+        for (p, v) in self.description.parameters.iter().zip(&self.values) {
+            d.set_item(&p.name, *v)?;
         }
         Ok(d)
     }
 
-    fn __repr__(&self) -> String {
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let changed: Vec<String> = self
-            .info
-            .parameters()
+            .description
+            .parameters
             .iter()
             .zip(&self.values)
             .filter(|(p, v)| p.default.to_bits() != v.to_bits())
             .map(|(p, v)| format!(", {}={v:?}", p.name))
             .collect();
-        // ids are letters, digits and underscores, so Python's quotes need no escaping
-        format!("Model('{}'{})", self.info.id(), changed.concat())
+        Ok(match &self.origin {
+            // ids are letters, digits and underscores, so Python's quotes need no escaping
+            Origin::Compiled => format!("Model('{}'{})", self.description.id, changed.concat()),
+            Origin::File(path, _) => {
+                let quoted = pyo3::types::PyString::new(py, path).repr()?;
+                format!("Model.from_file({quoted}{})", changed.concat())
+            }
+        })
     }
 
     /// M(q).

@@ -281,6 +281,12 @@ pub fn evaluate<M: LagrangianModel<N>, const N: usize>(
             out.dynamic(&l.b);
         }
     }
+    finite_results(quantity, slots)
+}
+
+/// Ok when every result of `quantity` in `slots` is finite, else the CLI's message naming
+/// those that are not.
+pub fn finite_results(quantity: Quantity, slots: &[&mut [f64]]) -> Result<(), String> {
     if slots.iter().all(|slot| slot.iter().all(|v| v.is_finite())) {
         return Ok(());
     }

@@ -31,7 +31,7 @@ def main() -> None:
     # at rest with the swing plumb: the inputs that hold it, then A and B there
     rest = np.array([0.0, 0.4, 0.2, 2.0, 0.0, 0.0])
     hold = np.linalg.lstsq(model.input_matrix(rest), model.gravity_vector(rest), rcond=None)[0]
-    A, B = model.linearize(rest, u=hold)
+    A, _ = model.linearize(rest, u=hold)
     print("eigenvalues of A at rest:", np.round(np.linalg.eigvals(A), 3))
 
     # a batch: one call, all cores, the Python lock released

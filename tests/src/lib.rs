@@ -17,6 +17,7 @@ pub mod bench;
 pub mod c_side;
 pub mod checks;
 pub mod sampling;
+pub mod twins;
 
 /// What the papers print, transcribed by hand; compared with the derived models in
 /// `tests/papers.rs`.
