@@ -10,6 +10,8 @@
 //!   (CSV), summary (JSON) and plots (SVG);
 //! - `crane optimize PROBLEM [--out DIR]` solves an optimal-control problem file and writes
 //!   the optimal trajectory (CSV), its summary (JSON) and plots (SVG);
+//! - `crane sweep SWEEP... [--out DIR] [--shard i/n]` runs a sweep file's runs on all cores and
+//!   writes one row per run (CSV and Parquet) and the columns' meanings and statistics (JSON);
 //! - `crane fmu MODEL --out FILE.fmu` writes a model as an FMI 2.0 FMU (model exchange and
 //!   co-simulation) with its C sources and a binary for this platform;
 //! - `crane laws` lists the control laws scenarios can name.
@@ -21,6 +23,7 @@
 mod args;
 mod commands;
 mod output;
+mod parquet;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -60,6 +63,9 @@ enum Command {
     /// Solve an optimal-control problem: trajectory as CSV, summary as JSON, plots as SVG
     #[command(long_about = commands::optimize::ABOUT)]
     Optimize(commands::optimize::Args),
+    /// Run sweep files on all cores: one row per run as CSV and Parquet, statistics as JSON
+    #[command(long_about = commands::sweep::ABOUT)]
+    Sweep(commands::sweep::Args),
     /// Write a model as an FMI 2.0 FMU (model exchange and co-simulation)
     #[command(long_about = commands::fmu::ABOUT)]
     Fmu(commands::fmu::Args),
@@ -109,6 +115,7 @@ fn main() -> ExitCode {
         Command::Linearize(a) => commands::linearize::run(&a),
         Command::Simulate(a) => commands::simulate::run(&a),
         Command::Optimize(a) => commands::optimize::run(&a),
+        Command::Sweep(a) => commands::sweep::run(&a),
         Command::Fmu(a) => commands::fmu::run(&a),
         Command::Laws => commands::laws::run(),
     };

@@ -53,6 +53,19 @@ pub fn print_text(text: &str) -> Result<(), String> {
 
 pub use crane_models::runtime::require_finite;
 
+/// A progress bar of `length` steps on stderr, drawn only on a terminal (so pipes and CI logs
+/// stay clean), in the style `template` of indicatif, named `prefix`.
+pub fn progress_bar(length: u64, template: &str, prefix: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(length);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(template)
+            .map(|s| s.progress_chars("=> "))
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_prefix(prefix.to_owned());
+    bar
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -51,6 +51,7 @@ fn help_describes_every_command() {
             "linearize  Print A, B and the controllability rank",
             "simulate   Run scenario files",
             "optimize   Solve an optimal-control problem",
+            "sweep      Run sweep files on all cores",
             "laws       List the control laws",
         ] {
             assert!(
@@ -1419,4 +1420,150 @@ fn fmu_reports_a_bad_model_file_with_its_line_and_column() {
         "{}",
         said.stderr
     );
+}
+
+// sweep
+
+/// A sweep over the pendulum's damping scenario, written into `dir` as `name`.
+fn sweep_file(dir: &std::path::Path, name: &str, body: &str) -> String {
+    let scenario = crane_tests::workspace_root()
+        .join("scenarios/pendulum_moving_attachment_egeland_damping.toml");
+    let text = format!(
+        "title = \"pendulum damping over zeta and the initial swing\"\nscenario = {:?}\n{body}",
+        scenario.to_str().expect("UTF-8 path")
+    );
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("sweep file written");
+    path.to_str().expect("UTF-8 path").to_owned()
+}
+
+const SWEEP_BODY: &str = "seed = 11\ndraws = 3\n[vary]\n\"controller.gains.zeta\" = { values = [0.1, 0.3] }\n\"initial.q.theta\" = { normal = [0.1, 0.02] }\n";
+
+#[test]
+fn sweep_writes_csv_parquet_and_json_and_its_parts_make_the_whole() {
+    let dir = fmu_dir("sweep-written");
+    let file = sweep_file(&dir, "damping.toml", SWEEP_BODY);
+    let out = dir.join("out");
+    let out = out.to_str().unwrap();
+    let said = crane(&["sweep", &file, "--out", out]);
+    let listed = said.ok();
+    for ext in ["csv", "parquet", "json"] {
+        assert!(listed.contains(&format!("damping.{ext}")), "{listed}");
+    }
+    let whole = std::fs::read_to_string(dir.join("out/damping.csv")).unwrap();
+    let lines: Vec<&str> = whole.lines().collect();
+    assert_eq!(lines.len(), 1 + 6, "{whole}");
+    assert!(lines[0].starts_with("run,controller.gains.zeta,initial.q.theta,completed,error,"));
+    // the parts, each on one thread, concatenate to the whole, header once
+    let mut joined = vec![lines[0].to_owned()];
+    for i in 1..=4 {
+        let shard = format!("{i}/4");
+        crane(&[
+            "sweep", &file, "--out", out, "--shard", &shard, "--jobs", "1",
+        ])
+        .ok();
+        let part =
+            std::fs::read_to_string(dir.join(format!("out/damping.part-{i}-of-4.csv"))).unwrap();
+        let mut part_lines = part.lines();
+        assert_eq!(part_lines.next(), Some(lines[0]));
+        joined.extend(part_lines.map(str::to_owned));
+    }
+    assert_eq!(joined.join("\n") + "\n", whole);
+    // the Parquet file holds the CSV's rows, nulls where the CSV is empty, and the JSON
+    let description: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/damping.json")).unwrap())
+            .unwrap();
+    assert_eq!(description["runs_in_sweep"], 6);
+    assert_eq!(description["shard"]["count"], 1);
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    let reader =
+        SerializedFileReader::new(std::fs::File::open(dir.join("out/damping.parquet")).unwrap())
+            .unwrap();
+    let metadata = reader.metadata().file_metadata();
+    let stored = metadata
+        .key_value_metadata()
+        .and_then(|kv| kv.iter().find(|k| k.key == "crane.sweep"))
+        .and_then(|k| k.value.clone())
+        .expect("the description in the Parquet file");
+    assert_eq!(serde_json::from_str::<Value>(&stored).unwrap(), description);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let rows: Vec<parquet::record::Row> = reader
+        .get_row_iter(None)
+        .unwrap()
+        .map(|r| r.unwrap())
+        .collect();
+    assert_eq!(rows.len(), 6);
+    for (row, line) in rows.iter().zip(&lines[1..]) {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(row.get_column_iter().count(), header.len());
+        for ((name, value), (field, column)) in
+            row.get_column_iter().zip(fields.iter().zip(&header))
+        {
+            assert_eq!(name, column);
+            use parquet::record::Field;
+            let same = match value {
+                Field::Null => field.is_empty(),
+                Field::Long(v) => field.parse::<i64>().ok() == Some(*v),
+                Field::Double(v) => field.parse::<f64>().ok() == Some(*v),
+                Field::Bool(v) => field.parse::<bool>().ok() == Some(*v),
+                Field::Str(v) => field == v,
+                other => panic!("{name}: {other:?}"),
+            };
+            assert!(same, "{name}: parquet {value:?}, csv {field:?}");
+        }
+    }
+}
+
+#[test]
+fn sweep_refuses_to_overwrite_its_own_file() {
+    let dir = fmu_dir("sweep-overwrite");
+    // a sweep file named like an output: writing damping.json would replace it
+    let file = sweep_file(&dir, "damping.json", SWEEP_BODY);
+    let before = std::fs::read_to_string(&file).unwrap();
+    let said = crane(&["sweep", &file, "--out", dir.to_str().unwrap()]);
+    assert!(
+        said.fails().contains("would overwrite it"),
+        "{}",
+        said.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), before);
+    assert!(!dir.join("damping.csv").exists());
+}
+
+#[test]
+fn sweep_reports_a_bad_file_at_its_line_and_column_and_writes_nothing() {
+    let dir = fmu_dir("sweep-bad");
+    let file = sweep_file(
+        &dir,
+        "bad.toml",
+        "[vary]\n\"parameters.mass\" = { values = [1.0] }\n",
+    );
+    let out = dir.join("out");
+    let said = crane(&["sweep", &file, "--out", out.to_str().unwrap()]);
+    let message = said.fails();
+    assert!(
+        message.contains("bad.toml:4:33: error: `parameters.mass` cannot be varied"),
+        "{message}"
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn sweep_flags_are_checked_before_anything_runs() {
+    let dir = fmu_dir("sweep-flags");
+    let file = sweep_file(&dir, "damping.toml", SWEEP_BODY);
+    for (flag, value, phrase) in [
+        ("--shard", "0/4", "1 ≤ i ≤ n"),
+        ("--shard", "5/4", "does not exist"),
+        ("--shard", "2", "write i/n"),
+        ("--jobs", "0", "--jobs"),
+    ] {
+        let said = crane(&["sweep", &file, "--out", dir.to_str().unwrap(), flag, value]);
+        let message = said.fails();
+        assert!(
+            message.contains(flag) && message.contains(phrase),
+            "{flag} {value}: {message}"
+        );
+    }
+    assert!(!dir.join("damping.csv").exists());
 }

@@ -16,7 +16,7 @@ fn error(message: impl Into<String>) -> PyErr {
 }
 
 /// The TOML text of a table given as JSON text, for the readers of scenario and problem files.
-fn toml_text(json: &str, what: &str) -> PyResult<String> {
+pub(crate) fn toml_text(json: &str, what: &str) -> PyResult<String> {
     let value: serde_json::Value =
         serde_json::from_str(json).map_err(|e| error(format!("the {what} is not a table: {e}")))?;
     if !value.is_object() {

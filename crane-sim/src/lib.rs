@@ -9,6 +9,8 @@
 //! - [`metrics`]: a trajectory in, the summary and the values of the paper's claims out;
 //! - [`report`]: a trajectory and its summary in, CSV, JSON and SVG plots out.
 //!
+//! [`sweep`] runs a scenario many times over drawn or gridded values, one row per run.
+//!
 //! The control laws of the papers are in [`laws`], one module per paper, behind the one
 //! [`controller::Controller`] trait; [`riccati`] solves the Riccati equation of the LQR designs.
 
@@ -20,3 +22,4 @@ pub mod report;
 pub mod riccati;
 pub mod scenario;
 pub mod simulate;
+pub mod sweep;

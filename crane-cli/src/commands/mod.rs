@@ -8,3 +8,4 @@ pub mod list;
 pub mod optimize;
 pub mod show;
 pub mod simulate;
+pub mod sweep;

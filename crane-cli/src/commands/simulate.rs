@@ -8,7 +8,6 @@
 
 use crate::Error;
 use crane_sim::scenario::Scenario;
-use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Component, Path, PathBuf};
 
 /// The long help of `crane simulate`.
@@ -145,14 +144,11 @@ fn run_one(scenario: &Scenario, out: &Path, image_dir: &str) -> Result<(String, 
         .law()
         .map_err(|why| format!("{}: {why}", scenario.path))?;
     let duration = scenario.setup.duration;
-    // indicatif draws only on a terminal, so pipes and CI logs stay clean
-    let bar = ProgressBar::new(1000);
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:30}] {msg} ({elapsed} elapsed, {eta} left)")
-            .map(|s| s.progress_chars("=> "))
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    let bar = crate::output::progress_bar(
+        1000,
+        "{prefix} [{bar:30}] {msg} ({elapsed} elapsed, {eta} left)",
+        &scenario.name,
     );
-    bar.set_prefix(scenario.name.clone());
     let mut progress = |t: f64| {
         bar.set_position((1000.0 * t / duration).clamp(0.0, 1000.0) as u64);
         bar.set_message(format!("t = {t:.2} of {duration} s"));

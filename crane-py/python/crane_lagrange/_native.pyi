@@ -1,13 +1,14 @@
 """Type stubs of the native module; the API is documented in crane_lagrange's docstrings."""
 
-from typing import final
+import os
+from typing import Any, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .types import Coordinate, Input, Parameter
 
-__all__ = ["CraneError", "Model", "models", "optimize", "simulate"]
+__all__ = ["CraneError", "Model", "models", "optimize", "simulate", "sweep", "sweep_runs"]
 
 _Array = NDArray[np.float64]
 
@@ -24,11 +25,30 @@ def simulate(source: str, table: str | None = None) -> tuple[dict[str, _Array], 
 def optimize(source: str, table: str | None = None) -> tuple[dict[str, _Array], str]:
     """As simulate, for an optimal-control problem."""
 
+def sweep_runs(source: str, table: str | None = None) -> int:
+    """The number of runs of the sweep file at `source`, or of the table `table` (JSON text)."""
+
+def sweep(
+    source: str,
+    table: str | None = None,
+    start: int | None = None,
+    end: int | None = None,
+    shard: tuple[int, int] | None = None,
+    jobs: int | None = None,
+) -> tuple[list[tuple[str, str, str, list[Any]]], str, str]:
+    """Runs start..end (or part shard = (i, n)) of a sweep: its columns as (name, kind, doc,
+    values), its description's JSON text and its markdown section."""
+
 @final
 class Model:
-    """A generated model with its parameters bound."""
+    """A model with its parameters bound: generated and compiled in, or read from a file."""
 
     def __new__(cls, id: str, **parameters: float) -> Model: ...
+    @staticmethod
+    def from_file(path: str | os.PathLike[str], **parameters: float) -> Model:
+        """The model of the file at `path`, run through the pipeline now and evaluated from its
+        programs without a compiler; a bad file raises CraneError with its line and column."""
+
     def with_parameters(self, **parameters: float) -> Model:
         """The same model with the parameters given by name changed."""
 
@@ -38,6 +58,10 @@ class Model:
     def title(self) -> str: ...
     @property
     def source(self) -> str: ...
+    @property
+    def file(self) -> str | None:
+        """The model file read at run time (`from_file`), or None for a compiled model."""
+
     @property
     def coordinates(self) -> list[Coordinate]: ...
     @property
