@@ -78,6 +78,8 @@ pub struct Derived {
     pub velocity_symbols: Vec<SymId>,
     /// Input symbols, in input order.
     pub input_symbols: Vec<SymId>,
+    /// The positions of the view's points: row x, y or z, one column per point.
+    pub visual_positions: Matrix,
 }
 
 impl Derived {
@@ -107,7 +109,13 @@ impl Derived {
             }
             Quantity::Dissipation => &self.dissipation,
             Quantity::DampingMatrix => &self.damping_matrix[row][col],
+            Quantity::VisualPositions => &self.visual_positions[row][col],
         }
+    }
+
+    /// Number of points of the view.
+    pub(crate) fn visual_points(&self) -> usize {
+        self.visual_positions[0].len()
     }
 
     /// Number of coordinates.
@@ -124,7 +132,7 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
             let span = match energy {
                 Energy::Kinetic => model.kinetic.span,
                 Energy::Potential => model.potential.span,
-                Energy::Applied => model.kinetic.span,
+                Energy::Applied | Energy::Visual => model.kinetic.span,
             };
             model.error(span, format!("the derivation stopped: {e}"))
         }
@@ -139,6 +147,7 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         inputs,
         dissipation,
         forces,
+        visual_points,
     } = expanded;
     let alg = &mut algebra;
     let (mass_matrix, christoffel, coriolis_matrix, mass_matrix_dot) =
@@ -192,6 +201,9 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         coordinate_symbols: coordinates,
         velocity_symbols: applied.velocity_symbols,
         input_symbols: inputs,
+        visual_positions: (0..3)
+            .map(|axis| visual_points.iter().map(|p| p[axis].clone()).collect())
+            .collect(),
     };
     Ok(derived)
 }
@@ -538,6 +550,7 @@ const CHECKED: &[Quantity] = &[
     Quantity::GeneralizedForces,
     Quantity::GeneralizedForcesByCoordinates,
     Quantity::GeneralizedForcesByVelocities,
+    Quantity::VisualPositions,
 ];
 
 /// One state the physics is checked at: q, q̇, q̈ and u.
@@ -695,6 +708,7 @@ fn check_finite(model: &ModelFile, d: &mut Derived, state: &SampleState) -> Resu
             Shape::Vector => (n, 1),
             Shape::Symmetric | Shape::Square => (n, n),
             Shape::InputColumns => (n, d.inputs),
+            Shape::Points => (3, d.visual_points()),
         };
         for row in 0..rows {
             for col in 0..cols {
@@ -743,6 +757,11 @@ fn source_of(
     match quantity.energy() {
         Energy::Kinetic => return (model.kinetic.span, String::new()),
         Energy::Potential => return (model.potential.span, String::new()),
+        Energy::Visual => {
+            let point = &model.visual.points[col];
+            let from = format!(" (point `{}` of [visual])", point.name.text);
+            return (point.position.span, from);
+        }
         Energy::Applied => {}
     }
     let dissipation = |model: &ModelFile, from: &str| {

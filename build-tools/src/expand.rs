@@ -12,6 +12,7 @@
 use crate::builtins::{self, Builtin};
 use crate::diagnostic::{Diagnostic, Span};
 use crate::parse::expr::{Expr, ExprKind};
+use crate::parse::visual::VisualPoint;
 use crate::parse::{Force, ForceKind, ModelFile};
 use crate::symbolic::{Algebra, AlgebraError, AtomId, Coef, Elementary, Poly, SymId, SymKind};
 use num_traits::One;
@@ -39,6 +40,8 @@ pub struct Expanded {
     /// The generalized force of each `[forces]` entry, by virtual work, in file order;
     /// then one per `actuated = true` coordinate (its input on it alone).
     pub forces: Vec<Vec<Poly>>,
+    /// The position of each point of the view (`[visual]`), free of velocities and inputs.
+    pub visual_points: Vec<[Poly; 3]>,
 }
 
 /// A value in the model language.
@@ -167,15 +170,22 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
     for (i, d) in file.definitions.iter().enumerate() {
         ex.names.insert(d.name.text.clone(), Binding::Definition(i));
     }
-    let used = ex.used_definitions()?;
+    let forces_used = file.forces.iter().flat_map(|f| match &f.kind {
+        ForceKind::AtPoint { point, force } => [point, force],
+        ForceKind::Torque {
+            angular_velocity,
+            torque,
+        } => [angular_velocity, torque],
+        ForceKind::OnCoordinate { force, .. } => [force, force],
+    });
+    let roots: Vec<&Expr> = [&file.kinetic, &file.potential]
+        .into_iter()
+        .chain(file.dissipation.as_ref())
+        .chain(forces_used)
+        .collect();
+    let used = ex.used_definitions(&roots)?;
     ex.definitions = vec![None; file.definitions.len()];
-    for (i, d) in file.definitions.iter().enumerate() {
-        if used[i] {
-            let value = ex.eval(&d.expr)?;
-            let moving = ex.has_velocity(&value);
-            ex.definitions[i] = Some((value, moving));
-        }
-    }
+    ex.evaluate_definitions(&used)?;
     let kinetic = ex.eval_scalar(&file.kinetic, "T")?;
     ex.check_quadratic(&kinetic, file.kinetic.span)?;
     let potential = ex.eval_potential(&file.potential)?;
@@ -199,6 +209,17 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
             forces.push(q);
         }
     }
+    // after the energies, so the view adds no atom before theirs and their programs stay as
+    // they were
+    let visual_roots: Vec<&Expr> = file.visual.points.iter().map(|p| &p.position).collect();
+    let used = ex.used_definitions(&visual_roots)?;
+    ex.evaluate_definitions(&used)?;
+    let visual_points = file
+        .visual
+        .points
+        .iter()
+        .map(|p| ex.eval_visual_point(p))
+        .collect::<Res<Vec<_>>>()?;
     let velocity_atoms = ex
         .velocities
         .iter()
@@ -214,6 +235,7 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         inputs: ex.inputs.iter().map(|i| i.0).collect(),
         dissipation,
         forces,
+        visual_points,
     })
 }
 
@@ -247,6 +269,49 @@ impl Expander<'_> {
                 e.span,
                 format!("{what} must be a scalar, found {}", other.shape()),
             )),
+        }
+    }
+
+    /// Evaluates, in file order, each definition `used` marks that is not evaluated yet.
+    fn evaluate_definitions(&mut self, used: &[bool]) -> Res<()> {
+        for (i, d) in self.file.definitions.iter().enumerate() {
+            if used[i] && self.definitions[i].is_none() {
+                let value = self.eval(&d.expr)?;
+                let moving = self.has_velocity(&value);
+                self.definitions[i] = Some((value, moving));
+            }
+        }
+        Ok(())
+    }
+
+    /// A point of the view: a 3-vector of the coordinates and parameters only, since the
+    /// view places it from q alone.
+    fn eval_visual_point(&mut self, point: &VisualPoint) -> Res<[Poly; 3]> {
+        let e = &point.position;
+        let value = self.eval(e)?;
+        let name = &point.name.text;
+        if self.has_velocity(&value) {
+            let span = self.first_velocity_use(e).unwrap_or(e.span);
+            let why = format!(
+                "point `{name}` of [visual] depends on velocities; a view places its points from the coordinates alone"
+            );
+            return Err(self.err(span, why));
+        }
+        if self.has_input(&value) {
+            let why = format!(
+                "point `{name}` of [visual] depends on an input; a view places its points from the coordinates alone"
+            );
+            return Err(self.err(e.span, why));
+        }
+        match value {
+            Value::Vector(v) => Ok(*v),
+            other => {
+                let why = format!(
+                    "point `{name}` of [visual] is {}; a point's position is a 3-vector",
+                    other.shape()
+                );
+                Err(self.err(e.span, why))
+            }
         }
     }
 
@@ -482,7 +547,8 @@ impl Expander<'_> {
 
     /// Which definitions T and V use, directly or through other definitions; every name
     /// of every definition is resolved on the way, so unused ones still get their errors.
-    fn used_definitions(&self) -> Res<Vec<bool>> {
+    /// Which definitions `roots` need, directly or through other definitions.
+    fn used_definitions(&self, roots: &[&Expr]) -> Res<Vec<bool>> {
         let file = self.file;
         let mut references: Vec<Vec<usize>> = Vec::with_capacity(file.definitions.len());
         for (i, d) in file.definitions.iter().enumerate() {
@@ -490,19 +556,7 @@ impl Expander<'_> {
         }
         let mut used = vec![false; file.definitions.len()];
         let all = file.definitions.len();
-        let forces = file.forces.iter().flat_map(|f| match &f.kind {
-            ForceKind::AtPoint { point, force } => [point, force],
-            ForceKind::Torque {
-                angular_velocity,
-                torque,
-            } => [angular_velocity, torque],
-            ForceKind::OnCoordinate { force, .. } => [force, force],
-        });
-        let roots = [&file.kinetic, &file.potential]
-            .into_iter()
-            .chain(file.dissipation.as_ref())
-            .chain(forces);
-        for e in roots {
+        for &e in roots {
             for i in self.references(e, all)? {
                 used[i] = true;
             }

@@ -43,6 +43,8 @@ pub enum Shape {
     Symmetric,
     /// N × m, one column per input.
     InputColumns,
+    /// 3 × K, one column per point of the view (`[visual]`).
+    Points,
 }
 
 /// Which energy a quantity is derived from, for diagnostics about it.
@@ -54,6 +56,8 @@ pub enum Energy {
     Potential,
     /// D and the applied forces.
     Applied,
+    /// The points of the view.
+    Visual,
 }
 
 /// A quantity the derive stage produces.
@@ -93,6 +97,8 @@ pub enum Quantity {
     Dissipation,
     /// R(q) = ∂²D/∂q̇².
     DampingMatrix,
+    /// The positions of the view's points, one column per point.
+    VisualPositions,
 }
 
 impl Quantity {
@@ -116,6 +122,7 @@ impl Quantity {
                 Shape::Scalar
             }
             Quantity::InputMatrix => Shape::InputColumns,
+            Quantity::VisualPositions => Shape::Points,
         }
     }
 
@@ -136,6 +143,7 @@ impl Quantity {
             Quantity::GeneralizedForcesByCoordinates => "dforces_dq",
             Quantity::GeneralizedForcesByVelocities => "dforces_dqd",
             Quantity::DampingMatrix => "damping",
+            Quantity::VisualPositions => "points",
             // scalars are returned as expressions, never bound
             Quantity::KineticEnergy | Quantity::PotentialEnergy | Quantity::Dissipation => "",
         }
@@ -153,6 +161,7 @@ impl Quantity {
             | Quantity::GeneralizedForcesByVelocities
             | Quantity::Dissipation
             | Quantity::DampingMatrix => Energy::Applied,
+            Quantity::VisualPositions => Energy::Visual,
             _ => Energy::Kinetic,
         }
     }
@@ -177,6 +186,7 @@ impl Quantity {
             Quantity::GeneralizedForcesByVelocities => "∂τ/∂q̇",
             Quantity::Dissipation => "D",
             Quantity::DampingMatrix => "R",
+            Quantity::VisualPositions => "the view's points",
         }
     }
 }
@@ -266,6 +276,7 @@ pub const FUNCTIONS: &[Function] = &[
         ],
         kind: Kind::ForwardDynamicsDerivatives,
     },
+    function("visual_positions", &[Q], &[Quantity::VisualPositions]),
 ];
 
 /// The runtime struct a function with several outputs returns, and its fields in the

@@ -45,8 +45,19 @@ fn lowering_error(model: &ModelFile, derived: &mut Derived, e: &LoweringError) -
         Energy::Kinetic => model.kinetic.span,
         Energy::Potential => model.potential.span,
         Energy::Applied => applied_source(model, derived).unwrap_or_else(|| applied_span(model)),
+        Energy::Visual => visual_source(model, derived).unwrap_or(model.kinetic.span),
     };
     model.error(span, e.to_string())
+}
+
+/// The first point of the view whose position holds a constant beyond `f64`.
+fn visual_source(model: &ModelFile, derived: &Derived) -> Option<Span> {
+    let column = (0..derived.visual_points()).find(|&k| {
+        (0..3).any(|axis| {
+            has_constant_out_of_range(&derived.algebra, &derived.visual_positions[axis][k])
+        })
+    })?;
+    Some(model.visual.points[column].position.span)
 }
 
 /// The first of D and the forces (in file order) that holds a constant beyond `f64`, in

@@ -170,6 +170,7 @@ pub const GENERATED: &[&str] = &[
     "InputInfo",
     "ModelError",
     "ForwardDynamicsDerivatives",
+    "visual",
     "mass_factor",
     "ParameterValues",
     "Params",
@@ -196,6 +197,7 @@ pub const GENERATED: &[&str] = &[
     "dforces_dq",
     "dforces_dqd",
     "damping",
+    "points",
 ];
 
 /// Identifiers the generated code writes only after `.`, `::` or as a field, associated

@@ -377,6 +377,9 @@ fn lower_function(
             Shape::InputColumns => (0..n)
                 .flat_map(|i| (0..derived.inputs).map(move |j| (i, j)))
                 .collect(),
+            Shape::Points => (0..derived.visual_points())
+                .flat_map(|j| (0..3).map(move |i| (i, j)))
+                .collect(),
         };
         for (row, col) in entries {
             l.output(output, row, col, derived.entry(quantity, row, col));

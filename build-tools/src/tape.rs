@@ -100,7 +100,12 @@ fn index(i: usize) -> u32 {
 impl Tape {
     /// The tape of `program`, whose outputs have the shapes `shapes` for n coordinates and m
     /// inputs.
-    fn compile(program: &Program, shapes: &[Shape], n: usize, m: usize) -> Result<Tape, TapeError> {
+    /// `n` coordinates, `m` inputs and `k` points of the view size the outputs.
+    fn compile(
+        program: &Program,
+        shapes: &[Shape],
+        (n, m, k): (usize, usize, usize),
+    ) -> Result<Tape, TapeError> {
         let live = program.live_nodes();
         let mut register: HashMap<NodeId, u32> = HashMap::default();
         let mut ops = Vec::with_capacity(live.len());
@@ -151,10 +156,13 @@ impl Tape {
             register.insert(id, index(ops.len()));
             ops.push(op);
         }
-        let columns = |shape: Shape| match shape {
-            Shape::Scalar | Shape::Vector => 1,
-            Shape::Square | Shape::Symmetric => n,
-            Shape::InputColumns => m,
+        // row-major, but the view's points one after the other (x, y, z each), as the
+        // columns of the Rust's 3 × K matrix lie in memory
+        let flat = |shape: Shape, row: usize, col: usize| match shape {
+            Shape::Scalar | Shape::Vector => row,
+            Shape::Square | Shape::Symmetric => row * n + col,
+            Shape::InputColumns => row * m + col,
+            Shape::Points => col * 3 + row,
         };
         let stores = program
             .outputs
@@ -162,12 +170,11 @@ impl Tape {
             .filter_map(|o| {
                 let value = o.value?;
                 let shape = shapes[o.output];
-                let cols = columns(shape);
                 let mirror = (shape == Shape::Symmetric && o.row != o.col)
-                    .then(|| index(o.col * cols + o.row));
+                    .then(|| index(flat(shape, o.col, o.row)));
                 Some(Store {
                     output: index(o.output),
-                    index: index(o.row * cols + o.col),
+                    index: index(flat(shape, o.row, o.col)),
                     mirror,
                     register: register[&value],
                 })
@@ -180,6 +187,7 @@ impl Tape {
                 Shape::Vector => n,
                 Shape::Square | Shape::Symmetric => n * n,
                 Shape::InputColumns => n * m,
+                Shape::Points => 3 * k,
             })
             .collect();
         Ok(Tape {
@@ -284,12 +292,13 @@ impl TapeModel {
         let (model, programs) = derive_programs(path, text)?;
         let n = model.coordinates.len();
         let m = model.input_names().len();
+        let k = model.visual.points.len();
         let fail = |e: TapeError| model.error(model.kinetic.span, e.to_string());
         let functions = programs
             .iter()
             .map(|(function, program)| {
                 let shapes: Vec<Shape> = function.outputs.iter().map(|q| q.shape()).collect();
-                Tape::compile(program, &shapes, n, m).map(|tape| (function, tape))
+                Tape::compile(program, &shapes, (n, m, k)).map(|tape| (function, tape))
             })
             .collect::<Result<Vec<_>, _>>()
             .map_err(fail)?;
@@ -301,7 +310,7 @@ impl TapeModel {
             .max()
             .unwrap_or(0);
         let parameters =
-            Tape::compile(&programs.parameters, &[Shape::Vector], hoisted, 0).map_err(fail)?;
+            Tape::compile(&programs.parameters, &[Shape::Vector], (hoisted, 0, 0)).map_err(fail)?;
         Ok(TapeModel {
             model,
             functions,

@@ -255,6 +255,8 @@ struct CModel<'a> {
     prefix: String,
     n: usize,
     m: usize,
+    /// Number of points of the view.
+    k: usize,
     /// Which entries of M's factor L can be nonzero (row ≥ column).
     pattern: Vec<Vec<bool>>,
     /// The parameters' program: the products [`Names::hoisted`] names.
@@ -276,6 +278,7 @@ impl<'a> CModel<'a> {
             prefix: format!("crane_{}", model.id),
             n: model.coordinates.len(),
             m: names.inputs.len(),
+            k: model.visual.points.len(),
         }
     }
 
@@ -309,6 +312,7 @@ impl<'a> CModel<'a> {
             Shape::Square | Shape::Symmetric => Some(format!("double {local}[{n}][{n}]")),
             Shape::InputColumns if self.m == 0 => Some(format!("double *{local}")),
             Shape::InputColumns => Some(format!("double {local}[{n}][{}]", self.m)),
+            Shape::Points => Some(format!("double {local}[{}][3]", self.k)),
         }
     }
 
@@ -501,6 +505,11 @@ impl<'a> CModel<'a> {
             Shape::InputColumns => (0..n)
                 .flat_map(|r| (0..self.m).map(move |c| (r, c)))
                 .map(|(r, c)| format!("{local}[{r}][{c}] = {};", value(r, c)))
+                .collect(),
+            // one row per point, as the Rust's columns: the same memory
+            Shape::Points => (0..self.k)
+                .flat_map(|c| (0..3).map(move |r| (r, c)))
+                .map(|(r, c)| format!("{local}[{c}][{r}] = {};", value(r, c)))
                 .collect(),
             Shape::Square => (0..n)
                 .flat_map(|r| (0..n).map(move |c| (r, c)))

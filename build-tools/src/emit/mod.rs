@@ -12,6 +12,7 @@
 use crate::functions::{Argument, Function, Kind, Quantity, Shape};
 use crate::names;
 use crate::parse::ModelFile;
+use crate::parse::visual::{BodyShape, LinkKind, Size, Visual};
 use crate::simplify::{Input, Node, NodeId, Program, Programs};
 use crate::symbolic::Elementary;
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
@@ -67,6 +68,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         .iter()
         .map(|(f, program)| function_item(&names, f, program, n));
     let pattern = cholesky_pattern(programs, n);
+    let scene = visual_scene(&model.visual);
     let items = quote! {
         #params
 
@@ -85,6 +87,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
             const PARAMETERS: &'static [ParameterInfo] = &[#(#parameters)*];
             const INPUTS: &'static [InputInfo] = &[#(#inputs)*];
             const CHOLESKY_PATTERN: [[bool; #size]; #size] = #pattern;
+            const VISUAL: visual::Scene = #scene;
 
             fn params_from_slice<Real: SimdRealField + Copy>(values: &[Real]) -> Option<Params<Real>> {
                 if values.len() != #param_count {
@@ -108,7 +111,7 @@ pub(crate) fn model_tokens(model: &ModelFile, programs: &Programs) -> TokenStrea
         #(#![doc = #module_doc])*
         #![allow(non_snake_case, clippy::all)]
 
-        use ::crane_models::runtime::{#lit CoordinateInfo, #forward InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo, #zeros};
+        use ::crane_models::runtime::{#lit CoordinateInfo, #forward InputInfo, Interval, LagrangianModel, ModelError, ParameterInfo, visual, #zeros};
         use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
         #items
@@ -339,6 +342,74 @@ fn input_infos(model: &ModelFile, acts_on: &[Option<usize>]) -> Vec<TokenStream>
         .collect()
 }
 
+/// The `VISUAL` constant: the view's points, links and bodies.
+fn visual_scene(v: &Visual) -> TokenStream {
+    let size = |s: &Size| match s {
+        Size::Number(x) => {
+            let x = float(*x);
+            quote! { visual::Size::Metres(#x) }
+        }
+        Size::Parameter(k) => {
+            let k = index(*k);
+            quote! { visual::Size::Parameter(#k) }
+        }
+    };
+    let points = v.points.iter().map(|p| p.name.text.as_str());
+    let links = v.links.iter().map(|l| {
+        let (name, from, to) = (&l.name.text, index(l.from), index(l.to));
+        let kind = format_ident!(
+            "{}",
+            match l.kind {
+                LinkKind::Beam => "Beam",
+                LinkKind::Rope => "Rope",
+                LinkKind::Cable => "Cable",
+            }
+        );
+        let radius = match &l.radius {
+            Some(r) => {
+                let r = size(r);
+                quote! { Some(#r) }
+            }
+            None => quote! { None },
+        };
+        quote! { visual::Link { name: #name, from: #from, to: #to, kind: visual::LinkKind::#kind, radius: #radius }, }
+    });
+    let bodies = v.bodies.iter().map(|b| {
+        let (name, at) = (&b.name.text, index(b.at));
+        let sizes = b
+            .size
+            .as_ref()
+            .map(|s| s.iter().map(size).collect::<Vec<_>>());
+        let shape = match (b.shape, sizes) {
+            (BodyShape::Sphere, Some(s)) => {
+                let r = &s[0];
+                quote! { visual::Shape::Sphere(Some(#r)) }
+            }
+            (BodyShape::Sphere, None) => quote! { visual::Shape::Sphere(None) },
+            (BodyShape::Box, Some(s)) => quote! { visual::Shape::Box(Some([#(#s),*])) },
+            (BodyShape::Box, None) => quote! { visual::Shape::Box(None) },
+            (BodyShape::Cylinder, Some(s)) => quote! { visual::Shape::Cylinder(Some([#(#s),*])) },
+            (BodyShape::Cylinder, None) => quote! { visual::Shape::Cylinder(None) },
+        };
+        quote! { visual::Body { name: #name, at: #at, shape: #shape }, }
+    });
+    let trace = match v.trace {
+        Some(k) => {
+            let k = index(k);
+            quote! { Some(#k) }
+        }
+        None => quote! { None },
+    };
+    quote! {
+        visual::Scene {
+            points: &[#(#points),*],
+            links: &[#(#links)*],
+            bodies: &[#(#bodies)*],
+            trace: #trace,
+        }
+    }
+}
+
 fn parameter_infos(model: &ModelFile) -> Vec<TokenStream> {
     model
         .parameters
@@ -467,7 +538,7 @@ fn cholesky_pattern(programs: &Programs, n: usize) -> TokenStream {
 fn quantity_type(quantity: Quantity, n: usize) -> TokenStream {
     let n = index(n);
     match quantity.shape() {
-        Shape::InputColumns => quote! { DMatrix<Real> },
+        Shape::InputColumns | Shape::Points => quote! { DMatrix<Real> },
         Shape::Scalar => quote! { Real },
         Shape::Vector => quote! { SVector<Real, #n> },
         Shape::Square | Shape::Symmetric => quote! { SMatrix<Real, #n, #n> },
@@ -817,6 +888,8 @@ struct Names {
     /// parameter's own name, else `p` and a number drawn from its formula (reserved, see
     /// [`crate::names`]).
     hoisted: Vec<String>,
+    /// Number of points of the view (`[visual]`), the columns of `visual_positions`.
+    visual_points: usize,
 }
 
 impl Names {
@@ -825,6 +898,7 @@ impl Names {
         let base = model.parameters.len();
         let mut names = Names {
             hoisted: Vec::new(),
+            visual_points: model.visual.points.len(),
             coordinates: model
                 .coordinates
                 .iter()
@@ -1196,6 +1270,10 @@ impl Printer<'_, Rust> {
             Shape::InputColumns => {
                 let m = index(self.names.inputs.len());
                 quote! { DMatrix::<Real>::zeros(#size, #m) }
+            }
+            Shape::Points => {
+                let k = index(self.names.visual_points);
+                quote! { DMatrix::<Real>::zeros(3, #k) }
             }
             _ => quote! { zeros::<Real, #size, #size>() },
         };

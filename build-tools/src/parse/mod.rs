@@ -6,6 +6,7 @@
 //! problem. Nothing here knows about derivatives or Rust.
 
 pub mod expr;
+pub mod visual;
 
 use crate::diagnostic::{Diagnostic, Span};
 use crate::names;
@@ -14,6 +15,7 @@ use indexmap::IndexMap;
 use serde::Deserialize;
 use std::collections::HashMap;
 use toml::Spanned;
+pub use visual::Visual;
 
 /// A name as written, with where it is written.
 #[derive(Clone, Debug, PartialEq)]
@@ -207,6 +209,8 @@ pub struct ModelFile {
     pub dissipation: Option<Expr>,
     /// Applied forces, in order.
     pub forces: Vec<Force>,
+    /// What a view of the model draws (`[visual]`, or the default scene).
+    pub visual: Visual,
 }
 
 impl ModelFile {
@@ -286,6 +290,7 @@ struct RawFile {
     dissipation: Option<Spanned<RawDissipation>>,
     #[serde(default)]
     forces: IndexMap<Spanned<String>, Spanned<RawForce>>,
+    visual: Option<Spanned<visual::RawVisual>>,
 }
 
 #[derive(Deserialize)]
@@ -399,6 +404,12 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         inputs: Vec::new(),
         dissipation: None,
         forces: Vec::new(),
+        visual: Visual {
+            points: Vec::new(),
+            links: Vec::new(),
+            bodies: Vec::new(),
+            trace: None,
+        },
     };
     if raw.coordinates.get_ref().is_empty() {
         let why = "a model needs at least one coordinate".to_owned();
@@ -452,6 +463,10 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
         let force = reader.force(key, value, &file.coordinates)?;
         file.forces.push(force);
     }
+    file.visual = match &raw.visual {
+        Some(v) => visual::visual(&reader, v, &file)?,
+        None => visual::default_visual(&file),
+    };
     Ok(file)
 }
 

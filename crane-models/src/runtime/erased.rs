@@ -70,6 +70,11 @@ pub trait Model: Sync {
     fn inputs(&self) -> &'static [InputInfo];
     /// B(q), N × number of inputs, after checking lengths and the domain.
     fn input_matrix(&self, params: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError>;
+    /// What a view of the model draws.
+    fn visual_scene(&self) -> &'static super::visual::Scene;
+    /// The positions of the view's points (3 × points), after checking lengths; not the
+    /// domain, so a view can draw a run that left it (`on_domain_exit = "report"`).
+    fn visual_positions(&self, params: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError>;
     /// τ(q, q̇, u) = B(q) u + Q(q, q̇) − ∂D/∂q̇, after checking lengths and the domain.
     fn generalized_forces(
         &self,
@@ -200,6 +205,14 @@ impl<M: LagrangianModel<N>, const N: usize> Model for Erased<M, N> {
         let q: SVector<f64, N> = state("q", q)?;
         M::check_domain(&q)?;
         Ok(M::input_matrix(&p, &q))
+    }
+    fn visual_scene(&self) -> &'static super::visual::Scene {
+        &M::VISUAL
+    }
+    fn visual_positions(&self, params: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError> {
+        let p = Self::params(params)?;
+        let q: SVector<f64, N> = state("q", q)?;
+        Ok(M::visual_positions(&p, &q))
     }
     fn generalized_forces(
         &self,

@@ -1,7 +1,7 @@
 //! The runtime every generated model plugs into, one concern per file: the trait
 //! ([`LagrangianModel`]), its metadata, its errors, forward dynamics and its derivatives,
 //! the structured LDLᵀ factor of M, linearisation, the state x = (q, q̇), and the type-erased view ([`Model`]);
-//! `codegen` holds what only generated code calls.
+//! `codegen` holds what only generated code calls; [`visual`] what a view of a model draws.
 
 mod codegen;
 mod derivatives;
@@ -14,6 +14,7 @@ mod linearization;
 mod model;
 mod results;
 mod state;
+pub mod visual;
 
 pub use codegen::{lit, reciprocal_root_of_squares, root_of_squares, zeros};
 pub use derivatives::{ForceDerivatives, ForwardDynamicsDerivatives};

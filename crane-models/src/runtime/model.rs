@@ -34,6 +34,9 @@ pub trait LagrangianModel<const N: usize> {
     /// Which entries of the Cholesky factor of M can be nonzero (`[i][j]`, symmetric): the
     /// structure of M with its fill-in, known when the model is generated.
     const CHOLESKY_PATTERN: [[bool; N]; N];
+    /// What a view of the model draws (`[visual]` in the model file): the points of
+    /// [`Self::visual_positions`], the links between them and the bodies at them.
+    const VISUAL: super::visual::Scene;
 
     /// Parameters from a slice of their values in [`Self::PARAMETERS`] order; `None` on a
     /// length mismatch. (The generated `ParameterValues` is the same values by name, and
@@ -141,6 +144,13 @@ pub trait LagrangianModel<const N: usize> {
         params: &Self::Params<Real>,
         q: &SVector<Real, N>,
     ) -> SMatrix<Real, N, N>;
+
+    /// The positions of the view's points ([`Self::VISUAL`]) at `q`: 3 × points, one
+    /// column per point, in the model's frame.
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Self::Params<Real>,
+        q: &SVector<Real, N>,
+    ) -> DMatrix<Real>;
 
     /// The parameters with the source's values.
     fn default_params() -> Self::Params<f64> {
