@@ -205,7 +205,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -303,6 +303,8 @@ pub struct Params<Real> {
     p29787: Real,
     /// `p8909 = 3*g`
     p8909: Real,
+    /// `p27997 = 2*b`
+    p27997: Real,
 }
 
 impl<Real: SimdRealField + Copy> Params<Real> {
@@ -363,6 +365,7 @@ impl<Real: SimdRealField + Copy> Params<Real> {
             p71869: t56617 * t5954,
             p29787: t79763 * lit::<Real>(2.0),
             p8909: g * lit::<Real>(3.0),
+            p27997: b * lit::<Real>(2.0),
         }
     }
 
@@ -575,6 +578,51 @@ impl LagrangianModel<7> for BifilarCranePayload {
         [true, true, true, true, true, true, true],
         [true, true, true, true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &[
+            "cart_front",
+            "cart_back",
+            "cable_A",
+            "cable_C",
+            "payload",
+            "sheave_D",
+            "sheave_F",
+            "payload_front",
+            "payload_back",
+        ],
+        links: &[
+            visual::Link {
+                name: "cart",
+                from: 1,
+                to: 0,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.1)),
+            },
+            visual::Link {
+                name: "cable_1",
+                from: 2,
+                to: 5,
+                kind: visual::LinkKind::Cable,
+                radius: Some(visual::Size::Metres(0.02)),
+            },
+            visual::Link {
+                name: "cable_2",
+                from: 3,
+                to: 6,
+                kind: visual::LinkKind::Cable,
+                radius: Some(visual::Size::Metres(0.02)),
+            },
+            visual::Link {
+                name: "payload",
+                from: 8,
+                to: 7,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.15)),
+            },
+        ],
+        bodies: &[],
+        trace: Some(4),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -3017,5 +3065,111 @@ impl LagrangianModel<7> for BifilarCranePayload {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 7>,
+    ) -> DMatrix<Real> {
+        let phi = q[0];
+        let psi = q[1];
+        let theta = q[2];
+        let x = q[3];
+        let y = q[4];
+        let z = q[5];
+        let alpha = q[6];
+        let b = params.b;
+        let c = params.c;
+        let l_p = params.l_p;
+        let l_c = params.l_c;
+        let cbeta = params.cbeta;
+        let sbeta = params.sbeta;
+        let p43364 = params.p43364;
+        let p90489 = params.p90489;
+        let p27997 = params.p27997;
+        let t38357 = x * lit::<Real>(2.0);
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let t66927 = l_c * cos_alpha;
+        let t5442 = lit::<Real>(2.0) * y;
+        let t11694 = l_c * sin_alpha;
+        let t62692 = cos_alpha * c;
+        let t52633 = sin_alpha * c;
+        let (sin_psi, cos_psi) = psi.simd_sin_cos();
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let t95225 = cos_psi * cos_theta;
+        let t67818 = p27997 * t95225;
+        let t85949 = t67818 + c * sin_psi * sin_psi;
+        let t41514 = cos_psi * cbeta;
+        let t41595 = sin_psi * sbeta;
+        let t82178 = (c * (t85949 - (t41514 + t41595) * p43364) - p90489).simd_sqrt()
+            + (c * (t85949 - p43364 * (t41514 - t41595)) - p90489).simd_sqrt();
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
+        let t56983 = t82178 * sin_phi;
+        let t77686 = t82178 * cos_phi;
+        let t69278 = sin_psi * t77686;
+        let t77231 = lit::<Real>(2.0) * z;
+        let t50278 = sin_phi * sin_theta;
+        let t4873 = p27997 * t50278;
+        let t63276 = t4873 - t77686;
+        let t14247 = t67818 + sin_psi * t63276;
+        let t88107 = cos_phi * sin_theta;
+        let t44937 = p27997 * t88107;
+        let t70064 = t56983 + t44937;
+        let t93092 = cos_theta * sin_psi;
+        let t72474 = b * t93092;
+        let t35122 = t44937 - t56983;
+        let t53112 = t77686 + t4873;
+        let t31233 = t67818 + sin_psi * t53112;
+        let t74178 = t50278 * l_p;
+        let t14287 = t74178 - t77686;
+        let t63793 = t95225 * l_p;
+        let t7315 = sin_psi * t14287 + t63793;
+        let t37262 = t88107 * l_p;
+        let t12225 = t56983 + t37262;
+        let t73383 = t93092 * l_p;
+        let t33877 = t37262 - t56983;
+        let t11463 = t77686 + t74178;
+        let t63664 = t63793 + sin_psi * t11463;
+        let mut points = DMatrix::<Real>::zeros(3, 9);
+        points[(0, 0)] = (t38357 + t66927) * lit::<Real>(0.5);
+        points[(1, 0)] = lit::<Real>(0.5) * (t5442 + t11694);
+        points[(2, 0)] = z;
+        points[(0, 1)] = lit::<Real>(0.5) * (t38357 - t66927);
+        points[(1, 1)] = lit::<Real>(0.5) * (t5442 - t11694);
+        points[(2, 1)] = z;
+        points[(0, 2)] = x + t62692;
+        points[(1, 2)] = y + t52633;
+        points[(2, 2)] = z;
+        points[(0, 3)] = x - t62692;
+        points[(1, 3)] = y - t52633;
+        points[(2, 3)] = z;
+        points[(0, 4)] = lit::<Real>(0.5)
+            * (t38357 - sin_alpha * t56983 - cos_alpha * t69278);
+        points[(1, 4)] = lit::<Real>(0.5)
+            * (t5442 + cos_alpha * t56983 - sin_alpha * t69278);
+        points[(2, 4)] = lit::<Real>(0.5) * (t77231 - cos_psi * t77686);
+        points[(0, 5)] = lit::<Real>(0.5)
+            * (t38357 + cos_alpha * t14247 - sin_alpha * t70064);
+        points[(1, 5)] = lit::<Real>(0.5)
+            * (t5442 + sin_alpha * t14247 + cos_alpha * t70064);
+        points[(2, 5)] = lit::<Real>(0.5)
+            * (cos_psi * t63276 + lit::<Real>(2.0) * (z - t72474));
+        points[(0, 6)] = lit::<Real>(0.5)
+            * (t38357 + sin_alpha * t35122 - cos_alpha * t31233);
+        points[(1, 6)] = lit::<Real>(0.5)
+            * (t5442 - sin_alpha * t31233 - cos_alpha * t35122);
+        points[(2, 6)] = lit::<Real>(0.5)
+            * (lit::<Real>(2.0) * (z + t72474) - cos_psi * t53112);
+        points[(0, 7)] = lit::<Real>(0.5)
+            * (t38357 + cos_alpha * t7315 - sin_alpha * t12225);
+        points[(1, 7)] = lit::<Real>(0.5)
+            * (t5442 + sin_alpha * t7315 + cos_alpha * t12225);
+        points[(2, 7)] = lit::<Real>(0.5) * (t77231 + cos_psi * t14287 - t73383);
+        points[(0, 8)] = lit::<Real>(0.5)
+            * (t38357 + sin_alpha * t33877 - cos_alpha * t63664);
+        points[(1, 8)] = lit::<Real>(0.5)
+            * (t5442 - sin_alpha * t63664 - cos_alpha * t33877);
+        points[(2, 8)] = lit::<Real>(0.5) * (t77231 + t73383 - cos_psi * t11463);
+        points
     }
 }

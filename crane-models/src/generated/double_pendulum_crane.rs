@@ -96,7 +96,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -351,6 +351,55 @@ impl LagrangianModel<4> for DoublePendulumCrane {
         [true, true, true, true],
         [true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["trolley", "hook", "payload"],
+        links: &[
+            visual::Link {
+                name: "hoist_rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.008)),
+            },
+            visual::Link {
+                name: "rigging",
+                from: 1,
+                to: 2,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.008)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "trolley",
+                at: 0,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.3),
+                        visual::Size::Metres(0.2),
+                        visual::Size::Metres(0.1),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "hook",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.04))),
+            },
+            visual::Body {
+                name: "payload",
+                at: 2,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.4),
+                        visual::Size::Metres(0.4),
+                        visual::Size::Metres(0.3),
+                    ]),
+                ),
+            },
+        ],
+        trace: Some(2),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -1105,5 +1154,27 @@ impl LagrangianModel<4> for DoublePendulumCrane {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> DMatrix<Real> {
+        let z = q[0];
+        let l1 = q[1];
+        let theta1 = q[2];
+        let theta2 = q[3];
+        let l2 = params.l2;
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+        let t49872 = l1 * sin_theta1;
+        let t29707 = l1 * cos_theta1;
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let mut points = DMatrix::<Real>::zeros(3, 3);
+        points[(0, 0)] = z;
+        points[(0, 1)] = z + t49872;
+        points[(2, 1)] = -t29707;
+        points[(0, 2)] = z + t49872 + l2 * sin_theta2;
+        points[(2, 2)] = -(t29707 + l2 * cos_theta2);
+        points
     }
 }

@@ -183,7 +183,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -568,6 +568,53 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
         [true, true, true, true, true, true],
         [true, true, true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["base", "luff", "knuckle", "tip", "payload"],
+        links: &[
+            visual::Link {
+                name: "tower",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.15)),
+            },
+            visual::Link {
+                name: "boom",
+                from: 1,
+                to: 2,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.08)),
+            },
+            visual::Link {
+                name: "jib",
+                from: 2,
+                to: 3,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.06)),
+            },
+            visual::Link {
+                name: "rope",
+                from: 3,
+                to: 4,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.012)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "payload",
+                at: 4,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.4),
+                        visual::Size::Metres(0.4),
+                        visual::Size::Metres(0.3),
+                    ]),
+                ),
+            },
+        ],
+        trace: Some(4),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -2857,5 +2904,45 @@ impl LagrangianModel<6> for KnuckleBoomCrane {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 6>,
+    ) -> DMatrix<Real> {
+        let alpha = q[0];
+        let beta = q[1];
+        let gamma = q[2];
+        let d = q[3];
+        let theta1 = q[4];
+        let theta2 = q[5];
+        let l_B = params.l_B;
+        let l_J = params.l_J;
+        let h_T = params.h_T;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t97978 = l_B * cos_beta;
+        let t20121 = l_B * sin_beta;
+        let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+        let t51073 = l_J * cos_gamma;
+        let t73860 = t97978 + t51073;
+        let t52240 = l_J * sin_gamma;
+        let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+        let (sin_theta2, cos_theta2) = theta2.simd_sin_cos();
+        let t12721 = d * cos_theta2;
+        let t7384 = sin_theta1 * t12721;
+        let t73016 = t97978 + t51073 + d * sin_theta2;
+        let mut points = DMatrix::<Real>::zeros(3, 5);
+        points[(2, 0)] = -h_T;
+        points[(0, 2)] = cos_alpha * t97978;
+        points[(1, 2)] = t97978 * sin_alpha;
+        points[(2, 2)] = t20121;
+        points[(0, 3)] = cos_alpha * t73860;
+        points[(1, 3)] = sin_alpha * t73860;
+        points[(2, 3)] = t20121 + t52240;
+        points[(0, 4)] = -(sin_alpha * t7384 - cos_alpha * t73016);
+        points[(1, 4)] = sin_alpha * t73016 + cos_alpha * t7384;
+        points[(2, 4)] = -(t12721 * cos_theta1 - t20121 - t52240);
+        points
     }
 }

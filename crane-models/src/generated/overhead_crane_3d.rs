@@ -58,7 +58,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -274,6 +274,43 @@ impl LagrangianModel<4> for OverheadCrane3d {
         [true, false, true, true],
         [true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["trolley", "payload"],
+        links: &[
+            visual::Link {
+                name: "cable",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.02)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "trolley",
+                at: 0,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.6),
+                        visual::Size::Metres(0.5),
+                        visual::Size::Metres(0.25),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "payload",
+                at: 1,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.5),
+                        visual::Size::Metres(0.5),
+                        visual::Size::Metres(0.4),
+                    ]),
+                ),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -836,5 +873,26 @@ impl LagrangianModel<4> for OverheadCrane3d {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> DMatrix<Real> {
+        let x = q[0];
+        let y = q[1];
+        let alpha = q[2];
+        let beta = q[3];
+        let R = params.R;
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t12115 = R * cos_beta;
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 0)] = x;
+        points[(1, 0)] = y;
+        points[(0, 1)] = x + sin_alpha * t12115;
+        points[(1, 1)] = y + R * sin_beta;
+        points[(2, 1)] = -t12115 * cos_alpha;
+        points
     }
 }

@@ -153,7 +153,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -471,6 +471,37 @@ impl LagrangianModel<5> for OverheadCraneWinch {
         [true, false, true, true, true],
         [true, true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["trolley", "payload"],
+        links: &[
+            visual::Link {
+                name: "rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.01)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "trolley",
+                at: 0,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.3),
+                        visual::Size::Metres(0.25),
+                        visual::Size::Metres(0.12),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "payload",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.1))),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -1653,5 +1684,26 @@ impl LagrangianModel<5> for OverheadCraneWinch {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        _params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> DMatrix<Real> {
+        let x = q[0];
+        let y = q[1];
+        let l = q[2];
+        let alpha = q[3];
+        let beta = q[4];
+        let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+        let (sin_beta, cos_beta) = beta.simd_sin_cos();
+        let t90197 = l * cos_beta;
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 0)] = x;
+        points[(1, 0)] = y;
+        points[(0, 1)] = x + sin_alpha * t90197;
+        points[(1, 1)] = y + l * sin_beta;
+        points[(2, 1)] = -t90197 * cos_alpha;
+        points
     }
 }

@@ -54,7 +54,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -202,6 +202,37 @@ impl LagrangianModel<3> for PendulumVaryingRope {
         [true, true, true],
         [true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["cart", "load"],
+        links: &[
+            visual::Link {
+                name: "rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.01)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "cart",
+                at: 0,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.3),
+                        visual::Size::Metres(0.2),
+                        visual::Size::Metres(0.1),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "load",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.06))),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -637,5 +668,20 @@ impl LagrangianModel<3> for PendulumVaryingRope {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        _params: &Params<Real>,
+        q: &SVector<Real, 3>,
+    ) -> DMatrix<Real> {
+        let x0 = q[0];
+        let L = q[1];
+        let theta = q[2];
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 0)] = x0;
+        points[(0, 1)] = x0 - L * sin_theta;
+        points[(2, 1)] = -L * cos_theta;
+        points
     }
 }

@@ -33,7 +33,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -138,6 +138,26 @@ impl LagrangianModel<1> for SimplePendulum {
     ];
     const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 1]; 1] = [[true]];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["pivot", "load"],
+        links: &[
+            visual::Link {
+                name: "rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.01)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "load",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.06))),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -412,5 +432,18 @@ impl LagrangianModel<1> for SimplePendulum {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 1>,
+    ) -> DMatrix<Real> {
+        let theta = q[0];
+        let L = params.L;
+        let (sin_theta, cos_theta) = theta.simd_sin_cos();
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 1)] = -L * sin_theta;
+        points[(2, 1)] = -L * cos_theta;
+        points
     }
 }

@@ -36,7 +36,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -161,6 +161,26 @@ impl LagrangianModel<2> for SphericalPendulum {
     ];
     const INPUTS: &'static [InputInfo] = &[];
     const CHOLESKY_PATTERN: [[bool; 2]; 2] = [[true, false], [false, true]];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["pivot", "load"],
+        links: &[
+            visual::Link {
+                name: "rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.01)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "load",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.06))),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -544,5 +564,22 @@ impl LagrangianModel<2> for SphericalPendulum {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 2>,
+    ) -> DMatrix<Real> {
+        let phi_x = q[0];
+        let phi_y = q[1];
+        let L = params.L;
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let t23786 = L * cos_phi_y;
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 1)] = -L * sin_phi_y;
+        points[(1, 1)] = sin_phi_x * t23786;
+        points[(2, 1)] = -t23786 * cos_phi_x;
+        points
     }
 }

@@ -66,7 +66,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -280,6 +280,37 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
         [false, true, true, true, true],
         [true, true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["attachment", "load"],
+        links: &[
+            visual::Link {
+                name: "rope",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.01)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "attachment",
+                at: 0,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(0.2),
+                        visual::Size::Metres(0.2),
+                        visual::Size::Metres(0.1),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "load",
+                at: 1,
+                shape: visual::Shape::Sphere(Some(visual::Size::Metres(0.06))),
+            },
+        ],
+        trace: Some(1),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -901,5 +932,28 @@ impl LagrangianModel<5> for SphericalPendulumMovingAttachment {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 5>,
+    ) -> DMatrix<Real> {
+        let x0 = q[0];
+        let y0 = q[1];
+        let z0 = q[2];
+        let phi_x = q[3];
+        let phi_y = q[4];
+        let L = params.L;
+        let (sin_phi_y, cos_phi_y) = phi_y.simd_sin_cos();
+        let (sin_phi_x, cos_phi_x) = phi_x.simd_sin_cos();
+        let t23786 = L * cos_phi_y;
+        let mut points = DMatrix::<Real>::zeros(3, 2);
+        points[(0, 0)] = x0;
+        points[(1, 0)] = y0;
+        points[(2, 0)] = z0;
+        points[(0, 1)] = x0 - L * sin_phi_y;
+        points[(1, 1)] = y0 + sin_phi_x * t23786;
+        points[(2, 1)] = z0 - t23786 * cos_phi_x;
+        points
     }
 }

@@ -416,7 +416,7 @@
 
 use ::crane_models::runtime::{
     lit, CoordinateInfo, ForwardDynamicsDerivatives, InputInfo, Interval,
-    LagrangianModel, ModelError, ParameterInfo, zeros,
+    LagrangianModel, ModelError, ParameterInfo, visual, zeros,
 };
 use nalgebra::{DMatrix, RealField, SMatrix, SVector, SimdRealField};
 
@@ -639,6 +639,57 @@ impl LagrangianModel<4> for TowerCraneDrag {
         [true, true, true, true],
         [true, true, true, true],
     ];
+    const VISUAL: visual::Scene = visual::Scene {
+        points: &["mast_foot", "mast_top", "jib_end", "trolley", "payload"],
+        links: &[
+            visual::Link {
+                name: "mast",
+                from: 0,
+                to: 1,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.6)),
+            },
+            visual::Link {
+                name: "jib",
+                from: 1,
+                to: 2,
+                kind: visual::LinkKind::Beam,
+                radius: Some(visual::Size::Metres(0.35)),
+            },
+            visual::Link {
+                name: "rope",
+                from: 3,
+                to: 4,
+                kind: visual::LinkKind::Rope,
+                radius: Some(visual::Size::Metres(0.05)),
+            },
+        ],
+        bodies: &[
+            visual::Body {
+                name: "trolley",
+                at: 3,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(1.5),
+                        visual::Size::Metres(1.2),
+                        visual::Size::Metres(0.6),
+                    ]),
+                ),
+            },
+            visual::Body {
+                name: "payload",
+                at: 4,
+                shape: visual::Shape::Box(
+                    Some([
+                        visual::Size::Metres(1.5),
+                        visual::Size::Metres(1.5),
+                        visual::Size::Metres(1.2),
+                    ]),
+                ),
+            },
+        ],
+        trace: Some(4),
+    };
     fn params_from_slice<Real: SimdRealField + Copy>(
         values: &[Real],
     ) -> Option<Params<Real>> {
@@ -2584,5 +2635,32 @@ impl LagrangianModel<4> for TowerCraneDrag {
             &dtau_dq,
             &dtau_dqd,
         )
+    }
+
+    fn visual_positions<Real: SimdRealField + Copy>(
+        params: &Params<Real>,
+        q: &SVector<Real, 4>,
+    ) -> DMatrix<Real> {
+        let phi = q[0];
+        let r = q[1];
+        let theta_1 = q[2];
+        let theta_2 = q[3];
+        let L = params.L;
+        let (sin_phi, cos_phi) = phi.simd_sin_cos();
+        let t86920 = cos_phi * r;
+        let t6461 = sin_phi * r;
+        let (sin_theta_2, cos_theta_2) = theta_2.simd_sin_cos();
+        let (sin_theta_1, cos_theta_1) = theta_1.simd_sin_cos();
+        let t96765 = sin_theta_1 * cos_theta_2;
+        let mut points = DMatrix::<Real>::zeros(3, 5);
+        points[(2, 0)] = -lit::<Real>(30.0);
+        points[(0, 2)] = cos_phi * lit::<Real>(40.0);
+        points[(1, 2)] = lit::<Real>(40.0) * sin_phi;
+        points[(0, 3)] = t86920;
+        points[(1, 3)] = t6461;
+        points[(0, 4)] = t86920 - (sin_phi * sin_theta_2 - cos_phi * t96765) * L;
+        points[(1, 4)] = t6461 + L * (sin_phi * t96765 + cos_phi * sin_theta_2);
+        points[(2, 4)] = -cos_theta_2 * L * cos_theta_1;
+        points
     }
 }
