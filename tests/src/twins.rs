@@ -1,6 +1,7 @@
 //! The generated Rust functions of a model called by name, for tests that hold another
 //! evaluation of the same programs (the C export, the run-time tape) to them: a random state
-//! and what each function of the table returns there, row-major.
+//! and what each function of the table returns there, row-major (the view's points one
+//! after another).
 
 use crate::sampling::{Uniform, coordinate_at, parameter_at, rate_at};
 use crane_models::runtime::{LagrangianModel, ModelError};
@@ -96,6 +97,8 @@ pub fn generated<M: LagrangianModel<N>, const N: usize>(name: &str, state: &Stat
         }
         "dissipation" => vec![vec![M::dissipation(&p, &q, &qd)]],
         "damping_matrix" => vec![rows(&M::damping_matrix(&p, &q))],
+        // one point after another, as the C's points[k][3] and the tape's outputs
+        "visual_positions" => vec![M::visual_positions(&p, &q).as_slice().to_vec()],
         "forward_dynamics_derivatives" => {
             let r = M::forward_dynamics_derivatives(&p, &q, &qd, &tau)?;
             vec![

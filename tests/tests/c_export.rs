@@ -62,8 +62,7 @@ fn c_outputs(
     function: &str,
     outputs: &[Quantity],
     kind: Kind,
-    n: usize,
-    m: usize,
+    (n, m, k): (usize, usize, usize),
 ) -> (Vec<usize>, &'static str) {
     if kind == Kind::ForwardDynamicsDerivatives {
         return (vec![n, n * n, n * n, n * n], "int");
@@ -83,6 +82,7 @@ fn c_outputs(
             Shape::Vector => n,
             Shape::InputColumns => n * m,
             Shape::Square | Shape::Symmetric => n * n,
+            Shape::Points => 3 * k,
         })
         .collect();
     (sizes, "void")
@@ -191,7 +191,7 @@ impl ModelVisitor for Visit<'_> {
             let mut params = self.library.params(&state.values);
             for (name, arguments, outputs, kind) in functions() {
                 let expected = rust::<M, N>(name, &state);
-                let sizes = c_outputs(name, outputs, kind, N, m);
+                let sizes = c_outputs(name, outputs, kind, (N, m, M::VISUAL.points.len()));
                 let solved = kind == Kind::ForwardDynamicsDerivatives || name == "forward_dynamics";
                 let got = c(
                     self.library,

@@ -1,7 +1,8 @@
 //! The generated code against an independent derivation: `build-tools/casadi/crosscheck.py`
 //! reads the same model files with its own parser, derives M, C, G, Ṁ, the inverse dynamics
 //! ID = M q̈ + C q̇ + G and its Jacobians ∂ID/∂q, ∂ID/∂q̇ with CasADi and writes the values at
-//! sampled states (each with its own q̈) to `tests/fixtures/casadi/<model>.json`.
+//! sampled states (each with its own q̈) to `tests/fixtures/casadi/<model>.json`, with the
+//! positions of the points a view draws (`[visual]`).
 //!
 //! Tolerance rule ([`crane_tests::checks::close`] with [`Scale::Reference`]): an entry
 //! passes when |ours − CasADi| ≤ 1e-12 · s, where s is the largest absolute entry of that
@@ -46,6 +47,8 @@ struct Sample {
     D: f64,
     /// R(q) = ∂²D/∂q̇².
     R: Vec<Vec<f64>>,
+    /// The positions of the view's points at q, [x, y, z] per point.
+    visual: Vec<Vec<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -54,6 +57,8 @@ struct Fixture {
     coordinates: Vec<String>,
     parameters: Vec<String>,
     inputs: Vec<String>,
+    /// The names of the view's points, in order.
+    visual_points: Vec<String>,
     samples: Vec<Sample>,
 }
 
@@ -96,6 +101,13 @@ fn generated_code_matches_casadi() {
         assert_eq!(fixture.parameters, params, "{}: parameters", model.id());
         let inputs: Vec<&str> = model.inputs().iter().map(|i| i.name).collect();
         assert_eq!(fixture.inputs, inputs, "{}: inputs", model.id());
+        let points = model.visual_scene().points;
+        assert_eq!(
+            fixture.visual_points,
+            points,
+            "{}: the view's points",
+            model.id()
+        );
         assert!(!fixture.samples.is_empty(), "{}: no samples", model.id());
         for (k, s) in fixture.samples.iter().enumerate() {
             let values: Vec<f64> = params.iter().map(|p| s.params[*p]).collect();
@@ -109,7 +121,18 @@ fn generated_code_matches_casadi() {
                 .evaluate_forces(&values, &s.q, &s.qd, &s.u)
                 .expect("sample inside the domain");
             let flat = |m: &[Vec<f64>]| m.concat();
+            let visual = model
+                .visual_positions(&values, &s.q)
+                .expect("one value per coordinate");
             let results = [
+                // one column per point: the same order as CasADi's [x, y, z] per point
+                close(
+                    "visual",
+                    visual.as_slice(),
+                    &flat(&s.visual),
+                    TOLERANCE,
+                    Scale::Reference,
+                ),
                 close(
                     "B",
                     &forces.input_matrix,

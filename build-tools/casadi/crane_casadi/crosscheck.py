@@ -24,6 +24,10 @@ generalized force
     R    = d^2 D / d qd^2                  (the damping matrix, D = qd' R qd / 2)
     dtau_dq[i][j] = d tau_i / d q_j,  dtau_dqd[i][j] = d tau_i / d qd_j
 
+and the positions at q of the points a view draws ([visual.points], or without
+[visual] the origin and every [let] position whose dt(...) is taken), one
+[x, y, z] per point in "visual".
+
 The terms are evaluated at deterministic samples and written as JSON fixtures,
 tests/fixtures/casadi/<model id>.json, that the Rust tests compare against.
 
@@ -138,7 +142,7 @@ VECTOR: Shape = (3, 1)
 MATRIX: Shape = (3, 3)
 SHAPE_NAMES = {SCALAR: "a scalar", VECTOR: "a 3-vector", MATRIX: "a 3x3 matrix"}
 
-TABLES = ("model", "coordinates", "parameters", "derived", "let", "energy", "inputs", "dissipation", "forces")
+TABLES = ("model", "coordinates", "parameters", "derived", "let", "energy", "inputs", "dissipation", "forces", "visual")
 KEYS = {
     "model": {"name", "title", "source"},
     "coordinates": {"unit", "doc", "actuated", "domain"},
@@ -599,6 +603,10 @@ class Model:
     forces: list[Force] = field(default_factory=list)  # in file order
     # sum of the forces' Q - dD/dqd + the shorthand inputs; set by build_forces
     tau: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
+    # the points a view draws ([visual.points], or the default scene) and their positions,
+    # one column per point
+    visual_points: list[str] = field(default_factory=list)
+    visual: ca.SX = field(default_factory=lambda: ca.SX(3, 0))
 
 
 def show(path: Path) -> str:
@@ -872,7 +880,33 @@ def build_model(file: ModelFile) -> Model:
         where("energy", "T"),
     )
     build_forces(file, model, env)
+    columns = []
+    for name, text, at in visual_points(file):
+        value = Expression(text, env, at).value(VECTOR)
+        if ca.depends_on(value, qd):
+            raise at.error(f"visual point `{name}` depends on the velocities")
+        model.visual_points.append(name)
+        columns.append(value)
+    model.visual = ca.horzcat(*columns) if columns else ca.SX(3, 0)
     return model
+
+
+def visual_points(file: ModelFile) -> list[tuple[str, str, Where]]:
+    """The points a view draws: [visual.points], or without [visual] the origin and every
+    [let] position whose time derivative `dt(name)` a [let] or T takes, in file order."""
+    data, where = file.data, file.where
+    visual = data.get("visual")
+    if isinstance(visual, dict):
+        points = visual.get("points", {})
+        if not isinstance(points, dict) or not points:
+            raise where("visual").error("[visual] needs a table [visual.points] with at least one point")
+        return [(name, str(text), where("visual", "points", name)) for name, text in points.items()]
+    lets = data.get("let", {})
+    texts = [*lets.values(), data["energy"]["T"]]
+    moving = {name for text in texts for name in re.findall(r"\bdt\(\s*([A-Za-z_]\w*)\s*\)", str(text))}
+    return [("origin", "[0, 0, 0]", where("energy", "T"))] + [
+        (name, name, where("let", name)) for name in lets if name in moving
+    ]
 
 
 def build_forces(file: ModelFile, model: Model, env: Env) -> None:
@@ -1115,6 +1149,7 @@ def rows(matrix: ca.DM) -> list[list[float]]:
 def build_fixture(model: Model) -> dict[str, Json]:
     terms, dynamics = derive(model), inverse_dynamics(model)
     applied, rest = applied_forces(model), rest_terms(model)
+    view = ca.Function("visual_positions", [model.q, model.p], [model.visual])
     samples = []
     for number, (params, q, qd) in enumerate(sample_inputs(model)):
         M, C, G, Mdot, T, V = terms.call([q, qd, params])
@@ -1170,6 +1205,10 @@ def build_fixture(model: Model) -> dict[str, Json]:
             where = model.dissipation or (model.forces[0].where if model.forces else model.kinetic)
             raise where.error(f"the applied forces are not finite at sample {number} (q = {q}, params = {params})")
         check_applied(model, number, sample, rest.call([q, params]))
+        (points,) = view.call([q, params])
+        sample["visual"] = rows(points.T)
+        if not all(math.isfinite(v) for v in itertools.chain(*sample["visual"])):
+            raise model.kinetic.error(f"the visual points are not finite at sample {number} (q = {q})")
         samples.append(sample)
     return {
         "model": model.model_id,
@@ -1178,6 +1217,7 @@ def build_fixture(model: Model) -> dict[str, Json]:
         "coordinates": model.coordinates,
         "parameters": model.parameters,
         "inputs": model.inputs,
+        "visual_points": model.visual_points,
         "samples": samples,
     }
 
