@@ -59,7 +59,8 @@ pub struct Panel {
     pub times: Option<Vec<f64>>,
 }
 
-fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
+/// The plots' panels of a run: coordinates grouped by unit (actuated first), then inputs.
+pub(crate) fn panels(scenario: &Scenario, trajectory: &Trajectory) -> Vec<Panel> {
     let coordinates = scenario.model.coordinates();
     let column = |rows: &[Vec<f64>], i: usize, scale: f64| -> Vec<f64> {
         rows.iter().map(|r| r[i] * scale).collect()
