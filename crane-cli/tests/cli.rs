@@ -938,6 +938,90 @@ fn simulate_writes_the_trajectory_summary_and_plot_and_is_quiet_in_a_pipe() {
     assert!(svg.starts_with("<svg") && svg.contains("swing coordinates (deg)"));
 }
 
+/// The run data a page carries, parsed back out of it.
+fn page_run(page: &str) -> Value {
+    let open = "<script id=\"crane-run\" type=\"application/json\">";
+    let start = page.find(open).expect("the page carries its run") + open.len();
+    let end = start + page[start..].find("</script>").unwrap();
+    serde_json::from_str(&page[start..end]).unwrap()
+}
+
+#[test]
+fn simulate_html_writes_one_page_that_needs_nothing_else() {
+    let out = scratch("laus-html");
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
+    );
+    let run = crane(&[
+        "simulate",
+        scenario,
+        "--out",
+        out.to_str().unwrap(),
+        "--html",
+    ]);
+    assert_eq!(run.ok().lines().count(), 4);
+    let page = std::fs::read_to_string(out.join("overhead_crane_3d_laus_fig4.html")).unwrap();
+    // nothing is fetched: no script, style sheet or image from elsewhere
+    for outside in ["<script src", "<link", "@import", "<img"] {
+        assert!(!page.contains(outside), "{outside}");
+    }
+    assert!(page.contains("three 0.188.0 (MIT)") && page.contains("uplot 1.6.32 (MIT)"));
+    let data = page_run(&page);
+    let names: Vec<&str> = data["scene"]["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["trolley", "payload"]);
+    // 60 s at 30 frames per second, the first and last samples among them
+    let t = data["frames"]["t"].as_array().unwrap();
+    assert_eq!(t.len(), 1801);
+    assert_eq!((t[0].as_f64(), t[1800].as_f64()), (Some(0.0), Some(60.0)));
+    let xyz: Vec<f64> = data["frames"]["xyz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(xyz.len(), 1801 * 2 * 3);
+    // at rest at the origin with the 2.5 m cable of Table 1: the payload hangs below
+    assert_eq!(xyz[..6], [0.0, 0.0, 0.0, 0.0, 0.0, -2.5]);
+    assert_eq!(data["scene"]["trace"], 1);
+    assert_eq!(data["plots"].as_array().unwrap().len(), 3);
+    assert!(page.contains("<td class=\"holds\">yes (agrees)</td>"));
+}
+
+#[test]
+fn a_scenario_title_cannot_inject_into_its_page() {
+    let out = scratch("inject-html");
+    let scenario = out.join("inject.toml");
+    let text = OVER_THE_TOP.replace(
+        "a pendulum started fast enough to go over the top",
+        "</script><script>alert(1)</script><b onmouseover='x'>",
+    );
+    std::fs::write(&scenario, text).unwrap();
+    let _ = crane(&[
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--html",
+    ]);
+    let page = std::fs::read_to_string(out.join("inject.html")).unwrap();
+    assert!(
+        !page.contains("<script>alert(1)"),
+        "the title reached the page as markup"
+    );
+    assert!(!page.contains("<b onmouseover"));
+    assert!(page.contains("&lt;/script&gt;&lt;script&gt;alert(1)"));
+    assert_eq!(
+        page_run(&page)["title"],
+        "</script><script>alert(1)</script><b onmouseover='x'>"
+    );
+}
+
 #[test]
 fn a_run_that_leaves_its_domain_keeps_its_files_and_exits_1() {
     let out = scratch("over-the-top");

@@ -1,6 +1,7 @@
-//! `crane simulate SCENARIO... [--out DIR] [--markdown FILE]`: runs scenario files and
-//! writes, per scenario, DIR/NAME.csv, .json and .svg, and optionally one markdown document
-//! of every run; progress on a terminal.
+//! `crane simulate SCENARIO... [--out DIR] [--markdown FILE] [--html]`: runs scenario files
+//! and writes, per scenario, DIR/NAME.csv, .json and .svg (and with `--html` NAME.html, the
+//! crane in 3D with its plots), and optionally one markdown document of every run; progress
+//! on a terminal.
 //!
 //! Before anything runs, the outputs are checked not to collide: two scenarios with the same
 //! name, or an output that is one of the inputs, is refused, so no run overwrites another's
@@ -33,6 +34,10 @@ pub struct Args {
     /// Also write one markdown document with a section per scenario: its plot and its claims
     #[arg(long, value_name = "FILE")]
     markdown: Option<PathBuf>,
+    /// Also write DIR/NAME.html: the crane in 3D, played back with the plots and claims, in one
+    /// page that opens from disk with no network
+    #[arg(long)]
+    html: bool,
 }
 
 /// Runs every scenario; status 1 when one ended early, 2 on a bad scenario or output.
@@ -51,7 +56,7 @@ pub fn run(args: &Args) -> Result<(), Error> {
     let mut sections = Vec::new();
     let mut ended_early = false;
     for (_, scenario) in &scenarios {
-        let (section, completed) = run_one(scenario, &args.out, &image_dir)?;
+        let (section, completed) = run_one(scenario, args, &image_dir)?;
         sections.push(section);
         ended_early |= !completed;
     }
@@ -91,7 +96,9 @@ fn check_outputs(args: &Args, scenarios: &[(&Path, Scenario)]) -> Result<(), Err
         .collect();
     let mut outputs: Vec<PathBuf> = scenarios
         .iter()
-        .flat_map(|(_, s)| ["csv", "json", "svg"].map(|e| args.out.join(format!("{}.{e}", s.name))))
+        .flat_map(|(_, s)| {
+            ["csv", "json", "svg", "html"].map(|e| args.out.join(format!("{}.{e}", s.name)))
+        })
         .collect();
     outputs.extend(args.markdown.iter().cloned());
     for output in outputs {
@@ -137,9 +144,10 @@ fn relative_path(from: &Path, to: &Path) -> String {
     parts.join("/")
 }
 
-/// Runs one scenario and writes its files into `out`; its markdown section (its image in
+/// Runs one scenario and writes its files into `args.out`; its markdown section (its image in
 /// `image_dir`, relative to the document) and whether it completed.
-fn run_one(scenario: &Scenario, out: &Path, image_dir: &str) -> Result<(String, bool), Error> {
+fn run_one(scenario: &Scenario, args: &Args, image_dir: &str) -> Result<(String, bool), Error> {
+    let out = args.out.as_path();
     let mut controller = scenario
         .law()
         .map_err(|why| format!("{}: {why}", scenario.path))?;
@@ -163,6 +171,13 @@ fn run_one(scenario: &Scenario, out: &Path, image_dir: &str) -> Result<(String, 
     bar.finish_and_clear();
     let summary = crane_sim::metrics::summary(scenario, &trajectory);
     for file in crane_sim::report::write_all(out, scenario, &trajectory, &summary)? {
+        crate::output::print_text(&format!("{}\n", file.display()))?;
+    }
+    if args.html {
+        let page = crane_sim::view::page(scenario, &trajectory, &summary)
+            .map_err(|why| format!("{}: {why}", scenario.path))?;
+        let file = out.join(format!("{}.html", scenario.name));
+        std::fs::write(&file, page).map_err(|e| format!("{}: {e}", file.display()))?;
         crate::output::print_text(&format!("{}\n", file.display()))?;
     }
     if let Err(error) = &trajectory.ending {
