@@ -726,6 +726,7 @@ fn check_finite(model: &ModelFile, d: &mut Derived, state: &SampleState) -> Resu
     let entry = match quantity.shape() {
         Shape::Scalar => String::new(),
         Shape::Vector => format!("[{row}]"),
+        Shape::Points => format!(" (its {})", ["x", "y", "z"][row]),
         _ => format!("[{row}][{col}]"),
     };
     let what = if value.is_nan() {

@@ -186,7 +186,7 @@ impl Quantity {
             Quantity::GeneralizedForcesByVelocities => "∂τ/∂q̇",
             Quantity::Dissipation => "D",
             Quantity::DampingMatrix => "R",
-            Quantity::VisualPositions => "the view's points",
+            Quantity::VisualPositions => "a point of the view",
         }
     }
 }
