@@ -260,6 +260,12 @@ pub fn markdown_section(scenario: &Scenario, trajectory: &Trajectory, image: &st
         source.figure
     );
     let _ = writeln!(out, "![{}]({image})\n", scenario.name);
+    if let Some(stem) = image.strip_suffix(".svg") {
+        let _ = writeln!(
+            out,
+            "[The crane in 3D]({stem}.html), played back with these plots (written beside the plot by `--html`).\n"
+        );
+    }
     match &trajectory.ending {
         Ok(()) => {}
         Err(e) => {
@@ -340,8 +346,9 @@ pub fn markdown_document(sections: &[String]) -> String {
     let mut out = String::from(
         "# Simulations\n\n\
          Written by `cargo run --release --bin crane -- simulate scenarios/*.toml --out docs/simulations \
-         --markdown docs/simulations.md`; do not edit by hand. Each section is one scenario file: the \
-         paper's simulation, its plot (actuated coordinates, swing coordinates in degrees, inputs) and \
+         --markdown docs/simulations.md --html`; do not edit by hand. Each section is one scenario file: the \
+         paper's simulation, its plot (actuated coordinates, swing coordinates in degrees, inputs), a link \
+         to its page (the crane in 3D with the plots; the pages are regenerated, not kept, about 1 MB each) and \
          the paper's quantitative claims against what the derived model does. A claim marked \
          **disagrees** is asserted as such by the tests and explained in `docs/errata.md`; the \
          findings are summarised in `docs/simulation-findings.md`.\n\n",

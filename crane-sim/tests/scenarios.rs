@@ -257,6 +257,6 @@ fn the_simulations_document_is_current() {
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         on_disk == expected,
-        "docs/simulations.md is stale: run cargo run --release --bin crane -- simulate scenarios/*.toml --out docs/simulations --markdown docs/simulations.md"
+        "docs/simulations.md is stale: run cargo run --release --bin crane -- simulate scenarios/*.toml --out docs/simulations --markdown docs/simulations.md --html"
     );
 }

@@ -246,7 +246,7 @@ const plots = run.plots.map((plot) => {
   box.className = "plot";
   plotHolder.appendChild(box);
   const options = {
-    title: plot.title,
+    title: `${plot.title} (${plot.unit})`,
     width: 460,
     height: 220,
     scales: { x: { time: false } },
