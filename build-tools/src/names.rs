@@ -471,6 +471,7 @@ pub(crate) const CRATES: &[&str] = &[
     "dashu_int",
     "dashu_ratio",
     "indexmap",
+    "gif",
     "indicatif",
     "libloading",
     "nalgebra",

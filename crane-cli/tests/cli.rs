@@ -994,6 +994,41 @@ fn simulate_html_writes_one_page_that_needs_nothing_else() {
 }
 
 #[test]
+fn simulate_gif_animates_the_side_and_top_views() {
+    let out = scratch("laus-gif");
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
+    );
+    let run = crane(&[
+        "simulate",
+        scenario,
+        "--out",
+        out.to_str().unwrap(),
+        "--gif",
+    ]);
+    assert_eq!(run.ok().lines().count(), 4);
+    let file = std::fs::File::open(out.join("overhead_crane_3d_laus_fig4.gif")).unwrap();
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options.read_info(file).unwrap();
+    assert_eq!((decoder.width(), decoder.height()), (720, 360));
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        frames.push(frame.buffer.to_vec());
+    }
+    // 6001 samples thinned to 200 frames, 100 ms each: a 20 s loop
+    assert_eq!(frames.len(), 200);
+    let blue = |f: &[u8]| f.chunks(4).filter(|p| p[2] > 150 && p[0] < 90).count();
+    assert!(
+        frames.iter().all(|f| blue(f) > 50),
+        "a frame without the trolley or payload"
+    );
+    // the payload moves 10 m to the right: the first and last frames differ
+    assert_ne!(frames[0], frames[199]);
+}
+
+#[test]
 fn a_scenario_title_cannot_inject_into_its_page() {
     let out = scratch("inject-html");
     let scenario = out.join("inject.toml");

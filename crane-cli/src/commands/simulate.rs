@@ -1,7 +1,7 @@
-//! `crane simulate SCENARIO... [--out DIR] [--markdown FILE] [--html]`: runs scenario files
-//! and writes, per scenario, DIR/NAME.csv, .json and .svg (and with `--html` NAME.html, the
-//! crane in 3D with its plots), and optionally one markdown document of every run; progress
-//! on a terminal.
+//! `crane simulate SCENARIO... [--out DIR] [--markdown FILE] [--html] [--gif]`: runs scenario
+//! files and writes, per scenario, DIR/NAME.csv, .json and .svg (with `--html` NAME.html, the
+//! crane in 3D with its plots; with `--gif` NAME.gif, its side and top views animated), and
+//! optionally one markdown document of every run; progress on a terminal.
 //!
 //! Before anything runs, the outputs are checked not to collide: two scenarios with the same
 //! name, or an output that is one of the inputs, is refused, so no run overwrites another's
@@ -38,6 +38,9 @@ pub struct Args {
     /// page that opens from disk with no network
     #[arg(long)]
     html: bool,
+    /// Also write DIR/NAME.gif: the same scene from the side and from above, animated
+    #[arg(long)]
+    gif: bool,
 }
 
 /// Runs every scenario; status 1 when one ended early, 2 on a bad scenario or output.
@@ -97,7 +100,7 @@ fn check_outputs(args: &Args, scenarios: &[(&Path, Scenario)]) -> Result<(), Err
     let mut outputs: Vec<PathBuf> = scenarios
         .iter()
         .flat_map(|(_, s)| {
-            ["csv", "json", "svg", "html"].map(|e| args.out.join(format!("{}.{e}", s.name)))
+            ["csv", "json", "svg", "html", "gif"].map(|e| args.out.join(format!("{}.{e}", s.name)))
         })
         .collect();
     outputs.extend(args.markdown.iter().cloned());
@@ -178,6 +181,12 @@ fn run_one(scenario: &Scenario, args: &Args, image_dir: &str) -> Result<(String,
             .map_err(|why| format!("{}: {why}", scenario.path))?;
         let file = out.join(format!("{}.html", scenario.name));
         std::fs::write(&file, page).map_err(|e| format!("{}: {e}", file.display()))?;
+        crate::output::print_text(&format!("{}\n", file.display()))?;
+    }
+    if args.gif {
+        let file = out.join(format!("{}.gif", scenario.name));
+        crane_sim::view::animation::write_gif(scenario, &trajectory, &file)
+            .map_err(|why| format!("{}: {why}", scenario.path))?;
         crate::output::print_text(&format!("{}\n", file.display()))?;
     }
     if let Err(error) = &trajectory.ending {

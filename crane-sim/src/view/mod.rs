@@ -5,7 +5,9 @@
 //! The page script (three.js and uPlot with the page's own code, bundled from `viewer/` at
 //! pinned versions) and its style are inlined, so the page opens from disk with no network
 //! and no server. Samples are decimated for drawing only; the CSV beside the page holds them
-//! all.
+//! all. [`animation`] draws the same scene as an animated GIF.
+
+pub mod animation;
 
 use crate::metrics::Summary;
 use crate::report::{Panel, panels};
