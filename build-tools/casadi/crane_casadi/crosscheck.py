@@ -1226,14 +1226,14 @@ def render(fixture: dict[str, Json]) -> str:
     return json.dumps(fixture, indent=1, allow_nan=False) + "\n"
 
 
-def same_fixture(a: Json, b: Json) -> bool:
-    """Equal JSON values, numbers up to CHECK_TOLERANCE (relative above 1)."""
+def same_fixture(a: Json, b: Json, tolerance: float = CHECK_TOLERANCE) -> bool:
+    """Equal JSON values, numbers up to `tolerance` (relative above 1)."""
     if isinstance(a, dict) and isinstance(b, dict):
-        return list(a) == list(b) and all(same_fixture(a[k], b[k]) for k in a)
+        return list(a) == list(b) and all(same_fixture(a[k], b[k], tolerance) for k in a)
     if isinstance(a, list) and isinstance(b, list):
-        return len(a) == len(b) and all(same_fixture(x, y) for x, y in zip(a, b))
+        return len(a) == len(b) and all(same_fixture(x, y, tolerance) for x, y in zip(a, b))
     if isinstance(a, float) and isinstance(b, float):
-        return abs(a - b) <= CHECK_TOLERANCE * max(1.0, abs(a), abs(b))
+        return abs(a - b) <= tolerance * max(1.0, abs(a), abs(b))
     return type(a) is type(b) and a == b
 
 
@@ -1243,10 +1243,16 @@ def check(rendered: dict[str, str], out_dir: Path, every_model: bool) -> int:
 
 
 def check_fixtures(
-    rendered: dict[str, str], out_dir: Path, every_source: bool, source_dir: str, script: str, noun: str
+    rendered: dict[str, str],
+    out_dir: Path,
+    every_source: bool,
+    source_dir: str,
+    script: str,
+    noun: str,
+    tolerance: float = CHECK_TOLERANCE,
 ) -> int:
     """Compares rendered fixtures (stem -> text) with the files in out_dir, floats to
-    CHECK_TOLERANCE; with every_source, a file without a `source_dir/<stem>.toml` is orphaned.
+    `tolerance`; with every_source, a file without a `source_dir/<stem>.toml` is orphaned.
     Prints what is missing, stale or orphaned and returns the exit status."""
     problems = []
     for stem, text in rendered.items():
@@ -1256,7 +1262,7 @@ def check_fixtures(
             continue
         on_disk = path.read_text(encoding="utf-8")
         try:
-            fresh = on_disk == text or same_fixture(json.loads(on_disk), json.loads(text))
+            fresh = on_disk == text or same_fixture(json.loads(on_disk), json.loads(text), tolerance)
         except json.JSONDecodeError:
             fresh = False
         if not fresh:

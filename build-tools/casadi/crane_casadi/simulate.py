@@ -1839,10 +1839,24 @@ def render(fixture: dict[str, Json]) -> str:
     return "{\n" + ",\n".join(parts) + "\n}\n"
 
 
+# How far a current trajectory fixture may be from one written on another machine. A stiff
+# closed loop amplifies the last bits that the CPU's BLAS kernels change in CVODES' linear
+# solves: the tower crane's LQR (gains up to 3e5) moves its inputs by 1.2e-6 relative between
+# OpenBLAS's Haswell kernels and the ones it detects itself, with P and K the same to 3e-12.
+# A fixture that no longer comes from the scenario, the law or the model is off by far more.
+TRAJECTORY_CHECK_TOLERANCE = 1e-5
+
+
 def check(rendered: dict[str, str], out_dir: Path, every_scenario: bool) -> int:
     """Compares the rendered fixtures with out_dir; returns the exit status."""
     return crosscheck.check_fixtures(
-        rendered, out_dir, every_scenario, "scenarios", "simulate.py", "trajectory fixture(s)"
+        rendered,
+        out_dir,
+        every_scenario,
+        "scenarios",
+        "simulate.py",
+        "trajectory fixture(s)",
+        TRAJECTORY_CHECK_TOLERANCE,
     )
 
 
