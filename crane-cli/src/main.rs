@@ -12,6 +12,8 @@
 //!   the optimal trajectory (CSV), its summary (JSON) and plots (SVG);
 //! - `crane sweep SWEEP... [--out DIR] [--shard i/n]` runs a sweep file's runs on all cores and
 //!   writes one row per run (CSV and Parquet) and the columns' meanings and statistics (JSON);
+//! - `crane view RUN.json... [--out DIR]` writes the page of a run already on disk (the crane in
+//!   3D with its plots), from its summary and trajectory;
 //! - `crane fmu MODEL --out FILE.fmu` writes a model as an FMI 2.0 FMU (model exchange and
 //!   co-simulation) with its C sources and a binary for this platform;
 //! - `crane laws` lists the control laws scenarios can name.
@@ -66,6 +68,9 @@ enum Command {
     /// Run sweep files on all cores: one row per run as CSV and Parquet, statistics as JSON
     #[command(long_about = commands::sweep::ABOUT)]
     Sweep(commands::sweep::Args),
+    /// Write the page of a run already on disk: the crane in 3D with its plots and claims
+    #[command(long_about = commands::view::ABOUT)]
+    View(commands::view::Args),
     /// Write a model as an FMI 2.0 FMU (model exchange and co-simulation)
     #[command(long_about = commands::fmu::ABOUT)]
     Fmu(commands::fmu::Args),
@@ -116,6 +121,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => commands::simulate::run(&a),
         Command::Optimize(a) => commands::optimize::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
+        Command::View(a) => commands::view::run(&a),
         Command::Fmu(a) => commands::fmu::run(&a),
         Command::Laws => commands::laws::run(),
     };

@@ -994,6 +994,62 @@ fn simulate_html_writes_one_page_that_needs_nothing_else() {
 }
 
 #[test]
+fn view_writes_the_page_of_a_run_on_disk_as_simulate_did() {
+    let out = scratch("laus-view");
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
+    );
+    crane(&[
+        "simulate",
+        scenario,
+        "--out",
+        out.to_str().unwrap(),
+        "--html",
+    ])
+    .ok();
+    let page = out.join("overhead_crane_3d_laus_fig4.html");
+    let written = std::fs::read_to_string(&page).unwrap();
+    std::fs::remove_file(&page).unwrap();
+    let summary = out.join("overhead_crane_3d_laus_fig4.json");
+    let listed = crane(&["view", summary.to_str().unwrap()]).ok().to_owned();
+    assert_eq!(listed.trim(), page.display().to_string());
+    // the CSV holds every sample to the last bit, so the page is the same
+    assert!(std::fs::read_to_string(&page).unwrap() == written);
+
+    // a damaged trajectory is named by file and line, and nothing is written
+    let csv = out.join("overhead_crane_3d_laus_fig4.csv");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let damaged: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(k, l)| {
+            if k == 3 {
+                l.replacen(',', ",NaN,", 1)
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect();
+    std::fs::write(&csv, damaged.join("\n")).unwrap();
+    std::fs::remove_file(&page).unwrap();
+    let error = crane(&["view", summary.to_str().unwrap()])
+        .fails()
+        .to_owned();
+    assert!(
+        error.contains("overhead_crane_3d_laus_fig4.csv:4: 12 values where the header has 11"),
+        "{error}"
+    );
+    assert!(!page.exists());
+    // not a summary
+    let error = crane(&["view", csv.to_str().unwrap()]).fails().to_owned();
+    assert!(
+        error.contains("crane view reads the NAME.json summary"),
+        "{error}"
+    );
+}
+
+#[test]
 fn simulate_gif_animates_the_side_and_top_views() {
     let out = scratch("laus-gif");
     let scenario = concat!(

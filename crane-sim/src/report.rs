@@ -12,16 +12,7 @@ use std::path::{Path, PathBuf};
 /// The trajectory as CSV: a header `t,<q...>,<q_dot...>,u.<input...>`, then one row per sample,
 /// numbers printed to round-trip.
 pub fn csv(scenario: &Scenario, trajectory: &Trajectory) -> String {
-    let coordinates = scenario.model.coordinates();
-    let mut header = vec!["t".to_owned()];
-    header.extend(coordinates.iter().map(|c| c.name.to_owned()));
-    header.extend(coordinates.iter().map(|c| format!("{}_dot", c.name)));
-    header.extend(
-        plant_input_names(scenario.model, &scenario.setup.actuators)
-            .iter()
-            .map(|name| format!("u.{name}")),
-    );
-    let mut out = header.join(",");
+    let mut out = csv_header(scenario).join(",");
     out.push('\n');
     for k in 0..trajectory.t.len() {
         let row = std::iter::once(trajectory.t[k])
@@ -32,6 +23,20 @@ pub fn csv(scenario: &Scenario, trajectory: &Trajectory) -> String {
         let _ = writeln!(out, "{}", cells.join(","));
     }
     out
+}
+
+/// The columns of the trajectory CSV of `scenario`: `t`, q, q̇ (`<q>_dot`), u (`u.<input>`).
+pub fn csv_header(scenario: &Scenario) -> Vec<String> {
+    let coordinates = scenario.model.coordinates();
+    let mut header = vec!["t".to_owned()];
+    header.extend(coordinates.iter().map(|c| c.name.to_owned()));
+    header.extend(coordinates.iter().map(|c| format!("{}_dot", c.name)));
+    header.extend(
+        plant_input_names(scenario.model, &scenario.setup.actuators)
+            .iter()
+            .map(|name| format!("u.{name}")),
+    );
+    header
 }
 
 /// Points per line in a plot.

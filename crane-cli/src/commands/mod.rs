@@ -9,3 +9,4 @@ pub mod optimize;
 pub mod show;
 pub mod simulate;
 pub mod sweep;
+pub mod view;

@@ -177,7 +177,8 @@ fn run_one(scenario: &Scenario, args: &Args, image_dir: &str) -> Result<(String,
         crate::output::print_text(&format!("{}\n", file.display()))?;
     }
     if args.html {
-        let page = crane_sim::view::page(scenario, &trajectory, &summary)
+        let outcome = crane_sim::view::Outcome::of(&summary);
+        let page = crane_sim::view::page(scenario, &trajectory, &outcome)
             .map_err(|why| format!("{}: {why}", scenario.path))?;
         let file = out.join(format!("{}.html", scenario.name));
         std::fs::write(&file, page).map_err(|e| format!("{}: {e}", file.display()))?;

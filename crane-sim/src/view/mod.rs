@@ -8,6 +8,7 @@
 //! all. [`animation`] draws the same scene as an animated GIF.
 
 pub mod animation;
+pub mod recorded;
 
 use crate::metrics::Summary;
 use crate::report::{Panel, panels};
@@ -28,16 +29,66 @@ pub const FRAMES_PER_SECOND: f64 = 30.0;
 /// The most samples per plotted line.
 pub const MAX_PLOTTED: usize = 2000;
 
+/// How a run ended and what it says of the paper's claims, as its page shows them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The law, `None` for an open-loop run.
+    pub law: Option<String>,
+    /// Why the run ended before its end, if it did.
+    pub ended_early: Option<String>,
+    /// The claims with our values.
+    pub claims: Vec<ClaimRow>,
+}
+
+/// One row of a page's claims table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClaimRow {
+    /// The claim in words.
+    pub text: String,
+    /// Where the paper makes it.
+    pub place: String,
+    /// The paper's value.
+    pub paper: f64,
+    /// Ours, where the run gives one.
+    pub ours: Option<f64>,
+    /// Whether the comparison holds.
+    pub holds: bool,
+    /// What the scenario file records: `agrees` or `disagrees`.
+    pub expected: String,
+}
+
+impl Outcome {
+    /// The outcome of a run just made.
+    pub fn of(summary: &Summary) -> Outcome {
+        Outcome {
+            law: summary.law.map(str::to_owned),
+            ended_early: summary.error.clone(),
+            claims: summary
+                .claims
+                .iter()
+                .map(|c| ClaimRow {
+                    text: c.text.clone(),
+                    place: c.place.clone(),
+                    paper: c.paper,
+                    ours: c.ours,
+                    holds: c.holds,
+                    expected: c.expected.to_owned(),
+                })
+                .collect(),
+        }
+    }
+}
+
 /// The page of one run.
 pub fn page(
     scenario: &Scenario,
     trajectory: &Trajectory,
-    summary: &Summary,
+    outcome: &Outcome,
 ) -> Result<String, String> {
     let run = run_json(scenario, trajectory)?;
     let mut out = String::with_capacity(SCRIPT.len() + run.len() + 16_384);
     let title = escape(&scenario.title);
-    let law = summary.law.unwrap_or("open loop");
+    let law = outcome.law.as_deref().unwrap_or("open loop");
     let source = &scenario.source;
     let _ = write!(
         out,
@@ -66,7 +117,7 @@ pub fn page(
         );
     }
     out.push_str("<h2>Plots</h2>\n<p class=\"note\">Click a plot to show the crane at that time.</p>\n<div id=\"plots\"></div>\n");
-    out.push_str(&claims_table(summary));
+    out.push_str(&claims_table(&outcome.claims));
     let _ = writeln!(
         out,
         "<p class=\"note\">Drawn from {} of the run's {} samples; the CSV beside this page holds them all.</p>",
@@ -231,14 +282,14 @@ fn significant(values: &[f64], digits: i32) -> Vec<f64> {
 }
 
 /// The paper's claims, as `crane simulate` checks them.
-fn claims_table(summary: &Summary) -> String {
-    if summary.claims.is_empty() {
+fn claims_table(claims: &[ClaimRow]) -> String {
+    if claims.is_empty() {
         return String::new();
     }
     let mut out = String::from(
         "<h2>Claims</h2>\n<table>\n<tr><th>claim</th><th>where</th><th>paper</th><th>ours</th><th>holds</th></tr>\n",
     );
-    for c in &summary.claims {
+    for c in claims {
         let ours = c.ours.map_or_else(|| "—".to_owned(), |v| format!("{v:.4}"));
         let (class, holds) = if c.holds {
             ("holds", "yes")
