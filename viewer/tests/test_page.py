@@ -84,8 +84,9 @@ def runs() -> Iterator[dict[str, Run]]:
     shutil.rmtree(out)
 
 
-@pytest.fixture(scope="session")
-def browser() -> Iterator[webdriver.Chrome]:
+def browser_options() -> tuple[webdriver.ChromeOptions, str]:
+    """Headless Chromium with software WebGL and no background traffic, its logs on, in a new
+    profile (whose folder is returned too)."""
     options = webdriver.ChromeOptions()
     options.binary_location = CHROMIUM
     profile = tempfile.mkdtemp(prefix="crane-chromium-")
@@ -104,7 +105,18 @@ def browser() -> Iterator[webdriver.Chrome]:
     ):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    return options, profile
+
+
+def chromium(options: webdriver.ChromeOptions) -> webdriver.Chrome:
+    """Chromium driven by Debian's ChromeDriver."""
+    return webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+
+
+@pytest.fixture(scope="session")
+def browser() -> Iterator[webdriver.Chrome]:
+    options, profile = browser_options()
+    driver = chromium(options)
     driver.execute_cdp_cmd("Network.enable", {})
     driver.execute_cdp_cmd(
         "Network.emulateNetworkConditions",
