@@ -152,20 +152,30 @@ pub fn read_input(
     kind: &str,
     doc: &str,
 ) -> Result<String, String> {
+    read_bounded(
+        path,
+        most,
+        &format!("a {kind} is a TOML file ({doc})"),
+        &format!("a {kind} file is a few kilobytes"),
+    )
+}
+
+/// The text of the regular file at `path` of at most `most` bytes, line ends normalised to
+/// `\n`; a FIFO or a device is refused (`not_a_file` says what is expected), and so is a
+/// larger file (`why_smaller` says why it should not be), without reading it.
+pub fn read_bounded(
+    path: &std::path::Path,
+    most: u64,
+    not_a_file: &str,
+    why_smaller: &str,
+) -> Result<String, String> {
     use std::io::Read;
     let shown = path.display();
     let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
     if !metadata.is_file() {
-        return Err(format!(
-            "{shown}: not a regular file; a {kind} is a TOML file ({doc})"
-        ));
+        return Err(format!("{shown}: not a regular file; {not_a_file}"));
     }
-    let too_large = || {
-        format!(
-            "{shown}: larger than {} MiB; a {kind} file is a few kilobytes",
-            most >> 20
-        )
-    };
+    let too_large = || format!("{shown}: larger than {} MiB; {why_smaller}", most >> 20);
     if metadata.len() > most {
         return Err(too_large());
     }

@@ -215,6 +215,26 @@ pub struct Trajectory {
     pub solver: Option<SolverReport>,
 }
 
+impl Trajectory {
+    /// No samples yet, a run that has not ended early.
+    pub fn empty() -> Trajectory {
+        Trajectory {
+            t: Vec::new(),
+            q: Vec::new(),
+            qd: Vec::new(),
+            u: Vec::new(),
+            forces: Vec::new(),
+            energy: Vec::new(),
+            kinetic: Vec::new(),
+            lyapunov: None,
+            exits: Vec::new(),
+            ending: Ok(()),
+            statistics: Statistics::default(),
+            solver: None,
+        }
+    }
+}
+
 /// The noise sequence of scenario files: splitmix64, two outputs per Box–Muller normal, so Rust
 /// and the independent Python side draw the same numbers.
 #[derive(Clone, Debug)]
@@ -296,20 +316,7 @@ pub fn simulate_model<M: LagrangianModel<N>, const N: usize>(
     controller: &mut dyn Controller,
     progress: &mut dyn FnMut(f64),
 ) -> Trajectory {
-    let mut trajectory = Trajectory {
-        t: Vec::new(),
-        q: Vec::new(),
-        qd: Vec::new(),
-        u: Vec::new(),
-        forces: Vec::new(),
-        energy: Vec::new(),
-        kinetic: Vec::new(),
-        lyapunov: None,
-        exits: Vec::new(),
-        ending: Ok(()),
-        statistics: Statistics::default(),
-        solver: None,
-    };
+    let mut trajectory = Trajectory::empty();
     match Loop::<M, N>::new(setup, progress) {
         Ok(mut run) => {
             let ending = run.run(controller, &mut trajectory);

@@ -117,20 +117,7 @@ fn trajectory(scenario: &Scenario, text: &str) -> Result<Trajectory, String> {
         ));
     }
     let n = scenario.model.coordinates().len();
-    let mut trajectory = Trajectory {
-        t: Vec::new(),
-        q: Vec::new(),
-        qd: Vec::new(),
-        u: Vec::new(),
-        forces: Vec::new(),
-        energy: Vec::new(),
-        kinetic: Vec::new(),
-        lyapunov: None,
-        exits: Vec::new(),
-        ending: Ok(()),
-        statistics: Default::default(),
-        solver: None,
-    };
+    let mut trajectory = Trajectory::empty();
     for (k, line) in lines.enumerate() {
         let number = k + 2;
         let cells: Vec<&str> = line.split(',').collect();
@@ -168,32 +155,12 @@ fn trajectory(scenario: &Scenario, text: &str) -> Result<Trajectory, String> {
     Ok(trajectory)
 }
 
-/// The text of the regular file `path` of at most `most` bytes (a FIFO or a device is
-/// refused, not read).
+/// The text of the regular file `path` (a `what`) of at most `most` bytes.
 fn read_regular(path: &Path, most: u64, what: &str) -> Result<String, String> {
-    use std::io::Read;
-    let shown = path.display();
-    let metadata = std::fs::metadata(path).map_err(|e| format!("{shown}: {e}"))?;
-    if !metadata.is_file() {
-        return Err(format!(
-            "{shown}: not a regular file; crane view reads a {what}"
-        ));
-    }
-    let too_large = || {
-        format!(
-            "{shown}: larger than {} MiB, more than a {what} holds",
-            most >> 20
-        )
-    };
-    if metadata.len() > most {
-        return Err(too_large());
-    }
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|file| file.take(most + 1).read_to_string(&mut text))
-        .map_err(|e| format!("{shown}: {e}"))?;
-    if text.len() as u64 > most {
-        return Err(too_large());
-    }
-    Ok(text)
+    crane_diagnostics::fields::read_bounded(
+        path,
+        most,
+        &format!("crane view reads a {what}"),
+        &format!("more than a {what} holds"),
+    )
 }
