@@ -148,6 +148,7 @@ pub fn derive(model: &ModelFile, expanded: Expanded) -> Result<Derived, Diagnost
         dissipation,
         forces,
         visual_points,
+        visual_kept: _,
     } = expanded;
     let alg = &mut algebra;
     let (mass_matrix, christoffel, coriolis_matrix, mass_matrix_dot) =

@@ -42,6 +42,9 @@ pub struct Expanded {
     pub forces: Vec<Vec<Poly>>,
     /// The position of each point of the view (`[visual]`), free of velocities and inputs.
     pub visual_points: Vec<[Poly; 3]>,
+    /// Which points of the default scene (a file without `[visual]`) are such positions; the
+    /// others are not drawn. All `true` for a `[visual]` of the file.
+    pub visual_kept: Vec<bool>,
 }
 
 /// A value in the model language.
@@ -211,15 +214,37 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
     }
     // after the energies, so the view adds no atom before theirs and their programs stay as
     // they were
-    let visual_roots: Vec<&Expr> = file.visual.points.iter().map(|p| &p.position).collect();
-    let used = ex.used_definitions(&visual_roots)?;
-    ex.evaluate_definitions(&used)?;
-    let visual_points = file
-        .visual
-        .points
-        .iter()
-        .map(|p| ex.eval_visual_point(p))
-        .collect::<Res<Vec<_>>>()?;
+    let visual = &file.visual;
+    if visual.given {
+        let roots: Vec<&Expr> = visual.points.iter().map(|p| &p.position).collect();
+        let used = ex.used_definitions(&roots)?;
+        ex.evaluate_definitions(&used)?;
+    }
+    let mut visual_points = Vec::new();
+    let mut visual_kept = Vec::new();
+    for point in &visual.points {
+        if visual.given {
+            visual_points.push(ex.eval_visual_point(point)?);
+            visual_kept.push(true);
+            continue;
+        }
+        // a default point is the origin or a `[let]` some `dt` differentiates: one the
+        // energies do not use, a scalar, or a vector of the velocities is not drawn
+        let evaluated = match &point.position.kind {
+            ExprKind::Name(n) => match ex.names.get(n.as_str()) {
+                Some(Binding::Definition(i)) => ex.definitions[*i].is_some(),
+                _ => false,
+            },
+            _ => true,
+        };
+        match evaluated.then(|| ex.eval_visual_point(point)) {
+            Some(Ok(position)) => {
+                visual_points.push(position);
+                visual_kept.push(true);
+            }
+            _ => visual_kept.push(false),
+        }
+    }
     let velocity_atoms = ex
         .velocities
         .iter()
@@ -236,6 +261,7 @@ pub fn expand(file: &ModelFile) -> Res<Expanded> {
         dissipation,
         forces,
         visual_points,
+        visual_kept,
     })
 }
 

@@ -32,8 +32,11 @@ pub struct Generated {
 /// ready to emit.
 pub(crate) fn derive_programs(path: &str, text: &str) -> Result<(ModelFile, Programs), Diagnostic> {
     let text = text.replace("\r\n", "\n");
-    let model = parse_model(path, &text)?;
+    let mut model = parse_model(path, &text)?;
     let expanded = expand(&model)?;
+    if !model.visual.given {
+        model.visual = model.visual.keeping(&expanded.visual_kept);
+    }
     let mut derived = derive(&model, expanded)?;
     let programs = simplify(&derived).map_err(|e| lowering_error(&model, &mut derived, &e))?;
     check_at_sample_states(&model, &mut derived)?;

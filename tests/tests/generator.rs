@@ -288,3 +288,47 @@ fn generated_code_uses_only_its_own_names_and_the_models() {
         );
     }
 }
+
+/// Without `[visual]`, a model draws the origin and the positions whose velocities enter T:
+/// a scalar the energy differentiates, a vector of the velocities and a `let` nothing uses
+/// are left out, and the points are linked in file order.
+#[test]
+fn the_default_scene_draws_the_moving_positions() {
+    let text = r#"
+[model]
+name = "Planar"
+title = "a cart and a pendulum written with a scalar and a vector position"
+source = "none"
+
+[coordinates]
+x     = { unit = "m", doc = "cart" }
+theta = { unit = "rad", domain = "abs(theta) < pi/2", doc = "swing" }
+
+[parameters]
+m = { value = 1, unit = "kg", doc = "mass" }
+L = { value = 1, unit = "m", doc = "length" }
+g = { value = 9.81, unit = "m/s^2", doc = "gravity" }
+
+[let]
+cart = "x"
+p = "[x + L*sin(theta), 0, -L*cos(theta)]"
+v = "dt(p)"
+q_far = "[x, 1, 1]"
+unused = "dt(q_far)"
+
+[energy]
+T = "m/2*dt(cart)^2 + m/2*norm2(v)"
+V = "m*g*p[2]"
+"#;
+    let generated = generate_model("models/planar.toml", text).expect("generates");
+    let visual = &generated.model.visual;
+    let names: Vec<&str> = visual.points.iter().map(|p| p.name.text.as_str()).collect();
+    assert_eq!(names, ["origin", "p"]);
+    assert!(!visual.given);
+    assert_eq!(
+        (visual.links.len(), visual.links[0].from, visual.links[0].to),
+        (1, 0, 1)
+    );
+    assert_eq!(visual.trace, Some(1));
+    assert!(generated.source.contains(r#"points: &["origin", "p"]"#));
+}

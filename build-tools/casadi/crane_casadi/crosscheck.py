@@ -881,14 +881,43 @@ def build_model(file: ModelFile) -> Model:
     )
     build_forces(file, model, env)
     columns = []
+    given = isinstance(data.get("visual"), dict)
     for name, text, at in visual_points(file):
-        value = Expression(text, env, at).value(VECTOR)
-        if ca.depends_on(value, qd):
-            raise at.error(f"visual point `{name}` depends on the velocities")
+        if not given:
+            # the default scene draws the positions the energies use that are 3-vectors of q
+            value = names.get(name) if name != "origin" else ca.SX(3, 1)
+            if value is None or value.shape != VECTOR or ca.depends_on(value, qd):
+                continue
+            if name != "origin" and name not in used_lets(data):
+                continue
+        else:
+            value = Expression(text, env, at).value(VECTOR)
+            if ca.depends_on(value, qd):
+                raise at.error(f"visual point `{name}` depends on the velocities")
         model.visual_points.append(name)
         columns.append(value)
     model.visual = ca.horzcat(*columns) if columns else ca.SX(3, 0)
     return model
+
+
+def used_lets(data: dict[str, Json]) -> set[str]:
+    """The [let] names T, V, D and the forces use, directly or through other lets."""
+    lets: dict[str, Json] = data.get("let", {})
+    energy: dict[str, Json] = data["energy"]
+    roots = [energy["T"], energy["V"]]
+    dissipation = data.get("dissipation")
+    if isinstance(dissipation, dict):
+        roots.append(dissipation.get("D", ""))
+    forces = data.get("forces", {})
+    if isinstance(forces, dict):
+        roots += [v for entry in forces.values() if isinstance(entry, dict) for k, v in entry.items() if k != "doc"]
+    words = {w for text in roots for w in re.findall(r"[A-Za-z_]\w*", str(text))}
+    used = set()
+    for name in reversed(list(lets)):
+        if name in words:
+            used.add(name)
+            words |= set(re.findall(r"[A-Za-z_]\w*", str(lets[name])))
+    return used
 
 
 def visual_points(file: ModelFile) -> list[tuple[str, str, Where]]:

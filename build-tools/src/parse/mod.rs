@@ -409,6 +409,7 @@ pub fn parse_model(path: &str, text: &str) -> Result<ModelFile, Diagnostic> {
             links: Vec::new(),
             bodies: Vec::new(),
             trace: None,
+            given: false,
         },
     };
     if raw.coordinates.get_ref().is_empty() {

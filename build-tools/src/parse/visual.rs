@@ -25,6 +25,24 @@ pub struct Visual {
     pub bodies: Vec<VisualBody>,
     /// The point whose path is drawn (the payload), if any.
     pub trace: Option<usize>,
+    /// Whether the file has `[visual]`; without it, this is the default scene.
+    pub given: bool,
+}
+
+impl Visual {
+    /// The default scene with only the points `kept` marks (the origin always): the expand
+    /// stage keeps the positions that are 3-vectors of q alone.
+    pub fn keeping(&self, kept: &[bool]) -> Visual {
+        let points = self
+            .points
+            .iter()
+            .zip(kept)
+            .enumerate()
+            .filter(|&(k, (_, &keep))| k == 0 || keep)
+            .map(|(_, (p, _))| p.clone())
+            .collect();
+        chained(points)
+    }
 }
 
 /// A named point of the view.
@@ -274,12 +292,14 @@ pub(super) fn visual(
         links,
         bodies,
         trace,
+        given: true,
     })
 }
 
 /// The scene of a file without `[visual]`: the origin and every position whose velocity
 /// enters the kinetic energy (`dt(p)` of a `[let]` definition), in file order, linked one
-/// after the other, each with a sphere, the last one traced.
+/// after the other, each with a sphere, the last one traced. Which of them are 3-vectors of
+/// q alone only the expand stage knows; it drops the others ([`Visual::keeping`]).
 pub(super) fn default_visual(file: &ModelFile) -> Visual {
     let mut moving: Vec<&Definition> = Vec::new();
     let mut differentiated = Vec::new();
@@ -320,6 +340,12 @@ pub(super) fn default_visual(file: &ModelFile) -> Visual {
             },
         });
     }
+    chained(points)
+}
+
+/// The default scene of `points`: linked one after the other, a sphere at each but the
+/// first, the last one traced.
+fn chained(points: Vec<VisualPoint>) -> Visual {
     let links = (1..points.len())
         .map(|k| VisualLink {
             name: points[k].name.clone(),
@@ -343,6 +369,7 @@ pub(super) fn default_visual(file: &ModelFile) -> Visual {
         links,
         bodies,
         trace,
+        given: false,
     }
 }
 
