@@ -686,7 +686,7 @@ class AppliedForces(Case):
             [s["u"] for s in fixture["samples"]], [crosscheck.sample_controls(model, k) for k in range(20)]
         )
         self.assertTrue(all(abs(x) <= 2 for s in fixture["samples"] for x in s["u"]))
-        self.assertEqual(list(fixture["samples"][0])[-7:], ["u", "B", "tau", "dtau_dq", "dtau_dqd", "D", "R"])
+        self.assertEqual(list(fixture["samples"][0])[-8:], ["u", "B", "tau", "dtau_dq", "dtau_dqd", "D", "R", "visual"])
 
     def test_torque_on_a_body_and_new_functions(self) -> None:
         # A torque tau_j on the pendulum, whose angular velocity is [0, -dot(theta), 0] about y; a force `on`

@@ -831,7 +831,8 @@ class Fixtures(Case):
             self.assertEqual(fixture["u"], [[]] * 6)
             self.assertEqual(run("--check")[0], 0)
 
-            fixture["q"][3][0] *= 1 + 1e-6
+            # beyond what another CPU's BLAS may move a trajectory (TRAJECTORY_CHECK_TOLERANCE)
+            fixture["q"][3][0] *= 1 + 10 * simulate.TRAJECTORY_CHECK_TOLERANCE
             (out / "swing.json").write_text(json.dumps(fixture))
             status, err = run("--check")
             self.assertEqual(status, 1)
