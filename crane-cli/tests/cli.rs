@@ -907,10 +907,7 @@ output_step = 0.01
 #[test]
 fn simulate_writes_the_trajectory_summary_and_plot_and_is_quiet_in_a_pipe() {
     let out = scratch("laus");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
-    );
+    let scenario = LAUS_FIG4;
     let run = crane(&["simulate", scenario, "--out", out.to_str().unwrap()]);
     let listed = run.ok();
     assert_eq!(listed.lines().count(), 3, "{listed}");
@@ -938,6 +935,12 @@ fn simulate_writes_the_trajectory_summary_and_plot_and_is_quiet_in_a_pipe() {
     assert!(svg.starts_with("<svg") && svg.contains("swing coordinates (deg)"));
 }
 
+/// The scenario of Laus et al.'s Figs. 4-6: a 60 s move of the 3D overhead crane.
+const LAUS_FIG4: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../scenarios/overhead_crane_3d_laus_fig4.toml"
+);
+
 /// The run data a page carries, parsed back out of it.
 fn page_run(page: &str) -> Value {
     let open = "<script id=\"crane-run\" type=\"application/json\">";
@@ -949,10 +952,7 @@ fn page_run(page: &str) -> Value {
 #[test]
 fn simulate_html_writes_one_page_that_needs_nothing_else() {
     let out = scratch("laus-html");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
-    );
+    let scenario = LAUS_FIG4;
     let run = crane(&[
         "simulate",
         scenario,
@@ -996,10 +996,7 @@ fn simulate_html_writes_one_page_that_needs_nothing_else() {
 #[test]
 fn view_writes_the_page_of_a_run_on_disk_as_simulate_did() {
     let out = scratch("laus-view");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
-    );
+    let scenario = LAUS_FIG4;
     crane(&[
         "simulate",
         scenario,
@@ -1052,10 +1049,7 @@ fn view_writes_the_page_of_a_run_on_disk_as_simulate_did() {
 #[test]
 fn simulate_gif_animates_the_side_and_top_views() {
     let out = scratch("laus-gif");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../scenarios/overhead_crane_3d_laus_fig4.toml"
-    );
+    let scenario = LAUS_FIG4;
     let run = crane(&[
         "simulate",
         scenario,
