@@ -65,17 +65,6 @@ pub enum LinkKind {
     Cable,
 }
 
-impl LinkKind {
-    /// Its name in the model file and in the view.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            LinkKind::Beam => "beam",
-            LinkKind::Rope => "rope",
-            LinkKind::Cable => "cable",
-        }
-    }
-}
-
 /// A length of the view: a number in metres or a parameter's value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Size {

@@ -14,7 +14,7 @@ use crate::metrics::Summary;
 use crate::report::{Panel, panels};
 use crate::scenario::Scenario;
 use crate::simulate::Trajectory;
-use crane_models::runtime::visual::{LinkKind, Shape, Size};
+use crane_models::runtime::visual::{Shape, Size};
 use std::fmt::Write as _;
 
 /// The page script: three.js, uPlot and `viewer/src/view.js`, bundled by `viewer/build.mjs`.
@@ -85,7 +85,7 @@ pub fn page(
     trajectory: &Trajectory,
     outcome: &Outcome,
 ) -> Result<String, String> {
-    let run = run_json(scenario, trajectory)?;
+    let (run, drawn) = run_json(scenario, trajectory)?;
     let mut out = String::with_capacity(SCRIPT.len() + run.len() + 16_384);
     let title = escape(&scenario.title);
     let law = outcome.law.as_deref().unwrap_or("open loop");
@@ -121,7 +121,7 @@ pub fn page(
     let _ = writeln!(
         out,
         "<p class=\"note\">Drawn from {} of the run's {} samples; the CSV beside this page holds them all.</p>",
-        frame_indices(&trajectory.t).len(),
+        drawn,
         trajectory.t.len()
     );
     // `<` never stands outside a JSON string, so escaping it keeps `</script>` out of the data
@@ -134,8 +134,9 @@ pub fn page(
     Ok(out)
 }
 
-/// The run as the page script reads it: the scene, the drawn frames, the plots.
-fn run_json(scenario: &Scenario, trajectory: &Trajectory) -> Result<String, String> {
+/// The run as the page script reads it (the scene, the drawn frames, the plots), and the
+/// number of frames drawn.
+fn run_json(scenario: &Scenario, trajectory: &Trajectory) -> Result<(String, usize), String> {
     let model = scenario.model;
     let params = &scenario.setup.params;
     let scene = model.visual_scene();
@@ -164,11 +165,7 @@ fn run_json(scenario: &Scenario, trajectory: &Trajectory) -> Result<String, Stri
                 "name": l.name,
                 "from": l.from,
                 "to": l.to,
-                "kind": match l.kind {
-                    LinkKind::Beam => "beam",
-                    LinkKind::Rope => "rope",
-                    LinkKind::Cable => "cable",
-                },
+                "kind": l.kind.as_str(),
                 "radius": l.radius.and_then(size),
             })
         })
@@ -209,7 +206,8 @@ fn run_json(scenario: &Scenario, trajectory: &Trajectory) -> Result<String, Stri
         "frames": { "t": rounded(&t, 6), "xyz": rounded(&xyz, 5) },
         "plots": plots,
     });
-    serde_json::to_string(&run).map_err(|e| e.to_string())
+    let text = serde_json::to_string(&run).map_err(|e| e.to_string())?;
+    Ok((text, frames.len()))
 }
 
 /// One plot panel over at most [`MAX_PLOTTED`] of its samples.
